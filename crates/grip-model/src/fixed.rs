@@ -1,0 +1,146 @@
+//! Every fixed-point format of the model in one place.
+//!
+//! The hardware and the model share these definitions; `docs/fixed-point.md` is their prose twin.
+//! Host-side quantisation of floats (poses, meshes, camera, configuration) rounds to nearest with ties
+//! to even (the `fixed` crate's `from_num`); everything after quantisation is integer arithmetic whose
+//! rounding is spelled out where it happens.
+
+use fixed::types::{I16F16, I24F8, U16F16};
+
+/// Lengths: millimetres with 8 fraction bits (one unit `L` = 1/256 mm, about 3.9 um).
+/// Mesh vertices, translations and camera-space coordinates use it.
+pub type Length = I24F8;
+/// Fraction bits of [`Length`].
+pub const LENGTH_FRAC: u32 = 8;
+
+/// Sines, cosines and rotation-matrix entries: Q2.16, signed 18 bits in hardware (one DSP48E2 B port).
+pub type Trig = I16F16;
+/// Fraction bits of [`Trig`].
+pub const TRIG_FRAC: u32 = 16;
+
+/// Ratios, alphas, detection scores and weights: unsigned Q1.16 (17 bits; 1.0 = 65536).
+pub type Ratio = U16F16;
+/// Fraction bits of [`Ratio`].
+pub const RATIO_FRAC: u32 = 16;
+/// 1.0 in [`Ratio`] bits.
+pub const RATIO_ONE: u32 = 1 << RATIO_FRAC;
+
+/// Camera intrinsics (fx, fy, cx, cy) in pixels with 8 fraction bits.
+pub type Intrinsic = I24F8;
+/// Fraction bits of [`Intrinsic`].
+pub const INTRINSIC_FRAC: u32 = 8;
+
+/// Angles are 16-bit binary angles: 65536 units per turn, so wrap-around is free.
+pub const ANGLE_BITS: u32 = 16;
+
+/// Projected vertex coordinates: window pixels with 4 sub-pixel fraction bits, signed 16 bits.
+pub const SUBPIXEL_FRAC: u32 = 4;
+/// Guard band: projected coordinates must satisfy -2^15 <= x, y < 2^15 (i.e. |x| < 2048 pixels).
+pub const GUARD_BAND_SUB: i64 = 1 << 15;
+
+/// Near plane, in [`Length`] units: 2^14 L = 64 mm. A vertex nearer than this culls its triangles.
+pub const Z_NEAR_L: i64 = 1 << 14;
+/// Far limit, in [`Length`] units: 2^24 L = 65.536 m, the range of a 16-bit millimetre depth.
+pub const Z_FAR_L: i64 = 1 << 24;
+
+/// Vertex reciprocal: `w = floor(2^RECIP_SHIFT / Z)` with Z in [`Length`] units (a pipelined
+/// restoring divider in hardware). For Z in [2^14, 2^24) it lies in (2^14, 2^24].
+pub const RECIP_SHIFT: u32 = 38;
+
+/// Per-pixel depth: `depth_mm = round(2^DEPTH_SHIFT * D / S)` (see `raster`); 2^30 = 2^38 / 2^8.
+pub const DEPTH_SHIFT: u32 = RECIP_SHIFT - LENGTH_FRAC;
+
+/// Largest depth word; depths saturate here.
+pub const DEPTH_MAX: u16 = u16::MAX;
+
+/// `round(a * b / 2^16)` for Q.16 products, ties towards +infinity (add half, arithmetic shift).
+#[inline]
+pub fn mul_q16(a: i64, b: i64) -> i64 {
+    (a * b + (1 << 15)) >> 16
+}
+
+/// Floor division of a signed dividend by a positive divisor.
+#[inline]
+pub fn div_floor(n: i64, d: i64) -> i64 {
+    debug_assert!(d > 0);
+    n.div_euclid(d)
+}
+
+/// `round(n / d)` for a positive divisor, ties towards +infinity.
+#[inline]
+pub fn div_round(n: i64, d: i64) -> i64 {
+    debug_assert!(d > 0);
+    (2 * n + d).div_euclid(2 * d)
+}
+
+/// `floor(num * 2^16 / den)`, 0 when `den` is 0: the ratio of two counts as [`Ratio`] bits.
+/// With `num <= den` the result is at most 65536.
+#[inline]
+pub fn ratio_q16(num: u32, den: u32) -> u32 {
+    if den == 0 {
+        0
+    } else {
+        ((u64::from(num) << RATIO_FRAC) / u64::from(den)) as u32
+    }
+}
+
+/// Quantise metres to [`Length`] bits, `None` when out of range or not finite.
+pub fn metres_to_length_bits(m: f64) -> Option<i32> {
+    if !m.is_finite() {
+        return None;
+    }
+    Length::checked_from_num(m * 1000.0).map(Length::to_bits)
+}
+
+/// Quantise radians to a 16-bit binary angle (round to nearest, modulo one turn).
+pub fn radians_to_angle(rad: f64) -> Option<u16> {
+    if !rad.is_finite() {
+        return None;
+    }
+    let turns = (rad / std::f64::consts::TAU).rem_euclid(1.0);
+    Some(((turns * 65536.0).round() as u32 & 0xFFFF) as u16)
+}
+
+/// A binary angle back to radians in [0, 2 pi).
+pub fn angle_to_radians(a: u16) -> f64 {
+    f64::from(a) * std::f64::consts::TAU / 65536.0
+}
+
+/// Quantise a float in [0, 1] to [`Ratio`] bits.
+pub fn unit_to_ratio_bits(x: f64) -> Option<u32> {
+    if !x.is_finite() || !(0.0..=1.0).contains(&x) {
+        return None;
+    }
+    Ratio::checked_from_num(x).map(Ratio::to_bits)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounding_helpers() {
+        assert_eq!(mul_q16(1 << 16, 12345), 12345);
+        assert_eq!(mul_q16(-(1 << 16), 12345), -12345);
+        assert_eq!(mul_q16(1 << 15, 3), 2); // 1.5 rounds up
+        assert_eq!(mul_q16(1 << 15, -3), -1); // -1.5 rounds towards +inf
+        assert_eq!(div_round(7, 2), 4);
+        assert_eq!(div_round(-7, 2), -3);
+        assert_eq!(div_floor(-7, 2), -4);
+        assert_eq!(ratio_q16(0, 0), 0);
+        assert_eq!(ratio_q16(5, 5), RATIO_ONE);
+        assert_eq!(ratio_q16(1, 3), 21845);
+    }
+
+    #[test]
+    fn quantisers() {
+        assert_eq!(metres_to_length_bits(0.001), Some(256));
+        assert_eq!(metres_to_length_bits(f64::NAN), None);
+        assert_eq!(metres_to_length_bits(1e9), None);
+        assert_eq!(radians_to_angle(std::f64::consts::PI), Some(32768));
+        assert_eq!(radians_to_angle(-std::f64::consts::FRAC_PI_2), Some(49152));
+        assert_eq!(radians_to_angle(std::f64::consts::TAU), Some(0));
+        assert_eq!(unit_to_ratio_bits(1.0), Some(65536));
+        assert_eq!(unit_to_ratio_bits(1.5), None);
+    }
+}

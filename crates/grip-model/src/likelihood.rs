@@ -1,0 +1,203 @@
+//! Inlier ratios (paper eqs. 4-5) and the sample weight (eq. 7).
+//!
+//! The raster core streams the observation past the rendered frame and counts, over the frame:
+//! - `rendered`: covered pixels (|r|),
+//! - `inliers`: covered pixels whose observed depth is non-zero and within epsilon:
+//!   `|z_r - z_o| < epsilon` (strict, eq. 4),
+//! - `edges`: rendered contour pixels ([`crate::edges::is_contour`]),
+//! - `edge_inliers`: contour pixels where the observed edge bit is set and the depth is an inlier.
+//!
+//! Ratios are `floor(2^16 num / den)` (Q1.16), 0 when the denominator is 0. The weight is
+//! `w = (a_box c + a_r I_r + a_e I_e + 2^15) >> 16` with Q1.16 alphas summing to exactly 1.0, so
+//! `w <= 1.0` without saturation. The planar term I_p of eq. 7 is not implemented: a_p must be 0.
+
+use crate::camera::Frame;
+use crate::edges::is_contour;
+use crate::error::InputError;
+use crate::fixed::{ratio_q16, unit_to_ratio_bits, RATIO_FRAC, RATIO_ONE};
+use crate::raster::DepthFrame;
+
+/// Default inlier distance epsilon, mm.
+pub const DEFAULT_EPSILON_MM: u16 = 10;
+
+/// The observation of one image: depth in mm (0 = no data) and the observed edge bits.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Observation {
+    pub width: u32,
+    pub height: u32,
+    pub depth: Vec<u16>,
+    pub edges: Vec<bool>,
+}
+
+/// The four counts the weight needs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Counts {
+    pub rendered: u32,
+    pub inliers: u32,
+    pub edges: u32,
+    pub edge_inliers: u32,
+}
+
+impl Counts {
+    /// I_r and I_e in Q1.16.
+    pub fn ratios_q16(&self) -> (u32, u32) {
+        (
+            ratio_q16(self.inliers, self.rendered),
+            ratio_q16(self.edge_inliers, self.edges),
+        )
+    }
+    /// I_r and I_e as floats (the float twin's ratios).
+    pub fn ratios_f64(&self) -> (f64, f64) {
+        let r = |a: u32, b: u32| if b == 0 { 0.0 } else { f64::from(a) / f64::from(b) };
+        (r(self.inliers, self.rendered), r(self.edge_inliers, self.edges))
+    }
+}
+
+/// Scoring thresholds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ScoreParams {
+    pub epsilon_mm: u16,
+    pub depth_step_mm: u16,
+}
+
+impl Default for ScoreParams {
+    fn default() -> Self {
+        ScoreParams {
+            epsilon_mm: DEFAULT_EPSILON_MM,
+            depth_step_mm: crate::edges::DEFAULT_DEPTH_STEP_MM,
+        }
+    }
+}
+
+/// Count inliers of a rendered frame against the observation. The frame must lie inside the
+/// observation (guaranteed by [`Frame::new`] for the same camera).
+pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreParams) -> Counts {
+    let mut c = Counts::default();
+    let Some((i_lo, i_hi, j_lo, j_hi)) = rendered.bounds else {
+        return c;
+    };
+    let size = rendered.size;
+    let ow = obs.width as usize;
+    for j in j_lo..=j_hi {
+        let row = (j * size) as usize;
+        let orow = (frame.v0 + j) as usize * ow + frame.u0 as usize;
+        for i in i_lo..=i_hi {
+            let z = rendered.depth[row + i as usize];
+            if z == 0 {
+                continue;
+            }
+            let zo = obs.depth[orow + i as usize];
+            let inlier = zo != 0 && z.abs_diff(zo) < p.epsilon_mm;
+            c.rendered += 1;
+            c.inliers += u32::from(inlier);
+            if is_contour(&rendered.depth, size, i, j, p.depth_step_mm) {
+                c.edges += 1;
+                c.edge_inliers += u32::from(inlier && obs.edges[orow + i as usize]);
+            }
+        }
+    }
+    c
+}
+
+/// The alphas of eq. 7 in Q1.16; they sum to exactly 65536.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Alphas {
+    pub box_score: u32,
+    pub raw: u32,
+    pub edge: u32,
+}
+
+impl Default for Alphas {
+    /// a_box = 0.2, a_r = 0.5, a_e = 0.3, a_p = 0.
+    fn default() -> Self {
+        Alphas::from_f64(0.2, 0.5, 0.3, 0.0).expect("defaults are valid")
+    }
+}
+
+impl Alphas {
+    /// Quantise float alphas: a_box and a_e round to Q1.16 and a_r takes the remainder, so the sum
+    /// is exactly 1.0. They must be in [0, 1] and sum to 1 within 1e-6; a_p must be 0.
+    pub fn from_f64(a_box: f64, a_r: f64, a_e: f64, a_p: f64) -> Result<Alphas, InputError> {
+        let bad = |why: String| {
+            InputError::new(format!(
+                "--alphas {a_box},{a_r},{a_e},{a_p}: {why}"
+            ))
+        };
+        for a in [a_box, a_r, a_e, a_p] {
+            if !a.is_finite() || !(0.0..=1.0).contains(&a) {
+                return Err(bad(format!("{a} is not in [0, 1]")));
+            }
+        }
+        if ((a_box + a_r + a_e + a_p) - 1.0).abs() > 1e-6 {
+            return Err(bad("the alphas must add up to 1".into()));
+        }
+        if a_p != 0.0 {
+            return Err(bad(
+                "the planar term I_p is not implemented in hardware: alpha_p must be 0".into(),
+            ));
+        }
+        let b = unit_to_ratio_bits(a_box).ok_or_else(|| bad("alpha_box".into()))?;
+        let e = unit_to_ratio_bits(a_e).ok_or_else(|| bad("alpha_e".into()))?;
+        let raw = RATIO_ONE
+            .checked_sub(b + e)
+            .ok_or_else(|| bad("alpha_box + alpha_e exceed 1".into()))?;
+        Ok(Alphas {
+            box_score: b,
+            raw,
+            edge: e,
+        })
+    }
+}
+
+/// Eq. 7 in fixed point: `score_q16` is the detection score c in Q1.16 (<= 65536).
+pub fn weight_q16(counts: &Counts, score_q16: u32, a: &Alphas) -> u32 {
+    let (ir, ie) = counts.ratios_q16();
+    let acc = u64::from(a.box_score) * u64::from(score_q16.min(RATIO_ONE))
+        + u64::from(a.raw) * u64::from(ir)
+        + u64::from(a.edge) * u64::from(ie);
+    ((acc + (1 << (RATIO_FRAC - 1))) >> RATIO_FRAC) as u32
+}
+
+/// Eq. 7 in f64 (float twin): unquantised alphas and ratios.
+pub fn weight_f64(counts: &Counts, score: f64, a_box: f64, a_r: f64, a_e: f64) -> f64 {
+    let (ir, ie) = counts.ratios_f64();
+    a_box * score + a_r * ir + a_e * ie
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn alphas_quantise_to_an_exact_sum() {
+        let a = Alphas::from_f64(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 0.0).unwrap();
+        assert_eq!(a.box_score + a.raw + a.edge, 65536);
+        assert!(Alphas::from_f64(0.5, 0.5, 0.5, 0.0).is_err());
+        assert!(Alphas::from_f64(0.2, 0.3, 0.3, 0.2).is_err());
+        assert!(Alphas::from_f64(-0.1, 0.8, 0.3, 0.0).is_err());
+    }
+
+    #[test]
+    fn weight_bounds_and_zero_pixels() {
+        let a = Alphas::default();
+        let none = Counts::default();
+        assert_eq!(none.ratios_q16(), (0, 0));
+        assert_eq!(weight_q16(&none, 0, &a), 0);
+        let all = Counts {
+            rendered: 7,
+            inliers: 7,
+            edges: 3,
+            edge_inliers: 3,
+        };
+        assert_eq!(weight_q16(&all, 65536, &a), 65536);
+        let half = Counts {
+            rendered: 10,
+            inliers: 5,
+            edges: 4,
+            edge_inliers: 1,
+        };
+        let wq = weight_q16(&half, 32768, &a) as f64 / 65536.0;
+        let wf = weight_f64(&half, 0.5, 0.2, 0.5, 0.3);
+        assert!((wq - wf).abs() < 3.0 / 65536.0, "{wq} vs {wf}");
+    }
+}
