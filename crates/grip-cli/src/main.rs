@@ -1,1 +1,65 @@
-fn main(){}
+//! `grip`: render, compare and (in later issues) build and co-simulate the GRIP accelerator.
+
+mod cmd_compare;
+mod cmd_gallery;
+mod cmd_models;
+mod cmd_render;
+mod common;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// The GRIP generative-stage accelerator toolkit.
+#[derive(Parser)]
+#[command(name = "grip", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render the depth and edge map the raster core produces for one pose.
+    Render(cmd_render::RenderArgs),
+    /// Compare the fixed-point engine with the exact float renderer on random poses.
+    Compare(cmd_compare::CompareArgs),
+    /// Write the 15 YCB object meshes of the paper's figure 4 as OBJ files.
+    Models(cmd_models::ModelsArgs),
+    /// Render the 15 models with coverage and contour overlaid (the paper's figure 4).
+    Gallery(cmd_gallery::GalleryArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand) {
+                let _ = e.print();
+                return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                    ExitCode::from(2)
+                } else {
+                    ExitCode::SUCCESS
+                };
+            }
+            // one line: clap's first line names the bad argument
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("error: bad arguments");
+            eprintln!("{first} (see 'grip --help')");
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cli.command {
+        Command::Render(a) => cmd_render::run(a),
+        Command::Compare(a) => cmd_compare::run(a),
+        Command::Models(a) => cmd_models::run(a),
+        Command::Gallery(a) => cmd_gallery::run(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

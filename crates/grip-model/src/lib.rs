@@ -17,6 +17,8 @@ pub mod mesh;
 pub mod pose;
 pub mod raster;
 pub mod shapes;
+pub mod stimulus;
+pub mod synthetic;
 pub mod ycb;
 
 pub use camera::{Camera, CameraQ, Frame};

@@ -70,29 +70,72 @@ impl Default for ScoreParams {
 }
 
 /// Count inliers of a rendered frame against the observation. The frame must lie inside the
-/// observation (guaranteed by [`Frame::new`] for the same camera).
+/// observation (guaranteed by [`Frame::new`] for the same camera). Same result as
+/// [`score_reference`]; interior pixels take a branch-free path.
 pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreParams) -> Counts {
     let mut c = Counts::default();
     let Some((i_lo, i_hi, j_lo, j_hi)) = rendered.bounds else {
         return c;
     };
     let size = rendered.size;
+    let s = size as usize;
     let ow = obs.width as usize;
+    let depth = &rendered.depth;
+    let step = u32::from(p.depth_step_mm);
+    let eps = p.epsilon_mm;
     for j in j_lo..=j_hi {
-        let row = (j * size) as usize;
+        let row = j as usize * s;
         let orow = (frame.v0 + j) as usize * ow + frame.u0 as usize;
+        let interior_row = j > 0 && j + 1 < size;
         for i in i_lo..=i_hi {
-            let z = rendered.depth[row + i as usize];
+            let z = depth[row + i as usize];
             if z == 0 {
                 continue;
             }
             let zo = obs.depth[orow + i as usize];
+            let inlier = (zo != 0) & (z.abs_diff(zo) < eps);
+            let contour = if interior_row && i > 0 && i + 1 < size {
+                let k = row + i as usize;
+                let lim = u32::from(z) + step;
+                // a neighbour is far when uncovered (0 - 1 wraps to u32::MAX) or deeper than
+                // z + step
+                let far = |q: u16| u32::from(q).wrapping_sub(1) >= lim;
+                far(depth[k - 1]) | far(depth[k + 1]) | far(depth[k - s]) | far(depth[k + s])
+            } else {
+                is_contour(depth, size, i, j, p.depth_step_mm)
+            };
+            c.rendered += 1;
+            c.inliers += u32::from(inlier);
+            c.edges += u32::from(contour);
+            c.edge_inliers += u32::from(contour & inlier & obs.edges[orow + i as usize]);
+        }
+    }
+    c
+}
+
+/// The definition of [`score`], pixel by pixel over the whole frame (for tests).
+pub fn score_reference(
+    rendered: &DepthFrame,
+    frame: &Frame,
+    obs: &Observation,
+    p: &ScoreParams,
+) -> Counts {
+    let mut c = Counts::default();
+    let size = rendered.size;
+    for j in 0..size {
+        for i in 0..size {
+            let z = rendered.depth[(j * size + i) as usize];
+            if z == 0 {
+                continue;
+            }
+            let o = ((frame.v0 + j) * obs.width + frame.u0 + i) as usize;
+            let zo = obs.depth[o];
             let inlier = zo != 0 && z.abs_diff(zo) < p.epsilon_mm;
             c.rendered += 1;
             c.inliers += u32::from(inlier);
             if is_contour(&rendered.depth, size, i, j, p.depth_step_mm) {
                 c.edges += 1;
-                c.edge_inliers += u32::from(inlier && obs.edges[orow + i as usize]);
+                c.edge_inliers += u32::from(inlier && obs.edges[o]);
             }
         }
     }

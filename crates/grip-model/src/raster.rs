@@ -250,14 +250,26 @@ impl TriangleSetup {
             let mut s = a0 * self.w[0] + a1 * self.w[1] + a2 * self.w[2];
             // biased edge values: the sign bit of their OR is the inside test
             let (mut b0, mut b1, mut b2) = (a0 - e0.bias, a1 - e1.bias, a2 - e2.bias);
-            for i in self.i_lo..=self.i_hi {
-                if (b0 | b1 | b2) >= 0 {
-                    f(i, j, self.depth_from_s(s));
+            // A triangle's pixels in a row are one run (it is convex): skip to the run, emit it,
+            // stop at its end. The order and set of fragments equal a full box scan's.
+            let mut i = self.i_lo;
+            while (b0 | b1 | b2) < 0 && i < self.i_hi {
+                b0 += sx0;
+                b1 += sx1;
+                b2 += sx2;
+                s += ds;
+                i += 1;
+            }
+            while (b0 | b1 | b2) >= 0 {
+                f(i, j, self.depth_from_s(s));
+                if i == self.i_hi {
+                    break;
                 }
                 b0 += sx0;
                 b1 += sx1;
                 b2 += sx2;
                 s += ds;
+                i += 1;
             }
         }
     }

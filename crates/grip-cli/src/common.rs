@@ -1,0 +1,81 @@
+//! Options shared by several commands and their parsing into model types.
+
+use clap::Args;
+use grip_model::{Camera, Cull, InputError, Mesh, MeshCapacity, MeshUnits};
+use std::path::PathBuf;
+
+/// The mesh and how to read it.
+#[derive(Args, Clone, Debug)]
+pub struct MeshOpts {
+    /// Wavefront OBJ mesh (polygons are triangulated).
+    #[arg(long, value_name = "OBJ")]
+    pub mesh: PathBuf,
+    /// Units of the OBJ's numbers: m or mm.
+    #[arg(long, value_name = "UNITS", default_value = "m")]
+    pub mesh_units: String,
+    /// Triangle capacity of the raster core's triangle memory.
+    #[arg(long, value_name = "N", default_value_t = grip_model::mesh::DEFAULT_MAX_TRIANGLES)]
+    pub max_triangles: usize,
+    /// Vertex capacity of the raster core's vertex memory.
+    #[arg(long, value_name = "N", default_value_t = grip_model::mesh::DEFAULT_MAX_VERTICES)]
+    pub max_vertices: usize,
+}
+
+impl MeshOpts {
+    pub fn load(&self) -> Result<Mesh, InputError> {
+        let units = MeshUnits::parse(&self.mesh_units)?;
+        let mesh = Mesh::load_obj(&self.mesh, units)?;
+        mesh.quantize(&self.capacity()).map_err(|e| {
+            InputError::new(format!("mesh '{}': {e}", self.mesh.display()))
+        })?;
+        Ok(mesh)
+    }
+    pub fn capacity(&self) -> MeshCapacity {
+        MeshCapacity {
+            max_triangles: self.max_triangles,
+            max_vertices: self.max_vertices,
+        }
+    }
+}
+
+/// Camera and frame options.
+#[derive(Args, Clone, Debug)]
+pub struct ViewOpts {
+    /// Pinhole intrinsics fx,fy,cx,cy of the full image (optionally ,width,height; default 640x480).
+    #[arg(long, value_name = "C", default_value = "525,525,319.5,239.5")]
+    pub camera: String,
+    /// Side of the square frame the raster core renders, pixels.
+    #[arg(long, value_name = "N", default_value_t = 200)]
+    pub size: u32,
+    /// Which faces to draw: back (cull back faces) or none (draw both).
+    #[arg(long, value_name = "MODE", default_value = "back")]
+    pub cull: String,
+}
+
+impl ViewOpts {
+    pub fn camera(&self) -> Result<Camera, InputError> {
+        Camera::parse(&self.camera)
+    }
+    pub fn cull(&self) -> Result<Cull, InputError> {
+        Cull::parse(&self.cull)
+    }
+}
+
+/// The two engines of the model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Engine {
+    Fixed,
+    Float,
+}
+
+impl Engine {
+    pub fn parse(s: &str) -> Result<Engine, InputError> {
+        match s {
+            "fixed" => Ok(Engine::Fixed),
+            "float" => Ok(Engine::Float),
+            _ => Err(InputError::new(format!(
+                "--engine '{s}': expected 'fixed' or 'float'"
+            ))),
+        }
+    }
+}
