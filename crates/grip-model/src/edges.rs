@@ -17,7 +17,7 @@
 use crate::camera::CameraQ;
 
 /// Default depth-step threshold of the rendered contour, mm.
-pub const DEFAULT_DEPTH_STEP_MM: u16 = 20;
+pub const DEFAULT_DEPTH_STEP_MM: u16 = 30;
 /// Default smoothness threshold theta of eq. 6.
 pub const DEFAULT_SMOOTHNESS: f64 = 0.01;
 
