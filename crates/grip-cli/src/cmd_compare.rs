@@ -59,7 +59,7 @@ pub fn run(a: CompareArgs) -> Result<ExitCode, InputError> {
     }
     let min_iou = ious.first().copied().unwrap_or(1.0);
     let worst_med = meds.last().copied().unwrap_or(0.0);
-    println!(
+    crate::common::say(&format!(
         "{} poses at {near}-{far} m ({empty} empty): mask IoU min {:.4} median {:.4}; per-frame median depth error: median {:.3} mm, worst {:.3} mm; max depth error: median {:.2} mm, worst {:.2} mm",
         a.poses,
         min_iou,
@@ -68,21 +68,34 @@ pub fn run(a: CompareArgs) -> Result<ExitCode, InputError> {
         worst_med,
         median(&maxes),
         maxes.last().copied().unwrap_or(0.0)
-    );
+    ));
     let pass = min_iou >= 0.97 && worst_med <= 1.0;
-    println!(
+    crate::common::say(&format!(
         "acceptance (IoU >= 0.97 and median depth error <= 1 mm on every pose): {}",
         if pass { "pass" } else { "FAIL" }
-    );
-    Ok(if pass { ExitCode::SUCCESS } else { ExitCode::from(1) })
+    ));
+    Ok(if pass {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 fn parse_range(s: &str) -> Result<(f64, f64), InputError> {
-    let bad = || InputError::new(format!("--distance '{s}': expected NEAR,FAR in metres with 0.1 <= NEAR <= FAR <= 50"));
+    let bad = || {
+        InputError::new(format!(
+            "--distance '{s}': expected NEAR,FAR in metres with 0.1 <= NEAR <= FAR <= 50"
+        ))
+    };
     let (a, b) = s.split_once(',').ok_or_else(bad)?;
     let near: f64 = a.trim().parse().map_err(|_| bad())?;
     let far: f64 = b.trim().parse().map_err(|_| bad())?;
-    if !(near.is_finite() && far.is_finite() && (0.1..=50.0).contains(&near) && near <= far && far <= 50.0) {
+    if !(near.is_finite()
+        && far.is_finite()
+        && (0.1..=50.0).contains(&near)
+        && near <= far
+        && far <= 50.0)
+    {
         return Err(bad());
     }
     Ok((near, far))

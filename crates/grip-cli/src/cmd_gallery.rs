@@ -13,7 +13,11 @@ use std::process::ExitCode;
 #[derive(Args, Debug)]
 pub struct GalleryArgs {
     /// Output PNG.
-    #[arg(long, value_name = "OUT.png", default_value = "docs/img/figure4-models.png")]
+    #[arg(
+        long,
+        value_name = "OUT.png",
+        default_value = "docs/img/figure4-models.png"
+    )]
     pub out: PathBuf,
     /// Distance of each model from the camera, metres.
     #[arg(long, value_name = "M", default_value_t = 0.6)]
@@ -33,17 +37,29 @@ pub fn run(a: GalleryArgs) -> Result<ExitCode, InputError> {
     }
     let cam = Camera::default();
     let rows = (MODELS.len() as u32).div_ceil(COLS);
-    let (w, h) = (COLS * TILE + (COLS + 1) * GAP, rows * TILE + (rows + 1) * GAP);
+    let (w, h) = (
+        COLS * TILE + (COLS + 1) * GAP,
+        rows * TILE + (rows + 1) * GAP,
+    );
     let mut img = vec![[255u8, 255, 255]; (w * h) as usize];
     let frame = Frame::new(220, 140, TILE, &cam)?;
     for (k, m) in MODELS.iter().enumerate() {
-        let mesh = m.mesh().quantize(&MeshCapacity::default()).map_err(InputError::new)?;
+        let mesh = m
+            .mesh()
+            .quantize(&MeshCapacity::default())
+            .map_err(InputError::new)?;
         // an oblique view that shows three faces of a box
         let pose = Pose {
             t: [0.0, 0.0, a.distance],
             rpy: [-2.0, 0.45, 0.7],
         };
-        let f = render_fixed(&mesh, &cam.quantize(), &frame, &pose.quantize(), RasterConfig::default());
+        let f = render_fixed(
+            &mesh,
+            &cam.quantize(),
+            &frame,
+            &pose.quantize(),
+            RasterConfig::default(),
+        );
         let edges = contour_map(&f.depth, TILE, DEFAULT_DEPTH_STEP_MM);
         let (cx, cy) = (k as u32 % COLS, k as u32 / COLS);
         let (ox, oy) = (GAP + cx * (TILE + GAP), GAP + cy * (TILE + GAP));
@@ -54,7 +70,8 @@ pub fn run(a: GalleryArgs) -> Result<ExitCode, InputError> {
                     [220, 30, 30]
                 } else if f.depth[p] != 0 {
                     // shade the green by depth so the shape reads
-                    let t = (f64::from(f.depth[p]) - a.distance * 1000.0 + 120.0).clamp(0.0, 240.0) / 240.0;
+                    let t = (f64::from(f.depth[p]) - a.distance * 1000.0 + 120.0).clamp(0.0, 240.0)
+                        / 240.0;
                     [40, (230.0 - 110.0 * t) as u8, 60]
                 } else {
                     [245, 245, 245]
@@ -65,10 +82,17 @@ pub fn run(a: GalleryArgs) -> Result<ExitCode, InputError> {
     }
     if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| {
-            InputError::new(format!("--out '{}': cannot create folder: {e}", a.out.display()))
+            InputError::new(format!(
+                "--out '{}': cannot create folder: {e}",
+                a.out.display()
+            ))
         })?;
     }
     write_all_or_nothing(&[(a.out.clone(), encode_rgb(w, h, &img))])?;
-    println!("wrote {} ({w}x{h}): {}", a.out.display(), MODELS.iter().map(|m| m.name).collect::<Vec<_>>().join(", "));
+    crate::common::say(&format!(
+        "wrote {} ({w}x{h}): {}",
+        a.out.display(),
+        MODELS.iter().map(|m| m.name).collect::<Vec<_>>().join(", ")
+    ));
     Ok(ExitCode::SUCCESS)
 }

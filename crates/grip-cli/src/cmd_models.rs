@@ -35,9 +35,8 @@ fn m_header(m: &grip_model::ycb::YcbModel, mesh: &grip_model::Mesh) -> String {
 }
 
 pub fn run(a: ModelsArgs) -> Result<ExitCode, InputError> {
-    std::fs::create_dir_all(&a.out).map_err(|e| {
-        InputError::new(format!("--out '{}': cannot create: {e}", a.out.display()))
-    })?;
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| InputError::new(format!("--out '{}': cannot create: {e}", a.out.display())))?;
     let files: Vec<(PathBuf, Vec<u8>)> = MODELS
         .iter()
         .map(|m| (a.out.join(m.file_name()), obj_text(m).into_bytes()))
@@ -45,12 +44,12 @@ pub fn run(a: ModelsArgs) -> Result<ExitCode, InputError> {
     write_all_or_nothing(&files)?;
     for m in &MODELS {
         let mesh = m.mesh();
-        println!(
+        crate::common::say(&format!(
             "{:<24} obj_id {:>2}  {:>5} triangles",
             m.file_name(),
             m.obj_id,
             mesh.triangles.len()
-        );
+        ));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -51,7 +51,13 @@ pub fn run(a: RenderArgs) -> Result<ExitCode, InputError> {
     let (depth, edges) = match engine {
         Engine::Fixed => {
             let mq = mesh.quantize(&a.mesh.capacity()).map_err(InputError::new)?;
-            let f = render_fixed(&mq, &cam.quantize(), &frame, &pose.quantize(), RasterConfig { cull });
+            let f = render_fixed(
+                &mq,
+                &cam.quantize(),
+                &frame,
+                &pose.quantize(),
+                RasterConfig { cull },
+            );
             let e = contour_map(&f.depth, size, a.depth_step);
             (f.depth, e)
         }
@@ -69,13 +75,15 @@ pub fn run(a: RenderArgs) -> Result<ExitCode, InputError> {
     let covered = depth.iter().filter(|&&d| d != 0).count();
     let contour = edges.iter().filter(|&&e| e).count();
     if covered == 0 {
-        eprintln!("warning: the pose sees nothing of the mesh inside the frame: wrote an empty frame");
+        eprintln!(
+            "warning: the pose sees nothing of the mesh inside the frame: wrote an empty frame"
+        );
     }
     let (zmin, zmax) = depth
         .iter()
         .filter(|&&d| d != 0)
         .fold((u16::MAX, 0), |(lo, hi), &d| (lo.min(d), hi.max(d)));
-    println!(
+    crate::common::say(&format!(
         "frame {}x{} at ({}, {}): {covered} pixels covered, {contour} contour pixels, depth {}..{} mm",
         size,
         size,
@@ -83,6 +91,6 @@ pub fn run(a: RenderArgs) -> Result<ExitCode, InputError> {
         frame.v0,
         if covered > 0 { zmin } else { 0 },
         zmax
-    );
+    ));
     Ok(ExitCode::SUCCESS)
 }

@@ -25,9 +25,8 @@ impl MeshOpts {
     pub fn load(&self) -> Result<Mesh, InputError> {
         let units = MeshUnits::parse(&self.mesh_units)?;
         let mesh = Mesh::load_obj(&self.mesh, units)?;
-        mesh.quantize(&self.capacity()).map_err(|e| {
-            InputError::new(format!("mesh '{}': {e}", self.mesh.display()))
-        })?;
+        mesh.quantize(&self.capacity())
+            .map_err(|e| InputError::new(format!("mesh '{}': {e}", self.mesh.display())))?;
         Ok(mesh)
     }
     pub fn capacity(&self) -> MeshCapacity {
@@ -78,4 +77,10 @@ impl Engine {
             ))),
         }
     }
+}
+
+/// Print a line on stdout; a closed pipe (`grip ... | head`) is not an error.
+pub fn say(line: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stdout(), "{line}");
 }

@@ -97,10 +97,16 @@ impl Camera {
             ));
         }
         if !self.cx.is_finite() || self.cx < 0.0 || self.cx > f64::from(self.width) {
-            return Err(format!("cx = {} is outside the image [0, {}]", self.cx, self.width));
+            return Err(format!(
+                "cx = {} is outside the image [0, {}]",
+                self.cx, self.width
+            ));
         }
         if !self.cy.is_finite() || self.cy < 0.0 || self.cy > f64::from(self.height) {
-            return Err(format!("cy = {} is outside the image [0, {}]", self.cy, self.height));
+            return Err(format!(
+                "cy = {} is outside the image [0, {}]",
+                self.cy, self.height
+            ));
         }
         Ok(())
     }
@@ -229,7 +235,13 @@ mod tests {
         assert_eq!(c, Camera::default());
         let c = Camera::parse("600,610,400,300,800,600").unwrap();
         assert_eq!((c.width, c.height), (800, 600));
-        for bad in ["1,2", "0,525,319.5,239.5", "525,525,700,239.5", "525,x,3,3", "525,525,1,1,0,5"] {
+        for bad in [
+            "1,2",
+            "0,525,319.5,239.5",
+            "525,525,700,239.5",
+            "525,x,3,3",
+            "525,525,1,1,0,5",
+        ] {
             let e = Camera::parse(bad).unwrap_err().to_string();
             assert!(e.contains(bad), "{e}");
         }

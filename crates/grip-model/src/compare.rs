@@ -32,7 +32,11 @@ pub fn agreement(fixed: &DepthFrame, float: &FloatFrame) -> FrameAgreement {
     let both = errs.len();
     errs.sort_by(f64::total_cmp);
     FrameAgreement {
-        iou: if union == 0 { 1.0 } else { both as f64 / union as f64 },
+        iou: if union == 0 {
+            1.0
+        } else {
+            both as f64 / union as f64
+        },
         median_depth_err_mm: median(&errs),
         max_depth_err_mm: errs.last().copied().unwrap_or(0.0),
         both,
@@ -51,8 +55,6 @@ pub fn median(sorted: &[f64]) -> f64 {
 
 /// The frame centred on the projection of the pose's translation (the `grip render` default).
 pub fn frame_for_pose(cam: &Camera, t: [f64; 3], size: u32) -> Result<Frame, crate::InputError> {
-    let (u, v) = cam
-        .project(t)
-        .unwrap_or((cam.cx, cam.cy));
+    let (u, v) = cam.project(t).unwrap_or((cam.cx, cam.cy));
     Frame::centred_on(u, v, size, cam)
 }

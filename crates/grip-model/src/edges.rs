@@ -93,9 +93,15 @@ fn ray_q16(u: u32, c: i64, f: i64) -> i64 {
 /// Magnitudes: |rx| < 2^26, z < 2^16, so |S| < 2^46 and both sides fit in u128.
 pub fn observed_edges(depth: &[u16], cam: &CameraQ, theta_q16: u64) -> Vec<bool> {
     let (w, h) = (cam.width as usize, cam.height as usize);
-    assert_eq!(depth.len(), w * h, "depth image size differs from the camera's");
+    assert_eq!(
+        depth.len(),
+        w * h,
+        "depth image size differs from the camera's"
+    );
     let rx: Vec<i64> = (0..cam.width).map(|u| ray_q16(u, cam.cx, cam.fx)).collect();
-    let ry: Vec<i64> = (0..cam.height).map(|v| ray_q16(v, cam.cy, cam.fy)).collect();
+    let ry: Vec<i64> = (0..cam.height)
+        .map(|v| ray_q16(v, cam.cy, cam.fy))
+        .collect();
     let point = |u: usize, v: usize, z: u16| -> [i128; 3] {
         let z = i128::from(z);
         [z * i128::from(rx[u]), z * i128::from(ry[v]), z << 16]
@@ -145,7 +151,11 @@ pub fn observed_edges(depth: &[u16], cam: &CameraQ, theta_q16: u64) -> Vec<bool>
 pub fn observed_edges_f64(depth: &[u16], cam: &crate::camera::Camera, theta: f64) -> Vec<bool> {
     let (w, h) = (cam.width as usize, cam.height as usize);
     let point = |u: usize, v: usize, z: f64| {
-        nalgebra::Vector3::new((u as f64 - cam.cx) / cam.fx * z, (v as f64 - cam.cy) / cam.fy * z, z)
+        nalgebra::Vector3::new(
+            (u as f64 - cam.cx) / cam.fx * z,
+            (v as f64 - cam.cy) / cam.fy * z,
+            z,
+        )
     };
     let mut out = vec![false; w * h];
     for v in 0..h {
@@ -160,7 +170,8 @@ pub fn observed_edges_f64(depth: &[u16], cam: &crate::camera::Camera, theta: f64
             for dv in -1i64..=1 {
                 for du in -1i64..=1 {
                     let (uu, vv) = (u as i64 + du, v as i64 + dv);
-                    if (du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= w as i64 || vv >= h as i64 {
+                    if (du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= w as i64 || vv >= h as i64
+                    {
                         continue;
                     }
                     let zq = depth[vv as usize * w + uu as usize];

@@ -43,7 +43,13 @@ const Z_FAR_MM: f64 = 65536.0;
 const GUARD_PX: f64 = 2048.0;
 
 /// Render in f64 with the exact pose and camera.
-pub fn render_float(mesh: &Mesh, cam: &Camera, frame: &Frame, pose: &Pose, cull: Cull) -> FloatFrame {
+pub fn render_float(
+    mesh: &Mesh,
+    cam: &Camera,
+    frame: &Frame,
+    pose: &Pose,
+    cull: Cull,
+) -> FloatFrame {
     let size = frame.size;
     let r = pose.rotation();
     let t = pose.translation();
@@ -54,7 +60,12 @@ pub fn render_float(mesh: &Mesh, cam: &Camera, frame: &Frame, pose: &Pose, cull:
             let p = (r * nalgebra::Vector3::new(v[0], v[1], v[2]) + t) * 1000.0;
             let z = p.z;
             if !(Z_NEAR_MM..Z_FAR_MM).contains(&z) {
-                return FVert { x: 0.0, y: 0.0, z, valid: false };
+                return FVert {
+                    x: 0.0,
+                    y: 0.0,
+                    z,
+                    valid: false,
+                };
             }
             let x = cam.fx * p.x / z + cam.cx - f64::from(frame.u0);
             let y = cam.fy * p.y / z + cam.cy - f64::from(frame.v0);
@@ -66,7 +77,9 @@ pub fn render_float(mesh: &Mesh, cam: &Camera, frame: &Frame, pose: &Pose, cull:
         size,
         depth: vec![0.0; (size * size) as usize],
     };
-    let edge = |a: &FVert, b: &FVert, px: f64, py: f64| (px - a.x) * (b.y - a.y) - (py - a.y) * (b.x - a.x);
+    let edge = |a: &FVert, b: &FVert, px: f64, py: f64| {
+        (px - a.x) * (b.y - a.y) - (py - a.y) * (b.x - a.x)
+    };
     let owner = |a: &FVert, b: &FVert| {
         let (dx, dy) = (b.x - a.x, b.y - a.y);
         dy > 0.0 || (dy == 0.0 && dx < 0.0)
@@ -98,7 +111,11 @@ pub fn render_float(mesh: &Mesh, cam: &Camera, frame: &Frame, pose: &Pose, cull:
         for j in j_lo as u32..=j_hi as u32 {
             for i in i_lo as u32..=i_hi as u32 {
                 let (px, py) = (f64::from(i), f64::from(j));
-                let e = [edge(&b, &c, px, py), edge(&c, &a, px, py), edge(&a, &b, px, py)];
+                let e = [
+                    edge(&b, &c, px, py),
+                    edge(&c, &a, px, py),
+                    edge(&a, &b, px, py),
+                ];
                 if e.iter().zip(own).all(|(&e, o)| e > 0.0 || (e == 0.0 && o)) {
                     let inv = (e[0] / a.z + e[1] / b.z + e[2] / c.z) / d;
                     let z = 1.0 / inv;

@@ -21,14 +21,26 @@ fn encode(w: u32, h: u32, color: png::ColorType, depth: png::BitDepth, data: &[u
 pub fn encode_depth(w: u32, h: u32, depth: &[u16]) -> Vec<u8> {
     assert_eq!(depth.len(), (w * h) as usize);
     let bytes: Vec<u8> = depth.iter().flat_map(|d| d.to_be_bytes()).collect();
-    encode(w, h, png::ColorType::Grayscale, png::BitDepth::Sixteen, &bytes)
+    encode(
+        w,
+        h,
+        png::ColorType::Grayscale,
+        png::BitDepth::Sixteen,
+        &bytes,
+    )
 }
 
 /// 8-bit grayscale PNG bytes of an edge map (255 = edge).
 pub fn encode_edges(w: u32, h: u32, edges: &[bool]) -> Vec<u8> {
     assert_eq!(edges.len(), (w * h) as usize);
     let bytes: Vec<u8> = edges.iter().map(|&e| if e { 255 } else { 0 }).collect();
-    encode(w, h, png::ColorType::Grayscale, png::BitDepth::Eight, &bytes)
+    encode(
+        w,
+        h,
+        png::ColorType::Grayscale,
+        png::BitDepth::Eight,
+        &bytes,
+    )
 }
 
 /// 8-bit RGB PNG bytes.
@@ -44,7 +56,9 @@ pub fn read_depth_png(path: &Path) -> Result<(u32, u32, Vec<u16>), InputError> {
     let bad = |why: String| InputError::new(format!("depth image '{name}': {why}"));
     let file = std::fs::File::open(path).map_err(|e| bad(format!("cannot open: {e}")))?;
     let dec = png::Decoder::new(std::io::BufReader::new(file));
-    let mut reader = dec.read_info().map_err(|e| bad(format!("not a PNG: {e}")))?;
+    let mut reader = dec
+        .read_info()
+        .map_err(|e| bad(format!("not a PNG: {e}")))?;
     let info = reader.info();
     if info.color_type != png::ColorType::Grayscale || info.bit_depth != png::BitDepth::Sixteen {
         return Err(bad(format!(

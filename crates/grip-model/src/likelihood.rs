@@ -48,8 +48,17 @@ impl Counts {
     }
     /// I_r and I_e as floats (the float twin's ratios).
     pub fn ratios_f64(&self) -> (f64, f64) {
-        let r = |a: u32, b: u32| if b == 0 { 0.0 } else { f64::from(a) / f64::from(b) };
-        (r(self.inliers, self.rendered), r(self.edge_inliers, self.edges))
+        let r = |a: u32, b: u32| {
+            if b == 0 {
+                0.0
+            } else {
+                f64::from(a) / f64::from(b)
+            }
+        };
+        (
+            r(self.inliers, self.rendered),
+            r(self.edge_inliers, self.edges),
+        )
     }
 }
 
@@ -161,11 +170,8 @@ impl Alphas {
     /// Quantise float alphas: a_box and a_e round to Q1.16 and a_r takes the remainder, so the sum
     /// is exactly 1.0. They must be in [0, 1] and sum to 1 within 1e-6; a_p must be 0.
     pub fn from_f64(a_box: f64, a_r: f64, a_e: f64, a_p: f64) -> Result<Alphas, InputError> {
-        let bad = |why: String| {
-            InputError::new(format!(
-                "--alphas {a_box},{a_r},{a_e},{a_p}: {why}"
-            ))
-        };
+        let bad =
+            |why: String| InputError::new(format!("--alphas {a_box},{a_r},{a_e},{a_p}: {why}"));
         for a in [a_box, a_r, a_e, a_p] {
             if !a.is_finite() || !(0.0..=1.0).contains(&a) {
                 return Err(bad(format!("{a} is not in [0, 1]")));

@@ -91,11 +91,12 @@ impl Mesh {
             single_index: false,
             ignore_points: true,
             ignore_lines: true,
-            ..Default::default()
         };
         // tobj is not ours: a panic inside it must still become an error naming the file.
         let loaded = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            tobj::load_obj_buf(&mut &mut *reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
+            tobj::load_obj_buf(&mut &mut *reader, &opts, |_| {
+                Err(tobj::LoadError::OpenFileFailed)
+            })
         }))
         .map_err(|_| bad("the OBJ parser failed on this file".into()))?;
         let (models, _materials) = loaded.map_err(|e| bad(format!("not a valid OBJ file: {e}")))?;
@@ -159,7 +160,9 @@ impl Mesh {
             .iter()
             .find(|t| t.iter().any(|&i| i as usize >= n))
         {
-            return Err(format!("triangle {t:?} refers to a missing vertex ({n} vertices)"));
+            return Err(format!(
+                "triangle {t:?} refers to a missing vertex ({n} vertices)"
+            ));
         }
         Ok(())
     }

@@ -103,7 +103,9 @@ impl PoseQ {
     /// Back to SI units (exactly the values the fixed-point engine uses).
     pub fn to_pose(&self) -> Pose {
         Pose {
-            t: self.t.map(|b| Length::from_bits(b).to_num::<f64>() / 1000.0),
+            t: self
+                .t
+                .map(|b| Length::from_bits(b).to_num::<f64>() / 1000.0),
             rpy: self.rpy.map(fixed::angle_to_radians),
         }
     }
@@ -217,7 +219,10 @@ mod tests {
             let x = fixed::angle_to_radians(a);
             let err = (sin_q16(a) as f64 / 65536.0 - x.sin()).abs();
             // table step pi/8192 -> at most half a step of angle plus half an LSB
-            assert!(err <= std::f64::consts::PI / 16384.0 + 1.0 / 131072.0, "a={a} err={err}");
+            assert!(
+                err <= std::f64::consts::PI / 16384.0 + 1.0 / 131072.0,
+                "a={a} err={err}"
+            );
         }
     }
 
@@ -246,7 +251,13 @@ mod tests {
 
     #[test]
     fn parse_errors_name_the_input() {
-        for bad in ["1,2,3", "a,0,0,0,0,0", "0,0,NaN,0,0,0", "0,0,inf,0,0,0", "0,0,100,0,0,0"] {
+        for bad in [
+            "1,2,3",
+            "a,0,0,0,0,0",
+            "0,0,NaN,0,0,0",
+            "0,0,inf,0,0,0",
+            "0,0,100,0,0,0",
+        ] {
             let e = Pose::parse(bad).unwrap_err().to_string();
             assert!(e.contains(bad), "{e}");
         }

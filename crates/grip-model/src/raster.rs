@@ -367,7 +367,10 @@ impl FixedRenderer {
 
     /// Render one sample into the frame (whose `size` must be the renderer's).
     pub fn render(&mut self, pose: &PoseQ, frame: &Frame) -> &DepthFrame {
-        assert_eq!(frame.size, self.frame.size, "frame size differs from the renderer's");
+        assert_eq!(
+            frame.size, self.frame.size,
+            "frame size differs from the renderer's"
+        );
         self.frame.clear();
         let r = pose.rotation();
         for (sv, v) in self.verts.iter_mut().zip(&self.mesh.vertices) {

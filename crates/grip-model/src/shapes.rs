@@ -75,7 +75,10 @@ pub fn revolve(section: &[[f64; 2]], profile: &[(f64, f64)]) -> Mesh {
 pub fn tube(path: &[[f64; 3]], radius: impl Fn(f64) -> f64, segs: usize, closed: bool) -> Mesh {
     use nalgebra::Vector3;
     let np = path.len();
-    let p: Vec<Vector3<f64>> = path.iter().map(|q| Vector3::new(q[0], q[1], q[2])).collect();
+    let p: Vec<Vector3<f64>> = path
+        .iter()
+        .map(|q| Vector3::new(q[0], q[1], q[2]))
+        .collect();
     let tangent = |i: usize| -> Vector3<f64> {
         let (a, b) = if closed {
             (p[(i + np - 1) % np], p[(i + 1) % np])
@@ -86,19 +89,27 @@ pub fn tube(path: &[[f64; 3]], radius: impl Fn(f64) -> f64, segs: usize, closed:
     };
     // parallel-transport frames
     let t0 = tangent(0);
-    let helper = if t0.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let helper = if t0.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     let mut nrm = t0.cross(&helper).normalize();
     let mut m = Mesh::default();
     let mut rings = Vec::new();
-    for i in 0..np {
+    for (i, &pi) in p.iter().enumerate() {
         let t = tangent(i);
         nrm = (nrm - t * nrm.dot(&t)).normalize();
         let b = t.cross(&nrm);
-        let r = radius(if np > 1 { i as f64 / (np - 1) as f64 } else { 0.0 });
+        let r = radius(if np > 1 {
+            i as f64 / (np - 1) as f64
+        } else {
+            0.0
+        });
         let ring: Vec<u32> = (0..segs)
             .map(|k| {
                 let a = TAU * k as f64 / segs as f64;
-                let q = p[i] + (nrm * a.cos() + b * a.sin()) * r;
+                let q = pi + (nrm * a.cos() + b * a.sin()) * r;
                 push(&mut m, [q.x, q.y, q.z])
             })
             .collect();
@@ -132,12 +143,36 @@ pub fn cuboid(size: [f64; 3], cell: f64) -> Mesh {
     let mut m = Mesh::default();
     // (origin, axis a, axis b) with a x b outward
     let faces: [([f64; 3], [f64; 3], [f64; 3]); 6] = [
-        ([h[0], -h[1], -h[2]], [0.0, size[1], 0.0], [0.0, 0.0, size[2]]), // +x
-        ([-h[0], -h[1], -h[2]], [0.0, 0.0, size[2]], [0.0, size[1], 0.0]), // -x
-        ([-h[0], h[1], -h[2]], [0.0, 0.0, size[2]], [size[0], 0.0, 0.0]), // +y
-        ([-h[0], -h[1], -h[2]], [size[0], 0.0, 0.0], [0.0, 0.0, size[2]]), // -y
-        ([-h[0], -h[1], h[2]], [size[0], 0.0, 0.0], [0.0, size[1], 0.0]), // +z
-        ([-h[0], -h[1], -h[2]], [0.0, size[1], 0.0], [size[0], 0.0, 0.0]), // -z
+        (
+            [h[0], -h[1], -h[2]],
+            [0.0, size[1], 0.0],
+            [0.0, 0.0, size[2]],
+        ), // +x
+        (
+            [-h[0], -h[1], -h[2]],
+            [0.0, 0.0, size[2]],
+            [0.0, size[1], 0.0],
+        ), // -x
+        (
+            [-h[0], h[1], -h[2]],
+            [0.0, 0.0, size[2]],
+            [size[0], 0.0, 0.0],
+        ), // +y
+        (
+            [-h[0], -h[1], -h[2]],
+            [size[0], 0.0, 0.0],
+            [0.0, 0.0, size[2]],
+        ), // -y
+        (
+            [-h[0], -h[1], h[2]],
+            [size[0], 0.0, 0.0],
+            [0.0, size[1], 0.0],
+        ), // +z
+        (
+            [-h[0], -h[1], -h[2]],
+            [0.0, size[1], 0.0],
+            [size[0], 0.0, 0.0],
+        ), // -z
     ];
     for (o, a, b) in faces {
         let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
@@ -192,7 +227,11 @@ pub fn ellipsoid(radii: [f64; 3], seg: usize, bands: usize) -> Mesh {
 pub fn place(mut m: Mesh, yaw: f64, t: [f64; 3]) -> Mesh {
     let (s, c) = yaw.sin_cos();
     for v in &mut m.vertices {
-        *v = [c * v[0] - s * v[1] + t[0], s * v[0] + c * v[1] + t[1], v[2] + t[2]];
+        *v = [
+            c * v[0] - s * v[1] + t[0],
+            s * v[0] + c * v[1] + t[1],
+            v[2] + t[2],
+        ];
     }
     m
 }
@@ -238,19 +277,32 @@ mod tests {
         let c = cylinder(0.05, 0.0, 0.1, 32, 4);
         let v = signed_volume(&c);
         let exact = std::f64::consts::PI * 0.05 * 0.05 * 0.1;
-        assert!(v > 0.0 && (v - exact).abs() / exact < 0.02, "{v} vs {exact}");
+        assert!(
+            v > 0.0 && (v - exact).abs() / exact < 0.02,
+            "{v} vs {exact}"
+        );
         let b = cuboid([0.1, 0.2, 0.3], 0.05);
         assert!((signed_volume(&b) - 0.006).abs() < 1e-9);
         let s = ellipsoid([0.05, 0.05, 0.05], 32, 16);
         assert!(signed_volume(&s) > 0.0);
         let t = tube(&[[0.0, 0.0, 0.0], [0.0, 0.0, 0.1]], |_| 0.01, 16, false);
         assert!(signed_volume(&t) > 0.0);
-        let ring: Vec<[f64; 3]> = circle(24).iter().map(|p| [p[0] * 0.05, p[1] * 0.05, 0.0]).collect();
+        let ring: Vec<[f64; 3]> = circle(24)
+            .iter()
+            .map(|p| [p[0] * 0.05, p[1] * 0.05, 0.0])
+            .collect();
         assert!(signed_volume(&tube(&ring, |_| 0.01, 12, true)) > 0.0);
         // a shell profile: up the outside, down the inside
         let shell = revolve(
             &circle(24),
-            &[(0.0, 0.0), (0.05, 0.0), (0.05, 0.1), (0.045, 0.1), (0.045, 0.005), (0.0, 0.005)],
+            &[
+                (0.0, 0.0),
+                (0.05, 0.0),
+                (0.05, 0.1),
+                (0.045, 0.1),
+                (0.045, 0.005),
+                (0.0, 0.005),
+            ],
         );
         let vol = signed_volume(&shell);
         let want = std::f64::consts::PI * (0.05f64.powi(2) * 0.1 - 0.045f64.powi(2) * 0.095);

@@ -31,13 +31,23 @@ impl SplitMix64 {
 
 /// A random pose: distance in [z_lo, z_hi] m, centre projected within `spread` pixels of the
 /// principal point, orientation uniform over roll/pitch/yaw.
-pub fn random_view_pose(rng: &mut SplitMix64, cam: &Camera, z_lo: f64, z_hi: f64, spread: f64) -> Pose {
+pub fn random_view_pose(
+    rng: &mut SplitMix64,
+    cam: &Camera,
+    z_lo: f64,
+    z_hi: f64,
+    spread: f64,
+) -> Pose {
     let z = rng.range(z_lo, z_hi);
     let du = rng.range(-spread, spread);
     let dv = rng.range(-spread, spread);
     let tau = std::f64::consts::TAU;
     Pose {
         t: [du / cam.fx * z, dv / cam.fy * z, z],
-        rpy: [rng.range(0.0, tau), rng.range(0.0, tau), rng.range(0.0, tau)],
+        rpy: [
+            rng.range(0.0, tau),
+            rng.range(0.0, tau),
+            rng.range(0.0, tau),
+        ],
     }
 }

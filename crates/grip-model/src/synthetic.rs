@@ -38,7 +38,11 @@ pub fn observe(mesh: &Mesh, cam: &Camera, pose: &Pose, background_mm: u16) -> Ob
         }
         v += size;
     }
-    let edges = observed_edges(&depth, &cam.quantize(), smoothness_q16(DEFAULT_SMOOTHNESS).unwrap());
+    let edges = observed_edges(
+        &depth,
+        &cam.quantize(),
+        smoothness_q16(DEFAULT_SMOOTHNESS).unwrap(),
+    );
     Observation {
         width: w,
         height: h,

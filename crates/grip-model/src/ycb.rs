@@ -31,27 +31,119 @@ impl YcbModel {
 
 /// The 15 classes in the order of the paper's figure 4.
 pub const MODELS: [YcbModel; 15] = [
-    YcbModel { obj_id: 2, name: "003_cracker_box", size: [0.072, 0.164, 0.213], symmetric: false, build: cracker_box },
-    YcbModel { obj_id: 3, name: "005_tomato_soup_can", size: [0.068, 0.068, 0.102], symmetric: true, build: soup_can },
-    YcbModel { obj_id: 5, name: "006_mustard_bottle", size: [0.095, 0.058, 0.190], symmetric: false, build: mustard_bottle },
-    YcbModel { obj_id: 6, name: "007_tuna_fish_can", size: [0.085, 0.085, 0.033], symmetric: true, build: tuna_can },
-    YcbModel { obj_id: 9, name: "010_potted_meat_can", size: [0.097, 0.050, 0.082], symmetric: false, build: potted_meat_can },
-    YcbModel { obj_id: 10, name: "011_banana", size: [0.190, 0.036, 0.036], symmetric: false, build: banana },
-    YcbModel { obj_id: 11, name: "019_pitcher_base", size: [0.143, 0.108, 0.235], symmetric: false, build: pitcher_base },
-    YcbModel { obj_id: 12, name: "021_bleach_cleanser", size: [0.098, 0.065, 0.250], symmetric: false, build: bleach_cleanser },
-    YcbModel { obj_id: 13, name: "024_bowl", size: [0.159, 0.159, 0.053], symmetric: true, build: bowl },
-    YcbModel { obj_id: 14, name: "025_mug", size: [0.117, 0.080, 0.082], symmetric: false, build: mug },
-    YcbModel { obj_id: 16, name: "037_scissors", size: [0.090, 0.200, 0.014], symmetric: false, build: scissors },
-    YcbModel { obj_id: 17, name: "040_large_marker", size: [0.018, 0.018, 0.121], symmetric: true, build: large_marker },
-    YcbModel { obj_id: 19, name: "051_large_clamp", size: [0.125, 0.165, 0.032], symmetric: true, build: large_clamp },
-    YcbModel { obj_id: 20, name: "052_extra_large_clamp", size: [0.165, 0.213, 0.037], symmetric: true, build: extra_large_clamp },
-    YcbModel { obj_id: 21, name: "061_foam_brick", size: [0.050, 0.075, 0.050], symmetric: true, build: foam_brick },
+    YcbModel {
+        obj_id: 2,
+        name: "003_cracker_box",
+        size: [0.072, 0.164, 0.213],
+        symmetric: false,
+        build: cracker_box,
+    },
+    YcbModel {
+        obj_id: 3,
+        name: "005_tomato_soup_can",
+        size: [0.068, 0.068, 0.102],
+        symmetric: true,
+        build: soup_can,
+    },
+    YcbModel {
+        obj_id: 5,
+        name: "006_mustard_bottle",
+        size: [0.095, 0.058, 0.190],
+        symmetric: false,
+        build: mustard_bottle,
+    },
+    YcbModel {
+        obj_id: 6,
+        name: "007_tuna_fish_can",
+        size: [0.085, 0.085, 0.033],
+        symmetric: true,
+        build: tuna_can,
+    },
+    YcbModel {
+        obj_id: 9,
+        name: "010_potted_meat_can",
+        size: [0.097, 0.050, 0.082],
+        symmetric: false,
+        build: potted_meat_can,
+    },
+    YcbModel {
+        obj_id: 10,
+        name: "011_banana",
+        size: [0.190, 0.036, 0.036],
+        symmetric: false,
+        build: banana,
+    },
+    YcbModel {
+        obj_id: 11,
+        name: "019_pitcher_base",
+        size: [0.143, 0.108, 0.235],
+        symmetric: false,
+        build: pitcher_base,
+    },
+    YcbModel {
+        obj_id: 12,
+        name: "021_bleach_cleanser",
+        size: [0.098, 0.065, 0.250],
+        symmetric: false,
+        build: bleach_cleanser,
+    },
+    YcbModel {
+        obj_id: 13,
+        name: "024_bowl",
+        size: [0.159, 0.159, 0.053],
+        symmetric: true,
+        build: bowl,
+    },
+    YcbModel {
+        obj_id: 14,
+        name: "025_mug",
+        size: [0.117, 0.080, 0.082],
+        symmetric: false,
+        build: mug,
+    },
+    YcbModel {
+        obj_id: 16,
+        name: "037_scissors",
+        size: [0.090, 0.200, 0.014],
+        symmetric: false,
+        build: scissors,
+    },
+    YcbModel {
+        obj_id: 17,
+        name: "040_large_marker",
+        size: [0.018, 0.018, 0.121],
+        symmetric: true,
+        build: large_marker,
+    },
+    YcbModel {
+        obj_id: 19,
+        name: "051_large_clamp",
+        size: [0.125, 0.165, 0.032],
+        symmetric: true,
+        build: large_clamp,
+    },
+    YcbModel {
+        obj_id: 20,
+        name: "052_extra_large_clamp",
+        size: [0.165, 0.213, 0.037],
+        symmetric: true,
+        build: extra_large_clamp,
+    },
+    YcbModel {
+        obj_id: 21,
+        name: "061_foam_brick",
+        size: [0.050, 0.075, 0.050],
+        symmetric: true,
+        build: foam_brick,
+    },
 ];
 
 /// Find a class by name (with or without the numeric prefix) or obj_id.
 pub fn find(key: &str) -> Option<&'static YcbModel> {
     MODELS.iter().find(|m| {
-        m.name == key || m.name.split_once('_').map(|(_, n)| n) == Some(key) || key.parse() == Ok(m.obj_id)
+        m.name == key
+            || m.name.split_once('_').map(|(_, n)| n) == Some(key)
+            || key.parse() == Ok(m.obj_id)
     })
 }
 
@@ -66,7 +158,11 @@ fn can(d: f64, h: f64, bands: usize, seg: usize) -> Mesh {
     for k in 0..=bands {
         prof.push((r, rim + (h - 2.0 * rim) * k as f64 / bands as f64));
     }
-    prof.extend([(r - rim * 0.4, h), (r - rim, h - rim * 0.5), (0.0, h - rim * 0.5)]);
+    prof.extend([
+        (r - rim * 0.4, h),
+        (r - rim, h - rim * 0.5),
+        (0.0, h - rim * 0.5),
+    ]);
     revolve(&circle(seg), &prof)
 }
 
@@ -112,7 +208,12 @@ fn banana() -> Mesh {
             [x, 0.018 * (1.0 - (2.0 * t - 1.0).powi(2)), 0.0]
         })
         .collect();
-    tube(&path, |t| 0.004 + 0.013 * (PI * t).sin().powf(0.6), 20, false)
+    tube(
+        &path,
+        |t| 0.004 + 0.013 * (PI * t).sin().powf(0.6),
+        20,
+        false,
+    )
 }
 
 fn pitcher_base() -> Mesh {
@@ -164,7 +265,10 @@ fn bowl() -> Mesh {
     }
     for k in (0..=10).rev() {
         let a = FRAC_PI_2 * k as f64 / 10.0;
-        prof.push((0.032 + (r - t - 0.032) * a.sin(), t + (h - t) * (1.0 - a.cos())));
+        prof.push((
+            0.032 + (r - t - 0.032) * a.sin(),
+            t + (h - t) * (1.0 - a.cos()),
+        ));
     }
     prof.push((0.0, t));
     revolve(&circle(64), &prof)
@@ -196,7 +300,11 @@ fn scissors() -> Mesh {
     for side in [-1.0, 1.0] {
         // blade from the pivot up, handle from the pivot down to a ring
         let blade = cuboid([0.011, 0.122, 0.004], 0.01);
-        m.append(&place(blade, side * 0.06, [side * -0.003, 0.060, side * 0.002]));
+        m.append(&place(
+            blade,
+            side * 0.06,
+            [side * -0.003, 0.060, side * 0.002],
+        ));
         let shank = cuboid([0.008, 0.040, 0.005], 0.01);
         m.append(&place(shank, side * -0.35, [side * 0.010, -0.022, 0.0]));
         let ring: Vec<[f64; 3]> = circle(24)
@@ -214,7 +322,12 @@ fn large_marker() -> Mesh {
     for k in 0..=6 {
         prof.push((0.009, 0.002 + 0.100 * k as f64 / 6.0));
     }
-    prof.extend([(0.0075, 0.106), (0.005, 0.112), (0.0025, 0.118), (0.0, 0.121)]);
+    prof.extend([
+        (0.0075, 0.106),
+        (0.005, 0.112),
+        (0.0025, 0.118),
+        (0.0, 0.121),
+    ]);
     revolve(&circle(24), &prof)
 }
 
@@ -227,7 +340,11 @@ fn clamp(w: f64, l: f64, t: f64) -> Mesh {
         let pad = cuboid([0.22 * w, 0.08 * l, t], 0.012);
         m.append(&place(pad, 0.0, [side * 0.06 * w, 0.46 * l, 0.0]));
         let handle = cuboid([0.18 * w, 0.55 * l, 0.8 * t], 0.012);
-        m.append(&place(handle, side * -0.22, [side * 0.31 * w, -0.22 * l, 0.0]));
+        m.append(&place(
+            handle,
+            side * -0.22,
+            [side * 0.31 * w, -0.22 * l, 0.0],
+        ));
     }
     let pivot = rotate_x(cylinder(0.12 * w, -0.5 * t, 0.5 * t, 24, 1), 0.0);
     m.append(&pivot);
@@ -264,11 +381,18 @@ mod tests {
                 let got = hi[k] - lo[k];
                 let rel = (got - m.size[k]).abs() / m.size[k];
                 if rel >= 0.12 {
-                    bad.push(format!("{} axis {k}: {got:.4} m vs {:.4} m", m.name, m.size[k]));
+                    bad.push(format!(
+                        "{} axis {k}: {got:.4} m vs {:.4} m",
+                        m.name, m.size[k]
+                    ));
                 }
                 assert!((hi[k] + lo[k]).abs() < 1e-9, "{} not centred", m.name);
             }
-            assert!(signed_volume(&mesh) > 0.0, "{} is not wound outward", m.name);
+            assert!(
+                signed_volume(&mesh) > 0.0,
+                "{} is not wound outward",
+                m.name
+            );
         }
         assert!(bad.is_empty(), "{bad:#?}");
     }

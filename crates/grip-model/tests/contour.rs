@@ -25,7 +25,13 @@ fn convex_contour_is_the_mask_boundary() {
         for _ in 0..80 {
             let pose = random_view_pose(&mut rng, &cam, 0.5, 1.0, 20.0);
             let frame = frame_for_pose(&cam, pose.t, 200).unwrap();
-            let f = render_fixed(&mq, &cam.quantize(), &frame, &pose.quantize(), RasterConfig::default());
+            let f = render_fixed(
+                &mq,
+                &cam.quantize(),
+                &frame,
+                &pose.quantize(),
+                RasterConfig::default(),
+            );
             let contour = contour_map(&f.depth, 200, DEFAULT_DEPTH_STEP_MM);
             let boundary = mask_boundary(&f.depth, 200);
             let covered = f.covered_count();
@@ -35,10 +41,20 @@ fn convex_contour_is_the_mask_boundary() {
                 .filter(|&k| contour[k] != boundary[k])
                 .map(|k| {
                     let (i, j) = (k % 200, k / 200);
-                    format!("({i},{j}) d={} l={} r={} u={} dn={}", f.depth[k], f.depth[k - 1], f.depth[k + 1], f.depth[k - 200], f.depth[k + 200])
+                    format!(
+                        "({i},{j}) d={} l={} r={} u={} dn={}",
+                        f.depth[k],
+                        f.depth[k - 1],
+                        f.depth[k + 1],
+                        f.depth[k - 200],
+                        f.depth[k + 200]
+                    )
                 })
                 .collect();
-            assert!(diff.is_empty(), "contour differs from mask boundary at {pose:?}: {diff:?}");
+            assert!(
+                diff.is_empty(),
+                "contour differs from mask boundary at {pose:?}: {diff:?}"
+            );
         }
     }
 }
@@ -56,19 +72,33 @@ fn box_faces_at_any_angle_keep_a_clean_contour_without_depth_steps() {
     for _ in 0..80 {
         let pose = random_view_pose(&mut rng, &cam, 0.5, 1.0, 20.0);
         let frame = frame_for_pose(&cam, pose.t, 200).unwrap();
-        let f = render_fixed(&mq, &cam.quantize(), &frame, &pose.quantize(), RasterConfig::default());
+        let f = render_fixed(
+            &mq,
+            &cam.quantize(),
+            &frame,
+            &pose.quantize(),
+            RasterConfig::default(),
+        );
         let c = contour_map(&f.depth, 200, DEFAULT_DEPTH_STEP_MM);
         let b = mask_boundary(&f.depth, 200);
         for k in 0..c.len() {
             if c[k] && !b[k] {
                 let (i, j) = (k % 200, k / 200);
                 let d = f.depth[k];
-                let step = [(i.wrapping_sub(1), j), (i + 1, j), (i, j.wrapping_sub(1)), (i, j + 1)]
-                    .iter()
-                    .filter(|&&(x, y)| x < 200 && y < 200)
-                    .map(|&(x, y)| f.depth[y * 200 + x])
-                    .any(|q| q > d + DEFAULT_DEPTH_STEP_MM);
-                assert!(step, "interior contour pixel ({i},{j}) without a depth step");
+                let step = [
+                    (i.wrapping_sub(1), j),
+                    (i + 1, j),
+                    (i, j.wrapping_sub(1)),
+                    (i, j + 1),
+                ]
+                .iter()
+                .filter(|&&(x, y)| x < 200 && y < 200)
+                .map(|&(x, y)| f.depth[y * 200 + x])
+                .any(|q| q > d + DEFAULT_DEPTH_STEP_MM);
+                assert!(
+                    step,
+                    "interior contour pixel ({i},{j}) without a depth step"
+                );
             }
             assert!(!b[k] || c[k], "boundary pixel missing from the contour");
         }
@@ -92,14 +122,28 @@ fn self_occlusion_is_a_contour_and_interior_edges_are_not() {
         rpy: [0.0, 0.0, 0.0],
     };
     let frame = frame_for_pose(&cam, pose.t, 200).unwrap();
-    let f = render_fixed(&mq, &cam.quantize(), &frame, &pose.quantize(), RasterConfig::default());
+    let f = render_fixed(
+        &mq,
+        &cam.quantize(),
+        &frame,
+        &pose.quantize(),
+        RasterConfig::default(),
+    );
     let c = contour_map(&f.depth, 200, DEFAULT_DEPTH_STEP_MM);
     let b = mask_boundary(&f.depth, 200);
     let inner: Vec<usize> = (0..c.len()).filter(|&k| c[k] && !b[k]).collect();
     // the cylinder's outline (about 2 pi 20 mm at 0.6 m / 525 px: ~110 px) is marked
-    assert!(inner.len() > 80, "only {} self-occlusion contour pixels", inner.len());
+    assert!(
+        inner.len() > 80,
+        "only {} self-occlusion contour pixels",
+        inner.len()
+    );
     // every one of them is on the cylinder (nearer than the plate at about 600 - 10 mm)
     for &k in &inner {
-        assert!(f.depth[k] < 580, "contour pixel at {} mm is not on the occluder", f.depth[k]);
+        assert!(
+            f.depth[k] < 580,
+            "contour pixel at {} mm is not on the occluder",
+            f.depth[k]
+        );
     }
 }

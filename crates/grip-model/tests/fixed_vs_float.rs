@@ -26,7 +26,11 @@ fn check(mesh: &Mesh, name: &str, poses: usize, seed: u64) {
         let a = agreement(fx, &fl);
         assert!(a.union > 0, "{name}: empty render");
         assert!(a.iou >= 0.97, "{name}: IoU {} at {pose:?}", a.iou);
-        assert!(a.median_depth_err_mm <= 1.0, "{name}: median depth error {} mm", a.median_depth_err_mm);
+        assert!(
+            a.median_depth_err_mm <= 1.0,
+            "{name}: median depth error {} mm",
+            a.median_depth_err_mm
+        );
     }
 }
 
@@ -40,12 +44,21 @@ fn fifteen_models_agree_with_the_exact_renderer() {
 /// An OBJ written by hand the way other tools write them: quads, two groups, negative indices,
 /// millimetres, vertex normals and texture coordinates we must ignore.
 fn foreign_torus_obj(major: f64, minor: f64, nu: usize, nv: usize) -> String {
-    let mut s = String::from("# exported by some other tool\nmtllib missing.mtl\no torus\ng ring\n");
+    let mut s =
+        String::from("# exported by some other tool\nmtllib missing.mtl\no torus\ng ring\n");
     for i in 0..nu {
         for j in 0..nv {
-            let (u, v) = (std::f64::consts::TAU * i as f64 / nu as f64, std::f64::consts::TAU * j as f64 / nv as f64);
+            let (u, v) = (
+                std::f64::consts::TAU * i as f64 / nu as f64,
+                std::f64::consts::TAU * j as f64 / nv as f64,
+            );
             let r = major + minor * v.cos();
-            s += &format!("v {:.4} {:.4} {:.4}\nvt 0 0\nvn 0 0 1\n", r * u.cos(), r * u.sin(), minor * v.sin());
+            s += &format!(
+                "v {:.4} {:.4} {:.4}\nvt 0 0\nvn 0 0 1\n",
+                r * u.cos(),
+                r * u.sin(),
+                minor * v.sin()
+            );
         }
     }
     s += "usemtl none\ns 1\n";
@@ -68,7 +81,8 @@ fn foreign_torus_obj(major: f64, minor: f64, nu: usize, nv: usize) -> String {
 #[test]
 fn foreign_meshes_agree_with_the_exact_renderer() {
     let text = foreign_torus_obj(45.0, 15.0, 40, 20); // millimetres
-    let torus = Mesh::load_obj_reader(&mut text.as_bytes(), "torus.obj", MeshUnits::Millimetres).unwrap();
+    let torus =
+        Mesh::load_obj_reader(&mut text.as_bytes(), "torus.obj", MeshUnits::Millimetres).unwrap();
     assert_eq!(torus.triangles.len(), 40 * 20 * 2);
     check(&torus, "torus", 40, 100);
     // a coarse 12-triangle box with big faces: perspective-correct depth matters here
@@ -84,10 +98,18 @@ fn weights_track_the_float_twin() {
     // fixed counts and weight vs the float engine's own counts and weight, on near-truth samples
     let cam = Camera::default();
     let m = grip_model::ycb::find("mustard_bottle").unwrap().mesh();
-    let truth = Pose { t: [0.0, 0.01, 0.75], rpy: [-1.7, 0.3, 0.4] };
+    let truth = Pose {
+        t: [0.0, 0.01, 0.75],
+        rpy: [-1.7, 0.3, 0.4],
+    };
     let obs = observe(&m, &cam, &truth, 1000);
     let frame = frame_for_pose(&cam, truth.t, 200).unwrap();
-    let mut r = FixedRenderer::new(m.quantize(&MeshCapacity::default()).unwrap(), cam.quantize(), RasterConfig::default(), 200);
+    let mut r = FixedRenderer::new(
+        m.quantize(&MeshCapacity::default()).unwrap(),
+        cam.quantize(),
+        RasterConfig::default(),
+        200,
+    );
     let p = ScoreParams::default();
     let a = Alphas::default();
     let mut rng = SplitMix64::new(3);
@@ -99,11 +121,18 @@ fn weights_track_the_float_twin() {
         };
         let cf = score(r.render(&pose.quantize(), &frame), &frame, &obs, &p);
         let ff = render_float(&m, &cam, &frame, &pose, Cull::Back);
-        let fl = grip_model::DepthFrame { size: 200, depth: ff.to_u16(), bounds: Some((0, 199, 0, 199)) };
+        let fl = grip_model::DepthFrame {
+            size: 200,
+            depth: ff.to_u16(),
+            bounds: Some((0, 199, 0, 199)),
+        };
         let cl = score(&fl, &frame, &obs, &p);
         let wq = f64::from(weight_q16(&cf, 52429, &a)) / 65536.0;
         let wf = weight_f64(&cl, 0.8, 0.2, 0.5, 0.3);
         worst = worst.max((wq - wf).abs());
     }
-    assert!(worst < 0.02, "weight differs from the float twin by {worst}");
+    assert!(
+        worst < 0.02,
+        "weight differs from the float twin by {worst}"
+    );
 }

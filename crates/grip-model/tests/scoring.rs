@@ -4,21 +4,37 @@ use grip_model::compare::frame_for_pose;
 use grip_model::likelihood::{score, score_reference, weight_q16};
 use grip_model::synthetic::{observe, poses_around};
 use grip_model::ycb::find;
-use grip_model::{Alphas, Camera, FixedRenderer, Frame, MeshCapacity, Pose, RasterConfig, ScoreParams};
+use grip_model::{
+    Alphas, Camera, FixedRenderer, Frame, MeshCapacity, Pose, RasterConfig, ScoreParams,
+};
 
 #[test]
 fn fast_scorer_equals_definition_including_frame_borders() {
     let cam = Camera::default();
     let m = find("cracker_box").unwrap().mesh();
-    let truth = Pose { t: [0.05, 0.0, 0.55], rpy: [-2.0, 0.5, 0.9] };
+    let truth = Pose {
+        t: [0.05, 0.0, 0.55],
+        rpy: [-2.0, 0.5, 0.9],
+    };
     let obs = observe(&m, &cam, &truth, 950);
-    let mut r = FixedRenderer::new(m.quantize(&MeshCapacity::default()).unwrap(), cam.quantize(), RasterConfig::default(), 120);
+    let mut r = FixedRenderer::new(
+        m.quantize(&MeshCapacity::default()).unwrap(),
+        cam.quantize(),
+        RasterConfig::default(),
+        120,
+    );
     // a small frame so the object crosses the frame border
     let frame = Frame::new(300, 180, 120, &cam).unwrap();
     for (k, pose) in poses_around(&truth, 60, 0.05, 0.4, 1).iter().enumerate() {
-        let p = ScoreParams { epsilon_mm: 5 + (k as u16 % 20), depth_step_mm: 5 + (k as u16 * 7 % 40) };
+        let p = ScoreParams {
+            epsilon_mm: 5 + (k as u16 % 20),
+            depth_step_mm: 5 + (k as u16 * 7 % 40),
+        };
         let f = r.render(&pose.quantize(), &frame);
-        assert_eq!(score(f, &frame, &obs, &p), score_reference(f, &frame, &obs, &p));
+        assert_eq!(
+            score(f, &frame, &obs, &p),
+            score_reference(f, &frame, &obs, &p)
+        );
     }
 }
 
@@ -26,10 +42,18 @@ fn fast_scorer_equals_definition_including_frame_borders() {
 fn truth_scores_higher_than_displaced_poses() {
     let cam = Camera::default();
     let m = find("mustard_bottle").unwrap().mesh();
-    let truth = Pose { t: [0.0, 0.0, 0.7], rpy: [-1.6, 0.2, 0.5] };
+    let truth = Pose {
+        t: [0.0, 0.0, 0.7],
+        rpy: [-1.6, 0.2, 0.5],
+    };
     let obs = observe(&m, &cam, &truth, 1000);
     let frame = frame_for_pose(&cam, truth.t, 200).unwrap();
-    let mut r = FixedRenderer::new(m.quantize(&MeshCapacity::default()).unwrap(), cam.quantize(), RasterConfig::default(), 200);
+    let mut r = FixedRenderer::new(
+        m.quantize(&MeshCapacity::default()).unwrap(),
+        cam.quantize(),
+        RasterConfig::default(),
+        200,
+    );
     let p = ScoreParams::default();
     let a = Alphas::default();
     let c0 = score(r.render(&truth.quantize(), &frame), &frame, &obs, &p);
@@ -41,7 +65,10 @@ fn truth_scores_higher_than_displaced_poses() {
         let mut q = truth;
         q.t[0] += dx;
         let c = score(r.render(&q.quantize(), &frame), &frame, &obs, &p);
-        assert!(weight_q16(&c, 45000, &a) < w0, "shift {dx}: {c:?} vs {c0:?}");
+        assert!(
+            weight_q16(&c, 45000, &a) < w0,
+            "shift {dx}: {c:?} vs {c0:?}"
+        );
     }
 }
 
@@ -52,12 +79,32 @@ fn poses_that_see_nothing_render_empty_frames() {
     let mq = m.quantize(&MeshCapacity::default()).unwrap();
     let mut r = FixedRenderer::new(mq, cam.quantize(), RasterConfig::default(), 200);
     let frame = Frame::new(220, 140, 200, &cam).unwrap();
-    let obs = observe(&m, &cam, &Pose { t: [0.0, 0.0, 0.7], rpy: [0.0; 3] }, 900);
+    let obs = observe(
+        &m,
+        &cam,
+        &Pose {
+            t: [0.0, 0.0, 0.7],
+            rpy: [0.0; 3],
+        },
+        900,
+    );
     for pose in [
-        Pose { t: [0.0, 0.0, -0.7], rpy: [0.0; 3] },   // behind the camera
-        Pose { t: [0.0, 0.0, 0.01], rpy: [0.0; 3] },   // through the near plane
-        Pose { t: [5.0, 0.0, 0.7], rpy: [0.0; 3] },    // far outside the frame
-        Pose { t: [0.35, 0.0, 0.7], rpy: [0.0; 3] },   // in the image, outside the frame
+        Pose {
+            t: [0.0, 0.0, -0.7],
+            rpy: [0.0; 3],
+        }, // behind the camera
+        Pose {
+            t: [0.0, 0.0, 0.01],
+            rpy: [0.0; 3],
+        }, // through the near plane
+        Pose {
+            t: [5.0, 0.0, 0.7],
+            rpy: [0.0; 3],
+        }, // far outside the frame
+        Pose {
+            t: [0.35, 0.0, 0.7],
+            rpy: [0.0; 3],
+        }, // in the image, outside the frame
     ] {
         let f = r.render(&pose.quantize(), &frame);
         assert_eq!(f.covered_count(), 0, "{pose:?}");
@@ -71,8 +118,14 @@ fn poses_that_see_nothing_render_empty_frames() {
 #[test]
 fn capacity_exactly_full_is_accepted() {
     let m = find("foam_brick").unwrap().mesh();
-    let cap = MeshCapacity { max_triangles: m.triangles.len(), max_vertices: m.vertices.len() };
+    let cap = MeshCapacity {
+        max_triangles: m.triangles.len(),
+        max_vertices: m.vertices.len(),
+    };
     assert!(m.quantize(&cap).is_ok());
-    let over = MeshCapacity { max_triangles: m.triangles.len() - 1, ..cap };
+    let over = MeshCapacity {
+        max_triangles: m.triangles.len() - 1,
+        ..cap
+    };
     assert!(m.quantize(&over).is_err());
 }

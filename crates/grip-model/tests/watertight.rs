@@ -41,8 +41,11 @@ fn hull(mut p: Vec<(i32, i32)>) -> Vec<(i32, i32)> {
     let mut h: Vec<(i32, i32)> = Vec::new();
     for pass in 0..2 {
         let start = h.len();
-        let iter: Box<dyn Iterator<Item = &(i32, i32)>> =
-            if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
+        let iter: Box<dyn Iterator<Item = &(i32, i32)>> = if pass == 0 {
+            Box::new(p.iter())
+        } else {
+            Box::new(p.iter().rev())
+        };
         for &q in iter {
             while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 0 {
                 h.pop();
@@ -130,7 +133,9 @@ fn convex_meshes_cover_their_silhouette_once_without_holes() {
             let verts: Vec<ScreenVertex> = mq
                 .vertices
                 .iter()
-                .map(|v| grip_model::raster::transform_vertex(&r, &pq.t, v, &cam.quantize(), &frame))
+                .map(|v| {
+                    grip_model::raster::transform_vertex(&r, &pq.t, v, &cam.quantize(), &frame)
+                })
                 .collect();
             let mut n = vec![0u32; 200 * 200];
             for t in &mq.triangles {
@@ -151,7 +156,9 @@ fn convex_meshes_cover_their_silhouette_once_without_holes() {
                     let near_silhouette = (-2..=2).any(|dj: i32| {
                         (-2..=2).any(|di: i32| {
                             let (x, y) = (i + di, j + dj);
-                            (0..200).contains(&x) && (0..200).contains(&y) && n[(y * 200 + x) as usize] == 0
+                            (0..200).contains(&x)
+                                && (0..200).contains(&y)
+                                && n[(y * 200 + x) as usize] == 0
                         })
                     });
                     assert!(
@@ -160,7 +167,7 @@ fn convex_meshes_cover_their_silhouette_once_without_holes() {
                     );
                 }
             }
-            assert!(n.iter().any(|&c| c == 1), "nothing rendered");
+            assert!(n.contains(&1), "nothing rendered");
             // flood the uncovered pixels from the border: every uncovered pixel must be reached
             let mut seen = vec![false; 200 * 200];
             let mut stack: Vec<(i32, i32)> = (0..200)

@@ -1,0 +1,302 @@
+//! The `grip` binary as users run it: outputs, one-line errors, no partial outputs.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn grip(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_grip"))
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .expect("run grip")
+}
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("grip-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn render_writes_depth_and_edges_for_both_engines() {
+    let d = tmp("render");
+    for engine in ["fixed", "float"] {
+        let depth = d.join(format!("{engine}-depth.png"));
+        let edges = d.join(format!("{engine}-edges.png"));
+        let o = grip(&[
+            "render",
+            "--mesh",
+            "models/006_mustard_bottle.obj",
+            "--pose",
+            "0.02,-0.01,0.7,-1.6,0.3,0.5",
+            "--engine",
+            engine,
+            "--depth",
+            depth.to_str().unwrap(),
+            "--edges",
+            edges.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let (w, h, z) = grip_model::image_io::read_depth_png(&depth).unwrap();
+        assert_eq!((w, h), (200, 200));
+        let covered: Vec<u16> = z.iter().copied().filter(|&v| v != 0).collect();
+        assert!(covered.len() > 2000, "{} covered", covered.len());
+        assert!(
+            covered.iter().all(|&v| (600..800).contains(&v)),
+            "depths out of range"
+        );
+        let dec = png::Decoder::new(std::fs::File::open(&edges).unwrap());
+        let mut r = dec.read_info().unwrap();
+        assert_eq!(r.info().bit_depth, png::BitDepth::Eight);
+        let mut buf = vec![0; r.output_buffer_size()];
+        r.next_frame(&mut buf).unwrap();
+        let n_edges = buf.iter().filter(|&&b| b == 255).count();
+        assert!(n_edges > 100 && buf.iter().all(|&b| b == 0 || b == 255));
+        // every edge pixel is covered
+        for (k, &b) in buf.iter().enumerate() {
+            if b == 255 {
+                assert_ne!(z[k], 0);
+            }
+        }
+    }
+    // the two engines agree closely
+    let (_, _, a) = grip_model::image_io::read_depth_png(&d.join("fixed-depth.png")).unwrap();
+    let (_, _, b) = grip_model::image_io::read_depth_png(&d.join("float-depth.png")).unwrap();
+    let differ = a
+        .iter()
+        .zip(&b)
+        .filter(|(x, y)| (**x == 0) != (**y == 0))
+        .count();
+    assert!(differ < 100, "{differ} coverage differences");
+}
+
+#[test]
+fn bad_inputs_give_one_line_errors_and_no_output() {
+    let d = tmp("bad");
+    let out = d.join("depth.png");
+    let o = out.to_str().unwrap();
+    let bad_obj = d.join("bad.obj");
+    std::fs::write(&bad_obj, "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let empty_obj = d.join("empty.obj");
+    std::fs::write(&empty_obj, "# nothing\n").unwrap();
+    let mesh = "models/061_foam_brick.obj";
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["render", "--mesh", mesh, "--pose", "1,2,3", "--depth", o],
+            "--pose",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                mesh,
+                "--pose",
+                "0,0,x,0,0,0",
+                "--depth",
+                o,
+            ],
+            "--pose",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                "no/such.obj",
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--depth",
+                o,
+            ],
+            "no/such.obj",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                bad_obj.to_str().unwrap(),
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--depth",
+                o,
+            ],
+            "bad.obj",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                empty_obj.to_str().unwrap(),
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--depth",
+                o,
+            ],
+            "empty.obj",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                mesh,
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--roi",
+                "500,0",
+                "--depth",
+                o,
+            ],
+            "--roi",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                mesh,
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--camera",
+                "0,1,2",
+                "--depth",
+                o,
+            ],
+            "--camera",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                mesh,
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--engine",
+                "gpu",
+                "--depth",
+                o,
+            ],
+            "--engine",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                mesh,
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--max-triangles",
+                "10",
+                "--depth",
+                o,
+            ],
+            "capacity",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                mesh,
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--size",
+                "5000",
+                "--depth",
+                o,
+            ],
+            "--size",
+        ),
+        (
+            vec!["render", "--mesh", mesh, "--pose", "0,0,0.7,0,0,0"],
+            "--depth",
+        ),
+        (
+            vec![
+                "render",
+                "--mesh",
+                mesh,
+                "--pose",
+                "0,0,0.7,0,0,0",
+                "--depth",
+                o,
+                "--edges",
+                "/no/such/dir/e.png",
+            ],
+            "e.png",
+        ),
+    ];
+    for (args, needle) in cases {
+        let r = grip(&args);
+        let e = stderr(&r);
+        assert!(!r.status.success(), "{args:?} succeeded");
+        assert_eq!(
+            e.trim_end().lines().count(),
+            1,
+            "{args:?}: not one line: {e}"
+        );
+        assert!(e.contains(needle), "{args:?}: '{e}' does not name {needle}");
+        assert!(!out.exists(), "{args:?} left a partial output");
+    }
+}
+
+#[test]
+fn a_pose_that_sees_nothing_writes_an_empty_frame() {
+    let d = tmp("empty");
+    let out = d.join("depth.png");
+    let r = grip(&[
+        "render",
+        "--mesh",
+        "models/025_mug.obj",
+        "--pose",
+        "0,0,-0.7,0,0,0",
+        "--depth",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", stderr(&r));
+    assert!(stderr(&r).contains("sees nothing"));
+    let (_, _, z) = grip_model::image_io::read_depth_png(&out).unwrap();
+    assert!(z.iter().all(|&v| v == 0));
+}
+
+#[test]
+fn committed_models_are_the_generator_output() {
+    let d = tmp("models");
+    let r = grip(&["models", "--out", d.to_str().unwrap()]);
+    assert!(r.status.success(), "{}", stderr(&r));
+    for m in &grip_model::ycb::MODELS {
+        let fresh = std::fs::read(d.join(m.file_name())).unwrap();
+        let committed = std::fs::read(repo_root().join("models").join(m.file_name()))
+            .unwrap_or_else(|e| {
+                panic!("models/{} missing ({e}): run `grip models`", m.file_name())
+            });
+        assert!(
+            fresh == committed,
+            "models/{} differs from `grip models` output",
+            m.file_name()
+        );
+    }
+}
+
+#[test]
+fn compare_passes_on_a_model_and_help_lists_commands() {
+    let r = grip(&[
+        "compare",
+        "--mesh",
+        "models/040_large_marker.obj",
+        "--poses",
+        "20",
+    ]);
+    assert!(r.status.success(), "{}", stderr(&r));
+    assert!(String::from_utf8_lossy(&r.stdout).contains("acceptance"));
+    let h = grip(&["--help"]);
+    let text = String::from_utf8_lossy(&h.stdout);
+    for c in ["render", "compare", "models", "gallery"] {
+        assert!(text.contains(c), "help lacks {c}");
+    }
+}
