@@ -19,9 +19,9 @@ pub struct GalleryArgs {
         default_value = "docs/img/figure4-models.png"
     )]
     pub out: PathBuf,
-    /// Distance of each model from the camera, metres.
-    #[arg(long, value_name = "M", default_value_t = 0.6)]
-    pub distance: f64,
+    /// Share of the frame each model's bounding sphere spans (sets its distance).
+    #[arg(long, value_name = "F", default_value_t = 0.75)]
+    pub fill: f64,
 }
 
 const TILE: u32 = 200;
@@ -29,10 +29,10 @@ const GAP: u32 = 4;
 const COLS: u32 = 5;
 
 pub fn run(a: GalleryArgs) -> Result<ExitCode, InputError> {
-    if !a.distance.is_finite() || !(0.2..=5.0).contains(&a.distance) {
+    if !a.fill.is_finite() || !(0.1..=1.5).contains(&a.fill) {
         return Err(InputError::new(format!(
-            "--distance {}: expected 0.2..5 m",
-            a.distance
+            "--fill {}: expected 0.1..1.5",
+            a.fill
         )));
     }
     let cam = Camera::default();
@@ -44,14 +44,21 @@ pub fn run(a: GalleryArgs) -> Result<ExitCode, InputError> {
     let mut img = vec![[255u8, 255, 255]; (w * h) as usize];
     let frame = Frame::new(220, 140, TILE, &cam)?;
     for (k, m) in MODELS.iter().enumerate() {
-        let mesh = m
-            .mesh()
+        let model = m.mesh();
+        let mesh = model
             .quantize(&MeshCapacity::default())
             .map_err(InputError::new)?;
-        // an oblique view that shows three faces of a box
+        // distance so the bounding sphere spans `fill` of the frame; flat objects face the
+        // camera, the others are seen obliquely (three faces of a box)
+        let distance = cam.fx * 2.0 * model.radius() / (a.fill * f64::from(TILE));
+        let flat = m.size[2] < 0.3 * m.size[0].min(m.size[1]);
         let pose = Pose {
-            t: [0.0, 0.0, a.distance],
-            rpy: [-2.0, 0.45, 0.7],
+            t: [0.0, 0.0, distance],
+            rpy: if flat {
+                [0.35, -0.25, 0.6]
+            } else {
+                [-2.0, 0.45, 0.7]
+            },
         };
         let f = render_fixed(
             &mesh,
@@ -67,12 +74,13 @@ pub fn run(a: GalleryArgs) -> Result<ExitCode, InputError> {
             for i in 0..TILE {
                 let p = (j * TILE + i) as usize;
                 let px = if edges[p] {
-                    [220, 30, 30]
+                    [230, 20, 20]
                 } else if f.depth[p] != 0 {
                     // shade the green by depth so the shape reads
-                    let t = (f64::from(f.depth[p]) - a.distance * 1000.0 + 120.0).clamp(0.0, 240.0)
-                        / 240.0;
-                    [40, (230.0 - 110.0 * t) as u8, 60]
+                    let r_mm = model.radius() * 1000.0;
+                    let t = ((f64::from(f.depth[p]) - distance * 1000.0 + r_mm) / (2.0 * r_mm))
+                        .clamp(0.0, 1.0);
+                    [30, (235.0 - 140.0 * t) as u8, 50]
                 } else {
                     [245, 245, 245]
                 };
