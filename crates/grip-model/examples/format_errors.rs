@@ -13,7 +13,8 @@ fn main() {
     let cam = Camera::default();
     let camq = cam.quantize();
     let mut rng = SplitMix64::new(42);
-    let (mut rot_q, mut rot_total, mut proj_max, mut proj_sq, mut proj_n) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
+    let (mut rot_q, mut rot_total, mut proj_max, mut proj_sq, mut proj_n) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
     let mut depth_errs = Vec::new();
     let mut stats = (0u64, 0u64, 0u64, 0u64, 0u64);
     for m in &MODELS {
@@ -34,7 +35,8 @@ fn main() {
                 if !s.valid {
                     continue;
                 }
-                let p = pose.rotation() * nalgebra::Vector3::new(vf[0], vf[1], vf[2]) + pose.translation();
+                let p = pose.rotation() * nalgebra::Vector3::new(vf[0], vf[1], vf[2])
+                    + pose.translation();
                 let (u, w) = cam.project([p.x, p.y, p.z]).unwrap();
                 let ex = f64::from(s.x) / 16.0 - (u - f64::from(frame.u0));
                 let ey = f64::from(s.y) / 16.0 - (w - f64::from(frame.v0));
@@ -62,7 +64,10 @@ fn main() {
     let pct = |p: f64| depth_errs[((depth_errs.len() - 1) as f64 * p) as usize];
     println!("poses: {} (40 per model, 0.5-1 m)", stats.4);
     println!("rotation entries: vs exact R of the 16-bit angles max {rot_q:.2e} (table index rounding + products), vs the unquantised pose max {rot_total:.2e}");
-    println!("vertex projection: error max {proj_max:.4} px, rms {:.4} px over {proj_n} vertices", (proj_sq / proj_n as f64).sqrt());
+    println!(
+        "vertex projection: error max {proj_max:.4} px, rms {:.4} px over {proj_n} vertices",
+        (proj_sq / proj_n as f64).sqrt()
+    );
     println!(
         "depth (pixels both engines cover, fixed mm word vs exact float): median {:.3} mm, p90 {:.3} mm, p99 {:.3} mm, p99.9 {:.2} mm",
         pct(0.5), pct(0.9), pct(0.99), pct(0.999)

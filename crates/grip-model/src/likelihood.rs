@@ -83,7 +83,7 @@ impl Default for ScoreParams {
 /// [`score_reference`]; interior pixels take a branch-free path.
 pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreParams) -> Counts {
     let mut c = Counts::default();
-    let Some((i_lo, i_hi, j_lo, j_hi)) = rendered.bounds else {
+    let Some((_, _, j_lo, j_hi)) = rendered.bounds else {
         return c;
     };
     let size = rendered.size;
@@ -92,32 +92,61 @@ pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreP
     let depth = &rendered.depth;
     let step = u32::from(p.depth_step_mm);
     let eps = p.epsilon_mm;
-    for j in j_lo..=j_hi {
-        let row = j as usize * s;
-        let orow = (frame.v0 + j) as usize * ow + frame.u0 as usize;
-        let interior_row = j > 0 && j + 1 < size;
-        for i in i_lo..=i_hi {
-            let z = depth[row + i as usize];
-            if z == 0 {
-                continue;
-            }
-            let zo = obs.depth[orow + i as usize];
-            let inlier = (zo != 0) & (z.abs_diff(zo) < eps);
-            let contour = if interior_row && i > 0 && i + 1 < size {
-                let k = row + i as usize;
-                let lim = u32::from(z) + step;
-                // a neighbour is far when uncovered (0 - 1 wraps to u32::MAX) or deeper than
-                // z + step
-                let far = |q: u16| u32::from(q).wrapping_sub(1) >= lim;
-                far(depth[k - 1]) | far(depth[k + 1]) | far(depth[k - s]) | far(depth[k + s])
-            } else {
-                is_contour(depth, size, i, j, p.depth_step_mm)
-            };
-            c.rendered += 1;
-            c.inliers += u32::from(inlier);
-            c.edges += u32::from(contour);
-            c.edge_inliers += u32::from(contour & inlier & obs.edges[orow + i as usize]);
+    let plain = |i: u32, j: u32, o: usize, c: &mut Counts| {
+        let z = depth[(j * size + i) as usize];
+        if z == 0 {
+            return;
         }
+        let inlier = obs.depth[o] != 0 && z.abs_diff(obs.depth[o]) < eps;
+        let contour = is_contour(depth, size, i, j, p.depth_step_mm);
+        c.rendered += 1;
+        c.inliers += u32::from(inlier);
+        c.edges += u32::from(contour);
+        c.edge_inliers += u32::from(contour && inlier && obs.edges[o]);
+    };
+    for j in j_lo..=j_hi {
+        let orow = (frame.v0 + j) as usize * ow + frame.u0 as usize;
+        let (lo, hi) = rendered.spans[j as usize];
+        if lo > hi {
+            continue;
+        }
+        let (lo, hi) = (u32::from(lo), u32::from(hi));
+        // frame-border pixels take the plain rule, the rest a branch-free path over slices
+        let (flo, fhi) = (lo.max(1), hi.min(size.saturating_sub(2)));
+        if j == 0 || j + 1 >= size || flo > fhi {
+            for i in lo..=hi {
+                plain(i, j, orow + i as usize, &mut c);
+            }
+            continue;
+        }
+        for i in (lo..flo).chain(fhi + 1..=hi) {
+            plain(i, j, orow + i as usize, &mut c);
+        }
+        let (a, b) = (flo as usize, fhi as usize);
+        let row = j as usize * s;
+        let mid = &depth[row + a - 1..=row + b + 1];
+        let up = &depth[row - s + a..=row - s + b];
+        let down = &depth[row + s + a..=row + s + b];
+        let od = &obs.depth[orow + a..=orow + b];
+        let oe = &obs.edges[orow + a..=orow + b];
+        let (mut n_r, mut n_i, mut n_e, mut n_ei) = (0u32, 0u32, 0u32, 0u32);
+        for (k, (((&u, &d), &zo), &e)) in up.iter().zip(down).zip(od).zip(oe).enumerate() {
+            let z = mid[k + 1];
+            let covered = z != 0;
+            let lim = u32::from(z) + step;
+            // a neighbour is far when uncovered (0 - 1 wraps to u32::MAX) or deeper than z + step
+            let far = |q: u16| u32::from(q).wrapping_sub(1) >= lim;
+            let contour = covered & (far(mid[k]) | far(mid[k + 2]) | far(u) | far(d));
+            let inlier = covered & (zo != 0) & (z.abs_diff(zo) < eps);
+            n_r += u32::from(covered);
+            n_i += u32::from(inlier);
+            n_e += u32::from(contour);
+            n_ei += u32::from(contour & inlier & e);
+        }
+        c.rendered += n_r;
+        c.inliers += n_i;
+        c.edges += n_e;
+        c.edge_inliers += n_ei;
     }
     c
 }

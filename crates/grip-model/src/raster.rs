@@ -86,7 +86,7 @@ pub fn transform_vertex(
             ..Default::default()
         };
     }
-    let w = (1i64 << RECIP_SHIFT) / z;
+    let w = ((1u64 << RECIP_SHIFT) / z as u64) as i64; // z > 0 here
     let ccx = cam.cx - (i64::from(frame.u0) << 8);
     let ccy = cam.cy - (i64::from(frame.v0) << 8);
     let u = cam.fx * x + ccx * z;
@@ -176,6 +176,7 @@ pub enum Skip {
 }
 
 impl TriangleSetup {
+    #[inline(always)]
     pub fn new(
         v0: &ScreenVertex,
         v1: &ScreenVertex,
@@ -232,7 +233,8 @@ impl TriangleSetup {
     #[inline]
     pub fn depth_from_s(&self, s: i64) -> u16 {
         let num = ((self.d as u64) << DEPTH_SHIFT) + ((s as u64) >> 1);
-        (num / s as u64).clamp(1, u64::from(DEPTH_MAX)) as u16
+        let q = num / s as u64;
+        q.clamp(1, u64::from(DEPTH_MAX)) as u16
     }
 
     /// Visit every covered pixel (i, j) in row-major order with its depth in mm.
@@ -244,32 +246,43 @@ impl TriangleSetup {
         // per-pixel increments of the edge functions and of S
         let (sx0, sx1, sx2) = (e0.dy * step, e1.dy * step, e2.dy * step);
         let ds = sx0 * self.w[0] + sx1 * self.w[1] + sx2 * self.w[2];
+        let width = self.i_hi - self.i_lo + 1;
+        // offsets of the inside pixels of a chunk of a row, gathered without data-dependent
+        // branches (a mispredicted branch per run end costs more than the test itself)
+        const CHUNK: u32 = 64;
+        let mut run = [0u8; CHUNK as usize];
+        // row-start values at (i_lo, j_lo), stepped by -16 dx per row
+        let y0 = i64::from(self.j_lo) * step;
+        let (mut a0, mut a1, mut a2) = (e0.at(x0, y0), e1.at(x0, y0), e2.at(x0, y0));
+        let (sy0, sy1, sy2) = (-e0.dx * step, -e1.dx * step, -e2.dx * step);
+        let mut s0 = a0 * self.w[0] + a1 * self.w[1] + a2 * self.w[2];
+        let dsy = sy0 * self.w[0] + sy1 * self.w[1] + sy2 * self.w[2];
         for j in self.j_lo..=self.j_hi {
-            let y = i64::from(j) * step;
-            let (a0, a1, a2) = (e0.at(x0, y), e1.at(x0, y), e2.at(x0, y));
-            let mut s = a0 * self.w[0] + a1 * self.w[1] + a2 * self.w[2];
+            if j > self.j_lo {
+                a0 += sy0;
+                a1 += sy1;
+                a2 += sy2;
+                s0 += dsy;
+            }
             // biased edge values: the sign bit of their OR is the inside test
             let (mut b0, mut b1, mut b2) = (a0 - e0.bias, a1 - e1.bias, a2 - e2.bias);
-            // A triangle's pixels in a row are one run (it is convex): skip to the run, emit it,
-            // stop at its end. The order and set of fragments equal a full box scan's.
-            let mut i = self.i_lo;
-            while (b0 | b1 | b2) < 0 && i < self.i_hi {
-                b0 += sx0;
-                b1 += sx1;
-                b2 += sx2;
-                s += ds;
-                i += 1;
-            }
-            while (b0 | b1 | b2) >= 0 {
-                f(i, j, self.depth_from_s(s));
-                if i == self.i_hi {
-                    break;
+            let mut base = 0u32;
+            while base < width {
+                let len = (width - base).min(CHUNK);
+                let mut n = 0usize;
+                for slot in 0..len as u8 {
+                    run[n] = slot;
+                    n += usize::from((b0 | b1 | b2) >= 0);
+                    b0 += sx0;
+                    b1 += sx1;
+                    b2 += sx2;
                 }
-                b0 += sx0;
-                b1 += sx1;
-                b2 += sx2;
-                s += ds;
-                i += 1;
+                for &k in &run[..n] {
+                    let off = base + u32::from(k);
+                    let s = s0 + i64::from(off) * ds;
+                    f(self.i_lo + off, j, self.depth_from_s(s));
+                }
+                base += len;
             }
         }
     }
@@ -280,11 +293,15 @@ impl TriangleSetup {
 pub struct DepthFrame {
     pub size: u32,
     pub depth: Vec<u16>,
-    /// Inclusive box (i_lo, i_hi, j_lo, j_hi) holding every covered pixel (the union of the boxes
-    /// of triangles that produced fragments); `None` for an empty frame. Only a speed-up: every
-    /// result is defined over the whole frame.
+    /// Inclusive box (i_lo, i_hi, j_lo, j_hi) holding every covered pixel; `None` for an empty
+    /// frame. With `spans`, only a speed-up: every result is defined over the whole frame.
     pub bounds: Option<(u32, u32, u32, u32)>,
+    /// Per row, an inclusive column range (lo, hi) holding every covered pixel of the row;
+    /// lo > hi for a row without one.
+    pub spans: Vec<(u16, u16)>,
 }
+
+const EMPTY_SPAN: (u16, u16) = (u16::MAX, 0);
 
 impl DepthFrame {
     pub fn new(size: u32) -> DepthFrame {
@@ -292,7 +309,36 @@ impl DepthFrame {
             size,
             depth: vec![0; (size as usize) * (size as usize)],
             bounds: None,
+            spans: vec![EMPTY_SPAN; size as usize],
         }
+    }
+    /// A frame from depth words (e.g. the float twin's), with its bounds and spans.
+    pub fn from_depth(size: u32, depth: Vec<u16>) -> DepthFrame {
+        assert_eq!(depth.len(), (size * size) as usize);
+        let mut f = DepthFrame {
+            depth,
+            ..DepthFrame::new(size)
+        };
+        let s = size as usize;
+        let (mut b, mut any) = ((u32::MAX, 0, u32::MAX, 0), false);
+        for j in 0..s {
+            let row = &f.depth[j * s..(j + 1) * s];
+            if let (Some(lo), Some(hi)) = (
+                row.iter().position(|&d| d != 0),
+                row.iter().rposition(|&d| d != 0),
+            ) {
+                f.spans[j] = (lo as u16, hi as u16);
+                b = (
+                    b.0.min(lo as u32),
+                    b.1.max(hi as u32),
+                    b.2.min(j as u32),
+                    b.3.max(j as u32),
+                );
+                any = true;
+            }
+        }
+        f.bounds = any.then_some(b);
+        f
     }
     pub fn covered(&self, i: u32, j: u32) -> bool {
         self.depth[(j * self.size + i) as usize] != 0
@@ -301,10 +347,13 @@ impl DepthFrame {
         self.depth.iter().filter(|&&d| d != 0).count()
     }
     fn clear(&mut self) {
-        if let Some((i_lo, i_hi, j_lo, j_hi)) = self.bounds.take() {
+        if let Some((_, _, j_lo, j_hi)) = self.bounds.take() {
             for j in j_lo..=j_hi {
-                let row = (j * self.size) as usize;
-                self.depth[row + i_lo as usize..=row + i_hi as usize].fill(0);
+                let (lo, hi) = std::mem::replace(&mut self.spans[j as usize], EMPTY_SPAN);
+                if lo <= hi {
+                    let row = (j * self.size) as usize;
+                    self.depth[row + lo as usize..=row + hi as usize].fill(0);
+                }
             }
         }
     }
@@ -384,6 +433,7 @@ impl FixedRenderer {
         let size = frame.size;
         let (mut bi_lo, mut bi_hi, mut bj_lo, mut bj_hi) = (u32::MAX, 0u32, u32::MAX, 0u32);
         let depth = &mut self.frame.depth;
+        let spans = &mut self.frame.spans;
         for t in &self.mesh.triangles {
             let [a, b, c] = t.map(|k| &self.verts[k as usize]);
             let Ok(setup) = TriangleSetup::new(a, b, c, self.cfg.cull, size) else {
@@ -398,6 +448,9 @@ impl FixedRenderer {
                 if *cell == 0 || z < *cell {
                     *cell = z;
                 }
+                let span = &mut spans[j as usize];
+                span.0 = span.0.min(i as u16);
+                span.1 = span.1.max(i as u16);
             });
             if frags > 0 {
                 // the box of a triangle with fragments bounds them; the union bounds the frame

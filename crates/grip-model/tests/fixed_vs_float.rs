@@ -121,11 +121,7 @@ fn weights_track_the_float_twin() {
         };
         let cf = score(r.render(&pose.quantize(), &frame), &frame, &obs, &p);
         let ff = render_float(&m, &cam, &frame, &pose, Cull::Back);
-        let fl = grip_model::DepthFrame {
-            size: 200,
-            depth: ff.to_u16(),
-            bounds: Some((0, 199, 0, 199)),
-        };
+        let fl = grip_model::DepthFrame::from_depth(200, ff.to_u16());
         let cl = score(&fl, &frame, &obs, &p);
         let wq = f64::from(weight_q16(&cf, 52429, &a)) / 65536.0;
         let wf = weight_f64(&cl, 0.8, 0.2, 0.5, 0.3);
