@@ -71,7 +71,7 @@ pub fn camera_point(r: &[[i64; 3]; 3], t: &[i32; 3], v: &[i32; 3]) -> [i64; 3] {
 }
 
 /// Transform and project one vertex (step 2 of the module doc).
-#[inline]
+#[inline(always)]
 pub fn transform_vertex(
     r: &[[i64; 3]; 3],
     t: &[i32; 3],
@@ -230,7 +230,7 @@ impl TriangleSetup {
     }
 
     /// Depth in mm of the fragment whose interpolated reciprocal sum is `s` (> 0 inside).
-    #[inline]
+    #[inline(always)]
     pub fn depth_from_s(&self, s: i64) -> u16 {
         let num = ((self.d as u64) << DEPTH_SHIFT) + ((s as u64) >> 1);
         let q = num / s as u64;
@@ -238,55 +238,81 @@ impl TriangleSetup {
     }
 
     /// Visit every covered pixel (i, j) in row-major order with its depth in mm.
+    pub fn for_each_fragment(&self, f: impl FnMut(u32, u32, u16)) {
+        self.for_each_fragment_with(&mut FragmentScratch::default(), f)
+    }
+
+    /// [`Self::for_each_fragment`] with a reusable buffer. Inside pixels are first gathered
+    /// without data-dependent branches (packed `j << 16 | i`), then emitted in one loop: on small
+    /// triangles a mispredicted branch per row end would cost more than the tests themselves.
     #[inline]
-    pub fn for_each_fragment(&self, mut f: impl FnMut(u32, u32, u16)) {
+    pub fn for_each_fragment_with(
+        &self,
+        scratch: &mut FragmentScratch,
+        mut f: impl FnMut(u32, u32, u16),
+    ) {
         let step = 1i64 << SUBPIXEL_FRAC;
         let [e0, e1, e2] = &self.edges;
         let x0 = i64::from(self.i_lo) * step;
-        // per-pixel increments of the edge functions and of S
-        let (sx0, sx1, sx2) = (e0.dy * step, e1.dy * step, e2.dy * step);
-        let ds = sx0 * self.w[0] + sx1 * self.w[1] + sx2 * self.w[2];
-        let width = self.i_hi - self.i_lo + 1;
-        // offsets of the inside pixels of a chunk of a row, gathered without data-dependent
-        // branches (a mispredicted branch per run end costs more than the test itself)
-        const CHUNK: u32 = 64;
-        let mut run = [0u8; CHUNK as usize];
-        // row-start values at (i_lo, j_lo), stepped by -16 dx per row
         let y0 = i64::from(self.j_lo) * step;
-        let (mut a0, mut a1, mut a2) = (e0.at(x0, y0), e1.at(x0, y0), e2.at(x0, y0));
+        // per-pixel and per-row increments of the edge functions and of S
+        let (sx0, sx1, sx2) = (e0.dy * step, e1.dy * step, e2.dy * step);
         let (sy0, sy1, sy2) = (-e0.dx * step, -e1.dx * step, -e2.dx * step);
-        let mut s0 = a0 * self.w[0] + a1 * self.w[1] + a2 * self.w[2];
+        let ds = sx0 * self.w[0] + sx1 * self.w[1] + sx2 * self.w[2];
         let dsy = sy0 * self.w[0] + sy1 * self.w[1] + sy2 * self.w[2];
-        for j in self.j_lo..=self.j_hi {
-            if j > self.j_lo {
-                a0 += sy0;
-                a1 += sy1;
-                a2 += sy2;
-                s0 += dsy;
-            }
+        let (mut a0, mut a1, mut a2) = (e0.at(x0, y0), e1.at(x0, y0), e2.at(x0, y0));
+        let s00 = a0 * self.w[0] + a1 * self.w[1] + a2 * self.w[2];
+        let width = (self.i_hi - self.i_lo + 1) as usize;
+        let buf = &mut scratch.0;
+        buf.resize(FRAGMENT_BATCH, 0);
+        let mut n = 0usize;
+        let steps = (s00, dsy, ds);
+        for dj in 0..=(self.j_hi - self.j_lo) {
             // biased edge values: the sign bit of their OR is the inside test
             let (mut b0, mut b1, mut b2) = (a0 - e0.bias, a1 - e1.bias, a2 - e2.bias);
-            let mut base = 0u32;
-            while base < width {
-                let len = (width - base).min(CHUNK);
-                let mut n = 0usize;
-                for slot in 0..len as u8 {
-                    run[n] = slot;
+            let mut di = 0usize;
+            while di < width {
+                if n + (width - di).min(FRAGMENT_BATCH) > FRAGMENT_BATCH {
+                    self.emit(&buf[..n], steps, &mut f);
+                    n = 0;
+                }
+                let end = (di + FRAGMENT_BATCH - n).min(width);
+                for k in di..end {
+                    buf[n] = (dj << 16) | k as u32;
                     n += usize::from((b0 | b1 | b2) >= 0);
                     b0 += sx0;
                     b1 += sx1;
                     b2 += sx2;
                 }
-                for &k in &run[..n] {
-                    let off = base + u32::from(k);
-                    let s = s0 + i64::from(off) * ds;
-                    f(self.i_lo + off, j, self.depth_from_s(s));
-                }
-                base += len;
+                di = end;
             }
+            a0 += sy0;
+            a1 += sy1;
+            a2 += sy2;
+        }
+        self.emit(&buf[..n], steps, &mut f);
+    }
+}
+
+impl TriangleSetup {
+    /// Emit gathered fragments; `steps` = (S at the box corner, S per row, S per pixel).
+    #[inline(always)]
+    fn emit(&self, buf: &[u32], steps: (i64, i64, i64), f: &mut impl FnMut(u32, u32, u16)) {
+        let (s00, dsy, ds) = steps;
+        for &p in buf {
+            let (dj, di) = (p >> 16, p & 0xFFFF);
+            let s = s00 + i64::from(dj) * dsy + i64::from(di) * ds;
+            f(self.i_lo + di, self.j_lo + dj, self.depth_from_s(s));
         }
     }
 }
+
+/// Fragments gathered before they are emitted (a multiple of the widest frame row).
+const FRAGMENT_BATCH: usize = 2048;
+
+/// Reusable gather buffer of the traversal.
+#[derive(Clone, Debug, Default)]
+pub struct FragmentScratch(Vec<u32>);
 
 /// A rendered frame: `size x size` depth words in mm, row-major, 0 = not covered.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -389,6 +415,7 @@ pub struct FixedRenderer {
     cfg: RasterConfig,
     verts: Vec<ScreenVertex>,
     frame: DepthFrame,
+    scratch: FragmentScratch,
     pub stats: RenderStats,
 }
 
@@ -401,6 +428,7 @@ impl FixedRenderer {
             cfg,
             verts: vec![ScreenVertex::default(); n],
             frame: DepthFrame::new(size),
+            scratch: FragmentScratch::default(),
             stats: RenderStats::default(),
         }
     }
@@ -442,7 +470,7 @@ impl FixedRenderer {
             stats.triangles_drawn += 1;
             stats.pixels_visited += setup.box_pixels();
             let mut frags = 0u64;
-            setup.for_each_fragment(|i, j, z| {
+            setup.for_each_fragment_with(&mut self.scratch, |i, j, z| {
                 frags += 1;
                 let cell = &mut depth[(j * size + i) as usize];
                 if *cell == 0 || z < *cell {
