@@ -473,9 +473,9 @@ impl FixedRenderer {
             setup.for_each_fragment_with(&mut self.scratch, |i, j, z| {
                 frags += 1;
                 let cell = &mut depth[(j * size + i) as usize];
-                if *cell == 0 || z < *cell {
-                    *cell = z;
-                }
+                // empty (0) or strictly nearer: written as a select, not a branch
+                let old = *cell;
+                *cell = if old.wrapping_sub(1) >= z { z } else { old };
                 let span = &mut spans[j as usize];
                 span.0 = span.0.min(i as u16);
                 span.1 = span.1.max(i as u16);
