@@ -87,6 +87,23 @@ fn ray_q16(u: u32, c: i64, f: i64) -> i64 {
     (2 * num + f).div_euclid(2 * f)
 }
 
+/// The 8-neighbours of image pixel (u, v) inside the image that have depth: (u', v', z').
+fn neighbours_with_depth(
+    depth: &[u16],
+    w: usize,
+    h: usize,
+    u: usize,
+    v: usize,
+) -> impl Iterator<Item = (usize, usize, u16)> + '_ {
+    (v.saturating_sub(1)..=(v + 1).min(h - 1))
+        .flat_map(move |vv| (u.saturating_sub(1)..=(u + 1).min(w - 1)).map(move |uu| (uu, vv)))
+        .filter(move |&(uu, vv)| (uu, vv) != (u, v))
+        .filter_map(move |(uu, vv)| {
+            let z = depth[vv * w + uu];
+            (z != 0).then_some((uu, vv, z))
+        })
+}
+
 /// Observed edge map of a full depth image (eq. 6), exact integers:
 /// `p(u, v) = z * (rx(u), ry(v), 2^16)` with `rx(u) = round(2^16 (u - cx) / fx)`, and `a` is an
 /// edge iff `|N| > 0` and `||S||^2 * 2^32 > theta_q^2 |N|^2 ||p||^2` (`theta_q` = theta in Q.16).
@@ -117,25 +134,12 @@ pub fn observed_edges(depth: &[u16], cam: &CameraQ, theta_q16: u64) -> Vec<bool>
             let p = point(u, v, z);
             let mut s = [0i128; 3];
             let mut n = 0u128;
-            for dv in -1i64..=1 {
-                for du in -1i64..=1 {
-                    if du == 0 && dv == 0 {
-                        continue;
-                    }
-                    let (uu, vv) = (u as i64 + du, v as i64 + dv);
-                    if uu < 0 || vv < 0 || uu >= w as i64 || vv >= h as i64 {
-                        continue;
-                    }
-                    let zq = depth[vv as usize * w + uu as usize];
-                    if zq == 0 {
-                        continue;
-                    }
-                    let q = point(uu as usize, vv as usize, zq);
-                    for k in 0..3 {
-                        s[k] += q[k] - p[k];
-                    }
-                    n += 1;
+            for (uu, vv, zq) in neighbours_with_depth(depth, w, h, u, v) {
+                let q = point(uu, vv, zq);
+                for k in 0..3 {
+                    s[k] += q[k] - p[k];
                 }
+                n += 1;
             }
             if n == 0 {
                 continue;
@@ -167,19 +171,9 @@ pub fn observed_edges_f64(depth: &[u16], cam: &crate::camera::Camera, theta: f64
             let p = point(u, v, f64::from(z));
             let mut s = nalgebra::Vector3::zeros();
             let mut n = 0.0;
-            for dv in -1i64..=1 {
-                for du in -1i64..=1 {
-                    let (uu, vv) = (u as i64 + du, v as i64 + dv);
-                    if (du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= w as i64 || vv >= h as i64
-                    {
-                        continue;
-                    }
-                    let zq = depth[vv as usize * w + uu as usize];
-                    if zq != 0 {
-                        s += point(uu as usize, vv as usize, f64::from(zq)) - p;
-                        n += 1.0;
-                    }
-                }
+            for (uu, vv, zq) in neighbours_with_depth(depth, w, h, u, v) {
+                s += point(uu, vv, f64::from(zq)) - p;
+                n += 1.0;
             }
             out[v * w + u] = n > 0.0 && s.norm() / (n * p.norm()) > theta;
         }
