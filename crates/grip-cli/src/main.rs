@@ -1,10 +1,14 @@
 //! `grip`: render, compare and (in later issues) build and co-simulate the GRIP accelerator.
 
 mod cmd_compare;
+mod cmd_estimate;
+mod cmd_eval;
 mod cmd_gallery;
 mod cmd_models;
 mod cmd_render;
+mod cmd_scene;
 mod common;
+mod plot;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -23,6 +27,12 @@ enum Command {
     Render(cmd_render::RenderArgs),
     /// Compare the fixed-point engine with the exact float renderer on random poses.
     Compare(cmd_compare::CompareArgs),
+    /// Stage 2 on every detection of one object in a BOP scene (BOP results CSV).
+    Estimate(cmd_estimate::EstimateArgs),
+    /// Write a synthetic BOP scene with noisy depth, ground truth and detections.
+    Scene(cmd_scene::SceneArgs),
+    /// ADD(-S) accuracy of results against a scene's ground truth, with a plot.
+    Eval(cmd_eval::EvalArgs),
     /// Write the 15 YCB object meshes of the paper's figure 4 as OBJ files.
     Models(cmd_models::ModelsArgs),
     /// Render the 15 models with coverage and contour overlaid (the paper's figure 4).
@@ -62,6 +72,9 @@ fn main() -> ExitCode {
         Command::Render(a) => cmd_render::run(a),
         Command::Compare(a) => cmd_compare::run(a),
         Command::Models(a) => cmd_models::run(a),
+        Command::Estimate(a) => cmd_estimate::run(a),
+        Command::Scene(a) => cmd_scene::run(a),
+        Command::Eval(a) => cmd_eval::run(a),
         Command::Gallery(a) => cmd_gallery::run(a),
     };
     match result {

@@ -409,6 +409,7 @@ impl Default for RasterConfig {
 }
 
 /// The fixed-point engine, holding its buffers so repeated renders allocate nothing.
+#[derive(Clone)]
 pub struct FixedRenderer {
     mesh: MeshQ,
     cam: CameraQ,

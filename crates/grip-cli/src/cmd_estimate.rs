@@ -1,0 +1,203 @@
+//! `grip estimate`: stage 2 on every detection of one object in a BOP scene.
+
+use crate::common::{say, Engine, MeshOpts};
+use clap::Args;
+use grip_model::image_io::write_all_or_nothing;
+use grip_model::sampling::{start, Detection, FixedEngine, FloatEngine, SamplerConfig};
+use grip_model::scene::{read_detections, results_csv, ResultRow, Scene};
+use grip_model::{Camera, InputError, Observation};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+pub struct EstimateArgs {
+    /// BOP scene folder (scene_camera.json, depth/, optional scene_gt.json).
+    #[arg(long, value_name = "DIR")]
+    pub scene: PathBuf,
+    #[command(flatten)]
+    pub mesh: MeshOpts,
+    /// Object id (category_id of the detections) the mesh belongs to.
+    #[arg(long, value_name = "ID")]
+    pub obj_id: u32,
+    /// Stage-1 detections: JSON list of {scene_id, image_id, category_id, bbox, score}.
+    #[arg(long, value_name = "FILE")]
+    pub detections: PathBuf,
+    /// fixed (the hardware's arithmetic), float (the f64 twin) or rtl (the emitted Verilog).
+    #[arg(long, value_name = "E", default_value = "fixed")]
+    pub engine: String,
+    /// Samples per iteration (M).
+    #[arg(long, value_name = "N", default_value_t = 620)]
+    pub samples: usize,
+    /// Iteration limit.
+    #[arg(long, value_name = "K", default_value_t = 30)]
+    pub iterations: u32,
+    /// Seed of the hardware random streams; detection k of the run uses seed + k.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// Convergence threshold on the mean weight.
+    #[arg(long, value_name = "TAU", default_value_t = 0.8)]
+    pub tau: f64,
+    /// Weights of eq. 7: alpha_box,alpha_r,alpha_e (alpha_p is 0).
+    #[arg(long, value_name = "A", default_value = "0.2,0.5,0.3")]
+    pub alphas: String,
+    /// Inlier distance epsilon, mm.
+    #[arg(long, value_name = "MM", default_value_t = grip_model::likelihood::DEFAULT_EPSILON_MM)]
+    pub epsilon: u16,
+    /// Output BOP results CSV.
+    #[arg(long, value_name = "RESULTS.csv")]
+    pub out: PathBuf,
+}
+
+pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
+    let engine = match a.engine.as_str() {
+        "rtl" => {
+            return Err(InputError::new(
+                "--engine rtl: the accelerator's RTL is not built yet (it arrives with the accelerator issue); use fixed or float",
+            ))
+        }
+        e => Engine::parse(e)?,
+    };
+    if !a.tau.is_finite() || !(0.0..=1.0).contains(&a.tau) {
+        return Err(InputError::new(format!(
+            "--tau {}: expected a number in [0, 1]",
+            a.tau
+        )));
+    }
+    let alphas = {
+        let v: Vec<f64> = a
+            .alphas
+            .split(',')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| {
+                InputError::new(format!("--alphas '{}': expected three numbers", a.alphas))
+            })?;
+        if v.len() != 3 {
+            return Err(InputError::new(format!(
+                "--alphas '{}': expected alpha_box,alpha_r,alpha_e",
+                a.alphas
+            )));
+        }
+        grip_model::Alphas::from_f64(v[0], v[1], v[2], 0.0)?
+    };
+    let cfg = SamplerConfig {
+        samples: a.samples,
+        alphas,
+        score: grip_model::ScoreParams {
+            epsilon_mm: a.epsilon,
+            ..Default::default()
+        },
+        max_iterations: a.iterations,
+        tau_q16: (a.tau * 65536.0).round() as u32,
+        ..SamplerConfig::default()
+    };
+    cfg.validate()?;
+    let scene = Scene::open(&a.scene)?;
+    let mesh = a.mesh.load()?;
+    let mq = mesh.quantize(&a.mesh.capacity()).map_err(InputError::new)?;
+    let all = read_detections(&a.detections)?;
+    let mine: Vec<_> = all
+        .iter()
+        .filter(|d| d.category_id == a.obj_id && scene.scene_id.is_none_or(|s| s == d.scene_id))
+        .collect();
+    // check every detection before the first long run
+    for d in &mine {
+        if !scene.cameras.contains_key(&d.image_id) {
+            return Err(InputError::new(format!(
+                "--detections '{}': image {} of scene {} is not in the scene",
+                a.detections.display(),
+                d.image_id,
+                d.scene_id
+            )));
+        }
+    }
+    if mine.is_empty() {
+        eprintln!(
+            "warning: no detection of obj_id {} in '{}': writing a results file with the header only",
+            a.obj_id,
+            a.detections.display()
+        );
+    }
+    let bar = crate::common::progress(mine.len() as u64, "detections");
+    let mut cache: BTreeMap<u32, (Camera, Observation)> = BTreeMap::new();
+    let mut rows = Vec::new();
+    for (k, d) in mine.iter().enumerate() {
+        if !cache.contains_key(&d.image_id) {
+            cache.insert(d.image_id, scene.observation(d.image_id)?);
+        }
+        let (cam, obs) = &cache[&d.image_id];
+        let det = Detection {
+            bbox: d.bbox,
+            score: d.score,
+        };
+        let bad_det = |e: InputError| {
+            InputError::new(format!(
+                "--detections '{}': detection {} (image {}): {e}",
+                a.detections.display(),
+                k,
+                d.image_id
+            ))
+        };
+        let st = start(&det, obs, cam, &mesh, &cfg).map_err(bad_det)?;
+        let t0 = Instant::now();
+        let seed = a.seed.wrapping_add(k as u64);
+        let (pose, weight, iters, converged) = match engine {
+            Engine::Fixed => {
+                let e = FixedEngine::new(mq.clone(), cam.quantize(), obs, st.frame, &det, &cfg);
+                let init: Vec<_> = st.poses.iter().map(|p| p.quantize()).collect();
+                let r = e.run(&init, seed, false);
+                (
+                    r.best.to_pose(),
+                    f64::from(r.best_weight) / 65536.0,
+                    r.iterations,
+                    r.converged,
+                )
+            }
+            Engine::Float => {
+                let e = FloatEngine::new(&mesh, *cam, obs, st.frame, &det, &cfg);
+                let r = e.run(&st.poses, seed);
+                (r.best, r.best_weight, r.iterations, r.converged)
+            }
+        };
+        let time = t0.elapsed().as_secs_f64();
+        let rot = pose.rotation();
+        let row = ResultRow {
+            scene_id: d.scene_id,
+            im_id: d.image_id,
+            obj_id: a.obj_id,
+            score: weight,
+            r: [
+                rot[(0, 0)],
+                rot[(0, 1)],
+                rot[(0, 2)],
+                rot[(1, 0)],
+                rot[(1, 1)],
+                rot[(1, 2)],
+                rot[(2, 0)],
+                rot[(2, 1)],
+                rot[(2, 2)],
+            ],
+            t: pose.t.map(|x| x * 1000.0),
+            time,
+        };
+        bar.suspend(|| {
+            say(&format!(
+                "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}: weight {:.4} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
+                d.scene_id, d.image_id, a.obj_id, d.bbox[0], d.bbox[1], d.bbox[2], d.bbox[3], d.score, weight,
+                if converged { " (converged)" } else { "" }, time, 1000.0 * time / f64::from(iters), row.t[0], row.t[1], row.t[2]
+            ))
+        });
+        rows.push(row);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    write_all_or_nothing(&[(a.out.clone(), results_csv(&rows).into_bytes())])?;
+    say(&format!(
+        "wrote {} results to {}",
+        rows.len(),
+        a.out.display()
+    ));
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,595 @@
+//! The Monte-Carlo pose estimator (paper section 3 and 4.2), exactly as the accelerator runs it:
+//! score every sample, weight (eq. 7), sort by weight, build the CDF and its coarse threshold
+//! table, resample with the two-level search, diffuse every pose with Gaussian noise (eq. 8) into
+//! the other half of a ping-pong buffer, stop when the mean weight reaches tau or at the iteration
+//! limit. The fixed engine is the bit-exact definition; the float engine its twin.
+
+use crate::camera::{Camera, CameraQ, Frame};
+use crate::fixed::{Length, RATIO_ONE};
+use crate::likelihood::{score, weight_f64, weight_q16, Alphas, Observation, ScoreParams};
+use crate::mesh::{Mesh, MeshQ};
+use crate::pose::{Pose, PoseQ, MAX_TRANSLATION_M};
+use crate::raster::{Cull, DepthFrame, FixedRenderer, RasterConfig};
+use crate::rng::{HwRng, DOF};
+use crate::InputError;
+use rayon::prelude::*;
+
+/// Sampler parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SamplerConfig {
+    /// M, samples per iteration.
+    pub samples: usize,
+    /// Iteration limit.
+    pub max_iterations: u32,
+    /// Convergence threshold on the mean weight, Q1.16.
+    pub tau_q16: u32,
+    /// Initial diffusion sigma per DoF: x, y, z in 1/256 mm; roll, pitch, yaw in binary-angle
+    /// units (65536 per turn).
+    pub sigma0: [u32; DOF],
+    /// Floor of the annealed sigmas.
+    pub sigma_min: [u32; DOF],
+    /// Annealing factor per iteration, Q.16: `sigma <- max((sigma * decay) >> 16, sigma_min)`.
+    pub decay_q16: u32,
+    /// Samples per step of the coarse threshold table.
+    pub coarse_step: usize,
+    /// Frame side.
+    pub size: u32,
+    pub score: ScoreParams,
+    pub alphas: Alphas,
+    pub cull: Cull,
+}
+
+/// Largest M (the CDF of M Q1.16 weights must fit 32 bits).
+pub const MAX_SAMPLES: usize = 16_384;
+
+impl Default for SamplerConfig {
+    fn default() -> Self {
+        let mm = |x: f64| (x * 256.0).round() as u32;
+        let rad = |x: f64| (x * 65536.0 / std::f64::consts::TAU).round() as u32;
+        SamplerConfig {
+            samples: 620,
+            max_iterations: 30,
+            tau_q16: (0.8 * 65536.0) as u32,
+            sigma0: [
+                mm(12.0),
+                mm(12.0),
+                mm(12.0),
+                rad(0.25),
+                rad(0.25),
+                rad(0.25),
+            ],
+            sigma_min: [
+                mm(1.0),
+                mm(1.0),
+                mm(1.0),
+                rad(0.015),
+                rad(0.015),
+                rad(0.015),
+            ],
+            decay_q16: (0.88 * 65536.0) as u32,
+            coarse_step: 32,
+            size: 200,
+            score: ScoreParams::default(),
+            alphas: Alphas::default(),
+            cull: Cull::Back,
+        }
+    }
+}
+
+impl SamplerConfig {
+    pub fn validate(&self) -> Result<(), InputError> {
+        if self.samples == 0 || self.samples > MAX_SAMPLES {
+            return Err(InputError::new(format!(
+                "--samples {}: expected 1..={MAX_SAMPLES}",
+                self.samples
+            )));
+        }
+        if self.max_iterations == 0 || self.max_iterations > 10_000 {
+            return Err(InputError::new(format!(
+                "--iterations {}: expected 1..=10000",
+                self.max_iterations
+            )));
+        }
+        if self.coarse_step == 0 {
+            return Err(InputError::new("coarse threshold step must be at least 1"));
+        }
+        Ok(())
+    }
+}
+
+/// A stage-1 detection: COCO box `[x, y, w, h]` in pixels (x, y the top-left corner of the box's
+/// first pixel, so the centre is at `x + w/2 - 0.5` in pixel-centre coordinates) and its score.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Detection {
+    pub bbox: [f64; 4],
+    pub score: f64,
+}
+
+impl Detection {
+    pub fn centre(&self) -> (f64, f64) {
+        (
+            self.bbox[0] + self.bbox[2] / 2.0 - 0.5,
+            self.bbox[1] + self.bbox[3] / 2.0 - 0.5,
+        )
+    }
+    /// The score in Q1.16, clamped to [0, 1].
+    pub fn score_q16(&self) -> u32 {
+        (self.score.clamp(0.0, 1.0) * 65536.0).round() as u32
+    }
+    /// Box clipped to the image: (u_lo, v_lo, u_hi, v_hi), exclusive upper bounds.
+    pub fn clipped(&self, cam: &Camera) -> Result<(u32, u32, u32, u32), String> {
+        let [x, y, w, h] = self.bbox;
+        if ![x, y, w, h, self.score].iter().all(|v| v.is_finite()) || w <= 0.0 || h <= 0.0 {
+            return Err(format!(
+                "box {:?} score {} is not a valid box",
+                self.bbox, self.score
+            ));
+        }
+        let lo_u = x.floor().max(0.0);
+        let lo_v = y.floor().max(0.0);
+        let hi_u = (x + w).ceil().min(f64::from(cam.width));
+        let hi_v = (y + h).ceil().min(f64::from(cam.height));
+        if lo_u >= hi_u || lo_v >= hi_v {
+            return Err(format!(
+                "box {:?} lies outside the {}x{} image",
+                self.bbox, cam.width, cam.height
+            ));
+        }
+        Ok((lo_u as u32, lo_v as u32, hi_u as u32, hi_v as u32))
+    }
+}
+
+/// Where the sampler starts for one detection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Start {
+    pub frame: Frame,
+    /// The box centre back-projected to the observed depth plus the mesh's smallest half-extent.
+    pub centre: [f64; 3],
+    pub poses: Vec<Pose>,
+}
+
+/// M orientations spread over SO(3) by a super-Fibonacci spiral (Alexa, CVPR 2022), as roll,
+/// pitch, yaw of `R = Rz Ry Rx`.
+pub fn so3_spread(m: usize) -> Vec<[f64; 3]> {
+    let phi = std::f64::consts::SQRT_2;
+    let psi = 1.533_751_168_755_204_3;
+    (0..m)
+        .map(|i| {
+            let s = i as f64 + 0.5;
+            let r = (s / m as f64).sqrt();
+            let big_r = (1.0 - s / m as f64).sqrt();
+            let alpha = std::f64::consts::TAU * s / phi;
+            let beta = std::f64::consts::TAU * s / psi;
+            // quaternion (w, x, y, z)
+            let q = [
+                r * alpha.sin(),
+                r * alpha.cos(),
+                big_r * beta.sin(),
+                big_r * beta.cos(),
+            ];
+            quat_to_rpy(q)
+        })
+        .collect()
+}
+
+fn quat_to_rpy(q: [f64; 4]) -> [f64; 3] {
+    let [w, x, y, z] = q;
+    let r00 = 1.0 - 2.0 * (y * y + z * z);
+    let r10 = 2.0 * (x * y + w * z);
+    let r20 = 2.0 * (x * z - w * y);
+    let r21 = 2.0 * (y * z + w * x);
+    let r22 = 1.0 - 2.0 * (x * x + y * y);
+    [
+        r21.atan2(r22),
+        (-r20).clamp(-1.0, 1.0).asin(),
+        r10.atan2(r00),
+    ]
+}
+
+/// Initial samples for a detection: the frame centred on the box (boxes larger than the frame are
+/// cropped: the frame covers the box's centre), every sample at the box centre back-projected to
+/// the median observed depth inside the box (or of the whole image when the box has none) plus
+/// the mesh's smallest half-extent, orientations from [`so3_spread`].
+pub fn start(
+    det: &Detection,
+    obs: &Observation,
+    cam: &Camera,
+    mesh: &Mesh,
+    cfg: &SamplerConfig,
+) -> Result<Start, InputError> {
+    let (u0, v0, u1, v1) = det.clipped(cam).map_err(InputError::new)?;
+    let mut zs: Vec<u16> = (v0..v1)
+        .flat_map(|v| (u0..u1).map(move |u| (u, v)))
+        .map(|(u, v)| obs.depth[(v * obs.width + u) as usize])
+        .filter(|&z| z != 0)
+        .collect();
+    if zs.is_empty() {
+        zs = obs.depth.iter().copied().filter(|&z| z != 0).collect();
+    }
+    if zs.is_empty() {
+        return Err(InputError::new("the depth image has no valid pixel"));
+    }
+    zs.sort_unstable();
+    let z_surface = f64::from(zs[zs.len() / 2]) / 1000.0;
+    let (lo, hi) = mesh.bounds();
+    let half = (0..3)
+        .map(|k| (hi[k] - lo[k]) / 2.0)
+        .fold(f64::INFINITY, f64::min);
+    let z = (z_surface + half).min(MAX_TRANSLATION_M);
+    let (uc, vc) = det.centre();
+    let centre = [(uc - cam.cx) / cam.fx * z, (vc - cam.cy) / cam.fy * z, z];
+    let frame = Frame::centred_on(uc, vc, cfg.size, cam)?;
+    let poses = so3_spread(cfg.samples)
+        .into_iter()
+        .map(|rpy| Pose { t: centre, rpy })
+        .collect();
+    Ok(Start {
+        frame,
+        centre,
+        poses,
+    })
+}
+
+/// Order of the samples by weight, highest first; equal weights keep index order.
+pub fn sort_order<W: PartialOrd + Copy>(w: &[W]) -> Vec<u32> {
+    let mut order: Vec<u32> = (0..w.len() as u32).collect();
+    order.sort_by(|&a, &b| {
+        w[b as usize]
+            .partial_cmp(&w[a as usize])
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(a.cmp(&b))
+    });
+    order
+}
+
+/// The resampler's memories for one iteration (fixed engine).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Resampler {
+    /// Sample indices in sorted order.
+    pub order: Vec<u32>,
+    /// Cumulative weights over the sorted samples (all-zero weights count as 1 each).
+    pub cdf: Vec<u32>,
+    /// Coarse threshold table: `cdf[(t + 1) * step - 1]`, the last entry the total.
+    pub table: Vec<u32>,
+    pub step: usize,
+}
+
+impl Resampler {
+    pub fn new(weights: &[u32], step: usize) -> Resampler {
+        let order = sort_order(weights);
+        let all_zero = weights.iter().all(|&w| w == 0);
+        let mut acc = 0u32;
+        let cdf: Vec<u32> = order
+            .iter()
+            .map(|&i| {
+                acc += if all_zero { 1 } else { weights[i as usize] };
+                acc
+            })
+            .collect();
+        let table = (0..cdf.len().div_ceil(step))
+            .map(|t| cdf[((t + 1) * step).min(cdf.len()) - 1])
+            .collect();
+        Resampler {
+            order,
+            cdf,
+            table,
+            step,
+        }
+    }
+
+    pub fn total(&self) -> u32 {
+        *self.cdf.last().unwrap_or(&0)
+    }
+
+    /// Parent of a draw r in [0, total): the first coarse step whose threshold exceeds r, then
+    /// the first sample in it whose cumulative weight exceeds r. Returns (parent, cycles) where
+    /// cycles counts the table and CDF reads (the hardware's search cost).
+    pub fn search(&self, r: u32) -> (u32, u32) {
+        let mut t = 0;
+        while self.table[t] <= r {
+            t += 1;
+        }
+        let mut k = t * self.step;
+        let mut reads = t as u32 + 1;
+        while self.cdf[k] <= r {
+            k += 1;
+            reads += 1;
+        }
+        (self.order[k], reads + 1)
+    }
+}
+
+/// Annealed sigmas of iteration `it`.
+pub fn sigmas_at(cfg: &SamplerConfig, it: u32) -> [u32; DOF] {
+    let mut s = cfg.sigma0;
+    for _ in 0..it {
+        for d in 0..DOF {
+            s[d] = ((u64::from(s[d]) * u64::from(cfg.decay_q16)) >> 16)
+                .max(u64::from(cfg.sigma_min[d])) as u32;
+        }
+    }
+    s
+}
+
+/// Translation limit in [`Length`] bits.
+fn max_t_bits() -> i64 {
+    i64::from(Length::from_num(MAX_TRANSLATION_M * 1000.0).to_bits())
+}
+
+/// Diffuse one pose with the six Gaussian deviates `g` (Q.16) and sigmas: translations saturate
+/// at +-60 m, angles wrap (binary angles).
+pub fn diffuse_q(p: &PoseQ, g: &[i32; DOF], sigma: &[u32; DOF]) -> PoseQ {
+    let lim = max_t_bits();
+    let mut out = *p;
+    for d in 0..3 {
+        let n = (i64::from(g[d]) * i64::from(sigma[d])) >> 16;
+        out.t[d] = (i64::from(p.t[d]) + n).clamp(-lim, lim) as i32;
+    }
+    for d in 0..3 {
+        let n = (i64::from(g[3 + d]) * i64::from(sigma[3 + d])) >> 16;
+        out.rpy[d] = p.rpy[d].wrapping_add(n as u16);
+    }
+    out
+}
+
+/// Draw the six deviates of one sample, DoF stream by DoF stream.
+pub fn draw_noise(rng: &mut HwRng) -> [i32; DOF] {
+    let mut g = [0; DOF];
+    for (d, s) in g.iter_mut().zip(rng.dof.iter_mut()) {
+        *d = s.gaussian_q16();
+    }
+    g
+}
+
+/// One iteration's record.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IterationRecord<P, W> {
+    pub poses: Vec<P>,
+    pub weights: Vec<W>,
+}
+
+/// Outcome of one detection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Estimate<P, W> {
+    pub best: P,
+    pub best_weight: W,
+    pub iterations: u32,
+    pub converged: bool,
+    /// Mean weight of each iteration.
+    pub mean_weights: Vec<f64>,
+    /// Every iteration's samples and weights, when asked for.
+    pub trace: Vec<IterationRecord<P, W>>,
+}
+
+/// The fixed-point engine for one detection: its renderer and observation.
+pub struct FixedEngine<'a> {
+    renderer: FixedRenderer,
+    obs: &'a Observation,
+    frame: Frame,
+    score_q16: u32,
+    cfg: &'a SamplerConfig,
+}
+
+impl<'a> FixedEngine<'a> {
+    pub fn new(
+        mesh: MeshQ,
+        cam: CameraQ,
+        obs: &'a Observation,
+        frame: Frame,
+        det: &Detection,
+        cfg: &'a SamplerConfig,
+    ) -> Self {
+        FixedEngine {
+            renderer: FixedRenderer::new(mesh, cam, RasterConfig { cull: cfg.cull }, cfg.size),
+            obs,
+            frame,
+            score_q16: det.score_q16(),
+            cfg,
+        }
+    }
+
+    /// Weights of all samples (parallel over samples; each result depends on its pose only).
+    pub fn weigh(&self, poses: &[PoseQ]) -> Vec<u32> {
+        poses
+            .par_iter()
+            .map_init(
+                || self.renderer.clone(),
+                |r, p| {
+                    let f = r.render(p, &self.frame);
+                    let c = score(f, &self.frame, self.obs, &self.cfg.score);
+                    weight_q16(&c, self.score_q16, &self.cfg.alphas)
+                },
+            )
+            .collect()
+    }
+
+    /// Run the sampler from `start` with the seed's random streams.
+    pub fn run(&self, start: &[PoseQ], seed: u64, keep_trace: bool) -> Estimate<PoseQ, u32> {
+        let cfg = self.cfg;
+        let m = start.len();
+        let mut rng = HwRng::new(seed);
+        // the two halves of the ping-pong sample buffer
+        let mut cur = start.to_vec();
+        let mut next = vec![
+            PoseQ {
+                t: [0; 3],
+                rpy: [0; 3]
+            };
+            m
+        ];
+        let (mut best, mut best_w) = (cur[0], 0u32);
+        let mut have_best = false;
+        let mut means = Vec::new();
+        let mut trace = Vec::new();
+        let mut converged = false;
+        let mut it = 0;
+        while it < cfg.max_iterations {
+            let w = self.weigh(&cur);
+            let sum: u64 = w.iter().map(|&x| u64::from(x)).sum();
+            // best of the iteration: highest weight, lowest index; better than all before
+            let (bi, &bw) = w
+                .iter()
+                .enumerate()
+                .rev()
+                .max_by_key(|(_, &x)| x)
+                .expect("M >= 1");
+            if !have_best || bw > best_w {
+                best = cur[bi];
+                best_w = bw;
+                have_best = true;
+            }
+            means.push(sum as f64 / m as f64 / f64::from(RATIO_ONE));
+            if keep_trace {
+                trace.push(IterationRecord {
+                    poses: cur.clone(),
+                    weights: w.clone(),
+                });
+            }
+            it += 1;
+            // mean weight >= tau  <=>  sum >= tau * M
+            if sum >= u64::from(cfg.tau_q16) * m as u64 {
+                converged = true;
+                break;
+            }
+            if it == cfg.max_iterations {
+                break;
+            }
+            let rs = Resampler::new(&w, cfg.coarse_step);
+            let sigma = sigmas_at(cfg, it - 1);
+            let total = rs.total();
+            for slot in next.iter_mut() {
+                let (parent, _) = rs.search(rng.resample.below(total));
+                let g = draw_noise(&mut rng);
+                *slot = diffuse_q(&cur[parent as usize], &g, &sigma);
+            }
+            std::mem::swap(&mut cur, &mut next);
+        }
+        Estimate {
+            best,
+            best_weight: best_w,
+            iterations: it,
+            converged,
+            mean_weights: means,
+            trace,
+        }
+    }
+}
+
+/// The float twin for one detection: exact renderer, f64 weights, f64 CDF, the same random streams.
+pub struct FloatEngine<'a> {
+    mesh: &'a Mesh,
+    cam: Camera,
+    obs: &'a Observation,
+    frame: Frame,
+    score: f64,
+    cfg: &'a SamplerConfig,
+    alphas: (f64, f64, f64),
+}
+
+impl<'a> FloatEngine<'a> {
+    pub fn new(
+        mesh: &'a Mesh,
+        cam: Camera,
+        obs: &'a Observation,
+        frame: Frame,
+        det: &Detection,
+        cfg: &'a SamplerConfig,
+    ) -> Self {
+        let a = cfg.alphas;
+        let f = |x: u32| f64::from(x) / 65536.0;
+        FloatEngine {
+            mesh,
+            cam,
+            obs,
+            frame,
+            score: det.score.clamp(0.0, 1.0),
+            cfg,
+            alphas: (f(a.box_score), f(a.raw), f(a.edge)),
+        }
+    }
+
+    pub fn weigh(&self, poses: &[Pose]) -> Vec<f64> {
+        poses
+            .par_iter()
+            .map(|p| {
+                let fl = crate::float_raster::render_float(
+                    self.mesh,
+                    &self.cam,
+                    &self.frame,
+                    p,
+                    self.cfg.cull,
+                );
+                let f = DepthFrame::from_depth(self.frame.size, fl.to_u16());
+                let c = score(&f, &self.frame, self.obs, &self.cfg.score);
+                let (ab, ar, ae) = self.alphas;
+                weight_f64(&c, self.score, ab, ar, ae)
+            })
+            .collect()
+    }
+
+    pub fn run(&self, start: &[Pose], seed: u64) -> Estimate<Pose, f64> {
+        let cfg = self.cfg;
+        let m = start.len();
+        let mut rng = HwRng::new(seed);
+        let mut cur = start.to_vec();
+        let (mut best, mut best_w, mut have_best) = (cur[0], 0.0, false);
+        let mut means = Vec::new();
+        let mut converged = false;
+        let mut it = 0;
+        let tau = f64::from(cfg.tau_q16) / 65536.0;
+        while it < cfg.max_iterations {
+            let w = self.weigh(&cur);
+            let sum: f64 = w.iter().sum();
+            let order = sort_order(&w);
+            if !have_best || w[order[0] as usize] > best_w {
+                best = cur[order[0] as usize];
+                best_w = w[order[0] as usize];
+                have_best = true;
+            }
+            means.push(sum / m as f64);
+            it += 1;
+            if sum / m as f64 >= tau {
+                converged = true;
+                break;
+            }
+            if it == cfg.max_iterations {
+                break;
+            }
+            let all_zero = sum == 0.0;
+            let mut acc = 0.0;
+            let cdf: Vec<f64> = order
+                .iter()
+                .map(|&i| {
+                    acc += if all_zero { 1.0 } else { w[i as usize] };
+                    acc
+                })
+                .collect();
+            let total = acc;
+            let sigma = sigmas_at(cfg, it - 1);
+            let s_t = |d: usize| f64::from(sigma[d]) / 256.0 / 1000.0;
+            let s_a = |d: usize| f64::from(sigma[d]) * std::f64::consts::TAU / 65536.0;
+            let mut next = Vec::with_capacity(m);
+            for _ in 0..m {
+                let r = f64::from(rng.resample.next_u32()) / 4_294_967_296.0 * total;
+                let k = cdf.partition_point(|&c| c <= r).min(m - 1);
+                let p = cur[order[k] as usize];
+                let g = draw_noise(&mut rng).map(|x| f64::from(x) / 65536.0);
+                next.push(Pose {
+                    t: [0, 1, 2].map(|d| {
+                        (p.t[d] + g[d] * s_t(d)).clamp(-MAX_TRANSLATION_M, MAX_TRANSLATION_M)
+                    }),
+                    rpy: [0, 1, 2].map(|d| p.rpy[d] + g[3 + d] * s_a(3 + d)),
+                });
+            }
+            cur = next;
+        }
+        Estimate {
+            best,
+            best_weight: best_w,
+            iterations: it,
+            converged,
+            mean_weights: means,
+            trace: Vec::new(),
+        }
+    }
+}
