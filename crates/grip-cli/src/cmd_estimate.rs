@@ -124,8 +124,8 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
     let mut cache: BTreeMap<u32, (Camera, Observation)> = BTreeMap::new();
     let mut rows = Vec::new();
     for (k, d) in mine.iter().enumerate() {
-        if !cache.contains_key(&d.image_id) {
-            cache.insert(d.image_id, scene.observation(d.image_id)?);
+        if let std::collections::btree_map::Entry::Vacant(slot) = cache.entry(d.image_id) {
+            slot.insert(scene.observation(d.image_id)?);
         }
         let (cam, obs) = &cache[&d.image_id];
         let det = Detection {

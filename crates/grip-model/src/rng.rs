@@ -31,7 +31,7 @@ impl Xorshift32 {
         let a = self.next_u32();
         let b = self.next_u32();
         let sum = (a & 0xFFFF) + (a >> 16) + (b & 0xFFFF) + (b >> 16);
-        ((i64::from(sum) - 131_070) * SQRT3_Q16 >> 16) as i32
+        (((i64::from(sum) - 131_070) * SQRT3_Q16) >> 16) as i32
     }
 
     /// A uniform integer in [0, n): `(u * n) >> 32` (n = 0 gives 0).

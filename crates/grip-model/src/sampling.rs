@@ -188,7 +188,8 @@ fn quat_to_rpy(q: [f64; 4]) -> [f64; 3] {
 
 /// Initial samples for a detection: the frame centred on the box (boxes larger than the frame are
 /// cropped: the frame covers the box's centre), every sample at the box centre back-projected to
-/// the median observed depth inside the box (or of the whole image when the box has none) plus
+/// the first quartile of the observed depth inside the box (the object is nearer than what
+/// surrounds it; the whole image when the box has none) plus
 /// the mesh's smallest half-extent, orientations from [`so3_spread`].
 pub fn start(
     det: &Detection,
@@ -210,7 +211,7 @@ pub fn start(
         return Err(InputError::new("the depth image has no valid pixel"));
     }
     zs.sort_unstable();
-    let z_surface = f64::from(zs[zs.len() / 2]) / 1000.0;
+    let z_surface = f64::from(zs[zs.len() / 4]) / 1000.0;
     let (lo, hi) = mesh.bounds();
     let half = (0..3)
         .map(|k| (hi[k] - lo[k]) / 2.0)
@@ -303,9 +304,8 @@ impl Resampler {
 pub fn sigmas_at(cfg: &SamplerConfig, it: u32) -> [u32; DOF] {
     let mut s = cfg.sigma0;
     for _ in 0..it {
-        for d in 0..DOF {
-            s[d] = ((u64::from(s[d]) * u64::from(cfg.decay_q16)) >> 16)
-                .max(u64::from(cfg.sigma_min[d])) as u32;
+        for (sd, &floor) in s.iter_mut().zip(&cfg.sigma_min) {
+            *sd = ((u64::from(*sd) * u64::from(cfg.decay_q16)) >> 16).max(u64::from(floor)) as u32;
         }
     }
     s

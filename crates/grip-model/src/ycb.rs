@@ -112,7 +112,7 @@ pub const MODELS: [YcbModel; 15] = [
         obj_id: 17,
         name: "040_large_marker",
         size: [0.018, 0.018, 0.121],
-        symmetric: true,
+        symmetric: false,
         build: large_marker,
     },
     YcbModel {

@@ -1,0 +1,242 @@
+//! `grip scene` -> `grip estimate` -> `grip eval` as a user runs them, and their bad inputs.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn grip(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_grip"))
+        .args(args)
+        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../.."))
+        .output()
+        .expect("run grip")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("grip-pipe-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn ok(o: &Output) -> String {
+    assert!(
+        o.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn one_line_error(o: &Output, needle: &str) {
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success(),
+        "succeeded, expected an error naming {needle}"
+    );
+    assert_eq!(e.trim_end().lines().count(), 1, "not one line: {e}");
+    assert!(e.contains(needle), "'{e}' does not name {needle}");
+}
+
+#[test]
+fn scene_estimate_eval_round_trip() {
+    let d = tmp("round");
+    let scene = d.join("000007");
+    let s = scene.to_str().unwrap();
+    ok(&grip(&[
+        "scene",
+        "--out",
+        s,
+        "--models",
+        "tomato_soup_can,foam_brick",
+        "--images",
+        "2",
+        "--seed",
+        "4",
+    ]));
+    for f in [
+        "scene_camera.json",
+        "scene_gt.json",
+        "detections.json",
+        "depth/000001.png",
+        "depth/000002.png",
+        "preview/000001.png",
+    ] {
+        assert!(scene.join(f).exists(), "{f} missing");
+    }
+    let dets = scene.join("detections.json");
+    let out = d.join("soup.csv");
+    let text = ok(&grip(&[
+        "estimate",
+        "--scene",
+        s,
+        "--mesh",
+        "models/005_tomato_soup_can.obj",
+        "--obj-id",
+        "3",
+        "--detections",
+        dets.to_str().unwrap(),
+        "--samples",
+        "620",
+        "--iterations",
+        "30",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    assert!(text.contains("scene 7 image 1 obj 3"), "{text}");
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("scene_id,im_id,obj_id,score,R,t,time"));
+    let rows: Vec<&str> = lines.collect();
+    assert!(rows.len() >= 2, "{csv}");
+    for r in &rows {
+        let f: Vec<&str> = r.split(',').collect();
+        assert_eq!(f.len(), 7);
+        assert_eq!(f[4].split(' ').count(), 9);
+        assert_eq!(f[5].split(' ').count(), 3);
+    }
+    // the same seed gives the same poses and scores (time differs)
+    let out2 = d.join("soup2.csv");
+    ok(&grip(&[
+        "estimate",
+        "--scene",
+        s,
+        "--mesh",
+        "models/005_tomato_soup_can.obj",
+        "--obj-id",
+        "3",
+        "--detections",
+        dets.to_str().unwrap(),
+        "--out",
+        out2.to_str().unwrap(),
+    ]));
+    let strip = |t: &str| {
+        t.lines()
+            .map(|l| l.rsplit_once(',').map(|x| x.0).unwrap_or(l).to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(strip(&csv), strip(&std::fs::read_to_string(&out2).unwrap()));
+    let plot = d.join("acc.png");
+    let report = ok(&grip(&[
+        "eval",
+        "--scene",
+        s,
+        "--results",
+        out.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ]));
+    assert!(plot.exists());
+    // the soup can is found: every instance under 2 cm ADD-S
+    let line = report
+        .lines()
+        .find(|l| l.starts_with("005_tomato_soup_can"))
+        .unwrap_or_else(|| panic!("{report}"));
+    assert!(line.contains("100.0%"), "{report}");
+}
+
+#[test]
+fn estimate_and_eval_bad_inputs() {
+    let d = tmp("bad");
+    let scene = d.join("000001");
+    let s = scene.to_str().unwrap().to_string();
+    ok(&grip(&[
+        "scene",
+        "--out",
+        &s,
+        "--models",
+        "foam_brick",
+        "--images",
+        "1",
+    ]));
+    let out = d.join("r.csv");
+    let o = out.to_str().unwrap().to_string();
+    let dets = scene.join("detections.json").to_str().unwrap().to_string();
+    let mesh = "models/061_foam_brick.obj";
+    let est = |scene: &str, dets: &str, extra: &[&str]| {
+        let mut a = vec![
+            "estimate",
+            "--scene",
+            scene,
+            "--mesh",
+            mesh,
+            "--obj-id",
+            "21",
+            "--detections",
+            dets,
+            "--samples",
+            "32",
+            "--iterations",
+            "2",
+            "--out",
+            &o,
+        ];
+        a.extend_from_slice(extra);
+        grip(&a)
+    };
+    // a missing scene, a missing file of the scene
+    one_line_error(&est(d.join("nope").to_str().unwrap(), &dets, &[]), "nope");
+    let broken = d.join("000009");
+    std::fs::create_dir_all(&broken).unwrap();
+    one_line_error(
+        &est(broken.to_str().unwrap(), &dets, &[]),
+        "scene_camera.json",
+    );
+    // a detection outside the image, an image the scene lacks, malformed JSON
+    let write = |name: &str, text: &str| {
+        let p = d.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let outside = write(
+        "outside.json",
+        r#"[{"scene_id":1,"image_id":1,"category_id":21,"bbox":[900,700,20,20],"score":0.5}]"#,
+    );
+    one_line_error(&est(&s, &outside, &[]), "outside");
+    let no_image = write(
+        "noimage.json",
+        r#"[{"scene_id":1,"image_id":42,"category_id":21,"bbox":[10,10,20,20],"score":0.5}]"#,
+    );
+    one_line_error(&est(&s, &no_image, &[]), "image 42");
+    let garbage = write("garbage.json", "{ not json");
+    one_line_error(&est(&s, &garbage, &[]), "garbage.json");
+    one_line_error(&est(&s, &dets, &["--engine", "gpu"]), "--engine");
+    one_line_error(&est(&s, &dets, &["--samples", "0"]), "--samples");
+    one_line_error(&est(&s, &dets, &["--alphas", "0.5,0.5,0.5"]), "--alphas");
+    assert!(!out.exists(), "an error left a results file");
+    // a depth PNG of the wrong bit depth
+    std::fs::copy(
+        scene.join("preview/000001.png"),
+        scene.join("depth/000001.png"),
+    )
+    .unwrap();
+    one_line_error(&est(&s, &dets, &[]), "16-bit");
+    // zero detections of this object: documented, a header-only results file
+    let r = grip(&[
+        "estimate",
+        "--scene",
+        &s,
+        "--mesh",
+        mesh,
+        "--obj-id",
+        "99",
+        "--detections",
+        &dets,
+        "--out",
+        &o,
+    ]);
+    assert!(r.status.success());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("no detection of obj_id 99"));
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap().trim(),
+        "scene_id,im_id,obj_id,score,R,t,time"
+    );
+    // eval: a malformed results file
+    let bad_csv = write(
+        "bad.csv",
+        "scene_id,im_id,obj_id,score,R,t,time\n1,1,21,0.5,1 0 0,0 0 0,0.1\n",
+    );
+    one_line_error(
+        &grip(&["eval", "--scene", &s, "--results", &bad_csv]),
+        "bad.csv",
+    );
+}

@@ -1,0 +1,233 @@
+//! The sampler: resampling statistics, the two-level search, diffusion rules, reproducibility and
+//! an end-to-end estimate on a generated scene.
+
+use grip_model::camera::Camera;
+use grip_model::metrics::{add_s, metric_points, Rigid};
+use grip_model::rng::Xorshift32;
+use grip_model::sampling::{
+    diffuse_q, sigmas_at, start, Detection, FixedEngine, Resampler, SamplerConfig,
+};
+use grip_model::scenegen::{generate, Preset};
+use grip_model::synthetic::observe;
+use grip_model::ycb::find;
+use grip_model::{MeshCapacity, Observation, Pose, PoseQ};
+
+/// Chi-square statistic of observed counts against expected probabilities.
+fn chi2(counts: &[u64], p: &[f64]) -> f64 {
+    let n: u64 = counts.iter().sum();
+    counts
+        .iter()
+        .zip(p)
+        .filter(|(_, &p)| p > 0.0)
+        .map(|(&c, &p)| {
+            let e = p * n as f64;
+            (c as f64 - e).powi(2) / e
+        })
+        .sum()
+}
+
+fn draw_counts(weights: &[u32], draws: usize, seed: u32) -> Vec<u64> {
+    let rs = Resampler::new(weights, 8);
+    let mut rng = Xorshift32(seed);
+    let mut counts = vec![0u64; weights.len()];
+    for _ in 0..draws {
+        let (parent, _) = rs.search(rng.below(rs.total()));
+        counts[parent as usize] += 1;
+    }
+    counts
+}
+
+#[test]
+fn resampled_counts_follow_the_weights() {
+    let mut g = Xorshift32(99);
+    let weights: Vec<u32> = (0..64).map(|_| g.below(65537)).collect();
+    let total: f64 = weights.iter().map(|&w| f64::from(w)).sum();
+    let p: Vec<f64> = weights.iter().map(|&w| f64::from(w) / total).collect();
+    let counts = draw_counts(&weights, 200_000, 12345);
+    // 63 degrees of freedom: the 0.999 quantile is 103.4
+    let c = chi2(&counts, &p);
+    assert!(c < 103.4, "chi-square {c}");
+}
+
+#[test]
+fn all_zero_weights_resample_uniformly_and_a_dominant_weight_takes_all() {
+    let counts = draw_counts(&[0; 32], 64_000, 7);
+    assert!(
+        counts.iter().all(|&c| c > 0),
+        "a sample was never drawn: {counts:?}"
+    );
+    let c = chi2(&counts, &[1.0 / 32.0; 32]);
+    assert!(c < 61.1, "chi-square {c} (31 dof, 0.999 quantile 61.1)"); // uniform
+    let mut w = vec![0u32; 50];
+    w[17] = 40_000;
+    let counts = draw_counts(&w, 5_000, 3);
+    assert_eq!(counts[17], 5_000);
+    let eq = draw_counts(&[1000; 10], 50_000, 5);
+    assert!(chi2(&eq, &[0.1; 10]) < 27.9); // 9 dof, 0.999 quantile
+}
+
+#[test]
+fn two_level_search_equals_a_plain_cdf_search() {
+    let mut g = Xorshift32(4242);
+    for m in [1usize, 2, 7, 31, 32, 33, 100, 620] {
+        for step in [1usize, 4, 32, 64] {
+            let weights: Vec<u32> = (0..m)
+                .map(|k| if k % 5 == 0 { 0 } else { g.below(65537) })
+                .collect();
+            let rs = Resampler::new(&weights, step);
+            let total = rs.total();
+            for _ in 0..300 {
+                let r = g.below(total);
+                let plain = rs.cdf.iter().position(|&c| c > r).unwrap();
+                let (parent, reads) = rs.search(r);
+                assert_eq!(parent, rs.order[plain]);
+                assert!(reads as usize <= rs.table.len() + step + 1);
+                // never a zero-weight parent while some weight is non-zero
+                assert!(weights.iter().all(|&w| w == 0) || weights[parent as usize] > 0);
+            }
+            // sorted order: non-increasing weights, ties by index
+            for w in rs.order.windows(2) {
+                let (a, b) = (weights[w[0] as usize], weights[w[1] as usize]);
+                assert!(a > b || (a == b && w[0] < w[1]));
+            }
+        }
+    }
+}
+
+#[test]
+fn diffusion_wraps_angles_and_saturates_translations() {
+    let p = PoseQ {
+        t: [i32::MAX - 10, 0, -(i32::MAX - 10)],
+        rpy: [65530, 3, 0],
+    };
+    let limit = (60.0 * 1000.0 * 256.0) as i32;
+    let q = diffuse_q(
+        &p,
+        &[65536 * 3, 0, -65536 * 3, 65536, -65536, 0],
+        &[1 << 20, 0, 1 << 20, 10, 10, 0],
+    );
+    assert_eq!(q.t[0], limit);
+    assert_eq!(q.t[2], -limit);
+    assert_eq!(q.rpy[0], 4); // 65530 + 10 wraps
+    assert_eq!(q.rpy[1], 65529); // 3 - 10 wraps
+    let cfg = SamplerConfig::default();
+    let s = sigmas_at(&cfg, 200);
+    assert_eq!(s, cfg.sigma_min, "annealing stops at the floor");
+    assert!(sigmas_at(&cfg, 1)[0] < cfg.sigma0[0]);
+}
+
+fn soup_scene() -> (Camera, Observation, Rigid, Detection) {
+    let cam = Camera::default();
+    let m = find("tomato_soup_can").unwrap();
+    let s = generate(&[m], 1, Preset::Occluded, 1, 5, 1, &cam);
+    let (w, h, depth) = s.depths[&1].clone();
+    let edges = grip_model::edges::observed_edges(
+        &depth,
+        &cam.quantize(),
+        grip_model::edges::smoothness_q16(0.01).unwrap(),
+    );
+    let g = &s.gt[&1][0];
+    let d = s
+        .detections
+        .iter()
+        .find(|d| d.category_id == m.obj_id)
+        .unwrap();
+    (
+        cam,
+        Observation {
+            width: w,
+            height: h,
+            depth,
+            edges,
+        },
+        Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c),
+        Detection {
+            bbox: d.bbox,
+            score: d.score,
+        },
+    )
+}
+
+#[test]
+fn end_to_end_estimate_lands_within_2_cm_and_reproduces() {
+    let (cam, obs, gt, det) = soup_scene();
+    let mesh = find("tomato_soup_can").unwrap().mesh();
+    let cfg = SamplerConfig::default();
+    let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap();
+    let init: Vec<PoseQ> = st.poses.iter().map(Pose::quantize).collect();
+    let e = FixedEngine::new(
+        mesh.quantize(&MeshCapacity::default()).unwrap(),
+        cam.quantize(),
+        &obs,
+        st.frame,
+        &det,
+        &cfg,
+    );
+    let a = e.run(&init, 77, true);
+    let p = a.best.to_pose();
+    let est = Rigid {
+        r: p.rotation(),
+        t: p.translation(),
+    };
+    let err = add_s(&metric_points(&mesh.vertices), &est, &gt);
+    assert!(err < 0.02, "ADD-S {err} m");
+    // the same seed reproduces every sample and weight of every iteration; another seed differs
+    let b = e.run(&init, 77, true);
+    assert_eq!(a, b);
+    let c = e.run(&init, 78, false);
+    assert_ne!(
+        a.trace.last().map(|t| &t.poses),
+        c.trace.last().map(|t| &t.poses)
+    );
+    assert_eq!(a.trace.len() as u32, a.iterations);
+    assert!(c.iterations >= 1);
+    // weights of the trace are the weights of their poses
+    let w = e.weigh(&a.trace[1].poses);
+    assert_eq!(w, a.trace[1].weights);
+}
+
+#[test]
+fn all_zero_weights_still_make_progress() {
+    // an observation with no depth at all: every weight is alpha_box * c only... with c = 0, zero
+    let cam = Camera::default();
+    let mesh = find("foam_brick").unwrap().mesh();
+    let obs = observe(
+        &mesh,
+        &cam,
+        &Pose {
+            t: [0.0, 0.0, 0.7],
+            rpy: [0.3, 0.2, 0.1],
+        },
+        0,
+    );
+    let blank = Observation {
+        depth: vec![0; obs.depth.len()],
+        edges: vec![false; obs.edges.len()],
+        ..obs.clone()
+    };
+    let det = Detection {
+        bbox: [280.0, 200.0, 80.0, 80.0],
+        score: 0.0,
+    };
+    let cfg = SamplerConfig {
+        samples: 64,
+        max_iterations: 4,
+        ..Default::default()
+    };
+    // the start needs depth: take it from the real observation, then score against the blank one
+    let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap();
+    let init: Vec<PoseQ> = st.poses.iter().map(Pose::quantize).collect();
+    let e = FixedEngine::new(
+        mesh.quantize(&MeshCapacity::default()).unwrap(),
+        cam.quantize(),
+        &blank,
+        st.frame,
+        &det,
+        &cfg,
+    );
+    let r = e.run(&init, 1, true);
+    assert_eq!(r.iterations, 4);
+    assert!(r.trace.iter().all(|t| t.weights.iter().all(|&w| w == 0)));
+    // the samples moved (uniform resampling plus diffusion)
+    assert_ne!(r.trace[0].poses, r.trace[3].poses);
+}
