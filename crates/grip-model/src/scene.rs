@@ -265,14 +265,10 @@ pub fn write_scene(
             .map_err(|e| InputError::new(format!("--out '{}': cannot create: {e}", d.display())))
     };
     mkdir(&dir.join("depth"))?;
-    let to_json = |v: &dyn erased::Json| v.json();
     let mut files = vec![
-        (dir.join("scene_camera.json"), to_json(cameras).into_bytes()),
-        (dir.join("scene_gt.json"), to_json(gt).into_bytes()),
-        (
-            dir.join("detections.json"),
-            to_json(&detections.to_vec()).into_bytes(),
-        ),
+        (dir.join("scene_camera.json"), pretty_json(cameras)),
+        (dir.join("scene_gt.json"), pretty_json(gt)),
+        (dir.join("detections.json"), pretty_json(&detections)),
     ];
     for (id, (w, h, d)) in depths {
         files.push((
@@ -283,14 +279,9 @@ pub fn write_scene(
     write_all_or_nothing(&files)
 }
 
-mod erased {
-    /// Pretty JSON of any serialisable value (keys of id maps become strings, as BOP writes them).
-    pub trait Json {
-        fn json(&self) -> String;
-    }
-    impl<T: serde::Serialize> Json for T {
-        fn json(&self) -> String {
-            serde_json::to_string_pretty(self).expect("serialisable")
-        }
-    }
+/// Pretty JSON bytes (keys of id maps become strings, as BOP writes them).
+fn pretty_json<T: Serialize + ?Sized>(v: &T) -> Vec<u8> {
+    serde_json::to_string_pretty(v)
+        .expect("scene records serialise")
+        .into_bytes()
 }
