@@ -166,7 +166,16 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
                 (format!("{l} (AUC {:.1})", auc(&e)), accuracy_curve(&e, &th))
             })
             .collect();
-        let title = format!("ADD(-S) accuracy, {}", a.scene.display());
+        // the last two components of the scene path name the plot (e.g. occluded/000001)
+        let comps: Vec<String> = a
+            .scene
+            .components()
+            .map(|c| c.as_os_str().to_string_lossy().into_owned())
+            .collect();
+        let title = format!(
+            "ADD(-S), {}",
+            comps[comps.len().saturating_sub(2)..].join("/")
+        );
         crate::plot::accuracy_plot(p, &title, &th, &curves)?;
         say(&format!("wrote {}", p.display()));
     }
