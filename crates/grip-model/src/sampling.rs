@@ -243,6 +243,23 @@ pub fn sort_order<W: PartialOrd + Copy>(w: &[W]) -> Vec<u32> {
     order
 }
 
+/// Cumulative weights in `order`; when every weight is zero each counts as `one` instead, so
+/// resampling becomes uniform rather than impossible.
+pub fn cumulative<W>(order: &[u32], w: &[W], one: W) -> Vec<W>
+where
+    W: Copy + Default + PartialEq + std::ops::Add<Output = W>,
+{
+    let all_zero = w.iter().all(|&x| x == W::default());
+    let mut acc = W::default();
+    order
+        .iter()
+        .map(|&i| {
+            acc = acc + if all_zero { one } else { w[i as usize] };
+            acc
+        })
+        .collect()
+}
+
 /// The resampler's memories for one iteration (fixed engine).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Resampler {
@@ -258,15 +275,7 @@ pub struct Resampler {
 impl Resampler {
     pub fn new(weights: &[u32], step: usize) -> Resampler {
         let order = sort_order(weights);
-        let all_zero = weights.iter().all(|&w| w == 0);
-        let mut acc = 0u32;
-        let cdf: Vec<u32> = order
-            .iter()
-            .map(|&i| {
-                acc += if all_zero { 1 } else { weights[i as usize] };
-                acc
-            })
-            .collect();
+        let cdf = cumulative(&order, weights, 1);
         let table = (0..cdf.len().div_ceil(step))
             .map(|t| cdf[((t + 1) * step).min(cdf.len()) - 1])
             .collect();
@@ -555,16 +564,8 @@ impl<'a> FloatEngine<'a> {
             if it == cfg.max_iterations {
                 break;
             }
-            let all_zero = sum == 0.0;
-            let mut acc = 0.0;
-            let cdf: Vec<f64> = order
-                .iter()
-                .map(|&i| {
-                    acc += if all_zero { 1.0 } else { w[i as usize] };
-                    acc
-                })
-                .collect();
-            let total = acc;
+            let cdf = cumulative(&order, &w, 1.0);
+            let total = cdf[m - 1];
             let sigma = sigmas_at(cfg, it - 1);
             let s_t = |d: usize| f64::from(sigma[d]) / 256.0 / 1000.0;
             let s_a = |d: usize| f64::from(sigma[d]) * std::f64::consts::TAU / 65536.0;

@@ -9,14 +9,13 @@
 //! 0.55-0.95, boxes +-5% shifted and +-10% scaled) and `dark` (stage 1 degraded: scores 0.05-0.45,
 //! boxes +-15% shifted and +-25% scaled, two extra false positives; depth unaffected).
 
-use crate::camera::{Camera, Frame};
-use crate::float_raster::render_float;
+use crate::camera::Camera;
 use crate::mesh::Mesh;
 use crate::pose::Pose;
-use crate::raster::Cull;
 use crate::scene::{CameraEntry, DetectionEntry, GtEntry};
 use crate::shapes::{cuboid, cylinder};
 use crate::stimulus::SplitMix64;
+use crate::synthetic::render_full;
 use crate::ycb::YcbModel;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::collections::BTreeMap;
@@ -54,39 +53,6 @@ fn rpy_of(r: &Matrix3<f64>) -> [f64; 3] {
         (-r[(2, 0)]).clamp(-1.0, 1.0).asin(),
         r[(1, 0)].atan2(r[(0, 0)]),
     ]
-}
-
-/// Render the full image of several (mesh, pose) pairs: depth in mm (float) and the index of the
-/// nearest object per pixel (-1 none).
-fn render_full(items: &[(&Mesh, Pose)], cam: &Camera) -> (Vec<f64>, Vec<i32>) {
-    let (w, h) = (cam.width, cam.height);
-    let mut depth = vec![0.0f64; (w * h) as usize];
-    let mut owner = vec![-1i32; (w * h) as usize];
-    let size = 200.min(w).min(h);
-    for (k, (mesh, pose)) in items.iter().enumerate() {
-        let mut v = 0;
-        while v < h {
-            let v0 = v.min(h - size);
-            let mut u = 0;
-            while u < w {
-                let u0 = u.min(w - size);
-                let f = render_float(mesh, cam, &Frame { u0, v0, size }, pose, Cull::Back);
-                for j in 0..size {
-                    for i in 0..size {
-                        let z = f.depth[(j * size + i) as usize];
-                        let idx = ((v0 + j) * w + u0 + i) as usize;
-                        if z > 0.0 && (depth[idx] == 0.0 || z < depth[idx]) {
-                            depth[idx] = z;
-                            owner[idx] = k as i32;
-                        }
-                    }
-                }
-                u += size;
-            }
-            v += size;
-        }
-    }
-    (depth, owner)
 }
 
 /// Generate `images` images with the given preset and seed, scene id `scene_id`. Image k shows
