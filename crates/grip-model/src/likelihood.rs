@@ -29,6 +29,22 @@ pub struct Observation {
     pub edges: Vec<bool>,
 }
 
+impl Observation {
+    /// An observation from a full depth image (mm, 0 = no data) with its eq. 6 edge map at the
+    /// default smoothness threshold.
+    pub fn from_depth(cam: &crate::camera::Camera, depth: Vec<u16>) -> Observation {
+        let theta = crate::edges::smoothness_q16(crate::edges::DEFAULT_SMOOTHNESS)
+            .expect("default is valid");
+        let edges = crate::edges::observed_edges(&depth, &cam.quantize(), theta);
+        Observation {
+            width: cam.width,
+            height: cam.height,
+            depth,
+            edges,
+        }
+    }
+}
+
 /// The four counts the weight needs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Counts {

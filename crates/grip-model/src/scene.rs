@@ -1,7 +1,6 @@
 //! BOP scenes, COCO-style detections and BOP results, as the interface specification fixes them.
 
 use crate::camera::Camera;
-use crate::edges::{observed_edges, smoothness_q16, DEFAULT_SMOOTHNESS};
 use crate::image_io::{encode_depth, read_depth_png, write_all_or_nothing};
 use crate::likelihood::Observation;
 use crate::InputError;
@@ -147,20 +146,8 @@ impl Scene {
             .iter()
             .map(|&d| (f64::from(d) * s).round().min(65535.0) as u16)
             .collect::<Vec<_>>();
-        let edges = observed_edges(
-            &depth,
-            &cam.quantize(),
-            smoothness_q16(DEFAULT_SMOOTHNESS).expect("default"),
-        );
-        Ok((
-            cam,
-            Observation {
-                width: w,
-                height: h,
-                depth,
-                edges,
-            },
-        ))
+        let obs = Observation::from_depth(&cam, depth);
+        Ok((cam, obs))
     }
 }
 

@@ -2,7 +2,6 @@
 //! full depth image (exact float renderer, rounded to mm), with its eq. 6 edge map.
 
 use crate::camera::{Camera, Frame};
-use crate::edges::{observed_edges, smoothness_q16, DEFAULT_SMOOTHNESS};
 use crate::float_raster::render_float;
 use crate::likelihood::Observation;
 use crate::mesh::Mesh;
@@ -52,17 +51,7 @@ pub fn observe(mesh: &Mesh, cam: &Camera, pose: &Pose, background_mm: u16) -> Ob
             }
         })
         .collect();
-    let edges = observed_edges(
-        &depth,
-        &cam.quantize(),
-        smoothness_q16(DEFAULT_SMOOTHNESS).unwrap(),
-    );
-    Observation {
-        width: cam.width,
-        height: cam.height,
-        depth,
-        edges,
-    }
+    Observation::from_depth(cam, depth)
 }
 
 /// `n` poses scattered around `centre`: +-`dt` metres per axis and +-`da` radians per angle.

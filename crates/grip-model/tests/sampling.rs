@@ -120,12 +120,7 @@ fn soup_scene() -> (Camera, Observation, Rigid, Detection) {
     let cam = Camera::default();
     let m = find("tomato_soup_can").unwrap();
     let s = generate(&[m], 1, Preset::Occluded, 1, 5, 1, &cam);
-    let (w, h, depth) = s.depths[&1].clone();
-    let edges = grip_model::edges::observed_edges(
-        &depth,
-        &cam.quantize(),
-        grip_model::edges::smoothness_q16(0.01).unwrap(),
-    );
+    let (_, _, depth) = s.depths[&1].clone();
     let g = &s.gt[&1][0];
     let d = s
         .detections
@@ -134,12 +129,7 @@ fn soup_scene() -> (Camera, Observation, Rigid, Detection) {
         .unwrap();
     (
         cam,
-        Observation {
-            width: w,
-            height: h,
-            depth,
-            edges,
-        },
+        Observation::from_depth(&cam, depth),
         Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c),
         Detection {
             bbox: d.bbox,
