@@ -1,0 +1,9 @@
+//! # grip-hw
+//!
+//! rust-hdl circuits of the GRIP accelerator. Every block implements a definition of `grip-model`
+//! bit for bit and counts as verified only when its emitted Verilog, run in Verilator or Icarus on
+//! vectors the model writes, matches the model (see `tests/`).
+
+pub mod emit;
+pub mod sampling;
+pub mod sim;

@@ -1,0 +1,3 @@
+//! The sampling circuits of paper section 4.2.
+
+pub mod gaussian;

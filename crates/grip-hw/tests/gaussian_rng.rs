@@ -1,0 +1,214 @@
+//! The sampler's random stream: rust-hdl simulation and the emitted Verilog (Verilator and Icarus)
+//! against `grip_model::rng::Xorshift32`, every bit of the state and of every deviate.
+
+use grip_hw::emit::verilog_named;
+use grip_hw::sampling::gaussian::{sign_extend_20, GaussianRng};
+use grip_hw::sim::cycle;
+use grip_model::rng::Xorshift32;
+use grip_model::stimulus::SplitMix64;
+use rust_hdl::prelude::*;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Random non-zero seeds plus the edge cases 1 and all ones.
+fn seeds(n: usize) -> Vec<u32> {
+    let mut r = SplitMix64::new(2026);
+    let mut v = vec![1, u32::MAX];
+    while v.len() < n {
+        let s = r.next_u64() as u32;
+        if s != 0 {
+            v.push(s);
+        }
+    }
+    v
+}
+
+/// The model's expected (state, deviate) after each of `steps` steps from `seed`.
+fn expected(seed: u32, steps: usize) -> Vec<(u32, i32)> {
+    let mut x = Xorshift32(seed);
+    (0..steps)
+        .map(|_| {
+            let g = x.gaussian_q16();
+            (x.0, g)
+        })
+        .collect()
+}
+
+#[test]
+fn rust_hdl_simulation_matches_the_model() {
+    let mut uut = GaussianRng::default();
+    uut.connect_all();
+    check_all(&uut).unwrap();
+    for seed in seeds(40) {
+        uut.seed.next = seed.to_bits();
+        uut.load.next = true;
+        uut.step.next = false;
+        cycle(&mut uut, |u| &mut u.clock);
+        assert_eq!(uut.state.val().to_u64() as u32, seed);
+        uut.load.next = false;
+        uut.step.next = true;
+        for (k, (state, g)) in expected(seed, 50).into_iter().enumerate() {
+            cycle(&mut uut, |u| &mut u.clock);
+            assert_eq!(
+                uut.state.val().to_u64() as u32,
+                state,
+                "seed {seed:#x} step {k}: state"
+            );
+            assert_eq!(
+                sign_extend_20(uut.gauss.val().to_u64()),
+                g,
+                "seed {seed:#x} step {k}: deviate"
+            );
+        }
+    }
+}
+
+#[test]
+fn holding_step_low_keeps_the_state() {
+    let mut uut = GaussianRng::default();
+    uut.connect_all();
+    uut.seed.next = 12345u32.to_bits();
+    uut.load.next = true;
+    cycle(&mut uut, |u| &mut u.clock);
+    uut.load.next = false;
+    uut.step.next = false;
+    for _ in 0..5 {
+        cycle(&mut uut, |u| &mut u.clock);
+        assert_eq!(uut.state.val().to_u64(), 12345);
+    }
+}
+
+fn work_dir(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Emit the block and the vectors of `cases` seeds x `steps` steps into `dir`.
+fn emit_with_vectors(dir: &Path, cases: usize, steps: usize) -> (PathBuf, PathBuf) {
+    let mut uut = GaussianRng::default();
+    uut.connect_all();
+    let v = verilog_named(&uut, "grip_gaussian_rng");
+    let rtl = dir.join("grip_gaussian_rng.v");
+    std::fs::write(&rtl, &v).unwrap();
+    let mut hex = String::new();
+    for seed in seeds(cases) {
+        hex += &format!("{:016x}\n", u64::from(seed));
+        for (state, g) in expected(seed, steps) {
+            hex += &format!(
+                "{:016x}\n",
+                (u64::from(state) << 32) | (g as u32 as u64 & 0xF_FFFF)
+            );
+        }
+    }
+    let vec = dir.join("vectors.hex");
+    std::fs::write(&vec, hex).unwrap();
+    (rtl, vec)
+}
+
+fn testbench() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_gaussian_rng.v")
+}
+
+fn run(cmd: &mut Command) -> String {
+    let o = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
+    text
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_verilator() {
+    let dir = work_dir("gaussian_verilator");
+    let (cases, steps) = (200, 100);
+    let (rtl, vec) = emit_with_vectors(&dir, cases, steps);
+    run(Command::new("verilator")
+        .current_dir(&dir)
+        .args([
+            "--binary",
+            "-O2",
+            "--top-module",
+            "tb_gaussian_rng",
+            "-Wno-fatal",
+        ])
+        .arg(format!("-GCASES={cases}"))
+        .arg(format!("-GSTEPS={steps}"))
+        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
+        .arg(testbench())
+        .arg(&rtl));
+    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_gaussian_rng")));
+    assert!(
+        out.contains(&format!("bit-exact: {cases}/{cases}")),
+        "{out}"
+    );
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_icarus() {
+    let dir = work_dir("gaussian_icarus");
+    let (cases, steps) = (20, 30);
+    let (rtl, vec) = emit_with_vectors(&dir, cases, steps);
+    let sim = dir.join("tb.vvp");
+    run(Command::new("iverilog")
+        .args(["-g2012", "-o"])
+        .arg(&sim)
+        .arg(format!("-Ptb_gaussian_rng.CASES={cases}"))
+        .arg(format!("-Ptb_gaussian_rng.STEPS={steps}"))
+        .arg(format!("-Ptb_gaussian_rng.VECTORS=\"{}\"", vec.display()))
+        .arg(testbench())
+        .arg(&rtl));
+    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    assert!(
+        out.contains(&format!("bit-exact: {cases}/{cases}")),
+        "{out}"
+    );
+}
+
+#[test]
+fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
+    let dir = work_dir("gaussian_lint");
+    let (rtl, _) = emit_with_vectors(&dir, 1, 1);
+    let text = std::fs::read_to_string(&rtl).unwrap();
+    for line in text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("module "))
+    {
+        assert!(!line.contains('$'), "module name with $: {line}");
+        assert!(line.contains("grip_gaussian_rng"), "{line}");
+    }
+    // the waivers, each explained, are in testbench/lint/grip_gaussian_rng.vlt
+    let waivers =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/lint/grip_gaussian_rng.vlt");
+    let out = run(Command::new("verilator")
+        .args(["--lint-only", "-Wall", "--top-module", "grip_gaussian_rng"])
+        .arg(&waivers)
+        .arg(&rtl));
+    assert!(!out.contains("%Warning"), "{out}");
+}
+
+#[test]
+fn emitted_verilog_synthesises_for_ultrascale_plus() {
+    let dir = work_dir("gaussian_yosys");
+    let (rtl, _) = emit_with_vectors(&dir, 1, 1);
+    let stat = dir.join("stat.txt");
+    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
+        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top grip_gaussian_rng; tee -q -o {} stat",
+        rtl.display(),
+        stat.display()
+    )));
+    let text = std::fs::read_to_string(&stat).unwrap();
+    // 32 state + 20 deviate bits are registers; the estimate itself is a report, not a goal
+    let ff: u32 = text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("FD"))
+        .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
+        .sum();
+    assert_eq!(ff, 52, "{text}");
+}
