@@ -5,5 +5,6 @@
 //! vectors the model writes, matches the model (see `tests/`).
 
 pub mod emit;
+pub mod prim;
 pub mod sampling;
 pub mod sim;

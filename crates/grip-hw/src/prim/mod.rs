@@ -1,0 +1,3 @@
+//! Leaf blocks whose Verilog is written by hand so synthesis maps them to the intended primitive.
+
+pub mod dsp_mul;

@@ -1,0 +1,153 @@
+//! The 27 x 18 DSP multiplier leaf: rust-hdl simulation and the emitted Verilog (Verilator,
+//! Icarus) against exact i64 products, including the extreme operands.
+
+use grip_hw::emit::verilog_named;
+use grip_hw::prim::dsp_mul::{sext, wrap, DspMul27x18, A_BITS, B_BITS, P_BITS};
+use grip_hw::sim::cycle;
+use grip_model::stimulus::SplitMix64;
+use rust_hdl::prelude::*;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn operands(n: usize) -> Vec<(i64, i64)> {
+    let (amin, amax) = (-(1i64 << 26), (1i64 << 26) - 1);
+    let (bmin, bmax) = (-(1i64 << 17), (1i64 << 17) - 1);
+    let mut v = vec![
+        (amin, bmin),
+        (amin, bmax),
+        (amax, bmin),
+        (amax, bmax),
+        (0, bmin),
+        (-1, -1),
+        (amin, 0),
+        (1, -1),
+    ];
+    let mut r = SplitMix64::new(5);
+    while v.len() < n {
+        v.push((sext(r.next_u64(), A_BITS), sext(r.next_u64(), B_BITS)));
+    }
+    v
+}
+
+#[test]
+fn rust_hdl_simulation_gives_exact_products_after_two_clocks() {
+    let mut uut = DspMul27x18::default();
+    uut.connect_all();
+    check_all(&uut).unwrap();
+    let ops = operands(500);
+    for k in 0..ops.len() + 2 {
+        if k < ops.len() {
+            uut.a.next = wrap(ops[k].0, A_BITS).to_bits();
+            uut.b.next = wrap(ops[k].1, B_BITS).to_bits();
+        }
+        cycle(&mut uut, |u| &mut u.clock);
+        if k >= 1 && k - 1 < ops.len() {
+            let (a, b) = ops[k - 1];
+            assert_eq!(sext(uut.p.val().to_u64(), P_BITS), a * b, "{a} * {b}");
+        }
+    }
+}
+
+fn work_dir(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
+    let mut uut = DspMul27x18::default();
+    uut.connect_all();
+    let rtl = dir.join("grip_dsp_mul.v");
+    std::fs::write(&rtl, verilog_named(&uut, "grip_dsp_mul")).unwrap();
+    let hex: String = operands(n)
+        .iter()
+        .map(|&(a, b)| {
+            format!(
+                "{:016x}\n{:016x}\n{:016x}\n",
+                wrap(a, A_BITS),
+                wrap(b, B_BITS),
+                wrap(a * b, P_BITS)
+            )
+        })
+        .collect();
+    let vec = dir.join("vectors.hex");
+    std::fs::write(&vec, hex).unwrap();
+    (rtl, vec)
+}
+
+fn tb() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_dsp_mul.v")
+}
+
+fn run(cmd: &mut Command) -> String {
+    let o = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
+    text
+}
+
+#[test]
+fn emitted_verilog_gives_exact_products_in_verilator_and_icarus() {
+    let n = 2000;
+    let dir = work_dir("dsp_mul_verilator");
+    let (rtl, vec) = emit(&dir, n);
+    run(Command::new("verilator")
+        .current_dir(&dir)
+        .args([
+            "--binary",
+            "-O2",
+            "--top-module",
+            "tb_dsp_mul",
+            "-Wno-fatal",
+        ])
+        .arg(format!("-GN={n}"))
+        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
+        .arg(tb())
+        .arg(&rtl));
+    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_dsp_mul")));
+    assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
+
+    let n = 200;
+    let dir = work_dir("dsp_mul_icarus");
+    let (rtl, vec) = emit(&dir, n);
+    let sim = dir.join("tb.vvp");
+    run(Command::new("iverilog")
+        .args(["-g2012", "-o"])
+        .arg(&sim)
+        .arg(format!("-Ptb_dsp_mul.N={n}"))
+        .arg(format!("-Ptb_dsp_mul.VECTORS=\"{}\"", vec.display()))
+        .arg(tb())
+        .arg(&rtl));
+    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
+}
+
+#[test]
+fn emitted_verilog_lints_clean_and_maps_to_one_dsp48e2() {
+    let dir = work_dir("dsp_mul_lint");
+    let (rtl, _) = emit(&dir, 1);
+    let out = run(Command::new("verilator")
+        .args(["--lint-only", "-Wall", "--top-module", "grip_dsp_mul"])
+        .arg(&rtl));
+    assert!(!out.contains("%Warning"), "{out}");
+    let stat = dir.join("stat.txt");
+    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
+        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top grip_dsp_mul; tee -q -o {} stat",
+        rtl.display(),
+        stat.display()
+    )));
+    let text = std::fs::read_to_string(&stat).unwrap();
+    let dsp: u32 = text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("DSP48E2"))
+        .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
+        .sum();
+    assert_eq!(dsp, 1, "{text}");
+}
