@@ -1,3 +1,4 @@
 //! Leaf blocks whose Verilog is written by hand so synthesis maps them to the intended primitive.
 
 pub mod dsp_mul;
+pub mod sync_ram;

@@ -1,0 +1,108 @@
+//! A simple dual-port RAM of exact depth (not rounded up to a power of two) with one clock:
+//! a synchronous read port and a write port. rust-hdl's `RAM` is always 2^N deep and reads X in
+//! Verilog before it is written; this leaf starts all-zero in both simulators and in the FPGA.
+//!
+//! Semantics (both simulations and the Verilog): on each rising edge `read_data` takes the word at
+//! `read_address` as it was before the edge (a write to the same address in the same cycle is
+//! not forwarded), then the write, if enabled, happens. Addresses at or beyond `depth` read 0 and
+//! ignore writes.
+
+use rust_hdl::prelude::*;
+
+#[derive(LogicBlock, Default)]
+pub struct SyncRam<const D: usize, const N: usize> {
+    pub clock: Signal<In, Clock>,
+    /// Read address (N bits).
+    pub read_address: Signal<In, Bits<N>>,
+    /// The addressed word, one clock after the address.
+    pub read_data: Signal<Out, Bits<D>>,
+    /// Write port.
+    pub write_address: Signal<In, Bits<N>>,
+    pub write_data: Signal<In, Bits<D>>,
+    pub write_enable: Signal<In, Bit>,
+    /// Contents in simulation (underscored: the derive skips it).
+    _mem: Vec<Bits<D>>,
+}
+
+impl<const D: usize, const N: usize> SyncRam<D, N> {
+    /// A RAM of `depth` words (at most 2^N), all zero.
+    pub fn new(depth: usize) -> Self {
+        assert!(
+            depth >= 1 && (N >= usize::BITS as usize || depth <= 1usize << N),
+            "depth {depth} does not fit {N} address bits"
+        );
+        SyncRam {
+            _mem: vec![Bits::<D>::default(); depth],
+            ..Default::default()
+        }
+    }
+
+    pub fn depth(&self) -> usize {
+        self._mem.len()
+    }
+}
+
+impl<const D: usize, const N: usize> Logic for SyncRam<D, N> {
+    fn update(&mut self) {
+        if self.clock.pos_edge() {
+            let r = self.read_address.val().index();
+            self.read_data.next = self._mem.get(r).copied().unwrap_or_default();
+            let w = self.write_address.val().index();
+            if self.write_enable.val() && w < self._mem.len() {
+                self._mem[w] = self.write_data.val();
+            }
+        }
+    }
+
+    fn connect(&mut self) {
+        self.read_data.connect();
+    }
+
+    fn hdl(&self) -> Verilog {
+        let depth = self._mem.len();
+        // the range guard is needed only when the depth leaves addresses unused
+        let full = N < usize::BITS as usize && depth == 1usize << N;
+        let (rd, we) = if full {
+            ("mem[read_address]".to_string(), "write_enable".to_string())
+        } else {
+            (
+                format!("(read_address < {N}'d{depth}) ? mem[read_address] : {D}'d0"),
+                format!("write_enable && (write_address < {N}'d{depth})"),
+            )
+        };
+        Verilog::Custom(format!(
+            "\
+reg [{dm1}:0] mem [0:{last}];
+integer i;
+
+initial begin
+   for (i = 0; i < {depth}; i = i + 1) mem[i] = {D}'d0;
+   read_data = {D}'d0;
+end
+
+always @(posedge clock) begin
+   read_data <= {rd};
+   if ({we}) begin
+      mem[write_address] <= write_data;
+   end
+end
+",
+            dm1 = D - 1,
+            last = depth - 1,
+        ))
+    }
+
+    fn timing(&self) -> Vec<TimingInfo> {
+        vec![TimingInfo {
+            name: "sync_ram".into(),
+            clock: "clock".into(),
+            inputs: vec![
+                "read_address".into(),
+                "write_address".into(),
+                "write_data".into(),
+                "write_enable".into(),
+            ],
+            outputs: vec!["read_data".into()],
+        }]
+    }
+}

@@ -1,0 +1,192 @@
+//! The exact-depth RAM leaf: random reads and writes (same-address collisions, out-of-range
+//! addresses, never-written words) in rust-hdl, Verilator and Icarus against a plain Vec model.
+
+use grip_hw::emit::verilog_named;
+use grip_hw::prim::sync_ram::SyncRam;
+use grip_hw::sim::cycle;
+use grip_model::stimulus::SplitMix64;
+use rust_hdl::prelude::*;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A 200 x 200 frame's worth of words: not a power of two.
+const DEPTH: usize = 40_000;
+
+#[derive(Clone, Copy)]
+struct Op {
+    we: bool,
+    wa: u16,
+    wd: u16,
+    ra: u16,
+}
+
+/// Random operations with collisions and out-of-range addresses, and the reads a Vec model gives.
+fn ops(n: usize, seed: u64) -> (Vec<Op>, Vec<u16>) {
+    let mut r = SplitMix64::new(seed);
+    let mut mem = vec![0u16; DEPTH];
+    let mut ops = Vec::new();
+    let mut reads = Vec::new();
+    for k in 0..n {
+        let addr = |r: &mut SplitMix64| -> u16 {
+            match r.next_u64() % 10 {
+                0 => (DEPTH as u64 + r.next_u64() % (65_536 - DEPTH as u64)) as u16, // out of range
+                1..=3 => (r.next_u64() % 64) as u16,                                 // a hot corner
+                _ => (r.next_u64() % DEPTH as u64) as u16,
+            }
+        };
+        let wa = addr(&mut r);
+        let ra = if k % 4 == 0 { wa } else { addr(&mut r) };
+        let op = Op {
+            we: !r.next_u64().is_multiple_of(3),
+            wa,
+            wd: r.next_u64() as u16,
+            ra,
+        };
+        // read before write; out of range reads 0 and drops writes
+        let read = mem.get(op.ra as usize).copied().unwrap_or(0);
+        if op.we && (op.wa as usize) < DEPTH {
+            mem[op.wa as usize] = op.wd;
+        }
+        ops.push(op);
+        reads.push(read);
+    }
+    (ops, reads)
+}
+
+#[test]
+fn rust_hdl_simulation_matches_a_plain_memory() {
+    let mut uut: SyncRam<16, 16> = SyncRam::new(DEPTH);
+    uut.connect_all();
+    check_all(&uut).unwrap();
+    let (ops, reads) = ops(20_000, 1);
+    for (k, (op, want)) in ops.iter().zip(reads).enumerate() {
+        uut.write_enable.next = op.we;
+        uut.write_address.next = op.wa.to_bits();
+        uut.write_data.next = op.wd.to_bits();
+        uut.read_address.next = op.ra.to_bits();
+        cycle(&mut uut, |u| &mut u.clock);
+        assert_eq!(uut.read_data.val().to_u64() as u16, want, "op {k}");
+    }
+}
+
+fn work_dir(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
+    let mut uut: SyncRam<16, 16> = SyncRam::new(DEPTH);
+    uut.connect_all();
+    let rtl = dir.join("grip_sync_ram.v");
+    std::fs::write(&rtl, verilog_named(&uut, "grip_sync_ram")).unwrap();
+    let (ops, reads) = ops(n, 2);
+    let mut hex = String::new();
+    for o in &ops {
+        let w = (u64::from(o.we) << 63)
+            | (u64::from(o.wa) << 32)
+            | (u64::from(o.wd) << 16)
+            | u64::from(o.ra);
+        hex += &format!("{w:016x}\n");
+    }
+    for r in reads {
+        hex += &format!("{r:016x}\n");
+    }
+    let vec = dir.join("vectors.hex");
+    std::fs::write(&vec, hex).unwrap();
+    (rtl, vec)
+}
+
+fn tb() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_sync_ram.v")
+}
+
+fn run(cmd: &mut Command) -> String {
+    let o = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
+    text
+}
+
+#[test]
+fn emitted_verilog_matches_in_verilator_and_icarus() {
+    let n = 50_000;
+    let dir = work_dir("ram_verilator");
+    let (rtl, vec) = emit(&dir, n);
+    run(Command::new("verilator")
+        .current_dir(&dir)
+        .args([
+            "--binary",
+            "-O2",
+            "--top-module",
+            "tb_sync_ram",
+            "-Wno-fatal",
+        ])
+        .arg(format!("-GN_OPS={n}"))
+        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
+        .arg(tb())
+        .arg(&rtl));
+    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_sync_ram")));
+    assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
+
+    let n = 3_000;
+    let dir = work_dir("ram_icarus");
+    let (rtl, vec) = emit(&dir, n);
+    let sim = dir.join("tb.vvp");
+    run(Command::new("iverilog")
+        .args(["-g2012", "-o"])
+        .arg(&sim)
+        .arg(format!("-Ptb_sync_ram.N_OPS={n}"))
+        .arg(format!("-Ptb_sync_ram.VECTORS=\"{}\"", vec.display()))
+        .arg(tb())
+        .arg(&rtl));
+    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
+}
+
+#[test]
+fn emitted_verilog_lints_clean_and_maps_to_block_ram() {
+    // Yosys takes minutes over a 40,000-word initial block; 3,000 words (not a power of two)
+    // exercise the same mapping in seconds
+    let dir = work_dir("ram_lint");
+    let (rtl, _) = emit(&dir, 1);
+    let lint = |rtl: &Path| {
+        let out = run(Command::new("verilator")
+            .args(["--lint-only", "-Wall", "--top-module", "grip_sync_ram"])
+            .arg(rtl));
+        assert!(!out.contains("%Warning"), "{out}");
+    };
+    lint(&rtl);
+    let mut small: SyncRam<16, 12> = SyncRam::new(3_000);
+    small.connect_all();
+    let small_dir = work_dir("ram_small");
+    let rtl = small_dir.join("grip_sync_ram.v");
+    std::fs::write(&rtl, verilog_named(&small, "grip_sync_ram")).unwrap();
+    lint(&rtl);
+    let stat = small_dir.join("stat.txt");
+    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
+        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top grip_sync_ram; tee -q -o {} stat",
+        rtl.display(),
+        stat.display()
+    )));
+    let text = std::fs::read_to_string(&stat).unwrap();
+    let count = |prefix: &str| -> u32 {
+        text.lines()
+            .filter(|l| l.trim_start().starts_with(prefix))
+            .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
+            .sum()
+    };
+    // block RAM, not LUTs (the exact count is a report)
+    assert!(count("RAMB36") + count("RAMB18") > 0, "{text}");
+    assert!(
+        count("RAM64") + count("RAM128") + count("RAM256") == 0,
+        "distributed RAM used: {text}"
+    );
+}
