@@ -6,5 +6,6 @@
 
 pub mod emit;
 pub mod prim;
+pub mod raster_core;
 pub mod sampling;
 pub mod sim;

@@ -37,6 +37,16 @@ impl<const D: usize, const N: usize> SyncRam<D, N> {
         }
     }
 
+    /// A RAM (or, with `write_enable` tied low, a ROM) holding `words` at start.
+    pub fn with_contents(words: &[u64]) -> Self {
+        let mut ram = Self::new(words.len());
+        for (m, &w) in ram._mem.iter_mut().zip(words) {
+            assert!(D >= 64 || w >> D == 0, "word {w:#x} does not fit {D} bits");
+            *m = w.to_bits();
+        }
+        ram
+    }
+
     pub fn depth(&self) -> usize {
         self._mem.len()
     }
@@ -77,7 +87,7 @@ integer i;
 
 initial begin
    for (i = 0; i < {depth}; i = i + 1) mem[i] = {D}'d0;
-   read_data = {D}'d0;
+{init}   read_data = {D}'d0;
 end
 
 always @(posedge clock) begin
@@ -89,6 +99,13 @@ end
 ",
             dm1 = D - 1,
             last = depth - 1,
+            init = self
+                ._mem
+                .iter()
+                .enumerate()
+                .filter(|(_, w)| w.any())
+                .map(|(k, w)| format!("   mem[{k}] = {D}'h{:x};\n", w.to_u64()))
+                .collect::<String>(),
         ))
     }
 
