@@ -1,3 +1,5 @@
 //! The raster core of paper section 4.1 (figure 2), block by block.
 
+pub mod mul_q16;
+pub mod pose_rot;
 pub mod sincos;
