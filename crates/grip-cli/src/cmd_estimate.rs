@@ -45,20 +45,22 @@ pub struct EstimateArgs {
     /// Inlier distance epsilon, mm.
     #[arg(long, value_name = "MM", default_value_t = grip_model::likelihood::DEFAULT_EPSILON_MM)]
     pub epsilon: u16,
+    /// Initial diffusion sigma of x, y, z, mm.
+    #[arg(long, value_name = "MM", default_value_t = 12.0)]
+    pub sigma_t: f64,
+    /// Initial diffusion sigma of roll, pitch, yaw, radians.
+    #[arg(long, value_name = "RAD", default_value_t = 0.25)]
+    pub sigma_a: f64,
+    /// Annealing factor of the sigmas per iteration.
+    #[arg(long, value_name = "F", default_value_t = 0.88)]
+    pub decay: f64,
     /// Output BOP results CSV.
     #[arg(long, value_name = "RESULTS.csv")]
     pub out: PathBuf,
 }
 
-pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
-    let engine = match a.engine.as_str() {
-        "rtl" => {
-            return Err(InputError::new(
-                "--engine rtl: the accelerator's RTL is not built yet (it arrives with the accelerator issue); use fixed or float",
-            ))
-        }
-        e => Engine::parse(e)?,
-    };
+/// The sampler configuration the options describe.
+pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
     if !a.tau.is_finite() || !(0.0..=1.0).contains(&a.tau) {
         return Err(InputError::new(format!(
             "--tau {}: expected a number in [0, 1]",
@@ -82,7 +84,26 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         }
         grip_model::Alphas::from_f64(v[0], v[1], v[2], 0.0)?
     };
+    for (name, v, lo, hi) in [
+        ("--sigma-t", a.sigma_t, 0.0, 1000.0),
+        ("--sigma-a", a.sigma_a, 0.0, 3.2),
+        ("--decay", a.decay, 0.0, 1.0),
+    ] {
+        if !v.is_finite() || !(lo..=hi).contains(&v) {
+            return Err(InputError::new(format!(
+                "{name} {v}: expected a number in [{lo}, {hi}]"
+            )));
+        }
+    }
+    let sigma_t = (a.sigma_t * 256.0).round() as u32;
+    let sigma_a = (a.sigma_a * 65536.0 / std::f64::consts::TAU).round() as u32;
+    let defaults = SamplerConfig::default();
     let cfg = SamplerConfig {
+        sigma0: [sigma_t, sigma_t, sigma_t, sigma_a, sigma_a, sigma_a],
+        sigma_min: [0, 1, 2, 3, 4, 5]
+            .map(|d| defaults.sigma_min[d].min(if d < 3 { sigma_t } else { sigma_a })),
+        // truncated to Q.16, as SamplerConfig::default() does (0.88 -> 57,671)
+        decay_q16: (a.decay * 65536.0) as u32,
         samples: a.samples,
         alphas,
         score: grip_model::ScoreParams {
@@ -93,6 +114,19 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         tau_q16: (a.tau * 65536.0).round() as u32,
         ..SamplerConfig::default()
     };
+    Ok(cfg)
+}
+
+pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
+    let engine = match a.engine.as_str() {
+        "rtl" => {
+            return Err(InputError::new(
+                "--engine rtl: the accelerator's RTL is not built yet (it arrives with the accelerator issue); use fixed or float",
+            ))
+        }
+        e => Engine::parse(e)?,
+    };
+    let cfg = sampler_config(&a)?;
     cfg.validate()?;
     let scene = Scene::open(&a.scene)?;
     let mesh = a.mesh.load()?;
@@ -200,4 +234,46 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         a.out.display()
     ));
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Wrap {
+        #[command(flatten)]
+        a: EstimateArgs,
+    }
+
+    #[test]
+    fn default_options_give_the_default_sampler() {
+        let w = Wrap::parse_from([
+            "x",
+            "--scene",
+            "s",
+            "--mesh",
+            "m",
+            "--obj-id",
+            "1",
+            "--detections",
+            "d",
+            "--out",
+            "o",
+        ]);
+        let cfg = sampler_config(&w.a).unwrap();
+        let d = SamplerConfig::default();
+        assert_eq!(cfg.sigma0, d.sigma0);
+        assert_eq!(cfg.sigma_min, d.sigma_min);
+        assert_eq!(cfg.decay_q16, d.decay_q16);
+        assert_eq!(cfg.alphas, d.alphas);
+        assert_eq!(cfg.score, d.score);
+        assert_eq!(
+            (cfg.samples, cfg.max_iterations),
+            (d.samples, d.max_iterations)
+        );
+        // tau rounds 0.8 to 52,429 where the library default truncates to 52,428
+        assert_eq!(cfg.tau_q16, 52_429);
+    }
 }

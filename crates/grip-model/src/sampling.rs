@@ -49,7 +49,7 @@ impl Default for SamplerConfig {
         SamplerConfig {
             samples: 620,
             max_iterations: 30,
-            tau_q16: (0.8 * 65536.0) as u32,
+            tau_q16: 52_429, // round(0.8 * 2^16)
             sigma0: [
                 mm(12.0),
                 mm(12.0),
