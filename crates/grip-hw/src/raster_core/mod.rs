@@ -1,5 +1,6 @@
 //! The raster core of paper section 4.1 (figure 2), block by block.
 
+pub mod camera_point;
 pub mod mul_q16;
 pub mod pose_rot;
 pub mod sincos;

@@ -1,0 +1,206 @@
+//! Camera point of a model vertex, exactly `grip_model::raster::camera_point`:
+//! `P_i = ((sum_j R_ij v_j + 2^15) >> 16) + t_i` in 1/256 mm. Nine DSP48E2 products (vertex word
+//! 20-bit on the 27-bit port, rotation entry 18-bit on the 18-bit port), the row sums, the rounding
+//! and the translation: one vertex per clock, latency 3 clocks. Outputs are 26-bit two's
+//! complement (|R v| < 2^21 and |t| < 2^24 keep |P| < 2^25).
+
+use crate::prim::dsp_mul::DspMul27x18;
+use rust_hdl::prelude::*;
+
+/// Clocks from a vertex to its camera point.
+pub const LATENCY: usize = 3;
+
+#[derive(LogicBlock)]
+pub struct CameraPoint {
+    pub clock: Signal<In, Clock>,
+    /// Model vertex, 1/256 mm, 20-bit two's complement.
+    pub vx: Signal<In, Bits<20>>,
+    pub vy: Signal<In, Bits<20>>,
+    pub vz: Signal<In, Bits<20>>,
+    /// Rotation entries, row-major, Q2.16 18-bit two's complement (held for a whole mesh).
+    pub r00: Signal<In, Bits<18>>,
+    pub r01: Signal<In, Bits<18>>,
+    pub r02: Signal<In, Bits<18>>,
+    pub r10: Signal<In, Bits<18>>,
+    pub r11: Signal<In, Bits<18>>,
+    pub r12: Signal<In, Bits<18>>,
+    pub r20: Signal<In, Bits<18>>,
+    pub r21: Signal<In, Bits<18>>,
+    pub r22: Signal<In, Bits<18>>,
+    /// Translation, 1/256 mm, 25-bit two's complement.
+    pub tx: Signal<In, Bits<25>>,
+    pub ty: Signal<In, Bits<25>>,
+    pub tz: Signal<In, Bits<25>>,
+    /// Camera point of the vertex of `LATENCY` clocks earlier, 26-bit two's complement.
+    pub px: Signal<Out, Bits<26>>,
+    pub py: Signal<Out, Bits<26>>,
+    pub pz: Signal<Out, Bits<26>>,
+    m00: DspMul27x18,
+    m01: DspMul27x18,
+    m02: DspMul27x18,
+    m10: DspMul27x18,
+    m11: DspMul27x18,
+    m12: DspMul27x18,
+    m20: DspMul27x18,
+    m21: DspMul27x18,
+    m22: DspMul27x18,
+    vx_ext: Signal<Local, Bits<27>>,
+    vy_ext: Signal<Local, Bits<27>>,
+    vz_ext: Signal<Local, Bits<27>>,
+    tx_d1: DFF<Bits<25>>,
+    tx_d2: DFF<Bits<25>>,
+    ty_d1: DFF<Bits<25>>,
+    ty_d2: DFF<Bits<25>>,
+    tz_d1: DFF<Bits<25>>,
+    tz_d2: DFF<Bits<25>>,
+    accx: Signal<Local, Bits<45>>,
+    tx_ext: Signal<Local, Bits<26>>,
+    outx: DFF<Bits<26>>,
+    accy: Signal<Local, Bits<45>>,
+    ty_ext: Signal<Local, Bits<26>>,
+    outy: DFF<Bits<26>>,
+    accz: Signal<Local, Bits<45>>,
+    tz_ext: Signal<Local, Bits<26>>,
+    outz: DFF<Bits<26>>,
+    fill20: Constant<Bits<27>>,
+    fill25: Constant<Bits<26>>,
+    half: Constant<Bits<45>>,
+}
+
+impl Default for CameraPoint {
+    fn default() -> Self {
+        CameraPoint {
+            clock: Default::default(),
+            vx: Default::default(),
+            vy: Default::default(),
+            vz: Default::default(),
+            r00: Default::default(),
+            r01: Default::default(),
+            r02: Default::default(),
+            r10: Default::default(),
+            r11: Default::default(),
+            r12: Default::default(),
+            r20: Default::default(),
+            r21: Default::default(),
+            r22: Default::default(),
+            tx: Default::default(),
+            ty: Default::default(),
+            tz: Default::default(),
+            px: Default::default(),
+            py: Default::default(),
+            pz: Default::default(),
+            m00: Default::default(),
+            m01: Default::default(),
+            m02: Default::default(),
+            m10: Default::default(),
+            m11: Default::default(),
+            m12: Default::default(),
+            m20: Default::default(),
+            m21: Default::default(),
+            m22: Default::default(),
+            vx_ext: Default::default(),
+            vy_ext: Default::default(),
+            vz_ext: Default::default(),
+            tx_d1: Default::default(),
+            tx_d2: Default::default(),
+            ty_d1: Default::default(),
+            ty_d2: Default::default(),
+            tz_d1: Default::default(),
+            tz_d2: Default::default(),
+            accx: Default::default(),
+            tx_ext: Default::default(),
+            outx: Default::default(),
+            accy: Default::default(),
+            ty_ext: Default::default(),
+            outy: Default::default(),
+            accz: Default::default(),
+            tz_ext: Default::default(),
+            outz: Default::default(),
+            fill20: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 20) - 1)).to_bits()),
+            fill25: Constant::new((1u64 << 25).to_bits()),
+            half: Constant::new((1u64 << 15).to_bits()),
+        }
+    }
+}
+
+impl Logic for CameraPoint {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clock, tx_d1, tx_d2, ty_d1, ty_d2, tz_d1, tz_d2, outx, outy, outz);
+        // sign-extend the 20-bit vertex words to the DSP's 27-bit port
+        if self.vx.val().get_bit(19) {
+            self.vx_ext.next = bit_cast::<27, 20>(self.vx.val()) | self.fill20.val();
+        } else {
+            self.vx_ext.next = bit_cast::<27, 20>(self.vx.val());
+        }
+        if self.vy.val().get_bit(19) {
+            self.vy_ext.next = bit_cast::<27, 20>(self.vy.val()) | self.fill20.val();
+        } else {
+            self.vy_ext.next = bit_cast::<27, 20>(self.vy.val());
+        }
+        if self.vz.val().get_bit(19) {
+            self.vz_ext.next = bit_cast::<27, 20>(self.vz.val()) | self.fill20.val();
+        } else {
+            self.vz_ext.next = bit_cast::<27, 20>(self.vz.val());
+        }
+        self.m00.clock.next = self.clock.val();
+        self.m00.a.next = self.vx_ext.val();
+        self.m00.b.next = self.r00.val();
+        self.m01.clock.next = self.clock.val();
+        self.m01.a.next = self.vy_ext.val();
+        self.m01.b.next = self.r01.val();
+        self.m02.clock.next = self.clock.val();
+        self.m02.a.next = self.vz_ext.val();
+        self.m02.b.next = self.r02.val();
+        self.m10.clock.next = self.clock.val();
+        self.m10.a.next = self.vx_ext.val();
+        self.m10.b.next = self.r10.val();
+        self.m11.clock.next = self.clock.val();
+        self.m11.a.next = self.vy_ext.val();
+        self.m11.b.next = self.r11.val();
+        self.m12.clock.next = self.clock.val();
+        self.m12.a.next = self.vz_ext.val();
+        self.m12.b.next = self.r12.val();
+        self.m20.clock.next = self.clock.val();
+        self.m20.a.next = self.vx_ext.val();
+        self.m20.b.next = self.r20.val();
+        self.m21.clock.next = self.clock.val();
+        self.m21.a.next = self.vy_ext.val();
+        self.m21.b.next = self.r21.val();
+        self.m22.clock.next = self.clock.val();
+        self.m22.a.next = self.vz_ext.val();
+        self.m22.b.next = self.r22.val();
+        // the translation travels with its vertex through the two DSP stages
+        self.tx_d1.d.next = self.tx.val();
+        self.tx_d2.d.next = self.tx_d1.q.val();
+        if self.tx_d2.q.val().get_bit(24) {
+            self.tx_ext.next = bit_cast::<26, 25>(self.tx_d2.q.val()) | self.fill25.val();
+        } else {
+            self.tx_ext.next = bit_cast::<26, 25>(self.tx_d2.q.val());
+        }
+        self.ty_d1.d.next = self.ty.val();
+        self.ty_d2.d.next = self.ty_d1.q.val();
+        if self.ty_d2.q.val().get_bit(24) {
+            self.ty_ext.next = bit_cast::<26, 25>(self.ty_d2.q.val()) | self.fill25.val();
+        } else {
+            self.ty_ext.next = bit_cast::<26, 25>(self.ty_d2.q.val());
+        }
+        self.tz_d1.d.next = self.tz.val();
+        self.tz_d2.d.next = self.tz_d1.q.val();
+        if self.tz_d2.q.val().get_bit(24) {
+            self.tz_ext.next = bit_cast::<26, 25>(self.tz_d2.q.val()) | self.fill25.val();
+        } else {
+            self.tz_ext.next = bit_cast::<26, 25>(self.tz_d2.q.val());
+        }
+        // row sums (45-bit two's complement, exact), rounding, shift, translation
+        self.accx.next = self.m00.p.val() + self.m01.p.val() + self.m02.p.val() + self.half.val();
+        self.outx.d.next = self.accx.val().get_bits::<26>(16) + self.tx_ext.val();
+        self.px.next = self.outx.q.val();
+        self.accy.next = self.m10.p.val() + self.m11.p.val() + self.m12.p.val() + self.half.val();
+        self.outy.d.next = self.accy.val().get_bits::<26>(16) + self.ty_ext.val();
+        self.py.next = self.outy.q.val();
+        self.accz.next = self.m20.p.val() + self.m21.p.val() + self.m22.p.val() + self.half.val();
+        self.outz.d.next = self.accz.val().get_bits::<26>(16) + self.tz_ext.val();
+        self.pz.next = self.outz.q.val();
+    }
+}

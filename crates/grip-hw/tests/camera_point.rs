@@ -1,0 +1,184 @@
+//! The vertex camera-point stage against `grip_model::raster::camera_point`, one vertex per clock:
+//! rust-hdl simulation and the emitted Verilog in Verilator and Icarus, and lint.
+
+use grip_hw::emit::verilog_named;
+use grip_hw::prim::dsp_mul::{sext, wrap};
+use grip_hw::raster_core::camera_point::{CameraPoint, LATENCY};
+use grip_hw::sim::cycle;
+use grip_model::pose::rotation_q16;
+use grip_model::raster::camera_point;
+use grip_model::stimulus::SplitMix64;
+use rust_hdl::prelude::*;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+struct Case {
+    v: [i32; 3],
+    r: [[i64; 3]; 3],
+    t: [i32; 3],
+}
+
+/// Vertices anywhere in the +-2 m vertex range (and at its ends), translations in +-60 m.
+fn cases(n: usize) -> Vec<Case> {
+    let vmax = 512_000i64; // 2 m in 1/256 mm
+    let tmax = 15_360_000i64; // 60 m
+    let mut g = SplitMix64::new(31);
+    let mut pick = |m: i64| (g.next_u64() % (2 * m as u64 + 1)) as i64 - m;
+    (0..n)
+        .map(|k| {
+            let ends = k % 50 == 0;
+            let v = if ends {
+                [vmax, -vmax, vmax].map(|x| x as i32)
+            } else {
+                [0; 3].map(|_| pick(vmax) as i32)
+            };
+            let t = if ends {
+                [-tmax, tmax, tmax].map(|x| x as i32)
+            } else {
+                [0; 3].map(|_| pick(tmax) as i32)
+            };
+            let rpy = [0; 3].map(|_| pick(32_768).rem_euclid(65_536) as u16);
+            Case {
+                v,
+                r: rotation_q16(rpy),
+                t,
+            }
+        })
+        .collect()
+}
+
+fn apply(uut: &mut CameraPoint, c: &Case) {
+    let [vx, vy, vz] = c.v.map(|x| wrap(i64::from(x), 20).to_bits());
+    uut.vx.next = vx;
+    uut.vy.next = vy;
+    uut.vz.next = vz;
+    let r = c.r.map(|row| row.map(|e| wrap(e, 18).to_bits::<18>()));
+    uut.r00.next = r[0][0];
+    uut.r01.next = r[0][1];
+    uut.r02.next = r[0][2];
+    uut.r10.next = r[1][0];
+    uut.r11.next = r[1][1];
+    uut.r12.next = r[1][2];
+    uut.r20.next = r[2][0];
+    uut.r21.next = r[2][1];
+    uut.r22.next = r[2][2];
+    let [tx, ty, tz] = c.t.map(|x| wrap(i64::from(x), 25).to_bits());
+    uut.tx.next = tx;
+    uut.ty.next = ty;
+    uut.tz.next = tz;
+}
+
+#[test]
+fn rust_hdl_simulation_matches_the_model_one_vertex_per_clock() {
+    let mut uut = CameraPoint::default();
+    uut.connect_all();
+    check_all(&uut).unwrap();
+    let cs = cases(3_000);
+    for k in 0..cs.len() + LATENCY {
+        if k < cs.len() {
+            apply(&mut uut, &cs[k]);
+        }
+        cycle(&mut uut, |u| &mut u.clock);
+        if k + 1 >= LATENCY && k + 1 - LATENCY < cs.len() {
+            let c = &cs[k + 1 - LATENCY];
+            let want = camera_point(&c.r, &c.t, &c.v);
+            let got = [&uut.px, &uut.py, &uut.pz].map(|s| sext(s.val().to_u64(), 26));
+            assert_eq!(got, want, "vertex {:?}", c.v);
+        }
+    }
+}
+
+fn work_dir(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
+    let mut uut = CameraPoint::default();
+    uut.connect_all();
+    let rtl = dir.join("grip_camera_point.v");
+    std::fs::write(&rtl, verilog_named(&uut, "grip_camera_point")).unwrap();
+    let mut hex = String::new();
+    let mut put = |x: i64, bits: usize| hex += &format!("{:016x}\n", wrap(x, bits));
+    for c in cases(n) {
+        c.v.iter().for_each(|&x| put(i64::from(x), 20));
+        c.r.iter().flatten().for_each(|&x| put(x, 18));
+        c.t.iter().for_each(|&x| put(i64::from(x), 25));
+        camera_point(&c.r, &c.t, &c.v)
+            .iter()
+            .for_each(|&x| put(x, 26));
+    }
+    let vec = dir.join("vectors.hex");
+    std::fs::write(&vec, hex).unwrap();
+    (rtl, vec)
+}
+
+fn tb() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_camera_point.v")
+}
+
+fn run(cmd: &mut Command) -> String {
+    let o = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
+    text
+}
+
+#[test]
+fn emitted_verilog_matches_in_verilator_and_icarus() {
+    let n = 50_000;
+    let dir = work_dir("camera_point_verilator");
+    let (rtl, vec) = emit(&dir, n);
+    run(Command::new("verilator")
+        .current_dir(&dir)
+        .args([
+            "--binary",
+            "-O2",
+            "--top-module",
+            "tb_camera_point",
+            "-Wno-fatal",
+        ])
+        .arg(format!("-GN={n}"))
+        .arg(format!("-GLATENCY={LATENCY}"))
+        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
+        .arg(tb())
+        .arg(&rtl));
+    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_camera_point")));
+    assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
+
+    let n = 500;
+    let dir = work_dir("camera_point_icarus");
+    let (rtl, vec) = emit(&dir, n);
+    let sim = dir.join("tb.vvp");
+    run(Command::new("iverilog")
+        .args(["-g2012", "-o"])
+        .arg(&sim)
+        .arg(format!("-Ptb_camera_point.N={n}"))
+        .arg(format!("-Ptb_camera_point.LATENCY={LATENCY}"))
+        .arg(format!("-Ptb_camera_point.VECTORS=\"{}\"", vec.display()))
+        .arg(tb())
+        .arg(&rtl));
+    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
+}
+
+#[test]
+fn emitted_verilog_lints_clean() {
+    let dir = work_dir("camera_point_lint");
+    let (rtl, _) = emit(&dir, 1);
+    let waivers =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/lint/grip_camera_point.vlt");
+    let out = run(Command::new("verilator")
+        .args(["--lint-only", "-Wall", "--top-module", "grip_camera_point"])
+        .arg(&waivers)
+        .arg(&rtl));
+    assert!(!out.contains("%Warning"), "{out}");
+}

@@ -1,0 +1,55 @@
+// Test bench of the vertex camera-point stage (grip_camera_point, emitted by grip-hw). VECTORS
+// holds N records of 18 64-bit words: vx, vy, vz (20-bit), r00..r22 (18-bit), tx, ty, tz (25-bit),
+// and the expected px, py, pz (26-bit), all two's complement. One vertex enters per clock; its
+// camera point is checked LATENCY clocks later. Stops at the first mismatch with $fatal; prints
+// "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_camera_point;
+    parameter N = 1;
+    parameter LATENCY = 3;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg [19:0] vx = 0, vy = 0, vz = 0;
+    reg [17:0] r00 = 0, r01 = 0, r02 = 0, r10 = 0, r11 = 0, r12 = 0, r20 = 0, r21 = 0, r22 = 0;
+    reg [24:0] tx = 0, ty = 0, tz = 0;
+    wire [25:0] px, py, pz;
+
+    grip_camera_point dut (
+        .clock(clock), .vx(vx), .vy(vy), .vz(vz),
+        .r00(r00), .r01(r01), .r02(r02), .r10(r10), .r11(r11), .r12(r12), .r20(r20), .r21(r21), .r22(r22),
+        .tx(tx), .ty(ty), .tz(tz), .px(px), .py(py), .pz(pz)
+    );
+
+    reg [63:0] mem [0:18 * N - 1];
+    integer k, v, b;
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        for (k = 0; k < N + LATENCY; k = k + 1) begin
+            if (k < N) begin
+                b = 18 * k;
+                vx = mem[b][19:0]; vy = mem[b + 1][19:0]; vz = mem[b + 2][19:0];
+                r00 = mem[b + 3][17:0]; r01 = mem[b + 4][17:0]; r02 = mem[b + 5][17:0];
+                r10 = mem[b + 6][17:0]; r11 = mem[b + 7][17:0]; r12 = mem[b + 8][17:0];
+                r20 = mem[b + 9][17:0]; r21 = mem[b + 10][17:0]; r22 = mem[b + 11][17:0];
+                tx = mem[b + 12][24:0]; ty = mem[b + 13][24:0]; tz = mem[b + 14][24:0];
+            end
+            #1 clock = 1;
+            #1 clock = 0;
+            // vertex k is sampled at edge k and its point registered at edge k + LATENCY - 1
+            v = k - (LATENCY - 1);
+            if (v >= 0 && v < N) begin
+                b = 18 * v;
+                if (px !== mem[b + 15][25:0] || py !== mem[b + 16][25:0] || pz !== mem[b + 17][25:0]) begin
+                    $display("mismatch: vertex %0d: %h %h %h, expected %h %h %h", v, px, py, pz,
+                             mem[b + 15][25:0], mem[b + 16][25:0], mem[b + 17][25:0]);
+                    $display("bit-exact: %0d/%0d", v, N);
+                    $fatal(1);
+                end
+            end
+        end
+        $display("bit-exact: %0d/%0d", N, N);
+        $finish;
+    end
+endmodule
