@@ -9,3 +9,4 @@ pub mod prim;
 pub mod raster_core;
 pub mod sampling;
 pub mod sim;
+pub mod testkit;

@@ -5,12 +5,12 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::{sext, wrap};
 use grip_hw::raster_core::camera_point::{CameraPoint, LATENCY};
 use grip_hw::sim::cycle;
+use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
 use grip_model::pose::rotation_q16;
 use grip_model::raster::camera_point;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 struct Case {
     v: [i32; 3],
@@ -88,13 +88,6 @@ fn rust_hdl_simulation_matches_the_model_one_vertex_per_clock() {
     }
 }
 
-fn work_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     let mut uut = CameraPoint::default();
     uut.connect_all();
@@ -115,70 +108,33 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     (rtl, vec)
 }
 
-fn tb() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_camera_point.v")
-}
-
-fn run(cmd: &mut Command) -> String {
-    let o = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
-    text
-}
-
 #[test]
 fn emitted_verilog_matches_in_verilator_and_icarus() {
-    let n = 50_000;
-    let dir = work_dir("camera_point_verilator");
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let params = |n: usize, vec: &Path| {
+        [
+            ("N", n.to_string()),
+            ("LATENCY", LATENCY.to_string()),
+            ("VECTORS", quoted(vec)),
+        ]
+    };
+    let n = 50000;
+    let dir = work_dir(tmp, "camera_point_verilator");
     let (rtl, vec) = emit(&dir, n);
-    run(Command::new("verilator")
-        .current_dir(&dir)
-        .args([
-            "--binary",
-            "-O2",
-            "--top-module",
-            "tb_camera_point",
-            "-Wno-fatal",
-        ])
-        .arg(format!("-GN={n}"))
-        .arg(format!("-GLATENCY={LATENCY}"))
-        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_camera_point")));
+    let out = verilator_bench(&dir, "tb_camera_point", &rtl, &params(n, &vec));
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 
     let n = 500;
-    let dir = work_dir("camera_point_icarus");
+    let dir = work_dir(tmp, "camera_point_icarus");
     let (rtl, vec) = emit(&dir, n);
-    let sim = dir.join("tb.vvp");
-    run(Command::new("iverilog")
-        .args(["-g2012", "-o"])
-        .arg(&sim)
-        .arg(format!("-Ptb_camera_point.N={n}"))
-        .arg(format!("-Ptb_camera_point.LATENCY={LATENCY}"))
-        .arg(format!("-Ptb_camera_point.VECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    let out = icarus_bench(&dir, "tb_camera_point", &rtl, &params(n, &vec));
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 }
 
 #[test]
 fn emitted_verilog_lints_clean() {
-    let dir = work_dir("camera_point_lint");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "camera_point_lint");
     let (rtl, _) = emit(&dir, 1);
-    let waivers =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/lint/grip_camera_point.vlt");
-    let out = run(Command::new("verilator")
-        .args(["--lint-only", "-Wall", "--top-module", "grip_camera_point"])
-        .arg(&waivers)
-        .arg(&rtl));
+    let out = lint(&rtl, "grip_camera_point", Some("grip_camera_point.vlt"));
     assert!(!out.contains("%Warning"), "{out}");
 }

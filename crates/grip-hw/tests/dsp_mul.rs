@@ -4,10 +4,10 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::{sext, wrap, DspMul27x18, A_BITS, B_BITS, P_BITS};
 use grip_hw::sim::cycle;
+use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn operands(n: usize) -> Vec<(i64, i64)> {
     let (amin, amax) = (-(1i64 << 26), (1i64 << 26) - 1);
@@ -48,13 +48,6 @@ fn rust_hdl_simulation_gives_exact_products_after_two_clocks() {
     }
 }
 
-fn work_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     let mut uut = DspMul27x18::default();
     uut.connect_all();
@@ -76,78 +69,38 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     (rtl, vec)
 }
 
-fn tb() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_dsp_mul.v")
-}
-
-fn run(cmd: &mut Command) -> String {
-    let o = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
-    text
-}
-
 #[test]
 fn emitted_verilog_gives_exact_products_in_verilator_and_icarus() {
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let n = 2000;
-    let dir = work_dir("dsp_mul_verilator");
+    let dir = work_dir(tmp, "dsp_mul_verilator");
     let (rtl, vec) = emit(&dir, n);
-    run(Command::new("verilator")
-        .current_dir(&dir)
-        .args([
-            "--binary",
-            "-O2",
-            "--top-module",
-            "tb_dsp_mul",
-            "-Wno-fatal",
-        ])
-        .arg(format!("-GN={n}"))
-        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_dsp_mul")));
+    let out = verilator_bench(
+        &dir,
+        "tb_dsp_mul",
+        &rtl,
+        &[("N", n.to_string()), ("VECTORS", quoted(&vec))],
+    );
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 
     let n = 200;
-    let dir = work_dir("dsp_mul_icarus");
+    let dir = work_dir(tmp, "dsp_mul_icarus");
     let (rtl, vec) = emit(&dir, n);
-    let sim = dir.join("tb.vvp");
-    run(Command::new("iverilog")
-        .args(["-g2012", "-o"])
-        .arg(&sim)
-        .arg(format!("-Ptb_dsp_mul.N={n}"))
-        .arg(format!("-Ptb_dsp_mul.VECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    let out = icarus_bench(
+        &dir,
+        "tb_dsp_mul",
+        &rtl,
+        &[("N", n.to_string()), ("VECTORS", quoted(&vec))],
+    );
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 }
 
 #[test]
 fn emitted_verilog_lints_clean_and_maps_to_one_dsp48e2() {
-    let dir = work_dir("dsp_mul_lint");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "dsp_mul_lint");
     let (rtl, _) = emit(&dir, 1);
-    let out = run(Command::new("verilator")
-        .args(["--lint-only", "-Wall", "--top-module", "grip_dsp_mul"])
-        .arg(&rtl));
+    let out = lint(&rtl, "grip_dsp_mul", None);
     assert!(!out.contains("%Warning"), "{out}");
-    let stat = dir.join("stat.txt");
-    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
-        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top grip_dsp_mul; tee -q -o {} stat",
-        rtl.display(),
-        stat.display()
-    )));
-    let text = std::fs::read_to_string(&stat).unwrap();
-    let dsp: u32 = text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("DSP48E2"))
-        .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
-        .sum();
-    assert_eq!(dsp, 1, "{text}");
+    let stat = yosys_stat(&dir, &rtl, "grip_dsp_mul");
+    assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
 }

@@ -4,11 +4,11 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::sampling::gaussian::{sign_extend_20, GaussianRng};
 use grip_hw::sim::cycle;
+use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
 use grip_model::rng::Xorshift32;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// Random non-zero seeds plus the edge cases 1 and all ones.
 fn seeds(n: usize) -> Vec<u32> {
@@ -78,13 +78,6 @@ fn holding_step_low_keeps_the_state() {
     }
 }
 
-fn work_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 /// Emit the block and the vectors of `cases` seeds x `steps` steps into `dir`.
 fn emit_with_vectors(dir: &Path, cases: usize, steps: usize) -> (PathBuf, PathBuf) {
     let mut uut = GaussianRng::default();
@@ -107,43 +100,17 @@ fn emit_with_vectors(dir: &Path, cases: usize, steps: usize) -> (PathBuf, PathBu
     (rtl, vec)
 }
 
-fn testbench() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_gaussian_rng.v")
-}
-
-fn run(cmd: &mut Command) -> String {
-    let o = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
-    text
-}
-
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let dir = work_dir("gaussian_verilator");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gaussian_verilator");
     let (cases, steps) = (200, 100);
     let (rtl, vec) = emit_with_vectors(&dir, cases, steps);
-    run(Command::new("verilator")
-        .current_dir(&dir)
-        .args([
-            "--binary",
-            "-O2",
-            "--top-module",
-            "tb_gaussian_rng",
-            "-Wno-fatal",
-        ])
-        .arg(format!("-GCASES={cases}"))
-        .arg(format!("-GSTEPS={steps}"))
-        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
-        .arg(testbench())
-        .arg(&rtl));
-    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_gaussian_rng")));
+    let params = [
+        ("CASES", cases.to_string()),
+        ("STEPS", steps.to_string()),
+        ("VECTORS", quoted(&vec)),
+    ];
+    let out = verilator_bench(&dir, "tb_gaussian_rng", &rtl, &params);
     assert!(
         out.contains(&format!("bit-exact: {cases}/{cases}")),
         "{out}"
@@ -152,19 +119,15 @@ fn emitted_verilog_matches_the_model_in_verilator() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_icarus() {
-    let dir = work_dir("gaussian_icarus");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gaussian_icarus");
     let (cases, steps) = (20, 30);
     let (rtl, vec) = emit_with_vectors(&dir, cases, steps);
-    let sim = dir.join("tb.vvp");
-    run(Command::new("iverilog")
-        .args(["-g2012", "-o"])
-        .arg(&sim)
-        .arg(format!("-Ptb_gaussian_rng.CASES={cases}"))
-        .arg(format!("-Ptb_gaussian_rng.STEPS={steps}"))
-        .arg(format!("-Ptb_gaussian_rng.VECTORS=\"{}\"", vec.display()))
-        .arg(testbench())
-        .arg(&rtl));
-    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    let params = [
+        ("CASES", cases.to_string()),
+        ("STEPS", steps.to_string()),
+        ("VECTORS", quoted(&vec)),
+    ];
+    let out = icarus_bench(&dir, "tb_gaussian_rng", &rtl, &params);
     assert!(
         out.contains(&format!("bit-exact: {cases}/{cases}")),
         "{out}"
@@ -173,7 +136,7 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = work_dir("gaussian_lint");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gaussian_lint");
     let (rtl, _) = emit_with_vectors(&dir, 1, 1);
     let text = std::fs::read_to_string(&rtl).unwrap();
     for line in text
@@ -184,31 +147,15 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
         assert!(line.contains("grip_gaussian_rng"), "{line}");
     }
     // the waivers, each explained, are in testbench/lint/grip_gaussian_rng.vlt
-    let waivers =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/lint/grip_gaussian_rng.vlt");
-    let out = run(Command::new("verilator")
-        .args(["--lint-only", "-Wall", "--top-module", "grip_gaussian_rng"])
-        .arg(&waivers)
-        .arg(&rtl));
+    let out = lint(&rtl, "grip_gaussian_rng", Some("grip_gaussian_rng.vlt"));
     assert!(!out.contains("%Warning"), "{out}");
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = work_dir("gaussian_yosys");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gaussian_yosys");
     let (rtl, _) = emit_with_vectors(&dir, 1, 1);
-    let stat = dir.join("stat.txt");
-    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
-        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top grip_gaussian_rng; tee -q -o {} stat",
-        rtl.display(),
-        stat.display()
-    )));
-    let text = std::fs::read_to_string(&stat).unwrap();
+    let stat = yosys_stat(&dir, &rtl, "grip_gaussian_rng");
     // 32 state + 20 deviate bits are registers; the estimate itself is a report, not a goal
-    let ff: u32 = text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("FD"))
-        .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
-        .sum();
-    assert_eq!(ff, 52, "{text}");
+    assert_eq!(stat.count("FD"), 52, "{}", stat.0);
 }

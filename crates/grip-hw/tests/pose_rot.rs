@@ -5,11 +5,11 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::sext;
 use grip_hw::raster_core::pose_rot::{PoseRotation, LATENCY};
 use grip_hw::sim::cycle;
+use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
 use grip_model::pose::rotation_q16;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// Random angles plus the quadrant boundaries and the last angles of the turn.
 fn poses(n: usize) -> Vec<[u16; 3]> {
@@ -59,13 +59,6 @@ fn rust_hdl_simulation_matches_the_model_one_pose_per_clock() {
     }
 }
 
-fn work_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     let mut uut = PoseRotation::default();
     uut.connect_all();
@@ -86,92 +79,47 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     (rtl, vec)
 }
 
-fn tb() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_pose_rot.v")
-}
-
-fn run(cmd: &mut Command) -> String {
-    let o = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
-    text
-}
-
 #[test]
 fn emitted_verilog_matches_in_verilator_and_icarus() {
-    let n = 20_000;
-    let dir = work_dir("pose_rot_verilator");
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let params = |n: usize, vec: &Path| {
+        [
+            ("N", n.to_string()),
+            ("LATENCY", LATENCY.to_string()),
+            ("VECTORS", quoted(vec)),
+        ]
+    };
+    let n = 20000;
+    let dir = work_dir(tmp, "pose_rot_verilator");
     let (rtl, vec) = emit(&dir, n);
-    run(Command::new("verilator")
-        .current_dir(&dir)
-        .args([
-            "--binary",
-            "-O2",
-            "--top-module",
-            "tb_pose_rot",
-            "-Wno-fatal",
-        ])
-        .arg(format!("-GN={n}"))
-        .arg(format!("-GLATENCY={LATENCY}"))
-        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_pose_rot")));
+    let out = verilator_bench(&dir, "tb_pose_rot", &rtl, &params(n, &vec));
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 
     let n = 300;
-    let dir = work_dir("pose_rot_icarus");
+    let dir = work_dir(tmp, "pose_rot_icarus");
     let (rtl, vec) = emit(&dir, n);
-    let sim = dir.join("tb.vvp");
-    run(Command::new("iverilog")
-        .args(["-g2012", "-o"])
-        .arg(&sim)
-        .arg(format!("-Ptb_pose_rot.N={n}"))
-        .arg(format!("-Ptb_pose_rot.LATENCY={LATENCY}"))
-        .arg(format!("-Ptb_pose_rot.VECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    let out = icarus_bench(&dir, "tb_pose_rot", &rtl, &params(n, &vec));
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 }
 
 #[test]
 fn emitted_verilog_lints_clean() {
-    let dir = work_dir("pose_rot_lint");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "pose_rot_lint");
     let (rtl, _) = emit(&dir, 1);
-    let waivers =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/lint/grip_pose_rot.vlt");
-    let out = run(Command::new("verilator")
-        .args(["--lint-only", "-Wall", "--top-module", "grip_pose_rot"])
-        .arg(&waivers)
-        .arg(&rtl));
+    let out = lint(&rtl, "grip_pose_rot", Some("grip_pose_rot.vlt"));
     assert!(!out.contains("%Warning"), "{out}");
 }
 
 #[test]
 fn synthesises_to_fourteen_dsp48e2() {
-    let dir = work_dir("pose_rot_yosys");
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "pose_rot_yosys");
     let (rtl, _) = emit(&dir, 1);
-    let stat = dir.join("stat.txt");
-    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
-        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top grip_pose_rot; tee -q -o {} stat",
-        rtl.display(),
-        stat.display()
-    )));
-    let text = std::fs::read_to_string(&stat).unwrap();
-    let count = |prefix: &str| -> u32 {
-        text.lines()
-            .filter(|l| l.trim_start().starts_with(prefix))
-            .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
-            .sum()
-    };
+    let stat = yosys_stat(&dir, &rtl, "grip_pose_rot");
     // one DSP per product; the tables in block RAM (the other counts are a report)
-    assert_eq!(count("DSP48E2"), 14, "{text}");
-    assert!(count("RAMB18") + count("RAMB36") > 0, "{text}");
+    assert_eq!(stat.count("DSP48E2"), 14, "{}", stat.0);
+    assert!(
+        stat.count("RAMB18") + stat.count("RAMB36") > 0,
+        "{}",
+        stat.0
+    );
 }

@@ -4,10 +4,10 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::prim::sync_ram::SyncRam;
 use grip_hw::sim::cycle;
+use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// A 200 x 200 frame's worth of words: not a power of two.
 const DEPTH: usize = 40_000;
@@ -69,13 +69,6 @@ fn rust_hdl_simulation_matches_a_plain_memory() {
     }
 }
 
-fn work_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     let mut uut: SyncRam<16, 16> = SyncRam::new(DEPTH);
     uut.connect_all();
@@ -98,95 +91,55 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     (rtl, vec)
 }
 
-fn tb() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../testbench/tb_sync_ram.v")
-}
-
-fn run(cmd: &mut Command) -> String {
-    let o = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
-    text
-}
-
 #[test]
 fn emitted_verilog_matches_in_verilator_and_icarus() {
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let n = 50_000;
-    let dir = work_dir("ram_verilator");
+    let dir = work_dir(tmp, "ram_verilator");
     let (rtl, vec) = emit(&dir, n);
-    run(Command::new("verilator")
-        .current_dir(&dir)
-        .args([
-            "--binary",
-            "-O2",
-            "--top-module",
-            "tb_sync_ram",
-            "-Wno-fatal",
-        ])
-        .arg(format!("-GN_OPS={n}"))
-        .arg(format!("-GVECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(&mut Command::new(dir.join("obj_dir/Vtb_sync_ram")));
+    let out = verilator_bench(
+        &dir,
+        "tb_sync_ram",
+        &rtl,
+        &[("N_OPS", n.to_string()), ("VECTORS", quoted(&vec))],
+    );
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 
     let n = 3_000;
-    let dir = work_dir("ram_icarus");
+    let dir = work_dir(tmp, "ram_icarus");
     let (rtl, vec) = emit(&dir, n);
-    let sim = dir.join("tb.vvp");
-    run(Command::new("iverilog")
-        .args(["-g2012", "-o"])
-        .arg(&sim)
-        .arg(format!("-Ptb_sync_ram.N_OPS={n}"))
-        .arg(format!("-Ptb_sync_ram.VECTORS=\"{}\"", vec.display()))
-        .arg(tb())
-        .arg(&rtl));
-    let out = run(Command::new("vvp").arg("-n").arg(&sim));
+    let out = icarus_bench(
+        &dir,
+        "tb_sync_ram",
+        &rtl,
+        &[("N_OPS", n.to_string()), ("VECTORS", quoted(&vec))],
+    );
     assert!(out.contains(&format!("bit-exact: {n}/{n}")), "{out}");
 }
 
 #[test]
 fn emitted_verilog_lints_clean_and_maps_to_block_ram() {
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let dir = work_dir(tmp, "ram_lint");
+    let (rtl, _) = emit(&dir, 1);
+    let out = lint(&rtl, "grip_sync_ram", None);
+    assert!(!out.contains("%Warning"), "{out}");
     // Yosys takes minutes over a 40,000-word initial block; 3,000 words (not a power of two)
     // exercise the same mapping in seconds
-    let dir = work_dir("ram_lint");
-    let (rtl, _) = emit(&dir, 1);
-    let lint = |rtl: &Path| {
-        let out = run(Command::new("verilator")
-            .args(["--lint-only", "-Wall", "--top-module", "grip_sync_ram"])
-            .arg(rtl));
-        assert!(!out.contains("%Warning"), "{out}");
-    };
-    lint(&rtl);
     let mut small: SyncRam<16, 12> = SyncRam::new(3_000);
     small.connect_all();
-    let small_dir = work_dir("ram_small");
+    let small_dir = work_dir(tmp, "ram_small");
     let rtl = small_dir.join("grip_sync_ram.v");
     std::fs::write(&rtl, verilog_named(&small, "grip_sync_ram")).unwrap();
-    lint(&rtl);
-    let stat = small_dir.join("stat.txt");
-    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
-        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top grip_sync_ram; tee -q -o {} stat",
-        rtl.display(),
-        stat.display()
-    )));
-    let text = std::fs::read_to_string(&stat).unwrap();
-    let count = |prefix: &str| -> u32 {
-        text.lines()
-            .filter(|l| l.trim_start().starts_with(prefix))
-            .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
-            .sum()
-    };
+    let out = lint(&rtl, "grip_sync_ram", None);
+    assert!(!out.contains("%Warning"), "{out}");
+    let stat = yosys_stat(&small_dir, &rtl, "grip_sync_ram");
     // block RAM, not LUTs (the exact count is a report)
-    assert!(count("RAMB36") + count("RAMB18") > 0, "{text}");
     assert!(
-        count("RAM64") + count("RAM128") + count("RAM256") == 0,
-        "distributed RAM used: {text}"
+        stat.count("RAMB36") + stat.count("RAMB18") > 0,
+        "{}",
+        stat.0
     );
+    let distributed = stat.count("RAM64") + stat.count("RAM128") + stat.count("RAM256");
+    assert!(distributed == 0, "distributed RAM used: {}", stat.0);
 }

@@ -1,0 +1,107 @@
+//! Running emitted Verilog the way the tests (and later `grip cosim`) do: a work folder, the
+//! test benches of `testbench/`, Verilator and Icarus runs, lint and Yosys resource counts.
+//! Every function panics with the tool's output when the tool fails: it serves test code.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A fresh, empty folder `name` under `base`.
+pub fn work_dir(base: &Path, name: &str) -> PathBuf {
+    let d = base.join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap_or_else(|e| panic!("cannot create {}: {e}", d.display()));
+    d
+}
+
+/// A file of the repository's `testbench/` folder.
+pub fn testbench(file: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../testbench")
+        .join(file)
+}
+
+/// Run a command to success and return its stdout and stderr.
+pub fn run(cmd: &mut Command) -> String {
+    let o = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(o.status.success(), "{cmd:?} failed:\n{text}");
+    text
+}
+
+/// A Verilog string parameter value (quoted as both simulators expect on the command line).
+pub fn quoted(path: &Path) -> String {
+    format!("\"{}\"", path.display())
+}
+
+/// Build test bench `tb_top` (file `testbench/<tb_top>.v`) with `rtl` in Verilator inside `dir`,
+/// overriding `params`, run it and return what it printed.
+pub fn verilator_bench(dir: &Path, tb_top: &str, rtl: &Path, params: &[(&str, String)]) -> String {
+    let mut cmd = Command::new("verilator");
+    cmd.current_dir(dir)
+        .args(["--binary", "-O2", "--top-module", tb_top, "-Wno-fatal"]);
+    for (k, v) in params {
+        cmd.arg(format!("-G{k}={v}"));
+    }
+    run(cmd.arg(testbench(&format!("{tb_top}.v"))).arg(rtl));
+    run(&mut Command::new(
+        dir.join("obj_dir").join(format!("V{tb_top}")),
+    ))
+}
+
+/// The same test bench in Icarus Verilog.
+pub fn icarus_bench(dir: &Path, tb_top: &str, rtl: &Path, params: &[(&str, String)]) -> String {
+    let sim = dir.join(format!("{tb_top}.vvp"));
+    let mut cmd = Command::new("iverilog");
+    cmd.args(["-g2012", "-o"]).arg(&sim);
+    for (k, v) in params {
+        cmd.arg(format!("-P{tb_top}.{k}={v}"));
+    }
+    run(cmd.arg(testbench(&format!("{tb_top}.v"))).arg(rtl));
+    run(Command::new("vvp").arg("-n").arg(&sim))
+}
+
+/// `verilator --lint-only -Wall` on `rtl` with top module `top` and, if given, the waiver file
+/// `testbench/lint/<waivers>`; returns what Verilator printed (no `%Warning` means clean).
+pub fn lint(rtl: &Path, top: &str, waivers: Option<&str>) -> String {
+    let mut cmd = Command::new("verilator");
+    cmd.args(["--lint-only", "-Wall", "--top-module", top]);
+    if let Some(w) = waivers {
+        cmd.arg(testbench(&format!("lint/{w}")));
+    }
+    run(cmd.arg(rtl))
+}
+
+/// Yosys `synth_xilinx -family xcup -flatten -abc9` of `rtl` (top `top`); the cell statistics
+/// are written to `dir/stat.txt` and returned.
+pub fn yosys_stat(dir: &Path, rtl: &Path, top: &str) -> CellCounts {
+    let stat = dir.join("stat.txt");
+    run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
+        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top {top}; tee -q -o {} stat",
+        rtl.display(),
+        stat.display()
+    )));
+    CellCounts(
+        std::fs::read_to_string(&stat).unwrap_or_else(|e| panic!("no {}: {e}", stat.display())),
+    )
+}
+
+/// Yosys's `stat` text.
+#[derive(Clone, Debug)]
+pub struct CellCounts(pub String);
+
+impl CellCounts {
+    /// Total number of cells whose type starts with `prefix` (e.g. "DSP48E2", "RAMB", "FD").
+    pub fn count(&self, prefix: &str) -> u32 {
+        self.0
+            .lines()
+            .filter(|l| l.trim_start().starts_with(prefix))
+            .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u32>().ok())
+            .sum()
+    }
+}
