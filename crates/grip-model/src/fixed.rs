@@ -73,12 +73,15 @@ pub fn div_round(n: i64, d: i64) -> i64 {
     (2 * n + d).div_euclid(2 * d)
 }
 
-/// `floor(num * 2^16 / den)`, 0 when `den` is 0: the ratio of two counts as [`Ratio`] bits.
-/// With `num <= den` the result is at most 65536.
+/// `min(floor(num * 2^16 / den), 2^16)`, 0 when `den` is 0: the ratio of two counts as
+/// [`Ratio`] bits. Counts from one frame always have `num <= den`; the saturation at 1.0 only
+/// defines what the weight unit does with inconsistent counts (it never wraps).
 #[inline]
 pub fn ratio_q16(num: u32, den: u32) -> u32 {
     if den == 0 {
         0
+    } else if num >= den {
+        RATIO_ONE
     } else {
         ((u64::from(num) << RATIO_FRAC) / u64::from(den)) as u32
     }

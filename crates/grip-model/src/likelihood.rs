@@ -7,9 +7,10 @@
 //! - `edges`: rendered contour pixels ([`crate::edges::is_contour`]),
 //! - `edge_inliers`: contour pixels where the observed edge bit is set and the depth is an inlier.
 //!
-//! Ratios are `floor(2^16 num / den)` (Q1.16), 0 when the denominator is 0. The weight is
+//! Ratios are `floor(2^16 num / den)` (Q1.16), 0 when the denominator is 0 (saturated at 1.0, which
+//! only inconsistent counts with `num > den` could exceed). The weight is
 //! `w = (a_box c + a_r I_r + a_e I_e + 2^15) >> 16` with Q1.16 alphas summing to exactly 1.0, so
-//! `w <= 1.0` without saturation. The planar term I_p of eq. 7 is not implemented: a_p must be 0.
+//! `w <= 1.0` (the result saturates at 1.0, which only alphas summing to more than 1 could exceed). The planar term I_p of eq. 7 is not implemented: a_p must be 0.
 
 use crate::camera::Frame;
 use crate::edges::is_contour;
@@ -249,7 +250,8 @@ pub fn weight_q16(counts: &Counts, score_q16: u32, a: &Alphas) -> u32 {
     let acc = u64::from(a.box_score) * u64::from(score_q16.min(RATIO_ONE))
         + u64::from(a.raw) * u64::from(ir)
         + u64::from(a.edge) * u64::from(ie);
-    ((acc + (1 << (RATIO_FRAC - 1))) >> RATIO_FRAC) as u32
+    // alphas summing to 1.0 keep the result <= 1.0; the saturation defines other alphas
+    (((acc + (1 << (RATIO_FRAC - 1))) >> RATIO_FRAC) as u32).min(RATIO_ONE)
 }
 
 /// Eq. 7 in f64 (float twin): unquantised alphas and ratios.

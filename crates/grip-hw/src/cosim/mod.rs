@@ -1,0 +1,97 @@
+//! Co-simulation: a block's circuit against its `grip-model` definition on generated cases, in
+//! rust-hdl (stepping the circuit) or as emitted Verilog in Verilator or Icarus (vector files the
+//! model writes, a test bench of `testbench/` that compares every output and stops at the first
+//! mismatch). `grip cosim` and the tests both run through here.
+
+pub mod bench;
+pub mod weight;
+
+use std::fmt;
+use std::path::Path;
+
+/// Which simulator runs the circuit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sim {
+    RustHdl,
+    Verilator,
+    Icarus,
+}
+
+impl Sim {
+    pub fn parse(s: &str) -> Result<Sim, String> {
+        match s {
+            "rust-hdl" => Ok(Sim::RustHdl),
+            "verilator" => Ok(Sim::Verilator),
+            "icarus" => Ok(Sim::Icarus),
+            _ => Err(format!("--sim {s}: expected verilator, icarus or rust-hdl")),
+        }
+    }
+}
+
+impl fmt::Display for Sim {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Sim::RustHdl => "rust-hdl",
+            Sim::Verilator => "verilator",
+            Sim::Icarus => "icarus",
+        })
+    }
+}
+
+/// The co-simulated blocks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Block {
+    Weight,
+    Sort,
+    Resample,
+    Diffuse,
+}
+
+impl Block {
+    pub const ALL: [Block; 4] = [Block::Weight, Block::Sort, Block::Resample, Block::Diffuse];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Block::Weight => "weight",
+            Block::Sort => "sort",
+            Block::Resample => "resample",
+            Block::Diffuse => "diffuse",
+        }
+    }
+}
+
+/// What a co-simulation found.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Outcome {
+    /// Cases whose every output matched, before the first mismatch (all of them on success).
+    pub passed: usize,
+    pub cases: usize,
+    /// Clocks the circuit spent on all cases (its busy time, as the test bench counts it).
+    pub cycles: u64,
+    /// The first mismatch, when there was one.
+    pub mismatch: Option<String>,
+}
+
+impl Outcome {
+    pub fn bit_exact(&self) -> bool {
+        self.passed == self.cases && self.mismatch.is_none()
+    }
+}
+
+/// Run `block` on `cases` cases generated from `seed` in `sim`; `work` is the folder for the
+/// emitted Verilog, the vectors and the simulator's build (unused by rust-hdl).
+pub fn run(
+    block: Block,
+    cases: usize,
+    seed: u64,
+    sim: Sim,
+    work: &Path,
+) -> Result<Outcome, String> {
+    if cases == 0 {
+        return Err("--cases 0: expected at least 1 case".into());
+    }
+    match block {
+        Block::Weight => weight::run(&weight::cases(cases, seed), sim, work),
+        _ => Err(format!("{} is not built yet", block.name())),
+    }
+}

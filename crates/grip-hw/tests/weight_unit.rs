@@ -1,0 +1,86 @@
+//! The weight unit against `grip_model::likelihood::weight_q16`: rust-hdl simulation and the
+//! emitted Verilog in Verilator and Icarus on the same cases, every bit of every weight and the
+//! exact latency; lint and a Yosys estimate.
+
+use grip_hw::cosim::{weight, Sim};
+use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use std::path::Path;
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), name)
+}
+
+#[test]
+fn rust_hdl_simulation_matches_the_model() {
+    let cases = weight::cases(3000, 1);
+    let out = weight::run(&cases, Sim::RustHdl, &tmp("weight_rust_hdl")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+    assert_eq!(
+        out.cycles,
+        3000 * u64::from(grip_hw::sampling::weight_unit::CYCLES)
+    );
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_verilator() {
+    let cases = weight::cases(20_000, 2);
+    let out = weight::run(&cases, Sim::Verilator, &tmp("weight_verilator")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+    assert_eq!(
+        out.cycles,
+        20_000 * u64::from(grip_hw::sampling::weight_unit::CYCLES)
+    );
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_icarus() {
+    let cases = weight::cases(300, 3);
+    let out = weight::run(&cases, Sim::Icarus, &tmp("weight_icarus")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn a_wrong_expectation_is_reported_as_a_mismatch() {
+    // the bench must be able to fail: corrupt one expected weight
+    let cases = weight::cases(5, 4);
+    let mut b = weight::bench(&cases);
+    let mut bad: Vec<String> = b.vectors.lines().map(str::to_string).collect();
+    // slot 8 (the weight) is the word's first 8 hex digits: flip the lowest bit of case 3's
+    let mut chars: Vec<char> = bad[3].chars().collect();
+    chars[7] = std::char::from_digit(chars[7].to_digit(16).unwrap() ^ 1, 16).unwrap();
+    bad[3] = chars.into_iter().collect();
+    b.vectors = bad.join("\n") + "\n";
+    let out = grip_hw::cosim::bench::run(&b, Sim::Verilator, &tmp("weight_wrong")).unwrap();
+    assert_eq!(out.passed, 3, "{out:?}");
+    assert!(out.mismatch.is_some_and(|m| m.contains("case 3")));
+}
+
+#[test]
+fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
+    let dir = tmp("weight_lint");
+    let rtl = dir.join("grip_weight_unit.v");
+    std::fs::write(&rtl, weight::verilog()).unwrap();
+    let text = std::fs::read_to_string(&rtl).unwrap();
+    for line in text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("module "))
+    {
+        assert!(
+            !line.contains('$') && line.contains("grip_weight_unit"),
+            "{line}"
+        );
+    }
+    let out = lint(&rtl, "grip_weight_unit", Some("grip_weight_unit.vlt"));
+    assert!(!out.contains("%Warning"), "{out}");
+}
+
+#[test]
+fn emitted_verilog_synthesises_for_ultrascale_plus() {
+    let dir = tmp("weight_yosys");
+    let rtl = dir.join("grip_weight_unit.v");
+    std::fs::write(&rtl, weight::verilog()).unwrap();
+    let stat = yosys_stat(&dir, &rtl, "grip_weight_unit");
+    // the three products are the unit's only multipliers
+    assert_eq!(stat.count("DSP48E2"), 3, "{}", stat.0);
+    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+}
