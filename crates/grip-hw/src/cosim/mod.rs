@@ -4,6 +4,7 @@
 //! mismatch). `grip cosim` and the tests both run through here.
 
 pub mod bench;
+pub mod diffuse;
 pub mod weight;
 
 use std::fmt;
@@ -92,6 +93,7 @@ pub fn run(
     }
     match block {
         Block::Weight => weight::run(&weight::cases(cases, seed), sim, work),
+        Block::Diffuse => diffuse::run(&diffuse::cases(cases, seed), sim, work),
         _ => Err(format!("{} is not built yet", block.name())),
     }
 }

@@ -1,4 +1,5 @@
 //! The sampling circuits of paper section 4.2.
 
+pub mod diffuser;
 pub mod gaussian;
 pub mod weight_unit;

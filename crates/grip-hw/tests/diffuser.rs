@@ -1,0 +1,77 @@
+//! The diffuser against `grip_model::sampling::diffuse_q` and the model's six Gaussian streams:
+//! rust-hdl simulation and the emitted Verilog in Verilator and Icarus, every word of every child
+//! pose, the child count and the exact latency; lint and a Yosys estimate.
+
+use grip_hw::cosim::{diffuse, Sim};
+use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use std::path::{Path, PathBuf};
+
+fn tmp(name: &str) -> PathBuf {
+    work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), name)
+}
+
+#[test]
+fn rust_hdl_simulation_matches_the_model() {
+    let cases = diffuse::cases(12, 1);
+    let out = diffuse::run(&cases, Sim::RustHdl, &tmp("diffuse_rust_hdl")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn edge_cases_saturate_and_wrap() {
+    // case 2 has the largest sigma and translations at and beyond +-60 m: some children must
+    // sit exactly on the limit, or the saturation was never exercised
+    let cases = diffuse::cases(3, 1);
+    let lim = grip_hw::sampling::diffuser::T_LIMIT as i32;
+    let kids = cases[2].expected();
+    assert!(kids.iter().flat_map(|p| p.t).any(|t| t == lim));
+    assert!(kids.iter().flat_map(|p| p.t).any(|t| t == -lim));
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_verilator() {
+    let cases = diffuse::cases(60, 2);
+    let out = diffuse::run(&cases, Sim::Verilator, &tmp("diffuse_verilator")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+    let slots: usize = cases.iter().map(|k| k.parents.len()).sum();
+    let lat = grip_hw::sampling::diffuser::LATENCY;
+    assert_eq!(out.cycles as usize, slots + cases.len() * lat);
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_icarus() {
+    let cases = diffuse::cases(4, 3);
+    let out = diffuse::run(&cases, Sim::Icarus, &tmp("diffuse_icarus")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
+    let dir = tmp("diffuse_lint");
+    let rtl = dir.join("grip_diffuser.v");
+    std::fs::write(&rtl, diffuse::verilog()).unwrap();
+    let text = std::fs::read_to_string(&rtl).unwrap();
+    for line in text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("module "))
+    {
+        assert!(
+            !line.contains('$') && line.contains("grip_diffuser"),
+            "{line}"
+        );
+    }
+    let out = lint(&rtl, "grip_diffuser", Some("grip_diffuser.vlt"));
+    assert!(!out.contains("%Warning"), "{out}");
+}
+
+#[test]
+fn emitted_verilog_synthesises_for_ultrascale_plus() {
+    let dir = tmp("diffuse_yosys");
+    let rtl = dir.join("grip_diffuser.v");
+    std::fs::write(&rtl, diffuse::verilog()).unwrap();
+    let stat = yosys_stat(&dir, &rtl, "grip_diffuser");
+    // one DSP per DoF; the two banks of six words in block RAM, not in LUTs
+    assert_eq!(stat.count("DSP48E2"), 6, "{}", stat.0);
+    assert!(stat.count("RAMB") >= 6, "{}", stat.0);
+    assert_eq!(stat.count("RAM64"), 0, "{}", stat.0);
+}
