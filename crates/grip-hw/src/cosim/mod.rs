@@ -5,6 +5,7 @@
 
 pub mod bench;
 pub mod diffuse;
+pub mod sort;
 pub mod weight;
 
 use std::fmt;
@@ -94,6 +95,7 @@ pub fn run(
     match block {
         Block::Weight => weight::run(&weight::cases(cases, seed), sim, work),
         Block::Diffuse => diffuse::run(&diffuse::cases(cases, seed), sim, work),
+        Block::Sort => sort::run(&sort::cases(cases, seed), sim, work),
         _ => Err(format!("{} is not built yet", block.name())),
     }
 }

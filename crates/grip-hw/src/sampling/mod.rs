@@ -2,4 +2,5 @@
 
 pub mod diffuser;
 pub mod gaussian;
+pub mod sorter;
 pub mod weight_unit;
