@@ -5,6 +5,7 @@
 
 pub mod bench;
 pub mod diffuse;
+pub mod resample;
 pub mod sort;
 pub mod weight;
 
@@ -96,6 +97,6 @@ pub fn run(
         Block::Weight => weight::run(&weight::cases(cases, seed), sim, work),
         Block::Diffuse => diffuse::run(&diffuse::cases(cases, seed), sim, work),
         Block::Sort => sort::run(&sort::cases(cases, seed), sim, work),
-        _ => Err(format!("{} is not built yet", block.name())),
+        Block::Resample => resample::run(&resample::cases(cases, seed), sim, work),
     }
 }

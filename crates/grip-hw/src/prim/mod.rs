@@ -1,4 +1,5 @@
 //! Leaf blocks whose Verilog is written by hand so synthesis maps them to the intended primitive.
 
 pub mod dsp_mul;
+pub mod mul_hi;
 pub mod sync_ram;

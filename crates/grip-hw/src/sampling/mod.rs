@@ -2,5 +2,6 @@
 
 pub mod diffuser;
 pub mod gaussian;
+pub mod resampler;
 pub mod sorter;
 pub mod weight_unit;

@@ -1,0 +1,104 @@
+// Test bench of the resampler (grip_resampler, emitted by grip-hw).
+// Reads VECTORS ($readmemh, 32-bit words): per case M, the stream seed, the expected busy
+// clocks, the M sorted entries {index[9:0], weight[16:0]} in rank order, then the M expected
+// parents. Per case: seed loaded and the load cleared in one clock, the entries pushed one per
+// clock, one `start` clock, then every parent_valid pulse must carry the next expected parent,
+// and busy must stay high for exactly the expected number of clocks. Stops at the first mismatch
+// with $fatal; prints "cycles: C" (busy clocks, summed) and "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_resampler;
+    parameter CASES = 1;
+    parameter WORDS = 5;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg [10:0] samples = 0;
+    reg clear = 0;
+    reg push = 0;
+    reg [9:0] push_index = 0;
+    reg [16:0] push_weight = 0;
+    reg seed_load = 0;
+    reg [31:0] seed = 0;
+    reg start = 0;
+    wire busy, parent_valid;
+    wire [9:0] parent;
+    wire [27:0] total;
+    wire [31:0] state_word;
+
+    grip_resampler dut (
+        .clock(clock), .samples(samples), .clear(clear), .push(push), .push_index(push_index),
+        .push_weight(push_weight), .seed_load(seed_load), .seed(seed), .start(start),
+        .busy(busy), .parent_valid(parent_valid), .parent(parent), .total(total),
+        .state_word(state_word)
+    );
+
+    reg [31:0] mem [0:WORDS - 1];
+    reg [31:0] v;
+    integer c, i, m, base, lat, want_lat, got;
+    integer cycles = 0;
+
+    task tick;
+        begin
+            #1 clock = 1;
+            #1 clock = 0;
+        end
+    endtask
+
+    task fail;
+        begin
+            $display("bit-exact: %0d/%0d", c, CASES);
+            $fatal(1);
+        end
+    endtask
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        base = 0;
+        for (c = 0; c < CASES; c = c + 1) begin
+            m = mem[base];
+            want_lat = mem[base + 2];
+            samples = m[10:0];
+            seed_load = 1;
+            seed = mem[base + 1];
+            clear = 1;
+            tick();
+            seed_load = 0;
+            clear = 0;
+            for (i = 0; i < m; i = i + 1) begin
+                v = mem[base + 3 + i];
+                push = 1;
+                push_index = v[26:17];
+                push_weight = v[16:0];
+                tick();
+            end
+            push = 0;
+            start = 1;
+            tick();
+            start = 0;
+            lat = 0;
+            got = 0;
+            while (busy === 1'b1 && lat <= want_lat) begin
+                if (parent_valid === 1'b1) begin
+                    if (got >= m || parent !== mem[base + 3 + m + got][9:0]) begin
+                        $display("mismatch: case %0d slot %0d: parent %0d, expected %0d", c, got,
+                                 parent, mem[base + 3 + m + got][9:0]);
+                        fail();
+                    end
+                    got = got + 1;
+                end
+                tick();
+                lat = lat + 1;
+            end
+            cycles = cycles + lat;
+            if (got != m || lat != want_lat) begin
+                $display("mismatch: case %0d: %0d parents in %0d clocks, expected %0d in %0d",
+                         c, got, lat, m, want_lat);
+                fail();
+            end
+            base = base + 3 + 2 * m;
+        end
+        $display("cycles: %0d", cycles);
+        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $finish;
+    end
+endmodule
