@@ -1,6 +1,8 @@
-//! `grip`: render, compare and (in later issues) build and co-simulate the GRIP accelerator.
+//! `grip`: render, compare, estimate and co-simulate the GRIP accelerator (and, in later issues,
+//! build it).
 
 mod cmd_compare;
+mod cmd_cosim;
 mod cmd_estimate;
 mod cmd_eval;
 mod cmd_gallery;
@@ -33,6 +35,8 @@ enum Command {
     Scene(cmd_scene::SceneArgs),
     /// ADD(-S) accuracy of results against a scene's ground truth, with a plot.
     Eval(cmd_eval::EvalArgs),
+    /// Run a block's emitted Verilog (or rust-hdl circuit) against the model, bit for bit.
+    Cosim(cmd_cosim::CosimArgs),
     /// Write the 15 YCB object meshes of the paper's figure 4 as OBJ files.
     Models(cmd_models::ModelsArgs),
     /// Render the 15 models with coverage and contour overlaid (the paper's figure 4).
@@ -76,6 +80,7 @@ fn main() -> ExitCode {
         Command::Scene(a) => cmd_scene::run(a),
         Command::Eval(a) => cmd_eval::run(a),
         Command::Gallery(a) => cmd_gallery::run(a),
+        Command::Cosim(a) => cmd_cosim::run(a),
     };
     match result {
         Ok(code) => code,

@@ -300,3 +300,51 @@ fn compare_passes_on_a_model_and_help_lists_commands() {
         assert!(text.contains(c), "help lacks {c}");
     }
 }
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn cosim_runs_every_sampling_block_and_ends_with_the_verdict() {
+    for block in ["weight", "sort", "resample", "diffuse"] {
+        let o = grip(&[
+            "cosim", block, "--cases", "6", "--seed", "9", "--sim", "rust-hdl",
+        ]);
+        assert!(o.status.success(), "{block}: {}{}", stdout(&o), stderr(&o));
+        assert_eq!(stdout(&o).lines().last(), Some("bit-exact: 6/6"), "{block}");
+    }
+    // the emitted Verilog in Verilator, a kept work folder holding what was run
+    let work = tmp("cosim-work");
+    let o = grip(&[
+        "cosim",
+        "resample",
+        "--cases",
+        "12",
+        "--work",
+        work.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    assert_eq!(stdout(&o).lines().last(), Some("bit-exact: 12/12"));
+    assert!(work.join("grip_resampler.v").is_file());
+    assert!(work.join("vectors.hex").is_file());
+}
+
+#[test]
+fn cosim_bad_inputs_give_one_line_errors() {
+    for (args, names) in [
+        (vec!["cosim", "bogus"], "BLOCK bogus"),
+        (vec!["cosim", "weight", "--sim", "xsim"], "--sim xsim"),
+        (vec!["cosim", "weight", "--cases", "0"], "--cases 0"),
+        (
+            vec!["cosim", "raster", "--mesh", "models/011_banana.obj"],
+            "BLOCK raster",
+        ),
+    ] {
+        let o = grip(&args);
+        assert!(!o.status.success(), "{args:?}");
+        let e = stderr(&o);
+        assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
+        assert!(e.contains(names), "{args:?}: {e}");
+    }
+}
