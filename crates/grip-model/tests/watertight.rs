@@ -88,6 +88,12 @@ proptest! {
             .collect();
         let cx = poly.iter().map(|p| i64::from(p.0)).sum::<i64>() / poly.len() as i64;
         let cy = poly.iter().map(|p| i64::from(p.1)).sum::<i64>() / poly.len() as i64;
+        // the integer centroid of a sliver can round to a point outside (or on the edge of) the
+        // polygon, and then the spokes are no triangulation of it: such inputs say nothing
+        let at = |a: (i32, i32), b: (i32, i32)| {
+            (cx - i64::from(a.0)) * i64::from(b.1 - a.1) - (cy - i64::from(a.1)) * i64::from(b.0 - a.0)
+        };
+        prop_assume!((0..poly.len()).all(|m| at(poly[m], poly[(m + 1) % poly.len()]) > 0));
         let c = sv(cx as i32, cy as i32);
         let spokes: Vec<[ScreenVertex; 3]> = (0..poly.len())
             .map(|k| { let (a, b) = (poly[k], poly[(k + 1) % poly.len()]); [c, sv(a.0, a.1), sv(b.0, b.1)] })
