@@ -9,8 +9,8 @@ use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct CosimArgs {
-    /// The block: weight, sort, resample, diffuse (the sampling circuits); raster and
-    /// accelerator arrive with their circuits.
+    /// The block: weight, sort, resample, diffuse (the sampling circuits), vertex (the raster
+    /// core's vertex unit); raster and accelerator arrive with their circuits.
     #[arg(value_name = "BLOCK")]
     pub block: String,
     /// Mesh (raster and accelerator only).
@@ -40,11 +40,11 @@ fn parse_block(s: &str) -> Result<Block, InputError> {
     }
     match s {
         "raster" | "accelerator" => Err(InputError::new(format!(
-            "BLOCK {s}: its circuit is not built yet; the sampling blocks weight, sort, \
-             resample and diffuse are"
+            "BLOCK {s}: its circuit is not built yet; weight, sort, resample, diffuse and \
+             vertex are"
         ))),
         _ => Err(InputError::new(format!(
-            "BLOCK {s}: expected raster, weight, sort, resample, diffuse or accelerator"
+            "BLOCK {s}: expected raster, weight, sort, resample, diffuse, vertex or accelerator"
         ))),
     }
 }

@@ -7,6 +7,7 @@ pub mod bench;
 pub mod diffuse;
 pub mod resample;
 pub mod sort;
+pub mod vertex;
 pub mod weight;
 
 use std::fmt;
@@ -48,10 +49,18 @@ pub enum Block {
     Sort,
     Resample,
     Diffuse,
+    /// The raster core's vertex unit (transform, reciprocal, projection).
+    Vertex,
 }
 
 impl Block {
-    pub const ALL: [Block; 4] = [Block::Weight, Block::Sort, Block::Resample, Block::Diffuse];
+    pub const ALL: [Block; 5] = [
+        Block::Weight,
+        Block::Sort,
+        Block::Resample,
+        Block::Diffuse,
+        Block::Vertex,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -59,6 +68,7 @@ impl Block {
             Block::Sort => "sort",
             Block::Resample => "resample",
             Block::Diffuse => "diffuse",
+            Block::Vertex => "vertex",
         }
     }
 }
@@ -98,5 +108,6 @@ pub fn run(
         Block::Diffuse => diffuse::run(&diffuse::cases(cases, seed), sim, work),
         Block::Sort => sort::run(&sort::cases(cases, seed), sim, work),
         Block::Resample => resample::run(&resample::cases(cases, seed), sim, work),
+        Block::Vertex => vertex::run(&vertex::cases(cases, seed), sim, work),
     }
 }

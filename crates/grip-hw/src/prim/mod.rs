@@ -1,5 +1,7 @@
 //! Leaf blocks whose Verilog is written by hand so synthesis maps them to the intended primitive.
 
+pub mod delay_line;
 pub mod dsp_mul;
 pub mod mul_hi;
+pub mod mul_wide;
 pub mod sync_ram;

@@ -3,4 +3,6 @@
 pub mod camera_point;
 pub mod mul_q16;
 pub mod pose_rot;
+pub mod reciprocal;
 pub mod sincos;
+pub mod vertex_unit;

@@ -1,0 +1,152 @@
+//! The vertex reciprocal `w = floor(2^38 / Z)` of `grip_model::raster::transform_vertex`, one per
+//! clock: a restoring division, two quotient bits per pipeline stage, [`LATENCY`] clocks.
+//!
+//! For `Z` in the near/far range [2^14, 2^24) the quotient is below 2^25, so the division starts
+//! with the remainder of the dividend's top 14 bits (2^13, smaller than Z: those quotient bits are
+//! 0) and produces quotient bits 24..0: `r <- 2 r; if r >= Z { r -= Z; bit = 1 }`. The simulation
+//! model runs the same steps (also for inputs outside the range, where the quotient is meaningless
+//! and the vertex is culled anyway), so the leaf's two descriptions agree on every input.
+
+use rust_hdl::prelude::*;
+use std::collections::VecDeque;
+
+/// Quotient bits, and quotient bits per pipeline stage.
+pub const QUOTIENT_BITS: usize = 25;
+pub const BITS_PER_STAGE: usize = 2;
+/// Clocks from `z` to its `w`.
+pub const LATENCY: usize = QUOTIENT_BITS.div_ceil(BITS_PER_STAGE);
+
+/// The circuit's division steps on any 25-bit input (exactly `floor(2^38 / z)` for z in
+/// [2^14, 2^25)).
+pub fn reciprocal_steps(z: u64) -> u64 {
+    let mask = (1u64 << QUOTIENT_BITS) - 1;
+    let z = z & mask;
+    // a 25-bit remainder, doubled into 26 bits (in range: r < Z < 2^25 before each step)
+    let mut r: u64 = 1 << 13;
+    let mut q = 0u64;
+    for _ in 0..QUOTIENT_BITS {
+        let t = r << 1;
+        let ge = t >= z;
+        r = (if ge { t - z } else { t }) & mask;
+        q = (q << 1) | u64::from(ge);
+    }
+    q & mask
+}
+
+#[derive(LogicBlock)]
+pub struct Reciprocal {
+    pub clock: Signal<In, Clock>,
+    /// Camera depth Z in 1/256 mm (the circuit's range [2^14, 2^24)).
+    pub z: Signal<In, Bits<25>>,
+    /// `floor(2^38 / Z)` of the `z` of [`LATENCY`] clocks earlier.
+    pub w: Signal<Out, Bits<25>>,
+    _pipe: VecDeque<u64>,
+}
+
+impl Default for Reciprocal {
+    fn default() -> Self {
+        Reciprocal {
+            clock: Default::default(),
+            z: Default::default(),
+            w: Default::default(),
+            // the Verilog's stage registers start at 0
+            _pipe: std::iter::repeat_n(0, LATENCY - 1).collect(),
+        }
+    }
+}
+
+impl Logic for Reciprocal {
+    fn update(&mut self) {
+        if self.clock.pos_edge() {
+            self._pipe
+                .push_back(reciprocal_steps(self.z.val().to_u64()));
+            let out = self._pipe.pop_front().unwrap_or(0);
+            self.w.next = out.to_bits();
+        }
+    }
+
+    fn connect(&mut self) {
+        self.w.connect();
+    }
+
+    fn hdl(&self) -> Verilog {
+        // stage k (1..=LATENCY) takes stage k-1's remainder, quotient bits and divisor (stage 0 is
+        // the port with remainder 2^13) and does up to two steps; the quotient register of stage
+        // k holds exactly the bits found so far, and the last stage keeps only the quotient
+        let mut decl = String::new();
+        let mut comb = String::new();
+        let mut seq = String::new();
+        let mut init = String::new();
+        decl += "wire [24:0] r0 = 25'd8192;\nwire [24:0] z0 = z;\n";
+        let mut done = 0;
+        for k in 1..=LATENCY {
+            let steps = BITS_PER_STAGE.min(QUOTIENT_BITS - done);
+            let mut r_in = format!("r{}", k - 1);
+            let z_in = format!("z{}", k - 1);
+            let mut ge_bits = Vec::new();
+            for s in 0..steps {
+                let (t, ge, d, r) = (
+                    format!("t{k}_{s}"),
+                    format!("ge{k}_{s}"),
+                    format!("d{k}_{s}"),
+                    format!("rr{k}_{s}"),
+                );
+                comb += &format!(
+                    "wire [25:0] {t} = {{{r_in}, 1'b0}};\nwire {ge} = {t} >= {{1'b0, {z_in}}};\n"
+                );
+                // the very last step needs only its quotient bit
+                if k < LATENCY || s + 1 < steps {
+                    comb += &format!(
+                        "wire [24:0] {d} = {t}[24:0] - {z_in};\n\
+                         wire [24:0] {r} = {ge} ? {d} : {t}[24:0];\n"
+                    );
+                }
+                ge_bits.push(ge);
+                r_in = r;
+            }
+            let bits = ge_bits.join(", ");
+            let q_in = if done == 0 {
+                bits
+            } else {
+                format!("q{}, {bits}", k - 1)
+            };
+            done += steps;
+            decl += &format!("reg [{}:0] q{k};\n", done - 1);
+            seq += &format!("   q{k} <= {{{q_in}}};\n");
+            init += &format!("   q{k} = {done}'d0;\n");
+            if k < LATENCY {
+                decl += &format!("reg [24:0] r{k};\nreg [24:0] z{k};\n");
+                seq += &format!("   r{k} <= {r_in};\n   z{k} <= {z_in};\n");
+                init += &format!("   r{k} = 25'd0;\n   z{k} = 25'd0;\n");
+            }
+        }
+        let last = LATENCY;
+        Verilog::Custom(format!(
+            "{decl}\n{comb}\ninitial begin\n{init}end\n\nalways @(posedge clock) begin\n{seq}end\n\nalways @(*) w = q{last};\n"
+        ))
+    }
+
+    fn timing(&self) -> Vec<TimingInfo> {
+        vec![TimingInfo {
+            name: "reciprocal".into(),
+            clock: "clock".into(),
+            inputs: vec!["z".into()],
+            outputs: vec!["w".into()],
+        }]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_are_the_floor_of_the_quotient_over_the_range() {
+        for z in (1u64 << 14..1 << 24)
+            .step_by(997)
+            .chain([1 << 14, (1 << 24) - 1])
+        {
+            assert_eq!(reciprocal_steps(z), (1u64 << 38) / z, "z = {z}");
+        }
+    }
+}

@@ -1,0 +1,102 @@
+// Test bench of the vertex unit (grip_vertex_unit, emitted by grip-hw).
+// Reads VECTORS ($readmemh, 384-bit words of twelve 32-bit slots, slot 0 least significant): per
+// case a camera word {fx, fy, cx, cy, u0, v0, N}, a pose word {r00..r22 (18-bit), tx, ty, tz
+// (25-bit)}, then N vertex words {vx, vy, vz (20-bit), x, y (16-bit), w (25-bit), z (26-bit),
+// visible}. Per case the vertices stream in one per clock; the k-th output must appear exactly
+// LATENCY clocks after the k-th input and equal the expected screen vertex in every field. Stops at
+// the first mismatch with $fatal; prints "cycles: C" (N + LATENCY per case, summed) and
+// "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_vertex_unit;
+    parameter CASES = 1;
+    parameter WORDS = 3;
+    parameter LATENCY = 19;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg in_valid = 0;
+    reg [19:0] vx = 0, vy = 0, vz = 0;
+    reg [17:0] r00 = 0, r01 = 0, r02 = 0, r10 = 0, r11 = 0, r12 = 0, r20 = 0, r21 = 0, r22 = 0;
+    reg [24:0] tx = 0, ty = 0, tz = 0;
+    reg [20:0] fx = 0, fy = 0;
+    reg [21:0] cx = 0, cy = 0;
+    reg [12:0] u0 = 0, v0 = 0;
+    wire out_valid, visible;
+    wire [15:0] x, y;
+    wire [24:0] w;
+    wire [25:0] z;
+
+    grip_vertex_unit dut (
+        .clock(clock), .in_valid(in_valid), .vx(vx), .vy(vy), .vz(vz),
+        .r00(r00), .r01(r01), .r02(r02), .r10(r10), .r11(r11), .r12(r12),
+        .r20(r20), .r21(r21), .r22(r22), .tx(tx), .ty(ty), .tz(tz),
+        .fx(fx), .fy(fy), .cx(cx), .cy(cy), .u0(u0), .v0(v0),
+        .out_valid(out_valid), .x(x), .y(y), .w(w), .z(z), .visible(visible)
+    );
+
+    reg [383:0] mem [0:WORDS - 1];
+    reg [383:0] h, e;
+    integer c, k, n, base, got, clk;
+    integer cycles = 0;
+
+    task tick;
+        begin
+            #1 clock = 1;
+            #1 clock = 0;
+        end
+    endtask
+
+    task fail;
+        begin
+            $display("bit-exact: %0d/%0d", c, CASES);
+            $fatal(1);
+        end
+    endtask
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        base = 0;
+        for (c = 0; c < CASES; c = c + 1) begin
+            h = mem[base];
+            fx = h[20:0]; fy = h[52:32]; cx = h[85:64]; cy = h[117:96];
+            u0 = h[140:128]; v0 = h[172:160];
+            n = h[223:192];
+            h = mem[base + 1];
+            r00 = h[17:0]; r01 = h[49:32]; r02 = h[81:64];
+            r10 = h[113:96]; r11 = h[145:128]; r12 = h[177:160];
+            r20 = h[209:192]; r21 = h[241:224]; r22 = h[273:256];
+            tx = h[312:288]; ty = h[344:320]; tz = h[376:352];
+            got = 0;
+            for (clk = 0; clk < n + LATENCY + 2; clk = clk + 1) begin
+                if (clk < n) begin
+                    e = mem[base + 2 + clk];
+                    vx = e[19:0]; vy = e[51:32]; vz = e[83:64];
+                    in_valid = 1;
+                end else begin
+                    in_valid = 0;
+                end
+                tick();
+                if (out_valid === 1'b1) begin
+                    e = mem[base + 2 + got];
+                    if (got >= n || clk + 1 != got + LATENCY || x !== e[111:96] || y !== e[143:128]
+                        || w !== e[184:160] || z !== e[217:192] || visible !== e[224]) begin
+                        $display("mismatch: case %0d vertex %0d at clock %0d: x %h y %h w %h z %h visible %b, expected %h %h %h %h %b",
+                                 c, got, clk + 1, x, y, w, z, visible,
+                                 e[111:96], e[143:128], e[184:160], e[217:192], e[224]);
+                        fail();
+                    end
+                    got = got + 1;
+                end
+            end
+            if (got != n) begin
+                $display("mismatch: case %0d: %0d outputs, expected %0d", c, got, n);
+                fail();
+            end
+            cycles = cycles + n + LATENCY;
+            base = base + 2 + n;
+        end
+        $display("cycles: %0d", cycles);
+        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $finish;
+    end
+endmodule
