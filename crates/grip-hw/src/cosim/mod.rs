@@ -6,6 +6,7 @@
 pub mod bench;
 pub mod diffuse;
 pub mod resample;
+pub mod setup;
 pub mod sort;
 pub mod vertex;
 pub mod weight;
@@ -51,15 +52,18 @@ pub enum Block {
     Diffuse,
     /// The raster core's vertex unit (transform, reciprocal, projection).
     Vertex,
+    /// The raster core's triangle setup.
+    Setup,
 }
 
 impl Block {
-    pub const ALL: [Block; 5] = [
+    pub const ALL: [Block; 6] = [
         Block::Weight,
         Block::Sort,
         Block::Resample,
         Block::Diffuse,
         Block::Vertex,
+        Block::Setup,
     ];
 
     pub fn name(self) -> &'static str {
@@ -69,6 +73,7 @@ impl Block {
             Block::Resample => "resample",
             Block::Diffuse => "diffuse",
             Block::Vertex => "vertex",
+            Block::Setup => "setup",
         }
     }
 }
@@ -109,5 +114,6 @@ pub fn run(
         Block::Sort => sort::run(&sort::cases(cases, seed), sim, work),
         Block::Resample => resample::run(&resample::cases(cases, seed), sim, work),
         Block::Vertex => vertex::run(&vertex::cases(cases, seed), sim, work),
+        Block::Setup => setup::run(&setup::cases(cases, seed), sim, work),
     }
 }

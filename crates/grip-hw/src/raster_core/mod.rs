@@ -5,4 +5,5 @@ pub mod mul_q16;
 pub mod pose_rot;
 pub mod reciprocal;
 pub mod sincos;
+pub mod triangle_setup;
 pub mod vertex_unit;

@@ -1,0 +1,119 @@
+// Test bench of the triangle setup unit (grip_triangle_setup, emitted by grip-hw).
+// Reads VECTORS ($readmemh, 1024-bit words of 32-bit slots, slot 0 least significant): per case
+// a header {N, size, cull}, then per triangle an input word {x0, y0, w0, ok0, x1, y1, w1, ok1,
+// x2, y2, w2, ok2} and an expected word {status, d[31:0], d[33:32], (xa, ya, dx, dy, bias) for
+// edges 0..2, wa, wb, wc, i_lo, i_hi, j_lo, j_hi}. Triangles stream in one per clock; the k-th
+// output must appear exactly LATENCY clocks after the k-th input with the expected status and,
+// for a drawn triangle, every setup word. Stops at the first mismatch with $fatal; prints
+// "cycles: C" (N + LATENCY per case, summed) and "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_triangle_setup;
+    parameter CASES = 1;
+    parameter WORDS = 3;
+    parameter LATENCY = 4;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg in_valid = 0;
+    reg [15:0] x0 = 0, y0 = 0, x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+    reg [24:0] w0 = 0, w1 = 0, w2 = 0;
+    reg ok0 = 0, ok1 = 0, ok2 = 0;
+    reg cull = 0;
+    reg [10:0] size = 0;
+    wire out_valid;
+    wire [2:0] status;
+    wire [33:0] d;
+    wire [15:0] e0_xa, e0_ya, e1_xa, e1_ya, e2_xa, e2_ya;
+    wire [16:0] e0_dx, e0_dy, e1_dx, e1_dy, e2_dx, e2_dy;
+    wire e0_bias, e1_bias, e2_bias;
+    wire [24:0] wa, wb, wc;
+    wire [9:0] i_lo, i_hi, j_lo, j_hi;
+
+    grip_triangle_setup dut (
+        .clock(clock), .in_valid(in_valid),
+        .x0(x0), .y0(y0), .w0(w0), .ok0(ok0), .x1(x1), .y1(y1), .w1(w1), .ok1(ok1),
+        .x2(x2), .y2(y2), .w2(w2), .ok2(ok2), .cull(cull), .size(size),
+        .out_valid(out_valid), .status(status), .d(d),
+        .e0_xa(e0_xa), .e0_ya(e0_ya), .e0_dx(e0_dx), .e0_dy(e0_dy), .e0_bias(e0_bias),
+        .e1_xa(e1_xa), .e1_ya(e1_ya), .e1_dx(e1_dx), .e1_dy(e1_dy), .e1_bias(e1_bias),
+        .e2_xa(e2_xa), .e2_ya(e2_ya), .e2_dx(e2_dx), .e2_dy(e2_dy), .e2_bias(e2_bias),
+        .wa(wa), .wb(wb), .wc(wc), .i_lo(i_lo), .i_hi(i_hi), .j_lo(j_lo), .j_hi(j_hi)
+    );
+
+    reg [1023:0] mem [0:WORDS - 1];
+    reg [1023:0] h, e;
+    reg bad;
+    integer c, n, base, got, clk;
+    integer cycles = 0;
+
+    task tick;
+        begin
+            #1 clock = 1;
+            #1 clock = 0;
+        end
+    endtask
+
+    task fail;
+        begin
+            $display("bit-exact: %0d/%0d", c, CASES);
+            $fatal(1);
+        end
+    endtask
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        base = 0;
+        for (c = 0; c < CASES; c = c + 1) begin
+            h = mem[base];
+            n = h[31:0];
+            size = h[42:32];
+            cull = h[64];
+            got = 0;
+            for (clk = 0; clk < n + LATENCY + 2; clk = clk + 1) begin
+                if (clk < n) begin
+                    e = mem[base + 1 + 2 * clk];
+                    x0 = e[15:0]; y0 = e[47:32]; w0 = e[88:64]; ok0 = e[96];
+                    x1 = e[143:128]; y1 = e[175:160]; w1 = e[216:192]; ok1 = e[224];
+                    x2 = e[271:256]; y2 = e[303:288]; w2 = e[344:320]; ok2 = e[352];
+                    in_valid = 1;
+                end else begin
+                    in_valid = 0;
+                end
+                tick();
+                if (out_valid === 1'b1) begin
+                    e = mem[base + 2 + 2 * got];
+                    bad = got >= n || clk + 1 != got + LATENCY || status !== e[2:0];
+                    if (!bad && status == 3'd0) begin
+                        bad = d !== {e[65:64], e[63:32]}
+                            || e0_xa !== e[96 +: 16] || e0_ya !== e[128 +: 16]
+                            || e0_dx !== e[160 +: 17] || e0_dy !== e[192 +: 17] || e0_bias !== e[224]
+                            || e1_xa !== e[256 +: 16] || e1_ya !== e[288 +: 16]
+                            || e1_dx !== e[320 +: 17] || e1_dy !== e[352 +: 17] || e1_bias !== e[384]
+                            || e2_xa !== e[416 +: 16] || e2_ya !== e[448 +: 16]
+                            || e2_dx !== e[480 +: 17] || e2_dy !== e[512 +: 17] || e2_bias !== e[544]
+                            || wa !== e[576 +: 25] || wb !== e[608 +: 25] || wc !== e[640 +: 25]
+                            || i_lo !== e[672 +: 10] || i_hi !== e[704 +: 10]
+                            || j_lo !== e[736 +: 10] || j_hi !== e[768 +: 10];
+                    end
+                    if (bad) begin
+                        $display("mismatch: case %0d triangle %0d at clock %0d: status %0d d %h box %0d..%0d x %0d..%0d, expected status %0d d %h box %0d..%0d x %0d..%0d",
+                                 c, got, clk + 1, status, d, i_lo, i_hi, j_lo, j_hi,
+                                 e[2:0], {e[65:64], e[63:32]}, e[672 +: 10], e[704 +: 10],
+                                 e[736 +: 10], e[768 +: 10]);
+                        fail();
+                    end
+                    got = got + 1;
+                end
+            end
+            if (got != n) begin
+                $display("mismatch: case %0d: %0d outputs, expected %0d", c, got, n);
+                fail();
+            end
+            cycles = cycles + n + LATENCY;
+            base = base + 1 + 2 * n;
+        end
+        $display("cycles: %0d", cycles);
+        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $finish;
+    end
+endmodule
