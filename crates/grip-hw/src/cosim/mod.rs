@@ -8,6 +8,7 @@ pub mod diffuse;
 pub mod resample;
 pub mod setup;
 pub mod sort;
+pub mod traverse;
 pub mod vertex;
 pub mod weight;
 
@@ -54,16 +55,19 @@ pub enum Block {
     Vertex,
     /// The raster core's triangle setup.
     Setup,
+    /// The raster core's bounding-box traversal and depth divider.
+    Traverse,
 }
 
 impl Block {
-    pub const ALL: [Block; 6] = [
+    pub const ALL: [Block; 7] = [
         Block::Weight,
         Block::Sort,
         Block::Resample,
         Block::Diffuse,
         Block::Vertex,
         Block::Setup,
+        Block::Traverse,
     ];
 
     pub fn name(self) -> &'static str {
@@ -74,6 +78,7 @@ impl Block {
             Block::Diffuse => "diffuse",
             Block::Vertex => "vertex",
             Block::Setup => "setup",
+            Block::Traverse => "traverse",
         }
     }
 }
@@ -115,5 +120,6 @@ pub fn run(
         Block::Resample => resample::run(&resample::cases(cases, seed), sim, work),
         Block::Vertex => vertex::run(&vertex::cases(cases, seed), sim, work),
         Block::Setup => setup::run(&setup::cases(cases, seed), sim, work),
+        Block::Traverse => traverse::run(&traverse::cases(cases, seed), sim, work),
     }
 }

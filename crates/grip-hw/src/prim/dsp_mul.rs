@@ -19,7 +19,11 @@ pub fn sext(x: u64, n: usize) -> i64 {
 
 /// The low `n` bits of a two's-complement value.
 pub fn wrap(x: i64, n: usize) -> u64 {
-    (x as u64) & ((1u64 << n) - 1)
+    if n >= 64 {
+        x as u64
+    } else {
+        (x as u64) & ((1u64 << n) - 1)
+    }
 }
 
 #[derive(LogicBlock, Default)]

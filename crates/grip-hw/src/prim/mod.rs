@@ -4,4 +4,5 @@ pub mod delay_line;
 pub mod dsp_mul;
 pub mod mul_hi;
 pub mod mul_wide;
+pub mod sext;
 pub mod sync_ram;

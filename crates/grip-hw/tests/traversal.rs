@@ -1,0 +1,77 @@
+//! The traversal and depth unit against `grip_model::raster::TriangleSetup::for_each_fragment`:
+//! every fragment (pixel and depth) in order and the exact busy clocks (start, precomputation,
+//! one clock per box pixel), in rust-hdl and in the emitted Verilog under Verilator and Icarus;
+//! lint and a Yosys estimate.
+
+use grip_hw::cosim::{traverse, Sim};
+use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use std::path::{Path, PathBuf};
+
+fn tmp(name: &str) -> PathBuf {
+    work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), name)
+}
+
+#[test]
+fn edge_cases_cover_slivers_ties_and_both_depth_limits() {
+    let cases = traverse::cases(1, 1);
+    let frags = cases[0].expected();
+    assert!(
+        cases[0].triangles.len() >= 7,
+        "{}",
+        cases[0].triangles.len()
+    );
+    // depths at both ends of the 16-bit range appear (near plane 64 mm, far limit 65535 mm)
+    assert!(frags.iter().any(|f| f.2 <= 64), "no near fragment");
+    assert!(frags.iter().any(|f| f.2 >= 65_000), "no far fragment");
+}
+
+#[test]
+fn rust_hdl_simulation_matches_the_model() {
+    let cases = traverse::cases(30, 1);
+    let out = traverse::run(&cases, Sim::RustHdl, &tmp("traverse_rust_hdl")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_verilator() {
+    let cases = traverse::cases(400, 2);
+    let out = traverse::run(&cases, Sim::Verilator, &tmp("traverse_verilator")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_icarus() {
+    let cases = traverse::cases(10, 3);
+    let out = traverse::run(&cases, Sim::Icarus, &tmp("traverse_icarus")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
+    let dir = tmp("traverse_lint");
+    let rtl = dir.join("grip_traversal.v");
+    std::fs::write(&rtl, traverse::verilog()).unwrap();
+    let text = std::fs::read_to_string(&rtl).unwrap();
+    for line in text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("module "))
+    {
+        assert!(
+            !line.contains('$') && line.contains("grip_traversal"),
+            "{line}"
+        );
+    }
+    let out = lint(&rtl, "grip_traversal", Some("grip_traversal.vlt"));
+    assert!(!out.contains("%Warning"), "{out}");
+}
+
+#[test]
+fn emitted_verilog_synthesises_for_ultrascale_plus() {
+    let dir = tmp("traverse_yosys");
+    let rtl = dir.join("grip_traversal.v");
+    std::fs::write(&rtl, traverse::verilog()).unwrap();
+    let stat = yosys_stat(&dir, &rtl, "grip_traversal");
+    // the per-triangle products are on DSPs
+    assert!(stat.count("DSP48E2") >= 15, "{}", stat.0);
+    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+}

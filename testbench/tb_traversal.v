@@ -1,0 +1,112 @@
+// Test bench of the traversal and depth unit (grip_traversal, emitted by grip-hw).
+// Reads VECTORS ($readmemh, 1024-bit words of 32-bit slots, slot 0 least significant): per case
+// a header {T, F, busy clocks}, T setup words {d[31:0], d[33:32], (xa, ya, dx, dy, bias) for
+// edges 0..2, wa, wb, wc, i_lo, i_hi, j_lo, j_hi, box pixels}, then the F expected fragments
+// {i, j, depth} in order. Per triangle: the setup on the inputs with one `start` clock, then
+// clocks until `ready`; after the last triangle DRAIN clocks empty the divider. Every fragment
+// must equal the next expected one, their count must be F and the busy clocks the expected
+// count. Stops at the first mismatch with $fatal; prints "cycles: C" and "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_traversal;
+    parameter CASES = 1;
+    parameter WORDS = 2;
+    parameter DRAIN = 10;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg start = 0;
+    reg [33:0] d = 0;
+    reg [15:0] e0_xa = 0, e0_ya = 0, e1_xa = 0, e1_ya = 0, e2_xa = 0, e2_ya = 0;
+    reg [16:0] e0_dx = 0, e0_dy = 0, e1_dx = 0, e1_dy = 0, e2_dx = 0, e2_dy = 0;
+    reg e0_bias = 0, e1_bias = 0, e2_bias = 0;
+    reg [24:0] wa = 0, wb = 0, wc = 0;
+    reg [9:0] i_lo = 0, i_hi = 0, j_lo = 0, j_hi = 0;
+    wire ready, frag_valid;
+    wire [9:0] frag_i, frag_j;
+    wire [15:0] frag_depth;
+
+    grip_traversal dut (
+        .clock(clock), .start(start), .d(d),
+        .e0_xa(e0_xa), .e0_ya(e0_ya), .e0_dx(e0_dx), .e0_dy(e0_dy), .e0_bias(e0_bias),
+        .e1_xa(e1_xa), .e1_ya(e1_ya), .e1_dx(e1_dx), .e1_dy(e1_dy), .e1_bias(e1_bias),
+        .e2_xa(e2_xa), .e2_ya(e2_ya), .e2_dx(e2_dx), .e2_dy(e2_dy), .e2_bias(e2_bias),
+        .wa(wa), .wb(wb), .wc(wc), .i_lo(i_lo), .i_hi(i_hi), .j_lo(j_lo), .j_hi(j_hi),
+        .ready(ready), .frag_valid(frag_valid), .frag_i(frag_i), .frag_j(frag_j),
+        .frag_depth(frag_depth)
+    );
+
+    reg [1023:0] mem [0:WORDS - 1];
+    reg [1023:0] h, e;
+    integer c, t, nt, nf, base, got, busy, want_busy, k, limit;
+    integer cycles = 0;
+
+    task fail;
+        begin
+            $display("bit-exact: %0d/%0d", c, CASES);
+            $fatal(1);
+        end
+    endtask
+
+    // one clock, then take a fragment if there is one
+    task tick;
+        begin
+            #1 clock = 1;
+            #1 clock = 0;
+            if (frag_valid === 1'b1) begin
+                e = mem[base + 1 + nt + got];
+                if (got >= nf || frag_i !== e[9:0] || frag_j !== e[41:32] || frag_depth !== e[79:64]) begin
+                    $display("mismatch: case %0d fragment %0d: (%0d, %0d) depth %0d, expected (%0d, %0d) %0d",
+                             c, got, frag_i, frag_j, frag_depth, e[9:0], e[41:32], e[79:64]);
+                    fail();
+                end
+                got = got + 1;
+            end
+        end
+    endtask
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        base = 0;
+        for (c = 0; c < CASES; c = c + 1) begin
+            h = mem[base];
+            nt = h[31:0];
+            nf = h[63:32];
+            want_busy = h[95:64];
+            got = 0;
+            busy = 0;
+            for (t = 0; t < nt; t = t + 1) begin
+                h = mem[base + 1 + t];
+                d = {h[33:32], h[31:0]};
+                e0_xa = h[64 +: 16]; e0_ya = h[96 +: 16]; e0_dx = h[128 +: 17];
+                e0_dy = h[160 +: 17]; e0_bias = h[192];
+                e1_xa = h[224 +: 16]; e1_ya = h[256 +: 16]; e1_dx = h[288 +: 17];
+                e1_dy = h[320 +: 17]; e1_bias = h[352];
+                e2_xa = h[384 +: 16]; e2_ya = h[416 +: 16]; e2_dx = h[448 +: 17];
+                e2_dy = h[480 +: 17]; e2_bias = h[512];
+                wa = h[544 +: 25]; wb = h[576 +: 25]; wc = h[608 +: 25];
+                i_lo = h[640 +: 10]; i_hi = h[672 +: 10]; j_lo = h[704 +: 10]; j_hi = h[736 +: 10];
+                limit = 2 * (h[768 +: 32] + 7);
+                start = 1;
+                tick();
+                start = 0;
+                k = 1;
+                while (ready !== 1'b1 && k < limit) begin
+                    tick();
+                    k = k + 1;
+                end
+                busy = busy + k;
+            end
+            for (k = 0; k < DRAIN; k = k + 1) tick();
+            cycles = cycles + busy;
+            if (got != nf || busy != want_busy) begin
+                $display("mismatch: case %0d: %0d fragments in %0d clocks, expected %0d in %0d",
+                         c, got, busy, nf, want_busy);
+                fail();
+            end
+            base = base + 1 + nt + nf;
+        end
+        $display("cycles: %0d", cycles);
+        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $finish;
+    end
+endmodule
