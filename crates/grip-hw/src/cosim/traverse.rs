@@ -175,7 +175,7 @@ fn apply(uut: &mut Traversal, t: &TriangleSetup) {
 pub fn simulate(uut: &mut Traversal, k: &Case) -> (Vec<Fragment>, u64) {
     let mut frags = Vec::new();
     let mut clocks = 0u64;
-    let mut tick = |uut: &mut Traversal, frags: &mut Vec<Fragment>| {
+    let tick = |uut: &mut Traversal, frags: &mut Vec<Fragment>| {
         cycle(uut, |u| &mut u.clock);
         if uut.frag_valid.val() {
             frags.push((
