@@ -11,6 +11,7 @@ pub mod sort;
 pub mod traverse;
 pub mod vertex;
 pub mod weight;
+pub mod zbuffer;
 
 use std::fmt;
 use std::path::Path;
@@ -57,10 +58,12 @@ pub enum Block {
     Setup,
     /// The raster core's bounding-box traversal and depth divider.
     Traverse,
+    /// The raster core's depth buffer: z-test, contour and inlier pass.
+    Zbuffer,
 }
 
 impl Block {
-    pub const ALL: [Block; 7] = [
+    pub const ALL: [Block; 8] = [
         Block::Weight,
         Block::Sort,
         Block::Resample,
@@ -68,6 +71,7 @@ impl Block {
         Block::Vertex,
         Block::Setup,
         Block::Traverse,
+        Block::Zbuffer,
     ];
 
     pub fn name(self) -> &'static str {
@@ -79,6 +83,7 @@ impl Block {
             Block::Vertex => "vertex",
             Block::Setup => "setup",
             Block::Traverse => "traverse",
+            Block::Zbuffer => "zbuffer",
         }
     }
 }
@@ -121,5 +126,6 @@ pub fn run(
         Block::Vertex => vertex::run(&vertex::cases(cases, seed), sim, work),
         Block::Setup => setup::run(&setup::cases(cases, seed), sim, work),
         Block::Traverse => traverse::run(&traverse::cases(cases, seed), sim, work),
+        Block::Zbuffer => zbuffer::run(&zbuffer::cases(cases, seed), sim, work),
     }
 }

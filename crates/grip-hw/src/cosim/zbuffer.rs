@@ -1,0 +1,305 @@
+//! Co-simulation of the depth buffer (z-buffer read-modify-write, contour and inlier pass)
+//! against the model's z-buffer rule, `grip_model::edges::contour_map` and
+//! `grip_model::likelihood::score_reference`.
+
+use super::bench::{hex_slots, Bench};
+use super::{Outcome, Sim};
+use crate::emit::verilog_named;
+use crate::raster_core::depth_buffer::{pass_clocks, DepthBuffer};
+use crate::sim::cycle;
+use grip_model::camera::Frame;
+use grip_model::edges::contour_map;
+use grip_model::likelihood::{score_reference, Counts, Observation, ScoreParams};
+use grip_model::raster::{Cull, DepthFrame, ScreenVertex, TriangleSetup};
+use grip_model::stimulus::SplitMix64;
+use rust_hdl::prelude::*;
+use std::path::Path;
+
+/// Top module of the emitted buffer.
+pub const TOP: &str = "grip_depth_buffer";
+/// Largest frame of the co-simulated buffer (the raster core's is 200).
+pub const MAX_SIZE: u32 = 64;
+
+/// One sample's fragments, the observation window and the thresholds.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Case {
+    pub size: u32,
+    pub params: ScoreParams,
+    /// (i, j, depth mm) in arrival order.
+    pub fragments: Vec<(u32, u32, u16)>,
+    pub obs_depth: Vec<u16>,
+    pub obs_edges: Vec<bool>,
+}
+
+/// The model's answer: the finished z-buffer, its contour map and the counts.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Expected {
+    pub depth: Vec<u16>,
+    pub contour: Vec<bool>,
+    pub counts: Counts,
+}
+
+impl Case {
+    pub fn expected(&self) -> Expected {
+        let n = self.size as usize;
+        let mut depth = vec![0u16; n * n];
+        for &(i, j, z) in &self.fragments {
+            let cell = &mut depth[j as usize * n + i as usize];
+            // empty, or strictly nearer (the renderer's select)
+            if cell.wrapping_sub(1) >= z {
+                *cell = z;
+            }
+        }
+        let contour = contour_map(&depth, self.size, self.params.depth_step_mm);
+        let frame = DepthFrame::from_depth(self.size, depth.clone());
+        let obs = Observation {
+            width: self.size,
+            height: self.size,
+            depth: self.obs_depth.clone(),
+            edges: self.obs_edges.clone(),
+        };
+        let window = Frame {
+            u0: 0,
+            v0: 0,
+            size: self.size,
+        };
+        Expected {
+            counts: score_reference(&frame, &window, &obs, &self.params),
+            depth,
+            contour,
+        }
+    }
+}
+
+/// An empty frame and a one-pixel frame first, then random samples: triangles rendered by the
+/// model (overlapping, so the z-test decides), equal depths (ties keep the earlier fragment),
+/// back-to-back fragments on one pixel (the forwarding path), depth steps around the threshold,
+/// and an observation near the rendered depth with holes and random edge bits.
+pub fn cases(n: usize, seed: u64) -> Vec<Case> {
+    let mut r = SplitMix64::new(seed);
+    let mut v = Vec::with_capacity(n);
+    for k in 0..n {
+        let mut pick = |lo: i64, hi: i64| lo + (r.next_u64() % (hi - lo + 1) as u64) as i64;
+        let size = match k {
+            0 => 8,
+            1 => 1,
+            _ => pick(2, i64::from(MAX_SIZE)) as u32,
+        };
+        let params = ScoreParams {
+            epsilon_mm: pick(1, 40) as u16,
+            depth_step_mm: pick(0, 60) as u16,
+        };
+        let mut fragments = Vec::new();
+        if k != 0 {
+            let span = i64::from(size) * 16;
+            for _ in 0..pick(1, 8) {
+                let p = |pick: &mut dyn FnMut(i64, i64) -> i64| {
+                    (pick(-30, span + 30), pick(-30, span + 30))
+                };
+                let (a, b, c) = (p(&mut pick), p(&mut pick), p(&mut pick));
+                let w = pick(1 << 15, 1 << 18);
+                let sv = |q: (i64, i64), dw: i64| ScreenVertex {
+                    x: q.0 as i32,
+                    y: q.1 as i32,
+                    w: w + dw,
+                    z: 0,
+                    valid: true,
+                };
+                let dw = [pick(-2000, 2000), pick(-2000, 2000)];
+                if let Ok(t) =
+                    TriangleSetup::new(&sv(a, 0), &sv(b, dw[0]), &sv(c, dw[1]), Cull::None, size)
+                {
+                    t.for_each_fragment(|i, j, z| fragments.push((i, j, z)));
+                }
+            }
+            for _ in 0..pick(0, 20) {
+                let (i, j) = (
+                    pick(0, i64::from(size) - 1) as u32,
+                    pick(0, i64::from(size) - 1) as u32,
+                );
+                let z = pick(1, 3000) as u16;
+                fragments.push((i, j, z));
+                // the same pixel on the next clock: nearer, equal or farther
+                fragments.push((i, j, (i64::from(z) + pick(-5, 5)).max(1) as u16));
+            }
+        }
+        let cells = (size * size) as usize;
+        let mut obs_depth = Vec::with_capacity(cells);
+        let mut obs_edges = Vec::with_capacity(cells);
+        let model = Case {
+            size,
+            params,
+            fragments: fragments.clone(),
+            obs_depth: vec![0; cells],
+            obs_edges: vec![false; cells],
+        }
+        .expected();
+        for &z in &model.depth {
+            let o = match pick(0, 9) {
+                0 => 0,
+                1 => pick(1, 65_535) as u16,
+                _ if z == 0 => pick(0, 3000) as u16,
+                _ => (i64::from(z) + pick(-45, 45)).clamp(0, 65_535) as u16,
+            };
+            obs_depth.push(o);
+            obs_edges.push(pick(0, 2) == 0);
+        }
+        v.push(Case {
+            size,
+            params,
+            fragments,
+            obs_depth,
+            obs_edges,
+        });
+    }
+    v
+}
+
+pub fn circuit() -> DepthBuffer {
+    let mut uut = DepthBuffer::new(MAX_SIZE as usize);
+    uut.connect_all();
+    uut
+}
+
+/// One case through the rust-hdl circuit: every centre's (depth, contour), the counts and the
+/// pass clocks.
+pub fn simulate(uut: &mut DepthBuffer, k: &Case) -> (Vec<(u16, bool)>, Counts, u64) {
+    uut.size.next = u64::from(k.size).to_bits();
+    uut.epsilon.next = u64::from(k.params.epsilon_mm).to_bits();
+    uut.depth_step.next = u64::from(k.params.depth_step_mm).to_bits();
+    let mut px = Vec::new();
+    // a clock, with the observation port's synchronous read and the pixel stream sampled
+    let tick = |uut: &mut DepthBuffer, px: &mut Vec<(u16, bool)>| {
+        let a = uut.obs_addr.val().to_u64() as usize;
+        cycle(uut, |u| &mut u.clock);
+        uut.obs_depth.next = u64::from(k.obs_depth.get(a).copied().unwrap_or(0)).to_bits();
+        uut.obs_edge.next = k.obs_edges.get(a).copied().unwrap_or(false);
+        if uut.px_valid.val() {
+            px.push((uut.px_depth.val().to_u64() as u16, uut.px_contour.val()));
+        }
+    };
+    for &(i, j, z) in &k.fragments {
+        uut.frag_valid.next = true;
+        uut.frag_addr.next = u64::from(j * k.size + i).to_bits();
+        uut.frag_depth.next = u64::from(z).to_bits();
+        tick(uut, &mut px);
+    }
+    uut.frag_valid.next = false;
+    tick(uut, &mut px);
+    tick(uut, &mut px);
+    uut.pass_start.next = true;
+    tick(uut, &mut px);
+    uut.pass_start.next = false;
+    let mut clocks = 1;
+    let limit = 2 * pass_clocks(u64::from(k.size));
+    while !uut.pass_done.val() && clocks < limit {
+        tick(uut, &mut px);
+        clocks += 1;
+    }
+    let counts = Counts {
+        rendered: uut.rendered.val().to_u64() as u32,
+        inliers: uut.inliers.val().to_u64() as u32,
+        edges: uut.edges.val().to_u64() as u32,
+        edge_inliers: uut.edge_inliers.val().to_u64() as u32,
+    };
+    (px, counts, clocks)
+}
+
+pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
+    let mut uut = circuit();
+    let mut cycles = 0;
+    for (i, k) in cases.iter().enumerate() {
+        let (px, counts, clocks) = simulate(&mut uut, k);
+        cycles += clocks;
+        let want = k.expected();
+        let cells = want.depth.len();
+        let bad = (0..cells).find(|&p| px.get(p) != Some(&(want.depth[p], want.contour[p])));
+        let pass = pass_clocks(u64::from(k.size));
+        if bad.is_some() || px.len() != cells || counts != want.counts || clocks != pass {
+            let what = match bad {
+                Some(p) => format!(
+                    "pixel ({}, {}): {:?}, expected ({}, {})",
+                    p % k.size as usize,
+                    p / k.size as usize,
+                    px.get(p),
+                    want.depth[p],
+                    want.contour[p]
+                ),
+                None => format!(
+                    "{} pixels, counts {counts:?} in {clocks} clocks, expected {cells}, {:?} in {pass}",
+                    px.len(),
+                    want.counts
+                ),
+            };
+            return Outcome {
+                passed: i,
+                cases: cases.len(),
+                cycles,
+                mismatch: Some(format!("mismatch: case {i} (size {}): {what}", k.size)),
+            };
+        }
+    }
+    Outcome {
+        passed: cases.len(),
+        cases: cases.len(),
+        cycles,
+        mismatch: None,
+    }
+}
+
+pub fn verilog() -> String {
+    verilog_named(&circuit(), TOP)
+}
+
+/// The test bench run: 32-bit words. Per case a header {size, epsilon, depth step, F, rendered,
+/// inliers, edges, edge inliers}, the F fragments {addr | depth << 16}, the size^2 observation
+/// words {depth | edge << 16}, then the size^2 expected pixels {depth | contour << 16}.
+pub fn bench(cases: &[Case]) -> Bench {
+    let mut vectors = String::new();
+    let mut words = 0;
+    for k in cases {
+        let want = k.expected();
+        let c = want.counts;
+        for h in [
+            u64::from(k.size),
+            u64::from(k.params.epsilon_mm),
+            u64::from(k.params.depth_step_mm),
+            k.fragments.len() as u64,
+            u64::from(c.rendered),
+            u64::from(c.inliers),
+            u64::from(c.edges),
+            u64::from(c.edge_inliers),
+        ] {
+            vectors += &hex_slots(&[h]);
+        }
+        for &(i, j, z) in &k.fragments {
+            vectors += &hex_slots(&[u64::from(j * k.size + i) | (u64::from(z) << 16)]);
+        }
+        for (&z, &e) in k.obs_depth.iter().zip(&k.obs_edges) {
+            vectors += &hex_slots(&[u64::from(z) | (u64::from(e) << 16)]);
+        }
+        for (&z, &e) in want.depth.iter().zip(&want.contour) {
+            vectors += &hex_slots(&[u64::from(z) | (u64::from(e) << 16)]);
+        }
+        words += 8 + k.fragments.len() + 2 * want.depth.len();
+    }
+    Bench {
+        top: TOP,
+        rtl: verilog(),
+        tb_name: "tb_depth_buffer",
+        tb_text: include_str!("../../../../testbench/tb_depth_buffer.v"),
+        vectors,
+        params: vec![
+            ("CASES", cases.len().to_string()),
+            ("WORDS", words.to_string()),
+        ],
+        cases: cases.len(),
+    }
+}
+
+pub fn run(cases: &[Case], sim: Sim, work: &Path) -> Result<Outcome, String> {
+    match sim {
+        Sim::RustHdl => Ok(run_rust_hdl(cases)),
+        _ => super::bench::run(&bench(cases), sim, work),
+    }
+}

@@ -1,0 +1,436 @@
+//! The depth buffer: the z-buffer's read-modify-write for the fragment stream, and the inlier
+//! pass that streams the finished frame past the observation, builds the rendered contour in a
+//! 3-row window and counts what the weight needs, clearing the buffer as it reads it.
+//!
+//! Fragments (one per clock): a pixel is written when it is empty or the fragment is strictly
+//! nearer (`old == 0 || z < old`, the model's `old.wrapping_sub(1) >= z`), ties keep the earlier
+//! fragment. The RAM returns the old word when one address is read and written in the same clock,
+//! so the previous fragment's result is forwarded when two consecutive fragments hit one pixel.
+//!
+//! Inlier pass (`pass_start`): `(size + 1)^2` steps. Step (ic, jc), ic, jc in 0..=size, reads
+//! z-buffer pixel (ic, jc) (then clears it) and both line buffers at column ic, and rotates them
+//! (`lb0[ic] <- lb1[ic]`, `lb1[ic] <- z(ic, jc)`), so that one clock later the window holds
+//! z(ic, jc - 1) (right neighbour of the centre (ic - 1, jc - 1)) and, through two delay
+//! registers, the centre, its left neighbour, the pixel above and the one below. The centre is a
+//! contour pixel when it is covered and a 4-neighbour inside the frame is uncovered or more than
+//! `depth_step` mm deeper (`grip_model::edges::is_contour`); the observation word of the centre
+//! (depth in mm, edge bit) comes from a synchronous read port one clock after `obs_addr`. Counts
+//! as `grip_model::likelihood::score_reference`. Every centre's depth and contour bit also leave on
+//! `px_*` (the edge map, for verification and pictures).
+
+use crate::prim::sync_ram::SyncRam;
+use rust_hdl::prelude::*;
+
+/// Address bits of the z-buffer: frames up to 256 x 256.
+pub const ADDR_BITS: usize = 16;
+/// Largest frame side of the line buffers (the model allows 1024).
+pub const MAX_SIDE: usize = 1024;
+/// Width of the counts.
+pub const COUNT_BITS: usize = 21;
+
+/// Clocks of the inlier pass for a `size x size` frame, from `pass_start` to `pass_done`.
+pub fn pass_clocks(size: u64) -> u64 {
+    (size + 1) * (size + 1) + 2
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, LogicState)]
+pub enum PassState {
+    Idle,
+    Stream,
+    /// The last step's data are in; the counts settle.
+    Drain,
+}
+
+#[derive(LogicBlock)]
+pub struct DepthBuffer {
+    pub clock: Signal<In, Clock>,
+    /// Frame side (held), 1..=256 for this buffer's 16 address bits.
+    pub size: Signal<In, Bits<11>>,
+    /// Thresholds (held): inlier distance epsilon and contour depth step, mm.
+    pub epsilon: Signal<In, Bits<16>>,
+    pub depth_step: Signal<In, Bits<16>>,
+    /// A fragment: z-buffer address `j size + i` and depth in mm (1..=65535).
+    pub frag_valid: Signal<In, Bit>,
+    pub frag_addr: Signal<In, Bits<ADDR_BITS>>,
+    pub frag_depth: Signal<In, Bits<16>>,
+    /// Start the inlier pass (after the last fragment has left the pipeline).
+    pub pass_start: Signal<In, Bit>,
+    /// Observation read port: window pixel `obs_addr` (row-major) one clock later.
+    pub obs_addr: Signal<Out, Bits<ADDR_BITS>>,
+    pub obs_depth: Signal<In, Bits<16>>,
+    pub obs_edge: Signal<In, Bit>,
+    /// A centre pixel of the pass (row-major): its rendered depth and contour bit.
+    pub px_valid: Signal<Out, Bit>,
+    pub px_depth: Signal<Out, Bits<16>>,
+    pub px_contour: Signal<Out, Bit>,
+    /// High for one clock at the end of the pass, with the counts.
+    pub pass_done: Signal<Out, Bit>,
+    pub busy: Signal<Out, Bit>,
+    pub rendered: Signal<Out, Bits<COUNT_BITS>>,
+    pub inliers: Signal<Out, Bits<COUNT_BITS>>,
+    pub edges: Signal<Out, Bits<COUNT_BITS>>,
+    pub edge_inliers: Signal<Out, Bits<COUNT_BITS>>,
+    zbuf: SyncRam<16, ADDR_BITS>,
+    lb0: SyncRam<16, 10>,
+    lb1: SyncRam<16, 10>,
+    // fragment read-modify-write
+    f_valid: DFF<Bit>,
+    f_addr: DFF<Bits<ADDR_BITS>>,
+    f_depth: DFF<Bits<16>>,
+    f_prev_valid: DFF<Bit>,
+    f_prev_addr: DFF<Bits<ADDR_BITS>>,
+    f_prev_new: DFF<Bits<16>>,
+    f_old: Signal<Local, Bits<16>>,
+    f_take: Signal<Local, Bit>,
+    f_new: Signal<Local, Bits<16>>,
+    // the pass
+    state: DFF<PassState>,
+    ic: DFF<Bits<11>>,
+    jc: DFF<Bits<11>>,
+    read_addr: DFF<Bits<ADDR_BITS>>,
+    centre_addr: DFF<Bits<ADDR_BITS>>,
+    in_frame: Signal<Local, Bit>,
+    lb_ok: Signal<Local, Bit>,
+    centre_ok: Signal<Local, Bit>,
+    last_step: Signal<Local, Bit>,
+    // one clock after the step: what the step read, and where its centre is
+    d_in_frame: DFF<Bit>,
+    d_lb_ok: DFF<Bit>,
+    d_centre_ok: DFF<Bit>,
+    d_ic: DFF<Bits<11>>,
+    d_jc: DFF<Bits<11>>,
+    d_last: DFF<Bit>,
+    z_in: Signal<Local, Bits<16>>,
+    right: Signal<Local, Bits<16>>,
+    above_next: Signal<Local, Bits<16>>,
+    centre: DFF<Bits<16>>,
+    left: DFF<Bits<16>>,
+    above: DFF<Bits<16>>,
+    below: DFF<Bits<16>>,
+    has_left: Signal<Local, Bit>,
+    has_right: Signal<Local, Bit>,
+    has_above: Signal<Local, Bit>,
+    has_below: Signal<Local, Bit>,
+    limit: Signal<Local, Bits<17>>,
+    far_left: Signal<Local, Bit>,
+    far_right: Signal<Local, Bit>,
+    far_above: Signal<Local, Bit>,
+    far_below: Signal<Local, Bit>,
+    covered: Signal<Local, Bit>,
+    contour: Signal<Local, Bit>,
+    diff: Signal<Local, Bits<17>>,
+    abs_diff: Signal<Local, Bits<17>>,
+    inlier: Signal<Local, Bit>,
+    n_rendered: DFF<Bits<COUNT_BITS>>,
+    n_inliers: DFF<Bits<COUNT_BITS>>,
+    n_edges: DFF<Bits<COUNT_BITS>>,
+    n_edge_inliers: DFF<Bits<COUNT_BITS>>,
+    done_reg: DFF<Bit>,
+    zero16: Constant<Bits<16>>,
+    zero17: Constant<Bits<17>>,
+    one11: Constant<Bits<11>>,
+    zero11: Constant<Bits<11>>,
+    one_a: Constant<Bits<ADDR_BITS>>,
+    zero_a: Constant<Bits<ADDR_BITS>>,
+    one_c: Constant<Bits<COUNT_BITS>>,
+    zero_c: Constant<Bits<COUNT_BITS>>,
+}
+
+impl Default for DepthBuffer {
+    fn default() -> Self {
+        Self::new(256)
+    }
+}
+
+impl DepthBuffer {
+    /// A buffer for frames up to `max_size x max_size` (exact depth: `max_size^2` words).
+    pub fn new(max_size: usize) -> Self {
+        assert!((1..=256).contains(&max_size), "frame side {max_size}");
+        DepthBuffer {
+            clock: Default::default(),
+            size: Default::default(),
+            epsilon: Default::default(),
+            depth_step: Default::default(),
+            frag_valid: Default::default(),
+            frag_addr: Default::default(),
+            frag_depth: Default::default(),
+            pass_start: Default::default(),
+            obs_addr: Default::default(),
+            obs_depth: Default::default(),
+            obs_edge: Default::default(),
+            px_valid: Default::default(),
+            px_depth: Default::default(),
+            px_contour: Default::default(),
+            pass_done: Default::default(),
+            busy: Default::default(),
+            rendered: Default::default(),
+            inliers: Default::default(),
+            edges: Default::default(),
+            edge_inliers: Default::default(),
+            zbuf: SyncRam::new(max_size * max_size),
+            lb0: SyncRam::new(max_size),
+            lb1: SyncRam::new(max_size),
+            f_valid: Default::default(),
+            f_addr: Default::default(),
+            f_depth: Default::default(),
+            f_prev_valid: Default::default(),
+            f_prev_addr: Default::default(),
+            f_prev_new: Default::default(),
+            f_old: Default::default(),
+            f_take: Default::default(),
+            f_new: Default::default(),
+            state: Default::default(),
+            ic: Default::default(),
+            jc: Default::default(),
+            read_addr: Default::default(),
+            centre_addr: Default::default(),
+            in_frame: Default::default(),
+            lb_ok: Default::default(),
+            centre_ok: Default::default(),
+            last_step: Default::default(),
+            d_in_frame: Default::default(),
+            d_lb_ok: Default::default(),
+            d_centre_ok: Default::default(),
+            d_ic: Default::default(),
+            d_jc: Default::default(),
+            d_last: Default::default(),
+            z_in: Default::default(),
+            right: Default::default(),
+            above_next: Default::default(),
+            centre: Default::default(),
+            left: Default::default(),
+            above: Default::default(),
+            below: Default::default(),
+            has_left: Default::default(),
+            has_right: Default::default(),
+            has_above: Default::default(),
+            has_below: Default::default(),
+            limit: Default::default(),
+            far_left: Default::default(),
+            far_right: Default::default(),
+            far_above: Default::default(),
+            far_below: Default::default(),
+            covered: Default::default(),
+            contour: Default::default(),
+            diff: Default::default(),
+            abs_diff: Default::default(),
+            inlier: Default::default(),
+            n_rendered: Default::default(),
+            n_inliers: Default::default(),
+            n_edges: Default::default(),
+            n_edge_inliers: Default::default(),
+            done_reg: Default::default(),
+            zero16: Constant::new(0u64.to_bits()),
+            zero17: Constant::new(0u64.to_bits()),
+            one11: Constant::new(1u64.to_bits()),
+            zero11: Constant::new(0u64.to_bits()),
+            one_a: Constant::new(1u64.to_bits()),
+            zero_a: Constant::new(0u64.to_bits()),
+            one_c: Constant::new(1u64.to_bits()),
+            zero_c: Constant::new(0u64.to_bits()),
+        }
+    }
+}
+
+impl Logic for DepthBuffer {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self,
+            clock,
+            f_valid,
+            f_addr,
+            f_depth,
+            f_prev_valid,
+            f_prev_addr,
+            f_prev_new,
+            state,
+            ic,
+            jc,
+            read_addr,
+            centre_addr,
+            d_in_frame,
+            d_lb_ok,
+            d_centre_ok,
+            d_ic,
+            d_jc,
+            d_last,
+            centre,
+            left,
+            above,
+            below,
+            n_rendered,
+            n_inliers,
+            n_edges,
+            n_edge_inliers,
+            done_reg
+        );
+        clock!(self, clock, zbuf, lb0, lb1);
+        self.busy.next = self.state.q.val() != PassState::Idle;
+        // fragments: read now, decide and write next clock
+        self.f_valid.d.next = self.frag_valid.val();
+        self.f_addr.d.next = self.frag_addr.val();
+        self.f_depth.d.next = self.frag_depth.val();
+        if self.f_prev_valid.q.val() & (self.f_prev_addr.q.val() == self.f_addr.q.val()) {
+            self.f_old.next = self.f_prev_new.q.val();
+        } else {
+            self.f_old.next = self.zbuf.read_data.val();
+        }
+        self.f_take.next =
+            (self.f_old.val() == self.zero16.val()) | (self.f_depth.q.val() < self.f_old.val());
+        if self.f_take.val() {
+            self.f_new.next = self.f_depth.q.val();
+        } else {
+            self.f_new.next = self.f_old.val();
+        }
+        self.f_prev_valid.d.next = self.f_valid.q.val();
+        self.f_prev_addr.d.next = self.f_addr.q.val();
+        self.f_prev_new.d.next = self.f_new.val();
+        // the pass's step: which reads are inside the frame
+        self.in_frame.next =
+            (self.ic.q.val() < self.size.val()) & (self.jc.q.val() < self.size.val());
+        self.lb_ok.next = self.ic.q.val() < self.size.val();
+        self.centre_ok.next =
+            (self.ic.q.val() != self.zero11.val()) & (self.jc.q.val() != self.zero11.val());
+        self.last_step.next =
+            (self.ic.q.val() == self.size.val()) & (self.jc.q.val() == self.size.val());
+        // z-buffer port: the pass reads (and clears) while streaming, else the fragments use it
+        if self.state.q.val() == PassState::Stream {
+            self.zbuf.read_address.next = self.read_addr.q.val();
+            self.zbuf.write_address.next = self.read_addr.q.val();
+            self.zbuf.write_data.next = self.zero16.val();
+            self.zbuf.write_enable.next = self.in_frame.val();
+        } else {
+            self.zbuf.read_address.next = self.frag_addr.val();
+            self.zbuf.write_address.next = self.f_addr.q.val();
+            self.zbuf.write_data.next = self.f_depth.q.val();
+            self.zbuf.write_enable.next = self.f_valid.q.val() & self.f_take.val();
+        }
+        self.lb0.read_address.next = self.ic.q.val().get_bits::<10>(0);
+        self.lb1.read_address.next = self.ic.q.val().get_bits::<10>(0);
+        self.obs_addr.next = self.centre_addr.q.val();
+        // one clock after a step: the window
+        if self.d_in_frame.q.val() {
+            self.z_in.next = self.zbuf.read_data.val();
+        } else {
+            self.z_in.next = self.zero16.val();
+        }
+        if self.d_lb_ok.q.val() {
+            self.right.next = self.lb1.read_data.val();
+            self.above_next.next = self.lb0.read_data.val();
+        } else {
+            self.right.next = self.zero16.val();
+            self.above_next.next = self.zero16.val();
+        }
+        // rotate the line buffers at the step's column
+        self.lb0.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
+        self.lb1.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
+        self.lb0.write_data.next = self.lb1.read_data.val();
+        self.lb1.write_data.next = self.z_in.val();
+        self.lb0.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
+        self.lb1.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
+        // the centre (ic - 1, jc - 1) of the step and its neighbours
+        self.has_left.next = self.d_ic.q.val() > self.one11.val();
+        self.has_right.next = self.d_ic.q.val() < self.size.val();
+        self.has_above.next = self.d_jc.q.val() > self.one11.val();
+        self.has_below.next = self.d_jc.q.val() < self.size.val();
+        self.limit.next =
+            bit_cast::<17, 16>(self.centre.q.val()) + bit_cast::<17, 16>(self.depth_step.val());
+        self.far_left.next = self.has_left.val()
+            & ((self.left.q.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.left.q.val()) > self.limit.val()));
+        self.far_right.next = self.has_right.val()
+            & ((self.right.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.right.val()) > self.limit.val()));
+        self.far_above.next = self.has_above.val()
+            & ((self.above.q.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.above.q.val()) > self.limit.val()));
+        self.far_below.next = self.has_below.val()
+            & ((self.below.q.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.below.q.val()) > self.limit.val()));
+        self.covered.next = self.centre.q.val() != self.zero16.val();
+        self.contour.next = self.covered.val()
+            & (self.far_left.val()
+                | self.far_right.val()
+                | self.far_above.val()
+                | self.far_below.val());
+        self.diff.next =
+            bit_cast::<17, 16>(self.centre.q.val()) - bit_cast::<17, 16>(self.obs_depth.val());
+        if self.diff.val().get_bit(16) {
+            self.abs_diff.next = self.zero17.val() - self.diff.val();
+        } else {
+            self.abs_diff.next = self.diff.val();
+        }
+        self.inlier.next = (self.obs_depth.val() != self.zero16.val())
+            & (self.abs_diff.val() < bit_cast::<17, 16>(self.epsilon.val()));
+        self.px_valid.next = self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle);
+        self.px_depth.next = self.centre.q.val();
+        self.px_contour.next = self.contour.val();
+        if self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle) & self.covered.val() {
+            self.n_rendered.d.next = self.n_rendered.q.val() + self.one_c.val();
+            if self.inlier.val() {
+                self.n_inliers.d.next = self.n_inliers.q.val() + self.one_c.val();
+            }
+            if self.contour.val() {
+                self.n_edges.d.next = self.n_edges.q.val() + self.one_c.val();
+                if self.inlier.val() & self.obs_edge.val() {
+                    self.n_edge_inliers.d.next = self.n_edge_inliers.q.val() + self.one_c.val();
+                }
+            }
+        }
+        // the window advances every clock of the pass: left <- centre <- right, above, below
+        self.left.d.next = self.centre.q.val();
+        self.centre.d.next = self.right.val();
+        self.above.d.next = self.above_next.val();
+        self.below.d.next = self.z_in.val();
+        self.d_in_frame.d.next = self.in_frame.val() & (self.state.q.val() == PassState::Stream);
+        self.d_lb_ok.d.next = self.lb_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_centre_ok.d.next = self.centre_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_ic.d.next = self.ic.q.val();
+        self.d_jc.d.next = self.jc.q.val();
+        self.d_last.d.next = self.last_step.val() & (self.state.q.val() == PassState::Stream);
+        self.done_reg.d.next = false;
+        self.pass_done.next = self.done_reg.q.val();
+        self.rendered.next = self.n_rendered.q.val();
+        self.inliers.next = self.n_inliers.q.val();
+        self.edges.next = self.n_edges.q.val();
+        self.edge_inliers.next = self.n_edge_inliers.q.val();
+        match self.state.q.val() {
+            PassState::Idle => {
+                if self.pass_start.val() {
+                    self.ic.d.next = self.zero11.val();
+                    self.jc.d.next = self.zero11.val();
+                    self.read_addr.d.next = self.zero_a.val();
+                    self.centre_addr.d.next = self.zero_a.val();
+                    self.n_rendered.d.next = self.zero_c.val();
+                    self.n_inliers.d.next = self.zero_c.val();
+                    self.n_edges.d.next = self.zero_c.val();
+                    self.n_edge_inliers.d.next = self.zero_c.val();
+                    self.state.d.next = PassState::Stream;
+                }
+            }
+            PassState::Stream => {
+                if self.in_frame.val() {
+                    self.read_addr.d.next = self.read_addr.q.val() + self.one_a.val();
+                }
+                if self.centre_ok.val() {
+                    self.centre_addr.d.next = self.centre_addr.q.val() + self.one_a.val();
+                }
+                if self.ic.q.val() == self.size.val() {
+                    self.ic.d.next = self.zero11.val();
+                    self.jc.d.next = self.jc.q.val() + self.one11.val();
+                } else {
+                    self.ic.d.next = self.ic.q.val() + self.one11.val();
+                }
+                if self.last_step.val() {
+                    self.state.d.next = PassState::Drain;
+                }
+            }
+            PassState::Drain => {
+                // the last step's centre is counted this clock
+                self.done_reg.d.next = true;
+                self.state.d.next = PassState::Idle;
+            }
+        }
+    }
+}

@@ -1,0 +1,95 @@
+//! The depth buffer against the model's z-buffer rule, contour map and inlier counts: every
+//! depth word and contour bit of the finished frame as the pass streams it, the four counts and
+//! the pass length, in rust-hdl and in the emitted Verilog under Verilator and Icarus (cases run
+//! back to back, so the pass's clearing is checked too); lint and a Yosys estimate.
+
+use grip_hw::cosim::{zbuffer, Sim};
+use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use std::path::{Path, PathBuf};
+
+fn tmp(name: &str) -> PathBuf {
+    work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), name)
+}
+
+#[test]
+fn cases_exercise_the_z_test_the_contour_and_the_counts() {
+    let cases = zbuffer::cases(12, 1);
+    let all: Vec<_> = cases.iter().map(|k| k.expected()).collect();
+    assert_eq!(
+        all[0].counts.rendered, 0,
+        "the first case is an empty frame"
+    );
+    assert!(all
+        .iter()
+        .any(|e| e.counts.edges > 0 && e.counts.edge_inliers > 0));
+    assert!(all
+        .iter()
+        .any(|e| e.counts.inliers > 0 && e.counts.inliers < e.counts.rendered));
+    // some contour pixel is interior to the covered region (a depth step, not the silhouette)
+    let step_contour = cases.iter().zip(&all).any(|(k, e)| {
+        let n = k.size as usize;
+        (0..n * n).any(|p| {
+            let (i, j) = (p % n, p / n);
+            e.contour[p]
+                && i > 0
+                && j > 0
+                && i + 1 < n
+                && j + 1 < n
+                && [p - 1, p + 1, p - n, p + n]
+                    .iter()
+                    .all(|&q| e.depth[q] != 0)
+        })
+    });
+    assert!(step_contour);
+}
+
+#[test]
+fn rust_hdl_simulation_matches_the_model() {
+    let cases = zbuffer::cases(12, 1);
+    let out = zbuffer::run(&cases, Sim::RustHdl, &tmp("zbuffer_rust_hdl")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_verilator() {
+    let cases = zbuffer::cases(150, 2);
+    let out = zbuffer::run(&cases, Sim::Verilator, &tmp("zbuffer_verilator")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_matches_the_model_in_icarus() {
+    let cases = zbuffer::cases(5, 3);
+    let out = zbuffer::run(&cases, Sim::Icarus, &tmp("zbuffer_icarus")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
+    let dir = tmp("zbuffer_lint");
+    let rtl = dir.join("grip_depth_buffer.v");
+    std::fs::write(&rtl, zbuffer::verilog()).unwrap();
+    let text = std::fs::read_to_string(&rtl).unwrap();
+    for line in text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("module "))
+    {
+        assert!(
+            !line.contains('$') && line.contains("grip_depth_buffer"),
+            "{line}"
+        );
+    }
+    let out = lint(&rtl, "grip_depth_buffer", Some("grip_depth_buffer.vlt"));
+    assert!(!out.contains("%Warning"), "{out}");
+}
+
+#[test]
+fn emitted_verilog_synthesises_for_ultrascale_plus() {
+    let dir = tmp("zbuffer_yosys");
+    let rtl = dir.join("grip_depth_buffer.v");
+    std::fs::write(&rtl, zbuffer::verilog()).unwrap();
+    let stat = yosys_stat(&dir, &rtl, "grip_depth_buffer");
+    // the z-buffer is block RAM, no multiplier
+    assert!(stat.count("RAMB") >= 1, "{}", stat.0);
+    assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);
+}

@@ -1,0 +1,116 @@
+// Test bench of the depth buffer (grip_depth_buffer, emitted by grip-hw).
+// Reads VECTORS ($readmemh, 32-bit words): per case a header {size, epsilon, depth step, F,
+// rendered, inliers, edges, edge inliers}, the F fragments {addr[15:0], depth[31:16]}, the size^2
+// observation words {depth[15:0], edge[16]}, then the size^2 expected pixels {depth, contour[16]}.
+// Per case: the fragments one per clock, two idle clocks, one `pass_start` clock, then clocks
+// until `pass_done` while the bench answers the observation read port one clock after
+// `obs_addr`. Every pixel of the pass (depth and contour bit, row-major), the four counts and the
+// pass length must match. Stops at the first mismatch with $fatal; prints "cycles: C" (pass
+// clocks, summed) and "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_depth_buffer;
+    parameter CASES = 1;
+    parameter WORDS = 9;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg [10:0] size = 0;
+    reg [15:0] epsilon = 0, depth_step = 0;
+    reg frag_valid = 0;
+    reg [15:0] frag_addr = 0, frag_depth = 0;
+    reg pass_start = 0;
+    wire [15:0] obs_addr;
+    reg [15:0] obs_depth = 0;
+    reg obs_edge = 0;
+    wire px_valid, px_contour, pass_done, busy;
+    wire [15:0] px_depth;
+    wire [20:0] rendered, inliers, edges, edge_inliers;
+
+    grip_depth_buffer dut (
+        .clock(clock), .size(size), .epsilon(epsilon), .depth_step(depth_step),
+        .frag_valid(frag_valid), .frag_addr(frag_addr), .frag_depth(frag_depth),
+        .pass_start(pass_start), .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
+        .px_valid(px_valid), .px_depth(px_depth), .px_contour(px_contour),
+        .pass_done(pass_done), .busy(busy), .rendered(rendered), .inliers(inliers),
+        .edges(edges), .edge_inliers(edge_inliers)
+    );
+
+    reg [31:0] mem [0:WORDS - 1];
+    reg [31:0] e;
+    integer c, k, n, cells, base, obs_base, px_base, got, a, clocks, limit;
+    integer cycles = 0;
+
+    task fail;
+        begin
+            $display("bit-exact: %0d/%0d", c, CASES);
+            $fatal(1);
+        end
+    endtask
+
+    // one clock: the observation port answers the address of this clock, a pixel is checked
+    task tick;
+        begin
+            a = obs_addr;
+            #1 clock = 1;
+            #1 clock = 0;
+            e = mem[obs_base + (a < cells ? a : 0)];
+            obs_depth = e[15:0];
+            obs_edge = e[16];
+            if (px_valid === 1'b1) begin
+                e = mem[px_base + got];
+                if (got >= cells || px_depth !== e[15:0] || px_contour !== e[16]) begin
+                    $display("mismatch: case %0d pixel %0d: depth %0d contour %b, expected %0d %b",
+                             c, got, px_depth, px_contour, e[15:0], e[16]);
+                    fail();
+                end
+                got = got + 1;
+            end
+        end
+    endtask
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        base = 0;
+        for (c = 0; c < CASES; c = c + 1) begin
+            size = mem[base][10:0];
+            epsilon = mem[base + 1][15:0];
+            depth_step = mem[base + 2][15:0];
+            n = mem[base + 3];
+            cells = size * size;
+            obs_base = base + 8 + n;
+            px_base = obs_base + cells;
+            got = 0;
+            for (k = 0; k < n; k = k + 1) begin
+                frag_valid = 1;
+                frag_addr = mem[base + 8 + k][15:0];
+                frag_depth = mem[base + 8 + k][31:16];
+                tick();
+            end
+            frag_valid = 0;
+            tick();
+            tick();
+            pass_start = 1;
+            tick();
+            pass_start = 0;
+            clocks = 1;
+            limit = 2 * ((size + 1) * (size + 1) + 2);
+            while (pass_done !== 1'b1 && clocks < limit) begin
+                tick();
+                clocks = clocks + 1;
+            end
+            cycles = cycles + clocks;
+            if (got != cells || clocks != (size + 1) * (size + 1) + 2
+                || rendered !== mem[base + 4][20:0] || inliers !== mem[base + 5][20:0]
+                || edges !== mem[base + 6][20:0] || edge_inliers !== mem[base + 7][20:0]) begin
+                $display("mismatch: case %0d: %0d pixels in %0d clocks, counts %0d %0d %0d %0d, expected %0d %0d %0d %0d",
+                         c, got, clocks, rendered, inliers, edges, edge_inliers,
+                         mem[base + 4], mem[base + 5], mem[base + 6], mem[base + 7]);
+                fail();
+            end
+            base = px_base + cells;
+        end
+        $display("cycles: %0d", cycles);
+        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $finish;
+    end
+endmodule
