@@ -1,6 +1,7 @@
 //! The raster core of paper section 4.1 (figure 2), block by block.
 
 pub mod camera_point;
+pub mod core;
 pub mod depth_buffer;
 pub mod depth_divider;
 pub mod mul_q16;

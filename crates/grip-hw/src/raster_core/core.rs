@@ -1,0 +1,602 @@
+//! The raster core (paper section 4.1, figure 2): one sample's render and score, exactly
+//! `grip_model::raster::FixedRenderer::render` followed by `grip_model::likelihood::score`.
+//!
+//! Per sample (`start` with a pose):
+//! 1. The pose unit forms R ([`PoseRotation`], 7 clocks).
+//! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into three
+//!    copies of the screen-vertex memory (so a triangle reads its three corners in one clock).
+//! 3. Triangles stream from the triangle memory, one per clock, through the setup unit; drawn
+//!    ones queue in an 8-entry FIFO (credits stop the fetch before it could overflow) while the
+//!    traversal walks the queue's head, one box pixel per clock, and sends each covered pixel's
+//!    depth to the depth buffer's z-test.
+//! 4. When the last fragment has landed, the inlier pass streams the frame past the observation
+//!    (the depth distributor's read port), builds the contour and counts, clearing the buffer.
+
+use super::depth_buffer::DepthBuffer;
+use super::pose_rot::{self, PoseRotation};
+use super::traversal::Traversal;
+use super::triangle_setup::{status, TriangleSetupUnit};
+use super::vertex_unit::VertexUnit;
+use crate::prim::sync_ram::SyncRam;
+use rust_hdl::prelude::*;
+
+/// Entries of the setup-to-traversal queue.
+pub const FIFO_DEPTH: usize = 8;
+/// Clocks between the last triangle leaving the traversal and the inlier pass: the depth
+/// divider, the fragment address register and the z-test's read-modify-write.
+pub const DRAIN_CLOCKS: u64 = 13;
+
+fn bits_one<const N: usize>() -> Bits<N> {
+    Bits::<N>::default().replace_bit(0, true)
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, LogicState)]
+pub enum CoreState {
+    Idle,
+    Rotate,
+    Vertices,
+    Triangles,
+    Drain,
+    Pass,
+}
+
+#[derive(LogicBlock)]
+pub struct RasterCore {
+    pub clock: Signal<In, Clock>,
+    /// Mesh vertex write port: vertex `v_addr`, model coordinates in 1/256 mm (20-bit).
+    pub v_we: Signal<In, Bit>,
+    pub v_addr: Signal<In, Bits<12>>,
+    pub v_x: Signal<In, Bits<20>>,
+    pub v_y: Signal<In, Bits<20>>,
+    pub v_z: Signal<In, Bits<20>>,
+    /// Mesh triangle write port: triangle `t_addr`, its three vertex indices.
+    pub t_we: Signal<In, Bit>,
+    pub t_addr: Signal<In, Bits<12>>,
+    pub t_a: Signal<In, Bits<12>>,
+    pub t_b: Signal<In, Bits<12>>,
+    pub t_c: Signal<In, Bits<12>>,
+    /// Vertex and triangle counts of the loaded mesh (held).
+    pub vertices: Signal<In, Bits<13>>,
+    pub triangles: Signal<In, Bits<13>>,
+    /// Camera (Q.8 pixels), frame placement and side, culling, thresholds (held).
+    pub fx: Signal<In, Bits<21>>,
+    pub fy: Signal<In, Bits<21>>,
+    pub cx: Signal<In, Bits<22>>,
+    pub cy: Signal<In, Bits<22>>,
+    pub u0: Signal<In, Bits<13>>,
+    pub v0: Signal<In, Bits<13>>,
+    pub size: Signal<In, Bits<11>>,
+    pub cull: Signal<In, Bit>,
+    pub epsilon: Signal<In, Bits<16>>,
+    pub depth_step: Signal<In, Bits<16>>,
+    /// Render and score one sample with this pose (taken when not busy).
+    pub start: Signal<In, Bit>,
+    pub tx: Signal<In, Bits<25>>,
+    pub ty: Signal<In, Bits<25>>,
+    pub tz: Signal<In, Bits<25>>,
+    pub roll: Signal<In, Bits<16>>,
+    pub pitch: Signal<In, Bits<16>>,
+    pub yaw: Signal<In, Bits<16>>,
+    /// Observation read port (the depth distributor): window pixel `obs_addr` (row-major), its depth in mm and edge bit one clock later.
+    pub obs_addr: Signal<Out, Bits<16>>,
+    pub obs_depth: Signal<In, Bits<16>>,
+    pub obs_edge: Signal<In, Bit>,
+    pub busy: Signal<Out, Bit>,
+    /// High for one clock when the counts of the sample are ready (held until the next).
+    pub done: Signal<Out, Bit>,
+    pub rendered: Signal<Out, Bits<21>>,
+    pub inliers: Signal<Out, Bits<21>>,
+    pub edges: Signal<Out, Bits<21>>,
+    pub edge_inliers: Signal<Out, Bits<21>>,
+    /// Every frame pixel during the inlier pass, row-major: rendered depth (mm, 0 = empty) and contour bit.
+    pub px_valid: Signal<Out, Bit>,
+    pub px_depth: Signal<Out, Bits<16>>,
+    pub px_contour: Signal<Out, Bit>,
+    rot: PoseRotation,
+    vunit: VertexUnit,
+    setup: TriangleSetupUnit,
+    walk: Traversal,
+    zbuf: DepthBuffer,
+    vram_x: SyncRam<20, 12>,
+    vram_y: SyncRam<20, 12>,
+    vram_z: SyncRam<20, 12>,
+    tram_a: SyncRam<12, 12>,
+    tram_b: SyncRam<12, 12>,
+    tram_c: SyncRam<12, 12>,
+    sv0: SyncRam<58, 12>,
+    sv1: SyncRam<58, 12>,
+    sv2: SyncRam<58, 12>,
+    fifo: SyncRam<350, 3>,
+    state: DFF<CoreState>,
+    count: DFF<Bits<4>>,
+    l_tx: DFF<Bits<25>>,
+    l_ty: DFF<Bits<25>>,
+    l_tz: DFF<Bits<25>>,
+    l_roll: DFF<Bits<16>>,
+    l_pitch: DFF<Bits<16>>,
+    l_yaw: DFF<Bits<16>>,
+    v_issue: DFF<Bits<13>>,
+    v_done: DFF<Bits<13>>,
+    t_issue: DFF<Bits<13>>,
+    in_flight: DFF<Bits<4>>,
+    head: DFF<Bits<3>>,
+    tail: DFF<Bits<3>>,
+    queued: DFF<Bits<4>>,
+    vu_valid: DFF<Bit>,
+    fetch1: DFF<Bit>,
+    fetch2: DFF<Bit>,
+    pushed_last: DFF<Bit>,
+    done_reg: DFF<Bit>,
+    fr_valid: DFF<Bit>,
+    fr_addr: DFF<Bits<16>>,
+    fr_depth: DFF<Bits<16>>,
+    sv_word: Signal<Local, Bits<58>>,
+    ok_bit: Signal<Local, Bits<58>>,
+    entry: Signal<Local, Bits<350>>,
+    b0: Signal<Local, Bits<350>>,
+    b1: Signal<Local, Bits<350>>,
+    b2: Signal<Local, Bits<350>>,
+    row_base: Signal<Local, Bits<32>>,
+    issue: Signal<Local, Bit>,
+    push: Signal<Local, Bit>,
+    pop: Signal<Local, Bit>,
+    credits: Signal<Local, Bits<5>>,
+    zero4: Constant<Bits<4>>,
+    one4: Constant<Bits<4>>,
+    zero3: Constant<Bits<3>>,
+    one3: Constant<Bits<3>>,
+    zero13: Constant<Bits<13>>,
+    one13: Constant<Bits<13>>,
+    rotate_end: Constant<Bits<4>>,
+    drain_end: Constant<Bits<4>>,
+    fifo_depth: Constant<Bits<5>>,
+    zero58: Constant<Bits<58>>,
+    ok58: Constant<Bits<58>>,
+    zero350: Constant<Bits<350>>,
+    draw: Constant<Bits<3>>,
+    one5: Constant<Bits<5>>,
+    bias_bit: Constant<Bits<350>>,
+    ok_mask: Constant<Bits<58>>,
+}
+
+impl RasterCore {
+    /// A core for frames up to `max_size x max_size` (at most 256) and meshes up to
+    /// `max_vertices` and `max_triangles` (at most 4096 each); memories have exactly these depths.
+    pub fn new(max_size: usize, max_vertices: usize, max_triangles: usize) -> Self {
+        assert!(
+            max_vertices <= 4096 && max_triangles <= 4096,
+            "mesh capacity"
+        );
+        RasterCore {
+            clock: Default::default(),
+            v_we: Default::default(),
+            v_addr: Default::default(),
+            v_x: Default::default(),
+            v_y: Default::default(),
+            v_z: Default::default(),
+            t_we: Default::default(),
+            t_addr: Default::default(),
+            t_a: Default::default(),
+            t_b: Default::default(),
+            t_c: Default::default(),
+            vertices: Default::default(),
+            triangles: Default::default(),
+            fx: Default::default(),
+            fy: Default::default(),
+            cx: Default::default(),
+            cy: Default::default(),
+            u0: Default::default(),
+            v0: Default::default(),
+            size: Default::default(),
+            cull: Default::default(),
+            epsilon: Default::default(),
+            depth_step: Default::default(),
+            start: Default::default(),
+            tx: Default::default(),
+            ty: Default::default(),
+            tz: Default::default(),
+            roll: Default::default(),
+            pitch: Default::default(),
+            yaw: Default::default(),
+            obs_addr: Default::default(),
+            obs_depth: Default::default(),
+            obs_edge: Default::default(),
+            busy: Default::default(),
+            done: Default::default(),
+            rendered: Default::default(),
+            inliers: Default::default(),
+            edges: Default::default(),
+            edge_inliers: Default::default(),
+            px_valid: Default::default(),
+            px_depth: Default::default(),
+            px_contour: Default::default(),
+            rot: Default::default(),
+            vunit: Default::default(),
+            setup: Default::default(),
+            walk: Default::default(),
+            zbuf: DepthBuffer::new(max_size),
+            vram_x: SyncRam::new(max_vertices),
+            vram_y: SyncRam::new(max_vertices),
+            vram_z: SyncRam::new(max_vertices),
+            tram_a: SyncRam::new(max_triangles),
+            tram_b: SyncRam::new(max_triangles),
+            tram_c: SyncRam::new(max_triangles),
+            sv0: SyncRam::new(max_vertices),
+            sv1: SyncRam::new(max_vertices),
+            sv2: SyncRam::new(max_vertices),
+            fifo: SyncRam::new(FIFO_DEPTH),
+            state: Default::default(),
+            count: Default::default(),
+            l_tx: Default::default(),
+            l_ty: Default::default(),
+            l_tz: Default::default(),
+            l_roll: Default::default(),
+            l_pitch: Default::default(),
+            l_yaw: Default::default(),
+            v_issue: Default::default(),
+            v_done: Default::default(),
+            t_issue: Default::default(),
+            in_flight: Default::default(),
+            head: Default::default(),
+            tail: Default::default(),
+            queued: Default::default(),
+            vu_valid: Default::default(),
+            fetch1: Default::default(),
+            fetch2: Default::default(),
+            pushed_last: Default::default(),
+            done_reg: Default::default(),
+            fr_valid: Default::default(),
+            fr_addr: Default::default(),
+            fr_depth: Default::default(),
+            sv_word: Default::default(),
+            ok_bit: Default::default(),
+            entry: Default::default(),
+            b0: Default::default(),
+            b1: Default::default(),
+            b2: Default::default(),
+            row_base: Default::default(),
+            issue: Default::default(),
+            push: Default::default(),
+            pop: Default::default(),
+            credits: Default::default(),
+            zero4: Constant::new(0u64.to_bits()),
+            one4: Constant::new(1u64.to_bits()),
+            zero3: Constant::new(0u64.to_bits()),
+            one3: Constant::new(1u64.to_bits()),
+            zero13: Constant::new(0u64.to_bits()),
+            one13: Constant::new(1u64.to_bits()),
+            rotate_end: Constant::new((pose_rot::LATENCY as u64).to_bits()),
+            drain_end: Constant::new(DRAIN_CLOCKS.to_bits()),
+            fifo_depth: Constant::new((FIFO_DEPTH as u64).to_bits()),
+            zero58: Constant::new(0u64.to_bits()),
+            ok58: Constant::new((1u64 << 57).to_bits()),
+            zero350: Constant::new(0u64.to_bits()),
+            draw: Constant::new(status::DRAW.to_bits()),
+            one5: Constant::new(1u64.to_bits()),
+            bias_bit: Constant::new(bits_one::<350>()),
+            ok_mask: Constant::new((1u64 << 57).to_bits()),
+        }
+    }
+}
+
+impl Default for RasterCore {
+    fn default() -> Self {
+        Self::new(200, 4096, 4096)
+    }
+}
+
+impl Logic for RasterCore {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self,
+            clock,
+            state,
+            count,
+            l_tx,
+            l_ty,
+            l_tz,
+            l_roll,
+            l_pitch,
+            l_yaw,
+            v_issue,
+            v_done,
+            t_issue,
+            in_flight,
+            head,
+            tail,
+            queued,
+            vu_valid,
+            fetch1,
+            fetch2,
+            pushed_last,
+            done_reg,
+            fr_valid,
+            fr_addr,
+            fr_depth
+        );
+        clock!(
+            self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram_a, tram_b,
+            tram_c, sv0, sv1, sv2, fifo
+        );
+        self.busy.next = self.state.q.val() != CoreState::Idle;
+        self.done_reg.d.next = false;
+        self.done.next = self.done_reg.q.val();
+        // mesh memories: written by the host, read by the passes
+        self.vram_x.write_address.next = self.v_addr.val();
+        self.vram_x.write_data.next = self.v_x.val();
+        self.vram_x.write_enable.next = self.v_we.val();
+        self.vram_x.read_address.next = self.v_issue.q.val().get_bits::<12>(0);
+        self.vram_y.write_address.next = self.v_addr.val();
+        self.vram_y.write_data.next = self.v_y.val();
+        self.vram_y.write_enable.next = self.v_we.val();
+        self.vram_y.read_address.next = self.v_issue.q.val().get_bits::<12>(0);
+        self.vram_z.write_address.next = self.v_addr.val();
+        self.vram_z.write_data.next = self.v_z.val();
+        self.vram_z.write_enable.next = self.v_we.val();
+        self.vram_z.read_address.next = self.v_issue.q.val().get_bits::<12>(0);
+        self.tram_a.write_address.next = self.t_addr.val();
+        self.tram_a.write_data.next = self.t_a.val();
+        self.tram_a.write_enable.next = self.t_we.val();
+        self.tram_a.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        self.tram_b.write_address.next = self.t_addr.val();
+        self.tram_b.write_data.next = self.t_b.val();
+        self.tram_b.write_enable.next = self.t_we.val();
+        self.tram_b.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        self.tram_c.write_address.next = self.t_addr.val();
+        self.tram_c.write_data.next = self.t_c.val();
+        self.tram_c.write_enable.next = self.t_we.val();
+        self.tram_c.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        // 1. the pose unit (its inputs held from the start)
+        self.rot.roll.next = self.l_roll.q.val();
+        self.rot.pitch.next = self.l_pitch.q.val();
+        self.rot.yaw.next = self.l_yaw.q.val();
+        // 2. the vertex unit, fed from the vertex memory the clock after its read
+        self.vunit.in_valid.next = self.vu_valid.q.val();
+        self.vunit.vx.next = self.vram_x.read_data.val();
+        self.vunit.vy.next = self.vram_y.read_data.val();
+        self.vunit.vz.next = self.vram_z.read_data.val();
+        self.vunit.r00.next = self.rot.r00.val();
+        self.vunit.r01.next = self.rot.r01.val();
+        self.vunit.r02.next = self.rot.r02.val();
+        self.vunit.r10.next = self.rot.r10.val();
+        self.vunit.r11.next = self.rot.r11.val();
+        self.vunit.r12.next = self.rot.r12.val();
+        self.vunit.r20.next = self.rot.r20.val();
+        self.vunit.r21.next = self.rot.r21.val();
+        self.vunit.r22.next = self.rot.r22.val();
+        self.vunit.tx.next = self.l_tx.q.val();
+        self.vunit.ty.next = self.l_ty.q.val();
+        self.vunit.tz.next = self.l_tz.q.val();
+        self.vunit.fx.next = self.fx.val();
+        self.vunit.fy.next = self.fy.val();
+        self.vunit.cx.next = self.cx.val();
+        self.vunit.cy.next = self.cy.val();
+        self.vunit.u0.next = self.u0.val();
+        self.vunit.v0.next = self.v0.val();
+        if self.vunit.visible.val() {
+            self.ok_bit.next = self.ok58.val();
+        } else {
+            self.ok_bit.next = self.zero58.val();
+        }
+        self.sv_word.next = bit_cast::<58, 16>(self.vunit.x.val())
+            | (bit_cast::<58, 16>(self.vunit.y.val()) << 16)
+            | (bit_cast::<58, 25>(self.vunit.w.val()) << 32)
+            | self.ok_bit.val();
+        self.sv0.write_address.next = self.v_done.q.val().get_bits::<12>(0);
+        self.sv0.write_data.next = self.sv_word.val();
+        self.sv0.write_enable.next = self.vunit.out_valid.val();
+        self.sv1.write_address.next = self.v_done.q.val().get_bits::<12>(0);
+        self.sv1.write_data.next = self.sv_word.val();
+        self.sv1.write_enable.next = self.vunit.out_valid.val();
+        self.sv2.write_address.next = self.v_done.q.val().get_bits::<12>(0);
+        self.sv2.write_data.next = self.sv_word.val();
+        self.sv2.write_enable.next = self.vunit.out_valid.val();
+        // 3. triangle fetch: indices, then the three corners, then the setup unit
+        self.sv0.read_address.next = self.tram_a.read_data.val();
+        self.sv1.read_address.next = self.tram_b.read_data.val();
+        self.sv2.read_address.next = self.tram_c.read_data.val();
+        self.setup.in_valid.next = self.fetch2.q.val();
+        self.setup.cull.next = self.cull.val();
+        self.setup.size.next = self.size.val();
+        self.setup.x0.next = self.sv0.read_data.val().get_bits::<16>(0);
+        self.setup.y0.next = self.sv0.read_data.val().get_bits::<16>(16);
+        self.setup.w0.next = self.sv0.read_data.val().get_bits::<25>(32);
+        self.setup.ok0.next = self.sv0.read_data.val().get_bit(57);
+        self.setup.x1.next = self.sv1.read_data.val().get_bits::<16>(0);
+        self.setup.y1.next = self.sv1.read_data.val().get_bits::<16>(16);
+        self.setup.w1.next = self.sv1.read_data.val().get_bits::<25>(32);
+        self.setup.ok1.next = self.sv1.read_data.val().get_bit(57);
+        self.setup.x2.next = self.sv2.read_data.val().get_bits::<16>(0);
+        self.setup.y2.next = self.sv2.read_data.val().get_bits::<16>(16);
+        self.setup.w2.next = self.sv2.read_data.val().get_bits::<25>(32);
+        self.setup.ok2.next = self.sv2.read_data.val().get_bit(57);
+        if self.setup.e0_bias.val() {
+            self.b0.next = self.bias_bit.val() << 100;
+        } else {
+            self.b0.next = self.zero350.val();
+        }
+        if self.setup.e1_bias.val() {
+            self.b1.next = self.bias_bit.val() << 167;
+        } else {
+            self.b1.next = self.zero350.val();
+        }
+        if self.setup.e2_bias.val() {
+            self.b2.next = self.bias_bit.val() << 234;
+        } else {
+            self.b2.next = self.zero350.val();
+        }
+        self.entry.next = bit_cast::<350, 34>(self.setup.d.val())
+            | (bit_cast::<350, 16>(self.setup.e0_xa.val()) << 34)
+            | (bit_cast::<350, 16>(self.setup.e0_ya.val()) << 50)
+            | (bit_cast::<350, 17>(self.setup.e0_dx.val()) << 66)
+            | (bit_cast::<350, 17>(self.setup.e0_dy.val()) << 83)
+            | (bit_cast::<350, 16>(self.setup.e1_xa.val()) << 101)
+            | (bit_cast::<350, 16>(self.setup.e1_ya.val()) << 117)
+            | (bit_cast::<350, 17>(self.setup.e1_dx.val()) << 133)
+            | (bit_cast::<350, 17>(self.setup.e1_dy.val()) << 150)
+            | (bit_cast::<350, 16>(self.setup.e2_xa.val()) << 168)
+            | (bit_cast::<350, 16>(self.setup.e2_ya.val()) << 184)
+            | (bit_cast::<350, 17>(self.setup.e2_dx.val()) << 200)
+            | (bit_cast::<350, 17>(self.setup.e2_dy.val()) << 217)
+            | (bit_cast::<350, 25>(self.setup.wa.val()) << 235)
+            | (bit_cast::<350, 25>(self.setup.wb.val()) << 260)
+            | (bit_cast::<350, 25>(self.setup.wc.val()) << 285)
+            | (bit_cast::<350, 10>(self.setup.i_lo.val()) << 310)
+            | (bit_cast::<350, 10>(self.setup.i_hi.val()) << 320)
+            | (bit_cast::<350, 10>(self.setup.j_lo.val()) << 330)
+            | (bit_cast::<350, 10>(self.setup.j_hi.val()) << 340)
+            | self.b0.val()
+            | self.b1.val()
+            | self.b2.val();
+        self.push.next = self.setup.out_valid.val() & (self.setup.status.val() == self.draw.val());
+        self.fifo.write_address.next = self.tail.q.val();
+        self.fifo.write_data.next = self.entry.val();
+        self.fifo.write_enable.next = self.push.val();
+        self.fifo.read_address.next = self.head.q.val();
+        // the traversal takes the queue's head (its word is valid once it was written before
+        // the last clock)
+        self.walk.d.next = self.fifo.read_data.val().get_bits::<34>(0);
+        self.walk.e0_xa.next = self.fifo.read_data.val().get_bits::<16>(34);
+        self.walk.e0_ya.next = self.fifo.read_data.val().get_bits::<16>(50);
+        self.walk.e0_dx.next = self.fifo.read_data.val().get_bits::<17>(66);
+        self.walk.e0_dy.next = self.fifo.read_data.val().get_bits::<17>(83);
+        self.walk.e0_bias.next = self.fifo.read_data.val().get_bit(100);
+        self.walk.e1_xa.next = self.fifo.read_data.val().get_bits::<16>(101);
+        self.walk.e1_ya.next = self.fifo.read_data.val().get_bits::<16>(117);
+        self.walk.e1_dx.next = self.fifo.read_data.val().get_bits::<17>(133);
+        self.walk.e1_dy.next = self.fifo.read_data.val().get_bits::<17>(150);
+        self.walk.e1_bias.next = self.fifo.read_data.val().get_bit(167);
+        self.walk.e2_xa.next = self.fifo.read_data.val().get_bits::<16>(168);
+        self.walk.e2_ya.next = self.fifo.read_data.val().get_bits::<16>(184);
+        self.walk.e2_dx.next = self.fifo.read_data.val().get_bits::<17>(200);
+        self.walk.e2_dy.next = self.fifo.read_data.val().get_bits::<17>(217);
+        self.walk.e2_bias.next = self.fifo.read_data.val().get_bit(234);
+        self.walk.wa.next = self.fifo.read_data.val().get_bits::<25>(235);
+        self.walk.wb.next = self.fifo.read_data.val().get_bits::<25>(260);
+        self.walk.wc.next = self.fifo.read_data.val().get_bits::<25>(285);
+        self.walk.i_lo.next = self.fifo.read_data.val().get_bits::<10>(310);
+        self.walk.i_hi.next = self.fifo.read_data.val().get_bits::<10>(320);
+        self.walk.j_lo.next = self.fifo.read_data.val().get_bits::<10>(330);
+        self.walk.j_hi.next = self.fifo.read_data.val().get_bits::<10>(340);
+        self.pop.next = (self.state.q.val() == CoreState::Triangles)
+            & self.walk.ready.val()
+            & ((self.queued.q.val() > self.one4.val())
+                | ((self.queued.q.val() == self.one4.val()) & !self.pushed_last.q.val()));
+        self.walk.start.next = self.pop.val();
+        self.credits.next =
+            bit_cast::<5, 4>(self.queued.q.val()) + bit_cast::<5, 4>(self.in_flight.q.val());
+        self.issue.next = (self.state.q.val() == CoreState::Triangles)
+            & (self.t_issue.q.val() < self.triangles.val())
+            & (self.credits.val() < self.fifo_depth.val());
+        self.fetch1.d.next = self.issue.val();
+        self.fetch2.d.next = self.fetch1.q.val();
+        self.pushed_last.d.next = self.push.val();
+        if self.issue.val() {
+            self.t_issue.d.next = self.t_issue.q.val() + self.one13.val();
+        }
+        if self.issue.val() & !self.setup.out_valid.val() {
+            self.in_flight.d.next = self.in_flight.q.val() + self.one4.val();
+        }
+        if !self.issue.val() & self.setup.out_valid.val() {
+            self.in_flight.d.next = self.in_flight.q.val() - self.one4.val();
+        }
+        if self.push.val() {
+            self.tail.d.next = self.tail.q.val() + self.one3.val();
+        }
+        if self.pop.val() {
+            self.head.d.next = self.head.q.val() + self.one3.val();
+        }
+        if self.push.val() & !self.pop.val() {
+            self.queued.d.next = self.queued.q.val() + self.one4.val();
+        }
+        if !self.push.val() & self.pop.val() {
+            self.queued.d.next = self.queued.q.val() - self.one4.val();
+        }
+        // fragments: pixel address j size + i, one register, then the z-test
+        self.row_base.next =
+            bit_cast::<16, 10>(self.walk.frag_j.val()) * bit_cast::<16, 11>(self.size.val());
+        self.fr_valid.d.next = self.walk.frag_valid.val();
+        self.fr_addr.d.next =
+            self.row_base.val().get_bits::<16>(0) + bit_cast::<16, 10>(self.walk.frag_i.val());
+        self.fr_depth.d.next = self.walk.frag_depth.val();
+        self.zbuf.frag_valid.next = self.fr_valid.q.val();
+        self.zbuf.frag_addr.next = self.fr_addr.q.val();
+        self.zbuf.frag_depth.next = self.fr_depth.q.val();
+        // 4. the inlier pass
+        self.zbuf.size.next = self.size.val();
+        self.zbuf.epsilon.next = self.epsilon.val();
+        self.zbuf.depth_step.next = self.depth_step.val();
+        self.zbuf.pass_start.next = false;
+        self.obs_addr.next = self.zbuf.obs_addr.val();
+        self.zbuf.obs_depth.next = self.obs_depth.val();
+        self.zbuf.obs_edge.next = self.obs_edge.val();
+        self.px_valid.next = self.zbuf.px_valid.val();
+        self.px_depth.next = self.zbuf.px_depth.val();
+        self.px_contour.next = self.zbuf.px_contour.val();
+        self.rendered.next = self.zbuf.rendered.val();
+        self.inliers.next = self.zbuf.inliers.val();
+        self.edges.next = self.zbuf.edges.val();
+        self.edge_inliers.next = self.zbuf.edge_inliers.val();
+        self.vu_valid.d.next = false;
+        match self.state.q.val() {
+            CoreState::Idle => {
+                if self.start.val() {
+                    self.l_tx.d.next = self.tx.val();
+                    self.l_ty.d.next = self.ty.val();
+                    self.l_tz.d.next = self.tz.val();
+                    self.l_roll.d.next = self.roll.val();
+                    self.l_pitch.d.next = self.pitch.val();
+                    self.l_yaw.d.next = self.yaw.val();
+                    self.count.d.next = self.zero4.val();
+                    self.v_issue.d.next = self.zero13.val();
+                    self.v_done.d.next = self.zero13.val();
+                    self.t_issue.d.next = self.zero13.val();
+                    self.state.d.next = CoreState::Rotate;
+                }
+            }
+            CoreState::Rotate => {
+                // the rotation of the held angles is on the unit's outputs after its latency
+                self.count.d.next = self.count.q.val() + self.one4.val();
+                if self.count.q.val() == self.rotate_end.val() {
+                    self.state.d.next = CoreState::Vertices;
+                }
+            }
+            CoreState::Vertices => {
+                if self.v_issue.q.val() < self.vertices.val() {
+                    self.vu_valid.d.next = true;
+                    self.v_issue.d.next = self.v_issue.q.val() + self.one13.val();
+                }
+                if self.vunit.out_valid.val() {
+                    self.v_done.d.next = self.v_done.q.val() + self.one13.val();
+                }
+                if self.v_done.q.val() == self.vertices.val() {
+                    self.state.d.next = CoreState::Triangles;
+                }
+            }
+            CoreState::Triangles => {
+                if (self.t_issue.q.val() == self.triangles.val())
+                    & (self.in_flight.q.val() == self.zero4.val())
+                    & (self.queued.q.val() == self.zero4.val())
+                    & self.walk.ready.val()
+                {
+                    self.count.d.next = self.zero4.val();
+                    self.state.d.next = CoreState::Drain;
+                }
+            }
+            CoreState::Drain => {
+                self.count.d.next = self.count.q.val() + self.one4.val();
+                if self.count.q.val() == self.drain_end.val() {
+                    self.zbuf.pass_start.next = true;
+                    self.state.d.next = CoreState::Pass;
+                }
+            }
+            CoreState::Pass => {
+                if self.zbuf.pass_done.val() {
+                    self.done_reg.d.next = true;
+                    self.state.d.next = CoreState::Idle;
+                }
+            }
+        }
+    }
+}

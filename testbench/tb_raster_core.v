@@ -1,0 +1,147 @@
+// Test bench of the raster core (grip_raster_core, emitted by grip-hw).
+// Reads VECTORS ($readmemh, 32-bit words): per run a header {V, T, S, fx, fy, cx, cy, size, cull,
+// epsilon, depth step}, V vertex triples {vx, vy, vz} (20-bit), T triangles {a | b << 16, c},
+// then per sample {u0, v0, tx, ty, tz, roll, pitch, yaw, rendered, inliers, edges, edge inliers,
+// lower bound}, the size^2 observation words {depth | edge << 16} and the size^2 expected pixels
+// {depth | contour << 16}. Per run the mesh is written through the core's ports; per sample one
+// `start` clock, then clocks until `done` while the bench answers the observation port one clock
+// after `obs_addr`. Every pixel of the inlier pass (rendered depth and contour bit) and the four
+// counts must match. Prints "sample K: C clocks, bound B" per sample, stops at the first mismatch
+// with $fatal, and prints "cycles: C" and "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_raster_core;
+    parameter RUNS = 1;
+    parameter CASES = 1;
+    parameter WORDS = 16;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg v_we = 0, t_we = 0;
+    reg [11:0] v_addr = 0, t_addr = 0, t_a = 0, t_b = 0, t_c = 0;
+    reg [19:0] v_x = 0, v_y = 0, v_z = 0;
+    reg [12:0] vertices = 0, triangles = 0;
+    reg [20:0] fx = 0, fy = 0;
+    reg [21:0] cx = 0, cy = 0;
+    reg [12:0] u0 = 0, v0 = 0;
+    reg [10:0] size = 0;
+    reg cull = 0;
+    reg [15:0] epsilon = 0, depth_step = 0;
+    reg start = 0;
+    reg [24:0] tx = 0, ty = 0, tz = 0;
+    reg [15:0] roll = 0, pitch = 0, yaw = 0;
+    wire [15:0] obs_addr;
+    reg [15:0] obs_depth = 0;
+    reg obs_edge = 0;
+    wire busy, done, px_valid, px_contour;
+    wire [20:0] rendered, inliers, edges, edge_inliers;
+    wire [15:0] px_depth;
+
+    grip_raster_core dut (
+        .clock(clock), .v_we(v_we), .v_addr(v_addr), .v_x(v_x), .v_y(v_y), .v_z(v_z),
+        .t_we(t_we), .t_addr(t_addr), .t_a(t_a), .t_b(t_b), .t_c(t_c),
+        .vertices(vertices), .triangles(triangles), .fx(fx), .fy(fy), .cx(cx), .cy(cy),
+        .u0(u0), .v0(v0), .size(size), .cull(cull), .epsilon(epsilon), .depth_step(depth_step),
+        .start(start), .tx(tx), .ty(ty), .tz(tz), .roll(roll), .pitch(pitch), .yaw(yaw),
+        .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
+        .busy(busy), .done(done), .rendered(rendered), .inliers(inliers), .edges(edges),
+        .edge_inliers(edge_inliers), .px_valid(px_valid), .px_depth(px_depth),
+        .px_contour(px_contour)
+    );
+
+    reg [31:0] mem [0:WORDS - 1];
+    reg [31:0] e;
+    integer run, s, k, c, nv, nt, ns, cells, base, obs_base, px_base, got, a, clocks, bound;
+    integer cycles = 0;
+
+    task fail;
+        begin
+            $display("bit-exact: %0d/%0d", c, CASES);
+            $fatal(1);
+        end
+    endtask
+
+    task tick;
+        begin
+            a = obs_addr;
+            #1 clock = 1;
+            #1 clock = 0;
+            e = mem[obs_base + (a < cells ? a : 0)];
+            obs_depth = e[15:0];
+            obs_edge = e[16];
+            if (px_valid === 1'b1) begin
+                e = mem[px_base + got];
+                if (got >= cells || px_depth !== e[15:0] || px_contour !== e[16]) begin
+                    $display("mismatch: sample %0d pixel (%0d, %0d): depth %0d contour %b, expected %0d %b",
+                             c, got % size, got / size, px_depth, px_contour, e[15:0], e[16]);
+                    fail();
+                end
+                got = got + 1;
+            end
+        end
+    endtask
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        base = 0;
+        c = 0;
+        cells = 1;
+        obs_base = 0;
+        px_base = 0;
+        for (run = 0; run < RUNS; run = run + 1) begin
+            nv = mem[base]; nt = mem[base + 1]; ns = mem[base + 2];
+            fx = mem[base + 3][20:0]; fy = mem[base + 4][20:0];
+            cx = mem[base + 5][21:0]; cy = mem[base + 6][21:0];
+            size = mem[base + 7][10:0]; cull = mem[base + 8][0];
+            epsilon = mem[base + 9][15:0]; depth_step = mem[base + 10][15:0];
+            cells = size * size;
+            base = base + 11;
+            for (k = 0; k < nv; k = k + 1) begin
+                v_we = 1; v_addr = k[11:0];
+                v_x = mem[base][19:0]; v_y = mem[base + 1][19:0]; v_z = mem[base + 2][19:0];
+                base = base + 3;
+                tick();
+            end
+            v_we = 0;
+            for (k = 0; k < nt; k = k + 1) begin
+                t_we = 1; t_addr = k[11:0];
+                t_a = mem[base][11:0]; t_b = mem[base][27:16]; t_c = mem[base + 1][11:0];
+                base = base + 2;
+                tick();
+            end
+            t_we = 0;
+            vertices = nv[12:0];
+            triangles = nt[12:0];
+            for (s = 0; s < ns; s = s + 1) begin
+                u0 = mem[base][12:0]; v0 = mem[base + 1][12:0];
+                tx = mem[base + 2][24:0]; ty = mem[base + 3][24:0]; tz = mem[base + 4][24:0];
+                roll = mem[base + 5][15:0]; pitch = mem[base + 6][15:0]; yaw = mem[base + 7][15:0];
+                bound = mem[base + 12];
+                obs_base = base + 13;
+                px_base = obs_base + cells;
+                got = 0;
+                start = 1;
+                tick();
+                start = 0;
+                clocks = 1;
+                while (done !== 1'b1 && clocks < 50000000) begin
+                    tick();
+                    clocks = clocks + 1;
+                end
+                cycles = cycles + clocks;
+                $display("sample %0d: %0d clocks, bound %0d", c, clocks, bound);
+                if (got != cells || rendered !== mem[base + 8][20:0] || inliers !== mem[base + 9][20:0]
+                    || edges !== mem[base + 10][20:0] || edge_inliers !== mem[base + 11][20:0]) begin
+                    $display("mismatch: sample %0d: %0d pixels, counts %0d %0d %0d %0d, expected %0d %0d %0d %0d",
+                             c, got, rendered, inliers, edges, edge_inliers,
+                             mem[base + 8], mem[base + 9], mem[base + 10], mem[base + 11]);
+                    fail();
+                end
+                c = c + 1;
+                base = px_base + cells;
+            end
+        end
+        $display("cycles: %0d", cycles);
+        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $finish;
+    end
+endmodule
