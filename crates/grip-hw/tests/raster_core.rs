@@ -71,3 +71,30 @@ fn emitted_verilog_matches_the_model_in_verilator_on_the_15_models() {
     let out = raster::run(&runs, Sim::Verilator, &tmp("raster_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
+
+#[test]
+fn emitted_verilog_matches_the_model_in_icarus_on_a_small_case() {
+    let mesh = ellipsoid([0.05, 0.03, 0.02], 10, 6);
+    let run = raster::run_for_mesh(&mesh, 16, 2, 9, Cull::Back, (1.8, 3.0)).unwrap();
+    let out = raster::run(&[run], Sim::Icarus, &tmp("raster_icarus")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+#[test]
+fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
+    let dir = tmp("raster_lint");
+    let rtl = dir.join("grip_raster_core.v");
+    std::fs::write(&rtl, raster::verilog(200)).unwrap();
+    let text = std::fs::read_to_string(&rtl).unwrap();
+    for line in text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("module "))
+    {
+        assert!(
+            !line.contains('$') && line.contains("grip_raster_core"),
+            "{line}"
+        );
+    }
+    let out = grip_hw::testkit::lint(&rtl, "grip_raster_core", Some("grip_raster_core.vlt"));
+    assert!(!out.contains("%Warning"), "{out}");
+}

@@ -143,7 +143,6 @@ pub struct RasterCore {
     credits: Signal<Local, Bits<5>>,
     zero4: Constant<Bits<4>>,
     one4: Constant<Bits<4>>,
-    zero3: Constant<Bits<3>>,
     one3: Constant<Bits<3>>,
     zero13: Constant<Bits<13>>,
     one13: Constant<Bits<13>>,
@@ -154,9 +153,7 @@ pub struct RasterCore {
     ok58: Constant<Bits<58>>,
     zero350: Constant<Bits<350>>,
     draw: Constant<Bits<3>>,
-    one5: Constant<Bits<5>>,
     bias_bit: Constant<Bits<350>>,
-    ok_mask: Constant<Bits<58>>,
 }
 
 impl RasterCore {
@@ -261,7 +258,6 @@ impl RasterCore {
             credits: Default::default(),
             zero4: Constant::new(0u64.to_bits()),
             one4: Constant::new(1u64.to_bits()),
-            zero3: Constant::new(0u64.to_bits()),
             one3: Constant::new(1u64.to_bits()),
             zero13: Constant::new(0u64.to_bits()),
             one13: Constant::new(1u64.to_bits()),
@@ -272,9 +268,7 @@ impl RasterCore {
             ok58: Constant::new((1u64 << 57).to_bits()),
             zero350: Constant::new(0u64.to_bits()),
             draw: Constant::new(status::DRAW.to_bits()),
-            one5: Constant::new(1u64.to_bits()),
             bias_bit: Constant::new(bits_one::<350>()),
-            ok_mask: Constant::new((1u64 << 57).to_bits()),
         }
     }
 }
