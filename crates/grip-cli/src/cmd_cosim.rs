@@ -9,20 +9,24 @@ use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct CosimArgs {
-    /// The block: weight, sort, resample, diffuse (the sampling circuits), vertex (the raster
-    /// core's vertex unit); raster and accelerator arrive with their circuits.
+    /// The block: raster (the whole raster core; needs --mesh), its stages vertex, setup,
+    /// traverse and zbuffer, the sampling circuits weight, sort, resample and diffuse;
+    /// accelerator arrives with its circuit.
     #[arg(value_name = "BLOCK")]
     pub block: String,
-    /// Mesh (raster and accelerator only).
+    /// Mesh (raster and accelerator only), Wavefront OBJ.
     #[arg(long, value_name = "OBJ")]
     pub mesh: Option<PathBuf>,
+    /// Units of the OBJ's numbers: m or mm.
+    #[arg(long, value_name = "UNITS", default_value = "m")]
+    pub mesh_units: String,
     /// Number of cases (the first few are the block's edge cases, the rest random).
     #[arg(long, value_name = "N", default_value_t = 100)]
     pub cases: usize,
     /// Seed of the case generator.
     #[arg(long, value_name = "S", default_value_t = 1)]
     pub seed: u64,
-    /// Frame side (raster and accelerator only).
+    /// Frame side (raster and accelerator only; default 200, at most 256).
     #[arg(long, value_name = "N")]
     pub size: Option<u32>,
     /// Simulator: verilator, icarus or rust-hdl.
@@ -34,17 +38,25 @@ pub struct CosimArgs {
     pub work: Option<PathBuf>,
 }
 
-fn parse_block(s: &str) -> Result<Block, InputError> {
+/// A block of [`Block`] or the whole raster core.
+enum Target {
+    Stage(Block),
+    Raster,
+}
+
+fn parse_block(s: &str) -> Result<Target, InputError> {
     if let Some(b) = Block::ALL.iter().find(|b| b.name() == s) {
-        return Ok(*b);
+        return Ok(Target::Stage(*b));
     }
     match s {
-        "raster" | "accelerator" => Err(InputError::new(format!(
-            "BLOCK {s}: its circuit is not built yet; weight, sort, resample, diffuse and \
-             vertex are"
+        "raster" => Ok(Target::Raster),
+        "accelerator" => Err(InputError::new(format!(
+            "BLOCK {s}: its circuit is not built yet; raster, vertex, setup, traverse, zbuffer, \
+             weight, sort, resample and diffuse are"
         ))),
         _ => Err(InputError::new(format!(
-            "BLOCK {s}: expected raster, weight, sort, resample, diffuse, vertex or accelerator"
+            "BLOCK {s}: expected raster, vertex, setup, traverse, zbuffer, weight, sort, resample, \
+             diffuse or accelerator"
         ))),
     }
 }
@@ -53,7 +65,7 @@ fn parse_block(s: &str) -> Result<Block, InputError> {
 const MAX_CASES: usize = 1_000_000;
 
 pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
-    let block = parse_block(&a.block)?;
+    let target = parse_block(&a.block)?;
     let sim = Sim::parse(&a.sim).map_err(InputError::new)?;
     if a.cases == 0 || a.cases > MAX_CASES {
         return Err(InputError::new(format!(
@@ -61,42 +73,50 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
             a.cases
         )));
     }
-    if a.mesh.is_some() || a.size.is_some() {
-        eprintln!(
-            "note: --mesh and --size apply to raster and accelerator; {} ignores them",
-            block.name()
-        );
-    }
+    let name = match &target {
+        Target::Stage(b) => b.name(),
+        Target::Raster => "raster",
+    };
+    // the raster core's run: the mesh and the samples, built before anything is simulated
+    let raster_run = match &target {
+        Target::Raster => Some(raster_run(&a)?),
+        Target::Stage(b) => {
+            if a.mesh.is_some() || a.size.is_some() {
+                eprintln!(
+                    "note: --mesh and --size apply to raster and accelerator; {} ignores them",
+                    b.name()
+                );
+            }
+            None
+        }
+    };
     let (work, temporary) = match &a.work {
         Some(d) => (d.clone(), false),
         None => (
-            std::env::temp_dir().join(format!(
-                "grip-cosim-{}-{}",
-                block.name(),
-                std::process::id()
-            )),
+            std::env::temp_dir().join(format!("grip-cosim-{name}-{}", std::process::id())),
             true,
         ),
     };
     crate::common::say(&format!(
-        "{}: {} cases from seed {} in {sim}",
-        block.name(),
-        a.cases,
-        a.seed
+        "{name}: {} cases from seed {} in {sim}",
+        a.cases, a.seed
     ));
     let spinner = indicatif::ProgressBar::new_spinner();
-    spinner.set_message(format!("simulating {} in {sim}", block.name()));
+    spinner.set_message(format!("simulating {name} in {sim}"));
     spinner.enable_steady_tick(std::time::Duration::from_millis(200));
     let started = std::time::Instant::now();
-    let result = cosim::run(block, a.cases, a.seed, sim, &work);
+    let result = match (&target, raster_run) {
+        (Target::Stage(b), _) => cosim::run(*b, a.cases, a.seed, sim, &work),
+        (Target::Raster, Some(run)) => cosim::raster::run(&[run], sim, &work),
+        (Target::Raster, None) => unreachable!("the raster run is built above"),
+    };
     spinner.finish_and_clear();
     let out = match result {
         Ok(o) => o,
         Err(e) => {
             // the simulator's own messages are kept in the work folder
             return Err(InputError::new(format!(
-                "{}: {} (work folder {})",
-                block.name(),
+                "{name}: {} (work folder {})",
                 e.lines().next().unwrap_or(""),
                 work.display()
             )));
@@ -122,4 +142,31 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     } else {
         ExitCode::from(1)
     })
+}
+
+/// Largest frame side of the co-simulated raster core (its depth buffer's 16 address bits).
+const MAX_RASTER_SIZE: u32 = 256;
+
+fn raster_run(a: &CosimArgs) -> Result<cosim::raster::Run, InputError> {
+    let path = a
+        .mesh
+        .as_ref()
+        .ok_or_else(|| InputError::new("BLOCK raster needs --mesh OBJ"))?;
+    let size = a.size.unwrap_or(200);
+    if size == 0 || size > MAX_RASTER_SIZE {
+        return Err(InputError::new(format!(
+            "--size {size}: the raster core's frame side must be in 1..={MAX_RASTER_SIZE}"
+        )));
+    }
+    let units = grip_model::mesh::MeshUnits::parse(&a.mesh_units)?;
+    let mesh = grip_model::Mesh::load_obj(path, units)?;
+    cosim::raster::run_for_mesh(
+        &mesh,
+        size,
+        a.cases,
+        a.seed,
+        grip_model::Cull::Back,
+        (0.4, 1.2),
+    )
+    .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))
 }

@@ -307,7 +307,9 @@ fn stdout(o: &Output) -> String {
 
 #[test]
 fn cosim_runs_every_sampling_block_and_ends_with_the_verdict() {
-    for block in ["weight", "sort", "resample", "diffuse"] {
+    for block in [
+        "weight", "sort", "resample", "diffuse", "vertex", "setup", "traverse", "zbuffer",
+    ] {
         let o = grip(&[
             "cosim", block, "--cases", "6", "--seed", "9", "--sim", "rust-hdl",
         ]);
@@ -336,9 +338,22 @@ fn cosim_bad_inputs_give_one_line_errors() {
         (vec!["cosim", "bogus"], "BLOCK bogus"),
         (vec!["cosim", "weight", "--sim", "xsim"], "--sim xsim"),
         (vec!["cosim", "weight", "--cases", "0"], "--cases 0"),
+        (vec!["cosim", "raster"], "BLOCK raster needs --mesh"),
+        (vec!["cosim", "accelerator"], "BLOCK accelerator"),
         (
-            vec!["cosim", "raster", "--mesh", "models/011_banana.obj"],
-            "BLOCK raster",
+            vec![
+                "cosim",
+                "raster",
+                "--mesh",
+                "models/011_banana.obj",
+                "--size",
+                "300",
+            ],
+            "--size 300",
+        ),
+        (
+            vec!["cosim", "raster", "--mesh", "missing.obj"],
+            "missing.obj",
         ),
     ] {
         let o = grip(&args);
@@ -347,4 +362,22 @@ fn cosim_bad_inputs_give_one_line_errors() {
         assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
         assert!(e.contains(names), "{args:?}: {e}");
     }
+}
+
+#[test]
+fn cosim_raster_renders_a_users_mesh_bit_exact() {
+    let o = grip(&[
+        "cosim",
+        "raster",
+        "--mesh",
+        "models/025_mug.obj",
+        "--size",
+        "24",
+        "--cases",
+        "3",
+        "--sim",
+        "rust-hdl",
+    ]);
+    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    assert_eq!(stdout(&o).lines().last(), Some("bit-exact: 3/3"));
 }
