@@ -118,7 +118,18 @@ fn build(b: &Bench, sim: Sim, work: &Path) -> Result<Command, String> {
 /// Run the bench and read its verdict: the last `bit-exact: K/N`, `cycles: C` and any
 /// `mismatch:` line it printed.
 pub fn run(b: &Bench, sim: Sim, work: &Path) -> Result<Outcome, String> {
+    run_with_transcript(b, sim, work).map(|(o, _, _)| o)
+}
+
+/// [`run`], also returning everything the bench printed and the seconds the simulation itself
+/// took (without the build).
+pub fn run_with_transcript(
+    b: &Bench,
+    sim: Sim,
+    work: &Path,
+) -> Result<(Outcome, String, f64), String> {
     let mut cmd = build(b, sim, work)?;
+    let started = std::time::Instant::now();
     let (_, text) = tool_output(
         &mut cmd,
         if sim == Sim::Icarus {
@@ -127,6 +138,7 @@ pub fn run(b: &Bench, sim: Sim, work: &Path) -> Result<Outcome, String> {
             "verilator"
         },
     )?;
+    let seconds = started.elapsed().as_secs_f64();
     let verdict = text
         .lines()
         .rev()
@@ -166,10 +178,14 @@ pub fn run(b: &Bench, sim: Sim, work: &Path) -> Result<Outcome, String> {
         .lines()
         .find(|l| l.trim_start().starts_with("mismatch:"))
         .map(|l| l.trim().to_string());
-    Ok(Outcome {
-        passed,
-        cases,
-        cycles,
-        mismatch,
-    })
+    Ok((
+        Outcome {
+            passed,
+            cases,
+            cycles,
+            mismatch,
+        },
+        text,
+        seconds,
+    ))
 }
