@@ -2,10 +2,10 @@
 // Reads VECTORS ($readmemh, 1024-bit words of 32-bit slots, slot 0 least significant): per case
 // a header {T, F, busy clocks}, T setup words {d[31:0], d[33:32], (xa, ya, dx, dy, bias) for
 // edges 0..2, wa, wb, wc, i_lo, i_hi, j_lo, j_hi, box pixels}, then the F expected fragments
-// {i, j, depth} in order. Per triangle: the setup on the inputs with one `start` clock, then
-// clocks until `ready`; after the last triangle DRAIN clocks empty the divider. Every fragment
-// must equal the next expected one, their count must be F and the busy clocks the expected
-// count. Stops at the first mismatch with $fatal; prints "cycles: C" and "bit-exact: K/N".
+// {i, j, depth} in order. Per triangle: clocks until `ready`, then the setup on the inputs with
+// one `start` clock; after the last, clocks until `idle` and DRAIN more to empty the divider.
+// Every fragment must equal the next expected one, their count must be F and the clocks from the
+// first start to idle the expected count. Stops at the first mismatch with $fatal; prints "cycles: C" and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_traversal;
     parameter CASES = 1;
@@ -21,7 +21,7 @@ module tb_traversal;
     reg e0_bias = 0, e1_bias = 0, e2_bias = 0;
     reg [24:0] wa = 0, wb = 0, wc = 0;
     reg [9:0] i_lo = 0, i_hi = 0, j_lo = 0, j_hi = 0;
-    wire ready, frag_valid;
+    wire ready, idle, frag_valid;
     wire [9:0] frag_i, frag_j;
     wire [15:0] frag_depth;
 
@@ -31,7 +31,7 @@ module tb_traversal;
         .e1_xa(e1_xa), .e1_ya(e1_ya), .e1_dx(e1_dx), .e1_dy(e1_dy), .e1_bias(e1_bias),
         .e2_xa(e2_xa), .e2_ya(e2_ya), .e2_dx(e2_dx), .e2_dy(e2_dy), .e2_bias(e2_bias),
         .wa(wa), .wb(wb), .wc(wc), .i_lo(i_lo), .i_hi(i_hi), .j_lo(j_lo), .j_hi(j_hi),
-        .ready(ready), .frag_valid(frag_valid), .frag_i(frag_i), .frag_j(frag_j),
+        .ready(ready), .idle(idle), .frag_valid(frag_valid), .frag_i(frag_i), .frag_j(frag_j),
         .frag_depth(frag_depth)
     );
 
@@ -67,6 +67,10 @@ module tb_traversal;
     initial begin
         $readmemh(VECTORS, mem);
         base = 0;
+        got = 0;
+        nt = 0;
+        // one clock first: every simulator has then evaluated `ready` (Icarus may not at time 0)
+        tick();
         for (c = 0; c < CASES; c = c + 1) begin
             h = mem[base];
             nt = h[31:0];
@@ -85,16 +89,19 @@ module tb_traversal;
                 e2_dy = h[480 +: 17]; e2_bias = h[512];
                 wa = h[544 +: 25]; wb = h[576 +: 25]; wc = h[608 +: 25];
                 i_lo = h[640 +: 10]; i_hi = h[672 +: 10]; j_lo = h[704 +: 10]; j_hi = h[736 +: 10];
-                limit = 2 * (h[768 +: 32] + 7);
+                limit = 2 * want_busy + 100;
+                while (ready !== 1'b1 && busy < limit) begin
+                    tick();
+                    busy = busy + 1;
+                end
                 start = 1;
                 tick();
                 start = 0;
-                k = 1;
-                while (ready !== 1'b1 && k < limit) begin
-                    tick();
-                    k = k + 1;
-                end
-                busy = busy + k;
+                busy = busy + 1;
+            end
+            while (idle !== 1'b1 && busy < 2 * want_busy + 100) begin
+                tick();
+                busy = busy + 1;
             end
             for (k = 0; k < DRAIN; k = k + 1) tick();
             cycles = cycles + busy;

@@ -6,7 +6,7 @@ use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::wrap;
 use crate::raster_core::depth_divider::LATENCY as DIVIDER_LATENCY;
-use crate::raster_core::traversal::{triangle_clocks, Traversal};
+use crate::raster_core::traversal::{schedule_clocks, Traversal};
 use crate::sim::cycle;
 use grip_model::raster::{Cull, ScreenVertex, TriangleSetup};
 use grip_model::stimulus::SplitMix64;
@@ -35,12 +35,15 @@ impl Case {
         out
     }
 
-    /// Clocks the unit is busy: start, precomputation and one per box pixel, per triangle.
+    /// Clocks from the first start until the unit is idle, triangles started as soon as it is
+    /// ready.
     pub fn clocks(&self) -> u64 {
-        self.triangles
+        let pixels: Vec<u64> = self
+            .triangles
             .iter()
-            .map(|t| triangle_clocks(t.box_pixels()))
-            .sum()
+            .map(TriangleSetup::box_pixels)
+            .collect();
+        schedule_clocks(&pixels)
     }
 }
 
@@ -137,9 +140,11 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
     v
 }
 
+/// The unit, connected and clocked once so its outputs (`ready`) have settled.
 pub fn circuit() -> Traversal {
     let mut uut = Traversal::default();
     uut.connect_all();
+    cycle(&mut uut, |u| &mut u.clock);
     uut
 }
 
@@ -185,17 +190,21 @@ pub fn simulate(uut: &mut Traversal, k: &Case) -> (Vec<Fragment>, u64) {
             ));
         }
     };
+    let limit = 2 * k.clocks() + 100;
     for t in &k.triangles {
+        while !uut.ready.val() && clocks < limit {
+            tick(uut, &mut frags);
+            clocks += 1;
+        }
         apply(uut, t);
         uut.start.next = true;
         tick(uut, &mut frags);
         uut.start.next = false;
-        let (mut c, limit) = (1, 2 * triangle_clocks(t.box_pixels()));
-        while !uut.ready.val() && c < limit {
-            tick(uut, &mut frags);
-            c += 1;
-        }
-        clocks += c;
+        clocks += 1;
+    }
+    while !uut.idle.val() && clocks < limit {
+        tick(uut, &mut frags);
+        clocks += 1;
     }
     for _ in 0..DIVIDER_LATENCY + 1 {
         tick(uut, &mut frags);
@@ -241,7 +250,8 @@ pub fn verilog() -> String {
     verilog_named(&circuit(), TOP)
 }
 
-/// The test bench run: 1024-bit words (32 slots). Per case a header {T, F, clocks}, T setup
+/// The test bench run: 1024-bit words (32 slots). Per case a header {T, F, clocks} (from the
+/// first start until idle, each triangle started as soon as the unit is ready), T setup
 /// words {d low, d high, (xa, ya, dx, dy, bias) x 3, wa, wb, wc, i_lo, i_hi, j_lo, j_hi, box
 /// pixels}, then the F expected fragments {i, j, depth} in order.
 pub fn bench(cases: &[Case]) -> Bench {

@@ -572,7 +572,7 @@ impl Logic for RasterCore {
                 if (self.t_issue.q.val() == self.triangles.val())
                     & (self.in_flight.q.val() == self.zero4.val())
                     & (self.queued.q.val() == self.zero4.val())
-                    & self.walk.ready.val()
+                    & self.walk.idle.val()
                 {
                     self.count.d.next = self.zero4.val();
                     self.state.d.next = CoreState::Drain;

@@ -1,35 +1,48 @@
 //! Bounding-box traversal with perspective-correct depth: `grip_model::raster::TriangleSetup::
 //! for_each_fragment` (fragments in row-major order, the same depths), one pixel per clock.
 //!
-//! A triangle starts with its setup (`start` while `ready`); [`PRE_CLOCKS`] clocks compute the
-//! edge functions at the box's first pixel centre and the interpolated reciprocal sum there and
-//! its steps (`S00 = sum E_k w_k`, per pixel `sum 16 dy_k w_k`, per row `-sum 16 dx_k w_k`: 15 wide
-//! products); then every pixel of the box is visited once, one per clock, the edge values and S
-//! advanced by additions exactly as the model's increments, and an inside pixel (every biased
-//! edge value >= 0) goes into the depth divider with its S. A triangle occupies the unit for
-//! `PRE_CLOCKS + 1 + box pixels` clocks ([`triangle_clocks`]).
+//! Two stages, so that a triangle's precomputation overlaps the walk of the one before:
+//! - Precompute (`start` while `ready`): in [`PRE_CLOCKS`] clocks the edge functions at the box's
+//!   first pixel centre and the interpolated reciprocal sum there and its steps
+//!   (`S00 = sum E_k w_k`, per pixel `sum 16 dy_k w_k`, per row `-sum 16 dx_k w_k`: 15 wide
+//!   products), then the result waits until the walker is free.
+//! - Walk: every pixel of the box once, one per clock, the edge values and S advanced by additions
+//!   exactly as the model's increments; an inside pixel (every biased edge value >= 0) goes into
+//!   the depth divider with its S. The walker takes the next precomputed triangle in the clock of
+//!   its current triangle's last pixel, so back-to-back triangles leave no gap.
+//!
+//! [`schedule_clocks`] is the exact number of clocks for a stream of triangles.
 
 use super::depth_divider::{DepthDivider, S_BITS};
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sext::Sext;
 use rust_hdl::prelude::*;
 
-/// Clocks between taking a setup and visiting its first pixel.
-pub const PRE_CLOCKS: u64 = 6;
+/// Clocks from taking a setup (its start clock included) to the clock it is ready for the walker.
+pub const PRE_CLOCKS: u64 = 7;
 
-/// Clocks a triangle with `pixels` box pixels occupies the unit (start clock, precomputation,
-/// one clock per pixel).
-pub fn triangle_clocks(pixels: u64) -> u64 {
-    1 + PRE_CLOCKS + pixels
+/// Clocks from the first `start` until the unit is idle again, for triangles with these box
+/// pixel counts started as soon as `ready` allows: the precompute of triangle k ends
+/// `PRE_CLOCKS` after its start; the walker takes it then or in its previous triangle's last
+/// pixel clock, whichever is later; the next triangle starts the clock after the hand-off.
+pub fn schedule_clocks(pixels: &[u64]) -> u64 {
+    let (mut accept, mut last) = (0u64, None::<u64>);
+    for &p in pixels {
+        let ready = accept + PRE_CLOCKS;
+        let handoff = last.map_or(ready, |l: u64| l.max(ready));
+        last = Some(handoff + p);
+        accept = handoff + 1;
+    }
+    last.map_or(0, |l| l + 1)
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
-pub enum WalkState {
+pub enum PrepState {
     Idle,
     /// The wide products of the triangle's start values and steps.
     Pre,
-    /// One pixel per clock.
-    Walk,
+    /// Precomputed: waiting for the walker.
+    Ready,
 }
 
 #[derive(LogicBlock)]
@@ -61,15 +74,17 @@ pub struct Traversal {
     pub i_hi: Signal<In, Bits<10>>,
     pub j_lo: Signal<In, Bits<10>>,
     pub j_hi: Signal<In, Bits<10>>,
-    /// Idle: the next triangle may start.
+    /// The precompute stage is free: the next triangle may start.
     pub ready: Signal<Out, Bit>,
+    /// Nothing in the unit (the divider may still hold fragments for `depth_divider::LATENCY` clocks).
+    pub idle: Signal<Out, Bit>,
     /// A covered pixel and its depth in mm, `depth_divider::LATENCY` clocks after its visit.
     pub frag_valid: Signal<Out, Bit>,
     pub frag_i: Signal<Out, Bits<10>>,
     pub frag_j: Signal<Out, Bits<10>>,
     pub frag_depth: Signal<Out, Bits<16>>,
-    // the triangle, held while it is walked
-    state: DFF<WalkState>,
+    // the precompute stage: the triangle as taken, its products
+    prep: DFF<PrepState>,
     pre: DFF<Bits<3>>,
     l_d: DFF<Bits<34>>,
     l_xa0: DFF<Bits<16>>,
@@ -96,6 +111,21 @@ pub struct Traversal {
     l_jhi: DFF<Bits<10>>,
     i: DFF<Bits<10>>,
     j: DFF<Bits<10>>,
+    w_ilo: DFF<Bits<10>>,
+    w_ihi: DFF<Bits<10>>,
+    w_jhi: DFF<Bits<10>>,
+    // the walker: its triangle's copies, so the next one can be precomputed meanwhile
+    w_active: DFF<Bit>,
+    w_d: DFF<Bits<34>>,
+    w_dx0: DFF<Bits<17>>,
+    w_dy0: DFF<Bits<17>>,
+    w_bias0: DFF<Bit>,
+    w_dx1: DFF<Bits<17>>,
+    w_dy1: DFF<Bits<17>>,
+    w_bias1: DFF<Bit>,
+    w_dx2: DFF<Bits<17>>,
+    w_dy2: DFF<Bits<17>>,
+    w_bias2: DFF<Bit>,
     xa18_0: Sext<16, 18>,
     ya18_0: Sext<16, 18>,
     ox0: Signal<Local, Bits<18>>,
@@ -167,9 +197,14 @@ pub struct Traversal {
     bias36_2: Signal<Local, Bits<36>>,
     ds: DFF<Bits<64>>,
     dsy: DFF<Bits<64>>,
+    p_s00: DFF<Bits<64>>,
+    w_ds: DFF<Bits<64>>,
+    w_dsy: DFF<Bits<64>>,
     s: DFF<Bits<64>>,
     s_row: DFF<Bits<64>>,
     in_triangle: Signal<Local, Bit>,
+    last_pixel: Signal<Local, Bit>,
+    handoff: Signal<Local, Bit>,
     div: DepthDivider,
     zero64: Constant<Bits<64>>,
     zero36: Constant<Bits<36>>,
@@ -210,11 +245,12 @@ impl Default for Traversal {
             j_lo: Default::default(),
             j_hi: Default::default(),
             ready: Default::default(),
+            idle: Default::default(),
             frag_valid: Default::default(),
             frag_i: Default::default(),
             frag_j: Default::default(),
             frag_depth: Default::default(),
-            state: Default::default(),
+            prep: Default::default(),
             pre: Default::default(),
             l_d: Default::default(),
             l_xa0: Default::default(),
@@ -241,6 +277,20 @@ impl Default for Traversal {
             l_jhi: Default::default(),
             i: Default::default(),
             j: Default::default(),
+            w_ilo: Default::default(),
+            w_ihi: Default::default(),
+            w_jhi: Default::default(),
+            w_active: Default::default(),
+            w_d: Default::default(),
+            w_dx0: Default::default(),
+            w_dy0: Default::default(),
+            w_bias0: Default::default(),
+            w_dx1: Default::default(),
+            w_dy1: Default::default(),
+            w_bias1: Default::default(),
+            w_dx2: Default::default(),
+            w_dy2: Default::default(),
+            w_bias2: Default::default(),
             xa18_0: Default::default(),
             ya18_0: Default::default(),
             ox0: Default::default(),
@@ -312,9 +362,14 @@ impl Default for Traversal {
             bias36_2: Default::default(),
             ds: Default::default(),
             dsy: Default::default(),
+            p_s00: Default::default(),
+            w_ds: Default::default(),
+            w_dsy: Default::default(),
             s: Default::default(),
             s_row: Default::default(),
             in_triangle: Default::default(),
+            last_pixel: Default::default(),
+            handoff: Default::default(),
             div: Default::default(),
             zero64: Constant::new(0u64.to_bits()),
             zero36: Constant::new(0u64.to_bits()),
@@ -332,15 +387,18 @@ impl Logic for Traversal {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clock, state, pre, l_d, l_xa0, l_ya0, l_dx0, l_dy0, l_bias0, l_w0, l_xa1, l_ya1,
+            self, clock, prep, pre, l_d, l_xa0, l_ya0, l_dx0, l_dy0, l_bias0, l_w0, l_xa1, l_ya1,
             l_dx1, l_dy1, l_bias1, l_w1, l_xa2, l_ya2, l_dx2, l_dy2, l_bias2, l_w2, l_ilo, l_ihi,
-            l_jlo, l_jhi, i, j, a0, b0, row0, a1, b1, row1, a2, b2, row2, ds, dsy, s, s_row
+            l_jlo, l_jhi, i, j, w_ilo, w_ihi, w_jhi, w_active, w_d, w_dx0, w_dy0, w_bias0, w_dx1,
+            w_dy1, w_bias1, w_dx2, w_dy2, w_bias2, a0, b0, row0, a1, b1, row1, a2, b2, row2, ds,
+            dsy, p_s00, w_ds, w_dsy, s, s_row
         );
         clock!(
             self, clock, mx0, my0, mwdy0, mwdx0, sw0, mx1, my1, mwdy1, mwdx1, sw1, mx2, my2, mwdy2,
             mwdx2, sw2, div
         );
-        self.ready.next = self.state.q.val() == WalkState::Idle;
+        self.ready.next = self.prep.q.val() == PrepState::Idle;
+        self.idle.next = (self.prep.q.val() == PrepState::Idle) & !self.w_active.q.val();
         // edge 0: offsets of the box's first pixel centre, the products
         self.xa18_0.a.next = self.l_xa0.q.val();
         self.ya18_0.a.next = self.l_ya0.q.val();
@@ -361,11 +419,12 @@ impl Logic for Traversal {
         self.wdy64_0.a.next = self.mwdy0.p.val();
         self.wdx64_0.a.next = self.mwdx0.p.val();
         self.sw64_0.a.next = self.sw0.p.val();
-        self.dy36_0.a.next = self.l_dy0.q.val();
-        self.dx36_0.a.next = self.l_dx0.q.val();
+        // the walker's steps, from its own copies
+        self.dy36_0.a.next = self.w_dy0.q.val();
+        self.dx36_0.a.next = self.w_dx0.q.val();
         self.sx0.next = self.dy36_0.y.val() << 4;
         self.sy0.next = self.zero36.val() - (self.dx36_0.y.val() << 4);
-        if self.l_bias0.q.val() {
+        if self.w_bias0.q.val() {
             self.bias36_0.next = self.one36.val();
         } else {
             self.bias36_0.next = self.zero36.val();
@@ -391,11 +450,12 @@ impl Logic for Traversal {
         self.wdy64_1.a.next = self.mwdy1.p.val();
         self.wdx64_1.a.next = self.mwdx1.p.val();
         self.sw64_1.a.next = self.sw1.p.val();
-        self.dy36_1.a.next = self.l_dy1.q.val();
-        self.dx36_1.a.next = self.l_dx1.q.val();
+        // the walker's steps, from its own copies
+        self.dy36_1.a.next = self.w_dy1.q.val();
+        self.dx36_1.a.next = self.w_dx1.q.val();
         self.sx1.next = self.dy36_1.y.val() << 4;
         self.sy1.next = self.zero36.val() - (self.dx36_1.y.val() << 4);
-        if self.l_bias1.q.val() {
+        if self.w_bias1.q.val() {
             self.bias36_1.next = self.one36.val();
         } else {
             self.bias36_1.next = self.zero36.val();
@@ -421,11 +481,12 @@ impl Logic for Traversal {
         self.wdy64_2.a.next = self.mwdy2.p.val();
         self.wdx64_2.a.next = self.mwdx2.p.val();
         self.sw64_2.a.next = self.sw2.p.val();
-        self.dy36_2.a.next = self.l_dy2.q.val();
-        self.dx36_2.a.next = self.l_dx2.q.val();
+        // the walker's steps, from its own copies
+        self.dy36_2.a.next = self.w_dy2.q.val();
+        self.dx36_2.a.next = self.w_dx2.q.val();
         self.sx2.next = self.dy36_2.y.val() << 4;
         self.sy2.next = self.zero36.val() - (self.dx36_2.y.val() << 4);
-        if self.l_bias2.q.val() {
+        if self.w_bias2.q.val() {
             self.bias36_2.next = self.one36.val();
         } else {
             self.bias36_2.next = self.zero36.val();
@@ -433,9 +494,15 @@ impl Logic for Traversal {
         self.t2.next = self.b2.q.val() - self.bias36_2.val();
         self.in_triangle.next =
             !(self.t0.val().get_bit(35) | self.t1.val().get_bit(35) | self.t2.val().get_bit(35));
+        self.last_pixel.next = self.w_active.q.val()
+            & (self.i.q.val() == self.w_ihi.q.val())
+            & (self.j.q.val() == self.w_jhi.q.val());
+        // the walker is free now or after this clock's pixel
+        self.handoff.next = (self.prep.q.val() == PrepState::Ready)
+            & (!self.w_active.q.val() | self.last_pixel.val());
         // the divider sees every visited pixel; only inside ones are valid
-        self.div.in_valid.next = (self.state.q.val() == WalkState::Walk) & self.in_triangle.val();
-        self.div.d.next = self.l_d.q.val();
+        self.div.in_valid.next = self.w_active.q.val() & self.in_triangle.val();
+        self.div.d.next = self.w_d.q.val();
         self.div.s.next = self.s.q.val().get_bits::<S_BITS>(0);
         self.div.tag.next =
             (bit_cast::<20, 10>(self.j.q.val()) << 10) | bit_cast::<20, 10>(self.i.q.val());
@@ -443,8 +510,9 @@ impl Logic for Traversal {
         self.frag_depth.next = self.div.depth.val();
         self.frag_i.next = self.div.out_tag.val().get_bits::<10>(0);
         self.frag_j.next = self.div.out_tag.val().get_bits::<10>(10);
-        match self.state.q.val() {
-            WalkState::Idle => {
+        // precompute stage
+        match self.prep.q.val() {
+            PrepState::Idle => {
                 if self.start.val() {
                     self.l_d.d.next = self.d.val();
                     self.l_xa0.d.next = self.e0_xa.val();
@@ -470,10 +538,10 @@ impl Logic for Traversal {
                     self.l_jlo.d.next = self.j_lo.val();
                     self.l_jhi.d.next = self.j_hi.val();
                     self.pre.d.next = self.zero3.val();
-                    self.state.d.next = WalkState::Pre;
+                    self.prep.d.next = PrepState::Pre;
                 }
             }
-            WalkState::Pre => {
+            PrepState::Pre => {
                 self.pre.d.next = self.pre.q.val() + self.one3.val();
                 if self.pre.q.val() == self.pre_products.val() {
                     // the first products are in: edge values at the first pixel, S's steps
@@ -487,45 +555,70 @@ impl Logic for Traversal {
                             << 4);
                 }
                 if self.pre.q.val() == self.pre_last.val() {
-                    // S at the first pixel: start walking
-                    self.s.d.next = self.sw64_0.y.val() + self.sw64_1.y.val() + self.sw64_2.y.val();
-                    self.s_row.d.next =
+                    // S at the first pixel
+                    self.p_s00.d.next =
                         self.sw64_0.y.val() + self.sw64_1.y.val() + self.sw64_2.y.val();
-                    self.b0.d.next = self.a0.q.val();
-                    self.row0.d.next = self.a0.q.val();
-                    self.b1.d.next = self.a1.q.val();
-                    self.row1.d.next = self.a1.q.val();
-                    self.b2.d.next = self.a2.q.val();
-                    self.row2.d.next = self.a2.q.val();
-                    self.i.d.next = self.l_ilo.q.val();
-                    self.j.d.next = self.l_jlo.q.val();
-                    self.state.d.next = WalkState::Walk;
+                    self.prep.d.next = PrepState::Ready;
                 }
             }
-            WalkState::Walk => {
-                if self.i.q.val() == self.l_ihi.q.val() {
-                    // next row: back to the box's first column
-                    self.i.d.next = self.l_ilo.q.val();
-                    self.j.d.next = self.j.q.val() + self.one10.val();
-                    self.s_row.d.next = self.s_row.q.val() + self.dsy.q.val();
-                    self.s.d.next = self.s_row.q.val() + self.dsy.q.val();
-                    self.row0.d.next = self.row0.q.val() + self.sy0.val();
-                    self.b0.d.next = self.row0.q.val() + self.sy0.val();
-                    self.row1.d.next = self.row1.q.val() + self.sy1.val();
-                    self.b1.d.next = self.row1.q.val() + self.sy1.val();
-                    self.row2.d.next = self.row2.q.val() + self.sy2.val();
-                    self.b2.d.next = self.row2.q.val() + self.sy2.val();
-                    if self.j.q.val() == self.l_jhi.q.val() {
-                        self.state.d.next = WalkState::Idle;
-                    }
-                } else {
-                    self.i.d.next = self.i.q.val() + self.one10.val();
-                    self.s.d.next = self.s.q.val() + self.ds.q.val();
-                    self.b0.d.next = self.b0.q.val() + self.sx0.val();
-                    self.b1.d.next = self.b1.q.val() + self.sx1.val();
-                    self.b2.d.next = self.b2.q.val() + self.sx2.val();
+            PrepState::Ready => {
+                if self.handoff.val() {
+                    self.prep.d.next = PrepState::Idle;
                 }
             }
+        }
+        // the walker: advance, or finish, or take the precomputed triangle
+        if self.w_active.q.val() {
+            if self.i.q.val() == self.w_ihi.q.val() {
+                // next row: back to the box's first column
+                self.i.d.next = self.w_ilo.q.val();
+                self.j.d.next = self.j.q.val() + self.one10.val();
+                self.s_row.d.next = self.s_row.q.val() + self.w_dsy.q.val();
+                self.s.d.next = self.s_row.q.val() + self.w_dsy.q.val();
+                self.row0.d.next = self.row0.q.val() + self.sy0.val();
+                self.b0.d.next = self.row0.q.val() + self.sy0.val();
+                self.row1.d.next = self.row1.q.val() + self.sy1.val();
+                self.b1.d.next = self.row1.q.val() + self.sy1.val();
+                self.row2.d.next = self.row2.q.val() + self.sy2.val();
+                self.b2.d.next = self.row2.q.val() + self.sy2.val();
+            } else {
+                self.i.d.next = self.i.q.val() + self.one10.val();
+                self.s.d.next = self.s.q.val() + self.w_ds.q.val();
+                self.b0.d.next = self.b0.q.val() + self.sx0.val();
+                self.b1.d.next = self.b1.q.val() + self.sx1.val();
+                self.b2.d.next = self.b2.q.val() + self.sx2.val();
+            }
+            if self.last_pixel.val() {
+                self.w_active.d.next = false;
+            }
+        }
+        if self.handoff.val() {
+            self.w_active.d.next = true;
+            self.i.d.next = self.l_ilo.q.val();
+            self.j.d.next = self.l_jlo.q.val();
+            self.w_ilo.d.next = self.l_ilo.q.val();
+            self.w_ihi.d.next = self.l_ihi.q.val();
+            self.w_jhi.d.next = self.l_jhi.q.val();
+            self.w_d.d.next = self.l_d.q.val();
+            self.w_ds.d.next = self.ds.q.val();
+            self.w_dsy.d.next = self.dsy.q.val();
+            self.s.d.next = self.p_s00.q.val();
+            self.s_row.d.next = self.p_s00.q.val();
+            self.b0.d.next = self.a0.q.val();
+            self.row0.d.next = self.a0.q.val();
+            self.w_dx0.d.next = self.l_dx0.q.val();
+            self.w_dy0.d.next = self.l_dy0.q.val();
+            self.w_bias0.d.next = self.l_bias0.q.val();
+            self.b1.d.next = self.a1.q.val();
+            self.row1.d.next = self.a1.q.val();
+            self.w_dx1.d.next = self.l_dx1.q.val();
+            self.w_dy1.d.next = self.l_dy1.q.val();
+            self.w_bias1.d.next = self.l_bias1.q.val();
+            self.b2.d.next = self.a2.q.val();
+            self.row2.d.next = self.a2.q.val();
+            self.w_dx2.d.next = self.l_dx2.q.val();
+            self.w_dy2.d.next = self.l_dy2.q.val();
+            self.w_bias2.d.next = self.l_bias2.q.val();
         }
     }
 }
