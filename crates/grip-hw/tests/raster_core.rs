@@ -22,6 +22,46 @@ fn rust_hdl_simulation_matches_the_model() {
     assert!(out.bit_exact(), "{out:?}");
 }
 
+/// A random triangle soup in a 12 cm cube: any winding, slivers, and degenerate triangles (a
+/// repeated vertex index or a repeated position).
+fn soup(seed: u64, triangles: usize) -> grip_model::Mesh {
+    let mut r = grip_model::stimulus::SplitMix64::new(seed);
+    let mut vertices: Vec<[f64; 3]> = (0..triangles)
+        .map(|_| [0; 3].map(|_| r.range(-0.06, 0.06)))
+        .collect();
+    vertices.push(vertices[0]);
+    let n = vertices.len() as u64;
+    let tris = (0..triangles)
+        .map(|k| {
+            let a = (r.next_u64() % n) as u32;
+            let b = (r.next_u64() % n) as u32;
+            let c = if k % 9 == 0 {
+                a
+            } else {
+                (r.next_u64() % n) as u32
+            };
+            [a, b, c]
+        })
+        .collect();
+    grip_model::Mesh {
+        vertices,
+        triangles: tris,
+    }
+}
+
+#[test]
+fn rust_hdl_simulation_matches_the_model_on_random_soups_both_cull_modes() {
+    let runs: Vec<raster::Run> = [(1, Cull::Back), (2, Cull::None)]
+        .into_iter()
+        .map(|(seed, cull)| {
+            raster::run_for_mesh(&soup(seed, 60), 24, 3, seed, cull, (2.0, 3.0)).unwrap()
+        })
+        .collect();
+    assert!(runs.iter().all(|r| r.expected()[0].counts.rendered > 0));
+    let out = raster::run(&runs, Sim::RustHdl, &tmp("raster_soup")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
 #[test]
 fn samples_cover_full_empty_and_near_plane_renders() {
     let mesh = ellipsoid([0.05, 0.03, 0.02], 20, 12);
