@@ -4,8 +4,9 @@
 //! Two stages, so that a triangle's precomputation overlaps the walk of the one before:
 //! - Precompute (`start` while `ready`): in [`PRE_CLOCKS`] clocks the edge functions at the box's
 //!   first pixel centre and the interpolated reciprocal sum there and its steps
-//!   (`S00 = sum E_k w_k`, per pixel `sum 16 dy_k w_k`, per row `-sum 16 dx_k w_k`: 15 wide
-//!   products), then the result waits until the walker is free.
+//!   (`S00 = sum E_k w_k`, per pixel `sum 16 dy_k w_k`, per row `-sum 16 dx_k w_k`: 12 products
+//!   on their own multipliers, the three wide `E_k w_k` one after another on a shared one), then
+//!   the result waits until the walker is free.
 //! - Walk: every pixel of the box once, one per clock, the edge values and S advanced by additions
 //!   exactly as the model's increments; an inside pixel (every biased edge value >= 0) goes into
 //!   the depth divider with its S. The walker takes the next precomputed triangle in the clock of
@@ -19,7 +20,7 @@ use crate::prim::sext::Sext;
 use rust_hdl::prelude::*;
 
 /// Clocks from taking a setup (its start clock included) to the clock it is ready for the walker.
-pub const PRE_CLOCKS: u64 = 7;
+pub const PRE_CLOCKS: u64 = 9;
 
 /// Clocks from the first `start` until the unit is idle again, for triangles with these box
 /// pixel counts started as soon as `ready` allows: the precompute of triangle k ends
@@ -134,12 +135,10 @@ pub struct Traversal {
     my0: MulWide<18, 17, 35>,
     mwdy0: MulWide<17, 26, 43>,
     mwdx0: MulWide<17, 26, 43>,
-    sw0: MulWide<36, 26, 62>,
     mx36_0: Sext<35, 36>,
     my36_0: Sext<35, 36>,
     wdy64_0: Sext<43, 64>,
     wdx64_0: Sext<43, 64>,
-    sw64_0: Sext<62, 64>,
     dy36_0: Sext<17, 36>,
     dx36_0: Sext<17, 36>,
     sx0: Signal<Local, Bits<36>>,
@@ -157,12 +156,10 @@ pub struct Traversal {
     my1: MulWide<18, 17, 35>,
     mwdy1: MulWide<17, 26, 43>,
     mwdx1: MulWide<17, 26, 43>,
-    sw1: MulWide<36, 26, 62>,
     mx36_1: Sext<35, 36>,
     my36_1: Sext<35, 36>,
     wdy64_1: Sext<43, 64>,
     wdx64_1: Sext<43, 64>,
-    sw64_1: Sext<62, 64>,
     dy36_1: Sext<17, 36>,
     dx36_1: Sext<17, 36>,
     sx1: Signal<Local, Bits<36>>,
@@ -180,12 +177,10 @@ pub struct Traversal {
     my2: MulWide<18, 17, 35>,
     mwdy2: MulWide<17, 26, 43>,
     mwdx2: MulWide<17, 26, 43>,
-    sw2: MulWide<36, 26, 62>,
     mx36_2: Sext<35, 36>,
     my36_2: Sext<35, 36>,
     wdy64_2: Sext<43, 64>,
     wdx64_2: Sext<43, 64>,
-    sw64_2: Sext<62, 64>,
     dy36_2: Sext<17, 36>,
     dx36_2: Sext<17, 36>,
     sx2: Signal<Local, Bits<36>>,
@@ -195,6 +190,10 @@ pub struct Traversal {
     row2: DFF<Bits<36>>,
     t2: Signal<Local, Bits<36>>,
     bias36_2: Signal<Local, Bits<36>>,
+    sw: MulWide<36, 26, 62>,
+    sw64: Sext<62, 64>,
+    sw_a: Signal<Local, Bits<36>>,
+    sw_b: Signal<Local, Bits<25>>,
     ds: DFF<Bits<64>>,
     dsy: DFF<Bits<64>>,
     p_s00: DFF<Bits<64>>,
@@ -212,6 +211,9 @@ pub struct Traversal {
     zero3: Constant<Bits<3>>,
     one3: Constant<Bits<3>>,
     pre_products: Constant<Bits<3>>,
+    pre_sw0: Constant<Bits<3>>,
+    pre_sw1: Constant<Bits<3>>,
+    pre_sum0: Constant<Bits<3>>,
     pre_last: Constant<Bits<3>>,
     one10: Constant<Bits<10>>,
 }
@@ -299,12 +301,10 @@ impl Default for Traversal {
             my0: Default::default(),
             mwdy0: Default::default(),
             mwdx0: Default::default(),
-            sw0: Default::default(),
             mx36_0: Default::default(),
             my36_0: Default::default(),
             wdy64_0: Default::default(),
             wdx64_0: Default::default(),
-            sw64_0: Default::default(),
             dy36_0: Default::default(),
             dx36_0: Default::default(),
             sx0: Default::default(),
@@ -322,12 +322,10 @@ impl Default for Traversal {
             my1: Default::default(),
             mwdy1: Default::default(),
             mwdx1: Default::default(),
-            sw1: Default::default(),
             mx36_1: Default::default(),
             my36_1: Default::default(),
             wdy64_1: Default::default(),
             wdx64_1: Default::default(),
-            sw64_1: Default::default(),
             dy36_1: Default::default(),
             dx36_1: Default::default(),
             sx1: Default::default(),
@@ -345,12 +343,10 @@ impl Default for Traversal {
             my2: Default::default(),
             mwdy2: Default::default(),
             mwdx2: Default::default(),
-            sw2: Default::default(),
             mx36_2: Default::default(),
             my36_2: Default::default(),
             wdy64_2: Default::default(),
             wdx64_2: Default::default(),
-            sw64_2: Default::default(),
             dy36_2: Default::default(),
             dx36_2: Default::default(),
             sx2: Default::default(),
@@ -360,6 +356,10 @@ impl Default for Traversal {
             row2: Default::default(),
             t2: Default::default(),
             bias36_2: Default::default(),
+            sw: Default::default(),
+            sw64: Default::default(),
+            sw_a: Default::default(),
+            sw_b: Default::default(),
             ds: Default::default(),
             dsy: Default::default(),
             p_s00: Default::default(),
@@ -377,7 +377,10 @@ impl Default for Traversal {
             zero3: Constant::new(0u64.to_bits()),
             one3: Constant::new(1u64.to_bits()),
             pre_products: Constant::new(2u64.to_bits()),
-            pre_last: Constant::new(5u64.to_bits()),
+            pre_sw0: Constant::new(3u64.to_bits()),
+            pre_sw1: Constant::new(4u64.to_bits()),
+            pre_sum0: Constant::new(5u64.to_bits()),
+            pre_last: Constant::new(7u64.to_bits()),
             one10: Constant::new(1u64.to_bits()),
         }
     }
@@ -394,8 +397,8 @@ impl Logic for Traversal {
             dsy, p_s00, w_ds, w_dsy, s, s_row
         );
         clock!(
-            self, clock, mx0, my0, mwdy0, mwdx0, sw0, mx1, my1, mwdy1, mwdx1, sw1, mx2, my2, mwdy2,
-            mwdx2, sw2, div
+            self, clock, mx0, my0, mwdy0, mwdx0, mx1, my1, mwdy1, mwdx1, mx2, my2, mwdy2, mwdx2,
+            sw, div
         );
         self.ready.next = self.prep.q.val() == PrepState::Idle;
         self.idle.next = (self.prep.q.val() == PrepState::Idle) & !self.w_active.q.val();
@@ -412,13 +415,10 @@ impl Logic for Traversal {
         self.mwdy0.b.next = bit_cast::<26, 25>(self.l_w0.q.val());
         self.mwdx0.a.next = self.l_dx0.q.val();
         self.mwdx0.b.next = bit_cast::<26, 25>(self.l_w0.q.val());
-        self.sw0.a.next = self.a0.q.val();
-        self.sw0.b.next = bit_cast::<26, 25>(self.l_w0.q.val());
         self.mx36_0.a.next = self.mx0.p.val();
         self.my36_0.a.next = self.my0.p.val();
         self.wdy64_0.a.next = self.mwdy0.p.val();
         self.wdx64_0.a.next = self.mwdx0.p.val();
-        self.sw64_0.a.next = self.sw0.p.val();
         // the walker's steps, from its own copies
         self.dy36_0.a.next = self.w_dy0.q.val();
         self.dx36_0.a.next = self.w_dx0.q.val();
@@ -443,13 +443,10 @@ impl Logic for Traversal {
         self.mwdy1.b.next = bit_cast::<26, 25>(self.l_w1.q.val());
         self.mwdx1.a.next = self.l_dx1.q.val();
         self.mwdx1.b.next = bit_cast::<26, 25>(self.l_w1.q.val());
-        self.sw1.a.next = self.a1.q.val();
-        self.sw1.b.next = bit_cast::<26, 25>(self.l_w1.q.val());
         self.mx36_1.a.next = self.mx1.p.val();
         self.my36_1.a.next = self.my1.p.val();
         self.wdy64_1.a.next = self.mwdy1.p.val();
         self.wdx64_1.a.next = self.mwdx1.p.val();
-        self.sw64_1.a.next = self.sw1.p.val();
         // the walker's steps, from its own copies
         self.dy36_1.a.next = self.w_dy1.q.val();
         self.dx36_1.a.next = self.w_dx1.q.val();
@@ -474,13 +471,10 @@ impl Logic for Traversal {
         self.mwdy2.b.next = bit_cast::<26, 25>(self.l_w2.q.val());
         self.mwdx2.a.next = self.l_dx2.q.val();
         self.mwdx2.b.next = bit_cast::<26, 25>(self.l_w2.q.val());
-        self.sw2.a.next = self.a2.q.val();
-        self.sw2.b.next = bit_cast::<26, 25>(self.l_w2.q.val());
         self.mx36_2.a.next = self.mx2.p.val();
         self.my36_2.a.next = self.my2.p.val();
         self.wdy64_2.a.next = self.mwdy2.p.val();
         self.wdx64_2.a.next = self.mwdx2.p.val();
-        self.sw64_2.a.next = self.sw2.p.val();
         // the walker's steps, from its own copies
         self.dy36_2.a.next = self.w_dy2.q.val();
         self.dx36_2.a.next = self.w_dx2.q.val();
@@ -492,6 +486,20 @@ impl Logic for Traversal {
             self.bias36_2.next = self.zero36.val();
         }
         self.t2.next = self.b2.q.val() - self.bias36_2.val();
+        // the three a_k w_k share one multiplier: issued at pre 3, 4, 5, summed at 5, 6, 7
+        if self.pre.q.val() == self.pre_sw0.val() {
+            self.sw_a.next = self.a0.q.val();
+            self.sw_b.next = self.l_w0.q.val();
+        } else if self.pre.q.val() == self.pre_sw1.val() {
+            self.sw_a.next = self.a1.q.val();
+            self.sw_b.next = self.l_w1.q.val();
+        } else {
+            self.sw_a.next = self.a2.q.val();
+            self.sw_b.next = self.l_w2.q.val();
+        }
+        self.sw.a.next = self.sw_a.val();
+        self.sw.b.next = bit_cast::<26, 25>(self.sw_b.val());
+        self.sw64.a.next = self.sw.p.val();
         self.in_triangle.next =
             !(self.t0.val().get_bit(35) | self.t1.val().get_bit(35) | self.t2.val().get_bit(35));
         self.last_pixel.next = self.w_active.q.val()
@@ -554,10 +562,13 @@ impl Logic for Traversal {
                         - ((self.wdx64_0.y.val() + self.wdx64_1.y.val() + self.wdx64_2.y.val())
                             << 4);
                 }
+                // S at the first pixel, accumulated as the shared products come in
+                if self.pre.q.val() == self.pre_sum0.val() {
+                    self.p_s00.d.next = self.sw64.y.val();
+                } else if self.pre.q.val() > self.pre_sum0.val() {
+                    self.p_s00.d.next = self.p_s00.q.val() + self.sw64.y.val();
+                }
                 if self.pre.q.val() == self.pre_last.val() {
-                    // S at the first pixel
-                    self.p_s00.d.next =
-                        self.sw64_0.y.val() + self.sw64_1.y.val() + self.sw64_2.y.val();
                     self.prep.d.next = PrepState::Ready;
                 }
             }
