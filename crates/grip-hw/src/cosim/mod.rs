@@ -5,6 +5,7 @@
 
 pub mod bench;
 pub mod diffuse;
+pub mod pose;
 pub mod raster;
 pub mod resample;
 pub mod setup;

@@ -2,7 +2,8 @@
 //! `grip_model::raster::FixedRenderer::render` followed by `grip_model::likelihood::score`.
 //!
 //! Per sample (`start` with a pose):
-//! 1. The pose unit forms R ([`PoseRotation`], 7 clocks).
+//! 1. The pose unit forms R ([`PoseRotationSeq`]: one sine/cosine unit and one DSP in turn,
+//!    23 clocks).
 //! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into three
 //!    copies of the screen-vertex memory (so a triangle reads its three corners in one clock).
 //! 3. Triangles stream from the triangle memory, one per clock, through the setup unit; drawn
@@ -13,7 +14,7 @@
 //!    (the depth distributor's read port), builds the contour and counts, clearing the buffer.
 
 use super::depth_buffer::DepthBuffer;
-use super::pose_rot::{self, PoseRotation};
+use super::pose_seq::PoseRotationSeq;
 use super::traversal::Traversal;
 use super::triangle_setup::{status, TriangleSetupUnit};
 use super::vertex_unit::VertexUnit;
@@ -92,7 +93,7 @@ pub struct RasterCore {
     pub px_valid: Signal<Out, Bit>,
     pub px_depth: Signal<Out, Bits<16>>,
     pub px_contour: Signal<Out, Bit>,
-    rot: PoseRotation,
+    rot: PoseRotationSeq,
     vunit: VertexUnit,
     setup: TriangleSetupUnit,
     walk: Traversal,
@@ -112,9 +113,6 @@ pub struct RasterCore {
     l_tx: DFF<Bits<25>>,
     l_ty: DFF<Bits<25>>,
     l_tz: DFF<Bits<25>>,
-    l_roll: DFF<Bits<16>>,
-    l_pitch: DFF<Bits<16>>,
-    l_yaw: DFF<Bits<16>>,
     v_issue: DFF<Bits<13>>,
     v_done: DFF<Bits<13>>,
     t_issue: DFF<Bits<13>>,
@@ -146,7 +144,6 @@ pub struct RasterCore {
     one3: Constant<Bits<3>>,
     zero13: Constant<Bits<13>>,
     one13: Constant<Bits<13>>,
-    rotate_end: Constant<Bits<4>>,
     drain_end: Constant<Bits<4>>,
     fifo_depth: Constant<Bits<5>>,
     zero58: Constant<Bits<58>>,
@@ -227,9 +224,6 @@ impl RasterCore {
             l_tx: Default::default(),
             l_ty: Default::default(),
             l_tz: Default::default(),
-            l_roll: Default::default(),
-            l_pitch: Default::default(),
-            l_yaw: Default::default(),
             v_issue: Default::default(),
             v_done: Default::default(),
             t_issue: Default::default(),
@@ -261,7 +255,6 @@ impl RasterCore {
             one3: Constant::new(1u64.to_bits()),
             zero13: Constant::new(0u64.to_bits()),
             one13: Constant::new(1u64.to_bits()),
-            rotate_end: Constant::new((pose_rot::LATENCY as u64).to_bits()),
             drain_end: Constant::new(DRAIN_CLOCKS.to_bits()),
             fifo_depth: Constant::new((FIFO_DEPTH as u64).to_bits()),
             zero58: Constant::new(0u64.to_bits()),
@@ -290,9 +283,6 @@ impl Logic for RasterCore {
             l_tx,
             l_ty,
             l_tz,
-            l_roll,
-            l_pitch,
-            l_yaw,
             v_issue,
             v_done,
             t_issue,
@@ -342,9 +332,10 @@ impl Logic for RasterCore {
         self.tram_c.write_enable.next = self.t_we.val();
         self.tram_c.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
         // 1. the pose unit (its inputs held from the start)
-        self.rot.roll.next = self.l_roll.q.val();
-        self.rot.pitch.next = self.l_pitch.q.val();
-        self.rot.yaw.next = self.l_yaw.q.val();
+        self.rot.start.next = (self.state.q.val() == CoreState::Idle) & self.start.val();
+        self.rot.roll.next = self.roll.val();
+        self.rot.pitch.next = self.pitch.val();
+        self.rot.yaw.next = self.yaw.val();
         // 2. the vertex unit, fed from the vertex memory the clock after its read
         self.vunit.in_valid.next = self.vu_valid.q.val();
         self.vunit.vx.next = self.vram_x.read_data.val();
@@ -539,9 +530,6 @@ impl Logic for RasterCore {
                     self.l_tx.d.next = self.tx.val();
                     self.l_ty.d.next = self.ty.val();
                     self.l_tz.d.next = self.tz.val();
-                    self.l_roll.d.next = self.roll.val();
-                    self.l_pitch.d.next = self.pitch.val();
-                    self.l_yaw.d.next = self.yaw.val();
                     self.count.d.next = self.zero4.val();
                     self.v_issue.d.next = self.zero13.val();
                     self.v_done.d.next = self.zero13.val();
@@ -550,9 +538,8 @@ impl Logic for RasterCore {
                 }
             }
             CoreState::Rotate => {
-                // the rotation of the held angles is on the unit's outputs after its latency
-                self.count.d.next = self.count.q.val() + self.one4.val();
-                if self.count.q.val() == self.rotate_end.val() {
+                // the pose unit works from the start clock on
+                if !self.rot.busy.val() {
                     self.state.d.next = CoreState::Vertices;
                 }
             }

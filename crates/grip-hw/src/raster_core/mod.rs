@@ -6,6 +6,7 @@ pub mod depth_buffer;
 pub mod depth_divider;
 pub mod mul_q16;
 pub mod pose_rot;
+pub mod pose_seq;
 pub mod reciprocal;
 pub mod sincos;
 pub mod traversal;
