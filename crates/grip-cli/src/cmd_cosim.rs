@@ -9,8 +9,8 @@ use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct CosimArgs {
-    /// The block: raster (the whole raster core; needs --mesh), its stages vertex, setup,
-    /// traverse and zbuffer, the sampling circuits weight, sort, resample and diffuse;
+    /// The block: raster (the whole raster core; needs --mesh), its stages pose, vertex,
+    /// setup, traverse and zbuffer, the sampling circuits weight, sort, resample and diffuse;
     /// accelerator arrives with its circuit.
     #[arg(value_name = "BLOCK")]
     pub block: String,
@@ -51,12 +51,12 @@ fn parse_block(s: &str) -> Result<Target, InputError> {
     match s {
         "raster" => Ok(Target::Raster),
         "accelerator" => Err(InputError::new(format!(
-            "BLOCK {s}: its circuit is not built yet; raster, vertex, setup, traverse, zbuffer, \
-             weight, sort, resample and diffuse are"
+            "BLOCK {s}: its circuit is not built yet; raster, pose, vertex, setup, traverse, \
+             zbuffer, weight, sort, resample and diffuse are"
         ))),
         _ => Err(InputError::new(format!(
-            "BLOCK {s}: expected raster, vertex, setup, traverse, zbuffer, weight, sort, resample, \
-             diffuse or accelerator"
+            "BLOCK {s}: expected raster, pose, vertex, setup, traverse, zbuffer, weight, sort, \
+             resample, diffuse or accelerator"
         ))),
     }
 }

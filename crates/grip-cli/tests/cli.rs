@@ -308,7 +308,7 @@ fn stdout(o: &Output) -> String {
 #[test]
 fn cosim_runs_every_sampling_block_and_ends_with_the_verdict() {
     for block in [
-        "weight", "sort", "resample", "diffuse", "vertex", "setup", "traverse", "zbuffer",
+        "weight", "sort", "resample", "diffuse", "pose", "vertex", "setup", "traverse", "zbuffer",
     ] {
         let o = grip(&[
             "cosim", block, "--cases", "6", "--seed", "9", "--sim", "rust-hdl",

@@ -54,6 +54,8 @@ pub enum Block {
     Sort,
     Resample,
     Diffuse,
+    /// The raster core's pose-to-rotation unit.
+    Pose,
     /// The raster core's vertex unit (transform, reciprocal, projection).
     Vertex,
     /// The raster core's triangle setup.
@@ -65,11 +67,12 @@ pub enum Block {
 }
 
 impl Block {
-    pub const ALL: [Block; 8] = [
+    pub const ALL: [Block; 9] = [
         Block::Weight,
         Block::Sort,
         Block::Resample,
         Block::Diffuse,
+        Block::Pose,
         Block::Vertex,
         Block::Setup,
         Block::Traverse,
@@ -82,6 +85,7 @@ impl Block {
             Block::Sort => "sort",
             Block::Resample => "resample",
             Block::Diffuse => "diffuse",
+            Block::Pose => "pose",
             Block::Vertex => "vertex",
             Block::Setup => "setup",
             Block::Traverse => "traverse",
@@ -125,6 +129,7 @@ pub fn run(
         Block::Diffuse => diffuse::run(&diffuse::cases(cases, seed), sim, work),
         Block::Sort => sort::run(&sort::cases(cases, seed), sim, work),
         Block::Resample => resample::run(&resample::cases(cases, seed), sim, work),
+        Block::Pose => pose::run(&pose::cases(cases, seed), sim, work),
         Block::Vertex => vertex::run(&vertex::cases(cases, seed), sim, work),
         Block::Setup => setup::run(&setup::cases(cases, seed), sim, work),
         Block::Traverse => traverse::run(&traverse::cases(cases, seed), sim, work),
