@@ -207,20 +207,15 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
                 Some(s) => format!("slot {s}: {:?}, expected {:?}", got[s], want[s]),
                 None => format!("{written} children in {clocks} clocks"),
             };
-            return Outcome {
-                passed: i,
-                cases: cases.len(),
+            return Outcome::failed(
+                i,
+                cases.len(),
                 cycles,
-                mismatch: Some(format!("mismatch: case {i} (M = {}): {what}", want.len())),
-            };
+                format!("mismatch: case {i} (M = {}): {what}", want.len()),
+            );
         }
     }
-    Outcome {
-        passed: cases.len(),
-        cases: cases.len(),
-        cycles,
-        mismatch: None,
-    }
+    Outcome::all(cases.len(), cycles)
 }
 
 pub fn verilog() -> String {
@@ -277,8 +272,5 @@ pub fn bench(cases: &[Case]) -> Bench {
 }
 
 pub fn run(cases: &[Case], sim: Sim, work: &Path) -> Result<Outcome, String> {
-    match sim {
-        Sim::RustHdl => Ok(run_rust_hdl(cases)),
-        _ => super::bench::run(&bench(cases), sim, work),
-    }
+    super::run_on(cases, sim, work, run_rust_hdl, bench)
 }

@@ -107,8 +107,43 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// Every one of `cases` matched.
+    pub fn all(cases: usize, cycles: u64) -> Outcome {
+        Outcome {
+            passed: cases,
+            cases,
+            cycles,
+            mismatch: None,
+        }
+    }
+
+    /// `passed` of `cases` matched, then `mismatch`.
+    pub fn failed(passed: usize, cases: usize, cycles: u64, mismatch: String) -> Outcome {
+        Outcome {
+            passed,
+            cases,
+            cycles,
+            mismatch: Some(mismatch),
+        }
+    }
+
     pub fn bit_exact(&self) -> bool {
         self.passed == self.cases && self.mismatch.is_none()
+    }
+}
+
+/// Run `cases` in the rust-hdl circuit (`rust_hdl`) or as emitted Verilog through the test
+/// bench `bench` builds for them.
+fn run_on<C: ?Sized>(
+    cases: &C,
+    sim: Sim,
+    work: &Path,
+    rust_hdl: impl FnOnce(&C) -> Outcome,
+    bench: impl FnOnce(&C) -> bench::Bench,
+) -> Result<Outcome, String> {
+    match sim {
+        Sim::RustHdl => Ok(rust_hdl(cases)),
+        _ => bench::run(&bench(cases), sim, work),
     }
 }
 

@@ -69,22 +69,12 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
         cycles += clocks;
         let (got, want) = (read(&uut), rotation_q16(*k));
         if got != want || clocks != CYCLES {
-            return Outcome {
-                passed: i,
-                cases: cases.len(),
-                cycles,
-                mismatch: Some(format!(
+            return Outcome::failed(i, cases.len(), cycles, format!(
                     "mismatch: case {i} {k:?}: {got:?} after {clocks} clocks, expected {want:?} after {CYCLES}"
-                )),
-            };
+                ));
         }
     }
-    Outcome {
-        passed: cases.len(),
-        cases: cases.len(),
-        cycles,
-        mismatch: None,
-    }
+    Outcome::all(cases.len(), cycles)
 }
 
 pub fn verilog() -> String {
@@ -119,8 +109,5 @@ pub fn bench(cases: &[Case]) -> Bench {
 }
 
 pub fn run(cases: &[Case], sim: Sim, work: &Path) -> Result<Outcome, String> {
-    match sim {
-        Sim::RustHdl => Ok(run_rust_hdl(cases)),
-        _ => super::bench::run(&bench(cases), sim, work),
-    }
+    super::run_on(cases, sim, work, run_rust_hdl, bench)
 }

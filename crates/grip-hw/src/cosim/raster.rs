@@ -275,22 +275,12 @@ pub fn run_rust_hdl(runs: &[Run]) -> Outcome {
             let (px, counts, clocks) = simulate(&mut uut, s);
             cycles += clocks;
             if let Some(m) = compare(run, k, &px, &counts, &want) {
-                return Outcome {
-                    passed,
-                    cases: total,
-                    cycles,
-                    mismatch: Some(m),
-                };
+                return Outcome::failed(passed, total, cycles, m);
             }
             passed += 1;
         }
     }
-    Outcome {
-        passed,
-        cases: total,
-        cycles,
-        mismatch: None,
-    }
+    Outcome::all(total, cycles)
 }
 
 /// The emitted core for frames up to `size` and the default 4096 / 4096 mesh capacity.
@@ -386,8 +376,5 @@ pub fn bench(runs: &[Run]) -> Bench {
 }
 
 pub fn run(runs: &[Run], sim: Sim, work: &Path) -> Result<Outcome, String> {
-    match sim {
-        Sim::RustHdl => Ok(run_rust_hdl(runs)),
-        _ => super::bench::run(&bench(runs), sim, work),
-    }
+    super::run_on(runs, sim, work, run_rust_hdl, bench)
 }

@@ -122,20 +122,15 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
                 Some(r) => format!("rank {r}: {:?}, expected {:?}", got[r], want[r]),
                 None => format!("done after {clocks} clocks, expected {}", sort_cycles(m)),
             };
-            return Outcome {
-                passed: i,
-                cases: cases.len(),
+            return Outcome::failed(
+                i,
+                cases.len(),
                 cycles,
-                mismatch: Some(format!("mismatch: case {i} (M = {m}): {what}")),
-            };
+                format!("mismatch: case {i} (M = {m}): {what}"),
+            );
         }
     }
-    Outcome {
-        passed: cases.len(),
-        cases: cases.len(),
-        cycles,
-        mismatch: None,
-    }
+    Outcome::all(cases.len(), cycles)
 }
 
 pub fn verilog() -> String {
@@ -172,8 +167,5 @@ pub fn bench(cases: &[Case]) -> Bench {
 }
 
 pub fn run(cases: &[Case], sim: Sim, work: &Path) -> Result<Outcome, String> {
-    match sim {
-        Sim::RustHdl => Ok(run_rust_hdl(cases)),
-        _ => super::bench::run(&bench(cases), sim, work),
-    }
+    super::run_on(cases, sim, work, run_rust_hdl, bench)
 }

@@ -166,23 +166,18 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
         let got = uut.weight.val().to_u64() as u32;
         let want = k.expected();
         if !uut.done.val() || lat != CYCLES || got != want {
-            return Outcome {
-                passed: i,
-                cases: cases.len(),
+            return Outcome::failed(
+                i,
+                cases.len(),
                 cycles,
-                mismatch: Some(format!(
+                format!(
                     "mismatch: case {i} {k:?}: weight {got:#x} after {lat} clocks, \
                      expected {want:#x} after {CYCLES}"
-                )),
-            };
+                ),
+            );
         }
     }
-    Outcome {
-        passed: cases.len(),
-        cases: cases.len(),
-        cycles,
-        mismatch: None,
-    }
+    Outcome::all(cases.len(), cycles)
 }
 
 /// The unit's Verilog, top module [`TOP`].
@@ -227,8 +222,5 @@ pub fn bench(cases: &[Case]) -> Bench {
 }
 
 pub fn run(cases: &[Case], sim: Sim, work: &Path) -> Result<Outcome, String> {
-    match sim {
-        Sim::RustHdl => Ok(run_rust_hdl(cases)),
-        _ => super::bench::run(&bench(cases), sim, work),
-    }
+    super::run_on(cases, sim, work, run_rust_hdl, bench)
 }
