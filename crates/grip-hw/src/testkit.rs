@@ -77,6 +77,31 @@ pub fn lint(rtl: &Path, top: &str, waivers: Option<&str>) -> String {
     run(cmd.arg(rtl))
 }
 
+/// Write `verilog` as `dir/<top>.v` and return its path.
+pub fn write_rtl(dir: &Path, top: &str, verilog: &str) -> PathBuf {
+    let rtl = dir.join(format!("{top}.v"));
+    std::fs::write(&rtl, verilog).unwrap_or_else(|e| panic!("cannot write {}: {e}", rtl.display()));
+    rtl
+}
+
+/// The checks every emitted block passes: each module name holds `top` and no `$` (so the file
+/// can sit in a Vivado project next to others), and `verilator --lint-only -Wall` with the
+/// explained waivers of `testbench/lint/<top>.vlt` prints no warning.
+pub fn assert_named_and_lint_clean(dir: &Path, top: &str, verilog: &str) {
+    for line in verilog
+        .lines()
+        .filter(|l| l.trim_start().starts_with("module "))
+    {
+        assert!(!line.contains('$') && line.contains(top), "{line}");
+    }
+    let out = lint(
+        &write_rtl(dir, top, verilog),
+        top,
+        Some(&format!("{top}.vlt")),
+    );
+    assert!(!out.contains("%Warning"), "{out}");
+}
+
 /// Yosys `synth_xilinx -family xcup -flatten -abc9` of `rtl` (top `top`); the cell statistics
 /// are written to `dir/stat.txt` and returned.
 pub fn yosys_stat(dir: &Path, rtl: &Path, top: &str) -> CellCounts {

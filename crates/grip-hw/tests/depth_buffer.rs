@@ -4,7 +4,7 @@
 //! back to back, so the pass's clearing is checked too); lint and a Yosys estimate.
 
 use grip_hw::cosim::{zbuffer, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -66,29 +66,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("zbuffer_lint");
-    let rtl = dir.join("grip_depth_buffer.v");
-    std::fs::write(&rtl, zbuffer::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_depth_buffer"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_depth_buffer", Some("grip_depth_buffer.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("zbuffer_lint"), zbuffer::TOP, &zbuffer::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("zbuffer_yosys");
-    let rtl = dir.join("grip_depth_buffer.v");
-    std::fs::write(&rtl, zbuffer::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_depth_buffer");
+    let rtl = write_rtl(&dir, zbuffer::TOP, &zbuffer::verilog());
+    let stat = yosys_stat(&dir, &rtl, zbuffer::TOP);
     // the z-buffer is block RAM, no multiplier
     assert!(stat.count("RAMB") >= 1, "{}", stat.0);
     assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);

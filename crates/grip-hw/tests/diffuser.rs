@@ -3,7 +3,7 @@
 //! pose, the child count and the exact latency; lint and a Yosys estimate.
 
 use grip_hw::cosim::{diffuse, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -47,29 +47,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("diffuse_lint");
-    let rtl = dir.join("grip_diffuser.v");
-    std::fs::write(&rtl, diffuse::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_diffuser"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_diffuser", Some("grip_diffuser.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("diffuse_lint"), diffuse::TOP, &diffuse::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("diffuse_yosys");
-    let rtl = dir.join("grip_diffuser.v");
-    std::fs::write(&rtl, diffuse::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_diffuser");
+    let rtl = write_rtl(&dir, diffuse::TOP, &diffuse::verilog());
+    let stat = yosys_stat(&dir, &rtl, diffuse::TOP);
     // one DSP per DoF; the two banks of six words in block RAM, not in LUTs
     assert_eq!(stat.count("DSP48E2"), 6, "{}", stat.0);
     assert!(stat.count("RAMB") >= 6, "{}", stat.0);

@@ -3,7 +3,7 @@
 //! emitted Verilog under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{pose, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -40,29 +40,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("pose_seq_lint");
-    let rtl = dir.join("grip_pose_rotation.v");
-    std::fs::write(&rtl, pose::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_pose_rotation"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_pose_rotation", Some("grip_pose_rotation.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("pose_seq_lint"), pose::TOP, &pose::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("pose_seq_yosys");
-    let rtl = dir.join("grip_pose_rotation.v");
-    std::fs::write(&rtl, pose::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_pose_rotation");
+    let rtl = write_rtl(&dir, pose::TOP, &pose::verilog());
+    let stat = yosys_stat(&dir, &rtl, pose::TOP);
     // one multiplier used in turn; one sine/cosine unit's two table copies
     assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
 }

@@ -5,7 +5,7 @@
 //! Yosys estimate.
 
 use grip_hw::cosim::{raster, Sim};
-use grip_hw::testkit::work_dir;
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use grip_model::raster::Cull;
 use grip_model::shapes::ellipsoid;
 use std::path::{Path, PathBuf};
@@ -122,19 +122,5 @@ fn emitted_verilog_matches_the_model_in_icarus_on_a_small_case() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("raster_lint");
-    let rtl = dir.join("grip_raster_core.v");
-    std::fs::write(&rtl, raster::verilog(200)).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_raster_core"),
-            "{line}"
-        );
-    }
-    let out = grip_hw::testkit::lint(&rtl, "grip_raster_core", Some("grip_raster_core.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("raster_lint"), raster::TOP, &raster::verilog(200));
 }

@@ -4,7 +4,7 @@
 //! Yosys estimate.
 
 use grip_hw::cosim::{resample, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -55,29 +55,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("resample_lint");
-    let rtl = dir.join("grip_resampler.v");
-    std::fs::write(&rtl, resample::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_resampler"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_resampler", Some("grip_resampler.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("resample_lint"), resample::TOP, &resample::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("resample_yosys");
-    let rtl = dir.join("grip_resampler.v");
-    std::fs::write(&rtl, resample::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_resampler");
+    let rtl = write_rtl(&dir, resample::TOP, &resample::verilog());
+    let stat = yosys_stat(&dir, &rtl, resample::TOP);
     // the CDF and order RAMs are block RAM; the draw's product is on DSPs
     assert!(stat.count("RAMB") >= 2, "{}", stat.0);
     assert!(stat.count("DSP48E2") >= 1, "{}", stat.0);

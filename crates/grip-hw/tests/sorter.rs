@@ -5,7 +5,7 @@
 use grip_hw::cosim::{sort, Sim};
 use grip_hw::sampling::sorter::sort_cycles;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -68,29 +68,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("sort_lint");
-    let rtl = dir.join("grip_sorter.v");
-    std::fs::write(&rtl, sort::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_sorter"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_sorter", Some("grip_sorter.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("sort_lint"), sort::TOP, &sort::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("sort_yosys");
-    let rtl = dir.join("grip_sorter.v");
-    std::fs::write(&rtl, sort::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_sorter");
+    let rtl = write_rtl(&dir, sort::TOP, &sort::verilog());
+    let stat = yosys_stat(&dir, &rtl, sort::TOP);
     // the weight RAM and both 1024-entry buffers are block RAM (the histograms may be LUT RAM);
     // no multiplier
     assert!(stat.count("RAMB") >= 3, "{}", stat.0);

@@ -4,7 +4,7 @@
 //! lint and a Yosys estimate.
 
 use grip_hw::cosim::{traverse, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -48,29 +48,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("traverse_lint");
-    let rtl = dir.join("grip_traversal.v");
-    std::fs::write(&rtl, traverse::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_traversal"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_traversal", Some("grip_traversal.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("traverse_lint"), traverse::TOP, &traverse::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("traverse_yosys");
-    let rtl = dir.join("grip_traversal.v");
-    std::fs::write(&rtl, traverse::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_traversal");
+    let rtl = write_rtl(&dir, traverse::TOP, &traverse::verilog());
+    let stat = yosys_stat(&dir, &rtl, traverse::TOP);
     // the per-triangle products are on DSPs
     assert!(stat.count("DSP48E2") >= 15, "{}", stat.0);
     assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);

@@ -4,7 +4,7 @@
 //! under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{setup, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -55,29 +55,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("setup_lint");
-    let rtl = dir.join("grip_triangle_setup.v");
-    std::fs::write(&rtl, setup::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_triangle_setup"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_triangle_setup", Some("grip_triangle_setup.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("setup_lint"), setup::TOP, &setup::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("setup_yosys");
-    let rtl = dir.join("grip_triangle_setup.v");
-    std::fs::write(&rtl, setup::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_triangle_setup");
+    let rtl = write_rtl(&dir, setup::TOP, &setup::verilog());
+    let stat = yosys_stat(&dir, &rtl, setup::TOP);
     // the area's two 17 x 17 products
     assert_eq!(stat.count("DSP48E2"), 2, "{}", stat.0);
     assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);

@@ -3,7 +3,7 @@
 //! and in the emitted Verilog under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{vertex, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -47,29 +47,14 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("vertex_lint");
-    let rtl = dir.join("grip_vertex_unit.v");
-    std::fs::write(&rtl, vertex::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_vertex_unit"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_vertex_unit", Some("grip_vertex_unit.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("vertex_lint"), vertex::TOP, &vertex::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("vertex_yosys");
-    let rtl = dir.join("grip_vertex_unit.v");
-    std::fs::write(&rtl, vertex::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_vertex_unit");
+    let rtl = write_rtl(&dir, vertex::TOP, &vertex::verilog());
+    let stat = yosys_stat(&dir, &rtl, vertex::TOP);
     // nine camera-point DSPs plus the projection's wide products
     assert!(stat.count("DSP48E2") >= 9, "{}", stat.0);
     assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);

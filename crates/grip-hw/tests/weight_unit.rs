@@ -3,7 +3,7 @@
 //! exact latency; lint and a Yosys estimate.
 
 use grip_hw::cosim::{weight, Sim};
-use grip_hw::testkit::{lint, work_dir, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
 use std::path::Path;
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -57,29 +57,14 @@ fn a_wrong_expectation_is_reported_as_a_mismatch() {
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    let dir = tmp("weight_lint");
-    let rtl = dir.join("grip_weight_unit.v");
-    std::fs::write(&rtl, weight::verilog()).unwrap();
-    let text = std::fs::read_to_string(&rtl).unwrap();
-    for line in text
-        .lines()
-        .filter(|l| l.trim_start().starts_with("module "))
-    {
-        assert!(
-            !line.contains('$') && line.contains("grip_weight_unit"),
-            "{line}"
-        );
-    }
-    let out = lint(&rtl, "grip_weight_unit", Some("grip_weight_unit.vlt"));
-    assert!(!out.contains("%Warning"), "{out}");
+    assert_named_and_lint_clean(&tmp("weight_lint"), weight::TOP, &weight::verilog());
 }
 
 #[test]
 fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("weight_yosys");
-    let rtl = dir.join("grip_weight_unit.v");
-    std::fs::write(&rtl, weight::verilog()).unwrap();
-    let stat = yosys_stat(&dir, &rtl, "grip_weight_unit");
+    let rtl = write_rtl(&dir, weight::TOP, &weight::verilog());
+    let stat = yosys_stat(&dir, &rtl, weight::TOP);
     // the three products are the unit's only multipliers
     assert_eq!(stat.count("DSP48E2"), 3, "{}", stat.0);
     assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
