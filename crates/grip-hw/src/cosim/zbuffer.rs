@@ -39,17 +39,23 @@ pub struct Expected {
     pub counts: Counts,
 }
 
+/// The finished z-buffer of a fragment stream: a pixel takes a fragment when it is empty or
+/// the fragment is strictly nearer (the renderer's select).
+fn z_test(size: u32, fragments: &[(u32, u32, u16)]) -> Vec<u16> {
+    let n = size as usize;
+    let mut depth = vec![0u16; n * n];
+    for &(i, j, z) in fragments {
+        let cell = &mut depth[j as usize * n + i as usize];
+        if cell.wrapping_sub(1) >= z {
+            *cell = z;
+        }
+    }
+    depth
+}
+
 impl Case {
     pub fn expected(&self) -> Expected {
-        let n = self.size as usize;
-        let mut depth = vec![0u16; n * n];
-        for &(i, j, z) in &self.fragments {
-            let cell = &mut depth[j as usize * n + i as usize];
-            // empty, or strictly nearer (the renderer's select)
-            if cell.wrapping_sub(1) >= z {
-                *cell = z;
-            }
-        }
+        let depth = z_test(self.size, &self.fragments);
         let contour = contour_map(&depth, self.size, self.params.depth_step_mm);
         let frame = DepthFrame::from_depth(self.size, depth.clone());
         let obs = Observation {
@@ -126,15 +132,7 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
         let cells = (size * size) as usize;
         let mut obs_depth = Vec::with_capacity(cells);
         let mut obs_edges = Vec::with_capacity(cells);
-        let model = Case {
-            size,
-            params,
-            fragments: fragments.clone(),
-            obs_depth: vec![0; cells],
-            obs_edges: vec![false; cells],
-        }
-        .expected();
-        for &z in &model.depth {
+        for z in z_test(size, &fragments) {
             let o = match pick(0, 9) {
                 0 => 0,
                 1 => pick(1, 65_535) as u16,
