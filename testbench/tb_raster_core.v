@@ -43,6 +43,7 @@ module tb_raster_core;
         .u0(u0), .v0(v0), .size(size), .cull(cull), .epsilon(epsilon), .depth_step(depth_step),
         .start(start), .tx(tx), .ty(ty), .tz(tz), .roll(roll), .pitch(pitch), .yaw(yaw),
         .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
+        .pass_go(1'b1), .pass_wait(),
         .busy(busy), .done(done), .rendered(rendered), .inliers(inliers), .edges(edges),
         .edge_inliers(edge_inliers), .px_valid(px_valid), .px_depth(px_depth),
         .px_contour(px_contour)

@@ -34,6 +34,57 @@ pub fn verilog_named<U: Block>(uut: &U, top_name: &str) -> String {
     out
 }
 
+/// One module for every element of a block array: in `verilog` (already renamed by
+/// [`verilog_named`]) every module name `<array>__<k>` and `<array>__<k>__...` becomes `<module>`
+/// and `<module>__...`, and the copies, now identical, are written once. Fails (naming the module)
+/// when two elements' modules differ, which would mean the elements were not built alike.
+pub fn share_array_modules(verilog: &str, array: &str, module: &str) -> Result<String, String> {
+    let mut renamed = String::with_capacity(verilog.len());
+    let mut rest = verilog;
+    let tag = format!("{array}__");
+    while let Some(k) = rest.find(&tag) {
+        renamed.push_str(&rest[..k]);
+        let tail = &rest[k + tag.len()..];
+        let digits = tail.find(|c: char| !c.is_ascii_digit()).unwrap_or(tail.len());
+        if digits == 0 {
+            renamed.push_str(&tag);
+        } else {
+            renamed.push_str(module);
+        }
+        rest = &tail[digits..];
+    }
+    renamed.push_str(rest);
+    let mut out = String::with_capacity(renamed.len());
+    let mut seen: std::collections::HashMap<String, String> = std::collections::HashMap::new();
+    let mut text = renamed.as_str();
+    while let Some(start) = text.find("\nmodule ").map(|k| k + 1) {
+        let end = text[start..]
+            .find("\nendmodule")
+            .map(|k| start + k + "\nendmodule".len())
+            .ok_or("a module without endmodule")?;
+        // the line ends with a comment naming the module
+        let end = text[end..].find('\n').map_or(text.len(), |k| end + k);
+        out.push_str(&text[..start]);
+        let body = &text[start..end];
+        let name = body["module ".len()..]
+            .split(|c: char| c == '(' || c.is_whitespace())
+            .next()
+            .unwrap_or("")
+            .to_string();
+        match seen.get(&name) {
+            Some(prev) if prev == body => {}
+            Some(_) => return Err(format!("the elements of {array} differ in module {name}")),
+            None => {
+                seen.insert(name, body.to_string());
+                out.push_str(body);
+            }
+        }
+        text = &text[end..];
+    }
+    out.push_str(text);
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

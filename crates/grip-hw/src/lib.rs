@@ -4,6 +4,7 @@
 //! bit for bit and counts as verified only when its emitted Verilog, run in Verilator or Icarus on
 //! vectors the model writes, matches the model (see `tests/`).
 
+pub mod accelerator;
 pub mod cosim;
 pub mod emit;
 pub mod prim;

@@ -3,6 +3,7 @@
 //! model writes, a test bench of `testbench/` that compares every output and stops at the first
 //! mismatch). `grip cosim` and the tests both run through here.
 
+pub mod accelerator;
 pub mod bench;
 pub mod diffuse;
 pub mod pose;

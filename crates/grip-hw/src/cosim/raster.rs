@@ -159,6 +159,7 @@ pub fn run_for_mesh(
 pub fn circuit_for(size: u32, vertices: usize, triangles: usize) -> RasterCore {
     let mut uut = RasterCore::new(size as usize, vertices.max(1), triangles.max(1));
     uut.connect_all();
+    uut.pass_go.next = true;
     uut
 }
 

@@ -82,6 +82,11 @@ pub struct RasterCore {
     pub obs_addr: Signal<Out, Bits<16>>,
     pub obs_depth: Signal<In, Bits<16>>,
     pub obs_edge: Signal<In, Bit>,
+    /// The inlier pass waits for this (tie high for a core on its own): cores sharing one
+    /// observation stream start their passes together, so they read the same pixel each clock.
+    pub pass_go: Signal<In, Bit>,
+    /// Rendering is finished and the pass waits for `pass_go`.
+    pub pass_wait: Signal<Out, Bit>,
     pub busy: Signal<Out, Bit>,
     /// High for one clock when the counts of the sample are ready (held until the next).
     pub done: Signal<Out, Bit>,
@@ -195,6 +200,8 @@ impl RasterCore {
             obs_addr: Default::default(),
             obs_depth: Default::default(),
             obs_edge: Default::default(),
+            pass_go: Default::default(),
+            pass_wait: Default::default(),
             busy: Default::default(),
             done: Default::default(),
             rendered: Default::default(),
@@ -304,6 +311,8 @@ impl Logic for RasterCore {
             tram_c, sv0, sv1, sv2, fifo
         );
         self.busy.next = self.state.q.val() != CoreState::Idle;
+        self.pass_wait.next =
+            (self.state.q.val() == CoreState::Drain) & (self.count.q.val() == self.drain_end.val());
         self.done_reg.d.next = false;
         self.done.next = self.done_reg.q.val();
         // mesh memories: written by the host, read by the passes
@@ -566,10 +575,13 @@ impl Logic for RasterCore {
                 }
             }
             CoreState::Drain => {
-                self.count.d.next = self.count.q.val() + self.one4.val();
                 if self.count.q.val() == self.drain_end.val() {
-                    self.zbuf.pass_start.next = true;
-                    self.state.d.next = CoreState::Pass;
+                    if self.pass_go.val() {
+                        self.zbuf.pass_start.next = true;
+                        self.state.d.next = CoreState::Pass;
+                    }
+                } else {
+                    self.count.d.next = self.count.q.val() + self.one4.val();
                 }
             }
             CoreState::Pass => {

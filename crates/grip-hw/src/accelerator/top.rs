@@ -1,0 +1,842 @@
+//! The generative-stage accelerator (`grip_accelerator`): N raster cores, the shared observation
+//! window (the depth distributor), one weight unit, the sorter, the threshold-table resampler and
+//! the diffuser with its ping-pong sample buffer, run by a controller that is exactly the loop of
+//! `grip_model::sampling::FixedEngine::run`.
+//!
+//! Host side: AXI4-Lite registers ([`super::regmap`], [`HostRegisters`]), an AXI4-Stream load
+//! port (mesh, observation window, start poses) and an AXI4-Stream trace port (every scored sample
+//! of every iteration), formats in [`super::regmap::STREAMS_DOC`].
+//!
+//! One iteration:
+//! 1. Rounds of up to N samples: sample `base + c` goes to core c (two clocks per core: the pose is
+//!    read from the sample buffer, then the core starts). Cores render at their own pace and wait
+//!    at their inlier pass; when every started core waits, all passes start on the same clock, so
+//!    every core reads the same observation pixel each clock and one copy of the window serves
+//!    them all (the depth distributor is a broadcast of one block-RAM read port).
+//! 2. The round's counts go through the weight unit one sample after the other (20 clocks each);
+//!    each weight goes to the sorter's memory, into the sum, into the best-so-far comparison
+//!    (strictly greater, in sample order: the model's highest weight with the lowest index), and
+//!    onto the trace port.
+//! 3. After the last round: stop when `sum >= tau M` (converged) or at the iteration limit;
+//!    otherwise sort, load the resampler from the sorted order, draw M parents straight into the
+//!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
+
+use super::regmap;
+use super::regs::HostRegisters;
+use crate::prim::mul_wide::MulWide;
+use crate::prim::sync_ram::SyncRam;
+use crate::raster_core::core::RasterCore;
+use crate::sampling::diffuser::Diffuser;
+use crate::sampling::resampler::Resampler;
+use crate::sampling::sorter::Sorter;
+use crate::sampling::weight_unit::WeightUnit;
+use rust_hdl::prelude::*;
+
+/// Largest number of raster cores.
+pub const MAX_CORES: usize = 32;
+/// Largest M (the sampling blocks' capacity).
+pub const MAX_SAMPLES: usize = 1024;
+
+/// What is built: the core count and every core's capacities.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AcceleratorConfig {
+    pub cores: usize,
+    /// Largest frame side (the z-buffer and observation window are this square).
+    pub max_size: usize,
+    pub max_vertices: usize,
+    pub max_triangles: usize,
+}
+
+impl Default for AcceleratorConfig {
+    fn default() -> Self {
+        AcceleratorConfig {
+            cores: 10,
+            max_size: 200,
+            max_vertices: 4096,
+            max_triangles: 4096,
+        }
+    }
+}
+
+impl AcceleratorConfig {
+    pub fn validate(&self) -> Result<(), String> {
+        if self.cores == 0 || self.cores > MAX_CORES {
+            return Err(format!("cores = {}: expected 1..={MAX_CORES}", self.cores));
+        }
+        if self.max_size == 0 || self.max_size > 256 {
+            return Err(format!("max_size = {}: expected 1..=256", self.max_size));
+        }
+        for (name, v) in [
+            ("max_vertices", self.max_vertices),
+            ("max_triangles", self.max_triangles),
+        ] {
+            if v == 0 || v > 4096 {
+                return Err(format!("{name} = {v}: expected 1..=4096"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The INFO register's value.
+    pub fn info(&self) -> u32 {
+        self.cores as u32 | ((self.max_size as u32) << 8) | (regmap::VERSION << 18)
+    }
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, LogicState)]
+pub enum RunState {
+    Idle,
+    /// Load the seven random streams (one diffusion stream per clock).
+    Seed,
+    /// The pose of sample `idx` is read from the sample buffer.
+    Fetch,
+    /// Core `sel` starts with that pose.
+    Launch,
+    /// Started cores render; the passes start together when all of them wait.
+    Render,
+    /// Inlier passes.
+    Pass,
+    /// The weight unit takes the counts of core `sel`.
+    WeighStart,
+    WeighWait,
+    /// The trace word of sample `idx` waits for `m_axis_tready`.
+    Trace,
+    /// Convergence and iteration limit.
+    Check,
+    Sort,
+    SortWait,
+    /// Sorted entries into the resampler, one per clock.
+    Load,
+    Draw,
+    DrawWait,
+    /// Sigmas annealed, banks swapped.
+    Anneal,
+}
+
+#[derive(LogicBlock)]
+pub struct Accelerator {
+    pub clock: Signal<In, Clock>,
+    /// AXI4-Lite control and status (see the register map).
+    pub s_axil_awaddr: Signal<In, Bits<8>>,
+    pub s_axil_awvalid: Signal<In, Bit>,
+    pub s_axil_awready: Signal<Out, Bit>,
+    pub s_axil_wdata: Signal<In, Bits<32>>,
+    pub s_axil_wstrb: Signal<In, Bits<4>>,
+    pub s_axil_wvalid: Signal<In, Bit>,
+    pub s_axil_wready: Signal<Out, Bit>,
+    pub s_axil_bresp: Signal<Out, Bits<2>>,
+    pub s_axil_bvalid: Signal<Out, Bit>,
+    pub s_axil_bready: Signal<In, Bit>,
+    pub s_axil_araddr: Signal<In, Bits<8>>,
+    pub s_axil_arvalid: Signal<In, Bit>,
+    pub s_axil_arready: Signal<Out, Bit>,
+    pub s_axil_rdata: Signal<Out, Bits<32>>,
+    pub s_axil_rresp: Signal<Out, Bits<2>>,
+    pub s_axil_rvalid: Signal<Out, Bit>,
+    pub s_axil_rready: Signal<In, Bit>,
+    /// AXI4-Stream load port: header words and payloads (accepted while idle).
+    pub s_axis_tdata: Signal<In, Bits<256>>,
+    pub s_axis_tvalid: Signal<In, Bit>,
+    pub s_axis_tready: Signal<Out, Bit>,
+    pub s_axis_tlast: Signal<In, Bit>,
+    /// AXI4-Stream trace port: one word per scored sample.
+    pub m_axis_tdata: Signal<Out, Bits<256>>,
+    pub m_axis_tvalid: Signal<Out, Bit>,
+    pub m_axis_tready: Signal<In, Bit>,
+    pub m_axis_tlast: Signal<Out, Bit>,
+    /// High from a start until the run's result is in the registers.
+    pub busy: Signal<Out, Bit>,
+    regs: HostRegisters,
+    cores: Vec<RasterCore>,
+    /// One-hot core select of the launch and weigh loops.
+    sel: Vec<DFF<Bit>>,
+    obs: SyncRam<17, 16>,
+    weigh: WeightUnit,
+    sorter: Sorter,
+    resampler: Resampler,
+    diffuser: Diffuser,
+    // load stream decoder
+    ld_active: DFF<Bit>,
+    ld_kind: DFF<Bits<4>>,
+    ld_left: DFF<Bits<17>>,
+    ld_addr: DFF<Bits<17>>,
+    ld_take: Signal<Local, Bit>,
+    ld_payload: Signal<Local, Bit>,
+    // controller
+    state: DFF<RunState>,
+    seed_step: DFF<Bits<3>>,
+    it: DFF<Bits<16>>,
+    bank: DFF<Bit>,
+    idx: DFF<Bits<11>>,
+    round_start: DFF<Bits<11>>,
+    round_end: DFF<Bits<11>>,
+    rank: DFF<Bits<11>>,
+    push_valid: DFF<Bit>,
+    sum: DFF<Bits<27>>,
+    have_best: DFF<Bit>,
+    best_w: DFF<Bits<17>>,
+    best_tx: DFF<Bits<25>>,
+    best_ty: DFF<Bits<25>>,
+    best_tz: DFF<Bits<25>>,
+    best_roll: DFF<Bits<16>>,
+    best_pitch: DFF<Bits<16>>,
+    best_yaw: DFF<Bits<16>>,
+    sigma: Vec<DFF<Bits<17>>>,
+    trace_on: DFF<Bit>,
+    t_valid: DFF<Bit>,
+    t_last: DFF<Bit>,
+    t_data: DFF<Bits<256>>,
+    done_flag: DFF<Bit>,
+    converged: DFF<Bit>,
+    cycles: DFF<Bits<32>>,
+    m_eff: Signal<Local, Bits<11>>,
+    idx_next: Signal<Local, Bits<11>>,
+    last_core: Signal<Local, Bit>,
+    all_wait: Signal<Local, Bit>,
+    any_busy: Signal<Local, Bit>,
+    c_rendered: Signal<Local, Bits<21>>,
+    c_inliers: Signal<Local, Bits<21>>,
+    c_edges: Signal<Local, Bits<21>>,
+    c_edge_inliers: Signal<Local, Bits<21>>,
+    sum_next: Signal<Local, Bits<27>>,
+    /// `sigma decay` per DoF and `tau M` (static operands; latency 2 is long past when read).
+    anneal_mul: Vec<MulWide<18, 18, 34>>,
+    tau_mul: MulWide<18, 12, 28>,
+    annealed: Vec<Signal<Local, Bits<18>>>,
+    sigma_min: Vec<Signal<Local, Bits<17>>>,
+    sigma0: Vec<Signal<Local, Bits<17>>>,
+    trace_word: Signal<Local, Bits<256>>,
+    info: Constant<Bits<32>>,
+    one3: Constant<Bits<3>>,
+    five3: Constant<Bits<3>>,
+    zero3: Constant<Bits<3>>,
+    one11: Constant<Bits<11>>,
+    zero11: Constant<Bits<11>>,
+    max_m: Constant<Bits<11>>,
+    one16: Constant<Bits<16>>,
+    zero16: Constant<Bits<16>>,
+    one17: Constant<Bits<17>>,
+    zero17: Constant<Bits<17>>,
+    sigma_max: Constant<Bits<18>>,
+    zero21: Constant<Bits<21>>,
+    zero27: Constant<Bits<27>>,
+    one32: Constant<Bits<32>>,
+    zero32: Constant<Bits<32>>,
+    all32: Constant<Bits<32>>,
+    kind_vertices: Constant<Bits<4>>,
+    kind_triangles: Constant<Bits<4>>,
+    kind_observation: Constant<Bits<4>>,
+    kind_poses: Constant<Bits<4>>,
+}
+
+fn k<const N: usize>(v: u64) -> Constant<Bits<N>> {
+    Constant::new(v.to_bits())
+}
+
+impl Accelerator {
+    pub fn new(cfg: &AcceleratorConfig) -> Self {
+        cfg.validate().expect("accelerator configuration");
+        Accelerator {
+            clock: Default::default(),
+            s_axil_awaddr: Default::default(),
+            s_axil_awvalid: Default::default(),
+            s_axil_awready: Default::default(),
+            s_axil_wdata: Default::default(),
+            s_axil_wstrb: Default::default(),
+            s_axil_wvalid: Default::default(),
+            s_axil_wready: Default::default(),
+            s_axil_bresp: Default::default(),
+            s_axil_bvalid: Default::default(),
+            s_axil_bready: Default::default(),
+            s_axil_araddr: Default::default(),
+            s_axil_arvalid: Default::default(),
+            s_axil_arready: Default::default(),
+            s_axil_rdata: Default::default(),
+            s_axil_rresp: Default::default(),
+            s_axil_rvalid: Default::default(),
+            s_axil_rready: Default::default(),
+            s_axis_tdata: Default::default(),
+            s_axis_tvalid: Default::default(),
+            s_axis_tready: Default::default(),
+            s_axis_tlast: Default::default(),
+            m_axis_tdata: Default::default(),
+            m_axis_tvalid: Default::default(),
+            m_axis_tready: Default::default(),
+            m_axis_tlast: Default::default(),
+            busy: Default::default(),
+            regs: Default::default(),
+            cores: (0..cfg.cores)
+                .map(|_| RasterCore::new(cfg.max_size, cfg.max_vertices, cfg.max_triangles))
+                .collect(),
+            sel: (0..cfg.cores).map(|_| Default::default()).collect(),
+            obs: SyncRam::new(cfg.max_size * cfg.max_size),
+            weigh: Default::default(),
+            sorter: Default::default(),
+            resampler: Default::default(),
+            diffuser: Default::default(),
+            ld_active: Default::default(),
+            ld_kind: Default::default(),
+            ld_left: Default::default(),
+            ld_addr: Default::default(),
+            ld_take: Default::default(),
+            ld_payload: Default::default(),
+            state: Default::default(),
+            seed_step: Default::default(),
+            it: Default::default(),
+            bank: Default::default(),
+            idx: Default::default(),
+            round_start: Default::default(),
+            round_end: Default::default(),
+            rank: Default::default(),
+            push_valid: Default::default(),
+            sum: Default::default(),
+            have_best: Default::default(),
+            best_w: Default::default(),
+            best_tx: Default::default(),
+            best_ty: Default::default(),
+            best_tz: Default::default(),
+            best_roll: Default::default(),
+            best_pitch: Default::default(),
+            best_yaw: Default::default(),
+            sigma: (0..6).map(|_| Default::default()).collect(),
+            trace_on: Default::default(),
+            t_valid: Default::default(),
+            t_last: Default::default(),
+            t_data: Default::default(),
+            done_flag: Default::default(),
+            converged: Default::default(),
+            cycles: Default::default(),
+            m_eff: Default::default(),
+            idx_next: Default::default(),
+            last_core: Default::default(),
+            all_wait: Default::default(),
+            any_busy: Default::default(),
+            c_rendered: Default::default(),
+            c_inliers: Default::default(),
+            c_edges: Default::default(),
+            c_edge_inliers: Default::default(),
+            sum_next: Default::default(),
+            anneal_mul: (0..6).map(|_| Default::default()).collect(),
+            tau_mul: Default::default(),
+            annealed: (0..6).map(|_| Default::default()).collect(),
+            sigma_min: (0..6).map(|_| Default::default()).collect(),
+            sigma0: (0..6).map(|_| Default::default()).collect(),
+            trace_word: Default::default(),
+            info: k(u64::from(cfg.info())),
+            one3: k(1),
+            five3: k(5),
+            zero3: k(0),
+            one11: k(1),
+            zero11: k(0),
+            max_m: k(MAX_SAMPLES as u64),
+            one16: k(1),
+            zero16: k(0),
+            one17: k(1),
+            zero17: k(0),
+            sigma_max: k(0x1FFFF),
+            zero21: k(0),
+            zero27: k(0),
+            one32: k(1),
+            zero32: k(0),
+            all32: k(0xFFFF_FFFF),
+            kind_vertices: k(u64::from(regmap::load_kind::VERTICES)),
+            kind_triangles: k(u64::from(regmap::load_kind::TRIANGLES)),
+            kind_observation: k(u64::from(regmap::load_kind::OBSERVATION)),
+            kind_poses: k(u64::from(regmap::load_kind::POSES)),
+        }
+    }
+
+    pub fn cores(&self) -> usize {
+        self.cores.len()
+    }
+}
+
+impl Logic for Accelerator {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self,
+            clock,
+            ld_active,
+            ld_kind,
+            ld_left,
+            ld_addr,
+            state,
+            seed_step,
+            it,
+            bank,
+            idx,
+            round_start,
+            round_end,
+            rank,
+            push_valid,
+            sum,
+            have_best,
+            best_w,
+            best_tx,
+            best_ty,
+            best_tz,
+            best_roll,
+            best_pitch,
+            best_yaw,
+            trace_on,
+            t_valid,
+            t_last,
+            t_data,
+            done_flag,
+            converged,
+            cycles
+        );
+        clock!(self, clock, regs, obs, weigh, sorter, resampler, diffuser, tau_mul);
+        for i in 0..self.cores.len() {
+            self.cores[i].clock.next = self.clock.val();
+            self.sel[i].clock.next = self.clock.val();
+            self.sel[i].d.next = self.sel[i].q.val();
+        }
+        for i in 0..6 {
+            self.anneal_mul[i].clock.next = self.clock.val();
+            self.sigma[i].clock.next = self.clock.val();
+            self.sigma[i].d.next = self.sigma[i].q.val();
+        }
+        // host registers
+        self.regs.awaddr.next = self.s_axil_awaddr.val();
+        self.regs.awvalid.next = self.s_axil_awvalid.val();
+        self.s_axil_awready.next = self.regs.awready.val();
+        self.regs.wdata.next = self.s_axil_wdata.val();
+        self.regs.wstrb.next = self.s_axil_wstrb.val();
+        self.regs.wvalid.next = self.s_axil_wvalid.val();
+        self.s_axil_wready.next = self.regs.wready.val();
+        self.s_axil_bresp.next = self.regs.bresp.val();
+        self.s_axil_bvalid.next = self.regs.bvalid.val();
+        self.regs.bready.next = self.s_axil_bready.val();
+        self.regs.araddr.next = self.s_axil_araddr.val();
+        self.regs.arvalid.next = self.s_axil_arvalid.val();
+        self.s_axil_arready.next = self.regs.arready.val();
+        self.s_axil_rdata.next = self.regs.rdata.val();
+        self.s_axil_rresp.next = self.regs.rresp.val();
+        self.s_axil_rvalid.next = self.regs.rvalid.val();
+        self.regs.rready.next = self.s_axil_rready.val();
+        self.regs.busy.next = self.state.q.val() != RunState::Idle;
+        self.busy.next = self.state.q.val() != RunState::Idle;
+        self.regs.done.next = self.done_flag.q.val();
+        self.regs.converged.next = self.converged.q.val();
+        self.regs.info.next = self.info.val();
+        self.regs.iterations.next = self.it.q.val();
+        self.regs.cycles.next = self.cycles.q.val();
+        self.regs.best_tx.next = self.best_tx.q.val();
+        self.regs.best_ty.next = self.best_ty.q.val();
+        self.regs.best_tz.next = self.best_tz.q.val();
+        self.regs.best_roll.next = self.best_roll.q.val();
+        self.regs.best_pitch.next = self.best_pitch.q.val();
+        self.regs.best_yaw.next = self.best_yaw.q.val();
+        self.regs.best_weight.next = self.best_w.q.val();
+        self.sigma0[0].next = self.regs.sigma0_x.val();
+        self.sigma0[1].next = self.regs.sigma0_y.val();
+        self.sigma0[2].next = self.regs.sigma0_z.val();
+        self.sigma0[3].next = self.regs.sigma0_roll.val();
+        self.sigma0[4].next = self.regs.sigma0_pitch.val();
+        self.sigma0[5].next = self.regs.sigma0_yaw.val();
+        self.sigma_min[0].next = self.regs.sigma_min_x.val();
+        self.sigma_min[1].next = self.regs.sigma_min_y.val();
+        self.sigma_min[2].next = self.regs.sigma_min_z.val();
+        self.sigma_min[3].next = self.regs.sigma_min_roll.val();
+        self.sigma_min[4].next = self.regs.sigma_min_pitch.val();
+        self.sigma_min[5].next = self.regs.sigma_min_yaw.val();
+        // M as run: 0 counts as 1, more than the capacity as the capacity
+        self.m_eff.next = self.regs.samples.val();
+        if self.regs.samples.val() == self.zero11.val() {
+            self.m_eff.next = self.one11.val();
+        }
+        if self.regs.samples.val() > self.max_m.val() {
+            self.m_eff.next = self.max_m.val();
+        }
+        // round bookkeeping
+        self.idx_next.next = self.idx.q.val() + self.one11.val();
+        // the last core's select (the loop's last assignment wins)
+        for i in 0..self.cores.len() {
+            self.last_core.next = self.sel[i].q.val();
+        }
+        self.all_wait.next = true;
+        self.any_busy.next = false;
+        self.c_rendered.next = self.zero21.val();
+        self.c_inliers.next = self.zero21.val();
+        self.c_edges.next = self.zero21.val();
+        self.c_edge_inliers.next = self.zero21.val();
+        for i in 0..self.cores.len() {
+            if self.cores[i].busy.val() & !self.cores[i].pass_wait.val() {
+                self.all_wait.next = false;
+            }
+            if self.cores[i].busy.val() {
+                self.any_busy.next = true;
+            }
+            if self.sel[i].q.val() {
+                self.c_rendered.next = self.cores[i].rendered.val();
+                self.c_inliers.next = self.cores[i].inliers.val();
+                self.c_edges.next = self.cores[i].edges.val();
+                self.c_edge_inliers.next = self.cores[i].edge_inliers.val();
+            }
+        }
+        // load stream: a header (lane 0 kind, lane 1 count), then count payload words
+        self.s_axis_tready.next = self.state.q.val() == RunState::Idle;
+        self.ld_take.next = self.s_axis_tvalid.val() & (self.state.q.val() == RunState::Idle);
+        self.ld_payload.next = self.ld_take.val() & self.ld_active.q.val();
+        if self.ld_take.val() {
+            if self.ld_active.q.val() {
+                self.ld_addr.d.next = self.ld_addr.q.val() + self.one17.val();
+                self.ld_left.d.next = self.ld_left.q.val() - self.one17.val();
+                self.ld_active.d.next = self.ld_left.q.val() != self.one17.val();
+            } else {
+                self.ld_kind.d.next = self.s_axis_tdata.val().get_bits::<4>(0);
+                self.ld_left.d.next = self.s_axis_tdata.val().get_bits::<17>(32);
+                self.ld_addr.d.next = self.zero17.val();
+                self.ld_active.d.next = self.s_axis_tdata.val().get_bits::<17>(32) != self.zero17.val();
+            }
+        }
+        for i in 0..self.cores.len() {
+            self.cores[i].v_we.next = self.ld_payload.val()
+                & (self.ld_kind.q.val() == self.kind_vertices.val())
+                & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+            self.cores[i].v_addr.next = self.ld_addr.q.val().get_bits::<12>(0);
+            self.cores[i].v_x.next = self.s_axis_tdata.val().get_bits::<20>(0);
+            self.cores[i].v_y.next = self.s_axis_tdata.val().get_bits::<20>(32);
+            self.cores[i].v_z.next = self.s_axis_tdata.val().get_bits::<20>(64);
+            self.cores[i].t_we.next = self.ld_payload.val()
+                & (self.ld_kind.q.val() == self.kind_triangles.val())
+                & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+            self.cores[i].t_addr.next = self.ld_addr.q.val().get_bits::<12>(0);
+            self.cores[i].t_a.next = self.s_axis_tdata.val().get_bits::<12>(0);
+            self.cores[i].t_b.next = self.s_axis_tdata.val().get_bits::<12>(32);
+            self.cores[i].t_c.next = self.s_axis_tdata.val().get_bits::<12>(64);
+            self.cores[i].vertices.next = self.regs.vertices.val();
+            self.cores[i].triangles.next = self.regs.triangles.val();
+            self.cores[i].fx.next = self.regs.fx.val();
+            self.cores[i].fy.next = self.regs.fy.val();
+            self.cores[i].cx.next = self.regs.cx.val();
+            self.cores[i].cy.next = self.regs.cy.val();
+            self.cores[i].u0.next = self.regs.u0.val();
+            self.cores[i].v0.next = self.regs.v0.val();
+            self.cores[i].size.next = self.regs.size.val();
+            self.cores[i].cull.next = self.regs.cull.val().any();
+            self.cores[i].epsilon.next = self.regs.epsilon.val();
+            self.cores[i].depth_step.next = self.regs.depth_step.val();
+            // the pose is broadcast; only the selected core starts (cores latch it at start)
+            self.cores[i].tx.next = self.diffuser.r_tx.val();
+            self.cores[i].ty.next = self.diffuser.r_ty.val();
+            self.cores[i].tz.next = self.diffuser.r_tz.val();
+            self.cores[i].roll.next = self.diffuser.r_roll.val();
+            self.cores[i].pitch.next = self.diffuser.r_pitch.val();
+            self.cores[i].yaw.next = self.diffuser.r_yaw.val();
+            self.cores[i].start.next =
+                (self.state.q.val() == RunState::Launch) & self.sel[i].q.val();
+            // the depth distributor: one window read port, every core reads the same pixel
+            self.cores[i].obs_depth.next = self.obs.read_data.val().get_bits::<16>(0);
+            self.cores[i].obs_edge.next = self.obs.read_data.val().get_bit(16);
+            self.cores[i].pass_go.next = (self.state.q.val() == RunState::Render) & self.all_wait.val();
+        }
+        self.obs.write_enable.next = self.ld_payload.val()
+            & (self.ld_kind.q.val() == self.kind_observation.val())
+            & !self.ld_addr.q.val().get_bit(16);
+        self.obs.write_address.next = self.ld_addr.q.val().get_bits::<16>(0);
+        self.obs.write_data.next = self.s_axis_tdata.val().get_bits::<17>(0);
+        self.obs.read_address.next = self.cores[0].obs_addr.val();
+        // sample buffer: start poses into bank 0; reads at {bank, idx}
+        self.diffuser.pose_we.next = self.ld_payload.val()
+            & (self.ld_kind.q.val() == self.kind_poses.val())
+            & (self.ld_addr.q.val().get_bits::<7>(10) == self.zero17.val().get_bits::<7>(0));
+        // bit 10 (the bank) is 0: the gate above passes entries 0..1023 only
+        self.diffuser.pose_waddr.next = self.ld_addr.q.val().get_bits::<11>(0);
+        self.diffuser.w_tx.next = self.s_axis_tdata.val().get_bits::<25>(0);
+        self.diffuser.w_ty.next = self.s_axis_tdata.val().get_bits::<25>(32);
+        self.diffuser.w_tz.next = self.s_axis_tdata.val().get_bits::<25>(64);
+        self.diffuser.w_roll.next = self.s_axis_tdata.val().get_bits::<16>(96);
+        self.diffuser.w_pitch.next = self.s_axis_tdata.val().get_bits::<16>(128);
+        self.diffuser.w_yaw.next = self.s_axis_tdata.val().get_bits::<16>(160);
+        self.diffuser.pose_raddr.next = self.idx.q.val().replace_bit(10, self.bank.q.val());
+        // weight unit and sorter memory
+        self.weigh.start.next = self.state.q.val() == RunState::WeighStart;
+        self.weigh.rendered.next = self.c_rendered.val();
+        self.weigh.inliers.next = self.c_inliers.val();
+        self.weigh.edges.next = self.c_edges.val();
+        self.weigh.edge_inliers.next = self.c_edge_inliers.val();
+        self.weigh.score.next = self.regs.score.val();
+        self.weigh.alpha_box.next = self.regs.alpha_box.val();
+        self.weigh.alpha_raw.next = self.regs.alpha_raw.val();
+        self.weigh.alpha_edge.next = self.regs.alpha_edge.val();
+        self.sorter.samples.next = self.m_eff.val();
+        self.sorter.w_we.next = (self.state.q.val() == RunState::WeighWait) & self.weigh.done.val();
+        self.sorter.w_addr.next = self.idx.q.val().get_bits::<10>(0);
+        self.sorter.w_data.next = self.weigh.weight.val();
+        self.sorter.start.next = self.state.q.val() == RunState::Sort;
+        self.sorter.rank.next = self.rank.q.val().get_bits::<10>(0);
+        self.sum_next.next = self.sum.q.val() + bit_cast::<27, 17>(self.weigh.weight.val());
+        self.tau_mul.a.next = bit_cast::<18, 17>(self.regs.tau.val());
+        self.tau_mul.b.next = bit_cast::<12, 11>(self.m_eff.val());
+        // resampler and diffuser
+        self.resampler.samples.next = self.m_eff.val();
+        self.resampler.clear.next = self.state.q.val() == RunState::SortWait;
+        self.resampler.push.next = self.push_valid.q.val();
+        self.resampler.push_index.next = self.sorter.index.val();
+        self.resampler.push_weight.next = self.sorter.weight.val();
+        self.resampler.seed_load.next = (self.state.q.val() == RunState::Seed)
+            & (self.seed_step.q.val() == self.zero3.val());
+        self.resampler.seed.next = self.regs.seed_resample.val();
+        self.resampler.start.next = self.state.q.val() == RunState::Draw;
+        self.diffuser.seed_load.next = self.state.q.val() == RunState::Seed;
+        self.diffuser.seed_dof.next = self.seed_step.q.val();
+        self.diffuser.seed.next = self.regs.seed_x.val();
+        if self.seed_step.q.val() == self.one3.val() {
+            self.diffuser.seed.next = self.regs.seed_y.val();
+        }
+        if self.seed_step.q.val() == self.one3.val() + self.one3.val() {
+            self.diffuser.seed.next = self.regs.seed_z.val();
+        }
+        if self.seed_step.q.val() == self.five3.val() - self.one3.val() - self.one3.val() {
+            self.diffuser.seed.next = self.regs.seed_roll.val();
+        }
+        if self.seed_step.q.val() == self.five3.val() - self.one3.val() {
+            self.diffuser.seed.next = self.regs.seed_pitch.val();
+        }
+        if self.seed_step.q.val() == self.five3.val() {
+            self.diffuser.seed.next = self.regs.seed_yaw.val();
+        }
+        self.diffuser.sigma_x.next = self.sigma[0].q.val();
+        self.diffuser.sigma_y.next = self.sigma[1].q.val();
+        self.diffuser.sigma_z.next = self.sigma[2].q.val();
+        self.diffuser.sigma_roll.next = self.sigma[3].q.val();
+        self.diffuser.sigma_pitch.next = self.sigma[4].q.val();
+        self.diffuser.sigma_yaw.next = self.sigma[5].q.val();
+        self.diffuser.bank.next = self.bank.q.val();
+        self.diffuser.start.next = self.state.q.val() == RunState::Draw;
+        self.diffuser.parent_valid.next = self.resampler.parent_valid.val();
+        self.diffuser.parent.next = self.resampler.parent.val();
+        // annealing: sigma <- max(min((sigma decay) >> 16, 2^17 - 1), sigma_min)
+        self.anneal_mul[0].a.next = bit_cast::<18, 17>(self.sigma[0].q.val());
+        self.anneal_mul[0].b.next = bit_cast::<18, 17>(self.regs.decay.val());
+        self.annealed[0].next = self.anneal_mul[0].p.val().get_bits::<18>(16);
+        if self.anneal_mul[0].p.val().get_bits::<18>(16) > self.sigma_max.val() {
+            self.annealed[0].next = self.sigma_max.val();
+        }
+        if self.annealed[0].val() < bit_cast::<18, 17>(self.sigma_min[0].val()) {
+            self.annealed[0].next = bit_cast::<18, 17>(self.sigma_min[0].val());
+        }
+        self.anneal_mul[1].a.next = bit_cast::<18, 17>(self.sigma[1].q.val());
+        self.anneal_mul[1].b.next = bit_cast::<18, 17>(self.regs.decay.val());
+        self.annealed[1].next = self.anneal_mul[1].p.val().get_bits::<18>(16);
+        if self.anneal_mul[1].p.val().get_bits::<18>(16) > self.sigma_max.val() {
+            self.annealed[1].next = self.sigma_max.val();
+        }
+        if self.annealed[1].val() < bit_cast::<18, 17>(self.sigma_min[1].val()) {
+            self.annealed[1].next = bit_cast::<18, 17>(self.sigma_min[1].val());
+        }
+        self.anneal_mul[2].a.next = bit_cast::<18, 17>(self.sigma[2].q.val());
+        self.anneal_mul[2].b.next = bit_cast::<18, 17>(self.regs.decay.val());
+        self.annealed[2].next = self.anneal_mul[2].p.val().get_bits::<18>(16);
+        if self.anneal_mul[2].p.val().get_bits::<18>(16) > self.sigma_max.val() {
+            self.annealed[2].next = self.sigma_max.val();
+        }
+        if self.annealed[2].val() < bit_cast::<18, 17>(self.sigma_min[2].val()) {
+            self.annealed[2].next = bit_cast::<18, 17>(self.sigma_min[2].val());
+        }
+        self.anneal_mul[3].a.next = bit_cast::<18, 17>(self.sigma[3].q.val());
+        self.anneal_mul[3].b.next = bit_cast::<18, 17>(self.regs.decay.val());
+        self.annealed[3].next = self.anneal_mul[3].p.val().get_bits::<18>(16);
+        if self.anneal_mul[3].p.val().get_bits::<18>(16) > self.sigma_max.val() {
+            self.annealed[3].next = self.sigma_max.val();
+        }
+        if self.annealed[3].val() < bit_cast::<18, 17>(self.sigma_min[3].val()) {
+            self.annealed[3].next = bit_cast::<18, 17>(self.sigma_min[3].val());
+        }
+        self.anneal_mul[4].a.next = bit_cast::<18, 17>(self.sigma[4].q.val());
+        self.anneal_mul[4].b.next = bit_cast::<18, 17>(self.regs.decay.val());
+        self.annealed[4].next = self.anneal_mul[4].p.val().get_bits::<18>(16);
+        if self.anneal_mul[4].p.val().get_bits::<18>(16) > self.sigma_max.val() {
+            self.annealed[4].next = self.sigma_max.val();
+        }
+        if self.annealed[4].val() < bit_cast::<18, 17>(self.sigma_min[4].val()) {
+            self.annealed[4].next = bit_cast::<18, 17>(self.sigma_min[4].val());
+        }
+        self.anneal_mul[5].a.next = bit_cast::<18, 17>(self.sigma[5].q.val());
+        self.anneal_mul[5].b.next = bit_cast::<18, 17>(self.regs.decay.val());
+        self.annealed[5].next = self.anneal_mul[5].p.val().get_bits::<18>(16);
+        if self.anneal_mul[5].p.val().get_bits::<18>(16) > self.sigma_max.val() {
+            self.annealed[5].next = self.sigma_max.val();
+        }
+        if self.annealed[5].val() < bit_cast::<18, 17>(self.sigma_min[5].val()) {
+            self.annealed[5].next = bit_cast::<18, 17>(self.sigma_min[5].val());
+        }
+        // trace word of the sample being weighed (its pose is on the buffer's read port)
+        self.trace_word.next = bit_cast::<256, 25>(self.diffuser.r_tx.val())
+            | (bit_cast::<256, 25>(self.diffuser.r_ty.val()) << 32)
+            | (bit_cast::<256, 25>(self.diffuser.r_tz.val()) << 64)
+            | (bit_cast::<256, 16>(self.diffuser.r_roll.val()) << 96)
+            | (bit_cast::<256, 16>(self.diffuser.r_pitch.val()) << 128)
+            | (bit_cast::<256, 16>(self.diffuser.r_yaw.val()) << 160)
+            | (bit_cast::<256, 17>(self.weigh.weight.val()) << 192)
+            | (bit_cast::<256, 11>(self.idx.q.val()) << 224)
+            | (bit_cast::<256, 16>(self.it.q.val()) << 240);
+        self.m_axis_tdata.next = self.t_data.q.val();
+        self.m_axis_tvalid.next = self.t_valid.q.val();
+        self.m_axis_tlast.next = self.t_last.q.val();
+        // run clock count (saturating)
+        if (self.state.q.val() != RunState::Idle) & (self.cycles.q.val() != self.all32.val()) {
+            self.cycles.d.next = self.cycles.q.val() + self.one32.val();
+        }
+        self.push_valid.d.next = false;
+        match self.state.q.val() {
+            RunState::Idle => {
+                if self.regs.start.val() {
+                    self.trace_on.d.next = self.regs.trace.val();
+                    self.done_flag.d.next = false;
+                    self.converged.d.next = false;
+                    self.cycles.d.next = self.zero32.val();
+                    self.seed_step.d.next = self.zero3.val();
+                    self.it.d.next = self.zero16.val();
+                    self.bank.d.next = false;
+                    self.have_best.d.next = false;
+                    for i in 0..6 {
+                        self.sigma[i].d.next = self.sigma0[i].val();
+                    }
+                    self.state.d.next = RunState::Seed;
+                }
+            }
+            RunState::Seed => {
+                self.seed_step.d.next = self.seed_step.q.val() + self.one3.val();
+                if self.seed_step.q.val() == self.five3.val() {
+                    self.idx.d.next = self.zero11.val();
+                    self.round_start.d.next = self.zero11.val();
+                    self.sum.d.next = self.zero27.val();
+                    self.sel[0].d.next = true;
+                    self.state.d.next = RunState::Fetch;
+                }
+            }
+            RunState::Fetch => {
+                self.state.d.next = RunState::Launch;
+            }
+            RunState::Launch => {
+                self.idx.d.next = self.idx_next.val();
+                if self.last_core.val() | (self.idx_next.val() == self.m_eff.val()) {
+                    self.round_end.d.next = self.idx_next.val();
+                    self.state.d.next = RunState::Render;
+                } else {
+                    self.sel[0].d.next = false;
+                    for i in 1..self.cores.len() {
+                        self.sel[i].d.next = self.sel[i - 1].q.val();
+                    }
+                    self.state.d.next = RunState::Fetch;
+                }
+            }
+            RunState::Render => {
+                if self.all_wait.val() {
+                    self.state.d.next = RunState::Pass;
+                }
+            }
+            RunState::Pass => {
+                if !self.any_busy.val() {
+                    self.idx.d.next = self.round_start.q.val();
+                    for i in 0..self.cores.len() {
+                        self.sel[i].d.next = false;
+                    }
+                    self.sel[0].d.next = true;
+                    self.state.d.next = RunState::WeighStart;
+                }
+            }
+            RunState::WeighStart => {
+                self.state.d.next = RunState::WeighWait;
+            }
+            RunState::WeighWait => {
+                if self.weigh.done.val() {
+                    self.sum.d.next = self.sum_next.val();
+                    if !self.have_best.q.val() | (self.weigh.weight.val() > self.best_w.q.val()) {
+                        self.have_best.d.next = true;
+                        self.best_w.d.next = self.weigh.weight.val();
+                        self.best_tx.d.next = self.diffuser.r_tx.val();
+                        self.best_ty.d.next = self.diffuser.r_ty.val();
+                        self.best_tz.d.next = self.diffuser.r_tz.val();
+                        self.best_roll.d.next = self.diffuser.r_roll.val();
+                        self.best_pitch.d.next = self.diffuser.r_pitch.val();
+                        self.best_yaw.d.next = self.diffuser.r_yaw.val();
+                    }
+                    self.t_data.d.next = self.trace_word.val();
+                    self.t_last.d.next = self.idx_next.val() == self.m_eff.val();
+                    self.t_valid.d.next = self.trace_on.q.val();
+                    self.state.d.next = RunState::Trace;
+                }
+            }
+            RunState::Trace => {
+                if !self.t_valid.q.val() | self.m_axis_tready.val() {
+                    self.t_valid.d.next = false;
+                    self.idx.d.next = self.idx_next.val();
+                    self.sel[0].d.next = false;
+                    for i in 1..self.cores.len() {
+                        self.sel[i].d.next = self.sel[i - 1].q.val();
+                    }
+                    if self.idx_next.val() == self.round_end.q.val() {
+                        for i in 0..self.cores.len() {
+                            self.sel[i].d.next = false;
+                        }
+                        self.sel[0].d.next = true;
+                        if self.round_end.q.val() == self.m_eff.val() {
+                            self.state.d.next = RunState::Check;
+                        } else {
+                            self.round_start.d.next = self.round_end.q.val();
+                            self.state.d.next = RunState::Fetch;
+                        }
+                    } else {
+                        self.state.d.next = RunState::WeighStart;
+                    }
+                }
+            }
+            RunState::Check => {
+                self.it.d.next = self.it.q.val() + self.one16.val();
+                if bit_cast::<28, 27>(self.sum.q.val()) >= self.tau_mul.p.val() {
+                    self.converged.d.next = true;
+                    self.done_flag.d.next = true;
+                    self.state.d.next = RunState::Idle;
+                } else if (self.it.q.val() + self.one16.val()) >= self.regs.max_iterations.val() {
+                    self.done_flag.d.next = true;
+                    self.state.d.next = RunState::Idle;
+                } else {
+                    self.state.d.next = RunState::Sort;
+                }
+            }
+            RunState::Sort => {
+                self.state.d.next = RunState::SortWait;
+            }
+            RunState::SortWait => {
+                self.rank.d.next = self.zero11.val();
+                if self.sorter.done.val() {
+                    self.state.d.next = RunState::Load;
+                }
+            }
+            RunState::Load => {
+                if self.rank.q.val() < self.m_eff.val() {
+                    self.rank.d.next = self.rank.q.val() + self.one11.val();
+                    self.push_valid.d.next = true;
+                } else if !self.push_valid.q.val() {
+                    self.state.d.next = RunState::Draw;
+                }
+            }
+            RunState::Draw => {
+                self.state.d.next = RunState::DrawWait;
+            }
+            RunState::DrawWait => {
+                if !self.resampler.busy.val()
+                    & !self.diffuser.busy.val()
+                    & (self.diffuser.written.val() == self.m_eff.val())
+                {
+                    self.state.d.next = RunState::Anneal;
+                }
+            }
+            RunState::Anneal => {
+                for i in 0..6 {
+                    self.sigma[i].d.next = self.annealed[i].val().get_bits::<17>(0);
+                }
+                self.bank.d.next = !self.bank.q.val();
+                self.idx.d.next = self.zero11.val();
+                self.round_start.d.next = self.zero11.val();
+                self.sum.d.next = self.zero27.val();
+                self.state.d.next = RunState::Fetch;
+            }
+        }
+    }
+}

@@ -1,0 +1,564 @@
+//! Co-simulation of the whole accelerator against the model: a host program (register writes,
+//! load-stream words, a start) runs the emitted `grip_accelerator`, and every trace word (every
+//! scored sample of every iteration: pose, weight, index, iteration), the iteration count, the
+//! convergence flag and the best pose and weight must equal `FixedEngine::run` with its trace.
+
+use super::bench::Bench;
+use super::{Outcome, Sim};
+use crate::accelerator::regmap::{self, load_kind};
+use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
+use crate::emit::{share_array_modules, verilog_named};
+use crate::prim::dsp_mul::wrap;
+use crate::sim::cycle;
+use grip_model::camera::{Camera, CameraQ, Frame};
+use grip_model::compare::frame_for_pose;
+use grip_model::likelihood::Observation;
+use grip_model::raster::Cull;
+use grip_model::rng::HwRng;
+use grip_model::sampling::{start, Detection, Estimate, FixedEngine, SamplerConfig};
+use grip_model::stimulus::{random_view_pose, SplitMix64};
+use grip_model::synthetic::observe;
+use grip_model::{Mesh, MeshQ, PoseQ};
+use rust_hdl::prelude::*;
+use std::path::Path;
+
+/// Top module of the emitted accelerator.
+pub const TOP: &str = "grip_accelerator";
+/// Module of each raster core inside it.
+pub const CORE_MODULE: &str = "grip_raster_core";
+
+/// One detection's estimate as the host hands it to the accelerator.
+#[derive(Clone, Debug)]
+pub struct Job {
+    pub mesh: MeshQ,
+    pub cam: CameraQ,
+    /// The full observation image; the accelerator gets the frame's window of it.
+    pub obs: Observation,
+    pub frame: Frame,
+    pub det: Detection,
+    pub cfg: SamplerConfig,
+    pub start: Vec<PoseQ>,
+    pub seed: u64,
+}
+
+/// A 256-bit stream word as eight 32-bit lanes, lane 0 least significant.
+pub type Word = [u32; 8];
+
+/// One step of the host program.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Op {
+    /// AXI4-Lite write: offset, value.
+    Write(u32, u32),
+    /// A load-stream word.
+    Stream(Word),
+    /// Write CONTROL with this value (a start).
+    Run(u32),
+    /// The next trace word must be this, with `tlast` as given.
+    Trace(Word, bool),
+    /// Wait until STATUS says done.
+    WaitDone,
+    /// AXI4-Lite read: offset, the value it must return.
+    Expect(u32, u32),
+}
+
+impl Job {
+    /// Why the job does not fit the accelerator, if it does not.
+    pub fn check(&self, hw: &AcceleratorConfig) -> Result<(), String> {
+        let c = &self.cfg;
+        let m = self.start.len();
+        if m == 0 || m > MAX_SAMPLES || m != c.samples {
+            return Err(format!(
+                "{m} start poses for M = {}: the accelerator runs 1..={MAX_SAMPLES}",
+                c.samples
+            ));
+        }
+        if c.coarse_step != crate::sampling::resampler::STEP {
+            return Err(format!(
+                "coarse threshold step {}: the resampler's table has steps of {}",
+                c.coarse_step,
+                crate::sampling::resampler::STEP
+            ));
+        }
+        if self.frame.size as usize > hw.max_size || self.frame.size != c.size {
+            return Err(format!(
+                "frame side {}: the accelerator was built for at most {}",
+                self.frame.size, hw.max_size
+            ));
+        }
+        if self.mesh.vertices.len() > hw.max_vertices
+            || self.mesh.triangles.len() > hw.max_triangles
+        {
+            return Err(format!(
+                "mesh of {} vertices and {} triangles: the cores hold {} and {}",
+                self.mesh.vertices.len(),
+                self.mesh.triangles.len(),
+                hw.max_vertices,
+                hw.max_triangles
+            ));
+        }
+        if c.max_iterations > 0xFFFF {
+            return Err(format!("{} iterations: at most 65535", c.max_iterations));
+        }
+        if c.decay_q16 > 0x10000 {
+            return Err(format!("decay {:#x}: at most 1.0 (0x10000)", c.decay_q16));
+        }
+        for &s in c.sigma0.iter().chain(&c.sigma_min) {
+            if s > 0x1FFFF {
+                return Err(format!("sigma {s}: at most 0x1FFFF (17 bits)"));
+            }
+        }
+        if c.tau_q16 > 0x1FFFF {
+            return Err(format!("tau {:#x}: at most 17 bits", c.tau_q16));
+        }
+        if c.alphas.box_score > 0x1FFFF || c.alphas.raw > 0x1FFFF || c.alphas.edge > 0x1FFFF {
+            return Err("alphas: at most 17 bits each".into());
+        }
+        Ok(())
+    }
+
+    /// The model's run with every iteration's samples and weights.
+    pub fn expected(&self) -> Estimate<PoseQ, u32> {
+        let e = FixedEngine::new(
+            self.mesh.clone(),
+            self.cam,
+            &self.obs,
+            self.frame,
+            &self.det,
+            &self.cfg,
+        );
+        e.run(&self.start, self.seed, true)
+    }
+
+    /// The register writes of the job (everything but CONTROL).
+    pub fn registers(&self) -> Vec<(u32, u32)> {
+        let c = &self.cfg;
+        let rng = HwRng::new(self.seed);
+        let q = &self.cam;
+        vec![
+            (regmap::SAMPLES, c.samples as u32),
+            (regmap::MAX_ITERATIONS, c.max_iterations),
+            (regmap::VERTICES, self.mesh.vertices.len() as u32),
+            (regmap::TRIANGLES, self.mesh.triangles.len() as u32),
+            (regmap::FX, wrap(q.fx, 21) as u32),
+            (regmap::FY, wrap(q.fy, 21) as u32),
+            (regmap::CX, wrap(q.cx, 22) as u32),
+            (regmap::CY, wrap(q.cy, 22) as u32),
+            (regmap::U0, self.frame.u0),
+            (regmap::V0, self.frame.v0),
+            (regmap::SIZE, self.frame.size),
+            (regmap::CULL, u32::from(c.cull == Cull::Back)),
+            (regmap::EPSILON, u32::from(c.score.epsilon_mm)),
+            (regmap::DEPTH_STEP, u32::from(c.score.depth_step_mm)),
+            (regmap::SCORE, self.det.score_q16()),
+            (regmap::ALPHA_BOX, c.alphas.box_score),
+            (regmap::ALPHA_RAW, c.alphas.raw),
+            (regmap::ALPHA_EDGE, c.alphas.edge),
+            (regmap::TAU, c.tau_q16),
+            (regmap::DECAY, c.decay_q16),
+            (regmap::SIGMA0_X, c.sigma0[0]),
+            (regmap::SIGMA0_Y, c.sigma0[1]),
+            (regmap::SIGMA0_Z, c.sigma0[2]),
+            (regmap::SIGMA0_ROLL, c.sigma0[3]),
+            (regmap::SIGMA0_PITCH, c.sigma0[4]),
+            (regmap::SIGMA0_YAW, c.sigma0[5]),
+            (regmap::SIGMA_MIN_X, c.sigma_min[0]),
+            (regmap::SIGMA_MIN_Y, c.sigma_min[1]),
+            (regmap::SIGMA_MIN_Z, c.sigma_min[2]),
+            (regmap::SIGMA_MIN_ROLL, c.sigma_min[3]),
+            (regmap::SIGMA_MIN_PITCH, c.sigma_min[4]),
+            (regmap::SIGMA_MIN_YAW, c.sigma_min[5]),
+            (regmap::SEED_X, rng.dof[0].0),
+            (regmap::SEED_Y, rng.dof[1].0),
+            (regmap::SEED_Z, rng.dof[2].0),
+            (regmap::SEED_ROLL, rng.dof[3].0),
+            (regmap::SEED_PITCH, rng.dof[4].0),
+            (regmap::SEED_YAW, rng.dof[5].0),
+            (regmap::SEED_RESAMPLE, rng.resample.0),
+        ]
+    }
+
+    /// The load stream: mesh, observation window, start poses.
+    pub fn load_words(&self) -> Vec<Word> {
+        let header = |kind: u32, n: usize| [kind, n as u32, 0, 0, 0, 0, 0, 0];
+        let mut w = vec![header(load_kind::VERTICES, self.mesh.vertices.len())];
+        w.extend(self.mesh.vertices.iter().map(|v| {
+            let l = |x: i32| wrap(i64::from(x), 20) as u32;
+            [l(v[0]), l(v[1]), l(v[2]), 0, 0, 0, 0, 0]
+        }));
+        w.push(header(load_kind::TRIANGLES, self.mesh.triangles.len()));
+        w.extend(
+            self.mesh
+                .triangles
+                .iter()
+                .map(|t| [t[0], t[1], t[2], 0, 0, 0, 0, 0]),
+        );
+        let s = self.frame.size;
+        w.push(header(load_kind::OBSERVATION, (s * s) as usize));
+        for j in 0..s {
+            for i in 0..s {
+                let o = ((self.frame.v0 + j) * self.obs.width + self.frame.u0 + i) as usize;
+                let word = u32::from(self.obs.depth[o]) | (u32::from(self.obs.edges[o]) << 16);
+                w.push([word, 0, 0, 0, 0, 0, 0, 0]);
+            }
+        }
+        w.push(header(load_kind::POSES, self.start.len()));
+        w.extend(self.start.iter().map(pose_lanes));
+        w
+    }
+
+    /// The whole host program with the model's expectations.
+    pub fn program(&self) -> Vec<Op> {
+        let e = self.expected();
+        let mut ops: Vec<Op> = self
+            .registers()
+            .into_iter()
+            .map(|(a, v)| Op::Write(a, v))
+            .collect();
+        ops.extend(self.load_words().into_iter().map(Op::Stream));
+        ops.push(Op::Run(3));
+        for (it, rec) in e.trace.iter().enumerate() {
+            let m = rec.poses.len();
+            for (k, (p, &w)) in rec.poses.iter().zip(&rec.weights).enumerate() {
+                let mut word = pose_lanes(p);
+                word[6] = w;
+                word[7] = k as u32 | ((it as u32) << 16);
+                ops.push(Op::Trace(word, k + 1 == m));
+            }
+        }
+        ops.push(Op::WaitDone);
+        let b = pose_lanes(&e.best);
+        ops.extend([
+            Op::Expect(regmap::STATUS, 2 | (u32::from(e.converged) << 2)),
+            Op::Expect(regmap::ITERATIONS, e.iterations),
+            Op::Expect(regmap::BEST_TX, b[0]),
+            Op::Expect(regmap::BEST_TY, b[1]),
+            Op::Expect(regmap::BEST_TZ, b[2]),
+            Op::Expect(regmap::BEST_ROLL, b[3]),
+            Op::Expect(regmap::BEST_PITCH, b[4]),
+            Op::Expect(regmap::BEST_YAW, b[5]),
+            Op::Expect(regmap::BEST_WEIGHT, e.best_weight),
+        ]);
+        ops
+    }
+}
+
+/// A pose in the stream's lanes 0-5.
+pub fn pose_lanes(p: &PoseQ) -> Word {
+    let t = |x: i32| wrap(i64::from(x), 25) as u32;
+    [
+        t(p.t[0]),
+        t(p.t[1]),
+        t(p.t[2]),
+        u32::from(p.rpy[0]),
+        u32::from(p.rpy[1]),
+        u32::from(p.rpy[2]),
+        0,
+        0,
+    ]
+}
+
+/// The pose of a trace word or best-pose registers.
+pub fn pose_from_lanes(l: &[u32]) -> PoseQ {
+    let t = |x: u32| ((x << 7) as i32) >> 7;
+    PoseQ {
+        t: [t(l[0]), t(l[1]), t(l[2])],
+        rpy: [l[3] as u16, l[4] as u16, l[5] as u16],
+    }
+}
+
+/// A generated detection of `mesh`: the object at a random view `distance` metres away, its exact
+/// depth with eq. 6 edges as the observation, a box around its projected centre scored 0.9, and
+/// the model's start poses for it.
+pub fn job_for_mesh(
+    mesh: &Mesh,
+    size: u32,
+    samples: usize,
+    iterations: u32,
+    seed: u64,
+    distance: (f64, f64),
+) -> Result<Job, String> {
+    let cam = Camera::default();
+    let mq = mesh.quantize(&grip_model::MeshCapacity::default())?;
+    let mut r = SplitMix64::new(seed);
+    let truth = random_view_pose(&mut r, &cam, distance.0, distance.1, 20.0);
+    let obs = observe(mesh, &cam, &truth, 1500);
+    let (u, v) = cam.project(truth.t).ok_or("the view is behind the camera")?;
+    let half = f64::from(size) / 3.0;
+    let det = Detection {
+        bbox: [u - half, v - half, 2.0 * half, 2.0 * half],
+        score: 0.9,
+    };
+    let cfg = SamplerConfig {
+        samples,
+        max_iterations: iterations,
+        size,
+        ..SamplerConfig::default()
+    };
+    cfg.validate().map_err(|e| e.to_string())?;
+    let st = start(&det, &obs, &cam, mesh, &cfg).map_err(|e| e.to_string())?;
+    // keep the frame inside the image as the box moves near a border
+    let frame = if st.frame.size == size {
+        st.frame
+    } else {
+        frame_for_pose(&cam, truth.t, size).map_err(|e| e.to_string())?
+    };
+    Ok(Job {
+        mesh: mq,
+        cam: cam.quantize(),
+        obs,
+        frame,
+        det,
+        cfg,
+        start: st.poses.iter().map(|p| p.quantize()).collect(),
+        seed,
+    })
+}
+
+/// The accelerator for `hw`, connected.
+pub fn circuit(hw: &AcceleratorConfig) -> Accelerator {
+    let mut uut = Accelerator::new(hw);
+    uut.connect_all();
+    uut
+}
+
+/// The emitted accelerator: one module per block, the cores sharing one `grip_raster_core`.
+pub fn verilog(hw: &AcceleratorConfig) -> String {
+    let uut = circuit(hw);
+    let v = verilog_named(&uut, TOP);
+    share_array_modules(&v, &format!("{TOP}__cores"), CORE_MODULE)
+        .expect("every core is built alike")
+}
+
+fn settle(u: &mut Accelerator) {
+    assert!(simulate(u, 200), "logic did not settle");
+}
+
+fn tick(u: &mut Accelerator) {
+    cycle(u, |u| &mut u.clock);
+}
+
+fn word_bits(w: &Word) -> Bits<256> {
+    let mut b = Bits::<256>::default();
+    for (k, &l) in w.iter().enumerate() {
+        b.set_bits::<32>(32 * k, u64::from(l).to_bits());
+    }
+    b
+}
+
+fn bits_word(b: Bits<256>) -> Word {
+    std::array::from_fn(|k| b.get_bits::<32>(32 * k).to_u64() as u32)
+}
+
+fn axi_write(u: &mut Accelerator, addr: u32, data: u32) {
+    u.s_axil_awaddr.next = u64::from(addr).to_bits();
+    u.s_axil_wdata.next = u64::from(data).to_bits();
+    u.s_axil_wstrb.next = 0xFu64.to_bits();
+    u.s_axil_awvalid.next = true;
+    u.s_axil_wvalid.next = true;
+    loop {
+        settle(u);
+        let taken = u.s_axil_awready.val();
+        tick(u);
+        if taken {
+            break;
+        }
+    }
+    u.s_axil_awvalid.next = false;
+    u.s_axil_wvalid.next = false;
+    u.s_axil_bready.next = true;
+    loop {
+        settle(u);
+        let answered = u.s_axil_bvalid.val();
+        tick(u);
+        if answered {
+            break;
+        }
+    }
+    u.s_axil_bready.next = false;
+}
+
+fn axi_read(u: &mut Accelerator, addr: u32) -> u32 {
+    u.s_axil_araddr.next = u64::from(addr).to_bits();
+    u.s_axil_arvalid.next = true;
+    loop {
+        settle(u);
+        let taken = u.s_axil_arready.val();
+        tick(u);
+        if taken {
+            break;
+        }
+    }
+    u.s_axil_arvalid.next = false;
+    u.s_axil_rready.next = true;
+    loop {
+        settle(u);
+        if u.s_axil_rvalid.val() {
+            let d = u.s_axil_rdata.val().to_u64() as u32;
+            tick(u);
+            u.s_axil_rready.next = false;
+            return d;
+        }
+        tick(u);
+    }
+}
+
+fn stream(u: &mut Accelerator, w: &Word) {
+    u.s_axis_tdata.next = word_bits(w);
+    u.s_axis_tvalid.next = true;
+    loop {
+        settle(u);
+        let taken = u.s_axis_tready.val();
+        tick(u);
+        if taken {
+            break;
+        }
+    }
+    u.s_axis_tvalid.next = false;
+}
+
+/// The number of checks in a program (trace words and register reads).
+pub fn checks(ops: &[Op]) -> usize {
+    ops.iter()
+        .filter(|o| matches!(o, Op::Trace(..) | Op::Expect(..)))
+        .count()
+}
+
+/// The program in the rust-hdl accelerator; `tready` of the trace port follows a fixed
+/// pseudo-random pattern (back-pressure). `cycles` is the CYCLES register of the run.
+pub fn run_rust_hdl(hw: &AcceleratorConfig, ops: &[Op]) -> Outcome {
+    let mut u = circuit(hw);
+    let cases = checks(ops);
+    let (mut passed, mut cycles) = (0usize, 0u64);
+    let mut lfsr = 0xACE1u16;
+    let mut k = 0;
+    let limit = 2_000_000_000u64;
+    while k < ops.len() {
+        match &ops[k] {
+            Op::Write(a, v) => axi_write(&mut u, *a, *v),
+            Op::Stream(w) => stream(&mut u, w),
+            Op::Run(c) => {
+                axi_write(&mut u, regmap::CONTROL, *c);
+                // receive the trace words that follow
+                let mut clocks = 0u64;
+                while let Some(Op::Trace(want, last)) = ops.get(k + 1) {
+                    lfsr = (lfsr >> 1) ^ (0u16.wrapping_sub(lfsr & 1) & 0xB400);
+                    u.m_axis_tready.next = lfsr & 3 != 0;
+                    settle(&mut u);
+                    if u.m_axis_tvalid.val() && u.m_axis_tready.val() {
+                        let got = bits_word(u.m_axis_tdata.val());
+                        let got_last = u.m_axis_tlast.val();
+                        if got != *want || got_last != *last {
+                            return Outcome::failed(
+                                passed,
+                                cases,
+                                cycles,
+                                format!(
+                                    "mismatch: trace word {passed}: {got:08x?} last {got_last}, expected {want:08x?} last {last}"
+                                ),
+                            );
+                        }
+                        passed += 1;
+                        k += 1;
+                    }
+                    tick(&mut u);
+                    clocks += 1;
+                    if clocks > limit {
+                        return Outcome::failed(passed, cases, cycles, "mismatch: no trace word".into());
+                    }
+                }
+            }
+            Op::Trace(..) => unreachable!("trace words follow a run"),
+            Op::WaitDone => {
+                u.m_axis_tready.next = true;
+                loop {
+                    settle(&mut u);
+                    if u.m_axis_tvalid.val() {
+                        return Outcome::failed(
+                            passed,
+                            cases,
+                            cycles,
+                            "mismatch: a trace word beyond the model's".into(),
+                        );
+                    }
+                    if !u.busy.val() {
+                        break;
+                    }
+                    tick(&mut u);
+                }
+                cycles += u64::from(axi_read(&mut u, regmap::CYCLES));
+            }
+            Op::Expect(a, v) => {
+                let got = axi_read(&mut u, *a);
+                if got != *v {
+                    let name = regmap::REGISTERS
+                        .iter()
+                        .find(|r| r.offset == *a)
+                        .map_or("?", |r| r.name);
+                    return Outcome::failed(
+                        passed,
+                        cases,
+                        cycles,
+                        format!("mismatch: {name} = {got:#x}, expected {v:#x}"),
+                    );
+                }
+                passed += 1;
+            }
+        }
+        k += 1;
+    }
+    Outcome::all(cases, cycles)
+}
+
+/// One vector entry: op code, argument, 256-bit data, as 80 hex digits.
+fn entry(op: u32, arg: u32, data: &Word) -> String {
+    let mut s = format!("{op:08x}{arg:08x}");
+    for l in data.iter().rev() {
+        s += &format!("{l:08x}");
+    }
+    s.push('\n');
+    s
+}
+
+/// The program as the bench's vector file (op codes in `testbench/tb_accelerator.v`).
+pub fn vectors(ops: &[Op]) -> String {
+    let z = [0u32; 8];
+    let one = |v: u32| [v, 0, 0, 0, 0, 0, 0, 0];
+    ops.iter()
+        .map(|o| match o {
+            Op::Write(a, v) => entry(1, *a, &one(*v)),
+            Op::Stream(w) => entry(2, 0, w),
+            Op::Run(c) => entry(3, regmap::CONTROL, &one(*c)),
+            Op::Trace(w, last) => entry(4, u32::from(*last), w),
+            Op::WaitDone => entry(5, regmap::STATUS, &z),
+            Op::Expect(a, v) => entry(6, *a, &one(*v)),
+        })
+        .collect()
+}
+
+/// The bench run of `ops` on the accelerator built as `hw`.
+pub fn bench(hw: &AcceleratorConfig, ops: &[Op]) -> Bench {
+    Bench {
+        top: TOP,
+        rtl: verilog(hw),
+        tb_name: "tb_accelerator",
+        tb_text: include_str!("../../../../testbench/tb_accelerator.v"),
+        vectors: vectors(ops),
+        params: vec![
+            ("ENTRIES", ops.len().to_string()),
+            ("CASES", checks(ops).to_string()),
+        ],
+        cases: checks(ops),
+    }
+}
+
+/// The jobs one after the other on one accelerator build (rust-hdl or a bench).
+pub fn run(hw: &AcceleratorConfig, jobs: &[Job], sim: Sim, work: &Path) -> Result<Outcome, String> {
+    for j in jobs {
+        j.check(hw)?;
+    }
+    let ops: Vec<Op> = jobs.iter().flat_map(|j| j.program()).collect();
+    match sim {
+        Sim::RustHdl => Ok(run_rust_hdl(hw, &ops)),
+        _ => super::bench::run(&bench(hw, &ops), sim, work),
+    }
+}
