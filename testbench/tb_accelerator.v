@@ -1,0 +1,217 @@
+// Test bench of the accelerator (grip_accelerator, emitted by grip-hw).
+// Runs a host program read from VECTORS ($readmemh, 320-bit entries: op [319:288], argument
+// [287:256], data [255:0] as eight 32-bit lanes):
+//   1 AXI4-Lite write (argument = offset, lane 0 = value)
+//   2 load-stream word (data)
+//   3 start: AXI4-Lite write of lane 0 to CONTROL; the op-4 entries that follow are the trace
+//     words the run must emit, in order (argument bit 0 = tlast); tready follows a fixed
+//     pseudo-random pattern (back-pressure)
+//   5 wait until STATUS says done (polling over AXI4-Lite); no further trace word may come
+//   6 AXI4-Lite read (argument = offset) that must return lane 0
+// Every trace word and every read is a case. Stops at the first mismatch with $fatal; prints
+// "cycles: C" (the CYCLES register of each run, summed) and "bit-exact: K/N".
+`timescale 1ns/1ps
+module tb_accelerator;
+    parameter ENTRIES = 1;
+    parameter CASES = 1;
+    parameter VECTORS = "vectors.hex";
+    // clocks a run may take before the bench gives up
+    parameter LIMIT = 64'd4000000000;
+
+    localparam [7:0] CONTROL = 8'h00, STATUS = 8'h04, CYCLES = 8'h18;
+
+    reg clock = 0;
+    reg [7:0] awaddr = 0;
+    reg awvalid = 0;
+    reg [31:0] wdata = 0;
+    reg wvalid = 0;
+    reg bready = 0;
+    reg [7:0] araddr = 0;
+    reg arvalid = 0;
+    reg rready = 0;
+    reg [255:0] s_tdata = 0;
+    reg s_tvalid = 0;
+    reg m_tready = 0;
+    wire awready, wready, bvalid, arready, rvalid, s_tready, m_tvalid, m_tlast, busy;
+    wire [1:0] bresp, rresp;
+    wire [31:0] rdata;
+    wire [255:0] m_tdata;
+
+    grip_accelerator dut (
+        .clock(clock),
+        .s_axil_awaddr(awaddr), .s_axil_awvalid(awvalid), .s_axil_awready(awready),
+        .s_axil_wdata(wdata), .s_axil_wstrb(4'hf), .s_axil_wvalid(wvalid), .s_axil_wready(wready),
+        .s_axil_bresp(bresp), .s_axil_bvalid(bvalid), .s_axil_bready(bready),
+        .s_axil_araddr(araddr), .s_axil_arvalid(arvalid), .s_axil_arready(arready),
+        .s_axil_rdata(rdata), .s_axil_rresp(rresp), .s_axil_rvalid(rvalid), .s_axil_rready(rready),
+        .s_axis_tdata(s_tdata), .s_axis_tvalid(s_tvalid), .s_axis_tready(s_tready),
+        .s_axis_tlast(1'b0),
+        .m_axis_tdata(m_tdata), .m_axis_tvalid(m_tvalid), .m_axis_tready(m_tready),
+        .m_axis_tlast(m_tlast), .busy(busy)
+    );
+
+    reg [319:0] mem [0:ENTRIES - 1];
+    reg [319:0] e;
+    reg [15:0] lfsr = 16'hACE1;
+    reg seen;
+    reg [31:0] got;
+    reg [63:0] clocks;
+    reg [63:0] cycles = 0;
+    integer k, passed;
+
+    // one clock; `seen` samples `cond` just before the rising edge
+    task edge_sampling(input cond);
+        begin
+            #1 seen = cond;
+            clock = 1;
+            #1 clock = 0;
+        end
+    endtask
+
+    task fail;
+        begin
+            $display("bit-exact: %0d/%0d", passed, CASES);
+            $fatal(1);
+        end
+    endtask
+
+    task check_response(input [1:0] resp);
+        begin
+            if (resp !== 2'b00) begin
+                $display("mismatch: AXI4-Lite response %b, expected OKAY", resp);
+                fail();
+            end
+        end
+    endtask
+
+    task axi_write(input [7:0] a, input [31:0] d);
+        begin
+            awaddr = a;
+            wdata = d;
+            awvalid = 1;
+            wvalid = 1;
+            seen = 0;
+            while (!seen) begin
+                #1 seen = awready & wready;
+                clock = 1;
+                #1 clock = 0;
+            end
+            awvalid = 0;
+            wvalid = 0;
+            bready = 1;
+            seen = 0;
+            while (!seen) begin
+                #1 seen = bvalid;
+                if (seen) check_response(bresp);
+                clock = 1;
+                #1 clock = 0;
+            end
+            bready = 0;
+        end
+    endtask
+
+    task axi_read(input [7:0] a);
+        begin
+            araddr = a;
+            arvalid = 1;
+            seen = 0;
+            while (!seen) begin
+                #1 seen = arready;
+                clock = 1;
+                #1 clock = 0;
+            end
+            arvalid = 0;
+            rready = 1;
+            seen = 0;
+            while (!seen) begin
+                #1 seen = rvalid;
+                if (seen) begin
+                    got = rdata;
+                    check_response(rresp);
+                end
+                clock = 1;
+                #1 clock = 0;
+            end
+            rready = 0;
+        end
+    endtask
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        passed = 0;
+        // a first clock, so that every simulator starts from settled outputs
+        #1 clock = 1;
+        #1 clock = 0;
+        k = 0;
+        while (k < ENTRIES) begin
+            e = mem[k];
+            case (e[295:288])
+                8'd1: axi_write(e[263:256], e[31:0]);
+                8'd2: begin
+                    s_tdata = e[255:0];
+                    s_tvalid = 1;
+                    seen = 0;
+                    while (!seen) edge_sampling(s_tready);
+                    s_tvalid = 0;
+                end
+                8'd3: begin
+                    axi_write(CONTROL, e[31:0]);
+                    clocks = 0;
+                    while (k + 1 < ENTRIES && mem[k + 1][295:288] == 8'd4) begin
+                        lfsr = {1'b0, lfsr[15:1]} ^ (lfsr[0] ? 16'hB400 : 16'h0000);
+                        m_tready = lfsr[0] | lfsr[1];
+                        #1;
+                        if (m_tvalid && m_tready) begin
+                            if (m_tdata !== mem[k + 1][255:0] || m_tlast !== mem[k + 1][256]) begin
+                                $display("mismatch: trace word %0d: %h last %b, expected %h last %b",
+                                         passed, m_tdata, m_tlast, mem[k + 1][255:0],
+                                         mem[k + 1][256]);
+                                fail();
+                            end
+                            passed = passed + 1;
+                            k = k + 1;
+                        end
+                        clock = 1;
+                        #1 clock = 0;
+                        clocks = clocks + 1;
+                        if (clocks > LIMIT) begin
+                            $display("mismatch: no trace word within %0d clocks", LIMIT);
+                            fail();
+                        end
+                    end
+                    m_tready = 0;
+                end
+                8'd5: begin
+                    m_tready = 1;
+                    got = 0;
+                    while (got[1] !== 1'b1) begin
+                        if (m_tvalid) begin
+                            $display("mismatch: a trace word beyond the expected ones: %h", m_tdata);
+                            fail();
+                        end
+                        axi_read(STATUS);
+                    end
+                    axi_read(CYCLES);
+                    cycles = cycles + got;
+                end
+                8'd6: begin
+                    axi_read(e[263:256]);
+                    if (got !== e[31:0]) begin
+                        $display("mismatch: register at 0x%h = %h, expected %h", e[263:256], got,
+                                 e[31:0]);
+                        fail();
+                    end
+                    passed = passed + 1;
+                end
+                default: begin
+                    $display("mismatch: unknown op %0d in entry %0d", e[295:288], k);
+                    fail();
+                end
+            endcase
+            k = k + 1;
+        end
+        $display("cycles: %0d", cycles);
+        $display("bit-exact: %0d/%0d", passed, CASES);
+        $finish;
+    end
+endmodule

@@ -45,7 +45,9 @@ pub fn share_array_modules(verilog: &str, array: &str, module: &str) -> Result<S
     while let Some(k) = rest.find(&tag) {
         renamed.push_str(&rest[..k]);
         let tail = &rest[k + tag.len()..];
-        let digits = tail.find(|c: char| !c.is_ascii_digit()).unwrap_or(tail.len());
+        let digits = tail
+            .find(|c: char| !c.is_ascii_digit())
+            .unwrap_or(tail.len());
         if digits == 0 {
             renamed.push_str(&tag);
         } else {

@@ -56,7 +56,10 @@ fn a_corrupted_expectation_is_reported_where_it_is() {
     }
     let out = acc::run_rust_hdl(&hw, &ops);
     assert_eq!(out.passed, 2, "{out:?}");
-    assert!(out.mismatch.as_deref().unwrap().contains("trace word 2"), "{out:?}");
+    assert!(
+        out.mismatch.as_deref().unwrap().contains("trace word 2"),
+        "{out:?}"
+    );
     // and a wrong best weight is caught by the register check
     let mut ops = job.program();
     let last = ops.len() - 1;
@@ -65,5 +68,75 @@ fn a_corrupted_expectation_is_reported_where_it_is() {
     }
     let out = acc::run_rust_hdl(&hw, &ops);
     assert_eq!(out.passed, acc::checks(&ops) - 1, "{out:?}");
-    assert!(out.mismatch.as_deref().unwrap().contains("BEST_WEIGHT"), "{out:?}");
+    assert!(
+        out.mismatch.as_deref().unwrap().contains("BEST_WEIGHT"),
+        "{out:?}"
+    );
+}
+
+#[test]
+fn verilator_runs_the_emitted_accelerator_like_the_model() {
+    let hw = small_hw(3);
+    let jobs = [small_job(7, 3, 21), small_job(4, 2, 22)];
+    let out = acc::run(&hw, &jobs, Sim::Verilator, &tmp("acc_verilator")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+    eprintln!("{out:?}");
+}
+
+#[test]
+fn icarus_runs_the_emitted_accelerator_like_the_model() {
+    let out = acc::run(
+        &small_hw(2),
+        &[small_job(3, 2, 31)],
+        Sim::Icarus,
+        &tmp("acc_icarus"),
+    )
+    .unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+/// Module names free of `$`, one `grip_raster_core` for all cores, and `verilator --lint-only
+/// -Wall` clean with the explained waivers of the accelerator and of its blocks (re-targeted at
+/// the accelerator's file).
+#[test]
+fn emitted_accelerator_is_named_and_lint_clean() {
+    let dir = tmp("acc_lint");
+    let v = acc::verilog(&small_hw(3));
+    let modules: Vec<&str> = v.lines().filter(|l| l.starts_with("module ")).collect();
+    for m in &modules {
+        assert!(!m.contains('$') && m.starts_with("module grip_"), "{m}");
+    }
+    assert_eq!(
+        modules
+            .iter()
+            .filter(|m| m.starts_with("module grip_raster_core("))
+            .count(),
+        1
+    );
+    assert_eq!(v.matches("grip_raster_core cores$").count(), 3);
+    let rtl = grip_hw::testkit::write_rtl(&dir, acc::TOP, &v);
+    let mut waivers = String::new();
+    for block in [
+        "grip_raster_core",
+        "grip_weight_unit",
+        "grip_sorter",
+        "grip_resampler",
+        "grip_diffuser",
+        "grip_accelerator",
+    ] {
+        let text =
+            std::fs::read_to_string(grip_hw::testkit::testbench(&format!("lint/{block}.vlt")))
+                .unwrap();
+        waivers += &text.replace(&format!("{block}.v\""), "grip_accelerator.v\"");
+        waivers.push('\n');
+    }
+    let vlt = dir.join("waivers.vlt");
+    std::fs::write(&vlt, waivers).unwrap();
+    let out = grip_hw::testkit::run(
+        std::process::Command::new("verilator")
+            .args(["--lint-only", "-Wall", "--top-module", acc::TOP])
+            .arg(&vlt)
+            .arg(&rtl),
+    );
+    assert!(!out.contains("%Warning"), "{out}");
 }

@@ -228,7 +228,12 @@ mod tests {
             assert!(r.offset < 1 << ADDR_BITS, "{}", r.name);
             assert!(r.bits >= 1 && r.bits <= 32, "{}", r.name);
             for o in &REGISTERS[k + 1..] {
-                assert!(o.offset > r.offset, "{} and {} out of order", r.name, o.name);
+                assert!(
+                    o.offset > r.offset,
+                    "{} and {} out of order",
+                    r.name,
+                    o.name
+                );
             }
         }
     }
@@ -237,7 +242,10 @@ mod tests {
     fn header_and_markdown_name_every_register() {
         let (h, m) = (c_header(), markdown());
         for r in REGISTERS {
-            assert!(h.contains(&format!("#define GRIP_{}_OFFSET 0x{:02X}u", r.name, r.offset)));
+            assert!(h.contains(&format!(
+                "#define GRIP_{}_OFFSET 0x{:02X}u",
+                r.name, r.offset
+            )));
             assert!(m.contains(&format!("| 0x{:02X} | {} |", r.offset, r.name)));
         }
     }

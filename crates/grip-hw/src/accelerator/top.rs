@@ -489,7 +489,8 @@ impl Logic for Accelerator {
                 self.ld_kind.d.next = self.s_axis_tdata.val().get_bits::<4>(0);
                 self.ld_left.d.next = self.s_axis_tdata.val().get_bits::<17>(32);
                 self.ld_addr.d.next = self.zero17.val();
-                self.ld_active.d.next = self.s_axis_tdata.val().get_bits::<17>(32) != self.zero17.val();
+                self.ld_active.d.next =
+                    self.s_axis_tdata.val().get_bits::<17>(32) != self.zero17.val();
             }
         }
         for i in 0..self.cores.len() {
@@ -531,7 +532,8 @@ impl Logic for Accelerator {
             // the depth distributor: one window read port, every core reads the same pixel
             self.cores[i].obs_depth.next = self.obs.read_data.val().get_bits::<16>(0);
             self.cores[i].obs_edge.next = self.obs.read_data.val().get_bit(16);
-            self.cores[i].pass_go.next = (self.state.q.val() == RunState::Render) & self.all_wait.val();
+            self.cores[i].pass_go.next =
+                (self.state.q.val() == RunState::Render) & self.all_wait.val();
         }
         self.obs.write_enable.next = self.ld_payload.val()
             & (self.ld_kind.q.val() == self.kind_observation.val())
@@ -577,8 +579,8 @@ impl Logic for Accelerator {
         self.resampler.push.next = self.push_valid.q.val();
         self.resampler.push_index.next = self.sorter.index.val();
         self.resampler.push_weight.next = self.sorter.weight.val();
-        self.resampler.seed_load.next = (self.state.q.val() == RunState::Seed)
-            & (self.seed_step.q.val() == self.zero3.val());
+        self.resampler.seed_load.next =
+            (self.state.q.val() == RunState::Seed) & (self.seed_step.q.val() == self.zero3.val());
         self.resampler.seed.next = self.regs.seed_resample.val();
         self.resampler.start.next = self.state.q.val() == RunState::Draw;
         self.diffuser.seed_load.next = self.state.q.val() == RunState::Seed;

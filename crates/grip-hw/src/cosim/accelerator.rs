@@ -282,7 +282,9 @@ pub fn job_for_mesh(
     let mut r = SplitMix64::new(seed);
     let truth = random_view_pose(&mut r, &cam, distance.0, distance.1, 20.0);
     let obs = observe(mesh, &cam, &truth, 1500);
-    let (u, v) = cam.project(truth.t).ok_or("the view is behind the camera")?;
+    let (u, v) = cam
+        .project(truth.t)
+        .ok_or("the view is behind the camera")?;
     let half = f64::from(size) / 3.0;
     let det = Detection {
         bbox: [u - half, v - half, 2.0 * half, 2.0 * half],
@@ -463,7 +465,12 @@ pub fn run_rust_hdl(hw: &AcceleratorConfig, ops: &[Op]) -> Outcome {
                     tick(&mut u);
                     clocks += 1;
                     if clocks > limit {
-                        return Outcome::failed(passed, cases, cycles, "mismatch: no trace word".into());
+                        return Outcome::failed(
+                            passed,
+                            cases,
+                            cycles,
+                            "mismatch: no trace word".into(),
+                        );
                     }
                 }
             }
