@@ -4,16 +4,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# tool -> Debian package (tclsh checks the generated Vivado scripts without Vivado)
 need=()
-for tool in iverilog verilator yosys; do
-    command -v "$tool" >/dev/null 2>&1 || need+=("$tool")
+for pair in iverilog:iverilog verilator:verilator yosys:yosys tclsh:tcl; do
+    command -v "${pair%%:*}" >/dev/null 2>&1 || need+=("${pair##*:}")
 done
 if [ ${#need[@]} -gt 0 ]; then
     echo "installing ${need[*]} (Debian packages)"
     SUDO=""
     [ "$(id -u)" -ne 0 ] && SUDO="sudo"
     $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq iverilog verilator yosys >/dev/null
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
 fi
 
 cargo fmt --all -- --check

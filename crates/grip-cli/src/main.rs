@@ -1,6 +1,6 @@
-//! `grip`: render, compare, estimate and co-simulate the GRIP accelerator (and, in later issues,
-//! build it).
+//! `grip`: render, compare, estimate, co-simulate and build the GRIP accelerator.
 
+mod cmd_build;
 mod cmd_compare;
 mod cmd_cosim;
 mod cmd_estimate;
@@ -35,6 +35,8 @@ enum Command {
     Scene(cmd_scene::SceneArgs),
     /// ADD(-S) accuracy of results against a scene's ground truth, with a plot.
     Eval(cmd_eval::EvalArgs),
+    /// Emit the accelerator's Verilog, the Vivado flow for the ZCU102 and resource reports.
+    Build(cmd_build::BuildArgs),
     /// Run a block's emitted Verilog (or rust-hdl circuit) against the model, bit for bit.
     Cosim(cmd_cosim::CosimArgs),
     /// Write the 15 YCB object meshes of the paper's figure 4 as OBJ files.
@@ -81,6 +83,7 @@ fn main() -> ExitCode {
         Command::Eval(a) => cmd_eval::run(a),
         Command::Gallery(a) => cmd_gallery::run(a),
         Command::Cosim(a) => cmd_cosim::run(a),
+        Command::Build(a) => cmd_build::run(a),
     };
     match result {
         Ok(code) => code,

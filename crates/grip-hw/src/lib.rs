@@ -7,6 +7,7 @@
 pub mod accelerator;
 pub mod cosim;
 pub mod emit;
+pub mod flow;
 pub mod prim;
 pub mod raster_core;
 pub mod sampling;

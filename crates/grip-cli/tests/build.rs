@@ -1,0 +1,200 @@
+//! `grip build`: every output the interface spec names, Tcl that parses and runs (with stand-ins
+//! for the Vivado commands) and names only files that exist, RTL that lints as one design, the
+//! register map in docs/ kept equal to its Rust definition, one-line errors and no partial output.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn grip(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_grip"))
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .expect("run grip")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("grip-build-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn small_config(dir: &Path) -> PathBuf {
+    let c = dir.join("small.json");
+    std::fs::write(
+        &c,
+        r#"{"cores": 3, "max_size": 24, "max_vertices": 256, "max_triangles": 512}"#,
+    )
+    .unwrap();
+    c
+}
+
+#[test]
+fn build_writes_rtl_flow_constraints_header_and_reports() {
+    let d = tmp("outputs");
+    let cfg = small_config(&d);
+    let out = d.join("hdl-out");
+    let o = grip(&[
+        "build",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-synth",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in [
+        "rtl/grip_accelerator.v",
+        "rtl/grip_raster_core.v",
+        "rtl/grip_accelerator_bd.v",
+        "rtl/files.f",
+        "vivado/build.tcl",
+        "vivado/block_design.tcl",
+        "constraints/zcu102.xdc",
+        "include/grip_accelerator.h",
+        "register-map.md",
+        "reports/resources.md",
+        "config.json",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    // the file list names exactly the RTL files, which hold the three cores' one module
+    let list = std::fs::read_to_string(out.join("rtl/files.f")).unwrap();
+    let rtl: Vec<&str> = list.lines().collect();
+    assert_eq!(
+        rtl,
+        [
+            "grip_raster_core.v",
+            "grip_accelerator.v",
+            "grip_accelerator_bd.v"
+        ]
+    );
+    let top = std::fs::read_to_string(out.join("rtl/grip_accelerator.v")).unwrap();
+    assert_eq!(top.matches("grip_raster_core cores$").count(), 3);
+    let core = std::fs::read_to_string(out.join("rtl/grip_raster_core.v")).unwrap();
+    assert!(core
+        .lines()
+        .all(|l| !l.starts_with("module ") || l.starts_with("module grip_raster_core")));
+    // the design compiles as one: Verilator elaborates the wrapper over the file list
+    let lint = Command::new("verilator")
+        .current_dir(out.join("rtl"))
+        .args([
+            "--lint-only",
+            "-Wno-fatal",
+            "-Wno-lint",
+            "-Wno-style",
+            "--top-module",
+            "grip_accelerator_bd",
+            "-f",
+            "files.f",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        lint.status.success(),
+        "{}",
+        String::from_utf8_lossy(&lint.stderr)
+    );
+    // the Vivado flow: valid Tcl reading only files that exist
+    let tcl = Command::new("tclsh")
+        .arg(repo_root().join("testbench/vivado_stubs.tcl"))
+        .arg(out.join("vivado"))
+        .output()
+        .expect("tclsh (apt-get install -y tcl)");
+    let said = String::from_utf8_lossy(&tcl.stdout);
+    assert!(
+        tcl.status.success() && said.contains("read 5 files"),
+        "{said}{}",
+        String::from_utf8_lossy(&tcl.stderr)
+    );
+    let build = std::fs::read_to_string(out.join("vivado/build.tcl")).unwrap();
+    for step in [
+        "xczu9eg-ffvb1156-2-e",
+        "read_xdc",
+        "synth_design",
+        "opt_design",
+        "place_design",
+        "phys_opt_design",
+        "route_design",
+        "report_utilization",
+        "report_timing_summary",
+        "report_power",
+        "write_bitstream",
+    ] {
+        assert!(build.contains(step), "build.tcl lacks {step}");
+    }
+    let bd = std::fs::read_to_string(out.join("vivado/block_design.tcl")).unwrap();
+    assert!(bd.contains("zynq_ultra_ps_e") && bd.contains("grip_accelerator_bd"));
+    let xdc = std::fs::read_to_string(out.join("constraints/zcu102.xdc")).unwrap();
+    assert!(xdc.contains("create_clock -period 5.000"));
+    // the register map: the committed docs equal what the Rust table emits
+    let md = std::fs::read_to_string(out.join("register-map.md")).unwrap();
+    let docs = std::fs::read_to_string(repo_root().join("docs/register-map.md")).unwrap();
+    assert_eq!(
+        md, docs,
+        "docs/register-map.md is stale: copy hdl-out/register-map.md"
+    );
+    let h = std::fs::read_to_string(out.join("include/grip_accelerator.h")).unwrap();
+    assert!(h.contains("#define GRIP_SAMPLES_OFFSET 0x0Cu"));
+    let report = std::fs::read_to_string(out.join("reports/resources.md")).unwrap();
+    assert!(report.contains("--no-synth"));
+    // a second build replaces the folder as a whole
+    std::fs::write(out.join("stale.txt"), "x").unwrap();
+    let o = grip(&[
+        "build",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-synth",
+    ]);
+    assert!(o.status.success());
+    assert!(!out.join("stale.txt").exists());
+}
+
+#[test]
+fn build_bad_inputs_give_one_line_errors_and_leave_the_output_alone() {
+    let d = tmp("bad");
+    let out = d.join("hdl-out");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("keep.txt"), "mine").unwrap();
+    let cases: Vec<(String, &str)> = vec![
+        (r#"{"cores": 0}"#.into(), "cores = 0"),
+        (r#"{"cores": 2, "max_size": 300}"#.into(), "max_size = 300"),
+        (r#"{"max_vertices": 5000}"#.into(), "max_vertices = 5000"),
+        (r#"{"core": 2}"#.into(), "unknown field"),
+        ("not json".into(), "expected"),
+    ];
+    for (k, (text, want)) in cases.iter().enumerate() {
+        let c = d.join(format!("c{k}.json"));
+        std::fs::write(&c, text).unwrap();
+        let o = grip(&[
+            "build",
+            "--config",
+            c.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--no-synth",
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{text}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(
+            err.contains(want) && err.contains(&format!("c{k}.json")),
+            "{text}: {err}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(out.join("keep.txt")).unwrap(),
+            "mine"
+        );
+    }
+    let o = grip(&["build", "--config", "/no/such.json", "--no-synth"]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("/no/such.json"));
+    let o = grip(&["build", "--out", "/no/such/dir/out", "--no-synth"]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("/no/such/dir"));
+}

@@ -1,0 +1,185 @@
+//! Yosys resource estimates (`synth_xilinx -family xcup -flatten -abc9`) per block and for the
+//! whole accelerator, and how many raster cores fit on the xczu9eg.
+//!
+//! The whole design is estimated as the accelerator built with one core plus N - 1 further
+//! cores (each core synthesised on its own): the cores are independent copies, and synthesising
+//! N of them at once would take N times as long for the same sum.
+
+use crate::testkit::CellCounts;
+use std::path::Path;
+use std::process::Command;
+
+/// Cells of one synthesis.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Resources {
+    /// Logic LUTs (LUT1-LUT6).
+    pub lut: u64,
+    /// LUTs used as shift registers (SRL16E, SRLC32E).
+    pub srl: u64,
+    /// LUTs used as distributed RAM.
+    pub lutram: u64,
+    pub ff: u64,
+    pub dsp: u64,
+    pub ramb36: u64,
+    pub ramb18: u64,
+    pub uram: u64,
+}
+
+impl Resources {
+    pub fn from_stat(s: &CellCounts) -> Resources {
+        let c = |p: &str| u64::from(s.count(p));
+        Resources {
+            lut: c("LUT"),
+            srl: c("SRL16E") + c("SRLC32E"),
+            // LUT RAM primitives count their LUTs: RAM64M8 and RAM32M16 are 8 LUTs each
+            lutram: 8 * (c("RAM64M8") + c("RAM32M16"))
+                + 4 * (c("RAM64M ") + c("RAM32M "))
+                + c("RAM64X1")
+                + c("RAM32X1"),
+            ff: c("FD"),
+            dsp: c("DSP48E2"),
+            ramb36: c("RAMB36E2"),
+            ramb18: c("RAMB18E2"),
+            uram: c("URAM288"),
+        }
+    }
+
+    /// Every LUT the block occupies (logic, shift registers, LUT RAM).
+    pub fn luts(&self) -> u64 {
+        self.lut + self.srl + self.lutram
+    }
+
+    /// Block RAM in RAMB36 tiles (two RAMB18 share one).
+    pub fn bram36(&self) -> u64 {
+        self.ramb36 + self.ramb18.div_ceil(2)
+    }
+
+    /// `self + k other`.
+    pub fn plus(&self, other: &Resources, k: u64) -> Resources {
+        Resources {
+            lut: self.lut + k * other.lut,
+            srl: self.srl + k * other.srl,
+            lutram: self.lutram + k * other.lutram,
+            ff: self.ff + k * other.ff,
+            dsp: self.dsp + k * other.dsp,
+            ramb36: self.ramb36 + k * other.ramb36,
+            ramb18: self.ramb18 + k * other.ramb18,
+            uram: self.uram + k * other.uram,
+        }
+    }
+}
+
+/// The xczu9eg (ZCU102): LUTs, FFs, DSP48E2, RAMB36 tiles.
+pub const DEVICE_LUT: u64 = 274_080;
+pub const DEVICE_FF: u64 = 548_160;
+pub const DEVICE_DSP: u64 = 2_520;
+pub const DEVICE_BRAM36: u64 = 912;
+
+/// Paper table 2, one GRIP raster core: LUT, FF, DSP, BRAM.
+pub const PAPER_CORE: (u64, u64, u64, u64) = (10_315, 11_585, 56, 28);
+
+/// Synthesise `verilog` (top module `top`) in `dir`; the Yosys log and `stat` text stay there.
+pub fn synthesize(dir: &Path, top: &str, verilog: &str) -> Result<Resources, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let rtl = dir.join(format!("{top}.v"));
+    std::fs::write(&rtl, verilog).map_err(|e| format!("cannot write {}: {e}", rtl.display()))?;
+    let stat = dir.join("stat.txt");
+    let log = dir.join("yosys.log");
+    let out = Command::new("yosys")
+        .arg("-q")
+        .arg("-l")
+        .arg(&log)
+        .arg("-p")
+        .arg(format!(
+            "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top {top}; tee -q -o {} stat",
+            rtl.display(),
+            stat.display()
+        ))
+        .output()
+        .map_err(|e| format!("cannot run yosys ({e}); install it with `apt-get install -y yosys`"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "yosys failed on {top} (log: {}): {}",
+            log.display(),
+            String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        ));
+    }
+    let text = std::fs::read_to_string(&stat)
+        .map_err(|e| format!("yosys wrote no {}: {e}", stat.display()))?;
+    Ok(Resources::from_stat(&CellCounts(text)))
+}
+
+/// The largest N with `base + (N - 1) core` inside the device, and the resource that limits it.
+pub fn cores_that_fit(base_with_one_core: &Resources, core: &Resources) -> (u64, &'static str) {
+    let limits = [
+        ("LUT", base_with_one_core.luts(), core.luts(), DEVICE_LUT),
+        ("FF", base_with_one_core.ff, core.ff, DEVICE_FF),
+        ("DSP48E2", base_with_one_core.dsp, core.dsp, DEVICE_DSP),
+        (
+            "RAMB36",
+            base_with_one_core.bram36(),
+            core.bram36(),
+            DEVICE_BRAM36,
+        ),
+    ];
+    limits
+        .iter()
+        .map(|&(name, base, per, cap)| {
+            let n = match cap.checked_sub(base) {
+                None => 0,
+                Some(room) => room.checked_div(per).map_or(u64::MAX, |k| k + 1),
+            };
+            (n, name)
+        })
+        .min()
+        .expect("four resources")
+}
+
+/// One table row.
+pub fn row(name: &str, r: &Resources) -> String {
+    format!(
+        "| {name} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        r.luts(),
+        r.srl,
+        r.lutram,
+        r.ff,
+        r.dsp,
+        r.ramb36,
+        r.ramb18,
+        r.bram36()
+    )
+}
+
+/// The table header of [`row`].
+pub const TABLE_HEAD: &str = "| block | LUT (all) | of which SRL | of which LUT RAM | FF | DSP48E2 | RAMB36E2 | RAMB18E2 | RAMB36 tiles |\n|---|---|---|---|---|---|---|---|---|\n";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_is_limited_by_the_scarcest_resource() {
+        let base = Resources {
+            lut: 10_000,
+            ff: 10_000,
+            dsp: 20,
+            ramb36: 12,
+            ..Default::default()
+        };
+        let core = Resources {
+            lut: 8_000,
+            ff: 7_000,
+            dsp: 49,
+            ramb36: 41,
+            ramb18: 36,
+            ..Default::default()
+        };
+        // BRAM: 12 + (N - 1) 59 <= 912 -> N = 16; LUT: 1 + 264080 / 8000 = 34
+        assert_eq!(cores_that_fit(&base, &core), (16, "RAMB36"));
+        assert_eq!(core.bram36(), 59);
+        assert_eq!(base.plus(&core, 2).dsp, 118);
+    }
+}
