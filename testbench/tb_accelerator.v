@@ -8,6 +8,7 @@
 //     pseudo-random pattern (back-pressure)
 //   5 wait until STATUS says done (polling over AXI4-Lite); no further trace word may come
 //   6 AXI4-Lite read (argument = offset) that must return lane 0
+//   7 AXI4-Lite read (argument = offset), printed as "read <offset> <value>" (hex)
 // Every trace word and every read is a case. Stops at the first mismatch with $fatal; prints
 // "cycles: C" (the CYCLES register of each run, summed) and "bit-exact: K/N".
 `timescale 1ns/1ps
@@ -202,6 +203,10 @@ module tb_accelerator;
                         fail();
                     end
                     passed = passed + 1;
+                end
+                8'd7: begin
+                    axi_read(e[263:256]);
+                    $display("read %h %h", e[263:256], got);
                 end
                 default: begin
                     $display("mismatch: unknown op %0d in entry %0d", e[295:288], k);

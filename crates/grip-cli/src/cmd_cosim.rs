@@ -2,6 +2,7 @@
 //! against the model; the last line is `bit-exact: K/N`, the exit status 0 exactly when K = N.
 
 use clap::Args;
+use grip_hw::accelerator::top::{AcceleratorConfig, MAX_SAMPLES};
 use grip_hw::cosim::{self, Block, Sim};
 use grip_model::InputError;
 use std::path::PathBuf;
@@ -9,9 +10,9 @@ use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct CosimArgs {
-    /// The block: raster (the whole raster core; needs --mesh), its stages pose, vertex,
-    /// setup, traverse and zbuffer, the sampling circuits weight, sort, resample and diffuse;
-    /// accelerator arrives with its circuit.
+    /// The block: accelerator (the whole estimator on chip; needs --mesh), raster (the whole
+    /// raster core; needs --mesh), its stages pose, vertex, setup, traverse and zbuffer, the
+    /// sampling circuits weight, sort, resample and diffuse.
     #[arg(value_name = "BLOCK")]
     pub block: String,
     /// Mesh (raster and accelerator only), Wavefront OBJ.
@@ -20,9 +21,19 @@ pub struct CosimArgs {
     /// Units of the OBJ's numbers: m or mm.
     #[arg(long, value_name = "UNITS", default_value = "m")]
     pub mesh_units: String,
-    /// Number of cases (the first few are the block's edge cases, the rest random).
-    #[arg(long, value_name = "N", default_value_t = 100)]
-    pub cases: usize,
+    /// Number of cases (the first few are the block's edge cases, the rest random); for the
+    /// accelerator, detections, each a whole estimate. Default 100 (accelerator: 2).
+    #[arg(long, value_name = "N")]
+    pub cases: Option<usize>,
+    /// Accelerator only: raster cores.
+    #[arg(long, value_name = "N", default_value_t = 2)]
+    pub cores: usize,
+    /// Accelerator only: samples per iteration M (the paper's 620 is the full configuration).
+    #[arg(long, value_name = "M", default_value_t = 16)]
+    pub samples: usize,
+    /// Accelerator only: iteration limit.
+    #[arg(long, value_name = "K", default_value_t = 4)]
+    pub iterations: u32,
     /// Seed of the case generator.
     #[arg(long, value_name = "S", default_value_t = 1)]
     pub seed: u64,
@@ -42,6 +53,7 @@ pub struct CosimArgs {
 enum Target {
     Stage(Block),
     Raster,
+    Accelerator,
 }
 
 fn parse_block(s: &str) -> Result<Target, InputError> {
@@ -50,10 +62,7 @@ fn parse_block(s: &str) -> Result<Target, InputError> {
     }
     match s {
         "raster" => Ok(Target::Raster),
-        "accelerator" => Err(InputError::new(format!(
-            "BLOCK {s}: its circuit is not built yet; raster, pose, vertex, setup, traverse, \
-             zbuffer, weight, sort, resample and diffuse are"
-        ))),
+        "accelerator" => Ok(Target::Accelerator),
         _ => Err(InputError::new(format!(
             "BLOCK {s}: expected raster, pose, vertex, setup, traverse, zbuffer, weight, sort, \
              resample, diffuse or accelerator"
@@ -67,19 +76,28 @@ const MAX_CASES: usize = 1_000_000;
 pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     let target = parse_block(&a.block)?;
     let sim = Sim::parse(&a.sim).map_err(InputError::new)?;
-    if a.cases == 0 || a.cases > MAX_CASES {
+    let cases = a.cases.unwrap_or(match target {
+        Target::Accelerator => 2,
+        _ => 100,
+    });
+    if cases == 0 || cases > MAX_CASES {
         return Err(InputError::new(format!(
-            "--cases {}: expected 1..={MAX_CASES}",
-            a.cases
+            "--cases {cases}: expected 1..={MAX_CASES}"
         )));
     }
     let name = match &target {
         Target::Stage(b) => b.name(),
         Target::Raster => "raster",
+        Target::Accelerator => "accelerator",
     };
-    // the raster core's run: the mesh and the samples, built before anything is simulated
+    // the raster core's run or the accelerator's jobs, built before anything is simulated
+    let mut accelerator = None;
     let raster_run = match &target {
-        Target::Raster => Some(raster_run(&a)?),
+        Target::Raster => Some(raster_run(&a, cases)?),
+        Target::Accelerator => {
+            accelerator = Some(accelerator_jobs(&a, cases)?);
+            None
+        }
         Target::Stage(b) => {
             if a.mesh.is_some() || a.size.is_some() {
                 eprintln!(
@@ -97,18 +115,29 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
             true,
         ),
     };
-    crate::common::say(&format!(
-        "{name}: {} cases from seed {} in {sim}",
-        a.cases, a.seed
-    ));
+    match &accelerator {
+        Some((hw, jobs)) => crate::common::say(&format!(
+            "accelerator: {} cores, {cases} detections of M = {} for up to {} iterations from seed {} in {sim} ({} checks: every trace word and the result registers)",
+            hw.cores,
+            a.samples,
+            a.iterations,
+            a.seed,
+            jobs.iter().map(|j| cosim::accelerator::checks(&j.program())).sum::<usize>()
+        )),
+        None => crate::common::say(&format!(
+            "{name}: {cases} cases from seed {} in {sim}",
+            a.seed
+        )),
+    }
     let spinner = indicatif::ProgressBar::new_spinner();
     spinner.set_message(format!("simulating {name} in {sim}"));
     spinner.enable_steady_tick(std::time::Duration::from_millis(200));
     let started = std::time::Instant::now();
-    let result = match (&target, raster_run) {
-        (Target::Stage(b), _) => cosim::run(*b, a.cases, a.seed, sim, &work),
-        (Target::Raster, Some(run)) => cosim::raster::run(&[run], sim, &work),
-        (Target::Raster, None) => unreachable!("the raster run is built above"),
+    let result = match (&target, raster_run, &accelerator) {
+        (Target::Stage(b), _, _) => cosim::run(*b, cases, a.seed, sim, &work),
+        (Target::Raster, Some(run), _) => cosim::raster::run(&[run], sim, &work),
+        (Target::Accelerator, _, Some((hw, jobs))) => cosim::accelerator::run(hw, jobs, sim, &work),
+        _ => unreachable!("the raster run and the accelerator's jobs are built above"),
     };
     spinner.finish_and_clear();
     let out = match result {
@@ -147,7 +176,7 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
 /// Largest frame side of the co-simulated raster core (its depth buffer's 16 address bits).
 const MAX_RASTER_SIZE: u32 = 256;
 
-fn raster_run(a: &CosimArgs) -> Result<cosim::raster::Run, InputError> {
+fn raster_run(a: &CosimArgs, cases: usize) -> Result<cosim::raster::Run, InputError> {
     let path = a
         .mesh
         .as_ref()
@@ -163,10 +192,66 @@ fn raster_run(a: &CosimArgs) -> Result<cosim::raster::Run, InputError> {
     cosim::raster::run_for_mesh(
         &mesh,
         size,
-        a.cases,
+        cases,
         a.seed,
         grip_model::Cull::Back,
         (0.4, 1.2),
     )
     .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))
+}
+
+/// The accelerator built for `--cores` and `--size` (mesh capacity 4096 / 4096) and `cases`
+/// generated detections of the mesh.
+fn accelerator_jobs(
+    a: &CosimArgs,
+    cases: usize,
+) -> Result<(AcceleratorConfig, Vec<cosim::accelerator::Job>), InputError> {
+    let path = a
+        .mesh
+        .as_ref()
+        .ok_or_else(|| InputError::new("BLOCK accelerator needs --mesh OBJ"))?;
+    let size = a.size.unwrap_or(200);
+    if size == 0 || size > MAX_RASTER_SIZE {
+        return Err(InputError::new(format!(
+            "--size {size}: the frame side must be in 1..={MAX_RASTER_SIZE}"
+        )));
+    }
+    let hw = AcceleratorConfig {
+        cores: a.cores,
+        max_size: size as usize,
+        ..AcceleratorConfig::default()
+    };
+    hw.validate()
+        .map_err(|e| InputError::new(format!("--cores {}: {e}", a.cores)))?;
+    if a.samples == 0 || a.samples > MAX_SAMPLES {
+        return Err(InputError::new(format!(
+            "--samples {}: the accelerator runs 1..={MAX_SAMPLES}",
+            a.samples
+        )));
+    }
+    if a.iterations == 0 || a.iterations > 0xFFFF {
+        return Err(InputError::new(format!(
+            "--iterations {}: expected 1..=65535",
+            a.iterations
+        )));
+    }
+    let units = grip_model::mesh::MeshUnits::parse(&a.mesh_units)?;
+    let mesh = grip_model::Mesh::load_obj(path, units)?;
+    let jobs = (0..cases)
+        .map(|k| {
+            let job = cosim::accelerator::job_for_mesh(
+                &mesh,
+                size,
+                a.samples,
+                a.iterations,
+                a.seed + k as u64,
+                (0.5, 0.8),
+            )
+            .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))?;
+            job.check(&hw)
+                .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))?;
+            Ok(job)
+        })
+        .collect::<Result<Vec<_>, InputError>>()?;
+    Ok((hw, jobs))
 }

@@ -2,10 +2,13 @@
 
 use crate::common::{say, Engine, MeshOpts};
 use clap::Args;
+use grip_hw::accelerator::top::AcceleratorConfig;
+use grip_hw::cosim::accelerator::Job;
+use grip_hw::cosim::Sim;
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::sampling::{start, Detection, FixedEngine, FloatEngine, SamplerConfig};
-use grip_model::scene::{read_detections, results_csv, ResultRow, Scene};
-use grip_model::{Camera, InputError, Observation};
+use grip_model::scene::{read_detections, results_csv, DetectionEntry, ResultRow, Scene};
+use grip_model::{Camera, InputError, Observation, Pose};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -57,6 +60,12 @@ pub struct EstimateArgs {
     /// Output BOP results CSV.
     #[arg(long, value_name = "RESULTS.csv")]
     pub out: PathBuf,
+    /// --engine rtl: raster cores of the simulated accelerator.
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub cores: usize,
+    /// --engine rtl: keep the Verilator build and vectors in this folder.
+    #[arg(long, value_name = "DIR")]
+    pub work: Option<PathBuf>,
 }
 
 /// The sampler configuration the options describe.
@@ -120,11 +129,17 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
 pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
     let engine = match a.engine.as_str() {
         "rtl" => {
-            return Err(InputError::new(
-                "--engine rtl: the accelerator's RTL is not built yet (it arrives with the accelerator issue); use fixed or float",
-            ))
+            let hw = AcceleratorConfig {
+                cores: a.cores,
+                ..AcceleratorConfig::default()
+            };
+            hw.validate()
+                .map_err(|e| InputError::new(format!("--cores {}: {e}", a.cores)))?;
+            EstimateEngine::Rtl(hw)
         }
-        e => Engine::parse(e)?,
+        e => EstimateEngine::Model(Engine::parse(e).map_err(|_| {
+            InputError::new(format!("--engine '{e}': expected fixed, float or rtl"))
+        })?),
     };
     let cfg = sampler_config(&a)?;
     cfg.validate()?;
@@ -157,6 +172,8 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
     let bar = crate::common::progress(mine.len() as u64, "detections");
     let mut cache: BTreeMap<u32, (Camera, Observation)> = BTreeMap::new();
     let mut rows = Vec::new();
+    // the rtl engine runs every detection in one simulation after this loop
+    let mut rtl_jobs = Vec::new();
     for (k, d) in mine.iter().enumerate() {
         if let std::collections::btree_map::Entry::Vacant(slot) = cache.entry(d.image_id) {
             slot.insert(scene.observation(d.image_id)?);
@@ -177,10 +194,10 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         let st = start(&det, obs, cam, &mesh, &cfg).map_err(bad_det)?;
         let t0 = Instant::now();
         let seed = a.seed.wrapping_add(k as u64);
+        let init: Vec<_> = st.poses.iter().map(|p| p.quantize()).collect();
         let (pose, weight, iters, converged) = match engine {
-            Engine::Fixed => {
+            EstimateEngine::Model(Engine::Fixed) => {
                 let e = FixedEngine::new(mq.clone(), cam.quantize(), obs, st.frame, &det, &cfg);
-                let init: Vec<_> = st.poses.iter().map(|p| p.quantize()).collect();
                 let r = e.run(&init, seed, false);
                 (
                     r.best.to_pose(),
@@ -189,42 +206,64 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
                     r.converged,
                 )
             }
-            Engine::Float => {
+            EstimateEngine::Model(Engine::Float) => {
                 let e = FloatEngine::new(&mesh, *cam, obs, st.frame, &det, &cfg);
                 let r = e.run(&st.poses, seed);
                 (r.best, r.best_weight, r.iterations, r.converged)
             }
+            EstimateEngine::Rtl(hw) => {
+                let job = Job {
+                    mesh: mq.clone(),
+                    cam: cam.quantize(),
+                    obs: obs.clone(),
+                    frame: st.frame,
+                    det,
+                    cfg: cfg.clone(),
+                    start: init,
+                    seed,
+                };
+                job.check(&hw).map_err(|e| bad_det(InputError::new(e)))?;
+                rtl_jobs.push(job);
+                continue;
+            }
         };
         let time = t0.elapsed().as_secs_f64();
-        let rot = pose.rotation();
-        let row = ResultRow {
-            scene_id: d.scene_id,
-            im_id: d.image_id,
-            obj_id: a.obj_id,
-            score: weight,
-            r: [
-                rot[(0, 0)],
-                rot[(0, 1)],
-                rot[(0, 2)],
-                rot[(1, 0)],
-                rot[(1, 1)],
-                rot[(1, 2)],
-                rot[(2, 0)],
-                rot[(2, 1)],
-                rot[(2, 2)],
-            ],
-            t: pose.t.map(|x| x * 1000.0),
-            time,
-        };
-        bar.suspend(|| {
-            say(&format!(
-                "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}: weight {:.4} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
-                d.scene_id, d.image_id, a.obj_id, d.bbox[0], d.bbox[1], d.bbox[2], d.bbox[3], d.score, weight,
-                if converged { " (converged)" } else { "" }, time, 1000.0 * time / f64::from(iters), row.t[0], row.t[1], row.t[2]
-            ))
-        });
+        let row = result_row(d, a.obj_id, &pose, weight, time);
+        bar.suspend(|| say(&summary_line(d, &row, iters, converged, time)));
         rows.push(row);
         bar.inc(1);
+    }
+    if let EstimateEngine::Rtl(hw) = engine {
+        bar.suspend(|| {
+            say(&format!(
+                "simulating the accelerator ({} cores) in Verilator on {} detections",
+                hw.cores,
+                rtl_jobs.len()
+            ))
+        });
+        let work = a.work.clone().unwrap_or_else(|| {
+            std::env::temp_dir().join(format!("grip-estimate-rtl-{}", std::process::id()))
+        });
+        let results = grip_hw::cosim::accelerator::estimate(&hw, &rtl_jobs, Sim::Verilator, &work)
+            .map_err(|e| {
+                InputError::new(format!(
+                    "--engine rtl: {} (work folder {})",
+                    e.lines().next().unwrap_or(""),
+                    work.display()
+                ))
+            })?;
+        if a.work.is_none() {
+            let _ = std::fs::remove_dir_all(&work);
+        }
+        for (d, r) in mine.iter().zip(&results) {
+            // the accelerator's time at its 200 MHz clock
+            let time = r.cycles as f64 / ACCELERATOR_HZ;
+            let weight = f64::from(r.best_weight) / 65536.0;
+            let row = result_row(d, a.obj_id, &r.best.to_pose(), weight, time);
+            bar.suspend(|| say(&summary_line(d, &row, r.iterations, r.converged, time)));
+            rows.push(row);
+            bar.inc(1);
+        }
     }
     bar.finish_and_clear();
     write_all_or_nothing(&[(a.out.clone(), results_csv(&rows).into_bytes())])?;
@@ -234,6 +273,51 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         a.out.display()
     ));
     Ok(ExitCode::SUCCESS)
+}
+
+/// The accelerator's clock (the paper's 200 MHz).
+const ACCELERATOR_HZ: f64 = 200e6;
+
+enum EstimateEngine {
+    Model(Engine),
+    Rtl(AcceleratorConfig),
+}
+
+fn result_row(d: &DetectionEntry, obj_id: u32, pose: &Pose, weight: f64, time: f64) -> ResultRow {
+    let rot = pose.rotation();
+    ResultRow {
+        scene_id: d.scene_id,
+        im_id: d.image_id,
+        obj_id,
+        score: weight,
+        r: [
+            rot[(0, 0)],
+            rot[(0, 1)],
+            rot[(0, 2)],
+            rot[(1, 0)],
+            rot[(1, 1)],
+            rot[(1, 2)],
+            rot[(2, 0)],
+            rot[(2, 1)],
+            rot[(2, 2)],
+        ],
+        t: pose.t.map(|x| x * 1000.0),
+        time,
+    }
+}
+
+fn summary_line(
+    d: &DetectionEntry,
+    row: &ResultRow,
+    iters: u32,
+    converged: bool,
+    time: f64,
+) -> String {
+    format!(
+        "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}: weight {:.4} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
+        d.scene_id, d.image_id, row.obj_id, d.bbox[0], d.bbox[1], d.bbox[2], d.bbox[3], d.score, row.score,
+        if converged { " (converged)" } else { "" }, time, 1000.0 * time / f64::from(iters.max(1)), row.t[0], row.t[1], row.t[2]
+    )
 }
 
 #[cfg(test)]

@@ -339,7 +339,32 @@ fn cosim_bad_inputs_give_one_line_errors() {
         (vec!["cosim", "weight", "--sim", "xsim"], "--sim xsim"),
         (vec!["cosim", "weight", "--cases", "0"], "--cases 0"),
         (vec!["cosim", "raster"], "BLOCK raster needs --mesh"),
-        (vec!["cosim", "accelerator"], "BLOCK accelerator"),
+        (
+            vec!["cosim", "accelerator"],
+            "BLOCK accelerator needs --mesh",
+        ),
+        (
+            vec![
+                "cosim",
+                "accelerator",
+                "--mesh",
+                "models/025_mug.obj",
+                "--cores",
+                "40",
+            ],
+            "--cores 40",
+        ),
+        (
+            vec![
+                "cosim",
+                "accelerator",
+                "--mesh",
+                "models/025_mug.obj",
+                "--samples",
+                "2000",
+            ],
+            "--samples 2000",
+        ),
         (
             vec![
                 "cosim",
@@ -380,4 +405,35 @@ fn cosim_raster_renders_a_users_mesh_bit_exact() {
     ]);
     assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
     assert_eq!(stdout(&o).lines().last(), Some("bit-exact: 3/3"));
+}
+
+/// The whole accelerator on a user's mesh in Verilator: every trace word (each iteration's
+/// samples and weights) and the result registers against the model.
+#[test]
+fn cosim_accelerator_runs_a_whole_estimate_bit_exact() {
+    let o = grip(&[
+        "cosim",
+        "accelerator",
+        "--mesh",
+        "models/025_mug.obj",
+        "--size",
+        "48",
+        "--samples",
+        "5",
+        "--iterations",
+        "2",
+        "--cores",
+        "2",
+        "--cases",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    let last = stdout(&o).lines().last().unwrap_or("").to_string();
+    let (k, n) = last
+        .strip_prefix("bit-exact: ")
+        .and_then(|kn| kn.split_once('/'))
+        .expect("a verdict line");
+    assert_eq!(k, n);
+    // at least the 9 result registers and one iteration of 5 trace words
+    assert!(n.parse::<usize>().unwrap() >= 14, "{last}");
 }

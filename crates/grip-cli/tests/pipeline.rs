@@ -240,3 +240,69 @@ fn estimate_and_eval_bad_inputs() {
         "bad.csv",
     );
 }
+
+/// The columns of a results CSV but the last (time): the RTL's time is its clock count at
+/// 200 MHz, the model's its wall time.
+fn without_time(csv: &str) -> Vec<String> {
+    csv.lines()
+        .map(|l| l.rsplit_once(',').map_or(l, |(a, _)| a).to_string())
+        .collect()
+}
+
+/// `grip estimate --engine rtl` runs the emitted accelerator in Verilator on every detection and
+/// writes the results of `--engine fixed`, bit for bit (scores, rotations, translations).
+/// GRIP_FULL=1 runs the paper's 620 samples instead of the small configuration.
+#[test]
+fn estimate_rtl_writes_the_fixed_engines_results() {
+    let full = std::env::var("GRIP_FULL").is_ok_and(|v| v == "1");
+    let (samples, iterations, cores) = if full {
+        ("620", "3", "10")
+    } else {
+        ("12", "3", "3")
+    };
+    let d = tmp("rtl");
+    let scene = d.join("000009");
+    let s = scene.to_str().unwrap();
+    ok(&grip(&[
+        "scene",
+        "--out",
+        s,
+        "--models",
+        "tomato_soup_can",
+        "--images",
+        "1",
+        "--seed",
+        "9",
+    ]));
+    let dets = scene.join("detections.json");
+    let mut csv = Vec::new();
+    for engine in ["fixed", "rtl"] {
+        let out = d.join(format!("{engine}.csv"));
+        let text = ok(&grip(&[
+            "estimate",
+            "--scene",
+            s,
+            "--mesh",
+            "models/005_tomato_soup_can.obj",
+            "--obj-id",
+            "3",
+            "--detections",
+            dets.to_str().unwrap(),
+            "--samples",
+            samples,
+            "--iterations",
+            iterations,
+            "--engine",
+            engine,
+            "--cores",
+            cores,
+            "--out",
+            out.to_str().unwrap(),
+        ]));
+        assert!(text.contains("weight"), "{text}");
+        csv.push(std::fs::read_to_string(&out).unwrap());
+    }
+    let (fixed, rtl) = (without_time(&csv[0]), without_time(&csv[1]));
+    assert!(fixed.len() >= 2, "no detection: {}", csv[0]);
+    assert_eq!(fixed, rtl);
+}

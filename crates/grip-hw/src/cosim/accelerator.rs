@@ -59,7 +59,34 @@ pub enum Op {
     WaitDone,
     /// AXI4-Lite read: offset, the value it must return.
     Expect(u32, u32),
+    /// AXI4-Lite read whose value is reported (the RTL's own answer, not compared).
+    Print(u32),
 }
+
+/// What the accelerator answered for one job ([`Job::readback_program`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RtlResult {
+    pub best: PoseQ,
+    pub best_weight: u32,
+    pub iterations: u32,
+    pub converged: bool,
+    /// Clocks of the run (CYCLES).
+    pub cycles: u64,
+}
+
+/// The registers a readback program prints, in order.
+pub const READBACK: [u32; 10] = [
+    regmap::STATUS,
+    regmap::ITERATIONS,
+    regmap::CYCLES,
+    regmap::BEST_TX,
+    regmap::BEST_TY,
+    regmap::BEST_TZ,
+    regmap::BEST_ROLL,
+    regmap::BEST_PITCH,
+    regmap::BEST_YAW,
+    regmap::BEST_WEIGHT,
+];
 
 impl Job {
     /// Why the job does not fit the accelerator, if it does not.
@@ -204,6 +231,21 @@ impl Job {
         w.push(header(load_kind::POSES, self.start.len()));
         w.extend(self.start.iter().map(pose_lanes));
         w
+    }
+
+    /// The host program without expectations: load, run without the trace, print the result
+    /// registers ([`READBACK`]).
+    pub fn readback_program(&self) -> Vec<Op> {
+        let mut ops: Vec<Op> = self
+            .registers()
+            .into_iter()
+            .map(|(a, v)| Op::Write(a, v))
+            .collect();
+        ops.extend(self.load_words().into_iter().map(Op::Stream));
+        ops.push(Op::Run(1));
+        ops.push(Op::WaitDone);
+        ops.extend(READBACK.iter().map(|&r| Op::Print(r)));
+        ops
     }
 
     /// The whole host program with the model's expectations.
@@ -428,6 +470,17 @@ pub fn checks(ops: &[Op]) -> usize {
 /// The program in the rust-hdl accelerator; `tready` of the trace port follows a fixed
 /// pseudo-random pattern (back-pressure). `cycles` is the CYCLES register of the run.
 pub fn run_rust_hdl(hw: &AcceleratorConfig, ops: &[Op]) -> Outcome {
+    run_rust_hdl_printing(hw, ops).0
+}
+
+/// [`run_rust_hdl`], also returning the values of the [`Op::Print`] reads.
+pub fn run_rust_hdl_printing(hw: &AcceleratorConfig, ops: &[Op]) -> (Outcome, Vec<(u32, u32)>) {
+    let mut printed = Vec::new();
+    let o = rust_hdl_program(hw, ops, &mut printed);
+    (o, printed)
+}
+
+fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, u32)>) -> Outcome {
     let mut u = circuit(hw);
     let cases = checks(ops);
     let (mut passed, mut cycles) = (0usize, 0u64);
@@ -494,6 +547,9 @@ pub fn run_rust_hdl(hw: &AcceleratorConfig, ops: &[Op]) -> Outcome {
                 }
                 cycles += u64::from(axi_read(&mut u, regmap::CYCLES));
             }
+            Op::Print(a) => {
+                printed.push((*a, axi_read(&mut u, *a)));
+            }
             Op::Expect(a, v) => {
                 let got = axi_read(&mut u, *a);
                 if got != *v {
@@ -538,6 +594,7 @@ pub fn vectors(ops: &[Op]) -> String {
             Op::Trace(w, last) => entry(4, u32::from(*last), w),
             Op::WaitDone => entry(5, regmap::STATUS, &z),
             Op::Expect(a, v) => entry(6, *a, &one(*v)),
+            Op::Print(a) => entry(7, *a, &z),
         })
         .collect()
 }
@@ -568,4 +625,68 @@ pub fn run(hw: &AcceleratorConfig, jobs: &[Job], sim: Sim, work: &Path) -> Resul
         Sim::RustHdl => Ok(run_rust_hdl(hw, &ops)),
         _ => super::bench::run(&bench(hw, &ops), sim, work),
     }
+}
+
+/// Parse the `read <offset> <value>` lines of a bench transcript.
+pub fn printed_reads(text: &str) -> Vec<(u32, u32)> {
+    text.lines()
+        .filter_map(|l| {
+            let mut w = l.trim().strip_prefix("read ")?.split_whitespace();
+            Some((
+                u32::from_str_radix(w.next()?, 16).ok()?,
+                u32::from_str_radix(w.next()?, 16).ok()?,
+            ))
+        })
+        .collect()
+}
+
+/// The results of readback programs from their printed reads ([`READBACK`] per job).
+pub fn results_from_reads(reads: &[(u32, u32)], jobs: usize) -> Result<Vec<RtlResult>, String> {
+    if reads.len() != jobs * READBACK.len()
+        || reads
+            .iter()
+            .enumerate()
+            .any(|(k, r)| r.0 != READBACK[k % READBACK.len()])
+    {
+        return Err(format!(
+            "the accelerator answered {} register reads, expected {}",
+            reads.len(),
+            jobs * READBACK.len()
+        ));
+    }
+    Ok(reads
+        .chunks(READBACK.len())
+        .map(|c| {
+            let v: Vec<u32> = c.iter().map(|r| r.1).collect();
+            RtlResult {
+                converged: v[0] & 4 != 0,
+                iterations: v[1],
+                cycles: u64::from(v[2]),
+                best: pose_from_lanes(&v[3..9]),
+                best_weight: v[9],
+            }
+        })
+        .collect())
+}
+
+/// Run the jobs' readback programs on the accelerator (one simulation for all jobs) and return
+/// what the accelerator answered for each.
+pub fn estimate(
+    hw: &AcceleratorConfig,
+    jobs: &[Job],
+    sim: Sim,
+    work: &Path,
+) -> Result<Vec<RtlResult>, String> {
+    for j in jobs {
+        j.check(hw)?;
+    }
+    let ops: Vec<Op> = jobs.iter().flat_map(|j| j.readback_program()).collect();
+    let reads = match sim {
+        Sim::RustHdl => run_rust_hdl_printing(hw, &ops).1,
+        _ => {
+            let (_, text, _) = super::bench::run_with_transcript(&bench(hw, &ops), sim, work)?;
+            printed_reads(&text)
+        }
+    };
+    results_from_reads(&reads, jobs.len())
 }
