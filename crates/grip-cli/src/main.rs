@@ -8,6 +8,7 @@ mod cmd_eval;
 mod cmd_gallery;
 mod cmd_models;
 mod cmd_render;
+mod cmd_report;
 mod cmd_scene;
 mod common;
 mod plot;
@@ -37,6 +38,8 @@ enum Command {
     Eval(cmd_eval::EvalArgs),
     /// Emit the accelerator's Verilog, the Vivado flow for the ZCU102 and resource reports.
     Build(cmd_build::BuildArgs),
+    /// The accelerator's latency per detection from RTL simulation, next to the paper's tables.
+    Report(cmd_report::ReportArgs),
     /// Run a block's emitted Verilog (or rust-hdl circuit) against the model, bit for bit.
     Cosim(cmd_cosim::CosimArgs),
     /// Write the 15 YCB object meshes of the paper's figure 4 as OBJ files.
@@ -84,6 +87,7 @@ fn main() -> ExitCode {
         Command::Gallery(a) => cmd_gallery::run(a),
         Command::Cosim(a) => cmd_cosim::run(a),
         Command::Build(a) => cmd_build::run(a),
+        Command::Report(a) => cmd_report::run(a),
     };
     match result {
         Ok(code) => code,

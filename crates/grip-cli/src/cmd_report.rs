@@ -1,0 +1,167 @@
+//! `grip report`: the accelerator's latency per detection, measured by running the emitted RTL in
+//! Verilator on one generated detection per object class, in milliseconds at 200 MHz, next to the
+//! paper's table 1; and the resources of a `grip build` next to table 2.
+
+use crate::common::say;
+use clap::Args;
+use grip_hw::accelerator::top::{AcceleratorConfig, MAX_SAMPLES};
+use grip_hw::cosim::accelerator::{estimate, job_for_mesh};
+use grip_hw::cosim::Sim;
+use grip_model::ycb::{find, MODELS};
+use grip_model::InputError;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// Raster cores of the simulated accelerator.
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub cores: usize,
+    /// Samples per iteration M (the paper's 620).
+    #[arg(long, value_name = "M", default_value_t = 620)]
+    pub samples: usize,
+    /// Iterations simulated per detection (clocks per iteration are their mean).
+    #[arg(long, value_name = "K", default_value_t = 2)]
+    pub iterations: u32,
+    /// Iterations per detection for the per-detection time (the estimator's limit; every
+    /// benchmark detection ran all 30, docs/results.md).
+    #[arg(long, value_name = "K", default_value_t = 30)]
+    pub detection_iterations: u32,
+    /// Object classes (names or obj ids, comma-separated); default all 15.
+    #[arg(long, value_name = "LIST")]
+    pub models: Option<String>,
+    /// Frame side.
+    #[arg(long, value_name = "N", default_value_t = 200)]
+    pub size: u32,
+    /// A `grip build` output whose reports/resources.md is printed after the latency table.
+    #[arg(long, value_name = "DIR", default_value = "hdl-out")]
+    pub build: PathBuf,
+    /// Keep the Verilator build and vectors in this folder.
+    #[arg(long, value_name = "DIR")]
+    pub work: Option<PathBuf>,
+}
+
+/// Paper table 1 (ms per detection, 620 samples): FPGA, Titan all-GPU, Jetson all-GPU.
+fn paper(name: &str) -> Option<(u32, u32, u32)> {
+    match name {
+        "010_potted_meat_can" => Some((72, 95, 1315)),
+        "011_banana" => Some((66, 87, 1240)),
+        "006_mustard_bottle" => Some((72, 120, 1478)),
+        "003_cracker_box" => Some((100, 150, 2302)),
+        "005_tomato_soup_can" => Some((72, 90, 1253)),
+        _ => None,
+    }
+}
+
+pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
+    let hw = AcceleratorConfig {
+        cores: a.cores,
+        max_size: a.size as usize,
+        ..AcceleratorConfig::default()
+    };
+    hw.validate()
+        .map_err(|e| InputError::new(format!("--cores {} / --size {}: {e}", a.cores, a.size)))?;
+    if a.samples == 0 || a.samples > MAX_SAMPLES {
+        return Err(InputError::new(format!(
+            "--samples {}: the accelerator runs 1..={MAX_SAMPLES}",
+            a.samples
+        )));
+    }
+    if a.iterations == 0 || a.iterations > 1000 || a.detection_iterations == 0 {
+        return Err(InputError::new(
+            "--iterations and --detection-iterations: expected at least 1 (at most 1000 simulated)",
+        ));
+    }
+    let models: Vec<_> = match &a.models {
+        None => MODELS.iter().collect(),
+        Some(list) => list
+            .split(',')
+            .map(|k| {
+                find(k.trim())
+                    .ok_or_else(|| InputError::new(format!("--models: unknown class '{k}'")))
+            })
+            .collect::<Result<_, _>>()?,
+    };
+    let jobs = models
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            let mut job = job_for_mesh(
+                &m.mesh(),
+                a.size,
+                a.samples,
+                a.iterations,
+                1 + k as u64,
+                (0.5, 0.8),
+            )
+            .map_err(|e| InputError::new(format!("{}: {e}", m.name)))?;
+            // run the whole iteration count (no early stop), as the benchmark detections do
+            job.cfg.tau_q16 = 0x1FFFF;
+            job.check(&hw)
+                .map_err(|e| InputError::new(format!("{}: {e}", m.name)))?;
+            Ok(job)
+        })
+        .collect::<Result<Vec<_>, InputError>>()?;
+    let work = a.work.clone().unwrap_or_else(|| {
+        std::env::temp_dir().join(format!("grip-report-{}", std::process::id()))
+    });
+    say(&format!(
+        "simulating the accelerator ({} cores, M = {}, {} iterations, {} x {} frame) in Verilator on {} classes",
+        hw.cores, a.samples, a.iterations, a.size, a.size, jobs.len()
+    ));
+    let spinner = indicatif::ProgressBar::new_spinner();
+    spinner.set_message("simulating");
+    spinner.enable_steady_tick(std::time::Duration::from_millis(200));
+    let started = std::time::Instant::now();
+    let results = estimate(&hw, &jobs, Sim::Verilator, &work);
+    spinner.finish_and_clear();
+    let results = results.map_err(|e| {
+        InputError::new(format!(
+            "{} (work folder {})",
+            e.lines().next().unwrap_or(""),
+            work.display()
+        ))
+    })?;
+    if a.work.is_none() {
+        let _ = std::fs::remove_dir_all(&work);
+    }
+    let secs = started.elapsed().as_secs_f64();
+    say("");
+    say(&format!(
+        "| class | triangles | clocks per iteration | ms per iteration | ms per detection ({} iterations) | paper FPGA | Titan all-GPU | Jetson all-GPU |",
+        a.detection_iterations
+    ));
+    say("|---|---|---|---|---|---|---|---|");
+    let mut total_clocks = 0u64;
+    for ((m, job), r) in models.iter().zip(&jobs).zip(&results) {
+        total_clocks += r.cycles;
+        let per_it = r.cycles as f64 / f64::from(r.iterations.max(1));
+        let ms = per_it / 200e3;
+        let (p, t, j) = paper(m.name).map_or(("".into(), "".into(), "".into()), |(p, t, j)| {
+            (format!("{p} ms"), format!("{t} ms"), format!("{j} ms"))
+        });
+        say(&format!(
+            "| {} | {} | {:.0} | {ms:.2} | {:.1} | {p} | {t} | {j} |",
+            m.name,
+            job.mesh.triangles.len(),
+            per_it,
+            ms * f64::from(a.detection_iterations)
+        ));
+    }
+    say(&format!(
+        "\n{} clocks simulated in {secs:.0} s ({:.2} M clocks/s).",
+        total_clocks,
+        total_clocks as f64 / secs / 1e6
+    ));
+    let res = a.build.join("reports/resources.md");
+    if let Ok(text) = std::fs::read_to_string(&res) {
+        say(&format!(
+            "\nResources of the build in {}:\n",
+            a.build.display()
+        ));
+        for l in text.lines().skip(1) {
+            say(l);
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
