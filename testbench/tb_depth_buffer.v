@@ -1,11 +1,12 @@
 // Test bench of the depth buffer (grip_depth_buffer, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 32-bit words): per case a header {size, epsilon, depth step, F,
-// rendered, inliers, edges, edge inliers}, the F fragments {addr[15:0], depth[31:16]}, the size^2
-// observation words {depth[15:0], edge[16]}, then the size^2 expected pixels {depth, contour[16]}.
-// Per case: the fragments one per clock, two idle clocks, one `pass_start` clock, then clocks
-// until `pass_done` while the bench answers the observation read port one clock after
-// `obs_addr`. Every pixel of the pass (depth and contour bit, row-major), the four counts and the
-// pass length must match. Stops at the first mismatch with $fatal; prints "cycles: C" (pass
+// rendered, inliers, edges, edge inliers, i_lo, i_hi, j_lo, j_hi, P, pass clocks}, the F
+// fragments {addr[15:0], depth[31:16]}, the size^2 observation words {depth[15:0], edge[16]},
+// then the P expected pixels of the pass's rectangle {depth, contour[16]}. Per case: the
+// fragments one per clock, two idle clocks, one `pass_start` clock with the rectangle, then
+// clocks until `pass_done` while the bench answers the observation read port one clock after
+// `obs_addr`. Every pixel of the pass (depth and contour bit, row-major over the rectangle), the
+// four counts and the pass length must match. Stops at the first mismatch with $fatal; prints "cycles: C" (pass
 // clocks, summed) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_depth_buffer;
@@ -19,6 +20,7 @@ module tb_depth_buffer;
     reg frag_valid = 0;
     reg [15:0] frag_addr = 0, frag_depth = 0;
     reg pass_start = 0;
+    reg [10:0] pass_i_lo = 0, pass_i_hi = 0, pass_j_lo = 0, pass_j_hi = 0;
     wire [15:0] obs_addr;
     reg [15:0] obs_depth = 0;
     reg obs_edge = 0;
@@ -29,7 +31,8 @@ module tb_depth_buffer;
     grip_depth_buffer dut (
         .clock(clock), .size(size), .epsilon(epsilon), .depth_step(depth_step),
         .frag_valid(frag_valid), .frag_addr(frag_addr), .frag_depth(frag_depth),
-        .pass_start(pass_start), .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
+        .pass_start(pass_start), .pass_i_lo(pass_i_lo), .pass_i_hi(pass_i_hi),
+        .pass_j_lo(pass_j_lo), .pass_j_hi(pass_j_hi), .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
         .px_valid(px_valid), .px_depth(px_depth), .px_contour(px_contour),
         .pass_done(pass_done), .busy(busy), .rendered(rendered), .inliers(inliers),
         .edges(edges), .edge_inliers(edge_inliers)
@@ -37,7 +40,7 @@ module tb_depth_buffer;
 
     reg [31:0] mem [0:WORDS - 1];
     reg [31:0] e;
-    integer c, k, n, cells, base, obs_base, px_base, got, a, clocks, limit;
+    integer c, k, n, cells, pixels, pass, base, obs_base, px_base, got, a, clocks, limit;
     integer cycles = 0;
 
     task fail;
@@ -58,7 +61,7 @@ module tb_depth_buffer;
             obs_edge = e[16];
             if (px_valid === 1'b1) begin
                 e = mem[px_base + got];
-                if (got >= cells || px_depth !== e[15:0] || px_contour !== e[16]) begin
+                if (got >= pixels || px_depth !== e[15:0] || px_contour !== e[16]) begin
                     $display("mismatch: case %0d pixel %0d: depth %0d contour %b, expected %0d %b",
                              c, got, px_depth, px_contour, e[15:0], e[16]);
                     fail();
@@ -77,13 +80,19 @@ module tb_depth_buffer;
             depth_step = mem[base + 2][15:0];
             n = mem[base + 3];
             cells = size * size;
-            obs_base = base + 8 + n;
+            pass_i_lo = mem[base + 8][10:0];
+            pass_i_hi = mem[base + 9][10:0];
+            pass_j_lo = mem[base + 10][10:0];
+            pass_j_hi = mem[base + 11][10:0];
+            pixels = mem[base + 12];
+            pass = mem[base + 13];
+            obs_base = base + 14 + n;
             px_base = obs_base + cells;
             got = 0;
             for (k = 0; k < n; k = k + 1) begin
                 frag_valid = 1;
-                frag_addr = mem[base + 8 + k][15:0];
-                frag_depth = mem[base + 8 + k][31:16];
+                frag_addr = mem[base + 14 + k][15:0];
+                frag_depth = mem[base + 14 + k][31:16];
                 tick();
             end
             frag_valid = 0;
@@ -99,7 +108,7 @@ module tb_depth_buffer;
                 clocks = clocks + 1;
             end
             cycles = cycles + clocks;
-            if (got != cells || clocks != (size + 1) * (size + 1) + 2
+            if (got != pixels || clocks != pass
                 || rendered !== mem[base + 4][20:0] || inliers !== mem[base + 5][20:0]
                 || edges !== mem[base + 6][20:0] || edge_inliers !== mem[base + 7][20:0]) begin
                 $display("mismatch: case %0d: %0d pixels in %0d clocks, counts %0d %0d %0d %0d, expected %0d %0d %0d %0d",
@@ -107,7 +116,7 @@ module tb_depth_buffer;
                          mem[base + 4], mem[base + 5], mem[base + 6], mem[base + 7]);
                 fail();
             end
-            base = px_base + cells;
+            base = px_base + pixels;
         end
         $display("cycles: %0d", cycles);
         $display("bit-exact: %0d/%0d", CASES, CASES);

@@ -2,11 +2,13 @@
 // Reads VECTORS ($readmemh, 32-bit words): per run a header {V, T, S, fx, fy, cx, cy, size, cull,
 // epsilon, depth step}, V vertex triples {vx, vy, vz} (20-bit), T triangles {a | b << 16, c},
 // then per sample {u0, v0, tx, ty, tz, roll, pitch, yaw, rendered, inliers, edges, edge inliers,
-// lower bound}, the size^2 observation words {depth | edge << 16} and the size^2 expected pixels
-// {depth | contour << 16}. Per run the mesh is written through the core's ports; per sample one
-// `start` clock, then clocks until `done` while the bench answers the observation port one clock
-// after `obs_addr`. Every pixel of the inlier pass (rendered depth and contour bit) and the four
-// counts must match. Prints "sample K: C clocks, bound B" per sample, stops at the first mismatch
+// lower bound, i_lo, i_hi, j_lo, j_hi, P}, the size^2 observation words {depth | edge << 16} and
+// the P expected pixels {depth | contour << 16} of the covered pixels' box (i_lo..=i_hi x
+// j_lo..=j_hi, row-major; lo > hi and P = 0 for an empty render: outside the box the model's
+// frame is empty). Per run the mesh is written through the core's ports; per sample one `start`
+// clock, then clocks until `done` while the bench answers the observation port one clock after
+// `obs_addr`; the core's pass rectangle is its own fragment box. The box, every pixel of the
+// inlier pass (rendered depth and contour bit) and the four counts must match. Prints "sample K: C clocks, bound B" per sample, stops at the first mismatch
 // with $fatal, and prints "cycles: C" and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_raster_core;
@@ -33,6 +35,7 @@ module tb_raster_core;
     reg [15:0] obs_depth = 0;
     reg obs_edge = 0;
     wire busy, done, px_valid, px_contour;
+    wire [10:0] bb_i_lo, bb_i_hi, bb_j_lo, bb_j_hi;
     wire [20:0] rendered, inliers, edges, edge_inliers;
     wire [15:0] px_depth;
 
@@ -43,7 +46,9 @@ module tb_raster_core;
         .u0(u0), .v0(v0), .size(size), .cull(cull), .epsilon(epsilon), .depth_step(depth_step),
         .start(start), .tx(tx), .ty(ty), .tz(tz), .roll(roll), .pitch(pitch), .yaw(yaw),
         .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
-        .pass_go(1'b1), .pass_wait(),
+        .pass_go(1'b1), .pass_wait(), .bb_i_lo(bb_i_lo), .bb_i_hi(bb_i_hi),
+        .bb_j_lo(bb_j_lo), .bb_j_hi(bb_j_hi), .pass_i_lo(bb_i_lo), .pass_i_hi(bb_i_hi),
+        .pass_j_lo(bb_j_lo), .pass_j_hi(bb_j_hi),
         .busy(busy), .done(done), .rendered(rendered), .inliers(inliers), .edges(edges),
         .edge_inliers(edge_inliers), .px_valid(px_valid), .px_depth(px_depth),
         .px_contour(px_contour)
@@ -51,7 +56,7 @@ module tb_raster_core;
 
     reg [31:0] mem [0:WORDS - 1];
     reg [31:0] e;
-    integer run, s, k, c, nv, nt, ns, cells, base, obs_base, px_base, got, a, clocks, bound;
+    integer run, s, k, c, nv, nt, ns, cells, pixels, base, obs_base, px_base, got, a, clocks, bound;
     integer cycles = 0;
 
     task fail;
@@ -71,9 +76,9 @@ module tb_raster_core;
             obs_edge = e[16];
             if (px_valid === 1'b1) begin
                 e = mem[px_base + got];
-                if (got >= cells || px_depth !== e[15:0] || px_contour !== e[16]) begin
-                    $display("mismatch: sample %0d pixel (%0d, %0d): depth %0d contour %b, expected %0d %b",
-                             c, got % size, got / size, px_depth, px_contour, e[15:0], e[16]);
+                if (got >= pixels || px_depth !== e[15:0] || px_contour !== e[16]) begin
+                    $display("mismatch: sample %0d pixel %0d of the box: depth %0d contour %b, expected %0d %b",
+                             c, got, px_depth, px_contour, e[15:0], e[16]);
                     fail();
                 end
                 got = got + 1;
@@ -86,6 +91,7 @@ module tb_raster_core;
         base = 0;
         c = 0;
         cells = 1;
+        pixels = 0;
         obs_base = 0;
         px_base = 0;
         for (run = 0; run < RUNS; run = run + 1) begin
@@ -117,7 +123,8 @@ module tb_raster_core;
                 tx = mem[base + 2][24:0]; ty = mem[base + 3][24:0]; tz = mem[base + 4][24:0];
                 roll = mem[base + 5][15:0]; pitch = mem[base + 6][15:0]; yaw = mem[base + 7][15:0];
                 bound = mem[base + 12];
-                obs_base = base + 13;
+                pixels = mem[base + 17];
+                obs_base = base + 18;
                 px_base = obs_base + cells;
                 got = 0;
                 start = 1;
@@ -130,7 +137,14 @@ module tb_raster_core;
                 end
                 cycles = cycles + clocks;
                 $display("sample %0d: %0d clocks, bound %0d", c, clocks, bound);
-                if (got != cells || rendered !== mem[base + 8][20:0] || inliers !== mem[base + 9][20:0]
+                if (bb_i_lo !== mem[base + 13][10:0] || bb_i_hi !== mem[base + 14][10:0]
+                    || bb_j_lo !== mem[base + 15][10:0] || bb_j_hi !== mem[base + 16][10:0]) begin
+                    $display("mismatch: sample %0d: fragment box %0d..%0d x %0d..%0d, expected %0d..%0d x %0d..%0d",
+                             c, bb_i_lo, bb_i_hi, bb_j_lo, bb_j_hi, mem[base + 13], mem[base + 14],
+                             mem[base + 15], mem[base + 16]);
+                    fail();
+                end
+                if (got != pixels || rendered !== mem[base + 8][20:0] || inliers !== mem[base + 9][20:0]
                     || edges !== mem[base + 10][20:0] || edge_inliers !== mem[base + 11][20:0]) begin
                     $display("mismatch: sample %0d: %0d pixels, counts %0d %0d %0d %0d, expected %0d %0d %0d %0d",
                              c, got, rendered, inliers, edges, edge_inliers,
@@ -138,7 +152,7 @@ module tb_raster_core;
                     fail();
                 end
                 c = c + 1;
-                base = px_base + cells;
+                base = px_base + pixels;
             end
         end
         $display("cycles: %0d", cycles);

@@ -19,6 +19,27 @@ fn cases_exercise_the_z_test_the_contour_and_the_counts() {
         all[0].counts.rendered, 0,
         "the first case is an empty frame"
     );
+    // pass rectangles: empty, the whole frame, and boxes inside the frame with and without a
+    // margin around the covered pixels
+    assert!(cases[0].rect.is_none());
+    assert_eq!(
+        cases[2].rect,
+        Some((0, cases[2].size - 1, 0, cases[2].size - 1))
+    );
+    assert!(cases.iter().any(|k| matches!(k.rect, Some((a, b, c, d))
+        if b - a + 1 < k.size && d - c + 1 < k.size)));
+    for k in &cases {
+        // every covered pixel lies inside the rectangle
+        let n = k.size;
+        let depth = k.expected().depth;
+        for p in 0..(n * n) as usize {
+            let (i, j) = (p as u32 % n, p as u32 / n);
+            if depth[p] != 0 {
+                let (a, b, c, d) = k.rect.expect("a covered pixel needs a rectangle");
+                assert!(a <= i && i <= b && c <= j && j <= d);
+            }
+        }
+    }
     assert!(all
         .iter()
         .any(|e| e.counts.edges > 0 && e.counts.edge_inliers > 0));
@@ -74,7 +95,7 @@ fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("zbuffer_yosys");
     let rtl = write_rtl(&dir, zbuffer::TOP, &zbuffer::verilog());
     let stat = yosys_stat(&dir, &rtl, zbuffer::TOP);
-    // the z-buffer is block RAM, no multiplier
+    // the z-buffer is block RAM; one multiplier: the pass rectangle's first address j_lo size
     assert!(stat.count("RAMB") >= 1, "{}", stat.0);
-    assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);
+    assert!(stat.count("DSP48E2") <= 1, "{}", stat.0);
 }

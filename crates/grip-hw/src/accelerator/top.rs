@@ -10,9 +10,10 @@
 //! One iteration:
 //! 1. Rounds of up to N samples: sample `base + c` goes to core c (two clocks per core: the pose is
 //!    read from the sample buffer, then the core starts). Cores render at their own pace and wait
-//!    at their inlier pass; when every started core waits, all passes start on the same clock, so
-//!    every core reads the same observation pixel each clock and one copy of the window serves
-//!    them all (the depth distributor is a broadcast of one block-RAM read port).
+//!    at their inlier pass; when every started core waits, all passes start on the same clock over
+//!    the same rectangle (the union of the cores' fragment boxes), so every core reads the same
+//!    observation pixel each clock and one copy of the window serves them all (the depth
+//!    distributor is a broadcast of one block-RAM read port).
 //! 2. The round's counts go through the weight unit one sample after the other (20 clocks each);
 //!    each weight goes to the sorter's memory, into the sum, into the best-so-far comparison
 //!    (strictly greater, in sample order: the model's highest weight with the lowest index), and
@@ -193,6 +194,17 @@ pub struct Accelerator {
     idx_next: Signal<Local, Bits<11>>,
     last_core: Signal<Local, Bit>,
     all_wait: Signal<Local, Bit>,
+    /// The union of the started cores' fragment boxes, core by core (entry k: cores below k),
+    /// and the whole union: the rectangle every pass scans.
+    u_i_lo: Vec<Signal<Local, Bits<11>>>,
+    u_i_hi: Vec<Signal<Local, Bits<11>>>,
+    u_j_lo: Vec<Signal<Local, Bits<11>>>,
+    u_j_hi: Vec<Signal<Local, Bits<11>>>,
+    rect_i_lo: Signal<Local, Bits<11>>,
+    rect_i_hi: Signal<Local, Bits<11>>,
+    rect_j_lo: Signal<Local, Bits<11>>,
+    rect_j_hi: Signal<Local, Bits<11>>,
+    empty_lo: Constant<Bits<11>>,
     any_busy: Signal<Local, Bit>,
     c_rendered: Signal<Local, Bits<21>>,
     c_inliers: Signal<Local, Bits<21>>,
@@ -310,6 +322,15 @@ impl Accelerator {
             idx_next: Default::default(),
             last_core: Default::default(),
             all_wait: Default::default(),
+            u_i_lo: (0..=cfg.cores).map(|_| Default::default()).collect(),
+            u_i_hi: (0..=cfg.cores).map(|_| Default::default()).collect(),
+            u_j_lo: (0..=cfg.cores).map(|_| Default::default()).collect(),
+            u_j_hi: (0..=cfg.cores).map(|_| Default::default()).collect(),
+            rect_i_lo: Default::default(),
+            rect_i_hi: Default::default(),
+            rect_j_lo: Default::default(),
+            rect_j_hi: Default::default(),
+            empty_lo: k(crate::raster_core::depth_buffer::EMPTY_LO),
             any_busy: Default::default(),
             c_rendered: Default::default(),
             c_inliers: Default::default(),
@@ -462,6 +483,37 @@ impl Logic for Accelerator {
         self.c_inliers.next = self.zero21.val();
         self.c_edges.next = self.zero21.val();
         self.c_edge_inliers.next = self.zero21.val();
+        self.u_i_lo[0].next = self.empty_lo.val();
+        self.u_i_hi[0].next = self.zero11.val();
+        self.u_j_lo[0].next = self.empty_lo.val();
+        self.u_j_hi[0].next = self.zero11.val();
+        for i in 0..self.cores.len() {
+            self.u_i_lo[i + 1].next = self.u_i_lo[i].val();
+            self.u_i_hi[i + 1].next = self.u_i_hi[i].val();
+            self.u_j_lo[i + 1].next = self.u_j_lo[i].val();
+            self.u_j_hi[i + 1].next = self.u_j_hi[i].val();
+            if self.cores[i].busy.val() {
+                if self.cores[i].bb_i_lo.val() < self.u_i_lo[i].val() {
+                    self.u_i_lo[i + 1].next = self.cores[i].bb_i_lo.val();
+                }
+                if self.cores[i].bb_i_hi.val() > self.u_i_hi[i].val() {
+                    self.u_i_hi[i + 1].next = self.cores[i].bb_i_hi.val();
+                }
+                if self.cores[i].bb_j_lo.val() < self.u_j_lo[i].val() {
+                    self.u_j_lo[i + 1].next = self.cores[i].bb_j_lo.val();
+                }
+                if self.cores[i].bb_j_hi.val() > self.u_j_hi[i].val() {
+                    self.u_j_hi[i + 1].next = self.cores[i].bb_j_hi.val();
+                }
+            }
+        }
+        // the last entry is the whole union (the loop's last assignment wins)
+        for i in 0..self.cores.len() {
+            self.rect_i_lo.next = self.u_i_lo[i + 1].val();
+            self.rect_i_hi.next = self.u_i_hi[i + 1].val();
+            self.rect_j_lo.next = self.u_j_lo[i + 1].val();
+            self.rect_j_hi.next = self.u_j_hi[i + 1].val();
+        }
         for i in 0..self.cores.len() {
             if self.cores[i].busy.val() & !self.cores[i].pass_wait.val() {
                 self.all_wait.next = false;
@@ -534,6 +586,10 @@ impl Logic for Accelerator {
             self.cores[i].obs_edge.next = self.obs.read_data.val().get_bit(16);
             self.cores[i].pass_go.next =
                 (self.state.q.val() == RunState::Render) & self.all_wait.val();
+            self.cores[i].pass_i_lo.next = self.rect_i_lo.val();
+            self.cores[i].pass_i_hi.next = self.rect_i_hi.val();
+            self.cores[i].pass_j_lo.next = self.rect_j_lo.val();
+            self.cores[i].pass_j_hi.next = self.rect_j_hi.val();
         }
         self.obs.write_enable.next = self.ld_payload.val()
             & (self.ld_kind.q.val() == self.kind_observation.val())

@@ -4,15 +4,17 @@
 
 use super::bench::{hex_slots, Bench};
 use super::{Outcome, Sim};
+use crate::cosim::zbuffer::{rect_pixels, rect_words};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::wrap;
 use crate::raster_core::core::RasterCore;
+use crate::raster_core::depth_buffer::pass_clocks;
 use crate::sim::cycle;
 use grip_model::camera::{Camera, Frame};
 use grip_model::compare::frame_for_pose;
 use grip_model::edges::contour_map;
 use grip_model::likelihood::{score, Counts, Observation, ScoreParams};
-use grip_model::raster::{Cull, FixedRenderer, RasterConfig, RenderStats};
+use grip_model::raster::{Cull, DepthFrame, FixedRenderer, RasterConfig, RenderStats};
 use grip_model::stimulus::{random_view_pose, SplitMix64};
 use grip_model::synthetic::observe;
 use grip_model::{Mesh, MeshQ, Pose, PoseQ};
@@ -48,6 +50,8 @@ pub struct Expected {
     pub contour: Vec<bool>,
     pub counts: Counts,
     pub stats: RenderStats,
+    /// The covered pixels' box: the core's fragment box and inlier-pass rectangle.
+    pub rect: Option<(u32, u32, u32, u32)>,
 }
 
 impl Run {
@@ -77,6 +81,7 @@ impl Run {
                 Expected {
                     counts: score(&f, &at_origin, &obs, &self.params),
                     contour: contour_map(&f.depth, self.size, self.params.depth_step_mm),
+                    rect: DepthFrame::from_depth(self.size, f.depth.clone()).bounds,
                     depth: f.depth,
                     stats: r.stats,
                 }
@@ -85,11 +90,10 @@ impl Run {
     }
 
     /// The design's lower bound on a sample's clocks: every vertex once, every box pixel of a
-    /// drawn triangle once, every triangle fetched once, every frame pixel of the inlier pass
-    /// once.
+    /// drawn triangle once, every triangle fetched once, every step of the inlier pass over the
+    /// covered pixels' box once.
     pub fn lower_bound(&self, e: &Expected) -> u64 {
-        let n = u64::from(self.size) + 1;
-        e.stats.vertices + e.stats.triangles.max(e.stats.pixels_visited) + n * n
+        e.stats.vertices + e.stats.triangles.max(e.stats.pixels_visited) + pass_clocks(e.rect) - 2
     }
 }
 
@@ -165,6 +169,11 @@ pub fn circuit_for(size: u32, vertices: usize, triangles: usize) -> RasterCore {
 
 fn tick(uut: &mut RasterCore, window: &[(u16, bool)], px: &mut Vec<(u16, bool)>) {
     let a = uut.obs_addr.val().to_u64() as usize;
+    // a core on its own: the pass rectangle is its fragment box
+    uut.pass_i_lo.next = uut.bb_i_lo.val();
+    uut.pass_i_hi.next = uut.bb_i_hi.val();
+    uut.pass_j_lo.next = uut.bb_j_lo.val();
+    uut.pass_j_hi.next = uut.bb_j_hi.val();
     cycle(uut, |u| &mut u.clock);
     let (z, e) = window.get(a).copied().unwrap_or((0, false));
     uut.obs_depth.next = u64::from(z).to_bits();
@@ -209,7 +218,7 @@ pub fn load(uut: &mut RasterCore, run: &Run) {
 }
 
 /// One sample through the rust-hdl core: every pixel of the pass, the counts, the clocks.
-pub fn simulate(uut: &mut RasterCore, s: &Sample) -> (Vec<(u16, bool)>, Counts, u64) {
+pub fn simulate(uut: &mut RasterCore, s: &Sample) -> (Vec<(u16, bool)>, Counts, u64, [u64; 4]) {
     uut.u0.next = u64::from(s.frame.u0).to_bits();
     uut.v0.next = u64::from(s.frame.v0).to_bits();
     uut.tx.next = wrap(i64::from(s.pose.t[0]), 25).to_bits();
@@ -233,7 +242,13 @@ pub fn simulate(uut: &mut RasterCore, s: &Sample) -> (Vec<(u16, bool)>, Counts, 
         edges: uut.edges.val().to_u64() as u32,
         edge_inliers: uut.edge_inliers.val().to_u64() as u32,
     };
-    (px, counts, clocks)
+    let bb = [
+        uut.bb_i_lo.val().to_u64(),
+        uut.bb_i_hi.val().to_u64(),
+        uut.bb_j_lo.val().to_u64(),
+        uut.bb_j_hi.val().to_u64(),
+    ];
+    (px, counts, clocks, bb)
 }
 
 fn compare(
@@ -241,24 +256,36 @@ fn compare(
     k: usize,
     px: &[(u16, bool)],
     counts: &Counts,
+    bb: &[u64; 4],
     want: &Expected,
 ) -> Option<String> {
     let n = run.size as usize;
-    if let Some(p) = (0..n * n).find(|&p| px.get(p) != Some(&(want.depth[p], want.contour[p]))) {
+    if *bb != rect_words(want.rect) {
+        return Some(format!(
+            "mismatch: sample {k}: fragment box {bb:?}, expected {:?}",
+            rect_words(want.rect)
+        ));
+    }
+    // outside the box the model's frame is empty (the box is the covered pixels')
+    let pixels = rect_pixels(want.rect, run.size);
+    if let Some(q) = (0..pixels.len())
+        .find(|&q| px.get(q) != Some(&(want.depth[pixels[q]], want.contour[pixels[q]])))
+    {
+        let p = pixels[q];
         return Some(format!(
             "mismatch: sample {k} pixel ({}, {}): {:?}, expected ({}, {})",
             p % n,
             p / n,
-            px.get(p),
+            px.get(q),
             want.depth[p],
             want.contour[p]
         ));
     }
-    if px.len() != n * n || *counts != want.counts {
+    if px.len() != pixels.len() || *counts != want.counts {
         return Some(format!(
             "mismatch: sample {k}: {} pixels, counts {counts:?}, expected {}, {:?}",
             px.len(),
-            n * n,
+            pixels.len(),
             want.counts
         ));
     }
@@ -273,9 +300,9 @@ pub fn run_rust_hdl(runs: &[Run]) -> Outcome {
         let mut uut = circuit_for(run.size, run.mesh.vertices.len(), run.mesh.triangles.len());
         load(&mut uut, run);
         for (k, (s, want)) in run.samples.iter().zip(run.expected()).enumerate() {
-            let (px, counts, clocks) = simulate(&mut uut, s);
+            let (px, counts, clocks, bb) = simulate(&mut uut, s);
             cycles += clocks;
-            if let Some(m) = compare(run, k, &px, &counts, &want) {
+            if let Some(m) = compare(run, k, &px, &counts, &bb, &want) {
                 return Outcome::failed(passed, total, cycles, m);
             }
             passed += 1;
@@ -294,8 +321,8 @@ pub fn verilog(size: u32) -> String {
 /// The test bench run (32-bit words). Per run a header {V, T, S, fx, fy, cx, cy, size, cull,
 /// epsilon, depth step}, V vertex triples (20-bit words), T triangles {a | b << 16, c}, then per
 /// sample {u0, v0, tx, ty, tz, roll, pitch, yaw, rendered, inliers, edges, edge inliers, lower
-/// bound}, the size^2 observation words {depth | edge << 16} and the size^2 expected pixels
-/// {depth | contour << 16}. All runs share one frame side (the core's).
+/// bound, i_lo, i_hi, j_lo, j_hi, P}, the size^2 observation words {depth | edge << 16} and the
+/// P expected pixels {depth | contour << 16} of the covered pixels' box, row-major. All runs share one frame side (the core's).
 pub fn bench(runs: &[Run]) -> Bench {
     let size = runs.first().map_or(1, |r| r.size);
     assert!(
@@ -349,14 +376,21 @@ pub fn bench(runs: &[Run]) -> Bench {
                 u64::from(e.counts.edges),
                 u64::from(e.counts.edge_inliers),
                 run.lower_bound(&e),
-            ] {
+            ]
+            .into_iter()
+            .chain(rect_words(e.rect))
+            .chain([rect_pixels(e.rect, run.size).len() as u64])
+            {
                 w(&mut v, h);
             }
             for &(z, b) in &s.window {
                 w(&mut v, u64::from(z) | (u64::from(b) << 16));
             }
-            for (&z, &b) in e.depth.iter().zip(&e.contour) {
-                w(&mut v, u64::from(z) | (u64::from(b) << 16));
+            for p in rect_pixels(e.rect, run.size) {
+                w(
+                    &mut v,
+                    u64::from(e.depth[p]) | (u64::from(e.contour[p]) << 16),
+                );
             }
         }
     }

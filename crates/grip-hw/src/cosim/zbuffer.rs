@@ -5,7 +5,7 @@
 use super::bench::{hex_slots, Bench};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
-use crate::raster_core::depth_buffer::{pass_clocks, DepthBuffer};
+use crate::raster_core::depth_buffer::{pass_clocks, DepthBuffer, EMPTY_LO};
 use crate::sim::cycle;
 use grip_model::camera::Frame;
 use grip_model::edges::contour_map;
@@ -29,6 +29,27 @@ pub struct Case {
     pub fragments: Vec<(u32, u32, u16)>,
     pub obs_depth: Vec<u16>,
     pub obs_edges: Vec<bool>,
+    /// The pass's inclusive rectangle (i_lo, i_hi, j_lo, j_hi), holding every covered pixel;
+    /// `None` for an empty pass.
+    pub rect: Option<(u32, u32, u32, u32)>,
+}
+
+/// The rectangle's bounds as the buffer's inputs (an empty one as lo > hi).
+pub fn rect_words(rect: Option<(u32, u32, u32, u32)>) -> [u64; 4] {
+    match rect {
+        Some((a, b, c, d)) => [a, b, c, d].map(u64::from),
+        None => [EMPTY_LO, 0, EMPTY_LO, 0],
+    }
+}
+
+/// The rectangle's pixels, row-major.
+pub fn rect_pixels(rect: Option<(u32, u32, u32, u32)>, size: u32) -> Vec<usize> {
+    match rect {
+        Some((i_lo, i_hi, j_lo, j_hi)) => (j_lo..=j_hi)
+            .flat_map(|j| (i_lo..=i_hi).map(move |i| (j * size + i) as usize))
+            .collect(),
+        None => Vec::new(),
+    }
 }
 
 /// The model's answer: the finished z-buffer, its contour map and the counts.
@@ -77,7 +98,9 @@ impl Case {
     }
 }
 
-/// An empty frame and a one-pixel frame first, then random samples: triangles rendered by the
+/// An empty frame and a one-pixel frame first, then random samples (the pass's rectangle the
+/// covered pixels' box grown by 0-2 pixels a side inside the frame, the whole frame for case 2,
+/// an empty rectangle for an empty frame): triangles rendered by the
 /// model (overlapping, so the z-test decides), equal depths (ties keep the earlier fragment),
 /// back-to-back fragments on one pixel (the forwarding path), depth steps around the threshold,
 /// and an observation near the rendered depth with holes and random edge bits.
@@ -142,12 +165,27 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
             obs_depth.push(o);
             obs_edges.push(pick(0, 2) == 0);
         }
+        let covered = DepthFrame::from_depth(size, z_test(size, &fragments)).bounds;
+        let rect = match (k, covered) {
+            (2, _) => Some((0, size - 1, 0, size - 1)),
+            (_, None) => None,
+            (_, Some((i_lo, i_hi, j_lo, j_hi))) => {
+                let mut grow = || pick(0, 2) as u32;
+                Some((
+                    i_lo.saturating_sub(grow()),
+                    (i_hi + grow()).min(size - 1),
+                    j_lo.saturating_sub(grow()),
+                    (j_hi + grow()).min(size - 1),
+                ))
+            }
+        };
         v.push(Case {
             size,
             params,
             fragments,
             obs_depth,
             obs_edges,
+            rect,
         });
     }
     v
@@ -185,11 +223,16 @@ pub fn simulate(uut: &mut DepthBuffer, k: &Case) -> (Vec<(u16, bool)>, Counts, u
     uut.frag_valid.next = false;
     tick(uut, &mut px);
     tick(uut, &mut px);
+    let r = rect_words(k.rect);
+    uut.pass_i_lo.next = r[0].to_bits();
+    uut.pass_i_hi.next = r[1].to_bits();
+    uut.pass_j_lo.next = r[2].to_bits();
+    uut.pass_j_hi.next = r[3].to_bits();
     uut.pass_start.next = true;
     tick(uut, &mut px);
     uut.pass_start.next = false;
     let mut clocks = 1;
-    let limit = 2 * pass_clocks(u64::from(k.size));
+    let limit = 2 * pass_clocks(Some((0, k.size - 1, 0, k.size - 1)));
     while !uut.pass_done.val() && clocks < limit {
         tick(uut, &mut px);
         clocks += 1;
@@ -210,9 +253,12 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
         let (px, counts, clocks) = simulate(&mut uut, k);
         cycles += clocks;
         let want = k.expected();
-        let cells = want.depth.len();
-        let bad = (0..cells).find(|&p| px.get(p) != Some(&(want.depth[p], want.contour[p])));
-        let pass = pass_clocks(u64::from(k.size));
+        let pixels = rect_pixels(k.rect, k.size);
+        let cells = pixels.len();
+        let bad = (0..cells)
+            .find(|&n| px.get(n) != Some(&(want.depth[pixels[n]], want.contour[pixels[n]])))
+            .map(|n| pixels[n]);
+        let pass = pass_clocks(k.rect);
         if bad.is_some() || px.len() != cells || counts != want.counts || clocks != pass {
             let what = match bad {
                 Some(p) => format!(
@@ -245,8 +291,9 @@ pub fn verilog() -> String {
 }
 
 /// The test bench run: 32-bit words. Per case a header {size, epsilon, depth step, F, rendered,
-/// inliers, edges, edge inliers}, the F fragments {addr | depth << 16}, the size^2 observation
-/// words {depth | edge << 16}, then the size^2 expected pixels {depth | contour << 16}.
+/// inliers, edges, edge inliers, i_lo, i_hi, j_lo, j_hi, P, pass clocks}, the F fragments
+/// {addr | depth << 16}, the size^2 observation words {depth | edge << 16}, then the P expected
+/// pixels of the rectangle, row-major {depth | contour << 16}.
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
@@ -262,7 +309,13 @@ pub fn bench(cases: &[Case]) -> Bench {
             u64::from(c.inliers),
             u64::from(c.edges),
             u64::from(c.edge_inliers),
-        ] {
+        ]
+        .into_iter()
+        .chain(rect_words(k.rect))
+        .chain([
+            rect_pixels(k.rect, k.size).len() as u64,
+            pass_clocks(k.rect),
+        ]) {
             vectors += &hex_slots(&[h]);
         }
         for &(i, j, z) in &k.fragments {
@@ -271,10 +324,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         for (&z, &e) in k.obs_depth.iter().zip(&k.obs_edges) {
             vectors += &hex_slots(&[u64::from(z) | (u64::from(e) << 16)]);
         }
-        for (&z, &e) in want.depth.iter().zip(&want.contour) {
-            vectors += &hex_slots(&[u64::from(z) | (u64::from(e) << 16)]);
+        let pixels = rect_pixels(k.rect, k.size);
+        for &p in &pixels {
+            vectors += &hex_slots(&[u64::from(want.depth[p]) | (u64::from(want.contour[p]) << 16)]);
         }
-        words += 8 + k.fragments.len() + 2 * want.depth.len();
+        words += 14 + k.fragments.len() + want.depth.len() + pixels.len();
     }
     Bench {
         top: TOP,

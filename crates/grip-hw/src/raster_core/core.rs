@@ -12,6 +12,9 @@
 //!    depth to the depth buffer's z-test.
 //! 4. When the last fragment has landed, the inlier pass streams the frame past the observation
 //!    (the depth distributor's read port), builds the contour and counts, clearing the buffer.
+//!    It covers only a rectangle holding every covered pixel (`pass_*`; a core on its own is
+//!    given its fragment box `bb_*`, cores sharing one observation stream the union of theirs),
+//!    since the pixels outside it are empty and count nothing.
 
 use super::depth_buffer::DepthBuffer;
 use super::pose_seq::PoseRotationSeq;
@@ -87,6 +90,18 @@ pub struct RasterCore {
     pub pass_go: Signal<In, Bit>,
     /// Rendering is finished and the pass waits for `pass_go`.
     pub pass_wait: Signal<Out, Bit>,
+    /// The box of this sample's fragments (inclusive; lo > hi when nothing was drawn), final
+    /// from `pass_wait` on.
+    pub bb_i_lo: Signal<Out, Bits<11>>,
+    pub bb_i_hi: Signal<Out, Bits<11>>,
+    pub bb_j_lo: Signal<Out, Bits<11>>,
+    pub bb_j_hi: Signal<Out, Bits<11>>,
+    /// The inlier pass's rectangle, taken with `pass_go`: it must hold `bb_*` (tie it to `bb_*`
+    /// for a core on its own).
+    pub pass_i_lo: Signal<In, Bits<11>>,
+    pub pass_i_hi: Signal<In, Bits<11>>,
+    pub pass_j_lo: Signal<In, Bits<11>>,
+    pub pass_j_hi: Signal<In, Bits<11>>,
     pub busy: Signal<Out, Bit>,
     /// High for one clock when the counts of the sample are ready (held until the next).
     pub done: Signal<Out, Bit>,
@@ -133,6 +148,14 @@ pub struct RasterCore {
     fr_valid: DFF<Bit>,
     fr_addr: DFF<Bits<16>>,
     fr_depth: DFF<Bits<16>>,
+    box_i_lo: DFF<Bits<11>>,
+    box_i_hi: DFF<Bits<11>>,
+    box_j_lo: DFF<Bits<11>>,
+    box_j_hi: DFF<Bits<11>>,
+    frag_i11: Signal<Local, Bits<11>>,
+    frag_j11: Signal<Local, Bits<11>>,
+    empty_lo: Constant<Bits<11>>,
+    zero11: Constant<Bits<11>>,
     sv_word: Signal<Local, Bits<58>>,
     ok_bit: Signal<Local, Bits<58>>,
     entry: Signal<Local, Bits<350>>,
@@ -202,6 +225,14 @@ impl RasterCore {
             obs_edge: Default::default(),
             pass_go: Default::default(),
             pass_wait: Default::default(),
+            bb_i_lo: Default::default(),
+            bb_i_hi: Default::default(),
+            bb_j_lo: Default::default(),
+            bb_j_hi: Default::default(),
+            pass_i_lo: Default::default(),
+            pass_i_hi: Default::default(),
+            pass_j_lo: Default::default(),
+            pass_j_hi: Default::default(),
             busy: Default::default(),
             done: Default::default(),
             rendered: Default::default(),
@@ -246,6 +277,14 @@ impl RasterCore {
             fr_valid: Default::default(),
             fr_addr: Default::default(),
             fr_depth: Default::default(),
+            box_i_lo: Default::default(),
+            box_i_hi: Default::default(),
+            box_j_lo: Default::default(),
+            box_j_hi: Default::default(),
+            frag_i11: Default::default(),
+            frag_j11: Default::default(),
+            empty_lo: Constant::new(crate::raster_core::depth_buffer::EMPTY_LO.to_bits()),
+            zero11: Constant::new(0u64.to_bits()),
             sv_word: Default::default(),
             ok_bit: Default::default(),
             entry: Default::default(),
@@ -304,7 +343,11 @@ impl Logic for RasterCore {
             done_reg,
             fr_valid,
             fr_addr,
-            fr_depth
+            fr_depth,
+            box_i_lo,
+            box_i_hi,
+            box_j_lo,
+            box_j_hi
         );
         clock!(
             self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram_a, tram_b,
@@ -514,6 +557,31 @@ impl Logic for RasterCore {
         self.fr_addr.d.next =
             self.row_base.val().get_bits::<16>(0) + bit_cast::<16, 10>(self.walk.frag_i.val());
         self.fr_depth.d.next = self.walk.frag_depth.val();
+        // the fragments' box (every covered pixel had a fragment, every fragment's pixel ends covered)
+        self.frag_i11.next = bit_cast::<11, 10>(self.walk.frag_i.val());
+        self.frag_j11.next = bit_cast::<11, 10>(self.walk.frag_j.val());
+        if self.walk.frag_valid.val() {
+            if self.frag_i11.val() < self.box_i_lo.q.val() {
+                self.box_i_lo.d.next = self.frag_i11.val();
+            }
+            if self.frag_i11.val() > self.box_i_hi.q.val() {
+                self.box_i_hi.d.next = self.frag_i11.val();
+            }
+            if self.frag_j11.val() < self.box_j_lo.q.val() {
+                self.box_j_lo.d.next = self.frag_j11.val();
+            }
+            if self.frag_j11.val() > self.box_j_hi.q.val() {
+                self.box_j_hi.d.next = self.frag_j11.val();
+            }
+        }
+        self.bb_i_lo.next = self.box_i_lo.q.val();
+        self.bb_i_hi.next = self.box_i_hi.q.val();
+        self.bb_j_lo.next = self.box_j_lo.q.val();
+        self.bb_j_hi.next = self.box_j_hi.q.val();
+        self.zbuf.pass_i_lo.next = self.pass_i_lo.val();
+        self.zbuf.pass_i_hi.next = self.pass_i_hi.val();
+        self.zbuf.pass_j_lo.next = self.pass_j_lo.val();
+        self.zbuf.pass_j_hi.next = self.pass_j_hi.val();
         self.zbuf.frag_valid.next = self.fr_valid.q.val();
         self.zbuf.frag_addr.next = self.fr_addr.q.val();
         self.zbuf.frag_depth.next = self.fr_depth.q.val();
@@ -543,6 +611,10 @@ impl Logic for RasterCore {
                     self.v_issue.d.next = self.zero13.val();
                     self.v_done.d.next = self.zero13.val();
                     self.t_issue.d.next = self.zero13.val();
+                    self.box_i_lo.d.next = self.empty_lo.val();
+                    self.box_i_hi.d.next = self.zero11.val();
+                    self.box_j_lo.d.next = self.empty_lo.val();
+                    self.box_j_hi.d.next = self.zero11.val();
                     self.state.d.next = CoreState::Rotate;
                 }
             }

@@ -7,16 +7,21 @@
 //! fragment. The RAM returns the old word when one address is read and written in the same clock,
 //! so the previous fragment's result is forwarded when two consecutive fragments hit one pixel.
 //!
-//! Inlier pass (`pass_start`): `(size + 1)^2` steps. Step (ic, jc), ic, jc in 0..=size, reads
-//! z-buffer pixel (ic, jc) (then clears it) and both line buffers at column ic, and rotates them
-//! (`lb0[ic] <- lb1[ic]`, `lb1[ic] <- z(ic, jc)`), so that one clock later the window holds
+//! Inlier pass (`pass_start` with a rectangle `[i_lo, i_hi] x [j_lo, j_hi]` that holds every
+//! covered pixel, the core's fragment box): `(w + 1)(h + 1)` steps for a `w x h` rectangle (none
+//! for an empty one). Pixels outside the rectangle are uncovered, so they add nothing to the
+//! counts and their depth is known to be 0: the pass never reads them. Step (ic, jc), ic in
+//! i_lo..=i_hi + 1, jc in j_lo..=j_hi + 1, reads z-buffer pixel (ic, jc) when it is inside the
+//! rectangle (then clears it) and both line buffers at column ic, and rotates them
+//! (`lb0[ic] <- lb1[ic]`, `lb1[ic] <- z(ic, jc)`; a value from outside the rectangle, including
+//! what a line buffer holds from an earlier pass, reads as 0), so that one clock later the window holds
 //! z(ic, jc - 1) (right neighbour of the centre (ic - 1, jc - 1)) and, through two delay
 //! registers, the centre, its left neighbour, the pixel above and the one below. The centre is a
 //! contour pixel when it is covered and a 4-neighbour inside the frame is uncovered or more than
 //! `depth_step` mm deeper (`grip_model::edges::is_contour`); the observation word of the centre
 //! (depth in mm, edge bit) comes from a synchronous read port one clock after `obs_addr`. Counts
 //! as `grip_model::likelihood::score_reference`. Every centre's depth and contour bit also leave on
-//! `px_*` (the edge map, for verification and pictures).
+//! `px_*` (the edge map, for verification and pictures): the rectangle's pixels, row-major.
 
 use crate::prim::sync_ram::SyncRam;
 use rust_hdl::prelude::*;
@@ -28,10 +33,19 @@ pub const MAX_SIDE: usize = 1024;
 /// Width of the counts.
 pub const COUNT_BITS: usize = 21;
 
-/// Clocks of the inlier pass for a `size x size` frame, from `pass_start` to `pass_done`.
-pub fn pass_clocks(size: u64) -> u64 {
-    (size + 1) * (size + 1) + 2
+/// Clocks of the inlier pass over the inclusive rectangle `(i_lo, i_hi, j_lo, j_hi)` (`None`:
+/// empty), from `pass_start` to `pass_done`.
+pub fn pass_clocks(rect: Option<(u32, u32, u32, u32)>) -> u64 {
+    match rect {
+        Some((i_lo, i_hi, j_lo, j_hi)) => {
+            u64::from(i_hi - i_lo + 2) * u64::from(j_hi - j_lo + 2) + 2
+        }
+        None => 2,
+    }
 }
+
+/// The value of an empty rectangle's `lo` bounds (any `lo > hi` is empty).
+pub const EMPTY_LO: u64 = 0x7FF;
 
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
 pub enum PassState {
@@ -55,6 +69,12 @@ pub struct DepthBuffer {
     pub frag_depth: Signal<In, Bits<16>>,
     /// Start the inlier pass (after the last fragment has left the pipeline).
     pub pass_start: Signal<In, Bit>,
+    /// The pass's inclusive rectangle, taken with `pass_start`: it must hold every covered pixel;
+    /// `lo > hi` is an empty pass.
+    pub pass_i_lo: Signal<In, Bits<11>>,
+    pub pass_i_hi: Signal<In, Bits<11>>,
+    pub pass_j_lo: Signal<In, Bits<11>>,
+    pub pass_j_hi: Signal<In, Bits<11>>,
     /// Observation read port: window pixel `obs_addr` (row-major) one clock later.
     pub obs_addr: Signal<Out, Bits<ADDR_BITS>>,
     pub obs_depth: Signal<In, Bits<16>>,
@@ -87,15 +107,31 @@ pub struct DepthBuffer {
     state: DFF<PassState>,
     ic: DFF<Bits<11>>,
     jc: DFF<Bits<11>>,
+    /// `jc size + ic` of the step.
     read_addr: DFF<Bits<ADDR_BITS>>,
-    centre_addr: DFF<Bits<ADDR_BITS>>,
+    r_i_lo: DFF<Bits<11>>,
+    r_i_hi: DFF<Bits<11>>,
+    r_j_lo: DFF<Bits<11>>,
+    r_j_hi: DFF<Bits<11>>,
+    /// `size - w`: from a row's last step to the next row's first.
+    r_skip: DFF<Bits<ADDR_BITS>>,
+    start_row: Signal<Local, Bits<32>>,
+    i_end: Signal<Local, Bits<11>>,
+    j_end: Signal<Local, Bits<11>>,
+    j_lo1: Signal<Local, Bits<11>>,
+    empty: Signal<Local, Bit>,
     in_frame: Signal<Local, Bit>,
     lb_ok: Signal<Local, Bit>,
+    right_ok: Signal<Local, Bit>,
+    above_ok: Signal<Local, Bit>,
     centre_ok: Signal<Local, Bit>,
+    row_end: Signal<Local, Bit>,
     last_step: Signal<Local, Bit>,
     // one clock after the step: what the step read, and where its centre is
     d_in_frame: DFF<Bit>,
     d_lb_ok: DFF<Bit>,
+    d_right_ok: DFF<Bit>,
+    d_above_ok: DFF<Bit>,
     d_centre_ok: DFF<Bit>,
     d_ic: DFF<Bits<11>>,
     d_jc: DFF<Bits<11>>,
@@ -129,9 +165,7 @@ pub struct DepthBuffer {
     zero16: Constant<Bits<16>>,
     zero17: Constant<Bits<17>>,
     one11: Constant<Bits<11>>,
-    zero11: Constant<Bits<11>>,
     one_a: Constant<Bits<ADDR_BITS>>,
-    zero_a: Constant<Bits<ADDR_BITS>>,
     one_c: Constant<Bits<COUNT_BITS>>,
     zero_c: Constant<Bits<COUNT_BITS>>,
 }
@@ -155,6 +189,10 @@ impl DepthBuffer {
             frag_addr: Default::default(),
             frag_depth: Default::default(),
             pass_start: Default::default(),
+            pass_i_lo: Default::default(),
+            pass_i_hi: Default::default(),
+            pass_j_lo: Default::default(),
+            pass_j_hi: Default::default(),
             obs_addr: Default::default(),
             obs_depth: Default::default(),
             obs_edge: Default::default(),
@@ -183,13 +221,27 @@ impl DepthBuffer {
             ic: Default::default(),
             jc: Default::default(),
             read_addr: Default::default(),
-            centre_addr: Default::default(),
+            r_i_lo: Default::default(),
+            r_i_hi: Default::default(),
+            r_j_lo: Default::default(),
+            r_j_hi: Default::default(),
+            r_skip: Default::default(),
+            start_row: Default::default(),
+            i_end: Default::default(),
+            j_end: Default::default(),
+            j_lo1: Default::default(),
+            empty: Default::default(),
             in_frame: Default::default(),
             lb_ok: Default::default(),
+            right_ok: Default::default(),
+            above_ok: Default::default(),
             centre_ok: Default::default(),
+            row_end: Default::default(),
             last_step: Default::default(),
             d_in_frame: Default::default(),
             d_lb_ok: Default::default(),
+            d_right_ok: Default::default(),
+            d_above_ok: Default::default(),
             d_centre_ok: Default::default(),
             d_ic: Default::default(),
             d_jc: Default::default(),
@@ -223,9 +275,7 @@ impl DepthBuffer {
             zero16: Constant::new(0u64.to_bits()),
             zero17: Constant::new(0u64.to_bits()),
             one11: Constant::new(1u64.to_bits()),
-            zero11: Constant::new(0u64.to_bits()),
             one_a: Constant::new(1u64.to_bits()),
-            zero_a: Constant::new(0u64.to_bits()),
             one_c: Constant::new(1u64.to_bits()),
             zero_c: Constant::new(0u64.to_bits()),
         }
@@ -248,9 +298,15 @@ impl Logic for DepthBuffer {
             ic,
             jc,
             read_addr,
-            centre_addr,
+            r_i_lo,
+            r_i_hi,
+            r_j_lo,
+            r_j_hi,
+            r_skip,
             d_in_frame,
             d_lb_ok,
+            d_right_ok,
+            d_above_ok,
             d_centre_ok,
             d_ic,
             d_jc,
@@ -286,14 +342,23 @@ impl Logic for DepthBuffer {
         self.f_prev_valid.d.next = self.f_valid.q.val();
         self.f_prev_addr.d.next = self.f_addr.q.val();
         self.f_prev_new.d.next = self.f_new.val();
-        // the pass's step: which reads are inside the frame
+        // the pass's step: which reads are inside the rectangle
+        self.i_end.next = self.r_i_hi.q.val() + self.one11.val();
+        self.j_end.next = self.r_j_hi.q.val() + self.one11.val();
+        self.j_lo1.next = self.r_j_lo.q.val() + self.one11.val();
         self.in_frame.next =
-            (self.ic.q.val() < self.size.val()) & (self.jc.q.val() < self.size.val());
-        self.lb_ok.next = self.ic.q.val() < self.size.val();
+            (self.ic.q.val() <= self.r_i_hi.q.val()) & (self.jc.q.val() <= self.r_j_hi.q.val());
+        self.lb_ok.next = self.ic.q.val() <= self.r_i_hi.q.val();
+        self.right_ok.next = self.lb_ok.val() & (self.jc.q.val() > self.r_j_lo.q.val());
+        self.above_ok.next = self.lb_ok.val() & (self.jc.q.val() > self.j_lo1.val());
         self.centre_ok.next =
-            (self.ic.q.val() != self.zero11.val()) & (self.jc.q.val() != self.zero11.val());
-        self.last_step.next =
-            (self.ic.q.val() == self.size.val()) & (self.jc.q.val() == self.size.val());
+            (self.ic.q.val() > self.r_i_lo.q.val()) & (self.jc.q.val() > self.r_j_lo.q.val());
+        self.row_end.next = self.ic.q.val() == self.i_end.val();
+        self.last_step.next = self.row_end.val() & (self.jc.q.val() == self.j_end.val());
+        self.start_row.next =
+            bit_cast::<16, 11>(self.pass_j_lo.val()) * bit_cast::<16, 11>(self.size.val());
+        self.empty.next = (self.pass_i_lo.val() > self.pass_i_hi.val())
+            | (self.pass_j_lo.val() > self.pass_j_hi.val());
         // z-buffer port: the pass reads (and clears) while streaming, else the fragments use it
         if self.state.q.val() == PassState::Stream {
             self.zbuf.read_address.next = self.read_addr.q.val();
@@ -308,24 +373,29 @@ impl Logic for DepthBuffer {
         }
         self.lb0.read_address.next = self.ic.q.val().get_bits::<10>(0);
         self.lb1.read_address.next = self.ic.q.val().get_bits::<10>(0);
-        self.obs_addr.next = self.centre_addr.q.val();
+        // the centre (ic - 1, jc - 1) of the step
+        self.obs_addr.next =
+            self.read_addr.q.val() - bit_cast::<ADDR_BITS, 11>(self.size.val()) - self.one_a.val();
         // one clock after a step: the window
         if self.d_in_frame.q.val() {
             self.z_in.next = self.zbuf.read_data.val();
         } else {
             self.z_in.next = self.zero16.val();
         }
-        if self.d_lb_ok.q.val() {
+        if self.d_right_ok.q.val() {
             self.right.next = self.lb1.read_data.val();
-            self.above_next.next = self.lb0.read_data.val();
         } else {
             self.right.next = self.zero16.val();
+        }
+        if self.d_above_ok.q.val() {
+            self.above_next.next = self.lb0.read_data.val();
+        } else {
             self.above_next.next = self.zero16.val();
         }
         // rotate the line buffers at the step's column
         self.lb0.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
         self.lb1.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
-        self.lb0.write_data.next = self.lb1.read_data.val();
+        self.lb0.write_data.next = self.right.val();
         self.lb1.write_data.next = self.z_in.val();
         self.lb0.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
         self.lb1.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
@@ -385,6 +455,8 @@ impl Logic for DepthBuffer {
         self.below.d.next = self.z_in.val();
         self.d_in_frame.d.next = self.in_frame.val() & (self.state.q.val() == PassState::Stream);
         self.d_lb_ok.d.next = self.lb_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_right_ok.d.next = self.right_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_above_ok.d.next = self.above_ok.val() & (self.state.q.val() == PassState::Stream);
         self.d_centre_ok.d.next = self.centre_ok.val() & (self.state.q.val() == PassState::Stream);
         self.d_ic.d.next = self.ic.q.val();
         self.d_jc.d.next = self.jc.q.val();
@@ -398,29 +470,38 @@ impl Logic for DepthBuffer {
         match self.state.q.val() {
             PassState::Idle => {
                 if self.pass_start.val() {
-                    self.ic.d.next = self.zero11.val();
-                    self.jc.d.next = self.zero11.val();
-                    self.read_addr.d.next = self.zero_a.val();
-                    self.centre_addr.d.next = self.zero_a.val();
+                    self.r_i_lo.d.next = self.pass_i_lo.val();
+                    self.r_i_hi.d.next = self.pass_i_hi.val();
+                    self.r_j_lo.d.next = self.pass_j_lo.val();
+                    self.r_j_hi.d.next = self.pass_j_hi.val();
+                    self.ic.d.next = self.pass_i_lo.val();
+                    self.jc.d.next = self.pass_j_lo.val();
+                    self.read_addr.d.next = self.start_row.val().get_bits::<ADDR_BITS>(0)
+                        + bit_cast::<ADDR_BITS, 11>(self.pass_i_lo.val());
+                    // size - (i_hi - i_lo + 1)
+                    self.r_skip.d.next = bit_cast::<ADDR_BITS, 11>(self.size.val())
+                        + bit_cast::<ADDR_BITS, 11>(self.pass_i_lo.val())
+                        - bit_cast::<ADDR_BITS, 11>(self.pass_i_hi.val())
+                        - self.one_a.val();
                     self.n_rendered.d.next = self.zero_c.val();
                     self.n_inliers.d.next = self.zero_c.val();
                     self.n_edges.d.next = self.zero_c.val();
                     self.n_edge_inliers.d.next = self.zero_c.val();
-                    self.state.d.next = PassState::Stream;
+                    if self.empty.val() {
+                        self.state.d.next = PassState::Drain;
+                    } else {
+                        self.state.d.next = PassState::Stream;
+                    }
                 }
             }
             PassState::Stream => {
-                if self.in_frame.val() {
-                    self.read_addr.d.next = self.read_addr.q.val() + self.one_a.val();
-                }
-                if self.centre_ok.val() {
-                    self.centre_addr.d.next = self.centre_addr.q.val() + self.one_a.val();
-                }
-                if self.ic.q.val() == self.size.val() {
-                    self.ic.d.next = self.zero11.val();
+                if self.row_end.val() {
+                    self.ic.d.next = self.r_i_lo.q.val();
                     self.jc.d.next = self.jc.q.val() + self.one11.val();
+                    self.read_addr.d.next = self.read_addr.q.val() + self.r_skip.q.val();
                 } else {
                     self.ic.d.next = self.ic.q.val() + self.one11.val();
+                    self.read_addr.d.next = self.read_addr.q.val() + self.one_a.val();
                 }
                 if self.last_step.val() {
                     self.state.d.next = PassState::Drain;
