@@ -32,9 +32,9 @@ fn cases_exercise_the_z_test_the_contour_and_the_counts() {
         // every covered pixel lies inside the rectangle
         let n = k.size;
         let depth = k.expected().depth;
-        for p in 0..(n * n) as usize {
+        for (p, &z) in depth.iter().enumerate() {
             let (i, j) = (p as u32 % n, p as u32 / n);
-            if depth[p] != 0 {
+            if z != 0 {
                 let (a, b, c, d) = k.rect.expect("a covered pixel needs a rectangle");
                 assert!(a <= i && i <= b && c <= j && j <= d);
             }
