@@ -5,4 +5,5 @@ pub mod dsp_mul;
 pub mod mul_hi;
 pub mod mul_wide;
 pub mod sext;
+pub mod shared_port_ram;
 pub mod sync_ram;

@@ -4,8 +4,10 @@
 //! Per sample (`start` with a pose):
 //! 1. The pose unit forms R ([`PoseRotationSeq`]: one sine/cosine unit and one DSP in turn,
 //!    23 clocks).
-//! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into three
-//!    copies of the screen-vertex memory (so a triangle reads its three corners in one clock).
+//! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into two
+//!    copies of the screen-vertex memory, one of them with two read ports (the block RAM's
+//!    true-dual-port mode; its write port reads during the triangle pass), so a triangle reads
+//!    its three corners in one clock.
 //! 3. Triangles stream from the triangle memory, one per clock, through the setup unit; drawn
 //!    ones queue in an 8-entry FIFO (credits stop the fetch before it could overflow) while the
 //!    traversal walks the queue's head, one box pixel per clock, and sends each covered pixel's
@@ -21,6 +23,7 @@ use super::pose_seq::PoseRotationSeq;
 use super::traversal::Traversal;
 use super::triangle_setup::{status, TriangleSetupUnit};
 use super::vertex_unit::VertexUnit;
+use crate::prim::shared_port_ram::SharedPortRam;
 use crate::prim::sync_ram::SyncRam;
 use rust_hdl::prelude::*;
 
@@ -124,8 +127,9 @@ pub struct RasterCore {
     tram_a: SyncRam<12, 12>,
     tram_b: SyncRam<12, 12>,
     tram_c: SyncRam<12, 12>,
-    sv0: SyncRam<58, 12>,
-    sv1: SyncRam<58, 12>,
+    /// Screen vertices: corners a (port B) and b (port A, which writes during the vertex pass).
+    sv0: SharedPortRam<58, 12>,
+    /// Screen vertices again: corner c.
     sv2: SyncRam<58, 12>,
     fifo: SyncRam<350, 3>,
     state: DFF<CoreState>,
@@ -253,8 +257,7 @@ impl RasterCore {
             tram_a: SyncRam::new(max_triangles),
             tram_b: SyncRam::new(max_triangles),
             tram_c: SyncRam::new(max_triangles),
-            sv0: SyncRam::new(max_vertices),
-            sv1: SyncRam::new(max_vertices),
+            sv0: SharedPortRam::new(max_vertices),
             sv2: SyncRam::new(max_vertices),
             fifo: SyncRam::new(FIFO_DEPTH),
             state: Default::default(),
@@ -351,7 +354,7 @@ impl Logic for RasterCore {
         );
         clock!(
             self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram_a, tram_b,
-            tram_c, sv0, sv1, sv2, fifo
+            tram_c, sv0, sv2, fifo
         );
         self.busy.next = self.state.q.val() != CoreState::Idle;
         self.pass_wait.next =
@@ -420,30 +423,31 @@ impl Logic for RasterCore {
             | (bit_cast::<58, 16>(self.vunit.y.val()) << 16)
             | (bit_cast::<58, 25>(self.vunit.w.val()) << 32)
             | self.ok_bit.val();
-        self.sv0.write_address.next = self.v_done.q.val().get_bits::<12>(0);
-        self.sv0.write_data.next = self.sv_word.val();
-        self.sv0.write_enable.next = self.vunit.out_valid.val();
-        self.sv1.write_address.next = self.v_done.q.val().get_bits::<12>(0);
-        self.sv1.write_data.next = self.sv_word.val();
-        self.sv1.write_enable.next = self.vunit.out_valid.val();
+        // port A writes in the vertex pass and reads corner b in the triangle pass
+        if self.state.q.val() == CoreState::Vertices {
+            self.sv0.address_a.next = self.v_done.q.val().get_bits::<12>(0);
+        } else {
+            self.sv0.address_a.next = self.tram_b.read_data.val();
+        }
+        self.sv0.write_data_a.next = self.sv_word.val();
+        self.sv0.write_enable_a.next = self.vunit.out_valid.val();
         self.sv2.write_address.next = self.v_done.q.val().get_bits::<12>(0);
         self.sv2.write_data.next = self.sv_word.val();
         self.sv2.write_enable.next = self.vunit.out_valid.val();
         // 3. triangle fetch: indices, then the three corners, then the setup unit
-        self.sv0.read_address.next = self.tram_a.read_data.val();
-        self.sv1.read_address.next = self.tram_b.read_data.val();
+        self.sv0.address_b.next = self.tram_a.read_data.val();
         self.sv2.read_address.next = self.tram_c.read_data.val();
         self.setup.in_valid.next = self.fetch2.q.val();
         self.setup.cull.next = self.cull.val();
         self.setup.size.next = self.size.val();
-        self.setup.x0.next = self.sv0.read_data.val().get_bits::<16>(0);
-        self.setup.y0.next = self.sv0.read_data.val().get_bits::<16>(16);
-        self.setup.w0.next = self.sv0.read_data.val().get_bits::<25>(32);
-        self.setup.ok0.next = self.sv0.read_data.val().get_bit(57);
-        self.setup.x1.next = self.sv1.read_data.val().get_bits::<16>(0);
-        self.setup.y1.next = self.sv1.read_data.val().get_bits::<16>(16);
-        self.setup.w1.next = self.sv1.read_data.val().get_bits::<25>(32);
-        self.setup.ok1.next = self.sv1.read_data.val().get_bit(57);
+        self.setup.x0.next = self.sv0.read_data_b.val().get_bits::<16>(0);
+        self.setup.y0.next = self.sv0.read_data_b.val().get_bits::<16>(16);
+        self.setup.w0.next = self.sv0.read_data_b.val().get_bits::<25>(32);
+        self.setup.ok0.next = self.sv0.read_data_b.val().get_bit(57);
+        self.setup.x1.next = self.sv0.read_data_a.val().get_bits::<16>(0);
+        self.setup.y1.next = self.sv0.read_data_a.val().get_bits::<16>(16);
+        self.setup.w1.next = self.sv0.read_data_a.val().get_bits::<25>(32);
+        self.setup.ok1.next = self.sv0.read_data_a.val().get_bit(57);
         self.setup.x2.next = self.sv2.read_data.val().get_bits::<16>(0);
         self.setup.y2.next = self.sv2.read_data.val().get_bits::<16>(16);
         self.setup.w2.next = self.sv2.read_data.val().get_bits::<25>(32);
