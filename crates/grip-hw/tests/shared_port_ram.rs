@@ -35,7 +35,7 @@ fn rust_hdl_simulation_matches_a_plain_memory() {
     for k in 0..20_000 {
         let a = addr(&mut r);
         let b = if k % 5 == 0 { a } else { addr(&mut r) };
-        let we = r.next_u64() % 3 != 0;
+        let we = !r.next_u64().is_multiple_of(3);
         let d = (r.next_u64() & 0xF_FFFF) as u32;
         uut.address_a.next = a.to_bits();
         uut.address_b.next = b.to_bits();
