@@ -27,7 +27,7 @@ pub struct BuildArgs {
     /// Output folder (replaced as a whole when the build succeeds).
     #[arg(long, value_name = "DIR", default_value = "hdl-out")]
     pub out: PathBuf,
-    /// Skip the Yosys estimates (at the default configuration they take about 15 minutes on
+    /// Skip the Yosys estimates (at the default configuration they took about 30 minutes on
     /// two cores); reports/resources.md then says so.
     #[arg(long)]
     pub no_synth: bool,
