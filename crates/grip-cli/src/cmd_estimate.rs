@@ -244,14 +244,23 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         let work = a.work.clone().unwrap_or_else(|| {
             std::env::temp_dir().join(format!("grip-estimate-rtl-{}", std::process::id()))
         });
-        let results = grip_hw::cosim::accelerator::estimate(&hw, &rtl_jobs, Sim::Verilator, &work)
-            .map_err(|e| {
-                InputError::new(format!(
-                    "--engine rtl: {} (work folder {})",
-                    e.lines().next().unwrap_or(""),
-                    work.display()
-                ))
-            })?;
+        let done = crate::common::progress(rtl_jobs.len() as u64, "detections in Verilator");
+        done.enable_steady_tick(std::time::Duration::from_millis(500));
+        let results = grip_hw::cosim::accelerator::estimate_with_progress(
+            &hw,
+            &rtl_jobs,
+            Sim::Verilator,
+            &work,
+            &mut |_| done.inc(1),
+        );
+        done.finish_and_clear();
+        let results = results.map_err(|e| {
+            InputError::new(format!(
+                "--engine rtl: {} (work folder {})",
+                e.lines().next().unwrap_or(""),
+                work.display()
+            ))
+        })?;
         if a.work.is_none() {
             let _ = std::fs::remove_dir_all(&work);
         }

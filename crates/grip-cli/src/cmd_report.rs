@@ -5,7 +5,7 @@
 use crate::common::say;
 use clap::Args;
 use grip_hw::accelerator::top::{AcceleratorConfig, MAX_SAMPLES};
-use grip_hw::cosim::accelerator::{estimate, job_for_mesh};
+use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh};
 use grip_hw::cosim::Sim;
 use grip_model::ycb::{find, MODELS};
 use grip_model::InputError;
@@ -109,12 +109,11 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         "simulating the accelerator ({} cores, M = {}, {} iterations, {} x {} frame) in Verilator on {} classes",
         hw.cores, a.samples, a.iterations, a.size, a.size, jobs.len()
     ));
-    let spinner = indicatif::ProgressBar::new_spinner();
-    spinner.set_message("simulating");
-    spinner.enable_steady_tick(std::time::Duration::from_millis(200));
+    let bar = crate::common::progress(jobs.len() as u64, "classes simulated");
+    bar.enable_steady_tick(std::time::Duration::from_millis(500));
     let started = std::time::Instant::now();
-    let results = estimate(&hw, &jobs, Sim::Verilator, &work);
-    spinner.finish_and_clear();
+    let results = estimate_with_progress(&hw, &jobs, Sim::Verilator, &work, &mut |_| bar.inc(1));
+    bar.finish_and_clear();
     let results = results.map_err(|e| {
         InputError::new(format!(
             "{} (work folder {})",
@@ -149,9 +148,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         ));
     }
     say(&format!(
-        "\n{} clocks simulated in {secs:.0} s ({:.2} M clocks/s).",
-        total_clocks,
-        total_clocks as f64 / secs / 1e6
+        "\n{total_clocks} clocks simulated in {secs:.0} s (the Verilator build included)."
     ));
     let res = a.build.join("reports/resources.md");
     if let Ok(text) = std::fs::read_to_string(&res) {

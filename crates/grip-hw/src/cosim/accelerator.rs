@@ -677,6 +677,17 @@ pub fn estimate(
     sim: Sim,
     work: &Path,
 ) -> Result<Vec<RtlResult>, String> {
+    estimate_with_progress(hw, jobs, sim, work, &mut |_| {})
+}
+
+/// [`estimate`], calling `on_done(k)` when the simulation has answered job k's registers.
+pub fn estimate_with_progress(
+    hw: &AcceleratorConfig,
+    jobs: &[Job],
+    sim: Sim,
+    work: &Path,
+    on_done: &mut dyn FnMut(usize),
+) -> Result<Vec<RtlResult>, String> {
     for j in jobs {
         j.check(hw)?;
     }
@@ -684,7 +695,17 @@ pub fn estimate(
     let reads = match sim {
         Sim::RustHdl => run_rust_hdl_printing(hw, &ops).1,
         _ => {
-            let (_, text, _) = super::bench::run_with_transcript(&bench(hw, &ops), sim, work)?;
+            let mut reads = 0usize;
+            let mut count = |line: &str| {
+                if line.trim_start().starts_with("read ") {
+                    reads += 1;
+                    if reads.is_multiple_of(READBACK.len()) {
+                        on_done(reads / READBACK.len() - 1);
+                    }
+                }
+            };
+            let (_, text, _) =
+                super::bench::run_streaming(&bench(hw, &ops), sim, work, &mut count)?;
             printed_reads(&text)
         }
     };

@@ -128,16 +128,45 @@ pub fn run_with_transcript(
     sim: Sim,
     work: &Path,
 ) -> Result<(Outcome, String, f64), String> {
+    run_streaming(b, sim, work, &mut |_| {})
+}
+
+/// [`run_with_transcript`], handing every line the bench prints to `on_line` as it comes (for
+/// progress on long simulations).
+pub fn run_streaming(
+    b: &Bench,
+    sim: Sim,
+    work: &Path,
+    on_line: &mut dyn FnMut(&str),
+) -> Result<(Outcome, String, f64), String> {
+    use std::io::BufRead;
     let mut cmd = build(b, sim, work)?;
     let started = std::time::Instant::now();
-    let (_, text) = tool_output(
-        &mut cmd,
-        if sim == Sim::Icarus {
-            "iverilog"
-        } else {
-            "verilator"
-        },
-    )?;
+    let what = if sim == Sim::Icarus {
+        "iverilog"
+    } else {
+        "verilator"
+    };
+    let mut child = cmd
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| {
+            format!("cannot run {what} ({e}); install it with `apt-get install -y {what}`")
+        })?;
+    let mut text = String::new();
+    if let Some(out) = child.stdout.take() {
+        for line in std::io::BufReader::new(out).lines() {
+            let line = line.map_err(|e| format!("reading the bench's output: {e}"))?;
+            on_line(&line);
+            text.push_str(&line);
+            text.push('\n');
+        }
+    }
+    let o = child
+        .wait_with_output()
+        .map_err(|e| format!("waiting for the bench: {e}"))?;
+    text.push_str(&String::from_utf8_lossy(&o.stderr));
     let seconds = started.elapsed().as_secs_f64();
     let verdict = text
         .lines()
