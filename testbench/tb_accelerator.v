@@ -60,7 +60,9 @@ module tb_accelerator;
     reg [63:0] cycles = 0;
     integer k, passed;
 
-    // one clock; `seen` samples `cond` just before the rising edge
+    // one clock; `seen` takes `cond` as passed, so only for a ready that depends on registers
+    // alone (s_axis_tready): a ready that follows this clock's valid (awready, arready) must be
+    // sampled after a delay, as the AXI4-Lite tasks do inline
     task edge_sampling(input cond);
         begin
             #1 seen = cond;

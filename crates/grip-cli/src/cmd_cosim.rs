@@ -2,7 +2,7 @@
 //! against the model; the last line is `bit-exact: K/N`, the exit status 0 exactly when K = N.
 
 use clap::Args;
-use grip_hw::accelerator::top::{AcceleratorConfig, MAX_SAMPLES};
+use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::cosim::{self, Block, Sim};
 use grip_model::InputError;
 use std::path::PathBuf;
@@ -176,19 +176,29 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
 /// Largest frame side of the co-simulated raster core (its depth buffer's 16 address bits).
 const MAX_RASTER_SIZE: u32 = 256;
 
-fn raster_run(a: &CosimArgs, cases: usize) -> Result<cosim::raster::Run, InputError> {
+/// The `--mesh` a mesh-driven block (`raster`, `accelerator`) needs, loaded, and its `--size`
+/// (default 200) checked.
+fn mesh_and_size<'a>(
+    a: &'a CosimArgs,
+    block: &str,
+) -> Result<(&'a std::path::Path, grip_model::Mesh, u32), InputError> {
     let path = a
         .mesh
-        .as_ref()
-        .ok_or_else(|| InputError::new("BLOCK raster needs --mesh OBJ"))?;
+        .as_deref()
+        .ok_or_else(|| InputError::new(format!("BLOCK {block} needs --mesh OBJ")))?;
     let size = a.size.unwrap_or(200);
     if size == 0 || size > MAX_RASTER_SIZE {
         return Err(InputError::new(format!(
-            "--size {size}: the raster core's frame side must be in 1..={MAX_RASTER_SIZE}"
+            "--size {size}: the {block} frame side must be in 1..={MAX_RASTER_SIZE}"
         )));
     }
     let units = grip_model::mesh::MeshUnits::parse(&a.mesh_units)?;
     let mesh = grip_model::Mesh::load_obj(path, units)?;
+    Ok((path, mesh, size))
+}
+
+fn raster_run(a: &CosimArgs, cases: usize) -> Result<cosim::raster::Run, InputError> {
+    let (path, mesh, size) = mesh_and_size(a, "raster")?;
     cosim::raster::run_for_mesh(
         &mesh,
         size,
@@ -206,37 +216,15 @@ fn accelerator_jobs(
     a: &CosimArgs,
     cases: usize,
 ) -> Result<(AcceleratorConfig, Vec<cosim::accelerator::Job>), InputError> {
-    let path = a
-        .mesh
-        .as_ref()
-        .ok_or_else(|| InputError::new("BLOCK accelerator needs --mesh OBJ"))?;
-    let size = a.size.unwrap_or(200);
-    if size == 0 || size > MAX_RASTER_SIZE {
-        return Err(InputError::new(format!(
-            "--size {size}: the frame side must be in 1..={MAX_RASTER_SIZE}"
-        )));
-    }
-    let hw = AcceleratorConfig {
-        cores: a.cores,
-        max_size: size as usize,
-        ..AcceleratorConfig::default()
-    };
-    hw.validate()
-        .map_err(|e| InputError::new(format!("--cores {}: {e}", a.cores)))?;
-    if a.samples == 0 || a.samples > MAX_SAMPLES {
-        return Err(InputError::new(format!(
-            "--samples {}: the accelerator runs 1..={MAX_SAMPLES}",
-            a.samples
-        )));
-    }
+    let (path, mesh, size) = mesh_and_size(a, "accelerator")?;
+    let hw = crate::common::simulated_accelerator(a.cores, size)?;
+    crate::common::check_accelerator_samples(a.samples)?;
     if a.iterations == 0 || a.iterations > 0xFFFF {
         return Err(InputError::new(format!(
             "--iterations {}: expected 1..=65535",
             a.iterations
         )));
     }
-    let units = grip_model::mesh::MeshUnits::parse(&a.mesh_units)?;
-    let mesh = grip_model::Mesh::load_obj(path, units)?;
     let jobs = (0..cases)
         .map(|k| {
             let job = cosim::accelerator::job_for_mesh(

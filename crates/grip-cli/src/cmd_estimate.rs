@@ -129,13 +129,9 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
 pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
     let engine = match a.engine.as_str() {
         "rtl" => {
-            let hw = AcceleratorConfig {
-                cores: a.cores,
-                ..AcceleratorConfig::default()
-            };
-            hw.validate()
-                .map_err(|e| InputError::new(format!("--cores {}: {e}", a.cores)))?;
-            EstimateEngine::Rtl(hw)
+            // the estimator's frame side
+            let size = SamplerConfig::default().size;
+            EstimateEngine::Rtl(crate::common::simulated_accelerator(a.cores, size)?)
         }
         e => EstimateEngine::Model(Engine::parse(e).map_err(|_| {
             InputError::new(format!("--engine '{e}': expected fixed, float or rtl"))

@@ -4,7 +4,6 @@
 
 use crate::common::say;
 use clap::Args;
-use grip_hw::accelerator::top::{AcceleratorConfig, MAX_SAMPLES};
 use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh};
 use grip_hw::cosim::Sim;
 use grip_model::ycb::{find, MODELS};
@@ -54,19 +53,8 @@ fn paper(name: &str) -> Option<(u32, u32, u32)> {
 }
 
 pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
-    let hw = AcceleratorConfig {
-        cores: a.cores,
-        max_size: a.size as usize,
-        ..AcceleratorConfig::default()
-    };
-    hw.validate()
-        .map_err(|e| InputError::new(format!("--cores {} / --size {}: {e}", a.cores, a.size)))?;
-    if a.samples == 0 || a.samples > MAX_SAMPLES {
-        return Err(InputError::new(format!(
-            "--samples {}: the accelerator runs 1..={MAX_SAMPLES}",
-            a.samples
-        )));
-    }
+    let hw = crate::common::simulated_accelerator(a.cores, a.size)?;
+    crate::common::check_accelerator_samples(a.samples)?;
     if a.iterations == 0 || a.iterations > 1000 || a.detection_iterations == 0 {
         return Err(InputError::new(
             "--iterations and --detection-iterations: expected at least 1 (at most 1000 simulated)",

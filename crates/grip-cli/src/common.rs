@@ -96,3 +96,30 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
     );
     bar
 }
+
+/// The accelerator a simulating command builds: `--cores` cores for frames up to `--size`, the
+/// default mesh capacity.
+pub fn simulated_accelerator(
+    cores: usize,
+    size: u32,
+) -> Result<grip_hw::accelerator::top::AcceleratorConfig, InputError> {
+    let hw = grip_hw::accelerator::top::AcceleratorConfig {
+        cores,
+        max_size: size as usize,
+        ..Default::default()
+    };
+    hw.validate()
+        .map_err(|e| InputError::new(format!("--cores {cores} / --size {size}: {e}")))?;
+    Ok(hw)
+}
+
+/// `--samples` as the accelerator's sampling blocks hold it.
+pub fn check_accelerator_samples(m: usize) -> Result<(), InputError> {
+    use grip_hw::accelerator::top::MAX_SAMPLES;
+    if m == 0 || m > MAX_SAMPLES {
+        return Err(InputError::new(format!(
+            "--samples {m}: the accelerator runs 1..={MAX_SAMPLES}"
+        )));
+    }
+    Ok(())
+}

@@ -5,6 +5,7 @@
 
 use grip_hw::cosim::{diffuse, resample, sort, weight};
 use grip_hw::emit::verilog_named;
+use grip_hw::flow::reports::Resources;
 use grip_hw::sampling::gaussian::GaussianRng;
 use grip_hw::testkit::{work_dir, yosys_stat};
 use rust_hdl::prelude::*;
@@ -34,19 +35,16 @@ fn main() {
         let rtl = dir.join(format!("{top}.v"));
         std::fs::write(&rtl, text).expect("write the Verilog");
         let s = yosys_stat(&dir, &rtl, top);
-        // LUT RAM primitives count their LUTs: RAM64M8 and RAM32M16 are 8 LUTs each
-        let lutram = 8 * (s.count("RAM64M8") + s.count("RAM32M16"))
-            + 4 * (s.count("RAM64M ") + s.count("RAM32M "))
-            + s.count("RAM64X1")
-            + s.count("RAM32X1");
+        let r = Resources::from_stat(&s);
         println!(
-            "| `{top}` | {} | {lutram} | {} | {} | {} | {} | {} |",
-            s.count("LUT"),
-            s.count("FD"),
+            "| `{top}` | {} | {} | {} | {} | {} | {} | {} |",
+            r.lut,
+            r.lutram,
+            r.ff,
             s.count("CARRY"),
-            s.count("DSP48E2"),
-            s.count("RAMB36E2"),
-            s.count("RAMB18E2"),
+            r.dsp,
+            r.ramb36,
+            r.ramb18,
         );
     }
 }

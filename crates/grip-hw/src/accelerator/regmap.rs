@@ -120,9 +120,9 @@ registers! {
 /// Version number in INFO.
 pub const VERSION: u32 = 1;
 
-/// The register named `name`.
-pub fn by_name(name: &str) -> Option<&'static Register> {
-    REGISTERS.iter().find(|r| r.name == name)
+/// The register at `offset`.
+pub fn at(offset: u32) -> Option<&'static Register> {
+    REGISTERS.iter().find(|r| r.offset == offset)
 }
 
 /// Offsets of the address decoder (8 bits: the map spans 256 bytes).

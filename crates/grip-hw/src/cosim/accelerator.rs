@@ -233,15 +233,21 @@ impl Job {
         w
     }
 
-    /// The host program without expectations: load, run without the trace, print the result
-    /// registers ([`READBACK`]).
-    pub fn readback_program(&self) -> Vec<Op> {
+    /// The register writes and load-stream words every program starts with.
+    fn load_program(&self) -> Vec<Op> {
         let mut ops: Vec<Op> = self
             .registers()
             .into_iter()
             .map(|(a, v)| Op::Write(a, v))
             .collect();
         ops.extend(self.load_words().into_iter().map(Op::Stream));
+        ops
+    }
+
+    /// The host program without expectations: load, run without the trace, print the result
+    /// registers ([`READBACK`]).
+    pub fn readback_program(&self) -> Vec<Op> {
+        let mut ops = self.load_program();
         ops.push(Op::Run(1));
         ops.push(Op::WaitDone);
         ops.extend(READBACK.iter().map(|&r| Op::Print(r)));
@@ -251,12 +257,7 @@ impl Job {
     /// The whole host program with the model's expectations.
     pub fn program(&self) -> Vec<Op> {
         let e = self.expected();
-        let mut ops: Vec<Op> = self
-            .registers()
-            .into_iter()
-            .map(|(a, v)| Op::Write(a, v))
-            .collect();
-        ops.extend(self.load_words().into_iter().map(Op::Stream));
+        let mut ops = self.load_program();
         ops.push(Op::Run(3));
         for (it, rec) in e.trace.iter().enumerate() {
             let m = rec.poses.len();
@@ -393,70 +394,52 @@ fn bits_word(b: Bits<256>) -> Word {
     std::array::from_fn(|k| b.get_bits::<32>(32 * k).to_u64() as u32)
 }
 
+/// Clock until a clock in which `sample` (read with the inputs settled, before the edge) gives a
+/// value: the handshake of a valid/ready pair. Returns that value.
+fn clock_until<T>(u: &mut Accelerator, sample: impl Fn(&Accelerator) -> Option<T>) -> T {
+    loop {
+        settle(u);
+        let seen = sample(u);
+        tick(u);
+        if let Some(v) = seen {
+            return v;
+        }
+    }
+}
+
 fn axi_write(u: &mut Accelerator, addr: u32, data: u32) {
     u.s_axil_awaddr.next = u64::from(addr).to_bits();
     u.s_axil_wdata.next = u64::from(data).to_bits();
     u.s_axil_wstrb.next = 0xFu64.to_bits();
     u.s_axil_awvalid.next = true;
     u.s_axil_wvalid.next = true;
-    loop {
-        settle(u);
-        let taken = u.s_axil_awready.val();
-        tick(u);
-        if taken {
-            break;
-        }
-    }
+    clock_until(u, |u| u.s_axil_awready.val().then_some(()));
     u.s_axil_awvalid.next = false;
     u.s_axil_wvalid.next = false;
     u.s_axil_bready.next = true;
-    loop {
-        settle(u);
-        let answered = u.s_axil_bvalid.val();
-        tick(u);
-        if answered {
-            break;
-        }
-    }
+    clock_until(u, |u| u.s_axil_bvalid.val().then_some(()));
     u.s_axil_bready.next = false;
 }
 
 fn axi_read(u: &mut Accelerator, addr: u32) -> u32 {
     u.s_axil_araddr.next = u64::from(addr).to_bits();
     u.s_axil_arvalid.next = true;
-    loop {
-        settle(u);
-        let taken = u.s_axil_arready.val();
-        tick(u);
-        if taken {
-            break;
-        }
-    }
+    clock_until(u, |u| u.s_axil_arready.val().then_some(()));
     u.s_axil_arvalid.next = false;
     u.s_axil_rready.next = true;
-    loop {
-        settle(u);
-        if u.s_axil_rvalid.val() {
-            let d = u.s_axil_rdata.val().to_u64() as u32;
-            tick(u);
-            u.s_axil_rready.next = false;
-            return d;
-        }
-        tick(u);
-    }
+    let d = clock_until(u, |u| {
+        u.s_axil_rvalid
+            .val()
+            .then(|| u.s_axil_rdata.val().to_u64() as u32)
+    });
+    u.s_axil_rready.next = false;
+    d
 }
 
 fn stream(u: &mut Accelerator, w: &Word) {
     u.s_axis_tdata.next = word_bits(w);
     u.s_axis_tvalid.next = true;
-    loop {
-        settle(u);
-        let taken = u.s_axis_tready.val();
-        tick(u);
-        if taken {
-            break;
-        }
-    }
+    clock_until(u, |u| u.s_axis_tready.val().then_some(()));
     u.s_axis_tvalid.next = false;
 }
 
@@ -553,10 +536,7 @@ fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, 
             Op::Expect(a, v) => {
                 let got = axi_read(&mut u, *a);
                 if got != *v {
-                    let name = regmap::REGISTERS
-                        .iter()
-                        .find(|r| r.offset == *a)
-                        .map_or("?", |r| r.name);
+                    let name = regmap::at(*a).map_or("?", |r| r.name);
                     return Outcome::failed(
                         passed,
                         cases,
