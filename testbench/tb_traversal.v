@@ -1,7 +1,7 @@
 // Test bench of the traversal and depth unit (grip_traversal, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 1024-bit words of 32-bit slots, slot 0 least significant): per case
 // a header {T, F, busy clocks}, T setup words {d[31:0], d[33:32], (xa, ya, dx, dy, bias) for
-// edges 0..2, wa, wb, wc, i_lo, i_hi, j_lo, j_hi, box pixels}, then the F expected fragments
+// edges 0..2, wa, wb, wc, i_lo, i_hi, j_lo, j_hi, walk clocks}, then the F expected fragments
 // {i, j, depth} in order. Per triangle: clocks until `ready`, then the setup on the inputs with
 // one `start` clock; after the last, clocks until `idle` and DRAIN more to empty the divider.
 // Every fragment must equal the next expected one, their count must be F and the clocks from the

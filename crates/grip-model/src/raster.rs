@@ -229,6 +229,48 @@ impl TriangleSetup {
         u64::from(self.i_hi - self.i_lo + 1) * u64::from(self.j_hi - self.j_lo + 1)
     }
 
+    /// Clocks the raster core's traversal walks this triangle's box (the hardware's timing, not
+    /// its result): row by row from the box's first column, each clock does one of
+    /// - skip the rest of the row, when one edge function is negative at both this pixel and the
+    ///   row's last one (a linear function negative at both ends of a run is negative on all of
+    ///   it, so every pixel there is outside);
+    /// - skip [`WALK_SKIP`] pixels, when they lie in the row and one edge function is negative at
+    ///   the first and the last of them;
+    /// - visit this pixel (a fragment if inside), then end the row if it was the last one or every
+    ///   later pixel of the row is outside (the same test from the next pixel), else step one.
+    ///
+    /// The fragments are the same as a visit of every box pixel; only outside pixels are skipped.
+    pub fn walk_clocks(&self) -> u64 {
+        let step = 1i64 << SUBPIXEL_FRAC;
+        let reach = WALK_SKIP - 1;
+        let mut clocks = 0u64;
+        for j in self.j_lo..=self.j_hi {
+            let y = i64::from(j) * step;
+            let t = |k: usize, i: u32| {
+                let e = &self.edges[k];
+                e.at(i64::from(i) * step, y) - e.bias
+            };
+            // pixels a..=b all outside, by one edge's values at a and b
+            let out = |a: u32, b: u32| (0..3).any(|k| t(k, a) < 0 && t(k, b) < 0);
+            let mut i = self.i_lo;
+            loop {
+                clocks += 1;
+                if out(i, self.i_hi) {
+                    break;
+                }
+                if i + reach <= self.i_hi && out(i, i + reach) {
+                    i += WALK_SKIP;
+                    continue;
+                }
+                if i == self.i_hi || out(i + 1, self.i_hi) {
+                    break;
+                }
+                i += 1;
+            }
+        }
+        clocks
+    }
+
     /// Depth in mm of the fragment whose interpolated reciprocal sum is `s` (> 0 inside).
     #[inline(always)]
     pub fn depth_from_s(&self, s: i64) -> u16 {
@@ -306,6 +348,10 @@ impl TriangleSetup {
         }
     }
 }
+
+/// Pixels the raster core's traversal skips in one clock when it proves them all outside
+/// ([`TriangleSetup::walk_clocks`]).
+pub const WALK_SKIP: u32 = 4;
 
 /// Fragments gathered before they are emitted (a multiple of the widest frame row).
 const FRAGMENT_BATCH: usize = 2048;
@@ -441,6 +487,20 @@ impl FixedRenderer {
     /// The projected vertices of the last render.
     pub fn screen_vertices(&self) -> &[ScreenVertex] {
         &self.verts
+    }
+
+    /// The traversal clocks of the last render: [`TriangleSetup::walk_clocks`] over its drawn
+    /// triangles (recomputed here, so that renders do not pay for the hardware's timing model).
+    pub fn walk_clocks(&self) -> Vec<u64> {
+        self.mesh
+            .triangles
+            .iter()
+            .filter_map(|t| {
+                let [a, b, c] = t.map(|k| &self.verts[k as usize]);
+                TriangleSetup::new(a, b, c, self.cfg.cull, self.frame.size).ok()
+            })
+            .map(|setup| setup.walk_clocks())
+            .collect()
     }
 
     /// Render one sample into the frame (whose `size` must be the renderer's).

@@ -50,6 +50,8 @@ pub struct Expected {
     pub contour: Vec<bool>,
     pub counts: Counts,
     pub stats: RenderStats,
+    /// The traversal's clocks over the drawn triangles (`TriangleSetup::walk_clocks`).
+    pub walk_clocks: u64,
     /// The covered pixels' box: the core's fragment box and inlier-pass rectangle.
     pub rect: Option<(u32, u32, u32, u32)>,
 }
@@ -84,16 +86,17 @@ impl Run {
                     rect: DepthFrame::from_depth(self.size, f.depth.clone()).bounds,
                     depth: f.depth,
                     stats: r.stats,
+                    walk_clocks: r.walk_clocks().iter().sum(),
                 }
             })
             .collect()
     }
 
-    /// The design's lower bound on a sample's clocks: every vertex once, every box pixel of a
-    /// drawn triangle once, every triangle fetched once, every step of the inlier pass over the
-    /// covered pixels' box once.
+    /// The design's lower bound on a sample's clocks: every vertex once, every clock of the
+    /// traversal's walk over the drawn triangles' boxes (or every triangle fetched once, if
+    /// more), every step of the inlier pass over the covered pixels' box once.
     pub fn lower_bound(&self, e: &Expected) -> u64 {
-        e.stats.vertices + e.stats.triangles.max(e.stats.pixels_visited) + pass_clocks(e.rect) - 2
+        e.stats.vertices + e.stats.triangles.max(e.walk_clocks) + pass_clocks(e.rect) - 2
     }
 }
 

@@ -41,7 +41,7 @@ impl Case {
         let pixels: Vec<u64> = self
             .triangles
             .iter()
-            .map(TriangleSetup::box_pixels)
+            .map(TriangleSetup::walk_clocks)
             .collect();
         schedule_clocks(&pixels)
     }
@@ -271,7 +271,7 @@ pub fn bench(cases: &[Case]) -> Bench {
             }
             s.extend(t.w.map(|w| w as u64));
             s.extend([t.i_lo, t.i_hi, t.j_lo, t.j_hi].map(u64::from));
-            s.push(t.box_pixels());
+            s.push(t.walk_clocks());
             s.resize(32, 0);
             vectors += &hex_slots(&s);
         }

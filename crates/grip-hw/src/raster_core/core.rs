@@ -10,7 +10,8 @@
 //!    its three corners in one clock.
 //! 3. Triangles stream from the triangle memory, one per clock, through the setup unit; drawn
 //!    ones queue in an 8-entry FIFO (credits stop the fetch before it could overflow) while the
-//!    traversal walks the queue's head, one box pixel per clock, and sends each covered pixel's
+//!    traversal walks the queue's head's box, one pixel per clock (skipping runs proven
+//!    outside), and sends each covered pixel's
 //!    depth to the depth buffer's z-test.
 //! 4. When the last fragment has landed, the inlier pass streams the frame past the observation
 //!    (the depth distributor's read port), builds the contour and counts, clearing the buffer.

@@ -1,5 +1,6 @@
 //! Bounding-box traversal with perspective-correct depth: `grip_model::raster::TriangleSetup::
-//! for_each_fragment` (fragments in row-major order, the same depths), one pixel per clock.
+//! for_each_fragment` (fragments in row-major order, the same depths), one pixel per clock,
+//! pixels proven outside skipped.
 //!
 //! Two stages, so that a triangle's precomputation overlaps the walk of the one before:
 //! - Precompute (`start` while `ready`): in [`PRE_CLOCKS`] clocks the edge functions at the box's
@@ -7,23 +8,32 @@
 //!   (`S00 = sum E_k w_k`, per pixel `sum 16 dy_k w_k`, per row `-sum 16 dx_k w_k`: 12 products
 //!   on their own multipliers, the three wide `E_k w_k` one after another on a shared one), then
 //!   the result waits until the walker is free.
-//! - Walk: every pixel of the box once, one per clock, the edge values and S advanced by additions
+//! - Walk: the box row by row, one step per clock, the edge values and S advanced by additions
 //!   exactly as the model's increments; an inside pixel (every biased edge value >= 0) goes into
-//!   the depth divider with its S. The walker takes the next precomputed triangle in the clock of
-//!   its current triangle's last pixel, so back-to-back triangles leave no gap.
+//!   the depth divider with its S. Runs of pixels proven outside are not visited (the schedule of
+//!   `grip_model::raster::TriangleSetup::walk_clocks`): the rest of a row when one edge is
+//!   negative at this pixel and at the row's last (its value there is kept per row), the next
+//!   `WALK_SKIP` pixels when one edge is negative at both ends of them, and the rest of a row
+//!   after a visit when one edge is negative at the next pixel and the row's last. The walker
+//!   takes the next precomputed triangle in the clock of its current triangle's last step, so
+//!   back-to-back triangles leave no gap.
 //!
 //! [`schedule_clocks`] is the exact number of clocks for a stream of triangles.
 
 use super::depth_divider::{DepthDivider, S_BITS};
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sext::Sext;
+use grip_model::raster::WALK_SKIP;
 use rust_hdl::prelude::*;
+
+// the skipping step multiplies by WALK_SKIP as a shift by 2
+const _: () = assert!(WALK_SKIP == 4);
 
 /// Clocks from taking a setup (its start clock included) to the clock it is ready for the walker.
 pub const PRE_CLOCKS: u64 = 9;
 
-/// Clocks from the first `start` until the unit is idle again, for triangles with these box
-/// pixel counts started as soon as `ready` allows: the precompute of triangle k ends
+/// Clocks from the first `start` until the unit is idle again, for triangles with these walk
+/// clocks (`TriangleSetup::walk_clocks`) started as soon as `ready` allows: the precompute of triangle k ends
 /// `PRE_CLOCKS` after its start; the walker takes it then or in its previous triangle's last
 /// pixel clock, whichever is later; the next triangle starts the clock after the hand-off.
 pub fn schedule_clocks(pixels: &[u64]) -> u64 {
@@ -148,6 +158,13 @@ pub struct Traversal {
     row0: DFF<Bits<36>>,
     t0: Signal<Local, Bits<36>>,
     bias36_0: Signal<Local, Bits<36>>,
+    /// Biased edge value at the box's last column, first row (precompute) and this row (walker).
+    p_end0: DFF<Bits<36>>,
+    lbias36_0: Signal<Local, Bits<36>>,
+    w_end0: DFF<Bits<36>>,
+    sx3_0: Signal<Local, Bits<36>>,
+    t1_0: Signal<Local, Bits<36>>,
+    t3_0: Signal<Local, Bits<36>>,
     xa18_1: Sext<16, 18>,
     ya18_1: Sext<16, 18>,
     ox1: Signal<Local, Bits<18>>,
@@ -169,6 +186,13 @@ pub struct Traversal {
     row1: DFF<Bits<36>>,
     t1: Signal<Local, Bits<36>>,
     bias36_1: Signal<Local, Bits<36>>,
+    /// Biased edge value at the box's last column, first row (precompute) and this row (walker).
+    p_end1: DFF<Bits<36>>,
+    lbias36_1: Signal<Local, Bits<36>>,
+    w_end1: DFF<Bits<36>>,
+    sx3_1: Signal<Local, Bits<36>>,
+    t1_1: Signal<Local, Bits<36>>,
+    t3_1: Signal<Local, Bits<36>>,
     xa18_2: Sext<16, 18>,
     ya18_2: Sext<16, 18>,
     ox2: Signal<Local, Bits<18>>,
@@ -190,6 +214,13 @@ pub struct Traversal {
     row2: DFF<Bits<36>>,
     t2: Signal<Local, Bits<36>>,
     bias36_2: Signal<Local, Bits<36>>,
+    /// Biased edge value at the box's last column, first row (precompute) and this row (walker).
+    p_end2: DFF<Bits<36>>,
+    lbias36_2: Signal<Local, Bits<36>>,
+    w_end2: DFF<Bits<36>>,
+    sx3_2: Signal<Local, Bits<36>>,
+    t1_2: Signal<Local, Bits<36>>,
+    t3_2: Signal<Local, Bits<36>>,
     sw: MulWide<36, 26, 62>,
     sw64: Sext<62, 64>,
     sw_a: Signal<Local, Bits<36>>,
@@ -202,6 +233,17 @@ pub struct Traversal {
     s: DFF<Bits<64>>,
     s_row: DFF<Bits<64>>,
     in_triangle: Signal<Local, Bit>,
+    /// The precompute's column: the box's first, or its last for the row-end edge values.
+    ox_col: Signal<Local, Bits<10>>,
+    /// Every pixel from this one to the row's end is outside (one edge is negative at both).
+    rest_out: Signal<Local, Bit>,
+    /// The next `WALK_SKIP` pixels lie in the row and are all outside.
+    seg_out: Signal<Local, Bit>,
+    /// Every pixel after this one to the row's end is outside.
+    exit_after: Signal<Local, Bit>,
+    /// This clock ends the row: skipped to its end, or its last inside pixel visited.
+    row_end: Signal<Local, Bit>,
+    i_skip: Signal<Local, Bits<11>>,
     last_pixel: Signal<Local, Bit>,
     handoff: Signal<Local, Bit>,
     div: DepthDivider,
@@ -216,6 +258,8 @@ pub struct Traversal {
     pre_sum0: Constant<Bits<3>>,
     pre_last: Constant<Bits<3>>,
     one10: Constant<Bits<10>>,
+    skip10: Constant<Bits<10>>,
+    skip_reach11: Constant<Bits<11>>,
 }
 
 impl Default for Traversal {
@@ -314,6 +358,12 @@ impl Default for Traversal {
             row0: Default::default(),
             t0: Default::default(),
             bias36_0: Default::default(),
+            p_end0: Default::default(),
+            lbias36_0: Default::default(),
+            w_end0: Default::default(),
+            sx3_0: Default::default(),
+            t1_0: Default::default(),
+            t3_0: Default::default(),
             xa18_1: Default::default(),
             ya18_1: Default::default(),
             ox1: Default::default(),
@@ -335,6 +385,12 @@ impl Default for Traversal {
             row1: Default::default(),
             t1: Default::default(),
             bias36_1: Default::default(),
+            p_end1: Default::default(),
+            lbias36_1: Default::default(),
+            w_end1: Default::default(),
+            sx3_1: Default::default(),
+            t1_1: Default::default(),
+            t3_1: Default::default(),
             xa18_2: Default::default(),
             ya18_2: Default::default(),
             ox2: Default::default(),
@@ -356,6 +412,12 @@ impl Default for Traversal {
             row2: Default::default(),
             t2: Default::default(),
             bias36_2: Default::default(),
+            p_end2: Default::default(),
+            lbias36_2: Default::default(),
+            w_end2: Default::default(),
+            sx3_2: Default::default(),
+            t1_2: Default::default(),
+            t3_2: Default::default(),
             sw: Default::default(),
             sw64: Default::default(),
             sw_a: Default::default(),
@@ -368,6 +430,12 @@ impl Default for Traversal {
             s: Default::default(),
             s_row: Default::default(),
             in_triangle: Default::default(),
+            ox_col: Default::default(),
+            rest_out: Default::default(),
+            seg_out: Default::default(),
+            exit_after: Default::default(),
+            row_end: Default::default(),
+            i_skip: Default::default(),
             last_pixel: Default::default(),
             handoff: Default::default(),
             div: Default::default(),
@@ -382,6 +450,8 @@ impl Default for Traversal {
             pre_sum0: Constant::new(5u64.to_bits()),
             pre_last: Constant::new(7u64.to_bits()),
             one10: Constant::new(1u64.to_bits()),
+            skip10: Constant::new(u64::from(WALK_SKIP).to_bits()),
+            skip_reach11: Constant::new(u64::from(WALK_SKIP - 1).to_bits()),
         }
     }
 }
@@ -394,7 +464,7 @@ impl Logic for Traversal {
             l_dx1, l_dy1, l_bias1, l_w1, l_xa2, l_ya2, l_dx2, l_dy2, l_bias2, l_w2, l_ilo, l_ihi,
             l_jlo, l_jhi, i, j, w_ilo, w_ihi, w_jhi, w_active, w_d, w_dx0, w_dy0, w_bias0, w_dx1,
             w_dy1, w_bias1, w_dx2, w_dy2, w_bias2, a0, b0, row0, a1, b1, row1, a2, b2, row2, ds,
-            dsy, p_s00, w_ds, w_dsy, s, s_row
+            dsy, p_s00, w_ds, w_dsy, s, s_row, p_end0, w_end0, p_end1, w_end1, p_end2, w_end2
         );
         clock!(
             self, clock, mx0, my0, mwdy0, mwdx0, mx1, my1, mwdy1, mwdx1, mx2, my2, mwdy2, mwdx2,
@@ -402,10 +472,16 @@ impl Logic for Traversal {
         );
         self.ready.next = self.prep.q.val() == PrepState::Idle;
         self.idle.next = (self.prep.q.val() == PrepState::Idle) & !self.w_active.q.val();
+        // the multipliers see the last column once, one clock after the first
+        if self.pre.q.val() == self.one3.val() {
+            self.ox_col.next = self.l_ihi.q.val();
+        } else {
+            self.ox_col.next = self.l_ilo.q.val();
+        }
         // edge 0: offsets of the box's first pixel centre, the products
         self.xa18_0.a.next = self.l_xa0.q.val();
         self.ya18_0.a.next = self.l_ya0.q.val();
-        self.ox0.next = (bit_cast::<18, 10>(self.l_ilo.q.val()) << 4) - self.xa18_0.y.val();
+        self.ox0.next = (bit_cast::<18, 10>(self.ox_col.val()) << 4) - self.xa18_0.y.val();
         self.oy0.next = (bit_cast::<18, 10>(self.l_jlo.q.val()) << 4) - self.ya18_0.y.val();
         self.mx0.a.next = self.ox0.val();
         self.mx0.b.next = self.l_dy0.q.val();
@@ -430,10 +506,18 @@ impl Logic for Traversal {
             self.bias36_0.next = self.zero36.val();
         }
         self.t0.next = self.b0.q.val() - self.bias36_0.val();
+        if self.l_bias0.q.val() {
+            self.lbias36_0.next = self.one36.val();
+        } else {
+            self.lbias36_0.next = self.zero36.val();
+        }
+        self.sx3_0.next = self.sx0.val() + (self.sx0.val() << 1);
+        self.t1_0.next = self.t0.val() + self.sx0.val();
+        self.t3_0.next = self.t0.val() + self.sx3_0.val();
         // edge 1: offsets of the box's first pixel centre, the products
         self.xa18_1.a.next = self.l_xa1.q.val();
         self.ya18_1.a.next = self.l_ya1.q.val();
-        self.ox1.next = (bit_cast::<18, 10>(self.l_ilo.q.val()) << 4) - self.xa18_1.y.val();
+        self.ox1.next = (bit_cast::<18, 10>(self.ox_col.val()) << 4) - self.xa18_1.y.val();
         self.oy1.next = (bit_cast::<18, 10>(self.l_jlo.q.val()) << 4) - self.ya18_1.y.val();
         self.mx1.a.next = self.ox1.val();
         self.mx1.b.next = self.l_dy1.q.val();
@@ -458,10 +542,18 @@ impl Logic for Traversal {
             self.bias36_1.next = self.zero36.val();
         }
         self.t1.next = self.b1.q.val() - self.bias36_1.val();
+        if self.l_bias1.q.val() {
+            self.lbias36_1.next = self.one36.val();
+        } else {
+            self.lbias36_1.next = self.zero36.val();
+        }
+        self.sx3_1.next = self.sx1.val() + (self.sx1.val() << 1);
+        self.t1_1.next = self.t1.val() + self.sx1.val();
+        self.t3_1.next = self.t1.val() + self.sx3_1.val();
         // edge 2: offsets of the box's first pixel centre, the products
         self.xa18_2.a.next = self.l_xa2.q.val();
         self.ya18_2.a.next = self.l_ya2.q.val();
-        self.ox2.next = (bit_cast::<18, 10>(self.l_ilo.q.val()) << 4) - self.xa18_2.y.val();
+        self.ox2.next = (bit_cast::<18, 10>(self.ox_col.val()) << 4) - self.xa18_2.y.val();
         self.oy2.next = (bit_cast::<18, 10>(self.l_jlo.q.val()) << 4) - self.ya18_2.y.val();
         self.mx2.a.next = self.ox2.val();
         self.mx2.b.next = self.l_dy2.q.val();
@@ -486,6 +578,14 @@ impl Logic for Traversal {
             self.bias36_2.next = self.zero36.val();
         }
         self.t2.next = self.b2.q.val() - self.bias36_2.val();
+        if self.l_bias2.q.val() {
+            self.lbias36_2.next = self.one36.val();
+        } else {
+            self.lbias36_2.next = self.zero36.val();
+        }
+        self.sx3_2.next = self.sx2.val() + (self.sx2.val() << 1);
+        self.t1_2.next = self.t2.val() + self.sx2.val();
+        self.t3_2.next = self.t2.val() + self.sx3_2.val();
         // the three a_k w_k share one multiplier: issued at pre 3, 4, 5, summed at 5, 6, 7
         if self.pre.q.val() == self.pre_sw0.val() {
             self.sw_a.next = self.a0.q.val();
@@ -502,14 +602,32 @@ impl Logic for Traversal {
         self.sw64.a.next = self.sw.p.val();
         self.in_triangle.next =
             !(self.t0.val().get_bit(35) | self.t1.val().get_bit(35) | self.t2.val().get_bit(35));
-        self.last_pixel.next = self.w_active.q.val()
-            & (self.i.q.val() == self.w_ihi.q.val())
-            & (self.j.q.val() == self.w_jhi.q.val());
+        // skipping: an edge function negative at both ends of a run of pixels in a row is
+        // negative on all of it (it is linear), so those pixels are outside and need no visit
+        self.rest_out.next = (self.t0.val().get_bit(35) & self.w_end0.q.val().get_bit(35))
+            | (self.t1.val().get_bit(35) & self.w_end1.q.val().get_bit(35))
+            | (self.t2.val().get_bit(35) & self.w_end2.q.val().get_bit(35));
+        self.i_skip.next = bit_cast::<11, 10>(self.i.q.val()) + self.skip_reach11.val();
+        self.seg_out.next = (self.i_skip.val() <= bit_cast::<11, 10>(self.w_ihi.q.val()))
+            & ((self.t0.val().get_bit(35) & self.t3_0.val().get_bit(35))
+                | (self.t1.val().get_bit(35) & self.t3_1.val().get_bit(35))
+                | (self.t2.val().get_bit(35) & self.t3_2.val().get_bit(35)));
+        self.exit_after.next = (self.t1_0.val().get_bit(35) & self.w_end0.q.val().get_bit(35))
+            | (self.t1_1.val().get_bit(35) & self.w_end1.q.val().get_bit(35))
+            | (self.t1_2.val().get_bit(35) & self.w_end2.q.val().get_bit(35));
+        self.row_end.next = self.rest_out.val()
+            | (!self.seg_out.val()
+                & ((self.i.q.val() == self.w_ihi.q.val()) | self.exit_after.val()));
+        self.last_pixel.next =
+            self.w_active.q.val() & self.row_end.val() & (self.j.q.val() == self.w_jhi.q.val());
         // the walker is free now or after this clock's pixel
         self.handoff.next = (self.prep.q.val() == PrepState::Ready)
             & (!self.w_active.q.val() | self.last_pixel.val());
-        // the divider sees every visited pixel; only inside ones are valid
-        self.div.in_valid.next = self.w_active.q.val() & self.in_triangle.val();
+        // only inside pixels are valid (a skipping clock's pixel is outside)
+        self.div.in_valid.next = self.w_active.q.val()
+            & self.in_triangle.val()
+            & !self.rest_out.val()
+            & !self.seg_out.val();
         self.div.d.next = self.w_d.q.val();
         self.div.s.next = self.s.q.val().get_bits::<S_BITS>(0);
         self.div.tag.next =
@@ -562,6 +680,15 @@ impl Logic for Traversal {
                         - ((self.wdx64_0.y.val() + self.wdx64_1.y.val() + self.wdx64_2.y.val())
                             << 4);
                 }
+                // the last column's products (issued at pre 1): biased edge values at the row end
+                if self.pre.q.val() == self.pre_sw0.val() {
+                    self.p_end0.d.next =
+                        self.mx36_0.y.val() - self.my36_0.y.val() - self.lbias36_0.val();
+                    self.p_end1.d.next =
+                        self.mx36_1.y.val() - self.my36_1.y.val() - self.lbias36_1.val();
+                    self.p_end2.d.next =
+                        self.mx36_2.y.val() - self.my36_2.y.val() - self.lbias36_2.val();
+                }
                 // S at the first pixel, accumulated as the shared products come in
                 if self.pre.q.val() == self.pre_sum0.val() {
                     self.p_s00.d.next = self.sw64.y.val();
@@ -580,7 +707,7 @@ impl Logic for Traversal {
         }
         // the walker: advance, or finish, or take the precomputed triangle
         if self.w_active.q.val() {
-            if self.i.q.val() == self.w_ihi.q.val() {
+            if self.row_end.val() {
                 // next row: back to the box's first column
                 self.i.d.next = self.w_ilo.q.val();
                 self.j.d.next = self.j.q.val() + self.one10.val();
@@ -592,6 +719,15 @@ impl Logic for Traversal {
                 self.b1.d.next = self.row1.q.val() + self.sy1.val();
                 self.row2.d.next = self.row2.q.val() + self.sy2.val();
                 self.b2.d.next = self.row2.q.val() + self.sy2.val();
+                self.w_end0.d.next = self.w_end0.q.val() + self.sy0.val();
+                self.w_end1.d.next = self.w_end1.q.val() + self.sy1.val();
+                self.w_end2.d.next = self.w_end2.q.val() + self.sy2.val();
+            } else if self.seg_out.val() {
+                self.i.d.next = self.i.q.val() + self.skip10.val();
+                self.s.d.next = self.s.q.val() + (self.w_ds.q.val() << 2);
+                self.b0.d.next = self.b0.q.val() + (self.sx0.val() << 2);
+                self.b1.d.next = self.b1.q.val() + (self.sx1.val() << 2);
+                self.b2.d.next = self.b2.q.val() + (self.sx2.val() << 2);
             } else {
                 self.i.d.next = self.i.q.val() + self.one10.val();
                 self.s.d.next = self.s.q.val() + self.w_ds.q.val();
@@ -617,16 +753,19 @@ impl Logic for Traversal {
             self.s_row.d.next = self.p_s00.q.val();
             self.b0.d.next = self.a0.q.val();
             self.row0.d.next = self.a0.q.val();
+            self.w_end0.d.next = self.p_end0.q.val();
             self.w_dx0.d.next = self.l_dx0.q.val();
             self.w_dy0.d.next = self.l_dy0.q.val();
             self.w_bias0.d.next = self.l_bias0.q.val();
             self.b1.d.next = self.a1.q.val();
             self.row1.d.next = self.a1.q.val();
+            self.w_end1.d.next = self.p_end1.q.val();
             self.w_dx1.d.next = self.l_dx1.q.val();
             self.w_dy1.d.next = self.l_dy1.q.val();
             self.w_bias1.d.next = self.l_bias1.q.val();
             self.b2.d.next = self.a2.q.val();
             self.row2.d.next = self.a2.q.val();
+            self.w_end2.d.next = self.p_end2.q.val();
             self.w_dx2.d.next = self.l_dx2.q.val();
             self.w_dy2.d.next = self.l_dy2.q.val();
             self.w_bias2.d.next = self.l_bias2.q.val();
