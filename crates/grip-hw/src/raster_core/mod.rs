@@ -7,6 +7,7 @@ pub mod depth_divider;
 pub mod mul_q16;
 pub mod pose_rot;
 pub mod pose_seq;
+pub mod precompute_slot;
 pub mod reciprocal;
 pub mod sincos;
 pub mod traversal;

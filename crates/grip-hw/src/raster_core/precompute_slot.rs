@@ -1,0 +1,463 @@
+//! One precompute slot of the traversal: a drawn triangle's setup held from its `load` until the
+//! walker takes it, and its start values computed on the traversal's shared multipliers.
+//!
+//! The slot's schedule (`pre` counts the clocks after `load`), the same for every slot, so that
+//! slots started at least [`START_GAP`] clocks apart never want one multiplier in one clock:
+//! - pre 0: the products of the box's first column (edge values `(16 i_lo - xa) dy`,
+//!   `(16 j_lo - ya) dx`, and `dy w`, `dx w` for S's steps), pre 1: the last column's
+//!   (`(16 i_hi - xa) dy`): the slot is `front` and drives those multipliers' operands;
+//! - pre 2: edge values at the first pixel and S's steps from the products; pre 3: the biased
+//!   edge values at the last column;
+//! - pre 3, 4, 5: `E_k w_k` on the one shared wide multiplier (`sw_turn`), summed into `S00` at
+//!   pre 5, 6, 7; then the slot is `done` until `take`.
+
+use crate::prim::sext::Sext;
+use rust_hdl::prelude::*;
+
+/// Clocks from a slot's `load` to its first `done` clock.
+pub const PRE_CLOCKS: u64 = 9;
+
+/// Fewest clocks between two loads: the shared wide multiplier serves a slot three clocks.
+pub const START_GAP: u64 = 3;
+
+#[derive(Copy, Clone, Debug, PartialEq, LogicState)]
+pub enum SlotState {
+    Idle,
+    /// The products of the triangle's start values and steps.
+    Pre,
+    /// Precomputed: waiting for the walker.
+    Done,
+}
+
+#[derive(LogicBlock)]
+pub struct PrecomputeSlot {
+    pub clock: Signal<In, Clock>,
+    /// Take the setup on the inputs (when `idle`).
+    pub load: Signal<In, Bit>,
+    /// The setup of one drawn triangle (`TriangleSetupUnit`'s outputs).
+    pub d: Signal<In, Bits<34>>,
+    pub e0_xa: Signal<In, Bits<16>>,
+    pub e0_ya: Signal<In, Bits<16>>,
+    pub e0_dx: Signal<In, Bits<17>>,
+    pub e0_dy: Signal<In, Bits<17>>,
+    pub e1_xa: Signal<In, Bits<16>>,
+    pub e1_ya: Signal<In, Bits<16>>,
+    pub e1_dx: Signal<In, Bits<17>>,
+    pub e1_dy: Signal<In, Bits<17>>,
+    pub e2_xa: Signal<In, Bits<16>>,
+    pub e2_ya: Signal<In, Bits<16>>,
+    pub e2_dx: Signal<In, Bits<17>>,
+    pub e2_dy: Signal<In, Bits<17>>,
+    pub w0: Signal<In, Bits<25>>,
+    pub w1: Signal<In, Bits<25>>,
+    pub w2: Signal<In, Bits<25>>,
+    pub i_lo: Signal<In, Bits<10>>,
+    pub i_hi: Signal<In, Bits<10>>,
+    pub j_lo: Signal<In, Bits<10>>,
+    pub j_hi: Signal<In, Bits<10>>,
+    pub e0_bias: Signal<In, Bit>,
+    pub e1_bias: Signal<In, Bit>,
+    pub e2_bias: Signal<In, Bit>,
+    /// The shared multipliers' products (sign-extended), read at this slot's own clocks.
+    pub mx0: Signal<In, Bits<36>>,
+    pub my0: Signal<In, Bits<36>>,
+    pub wdy0: Signal<In, Bits<64>>,
+    pub wdx0: Signal<In, Bits<64>>,
+    pub mx1: Signal<In, Bits<36>>,
+    pub my1: Signal<In, Bits<36>>,
+    pub wdy1: Signal<In, Bits<64>>,
+    pub wdx1: Signal<In, Bits<64>>,
+    pub mx2: Signal<In, Bits<36>>,
+    pub my2: Signal<In, Bits<36>>,
+    pub wdy2: Signal<In, Bits<64>>,
+    pub wdx2: Signal<In, Bits<64>>,
+    pub sw: Signal<In, Bits<64>>,
+    /// The walker takes the precomputed triangle (when `done`).
+    pub take: Signal<In, Bit>,
+    pub idle: Signal<Out, Bit>,
+    pub done: Signal<Out, Bit>,
+    /// This clock the slot drives the edge multipliers' operands (`ox`, `oy`, `dx`, `dy`, `w`).
+    pub front: Signal<Out, Bit>,
+    /// This clock the slot drives the shared wide multiplier's operands (`sw_a`, `sw_b`).
+    pub sw_turn: Signal<Out, Bit>,
+    pub ox0: Signal<Out, Bits<18>>,
+    pub oy0: Signal<Out, Bits<18>>,
+    pub ox1: Signal<Out, Bits<18>>,
+    pub oy1: Signal<Out, Bits<18>>,
+    pub ox2: Signal<Out, Bits<18>>,
+    pub oy2: Signal<Out, Bits<18>>,
+    pub sw_a: Signal<Out, Bits<36>>,
+    pub sw_b: Signal<Out, Bits<25>>,
+    /// The held setup and the precomputed start values (edge values at the box's first pixel and
+    /// biased at its last column, S at the first pixel and per pixel and row).
+    pub r_d: Signal<Out, Bits<34>>,
+    pub r_dx0: Signal<Out, Bits<17>>,
+    pub r_dy0: Signal<Out, Bits<17>>,
+    pub r_w0: Signal<Out, Bits<25>>,
+    pub r_a0: Signal<Out, Bits<36>>,
+    pub r_end0: Signal<Out, Bits<36>>,
+    pub r_dx1: Signal<Out, Bits<17>>,
+    pub r_dy1: Signal<Out, Bits<17>>,
+    pub r_w1: Signal<Out, Bits<25>>,
+    pub r_a1: Signal<Out, Bits<36>>,
+    pub r_end1: Signal<Out, Bits<36>>,
+    pub r_dx2: Signal<Out, Bits<17>>,
+    pub r_dy2: Signal<Out, Bits<17>>,
+    pub r_w2: Signal<Out, Bits<25>>,
+    pub r_a2: Signal<Out, Bits<36>>,
+    pub r_end2: Signal<Out, Bits<36>>,
+    pub r_ilo: Signal<Out, Bits<10>>,
+    pub r_ihi: Signal<Out, Bits<10>>,
+    pub r_jlo: Signal<Out, Bits<10>>,
+    pub r_jhi: Signal<Out, Bits<10>>,
+    pub r_ds: Signal<Out, Bits<64>>,
+    pub r_dsy: Signal<Out, Bits<64>>,
+    pub r_s00: Signal<Out, Bits<64>>,
+    pub r_bias0: Signal<Out, Bit>,
+    pub r_bias1: Signal<Out, Bit>,
+    pub r_bias2: Signal<Out, Bit>,
+    state: DFF<SlotState>,
+    pre: DFF<Bits<3>>,
+    l_d: DFF<Bits<34>>,
+    l_e0_xa: DFF<Bits<16>>,
+    l_e0_ya: DFF<Bits<16>>,
+    l_e0_dx: DFF<Bits<17>>,
+    l_e0_dy: DFF<Bits<17>>,
+    l_e1_xa: DFF<Bits<16>>,
+    l_e1_ya: DFF<Bits<16>>,
+    l_e1_dx: DFF<Bits<17>>,
+    l_e1_dy: DFF<Bits<17>>,
+    l_e2_xa: DFF<Bits<16>>,
+    l_e2_ya: DFF<Bits<16>>,
+    l_e2_dx: DFF<Bits<17>>,
+    l_e2_dy: DFF<Bits<17>>,
+    l_w0: DFF<Bits<25>>,
+    l_w1: DFF<Bits<25>>,
+    l_w2: DFF<Bits<25>>,
+    l_i_lo: DFF<Bits<10>>,
+    l_i_hi: DFF<Bits<10>>,
+    l_j_lo: DFF<Bits<10>>,
+    l_j_hi: DFF<Bits<10>>,
+    l_e0_bias: DFF<Bit>,
+    l_e1_bias: DFF<Bit>,
+    l_e2_bias: DFF<Bit>,
+    a0: DFF<Bits<36>>,
+    a1: DFF<Bits<36>>,
+    a2: DFF<Bits<36>>,
+    end0: DFF<Bits<36>>,
+    end1: DFF<Bits<36>>,
+    end2: DFF<Bits<36>>,
+    ds: DFF<Bits<64>>,
+    dsy: DFF<Bits<64>>,
+    s00: DFF<Bits<64>>,
+    xa18_0: Sext<16, 18>,
+    ya18_0: Sext<16, 18>,
+    lbias36_0: Signal<Local, Bits<36>>,
+    xa18_1: Sext<16, 18>,
+    ya18_1: Sext<16, 18>,
+    lbias36_1: Signal<Local, Bits<36>>,
+    xa18_2: Sext<16, 18>,
+    ya18_2: Sext<16, 18>,
+    lbias36_2: Signal<Local, Bits<36>>,
+    col: Signal<Local, Bits<10>>,
+    zero3: Constant<Bits<3>>,
+    one3: Constant<Bits<3>>,
+    pre_products: Constant<Bits<3>>,
+    pre_sw0: Constant<Bits<3>>,
+    pre_sw1: Constant<Bits<3>>,
+    pre_sum0: Constant<Bits<3>>,
+    pre_last: Constant<Bits<3>>,
+    zero36: Constant<Bits<36>>,
+    one36: Constant<Bits<36>>,
+    zero64: Constant<Bits<64>>,
+}
+
+impl Default for PrecomputeSlot {
+    fn default() -> Self {
+        PrecomputeSlot {
+            clock: Default::default(),
+            load: Default::default(),
+            d: Default::default(),
+            e0_xa: Default::default(),
+            e0_ya: Default::default(),
+            e0_dx: Default::default(),
+            e0_dy: Default::default(),
+            e1_xa: Default::default(),
+            e1_ya: Default::default(),
+            e1_dx: Default::default(),
+            e1_dy: Default::default(),
+            e2_xa: Default::default(),
+            e2_ya: Default::default(),
+            e2_dx: Default::default(),
+            e2_dy: Default::default(),
+            w0: Default::default(),
+            w1: Default::default(),
+            w2: Default::default(),
+            i_lo: Default::default(),
+            i_hi: Default::default(),
+            j_lo: Default::default(),
+            j_hi: Default::default(),
+            e0_bias: Default::default(),
+            e1_bias: Default::default(),
+            e2_bias: Default::default(),
+            mx0: Default::default(),
+            my0: Default::default(),
+            wdy0: Default::default(),
+            wdx0: Default::default(),
+            mx1: Default::default(),
+            my1: Default::default(),
+            wdy1: Default::default(),
+            wdx1: Default::default(),
+            mx2: Default::default(),
+            my2: Default::default(),
+            wdy2: Default::default(),
+            wdx2: Default::default(),
+            sw: Default::default(),
+            take: Default::default(),
+            idle: Default::default(),
+            done: Default::default(),
+            front: Default::default(),
+            sw_turn: Default::default(),
+            ox0: Default::default(),
+            oy0: Default::default(),
+            ox1: Default::default(),
+            oy1: Default::default(),
+            ox2: Default::default(),
+            oy2: Default::default(),
+            sw_a: Default::default(),
+            sw_b: Default::default(),
+            r_d: Default::default(),
+            r_dx0: Default::default(),
+            r_dy0: Default::default(),
+            r_w0: Default::default(),
+            r_a0: Default::default(),
+            r_end0: Default::default(),
+            r_dx1: Default::default(),
+            r_dy1: Default::default(),
+            r_w1: Default::default(),
+            r_a1: Default::default(),
+            r_end1: Default::default(),
+            r_dx2: Default::default(),
+            r_dy2: Default::default(),
+            r_w2: Default::default(),
+            r_a2: Default::default(),
+            r_end2: Default::default(),
+            r_ilo: Default::default(),
+            r_ihi: Default::default(),
+            r_jlo: Default::default(),
+            r_jhi: Default::default(),
+            r_ds: Default::default(),
+            r_dsy: Default::default(),
+            r_s00: Default::default(),
+            r_bias0: Default::default(),
+            r_bias1: Default::default(),
+            r_bias2: Default::default(),
+            state: Default::default(),
+            pre: Default::default(),
+            l_d: Default::default(),
+            l_e0_xa: Default::default(),
+            l_e0_ya: Default::default(),
+            l_e0_dx: Default::default(),
+            l_e0_dy: Default::default(),
+            l_e1_xa: Default::default(),
+            l_e1_ya: Default::default(),
+            l_e1_dx: Default::default(),
+            l_e1_dy: Default::default(),
+            l_e2_xa: Default::default(),
+            l_e2_ya: Default::default(),
+            l_e2_dx: Default::default(),
+            l_e2_dy: Default::default(),
+            l_w0: Default::default(),
+            l_w1: Default::default(),
+            l_w2: Default::default(),
+            l_i_lo: Default::default(),
+            l_i_hi: Default::default(),
+            l_j_lo: Default::default(),
+            l_j_hi: Default::default(),
+            l_e0_bias: Default::default(),
+            l_e1_bias: Default::default(),
+            l_e2_bias: Default::default(),
+            a0: Default::default(),
+            a1: Default::default(),
+            a2: Default::default(),
+            end0: Default::default(),
+            end1: Default::default(),
+            end2: Default::default(),
+            ds: Default::default(),
+            dsy: Default::default(),
+            s00: Default::default(),
+            xa18_0: Default::default(),
+            ya18_0: Default::default(),
+            lbias36_0: Default::default(),
+            xa18_1: Default::default(),
+            ya18_1: Default::default(),
+            lbias36_1: Default::default(),
+            xa18_2: Default::default(),
+            ya18_2: Default::default(),
+            lbias36_2: Default::default(),
+            col: Default::default(),
+            zero3: Constant::new(0u64.to_bits()),
+            one3: Constant::new(1u64.to_bits()),
+            pre_products: Constant::new(2u64.to_bits()),
+            pre_sw0: Constant::new(3u64.to_bits()),
+            pre_sw1: Constant::new(4u64.to_bits()),
+            pre_sum0: Constant::new(5u64.to_bits()),
+            pre_last: Constant::new(7u64.to_bits()),
+            zero36: Constant::new(0u64.to_bits()),
+            one36: Constant::new(1u64.to_bits()),
+            zero64: Constant::new(0u64.to_bits()),
+        }
+    }
+}
+
+impl Logic for PrecomputeSlot {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self, clock, state, pre, l_d, l_e0_xa, l_e0_ya, l_e0_dx, l_e0_dy, l_e1_xa, l_e1_ya,
+            l_e1_dx, l_e1_dy, l_e2_xa, l_e2_ya, l_e2_dx, l_e2_dy, l_w0, l_w1, l_w2, l_i_lo, l_i_hi,
+            l_j_lo, l_j_hi, l_e0_bias, l_e1_bias, l_e2_bias, a0, a1, a2, end0, end1, end2, ds, dsy,
+            s00
+        );
+        self.idle.next = self.state.q.val() == SlotState::Idle;
+        self.done.next = self.state.q.val() == SlotState::Done;
+        self.front.next =
+            (self.state.q.val() == SlotState::Pre) & (self.pre.q.val() < self.pre_products.val());
+        self.sw_turn.next = (self.state.q.val() == SlotState::Pre)
+            & (self.pre.q.val() >= self.pre_sw0.val())
+            & (self.pre.q.val() <= self.pre_sum0.val());
+        // the first column at pre 0, the last at pre 1
+        if self.pre.q.val() == self.one3.val() {
+            self.col.next = self.l_i_hi.q.val();
+        } else {
+            self.col.next = self.l_i_lo.q.val();
+        }
+        self.xa18_0.a.next = self.l_e0_xa.q.val();
+        self.ya18_0.a.next = self.l_e0_ya.q.val();
+        self.ox0.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_0.y.val();
+        self.oy0.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_0.y.val();
+        if self.l_e0_bias.q.val() {
+            self.lbias36_0.next = self.one36.val();
+        } else {
+            self.lbias36_0.next = self.zero36.val();
+        }
+        self.xa18_1.a.next = self.l_e1_xa.q.val();
+        self.ya18_1.a.next = self.l_e1_ya.q.val();
+        self.ox1.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_1.y.val();
+        self.oy1.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_1.y.val();
+        if self.l_e1_bias.q.val() {
+            self.lbias36_1.next = self.one36.val();
+        } else {
+            self.lbias36_1.next = self.zero36.val();
+        }
+        self.xa18_2.a.next = self.l_e2_xa.q.val();
+        self.ya18_2.a.next = self.l_e2_ya.q.val();
+        self.ox2.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_2.y.val();
+        self.oy2.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_2.y.val();
+        if self.l_e2_bias.q.val() {
+            self.lbias36_2.next = self.one36.val();
+        } else {
+            self.lbias36_2.next = self.zero36.val();
+        }
+        // the wide multiplier: a_0 w_0, a_1 w_1, a_2 w_2 at pre 3, 4, 5
+        if self.pre.q.val() == self.pre_sw0.val() {
+            self.sw_a.next = self.a0.q.val();
+            self.sw_b.next = self.l_w0.q.val();
+        } else if self.pre.q.val() == self.pre_sw1.val() {
+            self.sw_a.next = self.a1.q.val();
+            self.sw_b.next = self.l_w1.q.val();
+        } else {
+            self.sw_a.next = self.a2.q.val();
+            self.sw_b.next = self.l_w2.q.val();
+        }
+        self.r_d.next = self.l_d.q.val();
+        self.r_dx0.next = self.l_e0_dx.q.val();
+        self.r_dy0.next = self.l_e0_dy.q.val();
+        self.r_w0.next = self.l_w0.q.val();
+        self.r_bias0.next = self.l_e0_bias.q.val();
+        self.r_a0.next = self.a0.q.val();
+        self.r_end0.next = self.end0.q.val();
+        self.r_dx1.next = self.l_e1_dx.q.val();
+        self.r_dy1.next = self.l_e1_dy.q.val();
+        self.r_w1.next = self.l_w1.q.val();
+        self.r_bias1.next = self.l_e1_bias.q.val();
+        self.r_a1.next = self.a1.q.val();
+        self.r_end1.next = self.end1.q.val();
+        self.r_dx2.next = self.l_e2_dx.q.val();
+        self.r_dy2.next = self.l_e2_dy.q.val();
+        self.r_w2.next = self.l_w2.q.val();
+        self.r_bias2.next = self.l_e2_bias.q.val();
+        self.r_a2.next = self.a2.q.val();
+        self.r_end2.next = self.end2.q.val();
+        self.r_ilo.next = self.l_i_lo.q.val();
+        self.r_ihi.next = self.l_i_hi.q.val();
+        self.r_jlo.next = self.l_j_lo.q.val();
+        self.r_jhi.next = self.l_j_hi.q.val();
+        self.r_ds.next = self.ds.q.val();
+        self.r_dsy.next = self.dsy.q.val();
+        self.r_s00.next = self.s00.q.val();
+        match self.state.q.val() {
+            SlotState::Idle => {
+                if self.load.val() {
+                    self.l_d.d.next = self.d.val();
+                    self.l_e0_xa.d.next = self.e0_xa.val();
+                    self.l_e0_ya.d.next = self.e0_ya.val();
+                    self.l_e0_dx.d.next = self.e0_dx.val();
+                    self.l_e0_dy.d.next = self.e0_dy.val();
+                    self.l_e1_xa.d.next = self.e1_xa.val();
+                    self.l_e1_ya.d.next = self.e1_ya.val();
+                    self.l_e1_dx.d.next = self.e1_dx.val();
+                    self.l_e1_dy.d.next = self.e1_dy.val();
+                    self.l_e2_xa.d.next = self.e2_xa.val();
+                    self.l_e2_ya.d.next = self.e2_ya.val();
+                    self.l_e2_dx.d.next = self.e2_dx.val();
+                    self.l_e2_dy.d.next = self.e2_dy.val();
+                    self.l_w0.d.next = self.w0.val();
+                    self.l_w1.d.next = self.w1.val();
+                    self.l_w2.d.next = self.w2.val();
+                    self.l_i_lo.d.next = self.i_lo.val();
+                    self.l_i_hi.d.next = self.i_hi.val();
+                    self.l_j_lo.d.next = self.j_lo.val();
+                    self.l_j_hi.d.next = self.j_hi.val();
+                    self.l_e0_bias.d.next = self.e0_bias.val();
+                    self.l_e1_bias.d.next = self.e1_bias.val();
+                    self.l_e2_bias.d.next = self.e2_bias.val();
+                    self.pre.d.next = self.zero3.val();
+                    self.state.d.next = SlotState::Pre;
+                }
+            }
+            SlotState::Pre => {
+                self.pre.d.next = self.pre.q.val() + self.one3.val();
+                if self.pre.q.val() == self.pre_products.val() {
+                    // the first column's products: edge values at the first pixel, S's steps
+                    self.a0.d.next = self.mx0.val() - self.my0.val();
+                    self.a1.d.next = self.mx1.val() - self.my1.val();
+                    self.a2.d.next = self.mx2.val() - self.my2.val();
+                    self.ds.d.next = (self.wdy0.val() + self.wdy1.val() + self.wdy2.val()) << 4;
+                    self.dsy.d.next = self.zero64.val()
+                        - ((self.wdx0.val() + self.wdx1.val() + self.wdx2.val()) << 4);
+                }
+                if self.pre.q.val() == self.pre_sw0.val() {
+                    // the last column's products: biased edge values at the row's end
+                    self.end0.d.next = self.mx0.val() - self.my0.val() - self.lbias36_0.val();
+                    self.end1.d.next = self.mx1.val() - self.my1.val() - self.lbias36_1.val();
+                    self.end2.d.next = self.mx2.val() - self.my2.val() - self.lbias36_2.val();
+                }
+                // S at the first pixel, accumulated as the wide products come in
+                if self.pre.q.val() == self.pre_sum0.val() {
+                    self.s00.d.next = self.sw.val();
+                } else if self.pre.q.val() > self.pre_sum0.val() {
+                    self.s00.d.next = self.s00.q.val() + self.sw.val();
+                }
+                if self.pre.q.val() == self.pre_last.val() {
+                    self.state.d.next = SlotState::Done;
+                }
+            }
+            SlotState::Done => {
+                if self.take.val() {
+                    self.state.d.next = SlotState::Idle;
+                }
+            }
+        }
+    }
+}
