@@ -18,7 +18,8 @@ fn grip(args: &[&str]) -> Output {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("grip-build-{}-{name}", std::process::id()));
+    // under the target folder, so runs leave nothing in the system's temporary folder
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("grip-build-{name}"));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
