@@ -17,7 +17,9 @@
 //! 2. The round's counts go through the weight unit one sample after the other (20 clocks each);
 //!    each weight goes to the sorter's memory, into the sum, into the best-so-far comparison
 //!    (strictly greater, in sample order: the model's highest weight with the lowest index), and
-//!    onto the trace port.
+//!    onto the trace port. Unless it was the iteration's last round, the next round is launched
+//!    first and renders meanwhile (a core holds its counts until its next pass starts, and that
+//!    pass waits until the weighing is done), so weighing costs no render time.
 //! 3. After the last round: stop when `sum >= tau M` (converged) or at the iteration limit;
 //!    otherwise sort, load the resampler from the sorted order, draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
@@ -171,6 +173,10 @@ pub struct Accelerator {
     idx: DFF<Bits<11>>,
     round_start: DFF<Bits<11>>,
     round_end: DFF<Bits<11>>,
+    /// End of the round launched while the one before is weighed (`overlapped`).
+    next_end: DFF<Bits<11>>,
+    /// The launch under way is the next round's: the round before waits to be weighed.
+    overlapped: DFF<Bit>,
     rank: DFF<Bits<11>>,
     push_valid: DFF<Bit>,
     sum: DFF<Bits<27>>,
@@ -299,6 +305,8 @@ impl Accelerator {
             idx: Default::default(),
             round_start: Default::default(),
             round_end: Default::default(),
+            next_end: Default::default(),
+            overlapped: Default::default(),
             rank: Default::default(),
             push_valid: Default::default(),
             sum: Default::default(),
@@ -389,6 +397,8 @@ impl Logic for Accelerator {
             idx,
             round_start,
             round_end,
+            next_end,
+            overlapped,
             rank,
             push_valid,
             sum,
@@ -751,6 +761,7 @@ impl Logic for Accelerator {
                     self.it.d.next = self.zero16.val();
                     self.bank.d.next = false;
                     self.have_best.d.next = false;
+                    self.overlapped.d.next = false;
                     for i in 0..6 {
                         self.sigma[i].d.next = self.sigma0[i].val();
                     }
@@ -773,8 +784,20 @@ impl Logic for Accelerator {
             RunState::Launch => {
                 self.idx.d.next = self.idx_next.val();
                 if self.last_core.val() | (self.idx_next.val() == self.m_eff.val()) {
-                    self.round_end.d.next = self.idx_next.val();
-                    self.state.d.next = RunState::Render;
+                    if self.overlapped.q.val() {
+                        // the next round renders: now weigh the one before
+                        self.overlapped.d.next = false;
+                        self.next_end.d.next = self.idx_next.val();
+                        self.idx.d.next = self.round_start.q.val();
+                        for i in 0..self.cores.len() {
+                            self.sel[i].d.next = false;
+                        }
+                        self.sel[0].d.next = true;
+                        self.state.d.next = RunState::WeighStart;
+                    } else {
+                        self.round_end.d.next = self.idx_next.val();
+                        self.state.d.next = RunState::Render;
+                    }
                 } else {
                     self.sel[0].d.next = false;
                     for i in 1..self.cores.len() {
@@ -790,12 +813,21 @@ impl Logic for Accelerator {
             }
             RunState::Pass => {
                 if !self.any_busy.val() {
-                    self.idx.d.next = self.round_start.q.val();
                     for i in 0..self.cores.len() {
                         self.sel[i].d.next = false;
                     }
                     self.sel[0].d.next = true;
-                    self.state.d.next = RunState::WeighStart;
+                    if self.round_end.q.val() == self.m_eff.val() {
+                        // the iteration's last round: weigh it
+                        self.idx.d.next = self.round_start.q.val();
+                        self.state.d.next = RunState::WeighStart;
+                    } else {
+                        // launch the next round first, so that it renders while this one is
+                        // weighed (the cores hold their counts until their next pass)
+                        self.idx.d.next = self.round_end.q.val();
+                        self.overlapped.d.next = true;
+                        self.state.d.next = RunState::Fetch;
+                    }
                 }
             }
             RunState::WeighStart => {
@@ -836,8 +868,10 @@ impl Logic for Accelerator {
                         if self.round_end.q.val() == self.m_eff.val() {
                             self.state.d.next = RunState::Check;
                         } else {
+                            // the next round was launched before this one was weighed
                             self.round_start.d.next = self.round_end.q.val();
-                            self.state.d.next = RunState::Fetch;
+                            self.round_end.d.next = self.next_end.q.val();
+                            self.state.d.next = RunState::Render;
                         }
                     } else {
                         self.state.d.next = RunState::WeighStart;

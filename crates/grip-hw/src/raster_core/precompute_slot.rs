@@ -6,10 +6,14 @@
 //! - pre 0: the products of the box's first column (edge values `(16 i_lo - xa) dy`,
 //!   `(16 j_lo - ya) dx`, and `dy w`, `dx w` for S's steps), pre 1: the last column's
 //!   (`(16 i_hi - xa) dy`): the slot is `front` and drives those multipliers' operands;
-//! - pre 2: edge values at the first pixel and S's steps from the products; pre 3: the biased
-//!   edge values at the last column;
-//! - pre 3, 4, 5: `E_k w_k` on the one shared wide multiplier (`sw_turn`), summed into `S00` at
-//!   pre 5, 6, 7; then the slot is `done` until `take`.
+//! - pre 2: edge values at the first pixel and S's steps, formed by the traversal from the
+//!   products; pre 3: the edge values at the last column;
+//! - pre 3, 4, 5: `E_k w_k` on the one shared wide multiplier (`sw_turn`), summed by the
+//!   traversal's one accumulator at pre 5 (`sum_first`), 6, 7, when the slot takes the sum as
+//!   `S00`; then the slot is `done` until `take`.
+//!
+//! The sums and differences of the shared products are formed once in the traversal, not per
+//! slot: a slot only captures them at its clocks.
 
 use crate::prim::sext::Sext;
 use rust_hdl::prelude::*;
@@ -58,20 +62,15 @@ pub struct PrecomputeSlot {
     pub e0_bias: Signal<In, Bit>,
     pub e1_bias: Signal<In, Bit>,
     pub e2_bias: Signal<In, Bit>,
-    /// The shared multipliers' products (sign-extended), read at this slot's own clocks.
-    pub mx0: Signal<In, Bits<36>>,
-    pub my0: Signal<In, Bits<36>>,
-    pub wdy0: Signal<In, Bits<64>>,
-    pub wdx0: Signal<In, Bits<64>>,
-    pub mx1: Signal<In, Bits<36>>,
-    pub my1: Signal<In, Bits<36>>,
-    pub wdy1: Signal<In, Bits<64>>,
-    pub wdx1: Signal<In, Bits<64>>,
-    pub mx2: Signal<In, Bits<36>>,
-    pub my2: Signal<In, Bits<36>>,
-    pub wdy2: Signal<In, Bits<64>>,
-    pub wdx2: Signal<In, Bits<64>>,
-    pub sw: Signal<In, Bits<64>>,
+    /// What the traversal forms once from the shared products, read at this slot's own clocks:
+    /// the edge values `(16 i - xa) dy - (16 j - ya) dx` of the products issued two clocks
+    /// earlier, S's steps, and the running sum of the wide products.
+    pub e0: Signal<In, Bits<36>>,
+    pub e1: Signal<In, Bits<36>>,
+    pub e2: Signal<In, Bits<36>>,
+    pub ds_in: Signal<In, Bits<64>>,
+    pub dsy_in: Signal<In, Bits<64>>,
+    pub s_sum: Signal<In, Bits<64>>,
     /// The walker takes the precomputed triangle (when `done`).
     pub take: Signal<In, Bit>,
     pub idle: Signal<Out, Bit>,
@@ -80,6 +79,8 @@ pub struct PrecomputeSlot {
     pub front: Signal<Out, Bit>,
     /// This clock the slot drives the shared wide multiplier's operands (`sw_a`, `sw_b`).
     pub sw_turn: Signal<Out, Bit>,
+    /// This clock the first wide product arrives: the running sum restarts.
+    pub sum_first: Signal<Out, Bit>,
     pub ox0: Signal<Out, Bits<18>>,
     pub oy0: Signal<Out, Bits<18>>,
     pub ox1: Signal<Out, Bits<18>>,
@@ -89,7 +90,7 @@ pub struct PrecomputeSlot {
     pub sw_a: Signal<Out, Bits<36>>,
     pub sw_b: Signal<Out, Bits<25>>,
     /// The held setup and the precomputed start values (edge values at the box's first pixel and
-    /// biased at its last column, S at the first pixel and per pixel and row).
+    /// its last column, S at the first pixel and per pixel and row).
     pub r_d: Signal<Out, Bits<34>>,
     pub r_dx0: Signal<Out, Bits<17>>,
     pub r_dy0: Signal<Out, Bits<17>>,
@@ -152,13 +153,10 @@ pub struct PrecomputeSlot {
     s00: DFF<Bits<64>>,
     xa18_0: Sext<16, 18>,
     ya18_0: Sext<16, 18>,
-    lbias36_0: Signal<Local, Bits<36>>,
     xa18_1: Sext<16, 18>,
     ya18_1: Sext<16, 18>,
-    lbias36_1: Signal<Local, Bits<36>>,
     xa18_2: Sext<16, 18>,
     ya18_2: Sext<16, 18>,
-    lbias36_2: Signal<Local, Bits<36>>,
     col: Signal<Local, Bits<10>>,
     zero3: Constant<Bits<3>>,
     one3: Constant<Bits<3>>,
@@ -167,9 +165,6 @@ pub struct PrecomputeSlot {
     pre_sw1: Constant<Bits<3>>,
     pre_sum0: Constant<Bits<3>>,
     pre_last: Constant<Bits<3>>,
-    zero36: Constant<Bits<36>>,
-    one36: Constant<Bits<36>>,
-    zero64: Constant<Bits<64>>,
 }
 
 impl Default for PrecomputeSlot {
@@ -200,24 +195,18 @@ impl Default for PrecomputeSlot {
             e0_bias: Default::default(),
             e1_bias: Default::default(),
             e2_bias: Default::default(),
-            mx0: Default::default(),
-            my0: Default::default(),
-            wdy0: Default::default(),
-            wdx0: Default::default(),
-            mx1: Default::default(),
-            my1: Default::default(),
-            wdy1: Default::default(),
-            wdx1: Default::default(),
-            mx2: Default::default(),
-            my2: Default::default(),
-            wdy2: Default::default(),
-            wdx2: Default::default(),
-            sw: Default::default(),
+            e0: Default::default(),
+            e1: Default::default(),
+            e2: Default::default(),
+            ds_in: Default::default(),
+            dsy_in: Default::default(),
+            s_sum: Default::default(),
             take: Default::default(),
             idle: Default::default(),
             done: Default::default(),
             front: Default::default(),
             sw_turn: Default::default(),
+            sum_first: Default::default(),
             ox0: Default::default(),
             oy0: Default::default(),
             ox1: Default::default(),
@@ -288,13 +277,10 @@ impl Default for PrecomputeSlot {
             s00: Default::default(),
             xa18_0: Default::default(),
             ya18_0: Default::default(),
-            lbias36_0: Default::default(),
             xa18_1: Default::default(),
             ya18_1: Default::default(),
-            lbias36_1: Default::default(),
             xa18_2: Default::default(),
             ya18_2: Default::default(),
-            lbias36_2: Default::default(),
             col: Default::default(),
             zero3: Constant::new(0u64.to_bits()),
             one3: Constant::new(1u64.to_bits()),
@@ -303,9 +289,6 @@ impl Default for PrecomputeSlot {
             pre_sw1: Constant::new(4u64.to_bits()),
             pre_sum0: Constant::new(5u64.to_bits()),
             pre_last: Constant::new(7u64.to_bits()),
-            zero36: Constant::new(0u64.to_bits()),
-            one36: Constant::new(1u64.to_bits()),
-            zero64: Constant::new(0u64.to_bits()),
         }
     }
 }
@@ -326,6 +309,8 @@ impl Logic for PrecomputeSlot {
         self.sw_turn.next = (self.state.q.val() == SlotState::Pre)
             & (self.pre.q.val() >= self.pre_sw0.val())
             & (self.pre.q.val() <= self.pre_sum0.val());
+        self.sum_first.next =
+            (self.state.q.val() == SlotState::Pre) & (self.pre.q.val() == self.pre_sum0.val());
         // the first column at pre 0, the last at pre 1
         if self.pre.q.val() == self.one3.val() {
             self.col.next = self.l_i_hi.q.val();
@@ -336,29 +321,14 @@ impl Logic for PrecomputeSlot {
         self.ya18_0.a.next = self.l_e0_ya.q.val();
         self.ox0.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_0.y.val();
         self.oy0.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_0.y.val();
-        if self.l_e0_bias.q.val() {
-            self.lbias36_0.next = self.one36.val();
-        } else {
-            self.lbias36_0.next = self.zero36.val();
-        }
         self.xa18_1.a.next = self.l_e1_xa.q.val();
         self.ya18_1.a.next = self.l_e1_ya.q.val();
         self.ox1.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_1.y.val();
         self.oy1.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_1.y.val();
-        if self.l_e1_bias.q.val() {
-            self.lbias36_1.next = self.one36.val();
-        } else {
-            self.lbias36_1.next = self.zero36.val();
-        }
         self.xa18_2.a.next = self.l_e2_xa.q.val();
         self.ya18_2.a.next = self.l_e2_ya.q.val();
         self.ox2.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_2.y.val();
         self.oy2.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_2.y.val();
-        if self.l_e2_bias.q.val() {
-            self.lbias36_2.next = self.one36.val();
-        } else {
-            self.lbias36_2.next = self.zero36.val();
-        }
         // the wide multiplier: a_0 w_0, a_1 w_1, a_2 w_2 at pre 3, 4, 5
         if self.pre.q.val() == self.pre_sw0.val() {
             self.sw_a.next = self.a0.q.val();
@@ -430,26 +400,21 @@ impl Logic for PrecomputeSlot {
                 self.pre.d.next = self.pre.q.val() + self.one3.val();
                 if self.pre.q.val() == self.pre_products.val() {
                     // the first column's products: edge values at the first pixel, S's steps
-                    self.a0.d.next = self.mx0.val() - self.my0.val();
-                    self.a1.d.next = self.mx1.val() - self.my1.val();
-                    self.a2.d.next = self.mx2.val() - self.my2.val();
-                    self.ds.d.next = (self.wdy0.val() + self.wdy1.val() + self.wdy2.val()) << 4;
-                    self.dsy.d.next = self.zero64.val()
-                        - ((self.wdx0.val() + self.wdx1.val() + self.wdx2.val()) << 4);
+                    self.a0.d.next = self.e0.val();
+                    self.a1.d.next = self.e1.val();
+                    self.a2.d.next = self.e2.val();
+                    self.ds.d.next = self.ds_in.val();
+                    self.dsy.d.next = self.dsy_in.val();
                 }
                 if self.pre.q.val() == self.pre_sw0.val() {
-                    // the last column's products: biased edge values at the row's end
-                    self.end0.d.next = self.mx0.val() - self.my0.val() - self.lbias36_0.val();
-                    self.end1.d.next = self.mx1.val() - self.my1.val() - self.lbias36_1.val();
-                    self.end2.d.next = self.mx2.val() - self.my2.val() - self.lbias36_2.val();
-                }
-                // S at the first pixel, accumulated as the wide products come in
-                if self.pre.q.val() == self.pre_sum0.val() {
-                    self.s00.d.next = self.sw.val();
-                } else if self.pre.q.val() > self.pre_sum0.val() {
-                    self.s00.d.next = self.s00.q.val() + self.sw.val();
+                    // the last column's products: edge values at the row's end
+                    self.end0.d.next = self.e0.val();
+                    self.end1.d.next = self.e1.val();
+                    self.end2.d.next = self.e2.val();
                 }
                 if self.pre.q.val() == self.pre_last.val() {
+                    // the running sum holds all three wide products: S at the first pixel
+                    self.s00.d.next = self.s_sum.val();
                     self.state.d.next = SlotState::Done;
                 }
             }

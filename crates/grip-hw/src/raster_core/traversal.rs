@@ -172,6 +172,15 @@ pub struct Traversal {
     wdx64_2: Sext<43, 64>,
     sw: MulWide<36, 26, 62>,
     sw64: Sext<62, 64>,
+    /// Formed once from the shared products for whichever slot reads them this clock: the edge
+    /// values, S's steps, the running sum of the wide products.
+    e_val0: Signal<Local, Bits<36>>,
+    e_val1: Signal<Local, Bits<36>>,
+    e_val2: Signal<Local, Bits<36>>,
+    ds_sum: Signal<Local, Bits<64>>,
+    dsy_sum: Signal<Local, Bits<64>>,
+    s_sum: Signal<Local, Bits<64>>,
+    acc: DFF<Bits<64>>,
     sw_a: Signal<Local, Bits<36>>,
     sw_b: Signal<Local, Bits<25>>,
     // the walker: its triangle's copies, so the next ones can be precomputed meanwhile
@@ -200,6 +209,8 @@ pub struct Traversal {
     w_end0: DFF<Bits<36>>,
     t0: Signal<Local, Bits<36>>,
     bias36_0: Signal<Local, Bits<36>>,
+    /// The next triangle's bias: its row-end edge values enter the walker biased.
+    hbias36_0: Signal<Local, Bits<36>>,
     sx3_0: Signal<Local, Bits<36>>,
     t1_0: Signal<Local, Bits<36>>,
     t3_0: Signal<Local, Bits<36>>,
@@ -217,6 +228,8 @@ pub struct Traversal {
     w_end1: DFF<Bits<36>>,
     t1: Signal<Local, Bits<36>>,
     bias36_1: Signal<Local, Bits<36>>,
+    /// The next triangle's bias: its row-end edge values enter the walker biased.
+    hbias36_1: Signal<Local, Bits<36>>,
     sx3_1: Signal<Local, Bits<36>>,
     t1_1: Signal<Local, Bits<36>>,
     t3_1: Signal<Local, Bits<36>>,
@@ -234,6 +247,8 @@ pub struct Traversal {
     w_end2: DFF<Bits<36>>,
     t2: Signal<Local, Bits<36>>,
     bias36_2: Signal<Local, Bits<36>>,
+    /// The next triangle's bias: its row-end edge values enter the walker biased.
+    hbias36_2: Signal<Local, Bits<36>>,
     sx3_2: Signal<Local, Bits<36>>,
     t1_2: Signal<Local, Bits<36>>,
     t3_2: Signal<Local, Bits<36>>,
@@ -255,6 +270,7 @@ pub struct Traversal {
     zero25: Constant<Bits<25>>,
     zero36: Constant<Bits<36>>,
     one36: Constant<Bits<36>>,
+    zero64: Constant<Bits<64>>,
     one10: Constant<Bits<10>>,
     skip10: Constant<Bits<10>>,
     skip_reach11: Constant<Bits<11>>,
@@ -370,6 +386,13 @@ impl Default for Traversal {
             wdx64_2: Default::default(),
             sw: Default::default(),
             sw64: Default::default(),
+            e_val0: Default::default(),
+            e_val1: Default::default(),
+            e_val2: Default::default(),
+            ds_sum: Default::default(),
+            dsy_sum: Default::default(),
+            s_sum: Default::default(),
+            acc: Default::default(),
             sw_a: Default::default(),
             sw_b: Default::default(),
             i: Default::default(),
@@ -395,6 +418,7 @@ impl Default for Traversal {
             w_end0: Default::default(),
             t0: Default::default(),
             bias36_0: Default::default(),
+            hbias36_0: Default::default(),
             sx3_0: Default::default(),
             t1_0: Default::default(),
             t3_0: Default::default(),
@@ -410,6 +434,7 @@ impl Default for Traversal {
             w_end1: Default::default(),
             t1: Default::default(),
             bias36_1: Default::default(),
+            hbias36_1: Default::default(),
             sx3_1: Default::default(),
             t1_1: Default::default(),
             t3_1: Default::default(),
@@ -425,6 +450,7 @@ impl Default for Traversal {
             w_end2: Default::default(),
             t2: Default::default(),
             bias36_2: Default::default(),
+            hbias36_2: Default::default(),
             sx3_2: Default::default(),
             t1_2: Default::default(),
             t3_2: Default::default(),
@@ -442,6 +468,7 @@ impl Default for Traversal {
             zero25: Constant::new(0u64.to_bits()),
             zero36: Constant::new(0u64.to_bits()),
             one36: Constant::new(1u64.to_bits()),
+            zero64: Constant::new(0u64.to_bits()),
             one10: Constant::new(1u64.to_bits()),
             skip10: Constant::new(u64::from(WALK_SKIP).to_bits()),
             skip_reach11: Constant::new(u64::from(WALK_SKIP - 1).to_bits()),
@@ -456,14 +483,28 @@ impl Logic for Traversal {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clock, fill, take, loaded1, loaded2, i, j, w_ilo, w_ihi, w_jhi, w_active, w_d,
-            w_ds, w_dsy, s, s_row, w_dx0, w_dy0, w_bias0, b0, row0, w_end0, w_dx1, w_dy1, w_bias1,
-            b1, row1, w_end1, w_dx2, w_dy2, w_bias2, b2, row2, w_end2
+            self, clock, acc, fill, take, loaded1, loaded2, i, j, w_ilo, w_ihi, w_jhi, w_active,
+            w_d, w_ds, w_dsy, s, s_row, w_dx0, w_dy0, w_bias0, b0, row0, w_end0, w_dx1, w_dy1,
+            w_bias1, b1, row1, w_end1, w_dx2, w_dy2, w_bias2, b2, row2, w_end2
         );
         clock!(
             self, clock, slot0, slot1, slot2, mx0, my0, mwdy0, mwdx0, mx1, my1, mwdy1, mwdx1, mx2,
             my2, mwdy2, mwdx2, sw, div
         );
+        self.e_val0.next = self.mx36_0.y.val() - self.my36_0.y.val();
+        self.e_val1.next = self.mx36_1.y.val() - self.my36_1.y.val();
+        self.e_val2.next = self.mx36_2.y.val() - self.my36_2.y.val();
+        self.ds_sum.next =
+            (self.wdy64_0.y.val() + self.wdy64_1.y.val() + self.wdy64_2.y.val()) << 4;
+        self.dsy_sum.next = self.zero64.val()
+            - ((self.wdx64_0.y.val() + self.wdx64_1.y.val() + self.wdx64_2.y.val()) << 4);
+        // the running sum restarts with a slot's first wide product (slots' sums never overlap)
+        if self.slot0.sum_first.val() | self.slot1.sum_first.val() | self.slot2.sum_first.val() {
+            self.s_sum.next = self.sw64.y.val();
+        } else {
+            self.s_sum.next = self.acc.q.val() + self.sw64.y.val();
+        }
+        self.acc.d.next = self.s_sum.val();
         // the slots: every one sees the setup inputs and the shared products; `start` loads one
         self.slot0.d.next = self.d.val();
         self.slot0.e0_xa.next = self.e0_xa.val();
@@ -488,19 +529,12 @@ impl Logic for Traversal {
         self.slot0.e0_bias.next = self.e0_bias.val();
         self.slot0.e1_bias.next = self.e1_bias.val();
         self.slot0.e2_bias.next = self.e2_bias.val();
-        self.slot0.mx0.next = self.mx36_0.y.val();
-        self.slot0.my0.next = self.my36_0.y.val();
-        self.slot0.wdy0.next = self.wdy64_0.y.val();
-        self.slot0.wdx0.next = self.wdx64_0.y.val();
-        self.slot0.mx1.next = self.mx36_1.y.val();
-        self.slot0.my1.next = self.my36_1.y.val();
-        self.slot0.wdy1.next = self.wdy64_1.y.val();
-        self.slot0.wdx1.next = self.wdx64_1.y.val();
-        self.slot0.mx2.next = self.mx36_2.y.val();
-        self.slot0.my2.next = self.my36_2.y.val();
-        self.slot0.wdy2.next = self.wdy64_2.y.val();
-        self.slot0.wdx2.next = self.wdx64_2.y.val();
-        self.slot0.sw.next = self.sw64.y.val();
+        self.slot0.e0.next = self.e_val0.val();
+        self.slot0.e1.next = self.e_val1.val();
+        self.slot0.e2.next = self.e_val2.val();
+        self.slot0.ds_in.next = self.ds_sum.val();
+        self.slot0.dsy_in.next = self.dsy_sum.val();
+        self.slot0.s_sum.next = self.s_sum.val();
         self.slot0.load.next = self.start.val() & (self.fill.q.val() == self.zero2.val());
         self.slot1.d.next = self.d.val();
         self.slot1.e0_xa.next = self.e0_xa.val();
@@ -525,19 +559,12 @@ impl Logic for Traversal {
         self.slot1.e0_bias.next = self.e0_bias.val();
         self.slot1.e1_bias.next = self.e1_bias.val();
         self.slot1.e2_bias.next = self.e2_bias.val();
-        self.slot1.mx0.next = self.mx36_0.y.val();
-        self.slot1.my0.next = self.my36_0.y.val();
-        self.slot1.wdy0.next = self.wdy64_0.y.val();
-        self.slot1.wdx0.next = self.wdx64_0.y.val();
-        self.slot1.mx1.next = self.mx36_1.y.val();
-        self.slot1.my1.next = self.my36_1.y.val();
-        self.slot1.wdy1.next = self.wdy64_1.y.val();
-        self.slot1.wdx1.next = self.wdx64_1.y.val();
-        self.slot1.mx2.next = self.mx36_2.y.val();
-        self.slot1.my2.next = self.my36_2.y.val();
-        self.slot1.wdy2.next = self.wdy64_2.y.val();
-        self.slot1.wdx2.next = self.wdx64_2.y.val();
-        self.slot1.sw.next = self.sw64.y.val();
+        self.slot1.e0.next = self.e_val0.val();
+        self.slot1.e1.next = self.e_val1.val();
+        self.slot1.e2.next = self.e_val2.val();
+        self.slot1.ds_in.next = self.ds_sum.val();
+        self.slot1.dsy_in.next = self.dsy_sum.val();
+        self.slot1.s_sum.next = self.s_sum.val();
         self.slot1.load.next = self.start.val() & (self.fill.q.val() == self.one2.val());
         self.slot2.d.next = self.d.val();
         self.slot2.e0_xa.next = self.e0_xa.val();
@@ -562,19 +589,12 @@ impl Logic for Traversal {
         self.slot2.e0_bias.next = self.e0_bias.val();
         self.slot2.e1_bias.next = self.e1_bias.val();
         self.slot2.e2_bias.next = self.e2_bias.val();
-        self.slot2.mx0.next = self.mx36_0.y.val();
-        self.slot2.my0.next = self.my36_0.y.val();
-        self.slot2.wdy0.next = self.wdy64_0.y.val();
-        self.slot2.wdx0.next = self.wdx64_0.y.val();
-        self.slot2.mx1.next = self.mx36_1.y.val();
-        self.slot2.my1.next = self.my36_1.y.val();
-        self.slot2.wdy1.next = self.wdy64_1.y.val();
-        self.slot2.wdx1.next = self.wdx64_1.y.val();
-        self.slot2.mx2.next = self.mx36_2.y.val();
-        self.slot2.my2.next = self.my36_2.y.val();
-        self.slot2.wdy2.next = self.wdy64_2.y.val();
-        self.slot2.wdx2.next = self.wdx64_2.y.val();
-        self.slot2.sw.next = self.sw64.y.val();
+        self.slot2.e0.next = self.e_val0.val();
+        self.slot2.e1.next = self.e_val1.val();
+        self.slot2.e2.next = self.e_val2.val();
+        self.slot2.ds_in.next = self.ds_sum.val();
+        self.slot2.dsy_in.next = self.dsy_sum.val();
+        self.slot2.s_sum.next = self.s_sum.val();
         self.slot2.load.next = self.start.val() & (self.fill.q.val() == self.two2.val());
         if self.fill.q.val() == self.zero2.val() {
             self.fill_idle.next = self.slot0.idle.val();
@@ -753,6 +773,21 @@ impl Logic for Traversal {
             self.h_dsy.next = self.slot2.r_dsy.val();
             self.h_s00.next = self.slot2.r_s00.val();
         }
+        if self.h_bias0.val() {
+            self.hbias36_0.next = self.one36.val();
+        } else {
+            self.hbias36_0.next = self.zero36.val();
+        }
+        if self.h_bias1.val() {
+            self.hbias36_1.next = self.one36.val();
+        } else {
+            self.hbias36_1.next = self.zero36.val();
+        }
+        if self.h_bias2.val() {
+            self.hbias36_2.next = self.one36.val();
+        } else {
+            self.hbias36_2.next = self.zero36.val();
+        }
         self.mx0.a.next = self.f_ox0.val();
         self.mx0.b.next = self.f_dy0.val();
         self.my0.a.next = self.f_oy0.val();
@@ -927,19 +962,19 @@ impl Logic for Traversal {
             self.s_row.d.next = self.h_s00.val();
             self.b0.d.next = self.h_a0.val();
             self.row0.d.next = self.h_a0.val();
-            self.w_end0.d.next = self.h_end0.val();
+            self.w_end0.d.next = self.h_end0.val() - self.hbias36_0.val();
             self.w_dx0.d.next = self.h_dx0.val();
             self.w_dy0.d.next = self.h_dy0.val();
             self.w_bias0.d.next = self.h_bias0.val();
             self.b1.d.next = self.h_a1.val();
             self.row1.d.next = self.h_a1.val();
-            self.w_end1.d.next = self.h_end1.val();
+            self.w_end1.d.next = self.h_end1.val() - self.hbias36_1.val();
             self.w_dx1.d.next = self.h_dx1.val();
             self.w_dy1.d.next = self.h_dy1.val();
             self.w_bias1.d.next = self.h_bias1.val();
             self.b2.d.next = self.h_a2.val();
             self.row2.d.next = self.h_a2.val();
-            self.w_end2.d.next = self.h_end2.val();
+            self.w_end2.d.next = self.h_end2.val() - self.hbias36_2.val();
             self.w_dx2.d.next = self.h_dx2.val();
             self.w_dy2.d.next = self.h_dy2.val();
             self.w_bias2.d.next = self.h_bias2.val();
