@@ -5,7 +5,7 @@
 //! Semantics (both simulations and the Verilog): on each rising edge `read_data_a` takes the word
 //! at `address_a` as it was before the edge, then the write, if enabled, happens at `address_a`;
 //! `read_data_b` takes the word at `address_b` as it was before the edge. Addresses at or beyond
-//! `depth` read 0 and ignore writes. All words start at 0.
+//! `depth` read 0 and ignore writes. Words start at 0, or at the contents given (a ROM).
 
 use rust_hdl::prelude::*;
 
@@ -35,6 +35,16 @@ impl<const D: usize, const N: usize> SharedPortRam<D, N> {
             _mem: vec![Bits::<D>::default(); depth],
             ..Default::default()
         }
+    }
+
+    /// A RAM holding `words` (its depth is their count): a ROM when port A never writes.
+    pub fn with_contents(words: &[u64]) -> Self {
+        let mut ram = Self::new(words.len());
+        for (m, &w) in ram._mem.iter_mut().zip(words) {
+            assert!(D >= 64 || w >> D == 0, "word {w:#x} does not fit {D} bits");
+            *m = w.to_bits();
+        }
+        ram
     }
 }
 
@@ -78,7 +88,7 @@ reg [{dm1}:0] mem [0:{last}];
 integer i;
 initial begin
    for (i = 0; i < {depth}; i = i + 1) mem[i] = {D}'d0;
-   read_data_a = {D}'d0;
+{init}   read_data_a = {D}'d0;
    read_data_b = {D}'d0;
 end
 always @(posedge clock) begin
@@ -93,6 +103,13 @@ end
 ",
             dm1 = D - 1,
             last = depth - 1,
+            init = self
+                ._mem
+                .iter()
+                .enumerate()
+                .filter(|(_, w)| w.any())
+                .map(|(k, w)| format!("   mem[{k}] = {D}'h{:x};\n", w.to_u64()))
+                .collect::<String>(),
         ))
     }
 }

@@ -4,10 +4,12 @@
 //! `k = (a + 2) >> 2` (14 bits), quadrant `q = k[13:12]`, index `i = k[11:0]`. The quarter-wave
 //! table T (4097 words) is read at `i` or `4096 - i`: sin reads `4096 - i` in odd quadrants, cos in
 //! even ones (cos is sin a quarter turn later). Sin is negative in quadrants 2 and 3, cos in 1 and
-//! 2. Two table copies give both reads in one clock. Latency: 2 clocks (table read, sign).
-//! Outputs are Q2.16 two's complement, 18 bits.
+//! 2. Both reads come from one table through the block RAM's two ports, and the table holds only
+//! T[0..4096]: the one index with bit 12 set, 4096, reads T[0] = 0 and ORs in T[4096] = 2^16, so a
+//! 4,096-word memory (2 RAMB36 in Yosys) serves instead of two 4,097-word copies (10 RAMB18).
+//! Latency: 2 clocks (table read, sign). Outputs are Q2.16 two's complement, 18 bits.
 
-use crate::prim::sync_ram::SyncRam;
+use crate::prim::shared_port_ram::SharedPortRam;
 use grip_model::pose::{sine_table, SINE_TABLE_LEN};
 use rust_hdl::prelude::*;
 
@@ -20,18 +22,26 @@ pub struct SinCos {
     pub sin: Signal<Out, Bits<18>>,
     /// cos(angle) of two clocks earlier, Q2.16.
     pub cos: Signal<Out, Bits<18>>,
-    rom_sin: SyncRam<18, 13>,
-    rom_cos: SyncRam<18, 13>,
+    /// T[0..4096]; port A reads for sin, port B for cos.
+    rom: SharedPortRam<18, 12>,
     neg_sin: DFF<Bit>,
     neg_cos: DFF<Bit>,
+    /// The read was of index 4096 (T[4096] = 2^16, not stored).
+    one_sin: DFF<Bit>,
+    one_cos: DFF<Bit>,
     out_sin: DFF<Bits<18>>,
     out_cos: DFF<Bits<18>>,
     k: Signal<Local, Bits<16>>,
     idx: Signal<Local, Bits<13>>,
     mirrored: Signal<Local, Bits<13>>,
+    sin_index: Signal<Local, Bits<13>>,
+    cos_index: Signal<Local, Bits<13>>,
+    sin_word: Signal<Local, Bits<18>>,
+    cos_word: Signal<Local, Bits<18>>,
     two: Constant<Bits<16>>,
     low12: Constant<Bits<13>>,
     quarter: Constant<Bits<13>>,
+    unit: Constant<Bits<18>>,
     zero: Constant<Bits<18>>,
 }
 
@@ -39,23 +49,31 @@ impl Default for SinCos {
     fn default() -> Self {
         let table: Vec<u64> = sine_table().iter().map(|&v| v as u64).collect();
         assert_eq!(table.len(), SINE_TABLE_LEN);
+        // the OR of T[4096] onto T[0] is exact only because these hold
+        assert_eq!((table[0], table[4096]), (0, 1 << 16));
         SinCos {
             clock: Default::default(),
             angle: Default::default(),
             sin: Default::default(),
             cos: Default::default(),
-            rom_sin: SyncRam::with_contents(&table),
-            rom_cos: SyncRam::with_contents(&table),
+            rom: SharedPortRam::with_contents(&table[..4096]),
             neg_sin: Default::default(),
             neg_cos: Default::default(),
+            one_sin: Default::default(),
+            one_cos: Default::default(),
             out_sin: Default::default(),
             out_cos: Default::default(),
             k: Default::default(),
             idx: Default::default(),
             mirrored: Default::default(),
+            sin_index: Default::default(),
+            cos_index: Default::default(),
+            sin_word: Default::default(),
+            cos_word: Default::default(),
             two: Constant::new(2u64.to_bits()),
             low12: Constant::new(0xFFFu64.to_bits()),
             quarter: Constant::new(4096u64.to_bits()),
+            unit: Constant::new((1u64 << 16).to_bits()),
             zero: Constant::new(0u64.to_bits()),
         }
     }
@@ -64,37 +82,44 @@ impl Default for SinCos {
 impl Logic for SinCos {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, neg_sin, neg_cos, out_sin, out_cos);
-        self.rom_sin.clock.next = self.clock.val();
-        self.rom_cos.clock.next = self.clock.val();
-        self.rom_sin.write_enable.next = false;
-        self.rom_cos.write_enable.next = false;
-        self.rom_sin.write_address.next = self.zero.val().get_bits::<13>(0);
-        self.rom_cos.write_address.next = self.zero.val().get_bits::<13>(0);
-        self.rom_sin.write_data.next = self.zero.val();
-        self.rom_cos.write_data.next = self.zero.val();
+        dff_setup!(self, clock, neg_sin, neg_cos, one_sin, one_cos, out_sin, out_cos);
+        self.rom.clock.next = self.clock.val();
+        self.rom.write_enable_a.next = false;
+        self.rom.write_data_a.next = self.zero.val();
         // the rounded 14-bit angle: bits [15:2] of a + 2 (mod 2^16)
         self.k.next = self.angle.val() + self.two.val();
         self.idx.next = self.k.val().get_bits::<13>(2) & self.low12.val();
         self.mirrored.next = self.quarter.val() - self.idx.val();
         if self.k.val().get_bit(14) {
-            self.rom_sin.read_address.next = self.mirrored.val();
-            self.rom_cos.read_address.next = self.idx.val();
+            self.sin_index.next = self.mirrored.val();
+            self.cos_index.next = self.idx.val();
         } else {
-            self.rom_sin.read_address.next = self.idx.val();
-            self.rom_cos.read_address.next = self.mirrored.val();
+            self.sin_index.next = self.idx.val();
+            self.cos_index.next = self.mirrored.val();
         }
+        self.rom.address_a.next = self.sin_index.val().get_bits::<12>(0);
+        self.rom.address_b.next = self.cos_index.val().get_bits::<12>(0);
+        self.one_sin.d.next = self.sin_index.val().get_bit(12);
+        self.one_cos.d.next = self.cos_index.val().get_bit(12);
         self.neg_sin.d.next = self.k.val().get_bit(15);
         self.neg_cos.d.next = self.k.val().get_bit(15) ^ self.k.val().get_bit(14);
+        self.sin_word.next = self.rom.read_data_a.val();
+        if self.one_sin.q.val() {
+            self.sin_word.next = self.rom.read_data_a.val() | self.unit.val();
+        }
+        self.cos_word.next = self.rom.read_data_b.val();
+        if self.one_cos.q.val() {
+            self.cos_word.next = self.rom.read_data_b.val() | self.unit.val();
+        }
         if self.neg_sin.q.val() {
-            self.out_sin.d.next = self.zero.val() - self.rom_sin.read_data.val();
+            self.out_sin.d.next = self.zero.val() - self.sin_word.val();
         } else {
-            self.out_sin.d.next = self.rom_sin.read_data.val();
+            self.out_sin.d.next = self.sin_word.val();
         }
         if self.neg_cos.q.val() {
-            self.out_cos.d.next = self.zero.val() - self.rom_cos.read_data.val();
+            self.out_cos.d.next = self.zero.val() - self.cos_word.val();
         } else {
-            self.out_cos.d.next = self.rom_cos.read_data.val();
+            self.out_cos.d.next = self.cos_word.val();
         }
         self.sin.next = self.out_sin.q.val();
         self.cos.next = self.out_cos.q.val();
