@@ -437,3 +437,89 @@ fn cosim_accelerator_runs_a_whole_estimate_bit_exact() {
     // at least the 9 result registers and one iteration of 5 trace words
     assert!(n.parse::<usize>().unwrap() >= 14, "{last}");
 }
+
+/// `grip report` on a small accelerator: one row per class whose figures agree with each other
+/// (milliseconds are clocks at 200 MHz, a detection is `--detection-iterations` iterations, the
+/// total is every simulated iteration's clocks), the paper's column filled for table-1 classes.
+#[test]
+fn report_turns_simulated_clocks_into_milliseconds_per_class() {
+    let work = tmp("report");
+    let o = grip(&[
+        "report",
+        "--cores",
+        "2",
+        "--samples",
+        "6",
+        "--iterations",
+        "2",
+        "--detection-iterations",
+        "10",
+        "--models",
+        "banana,foam_brick",
+        "--size",
+        "48",
+        "--work",
+        work.to_str().unwrap(),
+        "--build",
+        work.join("no-build").to_str().unwrap(),
+    ]);
+    let out = stdout(&o);
+    assert!(o.status.success(), "{out}{}", stderr(&o));
+    let row = |name: &str| -> Vec<String> {
+        let l = out
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("no row for {name}:\n{out}"));
+        l.trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect()
+    };
+    let mut total = 0.0;
+    for (name, paper) in [("011_banana", "66 ms"), ("061_foam_brick", "")] {
+        let r = row(name);
+        let clocks: f64 = r[2].parse().unwrap();
+        let ms_it: f64 = r[3].parse().unwrap();
+        let ms_det: f64 = r[4].parse().unwrap();
+        assert!(clocks > 1000.0, "{name}: {r:?}");
+        assert!(
+            (ms_it - clocks / 200e3).abs() <= 0.005 + 1e-9,
+            "{name}: {r:?}"
+        );
+        assert!(
+            (ms_det - 10.0 * clocks / 200e3).abs() <= 0.05 + 1e-9,
+            "{name}: {r:?}"
+        );
+        assert_eq!(r[5], paper, "{name}: {r:?}");
+        total += 2.0 * clocks;
+    }
+    let simulated: f64 = out
+        .lines()
+        .find_map(|l| l.split_once(" clocks simulated in "))
+        .map(|(n, _)| n.trim().parse().unwrap())
+        .unwrap_or_else(|| panic!("no total line:\n{out}"));
+    // each row's clocks per iteration is rounded to a clock
+    assert!(
+        (simulated - total).abs() <= 2.0,
+        "{simulated} vs {total}\n{out}"
+    );
+    let _ = std::fs::remove_dir_all(&work);
+}
+
+#[test]
+fn report_bad_inputs_give_one_line_errors() {
+    for (args, needle) in [
+        (vec!["--iterations", "0"], "--iterations"),
+        (vec!["--models", "nosuch"], "unknown class 'nosuch'"),
+        (vec!["--samples", "0"], "--samples 0"),
+        (vec!["--cores", "0"], "--cores 0"),
+    ] {
+        let mut a = vec!["report"];
+        a.extend(args.iter());
+        let o = grip(&a);
+        assert!(!o.status.success(), "{args:?}");
+        let e = stderr(&o);
+        assert!(e.contains(needle), "{args:?}: {e}");
+        assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
+    }
+}
