@@ -7,6 +7,7 @@
 //! `read_data_b` takes the word at `address_b` as it was before the edge. Addresses at or beyond
 //! `depth` read 0 and ignore writes. Words start at 0, or at the contents given (a ROM).
 
+use super::sync_ram::{contents, verilog_init};
 use rust_hdl::prelude::*;
 
 #[derive(LogicBlock, Default)]
@@ -40,10 +41,7 @@ impl<const D: usize, const N: usize> SharedPortRam<D, N> {
     /// A RAM holding `words` (its depth is their count): a ROM when port A never writes.
     pub fn with_contents(words: &[u64]) -> Self {
         let mut ram = Self::new(words.len());
-        for (m, &w) in ram._mem.iter_mut().zip(words) {
-            assert!(D >= 64 || w >> D == 0, "word {w:#x} does not fit {D} bits");
-            *m = w.to_bits();
-        }
+        ram._mem = contents(words);
         ram
     }
 }
@@ -103,13 +101,7 @@ end
 ",
             dm1 = D - 1,
             last = depth - 1,
-            init = self
-                ._mem
-                .iter()
-                .enumerate()
-                .filter(|(_, w)| w.any())
-                .map(|(k, w)| format!("   mem[{k}] = {D}'h{:x};\n", w.to_u64()))
-                .collect::<String>(),
+            init = verilog_init(&self._mem),
         ))
     }
 }

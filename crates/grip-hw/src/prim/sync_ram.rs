@@ -9,6 +9,26 @@
 
 use rust_hdl::prelude::*;
 
+/// `words` as `D`-bit memory contents (each must fit).
+pub(crate) fn contents<const D: usize>(words: &[u64]) -> Vec<Bits<D>> {
+    words
+        .iter()
+        .map(|&w| {
+            assert!(D >= 64 || w >> D == 0, "word {w:#x} does not fit {D} bits");
+            w.to_bits()
+        })
+        .collect()
+}
+
+/// The `initial` block's assignments of a memory's non-zero words (the rest start at 0).
+pub(crate) fn verilog_init<const D: usize>(mem: &[Bits<D>]) -> String {
+    mem.iter()
+        .enumerate()
+        .filter(|(_, w)| w.any())
+        .map(|(k, w)| format!("   mem[{k}] = {D}'h{:x};\n", w.to_u64()))
+        .collect()
+}
+
 #[derive(LogicBlock, Default)]
 pub struct SyncRam<const D: usize, const N: usize> {
     pub clock: Signal<In, Clock>,
@@ -40,10 +60,7 @@ impl<const D: usize, const N: usize> SyncRam<D, N> {
     /// A RAM (or, with `write_enable` tied low, a ROM) holding `words` at start.
     pub fn with_contents(words: &[u64]) -> Self {
         let mut ram = Self::new(words.len());
-        for (m, &w) in ram._mem.iter_mut().zip(words) {
-            assert!(D >= 64 || w >> D == 0, "word {w:#x} does not fit {D} bits");
-            *m = w.to_bits();
-        }
+        ram._mem = contents(words);
         ram
     }
 
@@ -99,13 +116,7 @@ end
 ",
             dm1 = D - 1,
             last = depth - 1,
-            init = self
-                ._mem
-                .iter()
-                .enumerate()
-                .filter(|(_, w)| w.any())
-                .map(|(k, w)| format!("   mem[{k}] = {D}'h{:x};\n", w.to_u64()))
-                .collect::<String>(),
+            init = verilog_init(&self._mem),
         ))
     }
 
