@@ -5,9 +5,8 @@
 //! Run: `cargo run --release -p grip-hw --example raster_cycles [views per model]`.
 
 use grip_hw::cosim::bench::run_with_transcript;
-use grip_hw::cosim::raster::{self, run_for_mesh, Run};
+use grip_hw::cosim::raster;
 use grip_hw::cosim::Sim;
-use grip_model::raster::Cull;
 use grip_model::ycb::MODELS;
 
 fn main() {
@@ -15,22 +14,7 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(8);
-    // samples 1 and 2 of a run are the empty and near-plane views; typical ones are the rest
-    let runs: Vec<Run> = MODELS
-        .iter()
-        .enumerate()
-        .map(|(k, m)| {
-            run_for_mesh(
-                &m.mesh(),
-                200,
-                views + 2,
-                500 + k as u64,
-                Cull::Back,
-                (0.5, 1.0),
-            )
-            .expect("a run")
-        })
-        .collect();
+    let runs = raster::ycb_view_runs(views);
     let work = std::env::temp_dir().join("grip-raster-cycles");
     let bench = raster::bench(&runs);
     let (out, text, seconds) = run_with_transcript(&bench, Sim::Verilator, &work).expect("run");
@@ -52,7 +36,7 @@ fn main() {
     let (mut all_c, mut all_b, mut worst) = (0u64, 0u64, 0f64);
     for (k, m) in MODELS.iter().enumerate() {
         let typical: Vec<(u64, u64)> = (0..per)
-            .filter(|&s| s != 1 && s != 2)
+            .filter(|&s| raster::is_typical_view(s))
             .map(|s| clocks[k * per + s])
             .collect();
         let c: u64 = typical.iter().map(|x| x.0).sum();

@@ -4,8 +4,8 @@
 //!
 //! Run: `cargo run --release -p grip-hw --example walk_clocks [views per model]`.
 
-use grip_hw::cosim::raster::run_for_mesh;
-use grip_model::raster::{Cull, FixedRenderer, RasterConfig};
+use grip_hw::cosim::raster::{is_typical_view, ycb_view_runs};
+use grip_model::raster::{FixedRenderer, RasterConfig};
 use grip_model::ycb::MODELS;
 
 fn main() {
@@ -16,25 +16,15 @@ fn main() {
     println!("| model | box pixels | walk clocks | fragments | walk / box |");
     println!("|---|---|---|---|---|");
     let (mut all_box, mut all_walk, mut all_frags) = (0u64, 0u64, 0u64);
-    for (k, m) in MODELS.iter().enumerate() {
-        let run = run_for_mesh(
-            &m.mesh(),
-            200,
-            views + 2,
-            500 + k as u64,
-            Cull::Back,
-            (0.5, 1.0),
-        )
-        .expect("a run");
+    for (m, run) in MODELS.iter().zip(ycb_view_runs(views)) {
         let cfg = RasterConfig { cull: run.cull };
         let mut r = FixedRenderer::new(run.mesh.clone(), run.cam.quantize(), cfg, run.size);
         let (mut boxes, mut walk, mut frags) = (0u64, 0u64, 0u64);
-        // samples 1 and 2 are the empty and near-plane views; typical ones are the rest
         let typical = run
             .samples
             .iter()
             .enumerate()
-            .filter(|(s, _)| *s != 1 && *s != 2);
+            .filter(|(s, _)| is_typical_view(*s));
         for (_, sample) in typical {
             r.render(&sample.pose, &sample.frame);
             boxes += r.stats.pixels_visited;

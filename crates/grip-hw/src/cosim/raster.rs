@@ -100,6 +100,33 @@ impl Run {
     }
 }
 
+/// The figures' runs (examples `raster_cycles` and `walk_clocks`): for each of the 15 YCB models,
+/// `views` typical views at 0.5-1.0 m on a 200 x 200 frame, after [`run_for_mesh`]'s empty and
+/// near-plane samples 1 and 2 (see [`is_typical_view`]).
+pub fn ycb_view_runs(views: usize) -> Vec<Run> {
+    grip_model::ycb::MODELS
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            run_for_mesh(
+                &m.mesh(),
+                200,
+                views + 2,
+                500 + k as u64,
+                Cull::Back,
+                (0.5, 1.0),
+            )
+            .expect("the YCB models fit the default capacity")
+        })
+        .collect()
+}
+
+/// Whether sample `s` of a [`run_for_mesh`] run is a typical view (not the empty render, 1, or
+/// the near-plane view, 2).
+pub fn is_typical_view(s: usize) -> bool {
+    s != 1 && s != 2
+}
+
 /// Samples of `mesh` seen by the default camera: random views at `distance` metres (the frame on
 /// the object), each against the observation of a nearby pose (rendered exactly, with its eq. 6
 /// edges); sample 1 is an empty render (the object behind the camera) and sample 2 a view so near
