@@ -38,12 +38,12 @@ impl Case {
     /// Clocks from the first start until the unit is idle, triangles started as soon as it is
     /// ready.
     pub fn clocks(&self) -> u64 {
-        let pixels: Vec<u64> = self
+        let walks: Vec<u64> = self
             .triangles
             .iter()
             .map(TriangleSetup::walk_clocks)
             .collect();
-        schedule_clocks(&pixels)
+        schedule_clocks(&walks)
     }
 }
 
