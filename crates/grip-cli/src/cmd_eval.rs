@@ -3,6 +3,7 @@
 
 use crate::common::say;
 use clap::Args;
+use grip_model::image_io::write_all_or_nothing;
 use grip_model::metrics::{accuracy_curve, add, add_s, auc, metric_points, Rigid, AUC_MAX_M};
 use grip_model::scene::{read_results, ResultRow, Scene};
 use grip_model::ycb::MODELS;
@@ -28,45 +29,121 @@ pub struct EvalArgs {
     /// Write the accuracy-threshold curves as a PNG.
     #[arg(long, value_name = "PNG")]
     pub plot: Option<PathBuf>,
+    /// Write every ground-truth instance's errors as CSV (per results file: candidates, the
+    /// chosen result's score and ADD(-S) / ADD-S in mm, and the best ADD-S of any candidate,
+    /// which shows where a worse hypothesis outscored a better one).
+    #[arg(long, value_name = "CSV")]
+    pub instances: Option<PathBuf>,
 }
 
-/// Errors of one results file per ground-truth instance: (obj_id, ADD(-S), ADD-S) in metres.
-pub type InstanceErrors = Vec<(u32, f64, f64)>;
+/// How one results file did on one ground-truth instance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InstanceError {
+    pub im_id: u32,
+    pub obj_id: u32,
+    /// Results for this image and object (the true box's and any false positive's).
+    pub candidates: usize,
+    /// Score (stage 2's weight) of the result taken as the estimate, if any.
+    pub score: Option<f64>,
+    /// ADD for non-symmetric, ADD-S for symmetric objects, metres (infinite without a result).
+    pub add_or_s: f64,
+    /// ADD-S, metres.
+    pub add_s: f64,
+    /// The lowest ADD-S among all candidates: below `add_s` when a worse-fitting hypothesis
+    /// outscored a better one.
+    pub best_candidate_add_s: f64,
+    /// Visible share of the instance, from the scene's `scene_gt_info.json` when it has one.
+    pub visib_fract: Option<f64>,
+}
 
+/// Errors of one results file, one per ground-truth instance, in image order.
 pub fn evaluate(
     scene: &Scene,
     rows: &[ResultRow],
     meshes: &BTreeMap<u32, (Vec<[f64; 3]>, bool)>,
-) -> Result<InstanceErrors, InputError> {
+) -> Result<Vec<InstanceError>, InputError> {
     let mut out = Vec::new();
     for (&im, gts) in &scene.gt {
-        for g in gts {
+        for (gi, g) in gts.iter().enumerate() {
             let Some((pts, symmetric)) = meshes.get(&g.obj_id) else {
                 continue;
             };
-            // the estimate of an instance: the result for its image and object with the highest
-            // score (stage 2's weight), so a false-positive box loses to a better hypothesis
-            let best = rows
+            let candidates: Vec<&ResultRow> = rows
                 .iter()
                 .filter(|r| {
                     r.im_id == im
                         && r.obj_id == g.obj_id
                         && scene.scene_id.is_none_or(|s| s == r.scene_id)
                 })
-                .max_by(|a, b| a.score.total_cmp(&b.score));
+                .collect();
             let gt = Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c);
-            let (e, es) = match best {
+            let add_s_of = |r: &ResultRow| add_s(pts, &Rigid::from_bop(&r.r, &r.t), &gt);
+            // the estimate of an instance: the result for its image and object with the highest
+            // score (stage 2's weight), so a false-positive box loses to a better hypothesis
+            let best = candidates.iter().max_by(|a, b| a.score.total_cmp(&b.score));
+            let (add_or_s, es) = match best {
                 Some(r) => {
-                    let est = Rigid::from_bop(&r.r, &r.t);
-                    let es = add_s(pts, &est, &gt);
-                    (if *symmetric { es } else { add(pts, &est, &gt) }, es)
+                    let es = add_s_of(r);
+                    let e = if *symmetric {
+                        es
+                    } else {
+                        add(pts, &Rigid::from_bop(&r.r, &r.t), &gt)
+                    };
+                    (e, es)
                 }
                 None => (f64::INFINITY, f64::INFINITY),
             };
-            out.push((g.obj_id, e, es));
+            out.push(InstanceError {
+                im_id: im,
+                obj_id: g.obj_id,
+                candidates: candidates.len(),
+                score: best.map(|r| r.score),
+                add_or_s,
+                add_s: es,
+                best_candidate_add_s: candidates
+                    .iter()
+                    .map(|r| add_s_of(r))
+                    .fold(f64::INFINITY, f64::min),
+                visib_fract: scene.gt_info.get(&im).map(|v| v[gi].visib_fract),
+            });
         }
     }
     Ok(out)
+}
+
+/// The per-instance table of `--instances`: one row per results file and ground-truth instance.
+fn instances_csv(labels: &[String], all: &[Vec<InstanceError>]) -> String {
+    let mut s = String::from(
+        "results,im_id,obj_id,object,visib_fract,candidates,score,add_or_s_mm,add_s_mm,best_candidate_add_s_mm\n",
+    );
+    let mm = |x: f64| {
+        if x.is_finite() {
+            format!("{:.2}", x * 1000.0)
+        } else {
+            "inf".into()
+        }
+    };
+    for (l, errs) in labels.iter().zip(all) {
+        for e in errs {
+            let name = MODELS
+                .iter()
+                .find(|m| m.obj_id == e.obj_id)
+                .map(|m| m.name)
+                .unwrap_or("?");
+            s += &format!(
+                "{l},{},{},{name},{},{},{},{},{},{}\n",
+                e.im_id,
+                e.obj_id,
+                e.visib_fract.map(|x| format!("{x:.3}")).unwrap_or_default(),
+                e.candidates,
+                e.score.map(|x| format!("{x:.6}")).unwrap_or_default(),
+                mm(e.add_or_s),
+                mm(e.add_s),
+                mm(e.best_candidate_add_s)
+            );
+        }
+    }
+    s
 }
 
 pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
@@ -123,17 +200,21 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
     }
     say(&header);
     let ids: Vec<u32> = {
-        let mut v: Vec<u32> = all[0].iter().map(|e| e.0).collect();
+        let mut v: Vec<u32> = all[0].iter().map(|e| e.obj_id).collect();
         v.sort_unstable();
         v.dedup();
         v
     };
-    let line = |name: &str, pick: &dyn Fn(u32) -> bool| {
+    let line = |name: &str, pick: &dyn Fn(&InstanceError) -> bool| {
         let mut s = String::new();
         let mut n = 0;
         for errs in &all {
-            let e: Vec<f64> = errs.iter().filter(|x| pick(x.0)).map(|x| x.1).collect();
-            let es: Vec<f64> = errs.iter().filter(|x| pick(x.0)).map(|x| x.2).collect();
+            let e: Vec<f64> = errs
+                .iter()
+                .filter(|x| pick(x))
+                .map(|x| x.add_or_s)
+                .collect();
+            let es: Vec<f64> = errs.iter().filter(|x| pick(x)).map(|x| x.add_s).collect();
             n = e.len();
             let share = |v: &[f64]| {
                 100.0 * v.iter().filter(|&&x| x < 0.02).count() as f64 / v.len().max(1) as f64
@@ -153,16 +234,27 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
             .find(|m| m.obj_id == *id)
             .map(|m| m.name)
             .unwrap_or("?");
-        say(&line(name, &|o| o == *id));
+        say(&line(name, &|x| x.obj_id == *id));
     }
     say(&line("all", &|_| true));
+    // with BOP's visibility records: the same split by how much of each instance is visible
+    if all[0].iter().all(|x| x.visib_fract.is_some()) {
+        let v = |x: &InstanceError| x.visib_fract.unwrap_or(0.0);
+        let more: &dyn Fn(&InstanceError) -> bool = &|x| v(x) >= 0.5;
+        let less: &dyn Fn(&InstanceError) -> bool = &|x| v(x) < 0.5;
+        for (name, pick) in [("all, visible >= 50%", more), ("all, visible < 50%", less)] {
+            if all[0].iter().any(pick) {
+                say(&line(name, pick));
+            }
+        }
+    }
     if let Some(p) = &a.plot {
         let th: Vec<f64> = (0..=100).map(|k| AUC_MAX_M * k as f64 / 100.0).collect();
         let curves: Vec<(String, Vec<f64>)> = labels
             .iter()
             .zip(&all)
             .map(|(l, errs)| {
-                let e: Vec<f64> = errs.iter().map(|x| x.1).collect();
+                let e: Vec<f64> = errs.iter().map(|x| x.add_or_s).collect();
                 (format!("{l} (AUC {:.1})", auc(&e)), accuracy_curve(&e, &th))
             })
             .collect();
@@ -177,6 +269,10 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
             comps[comps.len().saturating_sub(2)..].join("/")
         );
         crate::plot::accuracy_plot(p, &title, &th, &curves)?;
+        say(&format!("wrote {}", p.display()));
+    }
+    if let Some(p) = &a.instances {
+        write_all_or_nothing(&[(p.clone(), instances_csv(&labels, &all).into_bytes())])?;
         say(&format!("wrote {}", p.display()));
     }
     Ok(ExitCode::SUCCESS)

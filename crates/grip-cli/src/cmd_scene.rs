@@ -77,7 +77,14 @@ pub fn run(a: SceneArgs) -> Result<ExitCode, InputError> {
         scene_id,
         &cam,
     );
-    write_scene(&a.out, &s.cameras, &s.gt, &s.depths, &s.detections)?;
+    write_scene(
+        &a.out,
+        &s.cameras,
+        &s.gt,
+        &s.gt_info,
+        &s.depths,
+        &s.detections,
+    )?;
     // a picture per image: depth in grey (near = bright), detection boxes in yellow
     let mut previews = Vec::new();
     for (id, (w, h, d)) in &s.depths {

@@ -56,6 +56,7 @@ fn scene_estimate_eval_round_trip() {
     for f in [
         "scene_camera.json",
         "scene_gt.json",
+        "scene_gt_info.json",
         "detections.json",
         "depth/000001.png",
         "depth/000002.png",
@@ -116,6 +117,7 @@ fn scene_estimate_eval_round_trip() {
     };
     assert_eq!(strip(&csv), strip(&std::fs::read_to_string(&out2).unwrap()));
     let plot = d.join("acc.png");
+    let instances = d.join("instances.csv");
     let report = ok(&grip(&[
         "eval",
         "--scene",
@@ -124,8 +126,55 @@ fn scene_estimate_eval_round_trip() {
         out.to_str().unwrap(),
         "--plot",
         plot.to_str().unwrap(),
+        "--instances",
+        instances.to_str().unwrap(),
     ]));
     assert!(plot.exists());
+    // one row per soup-can instance (one per image); the chosen result is under 2 cm and no
+    // candidate beats the best one
+    let inst = std::fs::read_to_string(&instances).unwrap();
+    let mut inst_lines = inst.lines();
+    assert_eq!(
+        inst_lines.next(),
+        Some("results,im_id,obj_id,object,visib_fract,candidates,score,add_or_s_mm,add_s_mm,best_candidate_add_s_mm")
+    );
+    // the visible share comes from the scene's scene_gt_info.json, in scene_gt.json's order
+    let info: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(scene.join("scene_gt_info.json")).unwrap())
+            .unwrap();
+    let gt: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(scene.join("scene_gt.json")).unwrap())
+            .unwrap();
+    let inst_rows: Vec<Vec<&str>> = inst_lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(inst_rows.len(), 2, "{inst}");
+    for (k, r) in inst_rows.iter().enumerate() {
+        assert_eq!(
+            r[..4],
+            ["soup", &(k + 1).to_string(), "3", "005_tomato_soup_can"],
+            "{inst}"
+        );
+        let im = (k + 1).to_string();
+        let slot = gt[&im]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|g| g["obj_id"] == 3)
+            .unwrap();
+        let fract = info[&im][slot]["visib_fract"].as_f64().unwrap();
+        assert!(fract > 0.0 && fract <= 1.0, "{info}");
+        assert_eq!(r[4], format!("{fract:.3}"), "{inst}");
+        let n: usize = r[5].parse().unwrap();
+        let score: f64 = r[6].parse().unwrap();
+        let (e, es, best): (f64, f64, f64) = (
+            r[7].parse().unwrap(),
+            r[8].parse().unwrap(),
+            r[9].parse().unwrap(),
+        );
+        assert!(n >= 1 && score > 0.0 && score <= 1.0, "{inst}");
+        // the can is symmetric: ADD(-S) is ADD-S
+        assert_eq!(e, es, "{inst}");
+        assert!(es < 20.0 && best <= es, "{inst}");
+    }
     // the soup can is found: every instance under 2 cm ADD-S
     let line = report
         .lines()
@@ -238,6 +287,27 @@ fn estimate_and_eval_bad_inputs() {
     one_line_error(
         &grip(&["eval", "--scene", &s, "--results", &bad_csv]),
         "bad.csv",
+    );
+    // eval: visibility records that do not match the ground truth, in a copy of the scene
+    let odd = d.join("000002");
+    std::fs::create_dir_all(&odd).unwrap();
+    for f in ["scene_camera.json", "scene_gt.json"] {
+        std::fs::copy(scene.join(f), odd.join(f)).unwrap();
+    }
+    std::fs::write(odd.join("scene_gt_info.json"), r#"{"1": []}"#).unwrap();
+    let good_csv = write(
+        "good.csv",
+        "scene_id,im_id,obj_id,score,R,t,time\n2,1,21,0.5,1 0 0 0 1 0 0 0 1,0 0 700,0.1\n",
+    );
+    one_line_error(
+        &grip(&[
+            "eval",
+            "--scene",
+            odd.to_str().unwrap(),
+            "--results",
+            &good_csv,
+        ]),
+        "scene_gt_info.json",
     );
 }
 

@@ -28,6 +28,24 @@ pub struct GtEntry {
     pub obj_id: u32,
 }
 
+/// One entry of `scene_gt_info.json` (BOP): how much of a ground-truth instance the image shows.
+/// Boxes are `[x, y, width, height]` in pixels, `[-1, -1, -1, -1]` when empty.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GtInfoEntry {
+    /// Box of the object's whole projection, as if nothing occluded it.
+    pub bbox_obj: [i64; 4],
+    /// Box of its visible pixels.
+    pub bbox_visib: [i64; 4],
+    /// Pixels of its whole projection.
+    pub px_count_all: u64,
+    /// Visible pixels with a depth value.
+    pub px_count_valid: u64,
+    /// Visible pixels.
+    pub px_count_visib: u64,
+    /// `px_count_visib / px_count_all` (0 when the projection is empty).
+    pub visib_fract: f64,
+}
+
 /// A stage-1 detection in the COCO-style form of BOP's default detections.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DetectionEntry {
@@ -46,6 +64,8 @@ pub struct Scene {
     pub scene_id: Option<u32>,
     pub cameras: BTreeMap<u32, CameraEntry>,
     pub gt: BTreeMap<u32, Vec<GtEntry>>,
+    /// `scene_gt_info.json` when the folder has one: per image, one entry per `gt` entry.
+    pub gt_info: BTreeMap<u32, Vec<GtInfoEntry>>,
 }
 
 fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, InputError> {
@@ -96,6 +116,24 @@ impl Scene {
         } else {
             BTreeMap::new()
         };
+        let info_path = dir.join("scene_gt_info.json");
+        let gt_info = if info_path.exists() {
+            let g: BTreeMap<String, Vec<GtInfoEntry>> = read_json(&info_path)?;
+            let g = keyed(g, &info_path)?;
+            for (im, entries) in &g {
+                let n_gt = gt.get(im).map_or(0, Vec::len);
+                if entries.len() != n_gt {
+                    return Err(InputError::new(format!(
+                        "'{}': image {im} has {} entries, scene_gt.json {n_gt}",
+                        info_path.display(),
+                        entries.len()
+                    )));
+                }
+            }
+            g
+        } else {
+            BTreeMap::new()
+        };
         let scene_id = dir
             .file_name()
             .and_then(|n| n.to_str())
@@ -105,6 +143,7 @@ impl Scene {
             scene_id,
             cameras,
             gt,
+            gt_info,
         })
     }
 
@@ -244,6 +283,7 @@ pub fn write_scene(
     dir: &Path,
     cameras: &BTreeMap<u32, CameraEntry>,
     gt: &BTreeMap<u32, Vec<GtEntry>>,
+    gt_info: &BTreeMap<u32, Vec<GtInfoEntry>>,
     depths: &BTreeMap<u32, (u32, u32, Vec<u16>)>,
     detections: &[DetectionEntry],
 ) -> Result<(), InputError> {
@@ -255,6 +295,7 @@ pub fn write_scene(
     let mut files = vec![
         (dir.join("scene_camera.json"), pretty_json(cameras)),
         (dir.join("scene_gt.json"), pretty_json(gt)),
+        (dir.join("scene_gt_info.json"), pretty_json(gt_info)),
         (dir.join("detections.json"), pretty_json(&detections)),
     ];
     for (id, (w, h, d)) in depths {

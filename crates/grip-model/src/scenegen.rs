@@ -12,7 +12,7 @@
 use crate::camera::Camera;
 use crate::mesh::Mesh;
 use crate::pose::Pose;
-use crate::scene::{CameraEntry, DetectionEntry, GtEntry};
+use crate::scene::{CameraEntry, DetectionEntry, GtEntry, GtInfoEntry};
 use crate::shapes::{cuboid, cylinder};
 use crate::stimulus::SplitMix64;
 use crate::synthetic::render_full;
@@ -43,8 +43,60 @@ impl Preset {
 pub struct GeneratedScene {
     pub cameras: BTreeMap<u32, CameraEntry>,
     pub gt: BTreeMap<u32, Vec<GtEntry>>,
+    /// How much of each ground-truth instance is visible (BOP's `scene_gt_info.json`).
+    pub gt_info: BTreeMap<u32, Vec<GtInfoEntry>>,
     pub depths: BTreeMap<u32, (u32, u32, Vec<u16>)>,
     pub detections: Vec<DetectionEntry>,
+}
+
+/// Box `[x, y, w, h]` of the pixels of a `width`-wide mask, `[-1; 4]` when it has none.
+fn mask_box(mask: impl Iterator<Item = bool>, width: usize) -> [i64; 4] {
+    let (mut u0, mut v0, mut u1, mut v1) = (usize::MAX, usize::MAX, 0, 0);
+    for (idx, on) in mask.enumerate() {
+        if on {
+            let (u, v) = (idx % width, idx / width);
+            u0 = u0.min(u);
+            v0 = v0.min(v);
+            u1 = u1.max(u + 1);
+            v1 = v1.max(v + 1);
+        }
+    }
+    if u0 >= u1 {
+        return [-1; 4];
+    }
+    [u0 as i64, v0 as i64, (u1 - u0) as i64, (v1 - v0) as i64]
+}
+
+/// BOP's visibility record of item `k` of an image: its whole projection rendered alone against
+/// the pixels it owns in the scene's render (`owner`) and those with a depth value (`noisy`).
+fn visibility(
+    item: &(&Mesh, Pose),
+    k: usize,
+    owner: &[i32],
+    noisy: &[u16],
+    cam: &Camera,
+) -> GtInfoEntry {
+    let (alone, _) = render_full(&[*item], cam);
+    let w = cam.width as usize;
+    let all = alone.iter().filter(|&&z| z > 0.0).count() as u64;
+    let visib = owner.iter().filter(|&&o| o == k as i32).count() as u64;
+    let valid = owner
+        .iter()
+        .zip(noisy)
+        .filter(|&(&o, &z)| o == k as i32 && z != 0)
+        .count() as u64;
+    GtInfoEntry {
+        bbox_obj: mask_box(alone.iter().map(|&z| z > 0.0), w),
+        bbox_visib: mask_box(owner.iter().map(|&o| o == k as i32), w),
+        px_count_all: all,
+        px_count_valid: valid,
+        px_count_visib: visib,
+        visib_fract: if all == 0 {
+            0.0
+        } else {
+            visib as f64 / all as f64
+        },
+    }
 }
 
 fn rpy_of(r: &Matrix3<f64>) -> [f64; 3] {
@@ -71,6 +123,7 @@ pub fn generate(
     let mut out = GeneratedScene {
         cameras: BTreeMap::new(),
         gt: BTreeMap::new(),
+        gt_info: BTreeMap::new(),
         depths: BTreeMap::new(),
         detections: Vec::new(),
     };
@@ -197,22 +250,15 @@ pub fn generate(
             Preset::Occluded => (0.05, 0.10, 0.55, 0.95, 1),
             Preset::Dark => (0.15, 0.25, 0.05, 0.45, 3),
         };
-        for (k, m) in models.iter().enumerate() {
-            let (mut u0, mut v0, mut u1, mut v1) = (usize::MAX, usize::MAX, 0, 0);
-            for v in 0..h {
-                for u in 0..w {
-                    if owner[v * w + u] == k as i32 {
-                        u0 = u0.min(u);
-                        v0 = v0.min(v);
-                        u1 = u1.max(u + 1);
-                        v1 = v1.max(v + 1);
-                    }
-                }
-            }
-            if u0 >= u1 {
+        let infos: Vec<GtInfoEntry> = (0..models.len())
+            .map(|k| visibility(&items[k], k, &owner, &noisy, cam))
+            .collect();
+        for (m, info) in models.iter().zip(&infos) {
+            let [u0, v0, bw, bh] = info.bbox_visib;
+            if bw <= 0 {
                 continue; // fully hidden: stage 1 would not see it either
             }
-            let (bw, bh) = ((u1 - u0) as f64, (v1 - v0) as f64);
+            let (bw, bh) = (bw as f64, bh as f64);
             let s = 1.0 + rng.range(-scale, scale);
             let (nw, nh) = (bw * s, bh * s);
             let cx = u0 as f64 + bw / 2.0 + rng.range(-shift, shift) * bw;
@@ -258,7 +304,73 @@ pub fn generate(
             },
         );
         out.gt.insert(image_id, gts);
+        out.gt_info.insert(image_id, infos);
         out.depths.insert(image_id, (cam.width, cam.height, noisy));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ycb::find;
+
+    fn check_records(s: &GeneratedScene) {
+        for (im, gts) in &s.gt {
+            let infos = &s.gt_info[im];
+            assert_eq!(infos.len(), gts.len(), "image {im}");
+            for i in infos {
+                assert!(i.px_count_valid <= i.px_count_visib && i.px_count_visib <= i.px_count_all);
+                assert_eq!(
+                    i.visib_fract,
+                    i.px_count_visib as f64 / i.px_count_all as f64
+                );
+                // the visible box lies inside the whole projection's box
+                let [x, y, w, h] = i.bbox_visib;
+                let [xo, yo, wo, ho] = i.bbox_obj;
+                assert!(
+                    x >= xo && y >= yo && x + w <= xo + wo && y + h <= yo + ho,
+                    "{i:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_lone_object_is_all_visible() {
+        let cam = Camera::default();
+        let models = [find("mustard_bottle").unwrap()];
+        let s = generate(&models, 1, Preset::Dark, 2, 5, 1, &cam);
+        check_records(&s);
+        for infos in s.gt_info.values() {
+            // only the table is in the scene besides it, and the table is behind it (ties where
+            // the bottle touches the table may go either way)
+            let i = &infos[0];
+            assert!(i.px_count_all > 1000, "{i:?}");
+            assert!(i.visib_fract > 0.98, "{i:?}");
+            // 1% of pixels (30% beside depth steps) are dropped by the noise model
+            assert!(i.px_count_valid < i.px_count_visib, "{i:?}");
+            assert!(
+                i.px_count_valid as f64 > 0.8 * i.px_count_visib as f64,
+                "{i:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_occluded_preset_hides_parts_of_objects() {
+        let cam = Camera::default();
+        let models: Vec<&YcbModel> = crate::ycb::MODELS.iter().take(5).collect();
+        let s = generate(&models, 5, Preset::Occluded, 2, 2024, 1, &cam);
+        check_records(&s);
+        let fracts: Vec<f64> = s
+            .gt_info
+            .values()
+            .flatten()
+            .map(|i| i.visib_fract)
+            .collect();
+        assert_eq!(fracts.len(), 10);
+        assert!(fracts.iter().any(|&f| f < 0.8), "{fracts:?}");
+        assert!(fracts.iter().any(|&f| f > 0.95), "{fracts:?}");
+    }
 }
