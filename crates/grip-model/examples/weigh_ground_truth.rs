@@ -1,0 +1,127 @@
+//! Is a miss the likelihood's fault or the search's? For every ground-truth instance of a scene,
+//! the fixed-point weight (eq. 7) of the ground-truth pose and of the estimate a results file
+//! chose, both in the frame of the instance's own detection (the box of its class nearest the
+//! ground truth's projection): a miss whose ground truth weighs more than its estimate is the
+//! search's (the sampler never reached the better pose), one whose ground truth weighs less is
+//! the likelihood's.
+//!
+//! `cargo run --release -p grip-model --example weigh_ground_truth -- SCENE RESULTS.csv
+//! [MODELS_DIR]` prints one line per instance and a summary of the misses (ADD-S >= 2 cm).
+
+use grip_model::metrics::{add_s, metric_points, Rigid};
+use grip_model::sampling::{start, Detection, FixedEngine, SamplerConfig};
+use grip_model::scene::{read_detections, read_results, Scene};
+use grip_model::ycb::MODELS;
+use grip_model::{Mesh, MeshCapacity, MeshUnits, Pose};
+use std::path::PathBuf;
+
+/// Roll, pitch, yaw of `R = Rz Ry Rx` (row-major).
+fn rpy_of(r: &[f64; 9]) -> [f64; 3] {
+    [
+        r[7].atan2(r[8]),
+        (-r[6]).clamp(-1.0, 1.0).asin(),
+        r[3].atan2(r[0]),
+    ]
+}
+
+fn pose_of(r: &[f64; 9], t_mm: &[f64; 3]) -> Pose {
+    Pose {
+        t: [t_mm[0] / 1000.0, t_mm[1] / 1000.0, t_mm[2] / 1000.0],
+        rpy: rpy_of(r),
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() < 3 {
+        eprintln!("usage: weigh_ground_truth SCENE RESULTS.csv [MODELS_DIR]");
+        std::process::exit(2);
+    }
+    let fail = |e: grip_model::InputError| -> ! {
+        eprintln!("error: {e}");
+        std::process::exit(1)
+    };
+    let scene = Scene::open(&PathBuf::from(&args[1])).unwrap_or_else(|e| fail(e));
+    let rows = read_results(&PathBuf::from(&args[2])).unwrap_or_else(|e| fail(e));
+    let models = PathBuf::from(args.get(3).map_or("models", String::as_str));
+    let dets = read_detections(&scene.dir.join("detections.json")).unwrap_or_else(|e| fail(e));
+    let cfg = SamplerConfig::default();
+    let (mut search, mut likelihood, mut found) = (0, 0, 0);
+    println!("im  object                visib   w_gt   w_est  ADD-S mm");
+    for (&im, gts) in &scene.gt {
+        let (cam, obs) = scene.observation(im).unwrap_or_else(|e| fail(e));
+        for (gi, g) in gts.iter().enumerate() {
+            let Some(m) = MODELS.iter().find(|m| m.obj_id == g.obj_id) else {
+                continue;
+            };
+            let mesh = Mesh::load_obj(&models.join(m.file_name()), MeshUnits::Metres)
+                .unwrap_or_else(|e| fail(e));
+            let Some(est) = rows
+                .iter()
+                .filter(|r| r.im_id == im && r.obj_id == g.obj_id)
+                .max_by(|a, b| a.score.total_cmp(&b.score))
+            else {
+                continue;
+            };
+            let gt_pose = pose_of(&g.cam_r_m2c, &g.cam_t_m2c);
+            // the instance's own detection: its class's box nearest the ground truth's projection
+            let Some((pu, pv)) = cam.project(gt_pose.t) else {
+                continue;
+            };
+            let Some(d) = dets
+                .iter()
+                .filter(|d| d.image_id == im && d.category_id == g.obj_id)
+                .min_by(|a, b| {
+                    let dist = |d: &&grip_model::scene::DetectionEntry| {
+                        let (cx, cy) = (d.bbox[0] + d.bbox[2] / 2.0, d.bbox[1] + d.bbox[3] / 2.0);
+                        (cx - pu).powi(2) + (cy - pv).powi(2)
+                    };
+                    dist(a).total_cmp(&dist(b))
+                })
+            else {
+                continue;
+            };
+            let det = Detection {
+                bbox: d.bbox,
+                score: d.score,
+            };
+            let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap_or_else(|e| fail(e));
+            let mq = mesh
+                .quantize(&MeshCapacity::default())
+                .unwrap_or_else(|e| fail(grip_model::InputError::new(e)));
+            let engine = FixedEngine::new(mq, cam.quantize(), &obs, st.frame, &det, &cfg);
+            let est_pose = pose_of(&est.r, &est.t);
+            let w = engine.weigh(&[gt_pose.quantize(), est_pose.quantize()]);
+            let (w_gt, w_est) = (f64::from(w[0]) / 65536.0, f64::from(w[1]) / 65536.0);
+            let pts = metric_points(&mesh.vertices);
+            let e = add_s(
+                &pts,
+                &Rigid::from_bop(&est.r, &est.t),
+                &Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c),
+            );
+            let visib = scene
+                .gt_info
+                .get(&im)
+                .map_or(f64::NAN, |v| v[gi].visib_fract);
+            let verdict = if e < 0.02 {
+                found += 1;
+                ""
+            } else if w_gt > w_est {
+                search += 1;
+                "miss: search"
+            } else {
+                likelihood += 1;
+                "miss: likelihood"
+            };
+            println!(
+                "{im:<3} {:<21} {visib:>5.2} {w_gt:>6.3} {w_est:>7.3} {:>9.1}  {verdict}",
+                m.name,
+                e * 1000.0
+            );
+        }
+    }
+    println!(
+        "found {found}; misses: {search} with the ground truth weighing more than the estimate \
+         (search), {likelihood} with it weighing no more (likelihood)"
+    );
+}
