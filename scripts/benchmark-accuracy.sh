@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The accuracy benchmark of docs/results.md: for each setting (occluded, dark) a generated scene of
 # 21 images x 5 objects over the 15 models (105 instances, every model 7 times, plus false
-# positives), stage 2 with the fixed and the float engine, and `grip eval` of both.
+# positives), stage 2 with the fixed and the float engine, and `grip eval` of both (the table, split
+# by visibility, the plot, and every instance's errors in instances.csv).
 # Usage: scripts/benchmark-accuracy.sh [OUT_DIR]   (default target/bench-accuracy; ~20 min)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -21,5 +22,5 @@ for preset in occluded dark; do
         echo "$preset $engine: $(( $(date +%s) - start )) s"
     done
     "$grip" eval --scene "$scene" --results "$out/$preset/fixed.csv" --results "$out/$preset/float.csv" \
-        --plot "$out/$preset/accuracy.png" | tee "$out/$preset/eval.txt"
+        --plot "$out/$preset/accuracy.png" --instances "$out/$preset/instances.csv" | tee "$out/$preset/eval.txt"
 done
