@@ -8,6 +8,8 @@
 //! object). Presets: `occluded` (objects in close proximity, an occluder in front, scores
 //! 0.55-0.95, boxes +-5% shifted and +-10% scaled) and `dark` (stage 1 degraded: scores 0.05-0.45,
 //! boxes +-15% shifted and +-25% scaled, two extra false positives; depth unaffected).
+//! Each instance also gets BOP's visibility record (`scene_gt_info.json`): its projection
+//! rendered alone against the pixels it keeps in the scene.
 
 use crate::camera::Camera;
 use crate::mesh::Mesh;
