@@ -5,7 +5,7 @@ use crate::common::say;
 use clap::Args;
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::metrics::{accuracy_curve, add, add_s, auc, metric_points, Rigid, AUC_MAX_M};
-use grip_model::scene::{read_results, ResultRow, Scene};
+use grip_model::scene::{chosen, read_results, ResultRow, Scene};
 use grip_model::ycb::MODELS;
 use grip_model::{InputError, Mesh, MeshUnits};
 use std::collections::BTreeMap;
@@ -68,22 +68,16 @@ pub fn evaluate(
             let Some((pts, symmetric)) = meshes.get(&g.obj_id) else {
                 continue;
             };
-            let candidates: Vec<&ResultRow> = rows
-                .iter()
-                .filter(|r| {
-                    r.im_id == im
-                        && r.obj_id == g.obj_id
-                        && scene.scene_id.is_none_or(|s| s == r.scene_id)
-                })
-                .collect();
+            let candidates = scene.candidates(rows, im, g.obj_id);
             let gt = Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c);
-            let add_s_of = |r: &ResultRow| add_s(pts, &Rigid::from_bop(&r.r, &r.t), &gt);
-            // the estimate of an instance: the result for its image and object with the highest
-            // score (stage 2's weight), so a false-positive box loses to a better hypothesis
-            let best = candidates.iter().max_by(|a, b| a.score.total_cmp(&b.score));
+            let add_s_each: Vec<f64> = candidates
+                .iter()
+                .map(|r| add_s(pts, &Rigid::from_bop(&r.r, &r.t), &gt))
+                .collect();
+            let best = chosen(&candidates);
             let (add_or_s, es) = match best {
-                Some(r) => {
-                    let es = add_s_of(r);
+                Some((k, r)) => {
+                    let es = add_s_each[k];
                     let e = if *symmetric {
                         es
                     } else {
@@ -97,13 +91,10 @@ pub fn evaluate(
                 im_id: im,
                 obj_id: g.obj_id,
                 candidates: candidates.len(),
-                score: best.map(|r| r.score),
+                score: best.map(|(_, r)| r.score),
                 add_or_s,
                 add_s: es,
-                best_candidate_add_s: candidates
-                    .iter()
-                    .map(|r| add_s_of(r))
-                    .fold(f64::INFINITY, f64::min),
+                best_candidate_add_s: add_s_each.iter().copied().fold(f64::INFINITY, f64::min),
                 visib_fract: scene.gt_info.get(&im).map(|v| v[gi].visib_fract),
             });
         }

@@ -10,25 +10,17 @@
 
 use grip_model::metrics::{add_s, metric_points, Rigid};
 use grip_model::sampling::{start, Detection, FixedEngine, SamplerConfig};
-use grip_model::scene::{read_detections, read_results, Scene};
+use grip_model::scene::{chosen, read_detections, read_results, Scene};
 use grip_model::ycb::MODELS;
-use grip_model::{Mesh, MeshCapacity, MeshUnits, Pose};
+use grip_model::{Mesh, MeshCapacity, MeshQ, MeshUnits, Pose};
+use nalgebra::Matrix3;
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-/// Roll, pitch, yaw of `R = Rz Ry Rx` (row-major).
-fn rpy_of(r: &[f64; 9]) -> [f64; 3] {
-    [
-        r[7].atan2(r[8]),
-        (-r[6]).clamp(-1.0, 1.0).asin(),
-        r[3].atan2(r[0]),
-    ]
-}
-
+/// A BOP rotation (row-major) and translation (mm) as a pose.
 fn pose_of(r: &[f64; 9], t_mm: &[f64; 3]) -> Pose {
-    Pose {
-        t: [t_mm[0] / 1000.0, t_mm[1] / 1000.0, t_mm[2] / 1000.0],
-        rpy: rpy_of(r),
-    }
+    let t = [t_mm[0] / 1000.0, t_mm[1] / 1000.0, t_mm[2] / 1000.0];
+    Pose::from_rotation(&Matrix3::from_row_slice(r), t)
 }
 
 fn main() {
@@ -46,6 +38,19 @@ fn main() {
     let models = PathBuf::from(args.get(3).map_or("models", String::as_str));
     let dets = read_detections(&scene.dir.join("detections.json")).unwrap_or_else(|e| fail(e));
     let cfg = SamplerConfig::default();
+    // each class's mesh, its hardware form and its metric points, loaded once
+    let mut meshes: BTreeMap<u32, (Mesh, MeshQ, Vec<[f64; 3]>)> = BTreeMap::new();
+    for m in &MODELS {
+        if scene.gt.values().flatten().any(|g| g.obj_id == m.obj_id) {
+            let mesh = Mesh::load_obj(&models.join(m.file_name()), MeshUnits::Metres)
+                .unwrap_or_else(|e| fail(e));
+            let mq = mesh
+                .quantize(&MeshCapacity::default())
+                .unwrap_or_else(|e| fail(grip_model::InputError::new(e)));
+            let pts = metric_points(&mesh.vertices);
+            meshes.insert(m.obj_id, (mesh, mq, pts));
+        }
+    }
     let (mut search, mut likelihood, mut found) = (0, 0, 0);
     println!("im  object                visib   w_gt   w_est  ADD-S mm");
     for (&im, gts) in &scene.gt {
@@ -54,13 +59,8 @@ fn main() {
             let Some(m) = MODELS.iter().find(|m| m.obj_id == g.obj_id) else {
                 continue;
             };
-            let mesh = Mesh::load_obj(&models.join(m.file_name()), MeshUnits::Metres)
-                .unwrap_or_else(|e| fail(e));
-            let Some(est) = rows
-                .iter()
-                .filter(|r| r.im_id == im && r.obj_id == g.obj_id)
-                .max_by(|a, b| a.score.total_cmp(&b.score))
-            else {
+            let (mesh, mq, pts) = &meshes[&g.obj_id];
+            let Some((_, est)) = chosen(&scene.candidates(&rows, im, g.obj_id)) else {
                 continue;
             };
             let gt_pose = pose_of(&g.cam_r_m2c, &g.cam_t_m2c);
@@ -85,17 +85,13 @@ fn main() {
                 bbox: d.bbox,
                 score: d.score,
             };
-            let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap_or_else(|e| fail(e));
-            let mq = mesh
-                .quantize(&MeshCapacity::default())
-                .unwrap_or_else(|e| fail(grip_model::InputError::new(e)));
-            let engine = FixedEngine::new(mq, cam.quantize(), &obs, st.frame, &det, &cfg);
+            let st = start(&det, &obs, &cam, mesh, &cfg).unwrap_or_else(|e| fail(e));
+            let engine = FixedEngine::new(mq.clone(), cam.quantize(), &obs, st.frame, &det, &cfg);
             let est_pose = pose_of(&est.r, &est.t);
             let w = engine.weigh(&[gt_pose.quantize(), est_pose.quantize()]);
             let (w_gt, w_est) = (f64::from(w[0]) / 65536.0, f64::from(w[1]) / 65536.0);
-            let pts = metric_points(&mesh.vertices);
             let e = add_s(
-                &pts,
+                pts,
                 &Rigid::from_bop(&est.r, &est.t),
                 &Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c),
             );

@@ -76,6 +76,19 @@ impl Pose {
         rz * ry * rx
     }
 
+    /// The pose of rotation `r` (`R = Rz Ry Rx`, the inverse of [`Pose::rotation`] up to angle
+    /// wrapping) and translation `t` in metres.
+    pub fn from_rotation(r: &Matrix3<f64>, t: [f64; 3]) -> Pose {
+        Pose {
+            t,
+            rpy: [
+                r[(2, 1)].atan2(r[(2, 2)]),
+                (-r[(2, 0)]).clamp(-1.0, 1.0).asin(),
+                r[(1, 0)].atan2(r[(0, 0)]),
+            ],
+        }
+    }
+
     pub fn translation(&self) -> Vector3<f64> {
         Vector3::new(self.t[0], self.t[1], self.t[2])
     }
@@ -189,6 +202,28 @@ pub fn rotation_q16_to_f64(r: &[[i64; 3]; 3]) -> Matrix3<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn from_rotation_inverts_rotation() {
+        // roll and yaw over a whole turn, pitch short of the poles (where rpy is not unique)
+        for k in 0..200 {
+            let f = k as f64;
+            let rpy = [
+                (f * 0.731).sin() * 3.1,
+                (f * 1.377).sin() * 1.5,
+                (f * 0.419).cos() * 3.1,
+            ];
+            let p = Pose {
+                t: [0.01 * f, -0.02, 0.7],
+                rpy,
+            };
+            let q = Pose::from_rotation(&p.rotation(), p.t);
+            assert_eq!(q.t, p.t);
+            for (a, b) in q.rpy.iter().zip(&rpy) {
+                assert!((a - b).abs() < 1e-12, "{rpy:?} -> {:?}", q.rpy);
+            }
+        }
+    }
 
     #[test]
     fn sine_table_is_libm_proof() {

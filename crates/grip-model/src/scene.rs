@@ -210,6 +210,33 @@ pub struct ResultRow {
 
 pub const RESULTS_HEADER: &str = "scene_id,im_id,obj_id,score,R,t,time";
 
+impl Scene {
+    /// The results for one image and object of this scene (of any scene when the folder name is
+    /// not a scene id): the true box's and any false positive's.
+    pub fn candidates<'a>(
+        &self,
+        rows: &'a [ResultRow],
+        im: u32,
+        obj_id: u32,
+    ) -> Vec<&'a ResultRow> {
+        rows.iter()
+            .filter(|r| {
+                r.im_id == im && r.obj_id == obj_id && self.scene_id.is_none_or(|s| s == r.scene_id)
+            })
+            .collect()
+    }
+}
+
+/// The estimate of an instance among its candidates: the highest score (stage 2's weight), so
+/// a false-positive box loses to a better hypothesis; the last of equal scores.
+pub fn chosen<'a>(candidates: &[&'a ResultRow]) -> Option<(usize, &'a ResultRow)> {
+    candidates
+        .iter()
+        .copied()
+        .enumerate()
+        .max_by(|a, b| a.1.score.total_cmp(&b.1.score))
+}
+
 /// BOP results CSV text.
 pub fn results_csv(rows: &[ResultRow]) -> String {
     let mut s = String::from(RESULTS_HEADER);

@@ -101,14 +101,6 @@ fn visibility(
     }
 }
 
-fn rpy_of(r: &Matrix3<f64>) -> [f64; 3] {
-    [
-        r[(2, 1)].atan2(r[(2, 2)]),
-        (-r[(2, 0)]).clamp(-1.0, 1.0).asin(),
-        r[(1, 0)].atan2(r[(0, 0)]),
-    ]
-}
-
 /// Generate `images` images with the given preset and seed, scene id `scene_id`. Image k shows
 /// `per_image` of `models` (taken in turn, so every model appears equally often), the tallest in
 /// the back row of three and the others in a front row, in close proximity.
@@ -174,10 +166,7 @@ pub fn generate(
             // resting on the table: the model's lowest point touches the plane z = 0.01
             let t = to_cam(Vector3::new(x, y, 0.01 - lo[2]));
             let _ = hi;
-            let pose = Pose {
-                t: [t.x, t.y, t.z],
-                rpy: rpy_of(&r_obj),
-            };
+            let pose = Pose::from_rotation(&r_obj, [t.x, t.y, t.z]);
             items.push((mesh, pose));
             let r = pose.rotation();
             gts.push(GtEntry {
@@ -198,22 +187,13 @@ pub fn generate(
         }
         let table_pose = {
             let t = to_cam(Vector3::zeros());
-            Pose {
-                t: [t.x, t.y, t.z],
-                rpy: rpy_of(&r_table),
-            }
+            Pose::from_rotation(&r_table, [t.x, t.y, t.z])
         };
         items.push((&table, table_pose));
         if preset == Preset::Occluded {
             // an occluding can between the camera and the first rows
             let t = to_cam(Vector3::new(rng.range(-0.08, 0.08), -1.3 * spacing, 0.07));
-            items.push((
-                &occluder,
-                Pose {
-                    t: [t.x, t.y, t.z],
-                    rpy: rpy_of(&r_table),
-                },
-            ));
+            items.push((&occluder, Pose::from_rotation(&r_table, [t.x, t.y, t.z])));
         }
         let (depth, owner) = render_full(&items, cam);
         let (w, h) = (cam.width as usize, cam.height as usize);
