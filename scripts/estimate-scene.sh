@@ -4,7 +4,7 @@
 set -euo pipefail
 scene=$1; engine=$2; out=$3; shift 3
 root="$(cd "$(dirname "$0")/.." && pwd)"
-grip="$root/target/release/grip"
+grip="${GRIP:-$root/target/release/grip}"
 tmp=$(mktemp -d)
 ids=$(python3 -c "import json,sys; print(' '.join(sorted({str(e['obj_id']) for v in json.load(open(sys.argv[1])).values() for e in v}, key=int)))" "$scene/scene_gt.json")
 for id in $ids; do

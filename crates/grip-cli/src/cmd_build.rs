@@ -91,6 +91,11 @@ fn synth_blocks(hw: &AcceleratorConfig) -> Vec<(&'static str, String, String)> {
             grip_hw::cosim::sort::verilog(),
         ),
         (
+            "draw-weight unit",
+            grip_hw::cosim::draw::TOP.into(),
+            grip_hw::cosim::draw::verilog(),
+        ),
+        (
             "resampler",
             "grip_resampler".into(),
             grip_hw::cosim::resample::verilog(),

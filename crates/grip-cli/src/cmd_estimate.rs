@@ -57,6 +57,18 @@ pub struct EstimateArgs {
     /// Annealing factor of the sigmas per iteration.
     #[arg(long, value_name = "F", default_value_t = 0.88)]
     pub decay: f64,
+    /// Resampling sharpness beta, 0..=255: a sample is drawn in proportion to
+    /// 2^(-beta (best weight - its weight)); 0 draws in proportion to the weight (the paper).
+    #[arg(long, value_name = "BETA", default_value_t = grip_model::sampling::DEFAULT_SHARPNESS)]
+    pub sharpness: u32,
+    /// Inlier window: only observed depth inside the detection box widened by this many pixels
+    /// is compared.
+    #[arg(long, value_name = "PX", default_value_t = grip_model::sampling::DEFAULT_WINDOW_MARGIN,
+          conflicts_with = "whole_frame")]
+    pub window_margin: u32,
+    /// Compare the whole frame, not just the inlier window (the paper's scoring).
+    #[arg(long)]
+    pub whole_frame: bool,
     /// Output BOP results CSV.
     #[arg(long, value_name = "RESULTS.csv")]
     pub out: PathBuf,
@@ -121,6 +133,8 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         },
         max_iterations: a.iterations,
         tau_q16: (a.tau * 65536.0).round() as u32,
+        sharpness: a.sharpness,
+        window_margin: (!a.whole_frame).then_some(a.window_margin),
         ..SamplerConfig::default()
     };
     Ok(cfg)
@@ -188,6 +202,9 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
             ))
         };
         let st = start(&det, obs, cam, &mesh, &cfg).map_err(bad_det)?;
+        // what the engines and the accelerator score against: the detection's inlier window
+        let view = st.view(obs);
+        let obs = &view;
         let t0 = Instant::now();
         let seed = a.seed.wrapping_add(k as u64);
         let init: Vec<_> = st.poses.iter().map(|p| p.quantize()).collect();

@@ -50,10 +50,11 @@ fn main() {
         let mesh = model.mesh();
         let st = start(&det, &obs, &cam, &mesh, &cfg).expect("a start");
         let init: Vec<PoseQ> = st.poses.iter().map(Pose::quantize).collect();
+        let view = st.view(&obs);
         let engine = FixedEngine::new(
             mesh.quantize(&MeshCapacity::default()).expect("fits"),
             cam.quantize(),
-            &obs,
+            &view,
             st.frame,
             &det,
             &cfg,
@@ -65,7 +66,7 @@ fn main() {
         let resampled = est.trace.len().saturating_sub(1);
         let mut cycles = Vec::new();
         for rec in est.trace.iter().take(resampled) {
-            let rs = Resampler::new(&rec.weights, STEP);
+            let rs = Resampler::for_iteration(&rec.weights, cfg.sharpness, STEP);
             let total = rs.total();
             let c: u64 = (0..m)
                 .map(|_| u64::from(rs.search(rng.resample.below(total)).1) + DRAW_OVERHEAD)

@@ -86,7 +86,8 @@ fn main() {
                 score: d.score,
             };
             let st = start(&det, &obs, &cam, mesh, &cfg).unwrap_or_else(|e| fail(e));
-            let engine = FixedEngine::new(mq.clone(), cam.quantize(), &obs, st.frame, &det, &cfg);
+            let view = st.view(&obs);
+            let engine = FixedEngine::new(mq.clone(), cam.quantize(), &view, st.frame, &det, &cfg);
             let est_pose = pose_of(&est.r, &est.t);
             let w = engine.weigh(&[gt_pose.quantize(), est_pose.quantize()]);
             let (w_gt, w_est) = (f64::from(w[0]) / 65536.0, f64::from(w[1]) / 65536.0);

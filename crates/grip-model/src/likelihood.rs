@@ -31,6 +31,22 @@ pub struct Observation {
 }
 
 impl Observation {
+    /// The observation with no depth and no edge outside the window `(u_lo, v_lo, u_hi, v_hi)`
+    /// (exclusive upper bounds): a covered pixel outside it is never an inlier.
+    pub fn keep_window(&self, (u_lo, v_lo, u_hi, v_hi): (u32, u32, u32, u32)) -> Observation {
+        let mut out = self.clone();
+        for v in 0..self.height {
+            for u in 0..self.width {
+                if !(u_lo..u_hi).contains(&u) || !(v_lo..v_hi).contains(&v) {
+                    let o = (v * self.width + u) as usize;
+                    out.depth[o] = 0;
+                    out.edges[o] = false;
+                }
+            }
+        }
+        out
+    }
+
     /// An observation from a full depth image (mm, 0 = no data) with its eq. 6 edge map at the
     /// default smoothness threshold.
     pub fn from_depth(cam: &crate::camera::Camera, depth: Vec<u16>) -> Observation {

@@ -37,7 +37,21 @@ pub struct SamplerConfig {
     pub score: ScoreParams,
     pub alphas: Alphas,
     pub cull: Cull,
+    /// Resampling sharpness beta, 0..=255: a sample is drawn in proportion to
+    /// `2^(-beta (w_best - w))` ([`draw_weight`]); 0 draws in proportion to the weight (the paper).
+    pub sharpness: u32,
+    /// Margin in pixels of the inlier window around the detection box: observed depth outside
+    /// the box widened by this much is not compared (see [`Start::view`]); `None`: the whole frame
+    /// (the paper).
+    pub window_margin: Option<u32>,
 }
+
+/// Default resampling sharpness (docs/sampler.md, "Resampling").
+pub const DEFAULT_SHARPNESS: u32 = 16;
+/// Largest resampling sharpness (the register is 8 bits).
+pub const MAX_SHARPNESS: u32 = 255;
+/// Default margin of the inlier window, pixels (docs/sampler.md, "The inlier window").
+pub const DEFAULT_WINDOW_MARGIN: u32 = 10;
 
 /// Largest M (the CDF of M Q1.16 weights must fit 32 bits).
 pub const MAX_SAMPLES: usize = 16_384;
@@ -72,6 +86,8 @@ impl Default for SamplerConfig {
             score: ScoreParams::default(),
             alphas: Alphas::default(),
             cull: Cull::Back,
+            sharpness: DEFAULT_SHARPNESS,
+            window_margin: Some(DEFAULT_WINDOW_MARGIN),
         }
     }
 }
@@ -88,6 +104,12 @@ impl SamplerConfig {
             return Err(InputError::new(format!(
                 "--iterations {}: expected 1..=10000",
                 self.max_iterations
+            )));
+        }
+        if self.sharpness > MAX_SHARPNESS {
+            return Err(InputError::new(format!(
+                "--sharpness {}: expected 0..={MAX_SHARPNESS}",
+                self.sharpness
             )));
         }
         if self.coarse_step == 0 {
@@ -143,6 +165,10 @@ impl Detection {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Start {
     pub frame: Frame,
+    /// The inlier window in image pixels, `(u_lo, v_lo, u_hi, v_hi)` with exclusive upper bounds:
+    /// the detection box widened by the margin, clipped to the image (the whole image without a
+    /// margin).
+    pub window: (u32, u32, u32, u32),
     /// The box centre back-projected to the observed depth plus the mesh's smallest half-extent.
     pub centre: [f64; 3],
     pub poses: Vec<Pose>,
@@ -224,11 +250,57 @@ pub fn start(
         .into_iter()
         .map(|rpy| Pose { t: centre, rpy })
         .collect();
+    let window = match cfg.window_margin {
+        Some(m) => (
+            u0.saturating_sub(m),
+            v0.saturating_sub(m),
+            u1.saturating_add(m).min(cam.width),
+            v1.saturating_add(m).min(cam.height),
+        ),
+        None => (0, 0, cam.width, cam.height),
+    };
     Ok(Start {
         frame,
+        window,
         centre,
         poses,
     })
+}
+
+impl Start {
+    /// The observation the engines score this detection against: `obs` with no depth (and no
+    /// edge) outside [`Start::window`], so only pixels inside it can be inliers. Every engine
+    /// and the accelerator's observation load take this, never the raw image.
+    pub fn view(&self, obs: &Observation) -> Observation {
+        obs.keep_window(self.window)
+    }
+}
+
+/// The resampler's draw weight (Q1.16) of a sample of weight `w` when the iteration's best
+/// weighs `best`: with `sharpness` 0 the weight itself (the paper's draw in proportion to the
+/// weight); otherwise `2^(-sharpness (best - w))`, linear between powers of two:
+/// `e = ((best - w) sharpness) >> 8` halvings in Q.8 (`best - w` saturating at 0),
+/// `d = ((512 - (e & 255)) << 7) >> (e >> 8)`, so the best sample draws 1.0 (65,536), one
+/// `1/sharpness` lighter 0.5, and from 17 halvings on the draw is 0.
+pub fn draw_weight(w: u32, best: u32, sharpness: u32) -> u32 {
+    if sharpness == 0 {
+        return w;
+    }
+    let e = (u64::from(best.saturating_sub(w)) * u64::from(sharpness)) >> 8;
+    let halvings = e >> 8;
+    if halvings >= 17 {
+        return 0;
+    }
+    (((512 - (e & 255)) << 7) >> halvings) as u32
+}
+
+/// [`draw_weight`] in f64 (float twin): `2^(-sharpness (best - w))` exactly, or `w` for 0.
+pub fn draw_weight_f64(w: f64, best: f64, sharpness: u32) -> f64 {
+    if sharpness == 0 {
+        w
+    } else {
+        (-f64::from(sharpness) * (best - w).max(0.0)).exp2()
+    }
 }
 
 /// Order of the samples by weight, highest first; equal weights keep index order.
@@ -274,8 +346,24 @@ pub struct Resampler {
 
 impl Resampler {
     pub fn new(weights: &[u32], step: usize) -> Resampler {
+        Resampler::drawing(weights, weights, step)
+    }
+
+    /// One iteration's resampler: the samples sorted by weight and drawn in proportion to their
+    /// [`draw_weight`]s against the iteration's best weight.
+    pub fn for_iteration(weights: &[u32], sharpness: u32, step: usize) -> Resampler {
+        let best = weights.iter().copied().max().unwrap_or(0);
+        let draws: Vec<u32> = weights
+            .iter()
+            .map(|&w| draw_weight(w, best, sharpness))
+            .collect();
+        Resampler::drawing(weights, &draws, step)
+    }
+
+    /// Samples sorted by `weights`, drawn in proportion to `draws`.
+    pub fn drawing(weights: &[u32], draws: &[u32], step: usize) -> Resampler {
         let order = sort_order(weights);
-        let cdf = cumulative(&order, weights, 1);
+        let cdf = cumulative(&order, draws, 1);
         let table = (0..cdf.len().div_ceil(step))
             .map(|t| cdf[((t + 1) * step).min(cdf.len()) - 1])
             .collect();
@@ -463,7 +551,7 @@ impl<'a> FixedEngine<'a> {
             if it == cfg.max_iterations {
                 break;
             }
-            let rs = Resampler::new(&w, cfg.coarse_step);
+            let rs = Resampler::for_iteration(&w, cfg.sharpness, cfg.coarse_step);
             let sigma = sigmas_at(cfg, it - 1);
             let total = rs.total();
             for slot in next.iter_mut() {
@@ -564,7 +652,12 @@ impl<'a> FloatEngine<'a> {
             if it == cfg.max_iterations {
                 break;
             }
-            let cdf = cumulative(&order, &w, 1.0);
+            let top = w[order[0] as usize];
+            let draws: Vec<f64> = w
+                .iter()
+                .map(|&x| draw_weight_f64(x, top, cfg.sharpness))
+                .collect();
+            let cdf = cumulative(&order, &draws, 1.0);
             let total = cdf[m - 1];
             let sigma = sigmas_at(cfg, it - 1);
             let s_t = |d: usize| f64::from(sigma[d]) / 256.0 / 1000.0;

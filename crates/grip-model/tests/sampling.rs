@@ -5,7 +5,8 @@ use grip_model::camera::Camera;
 use grip_model::metrics::{add_s, metric_points, Rigid};
 use grip_model::rng::Xorshift32;
 use grip_model::sampling::{
-    diffuse_q, sigmas_at, start, Detection, FixedEngine, Resampler, SamplerConfig,
+    diffuse_q, draw_weight, draw_weight_f64, sigmas_at, start, Detection, FixedEngine, Resampler,
+    SamplerConfig, DEFAULT_WINDOW_MARGIN,
 };
 use grip_model::scenegen::{generate, Preset};
 use grip_model::synthetic::observe;
@@ -64,6 +65,58 @@ fn all_zero_weights_resample_uniformly_and_a_dominant_weight_takes_all() {
     assert_eq!(counts[17], 5_000);
     let eq = draw_counts(&[1000; 10], 50_000, 5);
     assert!(chi2(&eq, &[0.1; 10]) < 27.9); // 9 dof, 0.999 quantile
+}
+
+#[test]
+fn sharpened_draws_follow_their_definition_and_their_float_twin() {
+    // the best draws 1.0; 1/beta lighter halves it; half-way between two powers of two is linear
+    assert_eq!(draw_weight(40_000, 40_000, 16), 65_536);
+    assert_eq!(draw_weight(40_000 - 4_096, 40_000, 16), 32_768);
+    assert_eq!(draw_weight(40_000 - 2_048, 40_000, 16), 49_152);
+    assert_eq!(draw_weight(40_000 - 3 * 4_096, 40_000, 16), 8_192);
+    // 17 halvings and more draw nothing; a weight above the best counts as the best
+    assert_eq!(draw_weight(0, 65_536, 17), 0);
+    assert_eq!(draw_weight(0, 65_536, 16), 1);
+    assert_eq!(draw_weight(50_000, 40_000, 16), 65_536);
+    // sharpness 0 is the paper's draw: the weight itself
+    assert_eq!(draw_weight(1_234, 65_536, 0), 1_234);
+    assert_eq!(draw_weight_f64(0.25, 1.0, 0), 0.25);
+    // the linear interpolation is at most 6.1% above 2^-x (mid-octave); with the Q.8 halvings'
+    // floor and the shift's truncation, draws of at least 2^-8 stay within 7%
+    let mut g = Xorshift32(8);
+    for _ in 0..10_000 {
+        let best = g.below(65_537);
+        let w = g.below(best + 1);
+        let beta = 1 + g.below(255);
+        let d = f64::from(draw_weight(w, best, beta)) / 65536.0;
+        let f = draw_weight_f64(f64::from(w) / 65536.0, f64::from(best) / 65536.0, beta);
+        if f >= 1.0 / 256.0 {
+            assert!((d / f - 1.0).abs() < 0.07, "{w} {best} {beta}: {d} vs {f}");
+        }
+    }
+}
+
+#[test]
+fn sharpened_resampling_counts_follow_the_draws() {
+    let mut g = Xorshift32(31);
+    let weights: Vec<u32> = (0..64).map(|_| 30_000 + g.below(20_000)).collect();
+    let best = *weights.iter().max().unwrap();
+    let draws: Vec<u32> = weights.iter().map(|&w| draw_weight(w, best, 16)).collect();
+    let total: f64 = draws.iter().map(|&d| f64::from(d)).sum();
+    let p: Vec<f64> = draws.iter().map(|&d| f64::from(d) / total).collect();
+    let rs = Resampler::for_iteration(&weights, 16, 8);
+    assert_eq!(rs.total() as f64, total);
+    let mut rng = Xorshift32(777);
+    let mut counts = vec![0u64; weights.len()];
+    for _ in 0..200_000 {
+        counts[rs.search(rng.below(rs.total())).0 as usize] += 1;
+    }
+    let c = chi2(&counts, &p);
+    assert!(c < 103.4, "chi-square {c} (63 dof, 0.999 quantile 103.4)");
+    // the sharpened draw favours the best far more than the plain one
+    let top = weights.iter().position(|&w| w == best).unwrap();
+    let plain = draw_counts(&weights, 200_000, 777);
+    assert!(counts[top] > 2 * plain[top], "{} vs {}", counts[top], plain[top]);
 }
 
 #[test]
@@ -139,16 +192,62 @@ fn soup_scene() -> (Camera, Observation, Rigid, Detection) {
 }
 
 #[test]
+fn the_inlier_window_is_the_box_and_its_margin_and_hides_the_rest() {
+    let (cam, obs, _, det) = soup_scene();
+    let mesh = find("tomato_soup_can").unwrap().mesh();
+    let cfg = SamplerConfig::default();
+    let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap();
+    let (u0, v0, u1, v1) = det.clipped(&cam).unwrap();
+    let m = DEFAULT_WINDOW_MARGIN;
+    let want = (
+        u0.saturating_sub(m),
+        v0.saturating_sub(m),
+        (u1 + m).min(cam.width),
+        (v1 + m).min(cam.height),
+    );
+    assert_eq!(st.window, want);
+    let view = st.view(&obs);
+    let mut kept = 0;
+    for v in 0..cam.height {
+        for u in 0..cam.width {
+            let o = (v * cam.width + u) as usize;
+            if (want.0..want.2).contains(&u) && (want.1..want.3).contains(&v) {
+                assert_eq!((view.depth[o], view.edges[o]), (obs.depth[o], obs.edges[o]));
+                kept += u32::from(obs.depth[o] != 0);
+            } else {
+                assert_eq!((view.depth[o], view.edges[o]), (0, false), "pixel {u}, {v}");
+            }
+        }
+    }
+    assert!(kept > 0);
+    // a box at the image's corner is clipped; without a margin the view is the whole image
+    let corner = Detection {
+        bbox: [-5.0, 2.0, 40.0, 30.0],
+        score: 0.5,
+    };
+    let st = start(&corner, &obs, &cam, &mesh, &cfg).unwrap();
+    assert_eq!(st.window, (0, 0, 40 - 5 + m, 32 + m));
+    let whole = SamplerConfig {
+        window_margin: None,
+        ..cfg
+    };
+    let st = start(&det, &obs, &cam, &mesh, &whole).unwrap();
+    assert_eq!(st.window, (0, 0, cam.width, cam.height));
+    assert_eq!(st.view(&obs), obs);
+}
+
+#[test]
 fn end_to_end_estimate_lands_within_2_cm_and_reproduces() {
     let (cam, obs, gt, det) = soup_scene();
     let mesh = find("tomato_soup_can").unwrap().mesh();
     let cfg = SamplerConfig::default();
     let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap();
     let init: Vec<PoseQ> = st.poses.iter().map(Pose::quantize).collect();
+    let view = st.view(&obs);
     let e = FixedEngine::new(
         mesh.quantize(&MeshCapacity::default()).unwrap(),
         cam.quantize(),
-        &obs,
+        &view,
         st.frame,
         &det,
         &cfg,

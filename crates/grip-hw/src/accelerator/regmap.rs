@@ -115,6 +115,8 @@ registers! {
     BEST_PITCH = 0xC0, ReadOnly, 16, "Best pose pitch, binary angle.";
     BEST_YAW = 0xC4, ReadOnly, 16, "Best pose yaw, binary angle.";
     BEST_WEIGHT = 0xC8, ReadOnly, 17, "Weight of the best pose, Q1.16.";
+    SHARPNESS = 0xCC, ReadWrite, 8,
+        "Resampling sharpness beta: a sample is drawn in proportion to 2^(-beta (best weight - its weight)), linear between powers of two; 0 draws in proportion to the weight.";
 }
 
 /// Version number in INFO.

@@ -21,7 +21,8 @@
 //!    first and renders meanwhile (a core holds its counts until its next pass starts, and that
 //!    pass waits until the weighing is done), so weighing costs no render time.
 //! 3. After the last round: stop when `sum >= tau M` (converged) or at the iteration limit;
-//!    otherwise sort, load the resampler from the sorted order, draw M parents straight into the
+//!    otherwise sort, load the resampler from the sorted order through the draw-weight unit (each
+//!    sample's draw against the best, `grip_model::sampling::draw_weight`), draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
 
 use super::regmap;
@@ -30,6 +31,7 @@ use crate::prim::mul_wide::MulWide;
 use crate::prim::sync_ram::SyncRam;
 use crate::raster_core::core::RasterCore;
 use crate::sampling::diffuser::Diffuser;
+use crate::sampling::draw_weight::DrawWeight;
 use crate::sampling::resampler::Resampler;
 use crate::sampling::sorter::Sorter;
 use crate::sampling::weight_unit::WeightUnit;
@@ -156,6 +158,7 @@ pub struct Accelerator {
     obs: SyncRam<17, 16>,
     weigh: WeightUnit,
     sorter: Sorter,
+    draw: DrawWeight,
     resampler: Resampler,
     diffuser: Diffuser,
     // load stream decoder
@@ -290,6 +293,7 @@ impl Accelerator {
             obs: SyncRam::new(cfg.max_size * cfg.max_size),
             weigh: Default::default(),
             sorter: Default::default(),
+            draw: Default::default(),
             resampler: Default::default(),
             diffuser: Default::default(),
             ld_active: Default::default(),
@@ -418,7 +422,7 @@ impl Logic for Accelerator {
             converged,
             cycles
         );
-        clock!(self, clock, regs, obs, weigh, sorter, resampler, diffuser, tau_mul);
+        clock!(self, clock, regs, obs, weigh, sorter, draw, resampler, diffuser, tau_mul);
         for i in 0..self.cores.len() {
             self.cores[i].clock.next = self.clock.val();
             self.sel[i].clock.next = self.clock.val();
@@ -642,9 +646,15 @@ impl Logic for Accelerator {
         // resampler and diffuser
         self.resampler.samples.next = self.m_eff.val();
         self.resampler.clear.next = self.state.q.val() == RunState::SortWait;
-        self.resampler.push.next = self.push_valid.q.val();
-        self.resampler.push_index.next = self.sorter.index.val();
-        self.resampler.push_weight.next = self.sorter.weight.val();
+        // sorted entries -> draw weights -> the resampler's CDF
+        self.draw.sharpness.next = self.regs.sharpness.val();
+        self.draw.clear.next = self.state.q.val() == RunState::SortWait;
+        self.draw.push.next = self.push_valid.q.val();
+        self.draw.push_index.next = self.sorter.index.val();
+        self.draw.push_weight.next = self.sorter.weight.val();
+        self.resampler.push.next = self.draw.out_valid.val();
+        self.resampler.push_index.next = self.draw.out_index.val();
+        self.resampler.push_weight.next = self.draw.out_weight.val();
         self.resampler.seed_load.next =
             (self.state.q.val() == RunState::Seed) & (self.seed_step.q.val() == self.zero3.val());
         self.resampler.seed.next = self.regs.seed_resample.val();
@@ -904,7 +914,7 @@ impl Logic for Accelerator {
                 if self.rank.q.val() < self.m_eff.val() {
                     self.rank.d.next = self.rank.q.val() + self.one11.val();
                     self.push_valid.d.next = true;
-                } else if !self.push_valid.q.val() {
+                } else if !self.push_valid.q.val() & !self.draw.busy.val() {
                     self.state.d.next = RunState::Draw;
                 }
             }

@@ -134,6 +134,9 @@ impl Job {
                 return Err(format!("sigma {s}: at most 0x1FFFF (17 bits)"));
             }
         }
+        if c.sharpness > 0xFF {
+            return Err(format!("sharpness {}: at most 255", c.sharpness));
+        }
         if c.tau_q16 > 0x1FFFF {
             return Err(format!("tau {:#x}: at most 17 bits", c.tau_q16));
         }
@@ -201,6 +204,7 @@ impl Job {
             (regmap::SEED_PITCH, rng.dof[4].0),
             (regmap::SEED_YAW, rng.dof[5].0),
             (regmap::SEED_RESAMPLE, rng.resample.0),
+            (regmap::SHARPNESS, c.sharpness),
         ]
     }
 
@@ -350,7 +354,7 @@ pub fn job_for_mesh(
     Ok(Job {
         mesh: mq,
         cam: cam.quantize(),
-        obs,
+        obs: st.view(&obs),
         frame,
         det,
         cfg,

@@ -6,6 +6,7 @@
 pub mod accelerator;
 pub mod bench;
 pub mod diffuse;
+pub mod draw;
 pub mod pose;
 pub mod raster;
 pub mod resample;
@@ -55,6 +56,8 @@ pub enum Block {
     Sort,
     Resample,
     Diffuse,
+    /// The draw-weight unit between the sorter and the resampler.
+    Draw,
     /// The raster core's pose-to-rotation unit.
     Pose,
     /// The raster core's vertex unit (transform, reciprocal, projection).
@@ -68,9 +71,10 @@ pub enum Block {
 }
 
 impl Block {
-    pub const ALL: [Block; 9] = [
+    pub const ALL: [Block; 10] = [
         Block::Weight,
         Block::Sort,
+        Block::Draw,
         Block::Resample,
         Block::Diffuse,
         Block::Pose,
@@ -86,6 +90,7 @@ impl Block {
             Block::Sort => "sort",
             Block::Resample => "resample",
             Block::Diffuse => "diffuse",
+            Block::Draw => "draw",
             Block::Pose => "pose",
             Block::Vertex => "vertex",
             Block::Setup => "setup",
@@ -164,6 +169,7 @@ pub fn run(
         Block::Weight => weight::run(&weight::cases(cases, seed), sim, work),
         Block::Diffuse => diffuse::run(&diffuse::cases(cases, seed), sim, work),
         Block::Sort => sort::run(&sort::cases(cases, seed), sim, work),
+        Block::Draw => draw::run(&draw::cases(cases, seed), sim, work),
         Block::Resample => resample::run(&resample::cases(cases, seed), sim, work),
         Block::Pose => pose::run(&pose::cases(cases, seed), sim, work),
         Block::Vertex => vertex::run(&vertex::cases(cases, seed), sim, work),

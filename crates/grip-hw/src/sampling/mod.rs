@@ -1,6 +1,7 @@
 //! The sampling circuits of paper section 4.2.
 
 pub mod diffuser;
+pub mod draw_weight;
 pub mod gaussian;
 pub mod resampler;
 pub mod sorter;

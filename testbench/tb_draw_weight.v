@@ -1,0 +1,57 @@
+// Test bench of the draw-weight unit (grip_draw_weight, emitted by grip-hw).
+// Reads VECTORS ($readmemh, one 224-bit word per clock, seven 32-bit slots from the least
+// significant: inputs (bit 0 clear, bit 1 push, bits 31..8 the case number), push index, push
+// weight, sharpness, expected outputs after the clock's edge (bit 0 busy, bit 1 out_valid),
+// expected index, expected draw weight). Per clock: inputs set, one edge, then busy and
+// out_valid are compared, and index and weight whenever out_valid is high. Stops at the first
+// mismatch with $fatal; prints "cycles: C" and "bit-exact: K/N" (K loads before the mismatch).
+`timescale 1ns/1ps
+module tb_draw_weight;
+    parameter CASES = 1;
+    parameter CLOCKS = 1;
+    parameter VECTORS = "vectors.hex";
+
+    reg clock = 0;
+    reg clear = 0, push = 0;
+    reg [9:0] push_index = 0;
+    reg [16:0] push_weight = 0;
+    reg [7:0] sharpness = 0;
+    wire out_valid, busy;
+    wire [9:0] out_index;
+    wire [16:0] out_weight;
+
+    grip_draw_weight dut (
+        .clock(clock), .sharpness(sharpness), .clear(clear), .push(push),
+        .push_index(push_index), .push_weight(push_weight), .out_valid(out_valid),
+        .out_index(out_index), .out_weight(out_weight), .busy(busy)
+    );
+
+    reg [223:0] mem [0:CLOCKS - 1];
+    reg [223:0] v;
+    integer t;
+
+    initial begin
+        $readmemh(VECTORS, mem);
+        for (t = 0; t < CLOCKS; t = t + 1) begin
+            v = mem[t];
+            clear = v[0];
+            push = v[1];
+            push_index = v[41:32];
+            push_weight = v[80:64];
+            sharpness = v[103:96];
+            #1 clock = 1;
+            #1 clock = 0;
+            if (busy !== v[128] || out_valid !== v[129]
+                || (v[129] && (out_index !== v[169:160] || out_weight !== v[208:192]))) begin
+                $display("mismatch: case %0d clock %0d: busy %b valid %b index %0d weight %h, expected busy %b valid %b index %0d weight %h",
+                         v[31:8], t, busy, out_valid, out_index, out_weight, v[128], v[129],
+                         v[169:160], v[208:192]);
+                $display("bit-exact: %0d/%0d", v[31:8], CASES);
+                $fatal(1);
+            end
+        end
+        $display("cycles: %0d", CLOCKS);
+        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $finish;
+    end
+endmodule
