@@ -251,6 +251,11 @@ fn estimate_and_eval_bad_inputs() {
     one_line_error(&est(&s, &dets, &["--engine", "gpu"]), "--engine");
     one_line_error(&est(&s, &dets, &["--samples", "0"]), "--samples");
     one_line_error(&est(&s, &dets, &["--alphas", "0.5,0.5,0.5"]), "--alphas");
+    one_line_error(&est(&s, &dets, &["--sharpness", "256"]), "--sharpness 256");
+    one_line_error(
+        &est(&s, &dets, &["--whole-frame", "--window-margin", "5"]),
+        "--whole-frame",
+    );
     assert!(!out.exists(), "an error left a results file");
     // a depth PNG of the wrong bit depth
     std::fs::copy(
