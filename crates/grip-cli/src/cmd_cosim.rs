@@ -12,7 +12,7 @@ use std::process::ExitCode;
 pub struct CosimArgs {
     /// The block: accelerator (the whole estimator on chip; needs --mesh), raster (the whole
     /// raster core; needs --mesh), its stages pose, vertex, setup, traverse and zbuffer, the
-    /// sampling circuits weight, sort, resample and diffuse.
+    /// sampling circuits weight, sort, draw (the draw-weight unit), resample and diffuse.
     #[arg(value_name = "BLOCK")]
     pub block: String,
     /// Mesh (raster and accelerator only), Wavefront OBJ.
@@ -64,7 +64,7 @@ fn parse_block(s: &str) -> Result<Target, InputError> {
         "raster" => Ok(Target::Raster),
         "accelerator" => Ok(Target::Accelerator),
         _ => Err(InputError::new(format!(
-            "BLOCK {s}: expected raster, pose, vertex, setup, traverse, zbuffer, weight, sort, \
+            "BLOCK {s}: expected raster, pose, vertex, setup, traverse, zbuffer, weight, sort, draw, \
              resample, diffuse or accelerator"
         ))),
     }

@@ -116,7 +116,12 @@ fn sharpened_resampling_counts_follow_the_draws() {
     // the sharpened draw favours the best far more than the plain one
     let top = weights.iter().position(|&w| w == best).unwrap();
     let plain = draw_counts(&weights, 200_000, 777);
-    assert!(counts[top] > 2 * plain[top], "{} vs {}", counts[top], plain[top]);
+    assert!(
+        counts[top] > 2 * plain[top],
+        "{} vs {}",
+        counts[top],
+        plain[top]
+    );
 }
 
 #[test]
