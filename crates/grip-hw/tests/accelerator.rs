@@ -77,7 +77,13 @@ fn a_corrupted_expectation_is_reported_where_it_is() {
 #[test]
 fn verilator_runs_the_emitted_accelerator_like_the_model() {
     let hw = small_hw(3);
-    let jobs = [small_job(7, 3, 21), small_job(4, 2, 22)];
+    // the second detection resamples in proportion to the weights (sharpness 0, the paper's
+    // draw), which changes its second iteration's samples
+    let mut paper = small_job(4, 2, 22);
+    paper.cfg.sharpness = 0;
+    let sharp = small_job(4, 2, 22);
+    assert_ne!(paper.expected().trace[1], sharp.expected().trace[1]);
+    let jobs = [small_job(7, 3, 21), paper];
     let out = acc::run(&hw, &jobs, Sim::Verilator, &tmp("acc_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     eprintln!("{out:?}");
