@@ -1,9 +1,9 @@
 //! Is a miss the likelihood's fault or the search's? For every ground-truth instance of a scene,
 //! the fixed-point weight (eq. 7) of the ground-truth pose and of the estimate a results file
-//! chose, both in the frame of the instance's own detection (the box of its class nearest the
-//! ground truth's projection): a miss whose ground truth weighs more than its estimate is the
-//! search's (the sampler never reached the better pose), one whose ground truth weighs less is
-//! the likelihood's.
+//! chose, both in the frame and against the view (the inlier window) of the instance's own
+//! detection (the box of its class nearest the ground truth's projection), as the engines weigh
+//! them: a miss whose ground truth weighs more than its estimate is the search's (the sampler
+//! never reached the better pose), one whose ground truth weighs less is the likelihood's.
 //!
 //! `cargo run --release -p grip-model --example weigh_ground_truth -- SCENE RESULTS.csv
 //! [MODELS_DIR]` prints one line per instance and a summary of the misses (ADD-S >= 2 cm).
