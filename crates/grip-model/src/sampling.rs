@@ -1,5 +1,6 @@
 //! The Monte-Carlo pose estimator (paper section 3 and 4.2), exactly as the accelerator runs it:
-//! score every sample, weight (eq. 7), sort by weight, build the CDF and its coarse threshold
+//! score every sample against the detection's view (its inlier window), weight (eq. 7), sort by
+//! weight, build the CDF of the draw weights (sharpened against the best) and its coarse threshold
 //! table, resample with the two-level search, diffuse every pose with Gaussian noise (eq. 8) into
 //! the other half of a ping-pong buffer, stop when the mean weight reaches tau or at the iteration
 //! limit. The fixed engine is the bit-exact definition; the float engine its twin.
@@ -46,11 +47,11 @@ pub struct SamplerConfig {
     pub window_margin: Option<u32>,
 }
 
-/// Default resampling sharpness (docs/sampler.md, "Resampling").
+/// Default resampling sharpness (`docs/sampler.md`, step 6).
 pub const DEFAULT_SHARPNESS: u32 = 16;
 /// Largest resampling sharpness (the register is 8 bits).
 pub const MAX_SHARPNESS: u32 = 255;
-/// Default margin of the inlier window, pixels (docs/sampler.md, "The inlier window").
+/// Default margin of the inlier window, pixels (`docs/sampler.md`, step 3).
 pub const DEFAULT_WINDOW_MARGIN: u32 = 10;
 
 /// Largest M (the CDF of M Q1.16 weights must fit 32 bits).
