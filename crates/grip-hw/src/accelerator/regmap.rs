@@ -44,7 +44,7 @@ registers! {
     STATUS = 0x04, ReadOnly, 3,
         "bit 0: busy; bit 1: done (the last run finished; cleared by a start); bit 2: converged (the mean weight reached TAU).";
     INFO = 0x08, ReadOnly, 32,
-        "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (1).";
+        "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (2: with SHARPNESS).";
     SAMPLES = 0x0C, ReadWrite, 11,
         "M, samples per iteration, 1..=1024.";
     MAX_ITERATIONS = 0x10, ReadWrite, 16,
@@ -119,8 +119,8 @@ registers! {
         "Resampling sharpness beta: a sample is drawn in proportion to 2^(-beta (best weight - its weight)), linear between powers of two; 0 draws in proportion to the weight.";
 }
 
-/// Version number in INFO.
-pub const VERSION: u32 = 1;
+/// Version number in INFO (2: the SHARPNESS register and the draw-weight unit).
+pub const VERSION: u32 = 2;
 
 /// The register at `offset`.
 pub fn at(offset: u32) -> Option<&'static Register> {
