@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Run `grip estimate` for every model of the 15 that a scene's ground truth holds, and concatenate
 # the results: scripts/estimate-scene.sh SCENE_DIR ENGINE OUT.csv [extra grip estimate options]
+# (GRIP=PATH runs another grip binary, e.g. a saved build, instead of target/release/grip)
 set -euo pipefail
 scene=$1; engine=$2; out=$3; shift 3
 root="$(cd "$(dirname "$0")/.." && pwd)"

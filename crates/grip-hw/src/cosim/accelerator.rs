@@ -15,7 +15,7 @@ use grip_model::compare::frame_for_pose;
 use grip_model::likelihood::Observation;
 use grip_model::raster::Cull;
 use grip_model::rng::HwRng;
-use grip_model::sampling::{start, Detection, Estimate, FixedEngine, SamplerConfig};
+use grip_model::sampling::{start, Detection, Estimate, FixedEngine, SamplerConfig, MAX_SHARPNESS};
 use grip_model::stimulus::{random_view_pose, SplitMix64};
 use grip_model::synthetic::observe;
 use grip_model::{Mesh, MeshQ, PoseQ};
@@ -134,8 +134,11 @@ impl Job {
                 return Err(format!("sigma {s}: at most 0x1FFFF (17 bits)"));
             }
         }
-        if c.sharpness > 0xFF {
-            return Err(format!("sharpness {}: at most 255", c.sharpness));
+        if c.sharpness > MAX_SHARPNESS {
+            return Err(format!(
+                "sharpness {}: at most {MAX_SHARPNESS}",
+                c.sharpness
+            ));
         }
         if c.tau_q16 > 0x1FFFF {
             return Err(format!("tau {:#x}: at most 17 bits", c.tau_q16));
