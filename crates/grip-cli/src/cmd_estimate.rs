@@ -69,6 +69,10 @@ pub struct EstimateArgs {
     /// Compare the whole frame, not just the inlier window (the paper's scoring).
     #[arg(long)]
     pub whole_frame: bool,
+    /// Start depths: percentiles (0-100) of the observed depth inside the box, comma-separated;
+    /// the samples are shared among them in turn.
+    #[arg(long, value_name = "P,P", default_value = "25,50")]
+    pub start_depths: String,
     /// Output BOP results CSV.
     #[arg(long, value_name = "RESULTS.csv")]
     pub out: PathBuf,
@@ -116,6 +120,17 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
             )));
         }
     }
+    let start_percentiles: Vec<u32> = a
+        .start_depths
+        .split(',')
+        .map(|x| x.trim().parse::<u32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| {
+            InputError::new(format!(
+                "--start-depths '{}': expected comma-separated percentiles in 0..=100",
+                a.start_depths
+            ))
+        })?;
     let sigma_t = (a.sigma_t * 256.0).round() as u32;
     let sigma_a = (a.sigma_a * 65536.0 / std::f64::consts::TAU).round() as u32;
     let defaults = SamplerConfig::default();
@@ -135,6 +150,7 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         tau_q16: (a.tau * 65536.0).round() as u32,
         sharpness: a.sharpness,
         window_margin: (!a.whole_frame).then_some(a.window_margin),
+        start_percentiles,
         ..SamplerConfig::default()
     };
     Ok(cfg)
@@ -375,6 +391,9 @@ mod tests {
         assert_eq!(cfg.decay_q16, d.decay_q16);
         assert_eq!(cfg.alphas, d.alphas);
         assert_eq!(cfg.score, d.score);
+        assert_eq!(cfg.start_percentiles, d.start_percentiles);
+        assert_eq!(cfg.window_margin, d.window_margin);
+        assert_eq!(cfg.sharpness, d.sharpness);
         assert_eq!(
             (cfg.samples, cfg.max_iterations),
             (d.samples, d.max_iterations)

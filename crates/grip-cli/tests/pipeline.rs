@@ -253,6 +253,18 @@ fn estimate_and_eval_bad_inputs() {
     one_line_error(&est(&s, &dets, &["--alphas", "0.5,0.5,0.5"]), "--alphas");
     one_line_error(&est(&s, &dets, &["--sharpness", "256"]), "--sharpness 256");
     one_line_error(
+        &est(&s, &dets, &["--start-depths", "25,x"]),
+        "--start-depths '25,x'",
+    );
+    one_line_error(
+        &est(&s, &dets, &["--start-depths", "25,101"]),
+        "--start-depths '25,101'",
+    );
+    one_line_error(
+        &est(&s, &dets, &["--start-depths", "1,2,3,4,5,6,7,8,9"]),
+        "--start-depths",
+    );
+    one_line_error(
         &est(&s, &dets, &["--whole-frame", "--window-margin", "5"]),
         "--whole-frame",
     );

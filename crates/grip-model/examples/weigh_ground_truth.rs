@@ -6,7 +6,9 @@
 //! never reached the better pose), one whose ground truth weighs less is the likelihood's.
 //!
 //! `cargo run --release -p grip-model --example weigh_ground_truth -- SCENE RESULTS.csv
-//! [MODELS_DIR]` prints one line per instance and a summary of the misses (ADD-S >= 2 cm).
+//! [MODELS_DIR]` prints one line per instance (visible share, both weights, the estimate's ADD-S,
+//! how far the nearest start translation lies from the ground truth across and along the view,
+//! the results file's score) and a summary of the misses (ADD-S >= 2 cm).
 
 use grip_model::metrics::{add_s, metric_points, Rigid};
 use grip_model::sampling::{start, Detection, FixedEngine, SamplerConfig};
@@ -52,7 +54,9 @@ fn main() {
         }
     }
     let (mut search, mut likelihood, mut found) = (0, 0, 0);
-    println!("im  object                visib   w_gt   w_est  ADD-S mm");
+    println!(
+        "im  object                visib   w_gt   w_est  ADD-S mm  start dxy dz mm  csv score"
+    );
     for (&im, gts) in &scene.gt {
         let (cam, obs) = scene.observation(im).unwrap_or_else(|e| fail(e));
         for (gi, g) in gts.iter().enumerate() {
@@ -110,10 +114,28 @@ fn main() {
                 likelihood += 1;
                 "miss: likelihood"
             };
+            // how far the nearest start translation lies from the ground truth, across and along
+            // the view
+            let off: Vec<f64> = st
+                .centres
+                .iter()
+                .map(|c| {
+                    (0..3)
+                        .map(|k| (c[k] - gt_pose.t[k]) * 1000.0)
+                        .collect::<Vec<f64>>()
+                })
+                .min_by(|a, b| {
+                    let n = |v: &Vec<f64>| v.iter().map(|x| x * x).sum::<f64>();
+                    n(a).total_cmp(&n(b))
+                })
+                .expect("at least one start depth");
             println!(
-                "{im:<3} {:<21} {visib:>5.2} {w_gt:>6.3} {w_est:>7.3} {:>9.1}  {verdict}",
+                "{im:<3} {:<21} {visib:>5.2} {w_gt:>6.3} {w_est:>7.3} {:>9.1}  {:>6.0} {:>5.0} {:>6.3}  {verdict}",
                 m.name,
-                e * 1000.0
+                e * 1000.0,
+                off[0].hypot(off[1]),
+                off[2],
+                est.score
             );
         }
     }

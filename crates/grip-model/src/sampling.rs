@@ -45,6 +45,9 @@ pub struct SamplerConfig {
     /// the box widened by this much is not compared (see [`Start::view`]); `None`: the whole frame
     /// (the paper).
     pub window_margin: Option<u32>,
+    /// Start depths as percentiles (0..=100) of the observed depth inside the box: sample i
+    /// starts at the `i mod K`-th of these K depths (see [`start`]).
+    pub start_percentiles: Vec<u32>,
 }
 
 /// Default resampling sharpness (`docs/sampler.md`, step 6).
@@ -53,6 +56,11 @@ pub const DEFAULT_SHARPNESS: u32 = 16;
 pub const MAX_SHARPNESS: u32 = 255;
 /// Default margin of the inlier window, pixels (`docs/sampler.md`, step 3).
 pub const DEFAULT_WINDOW_MARGIN: u32 = 10;
+/// Default start depths: the first quartile and the median of the box's observed depth
+/// (`docs/sampler.md`, step 2).
+pub const DEFAULT_START_PERCENTILES: [u32; 2] = [25, 50];
+/// Most start depths per detection.
+pub const MAX_START_DEPTHS: usize = 8;
 
 /// Largest M (the CDF of M Q1.16 weights must fit 32 bits).
 pub const MAX_SAMPLES: usize = 16_384;
@@ -89,6 +97,7 @@ impl Default for SamplerConfig {
             cull: Cull::Back,
             sharpness: DEFAULT_SHARPNESS,
             window_margin: Some(DEFAULT_WINDOW_MARGIN),
+            start_percentiles: DEFAULT_START_PERCENTILES.to_vec(),
         }
     }
 }
@@ -111,6 +120,14 @@ impl SamplerConfig {
             return Err(InputError::new(format!(
                 "--sharpness {}: expected 0..={MAX_SHARPNESS}",
                 self.sharpness
+            )));
+        }
+        let p = &self.start_percentiles;
+        if p.is_empty() || p.len() > MAX_START_DEPTHS || p.iter().any(|&x| x > 100) {
+            let list: Vec<String> = p.iter().map(u32::to_string).collect();
+            return Err(InputError::new(format!(
+                "--start-depths '{}': expected 1 to {MAX_START_DEPTHS} percentiles in 0..=100",
+                list.join(",")
             )));
         }
         if self.coarse_step == 0 {
@@ -170,8 +187,10 @@ pub struct Start {
     /// the detection box widened by the margin, clipped to the image (the whole image without a
     /// margin).
     pub window: (u32, u32, u32, u32),
-    /// The box centre back-projected to the observed depth plus the mesh's smallest half-extent.
-    pub centre: [f64; 3],
+    /// The start translations, one per start depth (`SamplerConfig::start_percentiles`): the
+    /// box centre back-projected to that percentile of the observed depth in the box plus the
+    /// mesh's smallest half-extent. Sample i starts at `centres[i % centres.len()]`.
+    pub centres: Vec<[f64; 3]>,
     pub poses: Vec<Pose>,
 }
 
@@ -214,10 +233,13 @@ fn quat_to_rpy(q: [f64; 4]) -> [f64; 3] {
 }
 
 /// Initial samples for a detection: the frame centred on the box (boxes larger than the frame are
-/// cropped: the frame covers the box's centre), every sample at the box centre back-projected to
-/// the first quartile of the observed depth inside the box (the object is nearer than what
-/// surrounds it; the whole image when the box has none) plus
-/// the mesh's smallest half-extent, orientations from [`so3_spread`].
+/// cropped: the frame covers the box's centre); K start translations, the box centre
+/// back-projected to each of the K percentiles `cfg.start_percentiles` of the observed depth
+/// inside the box (the whole image's when the box has none) plus the mesh's smallest
+/// half-extent; sample i at translation `i mod K`, orientations from [`so3_spread`]. Several
+/// depths because the box holds the object's occluders as well as the object: the first
+/// quartile lies on the occluder when it covers a quarter of the box, and a cloud started
+/// 100 mm in front of its object does not diffuse back within the iteration limit.
 pub fn start(
     det: &Detection,
     obs: &Observation,
@@ -238,18 +260,34 @@ pub fn start(
         return Err(InputError::new("the depth image has no valid pixel"));
     }
     zs.sort_unstable();
-    let z_surface = f64::from(zs[zs.len() / 4]) / 1000.0;
     let (lo, hi) = mesh.bounds();
     let half = (0..3)
         .map(|k| (hi[k] - lo[k]) / 2.0)
         .fold(f64::INFINITY, f64::min);
-    let z = (z_surface + half).min(MAX_TRANSLATION_M);
     let (uc, vc) = det.centre();
-    let centre = [(uc - cam.cx) / cam.fx * z, (vc - cam.cy) / cam.fy * z, z];
+    let centres: Vec<[f64; 3]> = cfg
+        .start_percentiles
+        .iter()
+        .map(|&p| {
+            // the p-th percentile: index floor(n p / 100), the last for p = 100
+            let k = (zs.len() * p as usize / 100).min(zs.len() - 1);
+            let z = (f64::from(zs[k]) / 1000.0 + half).min(MAX_TRANSLATION_M);
+            [(uc - cam.cx) / cam.fx * z, (vc - cam.cy) / cam.fy * z, z]
+        })
+        .collect();
+    if centres.is_empty() {
+        return Err(InputError::new(
+            "the sampler needs at least one start depth",
+        ));
+    }
     let frame = Frame::centred_on(uc, vc, cfg.size, cam)?;
     let poses = so3_spread(cfg.samples)
         .into_iter()
-        .map(|rpy| Pose { t: centre, rpy })
+        .enumerate()
+        .map(|(i, rpy)| Pose {
+            t: centres[i % centres.len()],
+            rpy,
+        })
         .collect();
     let window = match cfg.window_margin {
         Some(m) => (
@@ -263,7 +301,7 @@ pub fn start(
     Ok(Start {
         frame,
         window,
-        centre,
+        centres,
         poses,
     })
 }

@@ -5,8 +5,8 @@ use grip_model::camera::Camera;
 use grip_model::metrics::{add_s, metric_points, Rigid};
 use grip_model::rng::Xorshift32;
 use grip_model::sampling::{
-    diffuse_q, draw_weight, draw_weight_f64, sigmas_at, start, Detection, FixedEngine, Resampler,
-    SamplerConfig, DEFAULT_WINDOW_MARGIN,
+    diffuse_q, draw_weight, draw_weight_f64, sigmas_at, so3_spread, start, Detection, FixedEngine,
+    Resampler, SamplerConfig, DEFAULT_WINDOW_MARGIN,
 };
 use grip_model::scenegen::{generate, Preset};
 use grip_model::synthetic::observe;
@@ -239,6 +239,75 @@ fn the_inlier_window_is_the_box_and_its_margin_and_hides_the_rest() {
     let st = start(&det, &obs, &cam, &mesh, &whole).unwrap();
     assert_eq!(st.window, (0, 0, cam.width, cam.height));
     assert_eq!(st.view(&obs), obs);
+}
+
+/// A 640 x 480 observation at 900 mm with a 20 x 10 box at (100, 80) whose 200 pixels hold the
+/// depths 400..=599 mm once each, scattered.
+fn box_of_known_depths() -> (Camera, Observation, Detection) {
+    let cam = Camera::default();
+    let mut depth = vec![900u16; (cam.width * cam.height) as usize];
+    for v in 80..90u32 {
+        for u in 100..120u32 {
+            let j = (v - 80) * 20 + (u - 100);
+            depth[(v * cam.width + u) as usize] = 400 + (j * 37 % 200) as u16;
+        }
+    }
+    let det = Detection {
+        bbox: [100.0, 80.0, 20.0, 10.0],
+        score: 0.9,
+    };
+    (cam, Observation::from_depth(&cam, depth), det)
+}
+
+#[test]
+fn samples_start_at_each_depth_percentile_in_turn() {
+    let (cam, obs, det) = box_of_known_depths();
+    let mesh = find("tomato_soup_can").unwrap().mesh();
+    let (lo, hi) = mesh.bounds();
+    let half = (0..3)
+        .map(|k| (hi[k] - lo[k]) / 2.0)
+        .fold(f64::MAX, f64::min);
+    let (uc, vc) = (109.5, 84.5);
+    for percentiles in [vec![25], vec![25, 50], vec![0, 10, 50, 100]] {
+        let cfg = SamplerConfig {
+            start_percentiles: percentiles.clone(),
+            samples: 101,
+            ..SamplerConfig::default()
+        };
+        let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap();
+        // sorted box depths are 400..=599, so the p-th percentile (index 200 p / 100, at most 199)
+        // is 400 + min(2p, 199)
+        let want: Vec<f64> = percentiles
+            .iter()
+            .map(|&p| f64::from(400 + (2 * p).min(199)) / 1000.0 + half)
+            .collect();
+        assert_eq!(st.centres.len(), percentiles.len());
+        let spread = so3_spread(101);
+        for (i, p) in st.poses.iter().enumerate() {
+            let z = want[i % want.len()];
+            assert_eq!(p.t, st.centres[i % want.len()], "sample {i}");
+            assert!(
+                (p.t[2] - z).abs() < 1e-12,
+                "sample {i}: z {} want {z}",
+                p.t[2]
+            );
+            // on the ray through the box centre
+            assert!((p.t[0] / p.t[2] - (uc - cam.cx) / cam.fx).abs() < 1e-12);
+            assert!((p.t[1] / p.t[2] - (vc - cam.cy) / cam.fy).abs() < 1e-12);
+            assert_eq!(p.rpy, spread[i], "sample {i}: orientation");
+        }
+    }
+    // bad lists name the option
+    for bad in [vec![], vec![25, 101], vec![10; 9]] {
+        let cfg = SamplerConfig {
+            start_percentiles: bad.clone(),
+            ..SamplerConfig::default()
+        };
+        let e = cfg
+            .validate()
+            .expect_err("a bad start-depth list is refused");
+        assert!(e.to_string().contains("--start-depths"), "{bad:?}: {e}");
+    }
 }
 
 #[test]
