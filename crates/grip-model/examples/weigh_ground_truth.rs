@@ -3,7 +3,11 @@
 //! chose, both in the frame and against the view (the inlier window) of the instance's own
 //! detection (the box of its class nearest the ground truth's projection), as the engines weigh
 //! them: a miss whose ground truth weighs more than its estimate is the search's (the sampler
-//! never reached the better pose), one whose ground truth weighs less is the likelihood's.
+//! never reached the better pose), one whose ground truth weighs less is the likelihood's. An
+//! estimate whose results-file score is not its weight in this view came from another box (a
+//! false positive or a neighbour's detection): when that score is at least the ground truth's
+//! weight the miss is counted apart (the other box's hypothesis outweighs even a perfect run on
+//! this detection), otherwise as the search's.
 //!
 //! `cargo run --release -p grip-model --example weigh_ground_truth -- SCENE RESULTS.csv
 //! [MODELS_DIR]` prints one line per instance (visible share, both weights, the estimate's ADD-S,
@@ -53,7 +57,7 @@ fn main() {
             meshes.insert(m.obj_id, (mesh, mq, pts));
         }
     }
-    let (mut search, mut likelihood, mut found) = (0, 0, 0);
+    let (mut search, mut likelihood, mut other_box, mut found) = (0, 0, 0, 0);
     println!(
         "im  object                visib   w_gt   w_est  ADD-S mm  start dxy dz mm  csv score"
     );
@@ -104,10 +108,17 @@ fn main() {
                 .gt_info
                 .get(&im)
                 .map_or(f64::NAN, |v| v[gi].visib_fract);
+            // the results file's score is the estimate's weight in the view it was found in; when
+            // it differs from its weight in this detection's view, another box (a false positive
+            // or a neighbour's detection) produced it and outweighed this detection's run
+            let from_other_box = (est.score - w_est).abs() > 1e-4;
             let verdict = if e < 0.02 {
                 found += 1;
                 ""
-            } else if w_gt > w_est {
+            } else if from_other_box && est.score >= w_gt {
+                other_box += 1;
+                "miss: another box outweighs the ground truth"
+            } else if w_gt > w_est.max(if from_other_box { est.score } else { 0.0 }) {
                 search += 1;
                 "miss: search"
             } else {
@@ -141,6 +152,7 @@ fn main() {
     }
     println!(
         "found {found}; misses: {search} with the ground truth weighing more than the estimate \
-         (search), {likelihood} with it weighing no more (likelihood)"
+         (search), {likelihood} with it weighing no more (likelihood), {other_box} with an \
+         estimate from another box weighing at least the ground truth"
     );
 }
