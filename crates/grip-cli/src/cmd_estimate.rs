@@ -84,6 +84,19 @@ pub struct EstimateArgs {
     pub work: Option<PathBuf>,
 }
 
+/// The comma-separated values of option `flag`; an unparsable item is the error
+/// "`flag` '`text`': `expected`".
+fn comma_list<T: std::str::FromStr>(
+    flag: &str,
+    text: &str,
+    expected: &str,
+) -> Result<Vec<T>, InputError> {
+    text.split(',')
+        .map(|x| x.trim().parse::<T>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| InputError::new(format!("{flag} '{text}': {expected}")))
+}
+
 /// The sampler configuration the options describe.
 pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
     if !a.tau.is_finite() || !(0.0..=1.0).contains(&a.tau) {
@@ -93,14 +106,7 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         )));
     }
     let alphas = {
-        let v: Vec<f64> = a
-            .alphas
-            .split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|_| {
-                InputError::new(format!("--alphas '{}': expected three numbers", a.alphas))
-            })?;
+        let v: Vec<f64> = comma_list("--alphas", &a.alphas, "expected three numbers")?;
         if v.len() != 3 {
             return Err(InputError::new(format!(
                 "--alphas '{}': expected alpha_box,alpha_r,alpha_e",
@@ -120,17 +126,11 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
             )));
         }
     }
-    let start_percentiles: Vec<u32> = a
-        .start_depths
-        .split(',')
-        .map(|x| x.trim().parse::<u32>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| {
-            InputError::new(format!(
-                "--start-depths '{}': expected comma-separated percentiles in 0..=100",
-                a.start_depths
-            ))
-        })?;
+    let start_percentiles: Vec<u32> = comma_list(
+        "--start-depths",
+        &a.start_depths,
+        "expected comma-separated percentiles in 0..=100",
+    )?;
     let sigma_t = (a.sigma_t * 256.0).round() as u32;
     let sigma_a = (a.sigma_a * 65536.0 / std::f64::consts::TAU).round() as u32;
     let defaults = SamplerConfig::default();

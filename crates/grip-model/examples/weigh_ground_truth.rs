@@ -7,7 +7,7 @@
 //! estimate whose results-file score is not its weight in this view came from another box (a
 //! false positive or a neighbour's detection): when that score is at least the ground truth's
 //! weight the miss is counted apart (the other box's hypothesis outweighs even a perfect run on
-//! this detection), otherwise as the search's.
+//! this detection), otherwise like any other miss.
 //!
 //! `cargo run --release -p grip-model --example weigh_ground_truth -- SCENE RESULTS.csv
 //! [MODELS_DIR]` prints one line per instance (visible share, both weights, the estimate's ADD-S,
@@ -118,7 +118,7 @@ fn main() {
             } else if from_other_box && est.score >= w_gt {
                 other_box += 1;
                 "miss: another box outweighs the ground truth"
-            } else if w_gt > w_est.max(if from_other_box { est.score } else { 0.0 }) {
+            } else if w_gt > w_est {
                 search += 1;
                 "miss: search"
             } else {
@@ -127,18 +127,12 @@ fn main() {
             };
             // how far the nearest start translation lies from the ground truth, across and along
             // the view
-            let off: Vec<f64> = st
+            let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>();
+            let off = st
                 .centres
                 .iter()
-                .map(|c| {
-                    (0..3)
-                        .map(|k| (c[k] - gt_pose.t[k]) * 1000.0)
-                        .collect::<Vec<f64>>()
-                })
-                .min_by(|a, b| {
-                    let n = |v: &Vec<f64>| v.iter().map(|x| x * x).sum::<f64>();
-                    n(a).total_cmp(&n(b))
-                })
+                .map(|c| [0, 1, 2].map(|k| (c[k] - gt_pose.t[k]) * 1000.0))
+                .min_by(|a, b| norm(a).total_cmp(&norm(b)))
                 .expect("at least one start depth");
             println!(
                 "{im:<3} {:<21} {visib:>5.2} {w_gt:>6.3} {w_est:>7.3} {:>9.1}  {:>6.0} {:>5.0} {:>6.3}  {verdict}",
