@@ -1,11 +1,17 @@
 //! The fragment depth of `grip_model::raster::TriangleSetup::depth_from_s`:
 //! `clamp((D 2^30 + S / 2) / S, 1, 65535)` in mm, one fragment per clock, [`LATENCY`] clocks.
 //!
-//! Stage 0 forms the 64-bit numerator (no overflow: D < 2^33, S < 2^57 inside a triangle) and
-//! tests saturation `num >= 2^16 S`; then a restoring division finds the 16 quotient bits, two per
-//! pipeline stage (`r >= S << b` subtracts, from b = 15 down). A tag (the pixel) and a valid bit
-//! travel along. The simulation model computes the same function directly (for S = 0, which never
-//! reaches the divider inside a triangle, both give 65535).
+//! The quotient is below 2^16 unless the depth saturates, so only the numerator's high part
+//! `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)` meets S at full width (`num >= 2^16 S`
+//! iff `hi >= S`), and the 16 bits below it, `num mod 2^16 = floor(S / 2) mod 2^16`, are S's
+//! own bits 16..1 shifted in one per step. Stage 0 forms `P = hi - S` (saturation iff P >= 0);
+//! then a non-restoring division finds the 16 quotient bits, two per pipeline stage:
+//! `P <- 2 P + num[b] + (P < 0 ? S : -S)`, bit b = (P >= 0), the same bits as the restoring
+//! division (a negative P is the restoring remainder minus S) with one adder per step instead
+//! of a comparator, a subtractor and a multiplexer. P stays in [-S, S): 59 bits. A tag (the
+//! pixel) and a valid bit travel along. The simulation model computes the same function
+//! directly, exactly for every 34-bit D and 58-bit S (for S = 0, which never reaches the
+//! divider inside a triangle, both give 65535).
 
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
@@ -15,16 +21,18 @@ pub const BITS_PER_STAGE: usize = 2;
 pub const LATENCY: usize = 1 + 16 / BITS_PER_STAGE;
 /// Width of S at the divider (inside a triangle S < 2^57).
 pub const S_BITS: usize = 58;
+/// Width of `2 r + 1` (r < S) and of `~S` in the steps.
+const P_BITS: usize = S_BITS + 1;
 
 /// The divider's function on any inputs (its Verilog computes the same).
 pub fn depth(d: u64, s: u64) -> u64 {
-    let d = d & ((1 << 34) - 1);
-    let s = s & ((1 << S_BITS) - 1);
-    let num = (d << 30).wrapping_add(s >> 1);
-    if u128::from(num) >= u128::from(s) << 16 {
+    let d = u128::from(d & ((1 << 34) - 1));
+    let s = u128::from(s & ((1 << S_BITS) - 1));
+    let num = (d << 30) + (s >> 1);
+    if num >= s << 16 {
         return 65_535;
     }
-    (num / s).max(1)
+    (num / s).max(1) as u64
 }
 
 #[derive(LogicBlock)]
@@ -82,64 +90,63 @@ impl Logic for DepthDivider {
     }
 
     fn hdl(&self) -> Verilog {
-        let sb = S_BITS;
-        let mut v = String::new();
-        // stage 0: numerator and saturation
-        v += &format!(
-            "wire [63:0] num_in = {{d[33:0], 30'd0}} + {{7'd0, s[{sm}:1]}};\n\
-             wire sat_in = {{10'd0, num_in}} >= {{s, 16'd0}};\n\
-             reg [63:0] r0;\nreg [{sm}:0] s0;\nreg sat0;\nreg v0;\nreg [19:0] t0;\n",
-            sm = sb - 1
+        // Restoring division on the high part of the numerator (module doc). Stage 0 forms
+        // `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)`, saturation `hi >= S`, and
+        // registers `ns = ~S` (59 bits) for the steps. Step b: `a = 2 r + num[b]` with
+        // num[b] = S[b + 1]; `dq = {ns, 1} + {a, 1}` is `2 (a - S + 2^59)`, so its bit 59 is
+        // the sign of `a - S` (quotient bit b = ~dq[59]) and dq[58:1] the difference; then
+        // `r = bit ? a - S : a`. Putting `ns` first makes it the carry chain's direct input, so
+        // each step's multiplexer merges into the next step's sum logic.
+        let (sm, pm) = (S_BITS - 1, P_BITS - 1);
+        let mut v = format!(
+            "wire [{pm}:0] hi_in = {{{zd}'d0, d, 14'd0}} + {{{zs}'d0, s[{sm}:17]}};\n\
+             reg [{rm}:0] r0;\nreg [{pm}:0] ns0;\nreg sat0;\nreg v0;\nreg [19:0] t0;\n",
+            zd = P_BITS - 34 - 14,
+            zs = P_BITS - (S_BITS - 17),
+            rm = sm,
         );
-        let mut seq = "   r0 <= num_in;\n   s0 <= s;\n   sat0 <= sat_in;\n   v0 <= in_valid;\n   t0 <= tag;\n".to_string();
+        let mut seq = format!(
+            "   r0 <= hi_in[{sm}:0];\n   ns0 <= ~{{1'b0, s}};\n   sat0 <= hi_in >= {{1'b0, s}};\n   \
+             v0 <= in_valid;\n   t0 <= tag;\n"
+        );
         let mut init =
-            "   r0 = 64'd0;\n   s0 = 0;\n   sat0 = 1'b0;\n   v0 = 1'b0;\n   t0 = 20'd0;\n"
-                .to_string();
+            "   r0 = 0;\n   ns0 = 0;\n   sat0 = 1'b0;\n   v0 = 1'b0;\n   t0 = 20'd0;\n".to_string();
         let mut bit = 16usize;
         let stages = 16 / BITS_PER_STAGE;
         for k in 1..=stages {
-            let mut r_in = format!("r{}", k - 1);
+            let mut r_prev = format!("r{}", k - 1);
             let mut bits = Vec::new();
             for _ in 0..BITS_PER_STAGE {
                 bit -= 1;
-                let w = sb + bit; // width of S << bit
-                let wide = w.max(64) + 1;
-                let (ge, rr, sh) = (
-                    format!("ge{k}_{bit}"),
-                    format!("rr{k}_{bit}"),
-                    format!("sh{k}_{bit}"),
+                let (a, dq, r) = (
+                    format!("a{k}_{bit}"),
+                    format!("dq{k}_{bit}"),
+                    format!("r{k}_{bit}"),
                 );
-                // compare in a width holding both the remainder and the shifted divisor
-                let shifted = if bit == 0 {
-                    format!("s{}", k - 1)
-                } else {
-                    format!("{{s{}, {bit}'d0}}", k - 1)
-                };
-                // when the shifted divisor is wider than r and ge holds, its high bits are 0
-                let low = match w.cmp(&64) {
-                    std::cmp::Ordering::Greater => format!("{sh}[63:0]"),
-                    std::cmp::Ordering::Equal => sh.clone(),
-                    std::cmp::Ordering::Less => format!("{{{}'d0, {sh}}}", 64 - w),
-                };
                 v += &format!(
-                    "wire [{wm}:0] {sh} = {shifted};\n\
-                     wire {ge} = {{{pad_r}'d0, {r_in}}} >= {{{pad_s}'d0, {sh}}};\n",
-                    wm = w - 1,
-                    pad_r = wide - 64,
-                    pad_s = wide - w,
+                    "wire [{pm}:0] {a} = {{{r_prev}, ~ns{q}[{nb}]}};\n\
+                     wire [{pw}:0] {dq} = {{ns{q}, 1'b1}} + {{{a}, 1'b1}};\n",
+                    pw = P_BITS,
+                    q = k - 1,
+                    nb = bit + 1,
                 );
                 // the very last step needs only its quotient bit
                 if bit > 0 {
-                    v += &format!("wire [63:0] {rr} = {ge} ? {r_in} - {low} : {r_in};\n");
+                    v += &format!(
+                        "wire [{sm}:0] {r} = {dq}[{pw}] ? {a}[{sm}:0] : {dq}[{pm}:1];\n",
+                        pw = P_BITS
+                    );
                 }
-                bits.push(ge);
-                r_in = rr;
+                bits.push(format!("~{dq}[{}]", P_BITS));
+                r_prev = r;
             }
             let done = 16 - bit;
             // the last stage keeps only the quotient, saturation, valid bit and tag
             let last = k == stages;
             if !last {
-                v += &format!("reg [63:0] r{k};\nreg [{sm}:0] s{k};\n", sm = sb - 1);
+                v += &format!("reg [{sm}:0] r{k};\nreg [{pm}:0] ns{k};\n");
+                seq += &format!("   r{k} <= {r_prev};\n   ns{k} <= ns{q};\n", q = k - 1);
+                init += &format!("   r{k} = 0;\n   ns{k} = 0;\n");
             }
             v += &format!(
                 "reg sat{k};\nreg v{k};\nreg [19:0] t{k};\nreg [{qm}:0] q{k};\n",
@@ -150,10 +157,6 @@ impl Logic for DepthDivider {
             } else {
                 format!("q{}, {}", k - 1, bits.join(", "))
             };
-            if !last {
-                seq += &format!("   r{k} <= {r_in};\n   s{k} <= s{p};\n", p = k - 1);
-                init += &format!("   r{k} = 64'd0;\n   s{k} = 0;\n");
-            }
             seq += &format!(
                 "   sat{k} <= sat{p};\n   v{k} <= v{p};\n   t{k} <= t{p};\n   q{k} <= {{{q_in}}};\n",
                 p = k - 1

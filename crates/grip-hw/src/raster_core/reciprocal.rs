@@ -17,18 +17,20 @@ pub const BITS_PER_STAGE: usize = 2;
 pub const LATENCY: usize = QUOTIENT_BITS.div_ceil(BITS_PER_STAGE);
 
 /// The circuit's division steps on any 25-bit input (exactly `floor(2^38 / z)` for z in
-/// [2^14, 2^25)).
+/// [2^14, 2^25)): the remainder doubled, `a - z` formed modulo 2^26, its sign bit choosing the
+/// quotient bit and the next remainder, as the Verilog does bit for bit.
 pub fn reciprocal_steps(z: u64) -> u64 {
     let mask = (1u64 << QUOTIENT_BITS) - 1;
-    let z = z & mask;
-    // a 25-bit remainder, doubled into 26 bits (in range: r < Z < 2^25 before each step)
+    let wide = (1u64 << (QUOTIENT_BITS + 1)) - 1;
+    let nz = !(z & mask) & wide;
     let mut r: u64 = 1 << 13;
     let mut q = 0u64;
     for _ in 0..QUOTIENT_BITS {
-        let t = r << 1;
-        let ge = t >= z;
-        r = (if ge { t - z } else { t }) & mask;
-        q = (q << 1) | u64::from(ge);
+        let a = (r << 1) & wide;
+        let diff = (a + nz + 1) & wide;
+        let negative = diff >> QUOTIENT_BITS == 1;
+        r = if negative { a } else { diff } & mask;
+        q = (q << 1) | u64::from(!negative);
     }
     q & mask
 }
@@ -70,41 +72,43 @@ impl Logic for Reciprocal {
     }
 
     fn hdl(&self) -> Verilog {
-        // stage k (1..=LATENCY) takes stage k-1's remainder, quotient bits and divisor (stage 0 is
-        // the port with remainder 2^13) and does up to two steps; the quotient register of stage
-        // k holds exactly the bits found so far, and the last stage keeps only the quotient
+        // stage k (1..=LATENCY) takes stage k-1's remainder, quotient bits and inverted divisor
+        // (stage 0 is the port with remainder 2^13) and does up to two steps; the quotient
+        // register of stage k holds exactly the bits found so far, and the last stage keeps only
+        // the quotient. A step: `a = 2 r`, `dq = {~Z, 1} + {a, 1} = 2 (a - Z + 2^26)`, so dq[26]
+        // is the sign of `a - Z` (quotient bit = ~dq[26]) and dq[25:1] its low bits; `r = sign ?
+        // a : a - Z`. With ~Z the carry chain's direct input, each step's multiplexer merges into
+        // the next step's sum logic (one LUT per bit and step, plus the multiplexer before each
+        // stage register).
         let mut decl = String::new();
         let mut comb = String::new();
         let mut seq = String::new();
         let mut init = String::new();
-        decl += "wire [24:0] r0 = 25'd8192;\nwire [24:0] z0 = z;\n";
+        decl += "wire [24:0] r0 = 25'd8192;\nwire [25:0] nz0 = ~{1'b0, z};\n";
         let mut done = 0;
         for k in 1..=LATENCY {
             let steps = BITS_PER_STAGE.min(QUOTIENT_BITS - done);
             let mut r_in = format!("r{}", k - 1);
-            let z_in = format!("z{}", k - 1);
-            let mut ge_bits = Vec::new();
+            let nz_in = format!("nz{}", k - 1);
+            let mut q_bits = Vec::new();
             for s in 0..steps {
-                let (t, ge, d, r) = (
-                    format!("t{k}_{s}"),
-                    format!("ge{k}_{s}"),
-                    format!("d{k}_{s}"),
+                let (a, dq, r) = (
+                    format!("a{k}_{s}"),
+                    format!("dq{k}_{s}"),
                     format!("rr{k}_{s}"),
                 );
                 comb += &format!(
-                    "wire [25:0] {t} = {{{r_in}, 1'b0}};\nwire {ge} = {t} >= {{1'b0, {z_in}}};\n"
+                    "wire [25:0] {a} = {{{r_in}, 1'b0}};\n\
+                     wire [26:0] {dq} = {{{nz_in}, 1'b1}} + {{{a}, 1'b1}};\n"
                 );
                 // the very last step needs only its quotient bit
                 if k < LATENCY || s + 1 < steps {
-                    comb += &format!(
-                        "wire [24:0] {d} = {t}[24:0] - {z_in};\n\
-                         wire [24:0] {r} = {ge} ? {d} : {t}[24:0];\n"
-                    );
+                    comb += &format!("wire [24:0] {r} = {dq}[26] ? {a}[24:0] : {dq}[25:1];\n");
                 }
-                ge_bits.push(ge);
+                q_bits.push(format!("~{dq}[26]"));
                 r_in = r;
             }
-            let bits = ge_bits.join(", ");
+            let bits = q_bits.join(", ");
             let q_in = if done == 0 {
                 bits
             } else {
@@ -115,9 +119,9 @@ impl Logic for Reciprocal {
             seq += &format!("   q{k} <= {{{q_in}}};\n");
             init += &format!("   q{k} = {done}'d0;\n");
             if k < LATENCY {
-                decl += &format!("reg [24:0] r{k};\nreg [24:0] z{k};\n");
-                seq += &format!("   r{k} <= {r_in};\n   z{k} <= {z_in};\n");
-                init += &format!("   r{k} = 25'd0;\n   z{k} = 25'd0;\n");
+                decl += &format!("reg [24:0] r{k};\nreg [25:0] nz{k};\n");
+                seq += &format!("   r{k} <= {r_in};\n   nz{k} <= {nz_in};\n");
+                init += &format!("   r{k} = 25'd0;\n   nz{k} = 26'd0;\n");
             }
         }
         let last = LATENCY;
