@@ -143,3 +143,37 @@ fn emitted_verilog_lints_clean_and_maps_to_block_ram() {
     let distributed = stat.count("RAM64") + stat.count("RAM128") + stat.count("RAM256");
     assert!(distributed == 0, "distributed RAM used: {}", stat.0);
 }
+
+#[test]
+fn a_distributed_ram_behaves_alike_and_maps_to_lut_ram() {
+    // a contour line buffer: 200 words of 16 bits
+    let depth = 200;
+    let mut uut: SyncRam<16, 8> = SyncRam::distributed(depth);
+    uut.connect_all();
+    let mut mem = vec![0u16; depth];
+    let mut r = SplitMix64::new(9);
+    for _ in 0..5_000 {
+        let (ra, wa) = ((r.next_u64() % 256) as usize, (r.next_u64() % 256) as usize);
+        let (we, wd) = (r.next_u64() % 2 == 1, r.next_u64() as u16);
+        uut.read_address.next = ra.to_bits();
+        uut.write_address.next = wa.to_bits();
+        uut.write_data.next = wd.to_bits();
+        uut.write_enable.next = we;
+        let want = mem.get(ra).copied().unwrap_or(0);
+        cycle(&mut uut, |u| &mut u.clock);
+        assert_eq!(uut.read_data.val().to_u64(), u64::from(want));
+        if we && wa < depth {
+            mem[wa] = wd;
+        }
+    }
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "ram_distributed");
+    let rtl = dir.join("grip_sync_ram.v");
+    let v = verilog_named(&uut, "grip_sync_ram");
+    assert!(v.contains("(* ram_style = \"distributed\" *)"), "{v}");
+    std::fs::write(&rtl, v).unwrap();
+    let out = lint(&rtl, "grip_sync_ram", None);
+    assert!(!out.contains("%Warning"), "{out}");
+    let stat = yosys_stat(&dir, &rtl, "grip_sync_ram");
+    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    assert!(stat.count("RAM64") > 0, "{}", stat.0);
+}

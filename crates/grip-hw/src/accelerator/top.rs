@@ -48,6 +48,7 @@ pub struct AcceleratorConfig {
     pub cores: usize,
     /// Largest frame side (the z-buffer and observation window are this square).
     pub max_size: usize,
+    /// Mesh capacity: vertices (one memory for all cores), triangles (a memory per core).
     pub max_vertices: usize,
     pub max_triangles: usize,
 }
@@ -156,6 +157,11 @@ pub struct Accelerator {
     /// One-hot core select of the launch and weigh loops.
     sel: Vec<DFF<Bit>>,
     obs: SyncRam<17, 16>,
+    /// The mesh's vertices, one memory for all cores (their vertex passes run two clocks apart,
+    /// so the words pass from core to core: `RasterCore::with_shared_vertices`).
+    vram_x: SyncRam<20, 12>,
+    vram_y: SyncRam<20, 12>,
+    vram_z: SyncRam<20, 12>,
     weigh: WeightUnit,
     sorter: Sorter,
     draw: DrawWeight,
@@ -287,10 +293,19 @@ impl Accelerator {
             busy: Default::default(),
             regs: Default::default(),
             cores: (0..cfg.cores)
-                .map(|_| RasterCore::new(cfg.max_size, cfg.max_vertices, cfg.max_triangles))
+                .map(|_| {
+                    RasterCore::with_shared_vertices(
+                        cfg.max_size,
+                        cfg.max_vertices,
+                        cfg.max_triangles,
+                    )
+                })
                 .collect(),
             sel: (0..cfg.cores).map(|_| Default::default()).collect(),
             obs: SyncRam::new(cfg.max_size * cfg.max_size),
+            vram_x: SyncRam::new(cfg.max_vertices),
+            vram_y: SyncRam::new(cfg.max_vertices),
+            vram_z: SyncRam::new(cfg.max_vertices),
             weigh: Default::default(),
             sorter: Default::default(),
             draw: Default::default(),
@@ -422,7 +437,10 @@ impl Logic for Accelerator {
             converged,
             cycles
         );
-        clock!(self, clock, regs, obs, weigh, sorter, draw, resampler, diffuser, tau_mul);
+        clock!(
+            self, clock, regs, obs, vram_x, vram_y, vram_z, weigh, sorter, draw, resampler,
+            diffuser, tau_mul
+        );
         for i in 0..self.cores.len() {
             self.cores[i].clock.next = self.clock.val();
             self.sel[i].clock.next = self.clock.val();
@@ -559,10 +577,37 @@ impl Logic for Accelerator {
                     self.s_axis_tdata.val().get_bits::<17>(32) != self.zero17.val();
             }
         }
+        // the shared vertex memory: written by the load stream, read at the first core's vertex
+        // pass address, its words passed on from core to core
+        self.vram_x.write_enable.next = self.ld_payload.val()
+            & (self.ld_kind.q.val() == self.kind_vertices.val())
+            & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+        self.vram_x.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
+        self.vram_x.write_data.next = self.s_axis_tdata.val().get_bits::<20>(0);
+        self.vram_x.read_address.next = self.cores[0].v_read.val();
+        self.vram_y.write_enable.next = self.ld_payload.val()
+            & (self.ld_kind.q.val() == self.kind_vertices.val())
+            & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+        self.vram_y.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
+        self.vram_y.write_data.next = self.s_axis_tdata.val().get_bits::<20>(32);
+        self.vram_y.read_address.next = self.cores[0].v_read.val();
+        self.vram_z.write_enable.next = self.ld_payload.val()
+            & (self.ld_kind.q.val() == self.kind_vertices.val())
+            & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+        self.vram_z.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
+        self.vram_z.write_data.next = self.s_axis_tdata.val().get_bits::<20>(64);
+        self.vram_z.read_address.next = self.cores[0].v_read.val();
+        self.cores[0].vin_x.next = self.vram_x.read_data.val();
+        self.cores[0].vin_y.next = self.vram_y.read_data.val();
+        self.cores[0].vin_z.next = self.vram_z.read_data.val();
+        for i in 1..self.cores.len() {
+            self.cores[i].vin_x.next = self.cores[i - 1].vout_x.val();
+            self.cores[i].vin_y.next = self.cores[i - 1].vout_y.val();
+            self.cores[i].vin_z.next = self.cores[i - 1].vout_z.val();
+        }
         for i in 0..self.cores.len() {
-            self.cores[i].v_we.next = self.ld_payload.val()
-                & (self.ld_kind.q.val() == self.kind_vertices.val())
-                & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+            // the cores' own vertex memories are one unused word each
+            self.cores[i].v_we.next = false;
             self.cores[i].v_addr.next = self.ld_addr.q.val().get_bits::<12>(0);
             self.cores[i].v_x.next = self.s_axis_tdata.val().get_bits::<20>(0);
             self.cores[i].v_y.next = self.s_axis_tdata.val().get_bits::<20>(32);

@@ -42,6 +42,8 @@ pub struct SyncRam<const D: usize, const N: usize> {
     pub write_enable: Signal<In, Bit>,
     /// Contents in simulation (underscored: the derive skips it).
     _mem: Vec<Bits<D>>,
+    /// Ask synthesis for LUT RAM (`ram_style = "distributed"`) instead of block RAM.
+    _distributed: bool,
 }
 
 impl<const D: usize, const N: usize> SyncRam<D, N> {
@@ -54,6 +56,15 @@ impl<const D: usize, const N: usize> SyncRam<D, N> {
         SyncRam {
             _mem: vec![Bits::<D>::default(); depth],
             ..Default::default()
+        }
+    }
+
+    /// The same RAM in LUTs (`ram_style = "distributed"`): for small memories, where a block
+    /// RAM would hold a few hundred words of its thousands.
+    pub fn distributed(depth: usize) -> Self {
+        SyncRam {
+            _distributed: true,
+            ..Self::new(depth)
         }
     }
 
@@ -97,9 +108,14 @@ impl<const D: usize, const N: usize> Logic for SyncRam<D, N> {
                 format!("write_enable && (write_address < {N}'d{depth})"),
             )
         };
+        let style = if self._distributed {
+            "(* ram_style = \"distributed\" *) "
+        } else {
+            ""
+        };
         Verilog::Custom(format!(
             "\
-reg [{dm1}:0] mem [0:{last}];
+{style}reg [{dm1}:0] mem [0:{last}];
 integer i;
 
 initial begin

@@ -7,7 +7,11 @@
 //! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into two
 //!    copies of the screen-vertex memory, one of them with two read ports (the block RAM's
 //!    true-dual-port mode; its write port reads during the triangle pass), so a triangle reads
-//!    its three corners in one clock.
+//!    its three corners in one clock. A core on its own reads its own vertex memory; the
+//!    accelerator's cores ([`RasterCore::with_shared_vertices`]) read one memory for all: the
+//!    vertex pass starts a fixed 23 clocks after `start` and never stalls, and a round's cores
+//!    start two clocks apart, so the first core's read address serves every core and each
+//!    passes the words it receives on to the next, two clocks later (`vin_*` / `vout_*`).
 //! 3. Triangles stream from the triangle memory, one per clock, through the setup unit; drawn
 //!    ones queue in an 8-entry FIFO (credits stop the fetch before it could overflow) while the
 //!    traversal walks the queue's head's box, one pixel per clock (skipping runs proven
@@ -63,6 +67,19 @@ pub struct RasterCore {
     pub t_a: Signal<In, Bits<12>>,
     pub t_b: Signal<In, Bits<12>>,
     pub t_c: Signal<In, Bits<12>>,
+    /// The shared vertex stream of a core built [`RasterCore::with_shared_vertices`] (the
+    /// accelerator's cores read one vertex memory): `v_read` is the vertex pass's read address,
+    /// `vin_*` the word read at it one clock later (the memory's data for the first core of a
+    /// round, the `vout_*` of the core launched two clocks earlier for the others), `vout_*` the
+    /// same words two clocks later for the core launched next. A core with its own vertex memory
+    /// ignores `vin_*` and holds `vout_*` at 0.
+    pub v_read: Signal<Out, Bits<12>>,
+    pub vin_x: Signal<In, Bits<20>>,
+    pub vin_y: Signal<In, Bits<20>>,
+    pub vin_z: Signal<In, Bits<20>>,
+    pub vout_x: Signal<Out, Bits<20>>,
+    pub vout_y: Signal<Out, Bits<20>>,
+    pub vout_z: Signal<Out, Bits<20>>,
     /// Vertex and triangle counts of the loaded mesh (held).
     pub vertices: Signal<In, Bits<13>>,
     pub triangles: Signal<In, Bits<13>>,
@@ -125,14 +142,24 @@ pub struct RasterCore {
     vram_x: SyncRam<20, 12>,
     vram_y: SyncRam<20, 12>,
     vram_z: SyncRam<20, 12>,
-    tram_a: SyncRam<12, 12>,
-    tram_b: SyncRam<12, 12>,
-    tram_c: SyncRam<12, 12>,
+    /// Triangles: corner indices a, b, c in bits 0-11, 12-23, 24-35 (one 36-bit word fills
+    /// the block RAM's width; three 12-bit memories would take half a tile more each).
+    tram: SyncRam<36, 12>,
+    t_word: Signal<Local, Bits<36>>,
     /// Screen vertices: corners a (port B) and b (port A, which writes during the vertex pass).
     sv0: SharedPortRam<58, 12>,
     /// Screen vertices again: corner c.
     sv2: SyncRam<58, 12>,
     fifo: SyncRam<350, 3>,
+    /// Reads the shared vertex stream instead of `vram_*` (then one word each).
+    shared_vertices: Constant<Bit>,
+    vx_hop1: DFF<Bits<20>>,
+    vx_hop2: DFF<Bits<20>>,
+    vy_hop1: DFF<Bits<20>>,
+    vy_hop2: DFF<Bits<20>>,
+    vz_hop1: DFF<Bits<20>>,
+    vz_hop2: DFF<Bits<20>>,
+    zero20: Constant<Bits<20>>,
     state: DFF<CoreState>,
     count: DFF<Bits<4>>,
     l_tx: DFF<Bits<25>>,
@@ -190,10 +217,25 @@ impl RasterCore {
     /// A core for frames up to `max_size x max_size` (at most 256) and meshes up to
     /// `max_vertices` and `max_triangles` (at most 4096 each); memories have exactly these depths.
     pub fn new(max_size: usize, max_vertices: usize, max_triangles: usize) -> Self {
+        Self::build(max_size, max_vertices, max_triangles, false)
+    }
+
+    /// The same core reading its vertices from the shared stream `vin_*` (module doc): no vertex
+    /// memory of its own, two clocks of registers passing the stream on.
+    pub fn with_shared_vertices(
+        max_size: usize,
+        max_vertices: usize,
+        max_triangles: usize,
+    ) -> Self {
+        Self::build(max_size, max_vertices, max_triangles, true)
+    }
+
+    fn build(max_size: usize, max_vertices: usize, max_triangles: usize, shared: bool) -> Self {
         assert!(
             max_vertices <= 4096 && max_triangles <= 4096,
             "mesh capacity"
         );
+        let own_vertices = if shared { 1 } else { max_vertices };
         RasterCore {
             clock: Default::default(),
             v_we: Default::default(),
@@ -206,6 +248,13 @@ impl RasterCore {
             t_a: Default::default(),
             t_b: Default::default(),
             t_c: Default::default(),
+            v_read: Default::default(),
+            vin_x: Default::default(),
+            vin_y: Default::default(),
+            vin_z: Default::default(),
+            vout_x: Default::default(),
+            vout_y: Default::default(),
+            vout_z: Default::default(),
             vertices: Default::default(),
             triangles: Default::default(),
             fx: Default::default(),
@@ -252,15 +301,22 @@ impl RasterCore {
             setup: Default::default(),
             walk: Default::default(),
             zbuf: DepthBuffer::new(max_size),
-            vram_x: SyncRam::new(max_vertices),
-            vram_y: SyncRam::new(max_vertices),
-            vram_z: SyncRam::new(max_vertices),
-            tram_a: SyncRam::new(max_triangles),
-            tram_b: SyncRam::new(max_triangles),
-            tram_c: SyncRam::new(max_triangles),
+            vram_x: SyncRam::new(own_vertices),
+            vram_y: SyncRam::new(own_vertices),
+            vram_z: SyncRam::new(own_vertices),
+            tram: SyncRam::new(max_triangles),
+            t_word: Default::default(),
             sv0: SharedPortRam::new(max_vertices),
             sv2: SyncRam::new(max_vertices),
             fifo: SyncRam::new(FIFO_DEPTH),
+            shared_vertices: Constant::new(shared),
+            vx_hop1: Default::default(),
+            vx_hop2: Default::default(),
+            vy_hop1: Default::default(),
+            vy_hop2: Default::default(),
+            vz_hop1: Default::default(),
+            vz_hop2: Default::default(),
+            zero20: Constant::new(0u64.to_bits()),
             state: Default::default(),
             count: Default::default(),
             l_tx: Default::default(),
@@ -351,11 +407,17 @@ impl Logic for RasterCore {
             box_i_lo,
             box_i_hi,
             box_j_lo,
-            box_j_hi
+            box_j_hi,
+            vx_hop1,
+            vx_hop2,
+            vy_hop1,
+            vy_hop2,
+            vz_hop1,
+            vz_hop2
         );
         clock!(
-            self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram_a, tram_b,
-            tram_c, sv0, sv2, fifo
+            self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram, sv0, sv2,
+            fifo
         );
         self.busy.next = self.state.q.val() != CoreState::Idle;
         self.pass_wait.next =
@@ -375,28 +437,43 @@ impl Logic for RasterCore {
         self.vram_z.write_data.next = self.v_z.val();
         self.vram_z.write_enable.next = self.v_we.val();
         self.vram_z.read_address.next = self.v_issue.q.val().get_bits::<12>(0);
-        self.tram_a.write_address.next = self.t_addr.val();
-        self.tram_a.write_data.next = self.t_a.val();
-        self.tram_a.write_enable.next = self.t_we.val();
-        self.tram_a.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
-        self.tram_b.write_address.next = self.t_addr.val();
-        self.tram_b.write_data.next = self.t_b.val();
-        self.tram_b.write_enable.next = self.t_we.val();
-        self.tram_b.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
-        self.tram_c.write_address.next = self.t_addr.val();
-        self.tram_c.write_data.next = self.t_c.val();
-        self.tram_c.write_enable.next = self.t_we.val();
-        self.tram_c.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        self.t_word.next = bit_cast::<36, 12>(self.t_a.val())
+            | (bit_cast::<36, 12>(self.t_b.val()) << 12)
+            | (bit_cast::<36, 12>(self.t_c.val()) << 24);
+        self.tram.write_address.next = self.t_addr.val();
+        self.tram.write_data.next = self.t_word.val();
+        self.tram.write_enable.next = self.t_we.val();
+        self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
         // 1. the pose unit (its inputs held from the start)
         self.rot.start.next = (self.state.q.val() == CoreState::Idle) & self.start.val();
         self.rot.roll.next = self.roll.val();
         self.rot.pitch.next = self.pitch.val();
         self.rot.yaw.next = self.yaw.val();
-        // 2. the vertex unit, fed from the vertex memory the clock after its read
+        // 2. the vertex unit, fed from the vertex memory (or the shared stream) the clock after
+        // its read
+        self.v_read.next = self.v_issue.q.val().get_bits::<12>(0);
+        self.vx_hop1.d.next = self.vin_x.val();
+        self.vx_hop2.d.next = self.vx_hop1.q.val();
+        self.vy_hop1.d.next = self.vin_y.val();
+        self.vy_hop2.d.next = self.vy_hop1.q.val();
+        self.vz_hop1.d.next = self.vin_z.val();
+        self.vz_hop2.d.next = self.vz_hop1.q.val();
         self.vunit.in_valid.next = self.vu_valid.q.val();
-        self.vunit.vx.next = self.vram_x.read_data.val();
-        self.vunit.vy.next = self.vram_y.read_data.val();
-        self.vunit.vz.next = self.vram_z.read_data.val();
+        if self.shared_vertices.val() {
+            self.vunit.vx.next = self.vin_x.val();
+            self.vunit.vy.next = self.vin_y.val();
+            self.vunit.vz.next = self.vin_z.val();
+            self.vout_x.next = self.vx_hop2.q.val();
+            self.vout_y.next = self.vy_hop2.q.val();
+            self.vout_z.next = self.vz_hop2.q.val();
+        } else {
+            self.vunit.vx.next = self.vram_x.read_data.val();
+            self.vunit.vy.next = self.vram_y.read_data.val();
+            self.vunit.vz.next = self.vram_z.read_data.val();
+            self.vout_x.next = self.zero20.val();
+            self.vout_y.next = self.zero20.val();
+            self.vout_z.next = self.zero20.val();
+        }
         self.vunit.r00.next = self.rot.r00.val();
         self.vunit.r01.next = self.rot.r01.val();
         self.vunit.r02.next = self.rot.r02.val();
@@ -428,7 +505,7 @@ impl Logic for RasterCore {
         if self.state.q.val() == CoreState::Vertices {
             self.sv0.address_a.next = self.v_done.q.val().get_bits::<12>(0);
         } else {
-            self.sv0.address_a.next = self.tram_b.read_data.val();
+            self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(12);
         }
         self.sv0.write_data_a.next = self.sv_word.val();
         self.sv0.write_enable_a.next = self.vunit.out_valid.val();
@@ -436,8 +513,8 @@ impl Logic for RasterCore {
         self.sv2.write_data.next = self.sv_word.val();
         self.sv2.write_enable.next = self.vunit.out_valid.val();
         // 3. triangle fetch: indices, then the three corners, then the setup unit
-        self.sv0.address_b.next = self.tram_a.read_data.val();
-        self.sv2.read_address.next = self.tram_c.read_data.val();
+        self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(0);
+        self.sv2.read_address.next = self.tram.read_data.val().get_bits::<12>(24);
         self.setup.in_valid.next = self.fetch2.q.val();
         self.setup.cull.next = self.cull.val();
         self.setup.size.next = self.size.val();

@@ -91,6 +91,8 @@ pub struct DepthBuffer {
     pub edges: Signal<Out, Bits<COUNT_BITS>>,
     pub edge_inliers: Signal<Out, Bits<COUNT_BITS>>,
     zbuf: SyncRam<16, ADDR_BITS>,
+    /// The contour window's two line buffers, in LUT RAM (a frame row each: a block RAM would
+    /// hold 200 words of its 2,048).
     lb0: SyncRam<16, 10>,
     lb1: SyncRam<16, 10>,
     // fragment read-modify-write
@@ -206,8 +208,8 @@ impl DepthBuffer {
             edges: Default::default(),
             edge_inliers: Default::default(),
             zbuf: SyncRam::new(max_size * max_size),
-            lb0: SyncRam::new(max_size),
-            lb1: SyncRam::new(max_size),
+            lb0: SyncRam::distributed(max_size),
+            lb1: SyncRam::distributed(max_size),
             f_valid: Default::default(),
             f_addr: Default::default(),
             f_depth: Default::default(),
