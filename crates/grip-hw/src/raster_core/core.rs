@@ -4,15 +4,15 @@
 //! Per sample (`start` with a pose):
 //! 1. The pose unit forms R ([`PoseRotationSeq`]: one sine/cosine unit and one DSP in turn,
 //!    23 clocks).
-//! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into two
-//!    copies of the screen-vertex memory, one of them with two read ports (the block RAM's
-//!    true-dual-port mode; its write port reads during the triangle pass), so a triangle reads
-//!    its three corners in one clock. A core on its own reads its own vertex memory; the
+//! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into the
+//!    screen-vertex memory, which has two read ports (the block RAM's true-dual-port mode; its
+//!    write port reads during the triangle pass), so a triangle reads its three corners in two
+//!    clocks. A core on its own reads its own vertex memory; the
 //!    accelerator's cores ([`RasterCore::with_shared_vertices`]) read one memory for all: the
 //!    vertex pass starts a fixed 23 clocks after `start` and never stalls, and a round's cores
 //!    start two clocks apart, so the first core's read address serves every core and each
 //!    passes the words it receives on to the next, two clocks later (`vin_*` / `vout_*`).
-//! 3. Triangles stream from the triangle memory, one per clock, through the setup unit; drawn
+//! 3. Triangles stream from the triangle memory, one every two clocks, through the setup unit; drawn
 //!    ones queue in an 8-entry FIFO (credits stop the fetch before it could overflow) while the
 //!    traversal walks the queue's head's box, one pixel per clock (skipping runs proven
 //!    outside), and sends each covered pixel's
@@ -146,10 +146,13 @@ pub struct RasterCore {
     /// the block RAM's width; three 12-bit memories would take half a tile more each).
     tram: SyncRam<36, 12>,
     t_word: Signal<Local, Bits<36>>,
-    /// Screen vertices: corners a (port B) and b (port A, which writes during the vertex pass).
+    /// Screen vertices, one copy: port A writes during the vertex pass; in the triangle pass
+    /// port B reads corner a, port A corner b and, a clock later, corner c.
     sv0: SharedPortRam<58, 12>,
-    /// Screen vertices again: corner c.
-    sv2: SyncRam<58, 12>,
+    /// Corner b, held a clock for the setup unit (which gets a, b, c together).
+    corner_b: DFF<Bits<58>>,
+    /// The triangle being fetched (its memory word is read for two clocks).
+    t_cur: DFF<Bits<12>>,
     fifo: SyncRam<350, 3>,
     /// Reads the shared vertex stream instead of `vram_*` (then one word each).
     shared_vertices: Constant<Bit>,
@@ -175,6 +178,7 @@ pub struct RasterCore {
     vu_valid: DFF<Bit>,
     fetch1: DFF<Bit>,
     fetch2: DFF<Bit>,
+    fetch3: DFF<Bit>,
     pushed_last: DFF<Bit>,
     done_reg: DFF<Bit>,
     fr_valid: DFF<Bit>,
@@ -307,7 +311,8 @@ impl RasterCore {
             tram: SyncRam::new(max_triangles),
             t_word: Default::default(),
             sv0: SharedPortRam::new(max_vertices),
-            sv2: SyncRam::new(max_vertices),
+            corner_b: Default::default(),
+            t_cur: Default::default(),
             fifo: SyncRam::new(FIFO_DEPTH),
             shared_vertices: Constant::new(shared),
             vx_hop1: Default::default(),
@@ -332,6 +337,7 @@ impl RasterCore {
             vu_valid: Default::default(),
             fetch1: Default::default(),
             fetch2: Default::default(),
+            fetch3: Default::default(),
             pushed_last: Default::default(),
             done_reg: Default::default(),
             fr_valid: Default::default(),
@@ -399,6 +405,9 @@ impl Logic for RasterCore {
             vu_valid,
             fetch1,
             fetch2,
+            fetch3,
+            corner_b,
+            t_cur,
             pushed_last,
             done_reg,
             fr_valid,
@@ -415,10 +424,7 @@ impl Logic for RasterCore {
             vz_hop1,
             vz_hop2
         );
-        clock!(
-            self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram, sv0, sv2,
-            fifo
-        );
+        clock!(self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram, sv0, fifo);
         self.busy.next = self.state.q.val() != CoreState::Idle;
         self.pass_wait.next =
             (self.state.q.val() == CoreState::Drain) & (self.count.q.val() == self.drain_end.val());
@@ -443,7 +449,12 @@ impl Logic for RasterCore {
         self.tram.write_address.next = self.t_addr.val();
         self.tram.write_data.next = self.t_word.val();
         self.tram.write_enable.next = self.t_we.val();
-        self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        // a triangle's word is read at its issue and again the clock after (for corner c)
+        if self.fetch1.q.val() {
+            self.tram.read_address.next = self.t_cur.q.val();
+        } else {
+            self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        }
         // 1. the pose unit (its inputs held from the start)
         self.rot.start.next = (self.state.q.val() == CoreState::Idle) & self.start.val();
         self.rot.roll.next = self.roll.val();
@@ -501,35 +512,35 @@ impl Logic for RasterCore {
             | (bit_cast::<58, 16>(self.vunit.y.val()) << 16)
             | (bit_cast::<58, 25>(self.vunit.w.val()) << 32)
             | self.ok_bit.val();
-        // port A writes in the vertex pass and reads corner b in the triangle pass
+        // port A writes in the vertex pass; in the triangle pass it reads corner b, then c
         if self.state.q.val() == CoreState::Vertices {
             self.sv0.address_a.next = self.v_done.q.val().get_bits::<12>(0);
-        } else {
+        } else if self.fetch1.q.val() {
             self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(12);
+        } else {
+            self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(24);
         }
         self.sv0.write_data_a.next = self.sv_word.val();
         self.sv0.write_enable_a.next = self.vunit.out_valid.val();
-        self.sv2.write_address.next = self.v_done.q.val().get_bits::<12>(0);
-        self.sv2.write_data.next = self.sv_word.val();
-        self.sv2.write_enable.next = self.vunit.out_valid.val();
-        // 3. triangle fetch: indices, then the three corners, then the setup unit
+        // 3. triangle fetch, two clocks a triangle: its indices (read twice), corners a and b,
+        // then c (a and c together, b from the clock before), then the setup unit
         self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(0);
-        self.sv2.read_address.next = self.tram.read_data.val().get_bits::<12>(24);
-        self.setup.in_valid.next = self.fetch2.q.val();
+        self.corner_b.d.next = self.sv0.read_data_a.val();
+        self.setup.in_valid.next = self.fetch3.q.val();
         self.setup.cull.next = self.cull.val();
         self.setup.size.next = self.size.val();
         self.setup.x0.next = self.sv0.read_data_b.val().get_bits::<16>(0);
         self.setup.y0.next = self.sv0.read_data_b.val().get_bits::<16>(16);
         self.setup.w0.next = self.sv0.read_data_b.val().get_bits::<25>(32);
         self.setup.ok0.next = self.sv0.read_data_b.val().get_bit(57);
-        self.setup.x1.next = self.sv0.read_data_a.val().get_bits::<16>(0);
-        self.setup.y1.next = self.sv0.read_data_a.val().get_bits::<16>(16);
-        self.setup.w1.next = self.sv0.read_data_a.val().get_bits::<25>(32);
-        self.setup.ok1.next = self.sv0.read_data_a.val().get_bit(57);
-        self.setup.x2.next = self.sv2.read_data.val().get_bits::<16>(0);
-        self.setup.y2.next = self.sv2.read_data.val().get_bits::<16>(16);
-        self.setup.w2.next = self.sv2.read_data.val().get_bits::<25>(32);
-        self.setup.ok2.next = self.sv2.read_data.val().get_bit(57);
+        self.setup.x1.next = self.corner_b.q.val().get_bits::<16>(0);
+        self.setup.y1.next = self.corner_b.q.val().get_bits::<16>(16);
+        self.setup.w1.next = self.corner_b.q.val().get_bits::<25>(32);
+        self.setup.ok1.next = self.corner_b.q.val().get_bit(57);
+        self.setup.x2.next = self.sv0.read_data_a.val().get_bits::<16>(0);
+        self.setup.y2.next = self.sv0.read_data_a.val().get_bits::<16>(16);
+        self.setup.w2.next = self.sv0.read_data_a.val().get_bits::<25>(32);
+        self.setup.ok2.next = self.sv0.read_data_a.val().get_bit(57);
         if self.setup.e0_bias.val() {
             self.b0.next = self.bias_bit.val() << 100;
         } else {
@@ -605,14 +616,18 @@ impl Logic for RasterCore {
         self.walk.start.next = self.pop.val();
         self.credits.next =
             bit_cast::<5, 4>(self.queued.q.val()) + bit_cast::<5, 4>(self.in_flight.q.val());
+        // at most every other clock: the screen-vertex memory's two ports read three corners
         self.issue.next = (self.state.q.val() == CoreState::Triangles)
             & (self.t_issue.q.val() < self.triangles.val())
-            & (self.credits.val() < self.fifo_depth.val());
+            & (self.credits.val() < self.fifo_depth.val())
+            & !self.fetch1.q.val();
         self.fetch1.d.next = self.issue.val();
         self.fetch2.d.next = self.fetch1.q.val();
+        self.fetch3.d.next = self.fetch2.q.val();
         self.pushed_last.d.next = self.push.val();
         if self.issue.val() {
             self.t_issue.d.next = self.t_issue.q.val() + self.one13.val();
+            self.t_cur.d.next = self.t_issue.q.val().get_bits::<12>(0);
         }
         if self.issue.val() & !self.setup.out_valid.val() {
             self.in_flight.d.next = self.in_flight.q.val() + self.one4.val();
