@@ -174,6 +174,8 @@ pub struct Accelerator {
     ld_addr: DFF<Bits<17>>,
     ld_take: Signal<Local, Bit>,
     ld_payload: Signal<Local, Bit>,
+    /// A load payload word for the vertex memory (in its 4,096-word range).
+    ld_vertex: Signal<Local, Bit>,
     // controller
     state: DFF<RunState>,
     seed_step: DFF<Bits<3>>,
@@ -317,6 +319,7 @@ impl Accelerator {
             ld_addr: Default::default(),
             ld_take: Default::default(),
             ld_payload: Default::default(),
+            ld_vertex: Default::default(),
             state: Default::default(),
             seed_step: Default::default(),
             it: Default::default(),
@@ -579,21 +582,18 @@ impl Logic for Accelerator {
         }
         // the shared vertex memory: written by the load stream, read at the first core's vertex
         // pass address, its words passed on from core to core
-        self.vram_x.write_enable.next = self.ld_payload.val()
+        self.ld_vertex.next = self.ld_payload.val()
             & (self.ld_kind.q.val() == self.kind_vertices.val())
             & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+        self.vram_x.write_enable.next = self.ld_vertex.val();
         self.vram_x.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
         self.vram_x.write_data.next = self.s_axis_tdata.val().get_bits::<20>(0);
         self.vram_x.read_address.next = self.cores[0].v_read.val();
-        self.vram_y.write_enable.next = self.ld_payload.val()
-            & (self.ld_kind.q.val() == self.kind_vertices.val())
-            & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+        self.vram_y.write_enable.next = self.ld_vertex.val();
         self.vram_y.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
         self.vram_y.write_data.next = self.s_axis_tdata.val().get_bits::<20>(32);
         self.vram_y.read_address.next = self.cores[0].v_read.val();
-        self.vram_z.write_enable.next = self.ld_payload.val()
-            & (self.ld_kind.q.val() == self.kind_vertices.val())
-            & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
+        self.vram_z.write_enable.next = self.ld_vertex.val();
         self.vram_z.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
         self.vram_z.write_data.next = self.s_axis_tdata.val().get_bits::<20>(64);
         self.vram_z.read_address.next = self.cores[0].v_read.val();

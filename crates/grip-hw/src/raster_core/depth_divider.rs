@@ -4,14 +4,15 @@
 //! The quotient is below 2^16 unless the depth saturates, so only the numerator's high part
 //! `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)` meets S at full width (`num >= 2^16 S`
 //! iff `hi >= S`), and the 16 bits below it, `num mod 2^16 = floor(S / 2) mod 2^16`, are S's
-//! own bits 16..1 shifted in one per step. Stage 0 forms `P = hi - S` (saturation iff P >= 0);
-//! then a non-restoring division finds the 16 quotient bits, two per pipeline stage:
-//! `P <- 2 P + num[b] + (P < 0 ? S : -S)`, bit b = (P >= 0), the same bits as the restoring
-//! division (a negative P is the restoring remainder minus S) with one adder per step instead
-//! of a comparator, a subtractor and a multiplexer. P stays in [-S, S): 59 bits. A tag (the
-//! pixel) and a valid bit travel along. The simulation model computes the same function
-//! directly, exactly for every 34-bit D and 58-bit S (for S = 0, which never reaches the
-//! divider inside a triangle, both give 65535).
+//! own bits 16..1 shifted in one per step. Stage 0 forms hi and the saturation test; then a
+//! restoring division finds the 16 quotient bits, two per pipeline stage: `a = 2 r + num[b]`,
+//! bit b = (a >= S), `r <- bit ? a - S : a`, each step one carry chain `~S + a + 1` whose carry
+//! is the bit (`~S` registered as the chain's direct input, so the multiplexer merges into the
+//! next step's sum logic instead of needing a comparator, a subtractor and a multiplexer of its
+//! own). r < S, so 58-bit remainders and 59-bit step sums hold every value. A tag (the pixel)
+//! and a valid bit travel along. The simulation model computes the same function directly,
+//! exactly for every 34-bit D and 58-bit S (for S = 0, which never reaches the divider inside a
+//! triangle, both give 65535).
 
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
