@@ -6,16 +6,17 @@
 //!    23 clocks).
 //! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into the
 //!    screen-vertex memory, which has two read ports (the block RAM's true-dual-port mode; its
-//!    write port reads during the triangle pass), so a triangle reads its three corners in two
-//!    clocks. A core on its own reads its own vertex memory; the
+//!    write port reads during the triangle pass), so two triangles read their six corners in
+//!    three clocks. A core on its own reads its own vertex memory; the
 //!    accelerator's cores ([`RasterCore::with_shared_vertices`]) read one memory for all: the
 //!    vertex pass starts a fixed 23 clocks after `start` and never stalls, and a round's cores
 //!    start two clocks apart, so the first core's read address serves every core and each
 //!    passes the words it receives on to the next, two clocks later (`vin_*` / `vout_*`).
-//! 3. Triangles stream from the triangle memory, one every two clocks, through the setup unit; drawn
-//!    ones queue in an 8-entry FIFO (credits stop the fetch before it could overflow) while the
-//!    traversal walks the queue's head's box, one pixel per clock (skipping runs proven
-//!    outside), and sends each covered pixel's
+//! 3. Triangles stream from the triangle memory, two every three clocks, through the setup
+//!    unit; drawn ones queue in a 32-entry FIFO in LUT RAM (credits stop the fetch before it
+//!    could overflow; 32 entries cost the same LUT RAM as 8 and let the fetch run far enough
+//!    ahead to cover runs of culled triangles) while the traversal walks the queue's head's
+//!    box, one pixel per clock (skipping runs proven outside), and sends each covered pixel's
 //!    depth to the depth buffer's z-test.
 //! 4. When the last fragment has landed, the inlier pass streams the frame past the observation
 //!    (the depth distributor's read port), builds the contour and counts, clearing the buffer.
@@ -33,7 +34,7 @@ use crate::prim::sync_ram::SyncRam;
 use rust_hdl::prelude::*;
 
 /// Entries of the setup-to-traversal queue.
-pub const FIFO_DEPTH: usize = 8;
+pub const FIFO_DEPTH: usize = 32;
 /// Clocks between the last triangle leaving the traversal and the inlier pass: the depth
 /// divider, the fragment address register and the z-test's read-modify-write.
 pub const DRAIN_CLOCKS: u64 = 13;
@@ -146,14 +147,21 @@ pub struct RasterCore {
     /// the block RAM's width; three 12-bit memories would take half a tile more each).
     tram: SyncRam<36, 12>,
     t_word: Signal<Local, Bits<36>>,
+    /// The setup unit's corner b: held (a pair's first triangle) or port B's (its second).
+    corner1: Signal<Local, Bits<58>>,
     /// Screen vertices, one copy: port A writes during the vertex pass; in the triangle pass
-    /// port B reads corner a, port A corner b and, a clock later, corner c.
+    /// its two ports read two triangles' six corners in three clocks (`f_*`).
     sv0: SharedPortRam<58, 12>,
-    /// Corner b, held a clock for the setup unit (which gets a, b, c together).
+    /// Port B's and port A's words of the clock before, for the setup unit (which gets a
+    /// triangle's three corners together).
+    corner_a: DFF<Bits<58>>,
     corner_b: DFF<Bits<58>>,
-    /// The triangle being fetched (its memory word is read for two clocks).
+    /// The c index of the word read the clock before (a pair's first triangle reads it a clock
+    /// after the word, when the memory already gives the second triangle's).
+    c_index: DFF<Bits<12>>,
+    /// The triangle last issued (its memory word is read again while no other is issued).
     t_cur: DFF<Bits<12>>,
-    fifo: SyncRam<350, 3>,
+    fifo: SyncRam<350, 5>,
     /// Reads the shared vertex stream instead of `vram_*` (then one word each).
     shared_vertices: Constant<Bit>,
     vx_hop1: DFF<Bits<20>>,
@@ -171,14 +179,25 @@ pub struct RasterCore {
     v_issue: DFF<Bits<13>>,
     v_done: DFF<Bits<13>>,
     t_issue: DFF<Bits<13>>,
-    in_flight: DFF<Bits<4>>,
-    head: DFF<Bits<3>>,
-    tail: DFF<Bits<3>>,
-    queued: DFF<Bits<4>>,
+    in_flight: DFF<Bits<6>>,
+    head: DFF<Bits<5>>,
+    tail: DFF<Bits<5>>,
+    queued: DFF<Bits<6>>,
     vu_valid: DFF<Bit>,
-    fetch1: DFF<Bit>,
-    fetch2: DFF<Bit>,
-    fetch3: DFF<Bit>,
+    /// The triangle fetch's schedule of the screen-vertex ports (two triangles in three clocks,
+    /// B/A: a0 b0, a1 c0, b1 c1). This clock: the triangle word read gives a triangle's first
+    /// clock (ports B and A read its a and b) ...
+    f_first: DFF<Bit>,
+    /// ... port A reads the c held in `c_index` ...
+    f_c: DFF<Bit>,
+    /// ... port B reads the a of the word read (the second triangle of a pair) ...
+    f_pair: DFF<Bit>,
+    /// ... ports B and A read that second triangle's b and c.
+    f_rest: DFF<Bit>,
+    /// The corners of a triangle are on the ports' outputs: a and b held, c on port A (after
+    /// `f_c`), or a held, b on port B, c on port A (after `f_rest`).
+    g_c: DFF<Bit>,
+    g_rest: DFF<Bit>,
     pushed_last: DFF<Bit>,
     done_reg: DFF<Bit>,
     fr_valid: DFF<Bit>,
@@ -202,14 +221,17 @@ pub struct RasterCore {
     issue: Signal<Local, Bit>,
     push: Signal<Local, Bit>,
     pop: Signal<Local, Bit>,
-    credits: Signal<Local, Bits<5>>,
+    credits: Signal<Local, Bits<7>>,
     zero4: Constant<Bits<4>>,
     one4: Constant<Bits<4>>,
-    one3: Constant<Bits<3>>,
+    /// Queue pointers and counts.
+    one_ptr: Constant<Bits<5>>,
+    zero_n: Constant<Bits<6>>,
+    one_n: Constant<Bits<6>>,
     zero13: Constant<Bits<13>>,
     one13: Constant<Bits<13>>,
     drain_end: Constant<Bits<4>>,
-    fifo_depth: Constant<Bits<5>>,
+    fifo_depth: Constant<Bits<7>>,
     zero58: Constant<Bits<58>>,
     ok58: Constant<Bits<58>>,
     zero350: Constant<Bits<350>>,
@@ -310,10 +332,13 @@ impl RasterCore {
             vram_z: SyncRam::new(own_vertices),
             tram: SyncRam::new(max_triangles),
             t_word: Default::default(),
+            corner1: Default::default(),
             sv0: SharedPortRam::new(max_vertices),
+            corner_a: Default::default(),
             corner_b: Default::default(),
+            c_index: Default::default(),
             t_cur: Default::default(),
-            fifo: SyncRam::new(FIFO_DEPTH),
+            fifo: SyncRam::distributed(FIFO_DEPTH),
             shared_vertices: Constant::new(shared),
             vx_hop1: Default::default(),
             vx_hop2: Default::default(),
@@ -335,9 +360,12 @@ impl RasterCore {
             tail: Default::default(),
             queued: Default::default(),
             vu_valid: Default::default(),
-            fetch1: Default::default(),
-            fetch2: Default::default(),
-            fetch3: Default::default(),
+            f_first: Default::default(),
+            f_c: Default::default(),
+            f_pair: Default::default(),
+            f_rest: Default::default(),
+            g_c: Default::default(),
+            g_rest: Default::default(),
             pushed_last: Default::default(),
             done_reg: Default::default(),
             fr_valid: Default::default(),
@@ -364,7 +392,9 @@ impl RasterCore {
             credits: Default::default(),
             zero4: Constant::new(0u64.to_bits()),
             one4: Constant::new(1u64.to_bits()),
-            one3: Constant::new(1u64.to_bits()),
+            one_ptr: Constant::new(1u64.to_bits()),
+            zero_n: Constant::new(0u64.to_bits()),
+            one_n: Constant::new(1u64.to_bits()),
             zero13: Constant::new(0u64.to_bits()),
             one13: Constant::new(1u64.to_bits()),
             drain_end: Constant::new(DRAIN_CLOCKS.to_bits()),
@@ -403,10 +433,15 @@ impl Logic for RasterCore {
             tail,
             queued,
             vu_valid,
-            fetch1,
-            fetch2,
-            fetch3,
+            f_first,
+            f_c,
+            f_pair,
+            f_rest,
+            g_c,
+            g_rest,
+            corner_a,
             corner_b,
+            c_index,
             t_cur,
             pushed_last,
             done_reg,
@@ -449,12 +484,6 @@ impl Logic for RasterCore {
         self.tram.write_address.next = self.t_addr.val();
         self.tram.write_data.next = self.t_word.val();
         self.tram.write_enable.next = self.t_we.val();
-        // a triangle's word is read at its issue and again the clock after (for corner c)
-        if self.fetch1.q.val() {
-            self.tram.read_address.next = self.t_cur.q.val();
-        } else {
-            self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
-        }
         // 1. the pose unit (its inputs held from the start)
         self.rot.start.next = (self.state.q.val() == CoreState::Idle) & self.start.val();
         self.rot.roll.next = self.roll.val();
@@ -512,31 +541,46 @@ impl Logic for RasterCore {
             | (bit_cast::<58, 16>(self.vunit.y.val()) << 16)
             | (bit_cast::<58, 25>(self.vunit.w.val()) << 32)
             | self.ok_bit.val();
-        // port A writes in the vertex pass; in the triangle pass it reads corner b, then c
+        // port A writes in the vertex pass; in the triangle pass it reads corners b, c
+        // (held) or c
         if self.state.q.val() == CoreState::Vertices {
             self.sv0.address_a.next = self.v_done.q.val().get_bits::<12>(0);
-        } else if self.fetch1.q.val() {
+        } else if self.f_first.q.val() {
             self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(12);
+        } else if self.f_c.q.val() {
+            self.sv0.address_a.next = self.c_index.q.val();
         } else {
             self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(24);
         }
         self.sv0.write_data_a.next = self.sv_word.val();
         self.sv0.write_enable_a.next = self.vunit.out_valid.val();
-        // 3. triangle fetch, two clocks a triangle: its indices (read twice), corners a and b,
-        // then c (a and c together, b from the clock before), then the setup unit
-        self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(0);
+        // 3. triangle fetch, two triangles in three clocks (`f_first`): the indices, then the
+        // corners (port B: a0 a1 b1, port A: b0 c0 c1), then the setup unit with each
+        // triangle's three corners together (a0 b0 held and c0; a1 held, b1 and c1)
+        self.c_index.d.next = self.tram.read_data.val().get_bits::<12>(24);
+        if self.f_rest.q.val() {
+            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(12);
+        } else {
+            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(0);
+        }
+        self.corner_a.d.next = self.sv0.read_data_b.val();
         self.corner_b.d.next = self.sv0.read_data_a.val();
-        self.setup.in_valid.next = self.fetch3.q.val();
+        self.setup.in_valid.next = self.g_c.q.val() | self.g_rest.q.val();
         self.setup.cull.next = self.cull.val();
         self.setup.size.next = self.size.val();
-        self.setup.x0.next = self.sv0.read_data_b.val().get_bits::<16>(0);
-        self.setup.y0.next = self.sv0.read_data_b.val().get_bits::<16>(16);
-        self.setup.w0.next = self.sv0.read_data_b.val().get_bits::<25>(32);
-        self.setup.ok0.next = self.sv0.read_data_b.val().get_bit(57);
-        self.setup.x1.next = self.corner_b.q.val().get_bits::<16>(0);
-        self.setup.y1.next = self.corner_b.q.val().get_bits::<16>(16);
-        self.setup.w1.next = self.corner_b.q.val().get_bits::<25>(32);
-        self.setup.ok1.next = self.corner_b.q.val().get_bit(57);
+        self.setup.x0.next = self.corner_a.q.val().get_bits::<16>(0);
+        self.setup.y0.next = self.corner_a.q.val().get_bits::<16>(16);
+        self.setup.w0.next = self.corner_a.q.val().get_bits::<25>(32);
+        self.setup.ok0.next = self.corner_a.q.val().get_bit(57);
+        if self.g_rest.q.val() {
+            self.corner1.next = self.sv0.read_data_b.val();
+        } else {
+            self.corner1.next = self.corner_b.q.val();
+        }
+        self.setup.x1.next = self.corner1.val().get_bits::<16>(0);
+        self.setup.y1.next = self.corner1.val().get_bits::<16>(16);
+        self.setup.w1.next = self.corner1.val().get_bits::<25>(32);
+        self.setup.ok1.next = self.corner1.val().get_bit(57);
         self.setup.x2.next = self.sv0.read_data_a.val().get_bits::<16>(0);
         self.setup.y2.next = self.sv0.read_data_a.val().get_bits::<16>(16);
         self.setup.w2.next = self.sv0.read_data_a.val().get_bits::<25>(32);
@@ -611,41 +655,51 @@ impl Logic for RasterCore {
         self.walk.j_hi.next = self.fifo.read_data.val().get_bits::<10>(340);
         self.pop.next = (self.state.q.val() == CoreState::Triangles)
             & self.walk.ready.val()
-            & ((self.queued.q.val() > self.one4.val())
-                | ((self.queued.q.val() == self.one4.val()) & !self.pushed_last.q.val()));
+            & ((self.queued.q.val() > self.one_n.val())
+                | ((self.queued.q.val() == self.one_n.val()) & !self.pushed_last.q.val()));
         self.walk.start.next = self.pop.val();
         self.credits.next =
-            bit_cast::<5, 4>(self.queued.q.val()) + bit_cast::<5, 4>(self.in_flight.q.val());
-        // at most every other clock: the screen-vertex memory's two ports read three corners
+            bit_cast::<7, 6>(self.queued.q.val()) + bit_cast::<7, 6>(self.in_flight.q.val());
+        // not the clock before both ports read a pair's second triangle (`f_rest`); a
+        // triangle issued in a first clock pairs with it
         self.issue.next = (self.state.q.val() == CoreState::Triangles)
             & (self.t_issue.q.val() < self.triangles.val())
             & (self.credits.val() < self.fifo_depth.val())
-            & !self.fetch1.q.val();
-        self.fetch1.d.next = self.issue.val();
-        self.fetch2.d.next = self.fetch1.q.val();
-        self.fetch3.d.next = self.fetch2.q.val();
+            & !self.f_pair.q.val();
+        self.f_first.d.next = self.issue.val() & !self.f_first.q.val();
+        self.f_pair.d.next = self.issue.val() & self.f_first.q.val();
+        self.f_c.d.next = self.f_first.q.val();
+        self.f_rest.d.next = self.f_pair.q.val();
+        self.g_c.d.next = self.f_c.q.val();
+        self.g_rest.d.next = self.f_rest.q.val();
+        // a triangle's word is read at its issue and again while no other is issued
+        if self.issue.val() {
+            self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        } else {
+            self.tram.read_address.next = self.t_cur.q.val();
+        }
         self.pushed_last.d.next = self.push.val();
         if self.issue.val() {
             self.t_issue.d.next = self.t_issue.q.val() + self.one13.val();
             self.t_cur.d.next = self.t_issue.q.val().get_bits::<12>(0);
         }
         if self.issue.val() & !self.setup.out_valid.val() {
-            self.in_flight.d.next = self.in_flight.q.val() + self.one4.val();
+            self.in_flight.d.next = self.in_flight.q.val() + self.one_n.val();
         }
         if !self.issue.val() & self.setup.out_valid.val() {
-            self.in_flight.d.next = self.in_flight.q.val() - self.one4.val();
+            self.in_flight.d.next = self.in_flight.q.val() - self.one_n.val();
         }
         if self.push.val() {
-            self.tail.d.next = self.tail.q.val() + self.one3.val();
+            self.tail.d.next = self.tail.q.val() + self.one_ptr.val();
         }
         if self.pop.val() {
-            self.head.d.next = self.head.q.val() + self.one3.val();
+            self.head.d.next = self.head.q.val() + self.one_ptr.val();
         }
         if self.push.val() & !self.pop.val() {
-            self.queued.d.next = self.queued.q.val() + self.one4.val();
+            self.queued.d.next = self.queued.q.val() + self.one_n.val();
         }
         if !self.push.val() & self.pop.val() {
-            self.queued.d.next = self.queued.q.val() - self.one4.val();
+            self.queued.d.next = self.queued.q.val() - self.one_n.val();
         }
         // fragments: pixel address j size + i, one register, then the z-test
         self.row_base.next =
@@ -735,8 +789,8 @@ impl Logic for RasterCore {
             }
             CoreState::Triangles => {
                 if (self.t_issue.q.val() == self.triangles.val())
-                    & (self.in_flight.q.val() == self.zero4.val())
-                    & (self.queued.q.val() == self.zero4.val())
+                    & (self.in_flight.q.val() == self.zero_n.val())
+                    & (self.queued.q.val() == self.zero_n.val())
                     & self.walk.idle.val()
                 {
                     self.count.d.next = self.zero4.val();
