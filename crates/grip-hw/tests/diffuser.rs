@@ -55,8 +55,9 @@ fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = tmp("diffuse_yosys");
     let rtl = write_rtl(&dir, diffuse::TOP, &diffuse::verilog());
     let stat = yosys_stat(&dir, &rtl, diffuse::TOP);
-    // one DSP per DoF; the two banks of six words in block RAM, not in LUTs
-    assert_eq!(stat.count("DSP48E2"), 6, "{}", stat.0);
+    // two DSPs per DoF (its stream's sqrt(3) scale, its sigma); the two banks of six words in
+    // block RAM, not in LUTs
+    assert_eq!(stat.count("DSP48E2"), 12, "{}", stat.0);
     assert!(stat.count("RAMB") >= 6, "{}", stat.0);
     assert_eq!(stat.count("RAM64"), 0, "{}", stat.0);
 }

@@ -2,7 +2,7 @@
 //! against `grip_model::rng::Xorshift32`, every bit of the state and of every deviate.
 
 use grip_hw::emit::verilog_named;
-use grip_hw::sampling::gaussian::{sign_extend_20, GaussianRng};
+use grip_hw::sampling::gaussian::{sign_extend_20, GaussianRng, LATENCY};
 use grip_hw::sim::cycle;
 use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
 use grip_model::rng::Xorshift32;
@@ -23,13 +23,22 @@ fn seeds(n: usize) -> Vec<u32> {
     v
 }
 
-/// The model's expected (state, deviate) after each of `steps` steps from `seed`.
-fn expected(seed: u32, steps: usize) -> Vec<(u32, i32)> {
+/// The model's expected outputs after each clock of a case: `steps` clocks with `step` high,
+/// then `LATENCY - 1` with it low. The state follows each step at once; the deviate of step k
+/// shows `LATENCY - 1` clocks after the clock that took it (`None` before the first).
+fn expected(seed: u32, steps: usize) -> Vec<(u32, Option<i32>)> {
     let mut x = Xorshift32(seed);
-    (0..steps)
-        .map(|_| {
-            let g = x.gaussian_q16();
-            (x.0, g)
+    let mut states = Vec::new();
+    let mut deviates = Vec::new();
+    for _ in 0..steps {
+        deviates.push(x.gaussian_q16());
+        states.push(x.0);
+    }
+    (0..steps + LATENCY - 1)
+        .map(|k| {
+            let state = states[k.min(steps - 1)];
+            let g = (k + 1 >= LATENCY).then(|| deviates[k + 1 - LATENCY]);
+            (state, g)
         })
         .collect()
 }
@@ -46,19 +55,22 @@ fn rust_hdl_simulation_matches_the_model() {
         cycle(&mut uut, |u| &mut u.clock);
         assert_eq!(uut.state.val().to_u64() as u32, seed);
         uut.load.next = false;
-        uut.step.next = true;
-        for (k, (state, g)) in expected(seed, 50).into_iter().enumerate() {
+        let steps = 50;
+        for (k, (state, g)) in expected(seed, steps).into_iter().enumerate() {
+            uut.step.next = k < steps;
             cycle(&mut uut, |u| &mut u.clock);
             assert_eq!(
                 uut.state.val().to_u64() as u32,
                 state,
-                "seed {seed:#x} step {k}: state"
+                "seed {seed:#x} clock {k}: state"
             );
-            assert_eq!(
-                sign_extend_20(uut.gauss.val().to_u64()),
-                g,
-                "seed {seed:#x} step {k}: deviate"
-            );
+            if let Some(g) = g {
+                assert_eq!(
+                    sign_extend_20(uut.gauss.val().to_u64()),
+                    g,
+                    "seed {seed:#x} clock {k}: deviate"
+                );
+            }
         }
     }
 }
@@ -89,10 +101,9 @@ fn emit_with_vectors(dir: &Path, cases: usize, steps: usize) -> (PathBuf, PathBu
     for seed in seeds(cases) {
         hex += &format!("{:016x}\n", u64::from(seed));
         for (state, g) in expected(seed, steps) {
-            hex += &format!(
-                "{:016x}\n",
-                (u64::from(state) << 32) | (g as u32 as u64 & 0xF_FFFF)
-            );
+            // bit 20: the deviate is checked at this clock
+            let low = g.map_or(0, |g| (1 << 20) | (g as u32 as u64 & 0xF_FFFF));
+            hex += &format!("{:016x}\n", (u64::from(state) << 32) | low);
         }
     }
     let vec = dir.join("vectors.hex");
@@ -108,6 +119,7 @@ fn emitted_verilog_matches_the_model_in_verilator() {
     let params = [
         ("CASES", cases.to_string()),
         ("STEPS", steps.to_string()),
+        ("CLOCKS", (steps + LATENCY - 1).to_string()),
         ("VECTORS", quoted(&vec)),
     ];
     let out = verilator_bench(&dir, "tb_gaussian_rng", &rtl, &params);
@@ -125,6 +137,7 @@ fn emitted_verilog_matches_the_model_in_icarus() {
     let params = [
         ("CASES", cases.to_string()),
         ("STEPS", steps.to_string()),
+        ("CLOCKS", (steps + LATENCY - 1).to_string()),
         ("VECTORS", quoted(&vec)),
     ];
     let out = icarus_bench(&dir, "tb_gaussian_rng", &rtl, &params);
@@ -156,6 +169,6 @@ fn emitted_verilog_synthesises_for_ultrascale_plus() {
     let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gaussian_yosys");
     let (rtl, _) = emit_with_vectors(&dir, 1, 1);
     let stat = yosys_stat(&dir, &rtl, "grip_gaussian_rng");
-    // 32 state + 20 deviate bits are registers; the estimate itself is a report, not a goal
-    assert_eq!(stat.count("FD"), 52, "{}", stat.0);
+    // the multiply by sqrt(3) is one DSP, not an adder tree; the estimate itself is a report
+    assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
 }

@@ -2,17 +2,20 @@
 //! with the six per-DoF streams of `grip_model::rng::HwRng` (one deviate per DoF per sample).
 //!
 //! The sample buffer holds two banks of [`CAPACITY`] poses (one RAM per DoF, bank in the top
-//! address bit). Each clock with `parent_valid` reads the parent's pose from bank `bank`, steps the
-//! six Gaussian streams, and [`LATENCY`] clocks later writes the diffused pose to the next slot of
-//! the other bank (slots count from 0 after `start`). Per DoF: `n = (g sigma) >> 16` (a DSP48E2:
+//! address bit). Each clock with `parent_valid` steps the six Gaussian streams (whose deviates
+//! come [`GAUSS_LATENCY`] clocks later, off their own DSPs), reads the parent's pose from bank
+//! `bank` two clocks later, so that pose and deviate meet, and [`LATENCY`] clocks after the parent
+//! writes the diffused pose to the next slot of the other bank (slots count from 0 after
+//! `start`). Per DoF: `n = (g sigma) >> 16` (a DSP48E2:
 //! the 20-bit deviate on the 27-bit port, the 17-bit sigma on the 18-bit port, `n` exact in 20
 //! bits since |g| < 3.47 and sigma < 2^17); translations `clamp(t + n, -L, L)` with L = 60 m, angles
 //! `a + n mod 2^16`. One sample per clock: M samples take M + [`LATENCY`] clocks.
 //!
 //! A host port writes poses (`pose_we`, ignored while diffusion writes) and reads them back one
-//! clock after `pose_raddr` (while no `parent_valid` claims the read port).
+//! clock after `pose_raddr` (while no parent read, two clocks after its `parent_valid`, claims
+//! the read port; the accelerator reads only while the diffuser is not `busy`).
 
-use super::gaussian::GaussianRng;
+use super::gaussian::{GaussianRng, LATENCY as GAUSS_LATENCY};
 use crate::prim::dsp_mul::DspMul27x18;
 use crate::prim::sync_ram::SyncRam;
 use rust_hdl::prelude::*;
@@ -20,9 +23,9 @@ use rust_hdl::prelude::*;
 /// Poses per bank.
 pub const CAPACITY: usize = 1024;
 /// Clocks from a parent on `parent_valid` to its child's write into the other bank.
-pub const LATENCY: usize = 4;
-// the write stage tests bit 3 of the valid pipeline by a literal
-const _: () = assert!(LATENCY == 4);
+pub const LATENCY: usize = 6;
+// the parent read and the write stage test bits 1 and 5 of the valid pipeline by literals
+const _: () = assert!(LATENCY == 6 && GAUSS_LATENCY == 3);
 /// Translation limit, 60 m in 1/256 mm.
 pub const T_LIMIT: u64 = 15_360_000;
 /// Width of translations in the buffer (two's complement; |t| <= 60 m needs 25 bits).
@@ -204,8 +207,11 @@ pub struct Diffuser {
     ram_pitch: SyncRam<16, 11>,
     ram_yaw: SyncRam<16, 11>,
     parent_addr: Signal<Local, Bits<11>>,
+    /// The parent's address one and two clocks after its `parent_valid` (read then).
+    pa1: DFF<Bits<11>>,
+    pa2: DFF<Bits<11>>,
     child_addr: Signal<Local, Bits<11>>,
-    // the parent pose travels beside the DSPs: stage 2 and 3 copies
+    // the parent pose travels beside the DSPs: stage 4 and 5 copies
     p2_tx: DFF<Bits<T_BITS>>,
     p2_ty: DFF<Bits<T_BITS>>,
     p2_tz: DFF<Bits<T_BITS>>,
@@ -218,7 +224,7 @@ pub struct Diffuser {
     p3_roll: DFF<Bits<16>>,
     p3_pitch: DFF<Bits<16>>,
     p3_yaw: DFF<Bits<16>>,
-    // the child, written at stage 4
+    // the child, written at stage 6
     c_tx: DFF<Bits<T_BITS>>,
     c_ty: DFF<Bits<T_BITS>>,
     c_tz: DFF<Bits<T_BITS>>,
@@ -231,6 +237,8 @@ pub struct Diffuser {
     slot2: DFF<Bits<10>>,
     slot3: DFF<Bits<10>>,
     slot4: DFF<Bits<10>>,
+    slot5: DFF<Bits<10>>,
+    slot6: DFF<Bits<10>>,
     count: DFF<Bits<11>>,
     dof_x: Constant<Bits<3>>,
     dof_y: Constant<Bits<3>>,
@@ -301,6 +309,8 @@ impl Default for Diffuser {
             ram_pitch: SyncRam::new(2 * CAPACITY),
             ram_yaw: SyncRam::new(2 * CAPACITY),
             parent_addr: Default::default(),
+            pa1: Default::default(),
+            pa2: Default::default(),
             child_addr: Default::default(),
             p2_tx: Default::default(),
             p2_ty: Default::default(),
@@ -326,6 +336,8 @@ impl Default for Diffuser {
             slot2: Default::default(),
             slot3: Default::default(),
             slot4: Default::default(),
+            slot5: Default::default(),
+            slot6: Default::default(),
             count: Default::default(),
             dof_x: Constant::new(0u64.to_bits()),
             dof_y: Constant::new(1u64.to_bits()),
@@ -348,7 +360,7 @@ impl Logic for Diffuser {
         dff_setup!(
             self, clock, p2_tx, p2_ty, p2_tz, p2_roll, p2_pitch, p2_yaw, p3_tx, p3_ty, p3_tz,
             p3_roll, p3_pitch, p3_yaw, c_tx, c_ty, c_tz, c_roll, c_pitch, c_yaw, valid, slot,
-            slot1, slot2, slot3, slot4, count
+            slot1, slot2, slot3, slot4, slot5, slot6, count, pa1, pa2
         );
         clock!(
             self, clock, rng_x, rng_y, rng_z, rng_roll, rng_pitch, rng_yaw, lane_x, lane_y, lane_z,
@@ -375,21 +387,24 @@ impl Logic for Diffuser {
         self.rng_roll.step.next = self.parent_valid.val();
         self.rng_pitch.step.next = self.parent_valid.val();
         self.rng_yaw.step.next = self.parent_valid.val();
-        // stage 0: the parent's address in the current bank (or the host's read address)
+        // stage 0: the parent's address in the current bank (read at stage 2)
         if self.bank.val() {
             self.parent_addr.next = bit_cast::<11, 10>(self.parent.val()) | self.bank_bit.val();
-            self.child_addr.next = bit_cast::<11, 10>(self.slot4.q.val());
+            self.child_addr.next = bit_cast::<11, 10>(self.slot6.q.val());
         } else {
             self.parent_addr.next = bit_cast::<11, 10>(self.parent.val());
-            self.child_addr.next = bit_cast::<11, 10>(self.slot4.q.val()) | self.bank_bit.val();
+            self.child_addr.next = bit_cast::<11, 10>(self.slot6.q.val()) | self.bank_bit.val();
         }
-        if self.parent_valid.val() {
-            self.ram_tx.read_address.next = self.parent_addr.val();
-            self.ram_ty.read_address.next = self.parent_addr.val();
-            self.ram_tz.read_address.next = self.parent_addr.val();
-            self.ram_roll.read_address.next = self.parent_addr.val();
-            self.ram_pitch.read_address.next = self.parent_addr.val();
-            self.ram_yaw.read_address.next = self.parent_addr.val();
+        // stage 2: the parent's read (its deviates leave the streams' DSPs a clock later)
+        self.pa1.d.next = self.parent_addr.val();
+        self.pa2.d.next = self.pa1.q.val();
+        if self.valid.q.val().get_bit(1) {
+            self.ram_tx.read_address.next = self.pa2.q.val();
+            self.ram_ty.read_address.next = self.pa2.q.val();
+            self.ram_tz.read_address.next = self.pa2.q.val();
+            self.ram_roll.read_address.next = self.pa2.q.val();
+            self.ram_pitch.read_address.next = self.pa2.q.val();
+            self.ram_yaw.read_address.next = self.pa2.q.val();
         } else {
             self.ram_tx.read_address.next = self.pose_raddr.val();
             self.ram_ty.read_address.next = self.pose_raddr.val();
@@ -418,7 +433,9 @@ impl Logic for Diffuser {
         self.slot2.d.next = self.slot1.q.val();
         self.slot3.d.next = self.slot2.q.val();
         self.slot4.d.next = self.slot3.q.val();
-        // stage 1: the deviates and sigmas enter the DSPs; the parent pose is read
+        self.slot5.d.next = self.slot4.q.val();
+        self.slot6.d.next = self.slot5.q.val();
+        // stage 3: the deviates and sigmas enter the DSPs; the parent pose is read
         self.lane_x.gauss.next = self.rng_x.gauss.val();
         self.lane_y.gauss.next = self.rng_y.gauss.val();
         self.lane_z.gauss.next = self.rng_z.gauss.val();
@@ -437,14 +454,14 @@ impl Logic for Diffuser {
         self.p2_roll.d.next = self.ram_roll.read_data.val();
         self.p2_pitch.d.next = self.ram_pitch.read_data.val();
         self.p2_yaw.d.next = self.ram_yaw.read_data.val();
-        // stage 2: the products form
+        // stage 4: the products form
         self.p3_tx.d.next = self.p2_tx.q.val();
         self.p3_ty.d.next = self.p2_ty.q.val();
         self.p3_tz.d.next = self.p2_tz.q.val();
         self.p3_roll.d.next = self.p2_roll.q.val();
         self.p3_pitch.d.next = self.p2_pitch.q.val();
         self.p3_yaw.d.next = self.p2_yaw.q.val();
-        // stage 3: saturating translation sums, wrapping angle sums
+        // stage 5: saturating translation sums, wrapping angle sums
         self.sat_x.t.next = self.p3_tx.q.val();
         self.sat_x.noise.next = self.lane_x.noise.val();
         self.sat_y.t.next = self.p3_ty.q.val();
@@ -457,8 +474,8 @@ impl Logic for Diffuser {
         self.c_roll.d.next = self.p3_roll.q.val() + self.lane_roll.noise.val().get_bits::<16>(0);
         self.c_pitch.d.next = self.p3_pitch.q.val() + self.lane_pitch.noise.val().get_bits::<16>(0);
         self.c_yaw.d.next = self.p3_yaw.q.val() + self.lane_yaw.noise.val().get_bits::<16>(0);
-        // stage 4: the child into the other bank, or else the host's write
-        if self.valid.q.val().get_bit(3) {
+        // stage 6: the child into the other bank, or else the host's write
+        if self.valid.q.val().get_bit(5) {
             // bit LATENCY - 1 (a literal: the emitter would print the constant's name)
             self.count.d.next = self.count.q.val() + self.one11.val();
             self.ram_tx.write_address.next = self.child_addr.val();

@@ -2,17 +2,24 @@
 //! `grip_model::rng` (`Xorshift32::gaussian_q16`), one deviate per clock.
 //!
 //! On a clock edge with `load` the state takes `seed`; with `step` the state advances two
-//! xorshift steps (a = xs(state), b = xs(a)) and the deviate register takes
-//! `g = ((a.lo + a.hi + b.lo + b.hi - 131070) * 113512) >> 16`, so the outputs after a step equal
-//! the model's state and `gaussian_q16()` result. The multiply by the constant 113,512 is a sum of
-//! ten shifted copies, computed unsigned with the bias 2^35 - 131070 * 113512 so that no signed
-//! arithmetic reaches the emitted Verilog; the 20-bit two's-complement result is the biased
-//! quotient with its top bit inverted.
+//! xorshift steps (a = xs(state), b = xs(a)) and the centred sum register takes
+//! `s = a.lo + a.hi + b.lo + b.hi - 131070` (19-bit two's complement, |s| <= 131070). A DSP48E2
+//! ([`DspMul27x18`], two clocks) multiplies it by the constant 113,512 (sqrt(3) in Q.16), and the
+//! deviate `g = (s * 113512) >> 16` is bits 35..16 of its product, so [`LATENCY`] clocks after a
+//! step `gauss` equals the model's `gaussian_q16()` result of that step (steps may come every
+//! clock; without steps the last deviate stays). The state output follows the model's state at
+//! once.
 
+use crate::prim::dsp_mul::DspMul27x18;
 use rust_hdl::prelude::*;
 
-/// 2^35 - 131070 * 113512: makes the biased product non-negative.
-pub const PRODUCT_BIAS: u64 = (1u64 << 35) - 131_070 * 113_512;
+/// Clocks from a `step` to its deviate on `gauss` (the centred sum register, then the DSP's
+/// operand and product registers).
+pub const LATENCY: usize = 3;
+/// sqrt(3) in Q.16, the Irwin-Hall scale of `grip_model::rng`.
+pub const SQRT3_Q16: u64 = 113_512;
+/// `-131070` in 19-bit two's complement: centres the sum of four 16-bit uniforms.
+pub const CENTRE_19: u64 = (1u64 << 19) - 131_070;
 
 #[derive(LogicBlock)]
 pub struct GaussianRng {
@@ -22,24 +29,27 @@ pub struct GaussianRng {
     pub load: Signal<In, Bit>,
     /// Seed word (must not be 0: xorshift32 stays at 0).
     pub seed: Signal<In, Bits<32>>,
-    /// Advance two xorshift steps and register one Gaussian deviate.
+    /// Advance two xorshift steps and start one Gaussian deviate.
     pub step: Signal<In, Bit>,
     /// Current xorshift32 state.
     pub state: Signal<Out, Bits<32>>,
-    /// Last deviate, Q.16 two's complement (range +-3.46 sigma fits 20 bits).
+    /// The deviate of the step [`LATENCY`] clocks earlier (or of the last step before), Q.16
+    /// two's complement (range +-3.46 sigma fits 20 bits).
     pub gauss: Signal<Out, Bits<20>>,
     state_reg: DFF<Bits<32>>,
-    gauss_reg: DFF<Bits<20>>,
+    /// The centred sum `s` of the last step.
+    centred: DFF<Bits<19>>,
+    mul: DspMul27x18,
     a1: Signal<Local, Bits<32>>,
     a2: Signal<Local, Bits<32>>,
     a: Signal<Local, Bits<32>>,
     b1: Signal<Local, Bits<32>>,
     b2: Signal<Local, Bits<32>>,
     b: Signal<Local, Bits<32>>,
-    sum: Signal<Local, Bits<36>>,
-    t: Signal<Local, Bits<36>>,
-    bias: Constant<Bits<36>>,
-    sign_bit: Constant<Bits<20>>,
+    sum: Signal<Local, Bits<19>>,
+    centre: Constant<Bits<19>>,
+    fill: Constant<Bits<27>>,
+    scale: Constant<Bits<18>>,
 }
 
 impl Default for GaussianRng {
@@ -52,7 +62,8 @@ impl Default for GaussianRng {
             state: Default::default(),
             gauss: Default::default(),
             state_reg: Default::default(),
-            gauss_reg: Default::default(),
+            centred: Default::default(),
+            mul: Default::default(),
             a1: Default::default(),
             a2: Default::default(),
             a: Default::default(),
@@ -60,9 +71,9 @@ impl Default for GaussianRng {
             b2: Default::default(),
             b: Default::default(),
             sum: Default::default(),
-            t: Default::default(),
-            bias: Constant::new(PRODUCT_BIAS.to_bits()),
-            sign_bit: Constant::new((1u64 << 19).to_bits()),
+            centre: Constant::new(CENTRE_19.to_bits()),
+            fill: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 19) - 1)).to_bits()),
+            scale: Constant::new(SQRT3_Q16.to_bits()),
         }
     }
 }
@@ -70,7 +81,8 @@ impl Default for GaussianRng {
 impl Logic for GaussianRng {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, state_reg, gauss_reg);
+        dff_setup!(self, clock, state_reg, centred);
+        self.mul.clock.next = self.clock.val();
         // two xorshift32 steps (shifts 13, 17, 5), each partial result its own 32-bit signal
         self.a1.next = self.state_reg.q.val() ^ (self.state_reg.q.val() << 13);
         self.a2.next = self.a1.val() ^ (self.a1.val() >> 17);
@@ -78,31 +90,29 @@ impl Logic for GaussianRng {
         self.b1.next = self.a.val() ^ (self.a.val() << 13);
         self.b2.next = self.b1.val() ^ (self.b1.val() >> 17);
         self.b.next = self.b2.val() ^ (self.b2.val() << 5);
-        // four 16-bit uniforms, widened before they are added
-        self.sum.next = bit_cast::<36, 16>(self.a.val().get_bits::<16>(0))
-            + bit_cast::<36, 16>(self.a.val().get_bits::<16>(16))
-            + bit_cast::<36, 16>(self.b.val().get_bits::<16>(0))
-            + bit_cast::<36, 16>(self.b.val().get_bits::<16>(16));
-        // sum * 113512 + bias; 113512 = 2^16 + 2^15 + 2^13 + 2^12 + 2^11 + 2^9 + 2^8 + 2^6 + 2^5 + 2^3
-        self.t.next = (self.sum.val() << 16)
-            + (self.sum.val() << 15)
-            + (self.sum.val() << 13)
-            + (self.sum.val() << 12)
-            + (self.sum.val() << 11)
-            + (self.sum.val() << 9)
-            + (self.sum.val() << 8)
-            + (self.sum.val() << 6)
-            + (self.sum.val() << 5)
-            + (self.sum.val() << 3)
-            + self.bias.val();
-        self.state.next = self.state_reg.q.val();
-        self.gauss.next = self.gauss_reg.q.val();
+        // four 16-bit uniforms, widened before they are added, less 131070 (modulo 2^19: the
+        // centred sum lies in -131070..=131070)
+        self.sum.next = bit_cast::<19, 16>(self.a.val().get_bits::<16>(0))
+            + bit_cast::<19, 16>(self.a.val().get_bits::<16>(16))
+            + bit_cast::<19, 16>(self.b.val().get_bits::<16>(0))
+            + bit_cast::<19, 16>(self.b.val().get_bits::<16>(16))
+            + self.centre.val();
         if self.load.val() {
             self.state_reg.d.next = self.seed.val();
         } else if self.step.val() {
             self.state_reg.d.next = self.b.val();
-            self.gauss_reg.d.next = self.t.val().get_bits::<20>(16) ^ self.sign_bit.val();
+            self.centred.d.next = self.sum.val();
         }
+        // s * 113512 on the DSP: s sign-extended to the 27-bit port, the constant on the 18-bit
+        if self.centred.q.val().get_bit(18) {
+            self.mul.a.next = bit_cast::<27, 19>(self.centred.q.val()) | self.fill.val();
+        } else {
+            self.mul.a.next = bit_cast::<27, 19>(self.centred.q.val());
+        }
+        self.mul.b.next = self.scale.val();
+        self.state.next = self.state_reg.q.val();
+        // an arithmetic shift by 16 of a two's-complement word is a bit selection
+        self.gauss.next = self.mul.p.val().get_bits::<20>(16);
     }
 }
 
