@@ -1,6 +1,7 @@
 //! The whole raster core against the model: every depth word and contour bit of the rendered
 //! frame and the four counts, per sample. rust-hdl simulation at small frames on small meshes
-//! (one core sized exactly for the mesh: the capacity is full); the emitted Verilog in Verilator
+//! (one core sized exactly for the mesh: the capacity is full; a mesh that fills the triangle
+//! queue to its credit limit); the emitted Verilog in Verilator
 //! at the full 200 x 200 frame on the 15 YCB models, and in Icarus on a small case; lint and a
 //! Yosys estimate.
 
@@ -59,6 +60,59 @@ fn rust_hdl_simulation_matches_the_model_on_random_soups_both_cull_modes() {
         .collect();
     assert!(runs.iter().all(|r| r.expected()[0].counts.rendered > 0));
     let out = raster::run(&runs, Sim::RustHdl, &tmp("raster_soup")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+/// One large triangle first (its walk covers about the whole frame), then 60 small ones near
+/// the middle facing (1, 1, 1): drawn in any view with `Cull::None`.
+fn long_walk_then_small_triangles() -> grip_model::Mesh {
+    let mut r = grip_model::stimulus::SplitMix64::new(32);
+    let mut vertices = vec![[-0.1, -0.1, 0.0], [0.1, -0.1, 0.0], [0.0, 0.12, 0.0]];
+    let mut triangles = vec![[0, 1, 2]];
+    for _ in 0..60 {
+        let c = [0; 3].map(|_| r.range(-0.008, 0.008));
+        let k = vertices.len() as u32;
+        vertices.push([c[0] + 0.005, c[1], c[2]]);
+        vertices.push([c[0], c[1] + 0.005, c[2]]);
+        vertices.push([c[0], c[1], c[2] + 0.005]);
+        triangles.push([k, k + 1, k + 2]);
+    }
+    grip_model::Mesh {
+        vertices,
+        triangles,
+    }
+}
+
+#[test]
+fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
+    use grip_hw::raster_core::core::FIFO_DEPTH;
+    use grip_model::raster::{FixedRenderer, RasterConfig};
+    let run = raster::run_for_mesh(
+        &long_walk_then_small_triangles(),
+        24,
+        6,
+        11,
+        Cull::None,
+        (1.8, 2.4),
+    )
+    .unwrap();
+    // the precondition, from the model: in some view the first triangle's walk lasts long enough
+    // for the fetch (a triangle every 2 clocks) to fill the queue, and more drawn triangles follow
+    // than the queue and the traversal's 3 precompute slots hold, so the fetch must wait for
+    // credits there
+    let cfg = RasterConfig { cull: run.cull };
+    let mut r = FixedRenderer::new(run.mesh.clone(), run.cam.quantize(), cfg, run.size);
+    let full = run
+        .samples
+        .iter()
+        .filter(|s| {
+            r.render(&s.pose, &s.frame);
+            let walks = r.walk_clocks();
+            walks.len() > FIFO_DEPTH + 8 && walks[0] > 4 * (FIFO_DEPTH as u64 + 8)
+        })
+        .count();
+    assert!(full >= 2, "only {full} views fill the queue");
+    let out = raster::run(&[run], Sim::RustHdl, &tmp("raster_queue")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 
