@@ -97,7 +97,7 @@ fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
     )
     .unwrap();
     // the precondition, from the model: in some view the first triangle's walk lasts long enough
-    // for the fetch (a triangle every 2 clocks) to fill the queue, and more drawn triangles follow
+    // for the fetch (two triangles every 3 clocks) to fill the queue, and more drawn triangles follow
     // than the queue and the traversal's 3 precompute slots hold, so the fetch must wait for
     // credits there
     let cfg = RasterConfig { cull: run.cull };

@@ -6,18 +6,18 @@
 //!    23 clocks).
 //! 2. Every vertex of the mesh memory streams through the vertex unit, one per clock, into the
 //!    screen-vertex memory, which has two read ports (the block RAM's true-dual-port mode; its
-//!    write port reads during the triangle pass), so a triangle reads its three corners in two
-//!    clocks. A core on its own reads its own vertex memory; the
+//!    write port reads during the triangle pass), so two triangles read their six corners in
+//!    three clocks. A core on its own reads its own vertex memory; the
 //!    accelerator's cores ([`RasterCore::with_shared_vertices`]) read one memory for all: the
 //!    vertex pass starts a fixed 23 clocks after `start` and never stalls, and a round's cores
 //!    start two clocks apart, so the first core's read address serves every core and each
 //!    passes the words it receives on to the next, two clocks later (`vin_*` / `vout_*`).
-//! 3. Triangles stream from the triangle memory, one every two clocks, through the setup
+//! 3. Triangles stream from the triangle memory, two every three clocks, through the setup
 //!    unit; drawn ones queue in a 32-entry FIFO in LUT RAM (credits stop the fetch before it
-//!    could overflow; 32 entries of 350 bits take the same 25 `RAM32M16` as 8, and let the
-//!    fetch run far enough ahead of long walks to cover the runs of culled triangles after
-//!    them) while the traversal walks the queue's head's box, one pixel per clock (skipping
-//!    runs proven outside), and sends each covered pixel's depth to the depth buffer's z-test.
+//!    could overflow; 32 entries cost the same LUT RAM as 8 and let the fetch run far enough
+//!    ahead to cover runs of culled triangles) while the traversal walks the queue's head's
+//!    box, one pixel per clock (skipping runs proven outside), and sends each covered pixel's
+//!    depth to the depth buffer's z-test.
 //! 4. When the last fragment has landed, the inlier pass streams the frame past the observation
 //!    (the depth distributor's read port), builds the contour and counts, clearing the buffer.
 //!    It covers only a rectangle holding every covered pixel (`pass_*`; a core on its own is
@@ -147,12 +147,19 @@ pub struct RasterCore {
     /// the block RAM's width; three 12-bit memories would take half a tile more each).
     tram: SyncRam<36, 12>,
     t_word: Signal<Local, Bits<36>>,
+    /// The setup unit's corner b: held (a pair's first triangle) or port B's (its second).
+    corner1: Signal<Local, Bits<58>>,
     /// Screen vertices, one copy: port A writes during the vertex pass; in the triangle pass
-    /// port B reads corner a, port A corner b and, a clock later, corner c.
+    /// its two ports read two triangles' six corners in three clocks (`f_*`).
     sv0: SharedPortRam<58, 12>,
-    /// Corner b, held a clock for the setup unit (which gets a, b, c together).
+    /// Port B's and port A's words of the clock before, for the setup unit (which gets a
+    /// triangle's three corners together).
+    corner_a: DFF<Bits<58>>,
     corner_b: DFF<Bits<58>>,
-    /// The triangle being fetched (its memory word is read for two clocks).
+    /// The c index of the word read the clock before (a pair's first triangle reads it a clock
+    /// after the word, when the memory already gives the second triangle's).
+    c_index: DFF<Bits<12>>,
+    /// The triangle last issued (its memory word is read again while no other is issued).
     t_cur: DFF<Bits<12>>,
     fifo: SyncRam<350, 5>,
     /// Reads the shared vertex stream instead of `vram_*` (then one word each).
@@ -177,9 +184,20 @@ pub struct RasterCore {
     tail: DFF<Bits<5>>,
     queued: DFF<Bits<6>>,
     vu_valid: DFF<Bit>,
-    fetch1: DFF<Bit>,
-    fetch2: DFF<Bit>,
-    fetch3: DFF<Bit>,
+    /// The triangle fetch's schedule of the screen-vertex ports (two triangles in three clocks,
+    /// B/A: a0 b0, a1 c0, b1 c1). This clock: the triangle word read gives a triangle's first
+    /// clock (ports B and A read its a and b) ...
+    f_first: DFF<Bit>,
+    /// ... port A reads the c held in `c_index` ...
+    f_c: DFF<Bit>,
+    /// ... port B reads the a of the word read (the second triangle of a pair) ...
+    f_pair: DFF<Bit>,
+    /// ... ports B and A read that second triangle's b and c.
+    f_rest: DFF<Bit>,
+    /// The corners of a triangle are on the ports' outputs: a and b held, c on port A (after
+    /// `f_c`), or a held, b on port B, c on port A (after `f_rest`).
+    g_c: DFF<Bit>,
+    g_rest: DFF<Bit>,
     pushed_last: DFF<Bit>,
     done_reg: DFF<Bit>,
     fr_valid: DFF<Bit>,
@@ -314,8 +332,11 @@ impl RasterCore {
             vram_z: SyncRam::new(own_vertices),
             tram: SyncRam::new(max_triangles),
             t_word: Default::default(),
+            corner1: Default::default(),
             sv0: SharedPortRam::new(max_vertices),
+            corner_a: Default::default(),
             corner_b: Default::default(),
+            c_index: Default::default(),
             t_cur: Default::default(),
             fifo: SyncRam::distributed(FIFO_DEPTH),
             shared_vertices: Constant::new(shared),
@@ -339,9 +360,12 @@ impl RasterCore {
             tail: Default::default(),
             queued: Default::default(),
             vu_valid: Default::default(),
-            fetch1: Default::default(),
-            fetch2: Default::default(),
-            fetch3: Default::default(),
+            f_first: Default::default(),
+            f_c: Default::default(),
+            f_pair: Default::default(),
+            f_rest: Default::default(),
+            g_c: Default::default(),
+            g_rest: Default::default(),
             pushed_last: Default::default(),
             done_reg: Default::default(),
             fr_valid: Default::default(),
@@ -409,10 +433,15 @@ impl Logic for RasterCore {
             tail,
             queued,
             vu_valid,
-            fetch1,
-            fetch2,
-            fetch3,
+            f_first,
+            f_c,
+            f_pair,
+            f_rest,
+            g_c,
+            g_rest,
+            corner_a,
             corner_b,
+            c_index,
             t_cur,
             pushed_last,
             done_reg,
@@ -455,12 +484,6 @@ impl Logic for RasterCore {
         self.tram.write_address.next = self.t_addr.val();
         self.tram.write_data.next = self.t_word.val();
         self.tram.write_enable.next = self.t_we.val();
-        // a triangle's word is read at its issue and again the clock after (for corner c)
-        if self.fetch1.q.val() {
-            self.tram.read_address.next = self.t_cur.q.val();
-        } else {
-            self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
-        }
         // 1. the pose unit (its inputs held from the start)
         self.rot.start.next = (self.state.q.val() == CoreState::Idle) & self.start.val();
         self.rot.roll.next = self.roll.val();
@@ -518,31 +541,46 @@ impl Logic for RasterCore {
             | (bit_cast::<58, 16>(self.vunit.y.val()) << 16)
             | (bit_cast::<58, 25>(self.vunit.w.val()) << 32)
             | self.ok_bit.val();
-        // port A writes in the vertex pass; in the triangle pass it reads corner b, then c
+        // port A writes in the vertex pass; in the triangle pass it reads corners b, c
+        // (held) or c
         if self.state.q.val() == CoreState::Vertices {
             self.sv0.address_a.next = self.v_done.q.val().get_bits::<12>(0);
-        } else if self.fetch1.q.val() {
+        } else if self.f_first.q.val() {
             self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(12);
+        } else if self.f_c.q.val() {
+            self.sv0.address_a.next = self.c_index.q.val();
         } else {
             self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(24);
         }
         self.sv0.write_data_a.next = self.sv_word.val();
         self.sv0.write_enable_a.next = self.vunit.out_valid.val();
-        // 3. triangle fetch, two clocks a triangle: its indices (read twice), corners a and b,
-        // then c (a and c together, b from the clock before), then the setup unit
-        self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(0);
+        // 3. triangle fetch, two triangles in three clocks (`f_first`): the indices, then the
+        // corners (port B: a0 a1 b1, port A: b0 c0 c1), then the setup unit with each
+        // triangle's three corners together (a0 b0 held and c0; a1 held, b1 and c1)
+        self.c_index.d.next = self.tram.read_data.val().get_bits::<12>(24);
+        if self.f_rest.q.val() {
+            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(12);
+        } else {
+            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(0);
+        }
+        self.corner_a.d.next = self.sv0.read_data_b.val();
         self.corner_b.d.next = self.sv0.read_data_a.val();
-        self.setup.in_valid.next = self.fetch3.q.val();
+        self.setup.in_valid.next = self.g_c.q.val() | self.g_rest.q.val();
         self.setup.cull.next = self.cull.val();
         self.setup.size.next = self.size.val();
-        self.setup.x0.next = self.sv0.read_data_b.val().get_bits::<16>(0);
-        self.setup.y0.next = self.sv0.read_data_b.val().get_bits::<16>(16);
-        self.setup.w0.next = self.sv0.read_data_b.val().get_bits::<25>(32);
-        self.setup.ok0.next = self.sv0.read_data_b.val().get_bit(57);
-        self.setup.x1.next = self.corner_b.q.val().get_bits::<16>(0);
-        self.setup.y1.next = self.corner_b.q.val().get_bits::<16>(16);
-        self.setup.w1.next = self.corner_b.q.val().get_bits::<25>(32);
-        self.setup.ok1.next = self.corner_b.q.val().get_bit(57);
+        self.setup.x0.next = self.corner_a.q.val().get_bits::<16>(0);
+        self.setup.y0.next = self.corner_a.q.val().get_bits::<16>(16);
+        self.setup.w0.next = self.corner_a.q.val().get_bits::<25>(32);
+        self.setup.ok0.next = self.corner_a.q.val().get_bit(57);
+        if self.g_rest.q.val() {
+            self.corner1.next = self.sv0.read_data_b.val();
+        } else {
+            self.corner1.next = self.corner_b.q.val();
+        }
+        self.setup.x1.next = self.corner1.val().get_bits::<16>(0);
+        self.setup.y1.next = self.corner1.val().get_bits::<16>(16);
+        self.setup.w1.next = self.corner1.val().get_bits::<25>(32);
+        self.setup.ok1.next = self.corner1.val().get_bit(57);
         self.setup.x2.next = self.sv0.read_data_a.val().get_bits::<16>(0);
         self.setup.y2.next = self.sv0.read_data_a.val().get_bits::<16>(16);
         self.setup.w2.next = self.sv0.read_data_a.val().get_bits::<25>(32);
@@ -622,14 +660,24 @@ impl Logic for RasterCore {
         self.walk.start.next = self.pop.val();
         self.credits.next =
             bit_cast::<7, 6>(self.queued.q.val()) + bit_cast::<7, 6>(self.in_flight.q.val());
-        // at most every other clock: the screen-vertex memory's two ports read three corners
+        // not the clock before both ports read a pair's second triangle (`f_rest`); a
+        // triangle issued in a first clock pairs with it
         self.issue.next = (self.state.q.val() == CoreState::Triangles)
             & (self.t_issue.q.val() < self.triangles.val())
             & (self.credits.val() < self.fifo_depth.val())
-            & !self.fetch1.q.val();
-        self.fetch1.d.next = self.issue.val();
-        self.fetch2.d.next = self.fetch1.q.val();
-        self.fetch3.d.next = self.fetch2.q.val();
+            & !self.f_pair.q.val();
+        self.f_first.d.next = self.issue.val() & !self.f_first.q.val();
+        self.f_pair.d.next = self.issue.val() & self.f_first.q.val();
+        self.f_c.d.next = self.f_first.q.val();
+        self.f_rest.d.next = self.f_pair.q.val();
+        self.g_c.d.next = self.f_c.q.val();
+        self.g_rest.d.next = self.f_rest.q.val();
+        // a triangle's word is read at its issue and again while no other is issued
+        if self.issue.val() {
+            self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+        } else {
+            self.tram.read_address.next = self.t_cur.q.val();
+        }
         self.pushed_last.d.next = self.push.val();
         if self.issue.val() {
             self.t_issue.d.next = self.t_issue.q.val() + self.one13.val();
