@@ -71,10 +71,13 @@ fn config_json(hw: &AcceleratorConfig) -> String {
 /// The blocks Yosys estimates: (name, top module, Verilog).
 fn synth_blocks(hw: &AcceleratorConfig) -> Vec<(&'static str, String, String)> {
     let one = AcceleratorConfig { cores: 1, ..*hw };
+    let two = AcceleratorConfig { cores: 2, ..*hw };
     // the core as the accelerator builds it: the vertex memory is the accelerator's, shared
     let mut core = RasterCore::with_shared_vertices(hw.max_size, hw.max_vertices, hw.max_triangles);
     core.connect_all();
+    // the longest synthesis first, so that the two threads finish together
     vec![
+        ("accelerator with two cores", TOP.to_string(), verilog(&two)),
         (
             "raster core",
             CORE_MODULE.to_string(),
@@ -122,7 +125,9 @@ fn resources_report(hw: &AcceleratorConfig, synth: Option<&[(String, Resources)]
         return s;
     };
     s += "Yosys `synth_xilinx -family xcup -flatten -abc9` of each block on its own (logs in \
-          `reports/yosys/`). The whole design is the accelerator with one core plus N - 1 more cores.\n\n";
+          `reports/yosys/`). The whole design is the accelerator with one core plus N - 1 times what a \
+          further core adds (the accelerator with two cores less the one with one: the core and the \
+          accelerator's logic per core).\n\n";
     s += reports::TABLE_HEAD;
     for (name, r) in rows {
         s += &reports::row(name, r);
@@ -135,9 +140,11 @@ fn resources_report(hw: &AcceleratorConfig, synth: Option<&[(String, Resources)]
     };
     let core = get("raster core");
     let one = get("accelerator with one core");
-    let whole = one.plus(&core, hw.cores as u64 - 1);
+    let per_core = get("accelerator with two cores").minus(&one);
+    s += &reports::row("each further core (two cores less one)", &per_core);
+    let whole = one.plus(&per_core, hw.cores as u64 - 1);
     s += &reports::row(&format!("**whole design, {} cores**", hw.cores), &whole);
-    let (fit, limit) = reports::cores_that_fit(&one, &core);
+    let (fit, limit) = reports::cores_that_fit(&one, &per_core);
     let pct = |a: u64, b: u64| 100.0 * a as f64 / b as f64;
     s += &format!(
         "\nDevice: {} LUT, {} FF, {} DSP48E2, {} RAMB36. The {} cores use {:.1}% of the LUTs, \
@@ -281,4 +288,42 @@ fn assemble(hw: &AcceleratorConfig, dir: &Path, no_synth: bool) -> Result<Vec<St
     }
     write(dir, "reports/resources.md", &report)?;
     Ok(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lut(n: u64) -> Resources {
+        Resources {
+            lut: n,
+            ff: n,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn the_whole_design_adds_what_a_further_core_adds_to_the_accelerator() {
+        let hw = AcceleratorConfig {
+            cores: 20,
+            ..Default::default()
+        };
+        // the core alone 9,000 LUTs; the accelerator grows by 9,100 per core (its own logic
+        // per core: 100); 13,000 + 9,100 k <= 274,080 -> k = 28, so 29 cores fit (counting the
+        // core alone, 13,000 + 9,000 k, would give k = 29: 30 cores)
+        let rows = vec![
+            ("accelerator with two cores".to_string(), lut(22_100)),
+            ("raster core".to_string(), lut(9_000)),
+            ("accelerator with one core".to_string(), lut(13_000)),
+        ];
+        let r = resources_report(&hw, Some(&rows));
+        assert!(
+            r.contains("| each further core (two cores less one) | 9100 |"),
+            "{r}"
+        );
+        // 13,000 + 19 x 9,100
+        assert!(r.contains("| **whole design, 20 cores** | 185900 |"), "{r}");
+        assert!(r.contains("**Cores that fit: 29** (limited by LUT)"), "{r}");
+        assert!(r.contains("LUT 9000 vs 10315"), "{r}");
+    }
 }

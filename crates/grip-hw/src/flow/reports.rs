@@ -1,9 +1,12 @@
 //! Yosys resource estimates (`synth_xilinx -family xcup -flatten -abc9`) per block and for the
 //! whole accelerator, and how many raster cores fit on the xczu9eg.
 //!
-//! The whole design is estimated as the accelerator built with one core plus N - 1 further
-//! cores (each core synthesised on its own): the cores are independent copies, and synthesising
-//! N of them at once would take N times as long for the same sum.
+//! The whole design is estimated as the accelerator built with one core plus N - 1 times what
+//! a further core adds: the accelerator with two cores less the one with one (the core itself
+//! and the accelerator's logic per core: its link in the chain that forms the union of the
+//! fragment boxes, its launch select, its hop of the shared vertex stream). Each core is an
+//! independent copy, and synthesising N of them at once would take N times as long for the same
+//! sum.
 
 use crate::testkit::CellCounts;
 use std::path::Path;
@@ -52,6 +55,20 @@ impl Resources {
     /// Block RAM in RAMB36 tiles (two RAMB18 share one).
     pub fn bram36(&self) -> u64 {
         self.ramb36 + self.ramb18.div_ceil(2)
+    }
+
+    /// `self - other`, field by field (0 where other is larger: separate ABC runs differ a little).
+    pub fn minus(&self, other: &Resources) -> Resources {
+        Resources {
+            lut: self.lut.saturating_sub(other.lut),
+            srl: self.srl.saturating_sub(other.srl),
+            lutram: self.lutram.saturating_sub(other.lutram),
+            ff: self.ff.saturating_sub(other.ff),
+            dsp: self.dsp.saturating_sub(other.dsp),
+            ramb36: self.ramb36.saturating_sub(other.ramb36),
+            ramb18: self.ramb18.saturating_sub(other.ramb18),
+            uram: self.uram.saturating_sub(other.uram),
+        }
     }
 
     /// `self + k other`.
@@ -181,5 +198,8 @@ mod tests {
         assert_eq!(cores_that_fit(&base, &core), (16, "RAMB36"));
         assert_eq!(core.bram36(), 59);
         assert_eq!(base.plus(&core, 2).dsp, 118);
+        let two = base.plus(&core, 1);
+        assert_eq!(two.minus(&base), core);
+        assert_eq!(base.minus(&two).lut, 0);
     }
 }
