@@ -156,8 +156,8 @@ pub struct RasterCore {
     /// triangle's three corners together).
     corner_a: DFF<Bits<58>>,
     corner_b: DFF<Bits<58>>,
-    /// The c index of the word read the clock before (a pair's first triangle reads it a clock
-    /// after the word, when the memory already gives the second triangle's).
+    /// The c index of the word read the clock before (a triangle reads its c a clock after its
+    /// first clock, when the memory may already give the next triangle's word).
     c_index: DFF<Bits<12>>,
     /// The triangle last issued (its memory word is read again while no other is issued).
     t_cur: DFF<Bits<12>>,
@@ -188,11 +188,11 @@ pub struct RasterCore {
     /// B/A: a0 b0, a1 c0, b1 c1). This clock: the triangle word read gives a triangle's first
     /// clock (ports B and A read its a and b) ...
     f_first: DFF<Bit>,
-    /// ... port A reads the c held in `c_index` ...
+    /// ... port A reads the first triangle's c, held in `c_index` ...
     f_c: DFF<Bit>,
     /// ... port B reads the a of the word read (the second triangle of a pair) ...
     f_pair: DFF<Bit>,
-    /// ... ports B and A read that second triangle's b and c.
+    /// ... ports B and A read that second triangle's b and its c (held in `c_index`).
     f_rest: DFF<Bit>,
     /// The corners of a triangle are on the ports' outputs: a and b held, c on port A (after
     /// `f_c`), or a held, b on port B, c on port A (after `f_rest`).
@@ -541,16 +541,15 @@ impl Logic for RasterCore {
             | (bit_cast::<58, 16>(self.vunit.y.val()) << 16)
             | (bit_cast::<58, 25>(self.vunit.w.val()) << 32)
             | self.ok_bit.val();
-        // port A writes in the vertex pass; in the triangle pass it reads corners b, c
-        // (held) or c
+        // port A writes in the vertex pass; in the triangle pass it reads corner b in a
+        // triangle's first clock, else the c held in `c_index` (`f_c`: the first triangle's,
+        // `f_rest`: the second's, whose word was read the clock before too)
         if self.state.q.val() == CoreState::Vertices {
             self.sv0.address_a.next = self.v_done.q.val().get_bits::<12>(0);
         } else if self.f_first.q.val() {
             self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(12);
-        } else if self.f_c.q.val() {
-            self.sv0.address_a.next = self.c_index.q.val();
         } else {
-            self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(24);
+            self.sv0.address_a.next = self.c_index.q.val();
         }
         self.sv0.write_data_a.next = self.sv_word.val();
         self.sv0.write_enable_a.next = self.vunit.out_valid.val();

@@ -435,7 +435,7 @@ impl Logic for Diffuser {
         self.slot4.d.next = self.slot3.q.val();
         self.slot5.d.next = self.slot4.q.val();
         self.slot6.d.next = self.slot5.q.val();
-        // stage 3: the deviates and sigmas enter the DSPs; the parent pose is read
+        // stage 3: the deviates and sigmas enter the DSPs; the parent pose arrives
         self.lane_x.gauss.next = self.rng_x.gauss.val();
         self.lane_y.gauss.next = self.rng_y.gauss.val();
         self.lane_z.gauss.next = self.rng_z.gauss.val();

@@ -11,13 +11,12 @@
 //! once.
 
 use crate::prim::dsp_mul::DspMul27x18;
+use grip_model::rng::SQRT3_Q16;
 use rust_hdl::prelude::*;
 
 /// Clocks from a `step` to its deviate on `gauss` (the centred sum register, then the DSP's
 /// operand and product registers).
 pub const LATENCY: usize = 3;
-/// sqrt(3) in Q.16, the Irwin-Hall scale of `grip_model::rng`.
-pub const SQRT3_Q16: u64 = 113_512;
 /// `-131070` in 19-bit two's complement: centres the sum of four 16-bit uniforms.
 pub const CENTRE_19: u64 = (1u64 << 19) - 131_070;
 
@@ -73,7 +72,7 @@ impl Default for GaussianRng {
             sum: Default::default(),
             centre: Constant::new(CENTRE_19.to_bits()),
             fill: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 19) - 1)).to_bits()),
-            scale: Constant::new(SQRT3_Q16.to_bits()),
+            scale: Constant::new((SQRT3_Q16 as u64).to_bits()),
         }
     }
 }
