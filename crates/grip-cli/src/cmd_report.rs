@@ -90,6 +90,11 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             Ok(job)
         })
         .collect::<Result<Vec<_>, InputError>>()?;
+    // the model's runs of the same jobs: the clock floors of their renders and passes
+    let floors: Vec<_> = jobs
+        .iter()
+        .map(|j| j.clock_floor(&j.expected(), hw.cores))
+        .collect();
     let work = a.work.clone().unwrap_or_else(|| {
         std::env::temp_dir().join(format!("grip-report-{}", std::process::id()))
     });
@@ -115,28 +120,39 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     let secs = started.elapsed().as_secs_f64();
     say("");
     say(&format!(
-        "| class | triangles | clocks per iteration | ms per iteration | ms per detection ({} iterations) | paper FPGA | Titan all-GPU | Jetson all-GPU |",
-        a.detection_iterations
+        "| class | triangles | clocks per iteration | ms per iteration | ms per detection ({k} iterations) | floor of the rounds, clocks per iteration | of which passes | packed floor, ms per detection ({k} iterations) | paper FPGA | Titan all-GPU | Jetson all-GPU |",
+        k = a.detection_iterations
     ));
-    say("|---|---|---|---|---|---|---|---|");
+    say("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut total_clocks = 0u64;
-    for ((m, job), r) in models.iter().zip(&jobs).zip(&results) {
+    for (((m, job), r), f) in models.iter().zip(&jobs).zip(&results).zip(&floors) {
         total_clocks += r.cycles;
-        let per_it = r.cycles as f64 / f64::from(r.iterations.max(1));
+        let its = f64::from(r.iterations.max(1));
+        let per_it = r.cycles as f64 / its;
         let ms = per_it / 200e3;
+        let packed_ms = f.packed as f64 / its / 200e3 * f64::from(a.detection_iterations);
         let (p, t, j) = paper(m.name).map_or(("".into(), "".into(), "".into()), |(p, t, j)| {
             (format!("{p} ms"), format!("{t} ms"), format!("{j} ms"))
         });
         say(&format!(
-            "| {} | {} | {:.0} | {ms:.2} | {:.1} | {p} | {t} | {j} |",
+            "| {} | {} | {:.0} | {ms:.2} | {:.1} | {:.0} | {:.0} | {packed_ms:.1} | {p} | {t} | {j} |",
             m.name,
             job.mesh.triangles.len(),
             per_it,
-            ms * f64::from(a.detection_iterations)
+            ms * f64::from(a.detection_iterations),
+            f.rounds as f64 / its,
+            f.round_passes as f64 / its,
         ));
     }
     say(&format!(
         "\n{total_clocks} clocks simulated in {secs:.0} s (the Verilator build included)."
+    ));
+    say(&format!(
+        "Floors (the model's renders of the same samples, one pixel per clock per core, no fixed \
+         costs): the rounds' slowest render plus their pass over the union of the {} cores' \
+         boxes; packed: every sample's render and own pass spread evenly over the cores, what no \
+         schedule at one pixel per clock can beat.",
+        hw.cores
     ));
     let res = a.build.join("reports/resources.md");
     if let Ok(text) = std::fs::read_to_string(&res) {

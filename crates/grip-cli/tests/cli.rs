@@ -440,7 +440,8 @@ fn cosim_accelerator_runs_a_whole_estimate_bit_exact() {
 
 /// `grip report` on a small accelerator: one row per class whose figures agree with each other
 /// (milliseconds are clocks at 200 MHz, a detection is `--detection-iterations` iterations, the
-/// total is every simulated iteration's clocks), the paper's column filled for table-1 classes.
+/// total is every simulated iteration's clocks, the clock floors below the simulated clocks), the
+/// paper's column filled for table-1 classes.
 #[test]
 fn report_turns_simulated_clocks_into_milliseconds_per_class() {
     let work = tmp("report");
@@ -490,7 +491,19 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
             (ms_det - 10.0 * clocks / 200e3).abs() <= 0.05 + 1e-9,
             "{name}: {r:?}"
         );
-        assert_eq!(r[5], paper, "{name}: {r:?}");
+        // the floors: the rounds' under the simulated clocks, the packed one under the rounds'
+        let rounds: f64 = r[5].parse().unwrap();
+        let passes: f64 = r[6].parse().unwrap();
+        let packed_ms: f64 = r[7].parse().unwrap();
+        assert!(
+            passes > 0.0 && passes < rounds && rounds <= clocks,
+            "{name}: {r:?}"
+        );
+        assert!(
+            packed_ms > 0.0 && packed_ms <= 10.0 * rounds / 200e3 + 0.05,
+            "{name}: {r:?}"
+        );
+        assert_eq!(r[8], paper, "{name}: {r:?}");
         total += 2.0 * clocks;
     }
     let simulated: f64 = out

@@ -41,6 +41,25 @@ fn rust_hdl_simulation_matches_the_model() {
     eprintln!("{out:?} {e:?}");
 }
 
+/// The floors `grip report` prints are floors: the rounds' renders and union passes fit in the
+/// clocks the accelerator's CYCLES register counts for the same run, and no schedule beats the
+/// evenly packed work.
+#[test]
+fn the_clock_floors_are_below_the_simulated_clocks() {
+    let hw = small_hw(2);
+    let jobs = [small_job(5, 3, 11), small_job(7, 2, 13)];
+    let rtl = acc::estimate(&hw, &jobs, Sim::RustHdl, &tmp("acc_floor")).unwrap();
+    for (job, r) in jobs.iter().zip(&rtl) {
+        let e = job.expected();
+        assert_eq!(r.iterations, e.iterations);
+        let f = job.clock_floor(&e, hw.cores);
+        eprintln!("{f:?}, CYCLES {}", r.cycles);
+        assert!(f.packed > 0 && f.packed <= f.rounds, "{f:?}");
+        assert!(f.round_passes < f.rounds, "{f:?}");
+        assert!(f.rounds <= r.cycles, "{f:?} above CYCLES {}", r.cycles);
+    }
+}
+
 #[test]
 fn a_corrupted_expectation_is_reported_where_it_is() {
     let hw = small_hw(2);

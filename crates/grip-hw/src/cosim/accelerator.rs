@@ -4,6 +4,7 @@
 //! convergence flag and the best pose and weight must equal `FixedEngine::run` with its trace.
 
 use super::bench::Bench;
+use super::schedule::{sample_work, ClockFloor};
 use super::{Outcome, Sim};
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
@@ -160,6 +161,18 @@ impl Job {
             &self.cfg,
         );
         e.run(&self.start, self.seed, true)
+    }
+
+    /// The clock floors ([`ClockFloor`]) of the model's run `est` (with its trace) on `cores`
+    /// cores: every iteration's samples rendered by the model, the iterations' floors summed.
+    pub fn clock_floor(&self, est: &Estimate<PoseQ, u32>, cores: usize) -> ClockFloor {
+        est.trace
+            .iter()
+            .map(|it| {
+                let work = sample_work(&self.mesh, self.cam, &self.frame, &self.cfg, &it.poses);
+                ClockFloor::of(&work, cores)
+            })
+            .fold(ClockFloor::default(), ClockFloor::plus)
     }
 
     /// The register writes of the job (everything but CONTROL).

@@ -10,6 +10,7 @@ pub mod draw;
 pub mod pose;
 pub mod raster;
 pub mod resample;
+pub mod schedule;
 pub mod setup;
 pub mod sort;
 pub mod traverse;

@@ -3,12 +3,12 @@
 //! mesh loaded once and a series of samples (poses, frames, observations).
 
 use super::bench::{hex_slots, Bench};
+use super::schedule::pass_steps;
 use super::{Outcome, Sim};
 use crate::cosim::zbuffer::{rect_pixels, rect_words};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::wrap;
 use crate::raster_core::core::RasterCore;
-use crate::raster_core::depth_buffer::pass_clocks;
 use crate::sim::cycle;
 use grip_model::camera::{Camera, Frame};
 use grip_model::compare::frame_for_pose;
@@ -96,7 +96,7 @@ impl Run {
     /// traversal's walk over the drawn triangles' boxes (or every triangle fetched once, if
     /// more), every step of the inlier pass over the covered pixels' box once.
     pub fn lower_bound(&self, e: &Expected) -> u64 {
-        e.stats.vertices + e.stats.triangles.max(e.walk_clocks) + pass_clocks(e.rect) - 2
+        e.stats.vertices + e.stats.triangles.max(e.walk_clocks) + pass_steps(e.rect)
     }
 }
 

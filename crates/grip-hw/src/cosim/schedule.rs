@@ -1,0 +1,152 @@
+//! Clock floors of the accelerator's rendering, from the model's work counts: how few clocks an
+//! iteration's renders and inlier passes could take at one pixel per clock per core, with the
+//! controller's rounds and without them. `grip report` prints them beside the simulated clocks,
+//! so that what the schedule costs and what only more pixels per clock could save are both seen.
+//!
+//! A sample's work is what the raster core's lower bound counts (`docs/results.md`, section
+//! "Raster core: clocks per sample"): every vertex once, the traversal's walk over the drawn
+//! triangles' boxes (or every triangle once, if more), and the inlier pass's `(w + 1)(h + 1)`
+//! steps over a `w x h` rectangle. The floors leave out every fixed cost (pose unit, launch,
+//! pipeline fill, the weighing of the last round, sort, resampling, diffusion).
+
+use crate::raster_core::depth_buffer::pass_clocks;
+use grip_model::camera::{CameraQ, Frame};
+use grip_model::raster::{FixedRenderer, RasterConfig};
+use grip_model::sampling::SamplerConfig;
+use grip_model::{MeshQ, PoseQ};
+use rayon::prelude::*;
+
+/// An inclusive pixel rectangle `(i_lo, i_hi, j_lo, j_hi)`; `None` is empty.
+pub type Rect = Option<(u32, u32, u32, u32)>;
+
+/// One sample's work at one pixel per clock.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SampleWork {
+    /// Vertices plus the walk's clocks (or the triangles, if more).
+    pub render: u64,
+    /// The rectangle of its covered pixels (its own inlier pass).
+    pub rect: Rect,
+}
+
+/// Steps of an inlier pass over `rect` (the pass's clocks less its 2 fixed ones).
+pub fn pass_steps(rect: Rect) -> u64 {
+    pass_clocks(rect) - 2
+}
+
+/// The smallest rectangle holding both.
+pub fn union(a: Rect, b: Rect) -> Rect {
+    match (a, b) {
+        (None, r) | (r, None) => r,
+        (Some(a), Some(b)) => Some((a.0.min(b.0), a.1.max(b.1), a.2.min(b.2), a.3.max(b.3))),
+    }
+}
+
+/// Floors of one iteration's rendering on `cores` cores.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ClockFloor {
+    /// The controller's rounds (samples `r N .. r N + N - 1` of the iteration together), each
+    /// its slowest render plus one pass over the union of its samples' rectangles.
+    pub rounds: u64,
+    /// Of `rounds`, the passes.
+    pub round_passes: u64,
+    /// Every sample's render and own pass, spread evenly over the cores (no rounds, no union):
+    /// what any schedule at one pixel per clock per core needs at least.
+    pub packed: u64,
+}
+
+impl ClockFloor {
+    /// The floors of one iteration whose samples, in sample order, did `work`.
+    pub fn of(work: &[SampleWork], cores: usize) -> ClockFloor {
+        assert!(cores > 0, "no cores");
+        let mut f = ClockFloor::default();
+        for round in work.chunks(cores) {
+            let slowest = round.iter().map(|w| w.render).max().unwrap_or(0);
+            let rect = round.iter().fold(None, |r, w| union(r, w.rect));
+            f.rounds += slowest + pass_steps(rect);
+            f.round_passes += pass_steps(rect);
+        }
+        let total: u64 = work.iter().map(|w| w.render + pass_steps(w.rect)).sum();
+        f.packed = total.div_ceil(cores as u64);
+        f
+    }
+
+    /// The sum of two iterations' floors.
+    pub fn plus(self, o: ClockFloor) -> ClockFloor {
+        ClockFloor {
+            rounds: self.rounds + o.rounds,
+            round_passes: self.round_passes + o.round_passes,
+            packed: self.packed + o.packed,
+        }
+    }
+}
+
+/// The work of every pose of `poses` (rendered by the model as the cores render them).
+pub fn sample_work(
+    mesh: &MeshQ,
+    cam: CameraQ,
+    frame: &Frame,
+    cfg: &SamplerConfig,
+    poses: &[PoseQ],
+) -> Vec<SampleWork> {
+    let renderer = FixedRenderer::new(mesh.clone(), cam, RasterConfig { cull: cfg.cull }, cfg.size);
+    poses
+        .par_iter()
+        .map_init(
+            || renderer.clone(),
+            |r, p| {
+                let rect = r.render(p, frame).bounds;
+                let walk: u64 = r.walk_clocks().iter().sum();
+                SampleWork {
+                    render: r.stats.vertices + r.stats.triangles.max(walk),
+                    rect,
+                }
+            },
+        )
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn w(render: u64, rect: Rect) -> SampleWork {
+        SampleWork { render, rect }
+    }
+
+    #[test]
+    fn rounds_take_the_slowest_render_and_the_union_pass() {
+        // 2 cores, 3 samples: rounds {a, b} and {c}
+        let a = w(100, Some((0, 9, 0, 4))); // 10 x 5 pixels: pass 11 * 6 = 66 steps
+        let b = w(300, Some((5, 14, 2, 6))); // 10 x 5: 66 steps
+        let c = w(50, None); // empty: no steps
+        let f = ClockFloor::of(&[a, b, c], 2);
+        // round 1: slowest 300, union (0..=14) x (0..=6), 15 x 7 pixels: 16 * 8 = 128 steps
+        // round 2: 50, nothing to pass
+        assert_eq!(f.round_passes, 128);
+        assert_eq!(f.rounds, 300 + 128 + 50);
+        // packed: (100 + 66 + 300 + 66 + 50) / 2 = 291
+        assert_eq!(f.packed, 291);
+        // one core: one sample a round, each its own pass
+        let one = ClockFloor::of(&[a, b, c], 1);
+        assert_eq!(one.rounds, 582);
+        assert_eq!(one.packed, 582);
+        assert_eq!(one.round_passes, 132);
+    }
+
+    #[test]
+    fn the_packed_floor_rounds_up_and_never_exceeds_the_rounds() {
+        let work: Vec<SampleWork> = (0..7)
+            .map(|k| w(10 + 7 * k, Some((k as u32, k as u32 + 3, 0, 1))))
+            .collect();
+        for cores in 1..=8 {
+            let f = ClockFloor::of(&work, cores);
+            assert!(f.packed <= f.rounds, "{cores} cores: {f:?}");
+        }
+        // a 1 x 1 rectangle takes 2 * 2 = 4 steps: 7 * 4 = 28 over 2 cores
+        let tiny: Vec<SampleWork> = (0..7).map(|_| w(0, Some((0, 0, 0, 0)))).collect();
+        assert_eq!(ClockFloor::of(&tiny, 2).packed, 14);
+        // 3 clocks over 2 cores: a core takes 2
+        let odd: Vec<SampleWork> = (0..3).map(|_| w(1, None)).collect();
+        assert_eq!(ClockFloor::of(&odd, 2).packed, 2);
+    }
+}
