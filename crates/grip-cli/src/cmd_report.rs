@@ -5,6 +5,7 @@
 use crate::common::say;
 use clap::Args;
 use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh};
+use grip_hw::cosim::schedule::{detection_clocks, ClockFloor};
 use grip_hw::cosim::Sim;
 use grip_model::ycb::{find, MODELS};
 use grip_model::InputError;
@@ -23,7 +24,8 @@ pub struct ReportArgs {
     #[arg(long, value_name = "K", default_value_t = 2)]
     pub iterations: u32,
     /// Iterations per detection for the per-detection time (the estimator's limit; every
-    /// benchmark detection ran all 30, docs/results.md).
+    /// benchmark detection ran all 30, docs/results.md). Those beyond --iterations are projected:
+    /// each its clock floor from the model plus the simulated iterations' mean fixed costs.
     #[arg(long, value_name = "K", default_value_t = 30)]
     pub detection_iterations: u32,
     /// Object classes (names or obj ids, comma-separated); default all 15.
@@ -90,10 +92,19 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             Ok(job)
         })
         .collect::<Result<Vec<_>, InputError>>()?;
-    // the model's runs of the same jobs: the clock floors of their renders and passes
-    let floors: Vec<_> = jobs
+    // the model's runs of the same detections over the whole detection's iterations (the first
+    // `iterations` are the simulated ones): every iteration's clock floors
+    let floors: Vec<(Vec<ClockFloor>, Vec<u64>)> = jobs
         .iter()
-        .map(|j| j.clock_floor(&j.expected(), hw.cores))
+        .map(|j| {
+            let mut full = j.clone();
+            full.cfg.max_iterations = a.iterations.max(a.detection_iterations);
+            let e = full.expected();
+            (
+                full.iteration_floors(&e, hw.cores),
+                full.resample_clocks(&e),
+            )
+        })
         .collect();
     let work = a.work.clone().unwrap_or_else(|| {
         std::env::temp_dir().join(format!("grip-report-{}", std::process::id()))
@@ -119,18 +130,24 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     }
     let secs = started.elapsed().as_secs_f64();
     say("");
+    let (k_sim, d) = (a.iterations, a.detection_iterations);
     say(&format!(
-        "| class | triangles | clocks per iteration | ms per iteration | ms per detection ({k} iterations) | floor of the rounds, clocks per iteration | of which passes | packed floor, ms per detection ({k} iterations) | paper FPGA | Titan all-GPU | Jetson all-GPU |",
-        k = a.detection_iterations
+        "| class | triangles | clocks per iteration | ms per iteration | ms per detection ({d} iterations{}) | floor of the rounds, clocks per iteration (mean of the {d}) | of which passes | packed floor, ms per detection | paper FPGA | Titan all-GPU | Jetson all-GPU |",
+        if d > k_sim { format!(": {k_sim} simulated, {} projected", d - k_sim) } else { String::new() }
     ));
     say("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut total_clocks = 0u64;
-    for (((m, job), r), f) in models.iter().zip(&jobs).zip(&results).zip(&floors) {
+    for (((m, job), r), (f, resample)) in models.iter().zip(&jobs).zip(&results).zip(&floors) {
         total_clocks += r.cycles;
         let its = f64::from(r.iterations.max(1));
         let per_it = r.cycles as f64 / its;
         let ms = per_it / 200e3;
-        let packed_ms = f.packed as f64 / its / 200e3 * f64::from(a.detection_iterations);
+        let det = detection_clocks(r.cycles, r.iterations, f, resample, d);
+        // the floors' means over the detection's iterations
+        let fd = &f[..f.len().min(d as usize)];
+        let n = fd.len().max(1) as f64;
+        let mean = |g: fn(&ClockFloor) -> u64| fd.iter().map(g).sum::<u64>() as f64 / n;
+        let packed_ms = mean(|x| x.packed) / 200e3 * f64::from(d);
         let (p, t, j) = paper(m.name).map_or(("".into(), "".into(), "".into()), |(p, t, j)| {
             (format!("{p} ms"), format!("{t} ms"), format!("{j} ms"))
         });
@@ -139,21 +156,28 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             m.name,
             job.mesh.triangles.len(),
             per_it,
-            ms * f64::from(a.detection_iterations),
-            f.rounds as f64 / its,
-            f.round_passes as f64 / its,
+            det / 200e3,
+            mean(|x| x.rounds),
+            mean(|x| x.round_passes),
         ));
     }
     say(&format!(
         "\n{total_clocks} clocks simulated in {secs:.0} s (the Verilator build included)."
     ));
     say(&format!(
-        "Floors (the model's renders of the same samples, one pixel per clock per core, no fixed \
-         costs): the rounds' slowest render plus their pass over the union of the {} cores' \
-         boxes; packed: every sample's render and own pass spread evenly over the cores, what no \
-         schedule at one pixel per clock can beat.",
+        "Floors (the model's renders of the same detection's samples over its {d} iterations, one \
+         pixel per clock per core, no fixed costs): the rounds' slowest render plus their pass \
+         over the union of the {} cores' boxes; packed: every sample's render and own pass spread \
+         evenly over the cores, what no schedule at one pixel per clock can beat.",
         hw.cores
     ));
+    if d > k_sim {
+        say(&format!(
+            "Projected: the {k_sim} simulated iterations' clocks, then for each further iteration \
+             its floor of the rounds, the resampling phase before it (counted from the model's \
+             draws) and the simulated iterations' mean clocks above their floors and resampling."
+        ));
+    }
     let res = a.build.join("reports/resources.md");
     if let Ok(text) = std::fs::read_to_string(&res) {
         say(&format!(

@@ -440,8 +440,8 @@ fn cosim_accelerator_runs_a_whole_estimate_bit_exact() {
 
 /// `grip report` on a small accelerator: one row per class whose figures agree with each other
 /// (milliseconds are clocks at 200 MHz, a detection is `--detection-iterations` iterations, the
-/// total is every simulated iteration's clocks, the clock floors below the simulated clocks), the
-/// paper's column filled for table-1 classes.
+/// total is every simulated iteration's clocks, the packed floor below the rounds', the projected
+/// iterations at least their floors), the paper's column filled for table-1 classes.
 #[test]
 fn report_turns_simulated_clocks_into_milliseconds_per_class() {
     let work = tmp("report");
@@ -466,6 +466,10 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
     ]);
     let out = stdout(&o);
     assert!(o.status.success(), "{out}{}", stderr(&o));
+    assert!(
+        out.contains("ms per detection (10 iterations: 2 simulated, 8 projected)"),
+        "{out}"
+    );
     let row = |name: &str| -> Vec<String> {
         let l = out
             .lines()
@@ -487,18 +491,16 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
             (ms_it - clocks / 200e3).abs() <= 0.005 + 1e-9,
             "{name}: {r:?}"
         );
+        // 2 of the detection's 10 iterations simulated, 8 projected, each at least its floor
+        let rounds: f64 = r[5].parse().unwrap();
         assert!(
-            (ms_det - 10.0 * clocks / 200e3).abs() <= 0.05 + 1e-9,
+            ms_det + 0.05 >= (2.0 * clocks + 8.0 * rounds) / 200e3,
             "{name}: {r:?}"
         );
-        // the floors: the rounds' under the simulated clocks, the packed one under the rounds'
-        let rounds: f64 = r[5].parse().unwrap();
+        // the floors (means over the detection's 10 iterations): passes and packed under rounds
         let passes: f64 = r[6].parse().unwrap();
         let packed_ms: f64 = r[7].parse().unwrap();
-        assert!(
-            passes > 0.0 && passes < rounds && rounds <= clocks,
-            "{name}: {r:?}"
-        );
+        assert!(passes > 0.0 && passes < rounds, "{name}: {r:?}");
         assert!(
             packed_ms > 0.0 && packed_ms <= 10.0 * rounds / 200e3 + 0.05,
             "{name}: {r:?}"

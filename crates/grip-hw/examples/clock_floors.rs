@@ -35,16 +35,7 @@ fn main() {
             .expect("the YCB models fit");
         job.cfg.tau_q16 = 0x1FFFF;
         let est = job.expected();
-        let floors: Vec<ClockFloor> = est
-            .trace
-            .iter()
-            .map(|it| {
-                let work = grip_hw::cosim::schedule::sample_work(
-                    &job.mesh, job.cam, &job.frame, &job.cfg, &it.poses,
-                );
-                ClockFloor::of(&work, cores)
-            })
-            .collect();
+        let floors = job.iteration_floors(&est, cores);
         let mean = |f: &[ClockFloor], g: fn(&ClockFloor) -> u64| {
             f.iter().map(g).sum::<u64>() as f64 / f.len().max(1) as f64
         };

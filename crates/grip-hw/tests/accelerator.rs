@@ -5,6 +5,7 @@
 
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::cosim::accelerator::{self as acc, Job};
+use grip_hw::cosim::schedule::detection_clocks;
 use grip_hw::cosim::Sim;
 use grip_hw::testkit::work_dir;
 use grip_model::shapes::ellipsoid;
@@ -58,6 +59,36 @@ fn the_clock_floors_are_below_the_simulated_clocks() {
         assert!(f.round_passes < f.rounds, "{f:?}");
         assert!(f.rounds <= r.cycles, "{f:?} above CYCLES {}", r.cycles);
     }
+}
+
+/// `grip report`'s projection of a detection's later iterations (each its rounds floor plus the
+/// simulated iterations' mean excess) against simulating them: a 2-iteration run projected to 6
+/// iterations lands near the 6-iteration run's CYCLES.
+#[test]
+fn the_projected_detection_is_near_the_simulated_one() {
+    let hw = small_hw(2);
+    let short = small_job(7, 2, 14);
+    let long = small_job(7, 6, 14);
+    let rtl = acc::estimate(
+        &hw,
+        &[short, long.clone()],
+        Sim::RustHdl,
+        &tmp("acc_project"),
+    )
+    .unwrap();
+    let e = long.expected();
+    assert_eq!((rtl[0].iterations, rtl[1].iterations), (2, 6), "{e:?}");
+    let floors = long.iteration_floors(&e, hw.cores);
+    let resample = long.resample_clocks(&e);
+    let projected = detection_clocks(rtl[0].cycles, 2, &floors, &resample, 6);
+    let simulated = rtl[1].cycles as f64;
+    eprintln!(
+        "projected {projected}, simulated {simulated}, floors {floors:?}, resampling {resample:?}"
+    );
+    assert!(
+        (projected - simulated).abs() <= 0.05 * simulated,
+        "projected {projected} vs simulated {simulated}"
+    );
 }
 
 #[test]

@@ -163,15 +163,28 @@ impl Job {
         e.run(&self.start, self.seed, true)
     }
 
-    /// The clock floors ([`ClockFloor`]) of the model's run `est` (with its trace) on `cores`
-    /// cores: every iteration's samples rendered by the model, the iterations' floors summed.
-    pub fn clock_floor(&self, est: &Estimate<PoseQ, u32>, cores: usize) -> ClockFloor {
+    /// Every iteration's clock floors ([`ClockFloor`]) of the model's run `est` (with its trace)
+    /// on `cores` cores: each iteration's samples rendered by the model.
+    pub fn iteration_floors(&self, est: &Estimate<PoseQ, u32>, cores: usize) -> Vec<ClockFloor> {
         est.trace
             .iter()
             .map(|it| {
                 let work = sample_work(&self.mesh, self.cam, &self.frame, &self.cfg, &it.poses);
                 ClockFloor::of(&work, cores)
             })
+            .collect()
+    }
+
+    /// The clocks of the resampling phases of the model's run `est`
+    /// ([`super::schedule::resample_phase_clocks`] with the job's seed).
+    pub fn resample_clocks(&self, est: &Estimate<PoseQ, u32>) -> Vec<u64> {
+        super::schedule::resample_phase_clocks(est, &self.cfg, self.seed)
+    }
+
+    /// The floors of the whole run `est`: [`Job::iteration_floors`] summed.
+    pub fn clock_floor(&self, est: &Estimate<PoseQ, u32>, cores: usize) -> ClockFloor {
+        self.iteration_floors(est, cores)
+            .into_iter()
             .fold(ClockFloor::default(), ClockFloor::plus)
     }
 

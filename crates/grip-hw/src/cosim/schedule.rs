@@ -10,9 +10,12 @@
 //! pipeline fill, the weighing of the last round, sort, resampling, diffusion).
 
 use crate::raster_core::depth_buffer::pass_clocks;
+use crate::sampling::resampler::DRAW_OVERHEAD;
+use crate::sampling::sorter::sort_cycles;
 use grip_model::camera::{CameraQ, Frame};
 use grip_model::raster::{FixedRenderer, RasterConfig};
-use grip_model::sampling::SamplerConfig;
+use grip_model::rng::HwRng;
+use grip_model::sampling::{Estimate, Resampler, SamplerConfig};
 use grip_model::{MeshQ, PoseQ};
 use rayon::prelude::*;
 
@@ -78,6 +81,61 @@ impl ClockFloor {
             packed: self.packed + o.packed,
         }
     }
+}
+
+/// Clocks of a detection of `d` iterations, from the `simulated` clocks of its first `k`:
+/// `floors[t]` is iteration t's rounds floor and `resample[t]` the model's count of the resampling
+/// phase after it ([`resample_phase_clocks`]). Every iteration costs its floor, a fixed excess
+/// (launch, pipeline fill, the last round's weighing: the simulated clocks less the first `k`
+/// floors and the `k - 1` resampling phases between them, over `k`) and, from the second on, the
+/// resampling phase before it. With `d <= k`, the simulated mean times `d`. A model run that
+/// stopped early (fewer floors) projects only the iterations it ran.
+pub fn detection_clocks(
+    simulated: u64,
+    k: u32,
+    floors: &[ClockFloor],
+    resample: &[u64],
+    d: u32,
+) -> f64 {
+    let k = k.max(1) as usize;
+    let d = d as usize;
+    if d <= k {
+        return simulated as f64 / k as f64 * d as f64;
+    }
+    let phase = |t: usize| resample.get(t).copied().unwrap_or(0) as f64;
+    let sim_floor: f64 = floors.iter().take(k).map(|f| f.rounds as f64).sum::<f64>()
+        + (0..k - 1).map(phase).sum::<f64>();
+    let excess = (simulated as f64 - sim_floor) / k as f64;
+    let rest = floors.iter().enumerate().skip(k).take(d - k);
+    simulated as f64
+        + rest
+            .map(|(t, f)| f.rounds as f64 + excess + phase(t - 1))
+            .sum::<f64>()
+}
+
+/// The clocks of the resampling phase after each iteration of the model's run `est` but the
+/// last, counted as the accelerator runs it (`docs/accelerator.md`, "One iteration on chip"): the
+/// sort (`6 M + 1028`), the resampler's load (`M + 4`) and each draw's table and CDF reads plus
+/// its overhead, replayed from the iteration's weights and the run's resampling stream.
+pub fn resample_phase_clocks(
+    est: &Estimate<PoseQ, u32>,
+    cfg: &SamplerConfig,
+    seed: u64,
+) -> Vec<u64> {
+    let mut rng = HwRng::new(seed);
+    let n = est.trace.len().saturating_sub(1);
+    est.trace[..n]
+        .iter()
+        .map(|it| {
+            let m = it.weights.len();
+            let rs = Resampler::for_iteration(&it.weights, cfg.sharpness, cfg.coarse_step);
+            let total = rs.total();
+            let draws: u64 = (0..m)
+                .map(|_| u64::from(rs.search(rng.resample.below(total)).1) + DRAW_OVERHEAD)
+                .sum();
+            sort_cycles(m) + m as u64 + 4 + draws
+        })
+        .collect()
 }
 
 /// The work of every pose of `poses` (rendered by the model as the cores render them).
@@ -148,5 +206,34 @@ mod tests {
         // 3 clocks over 2 cores: a core takes 2
         let odd: Vec<SampleWork> = (0..3).map(|_| w(1, None)).collect();
         assert_eq!(ClockFloor::of(&odd, 2).packed, 2);
+    }
+
+    fn floor(rounds: u64) -> ClockFloor {
+        ClockFloor {
+            rounds,
+            round_passes: rounds / 2,
+            packed: rounds / 2,
+        }
+    }
+
+    #[test]
+    fn a_detection_is_the_simulated_clocks_then_floors_plus_the_measured_excess() {
+        let f = [floor(1000), floor(1200), floor(900), floor(1500)];
+        let r = [300, 400, 500];
+        // 2 simulated iterations took 2,900 clocks against floors of 2,200 and the 300 of the
+        // resampling between them: 200 a iteration above; iteration 3 then takes 400 + 900 + 200
+        // and iteration 4 500 + 1,500 + 200
+        assert_eq!(
+            detection_clocks(2900, 2, &f, &r, 4),
+            2900.0 + 1500.0 + 2200.0
+        );
+        // no projection when every iteration was simulated, or fewer are asked for
+        assert_eq!(detection_clocks(5000, 4, &f, &r, 4), 5000.0);
+        assert_eq!(detection_clocks(5000, 4, &f, &r, 2), 2500.0);
+        // a model run that stopped early projects only the iterations it ran
+        assert_eq!(
+            detection_clocks(2900, 2, &f[..3], &r[..2], 4),
+            2900.0 + 1500.0
+        );
     }
 }
