@@ -74,8 +74,10 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     };
     let jobs = models
         .iter()
-        .enumerate()
-        .map(|(k, m)| {
+        .map(|m| {
+            // a class's detection is the same whichever classes are listed: seeded by its place
+            // among the 15
+            let k = MODELS.iter().position(|x| x.name == m.name).unwrap_or(0);
             let mut job = job_for_mesh(
                 &m.mesh(),
                 a.size,

@@ -445,26 +445,40 @@ fn cosim_accelerator_runs_a_whole_estimate_bit_exact() {
 #[test]
 fn report_turns_simulated_clocks_into_milliseconds_per_class() {
     let work = tmp("report");
-    let o = grip(&[
-        "report",
-        "--cores",
-        "2",
-        "--samples",
-        "6",
-        "--iterations",
-        "2",
-        "--detection-iterations",
-        "10",
-        "--models",
-        "banana,foam_brick",
-        "--size",
-        "48",
-        "--work",
-        work.to_str().unwrap(),
-        "--build",
-        work.join("no-build").to_str().unwrap(),
-    ]);
+    let report = |models: &str| {
+        grip(&[
+            "report",
+            "--cores",
+            "2",
+            "--samples",
+            "6",
+            "--iterations",
+            "2",
+            "--detection-iterations",
+            "10",
+            "--models",
+            models,
+            "--size",
+            "48",
+            "--work",
+            work.to_str().unwrap(),
+            "--build",
+            work.join("no-build").to_str().unwrap(),
+        ])
+    };
+    let o = report("banana,foam_brick");
     let out = stdout(&o);
+    // a class's detection does not depend on the other classes listed
+    let alone = stdout(&report("foam_brick"));
+    let foam = |text: &str| {
+        text.lines()
+            .find(|l| l.starts_with("| 061_foam_brick |"))
+            .map(str::to_string)
+    };
+    assert!(
+        foam(&out).is_some() && foam(&out) == foam(&alone),
+        "{out}\n{alone}"
+    );
     assert!(o.status.success(), "{out}{}", stderr(&o));
     assert!(
         out.contains("ms per detection (10 iterations: 2 simulated, 8 projected)"),
