@@ -1,14 +1,19 @@
 //! The clock floors of `grip report` (`cosim::schedule`) over a whole detection: for each of the
 //! 15 YCB classes, the detection `grip report` simulates (`job_for_mesh`, 0.5-0.8 m, seed 1 + k,
 //! tau out of reach), run by the model for every iteration, and each iteration's floors on
-//! `cores` cores. `grip report` simulates 2 iterations and takes their mean; this shows whether
-//! the later iterations of a 30-iteration detection cost the same.
+//! `cores` cores. `grip report` simulates 2 iterations and projects the rest from these floors;
+//! this shows how the later iterations differ from the first two, and what the rounds would cost
+//! if each resampled iteration launched its slots grouped by parent (a what-if of the schedule,
+//! not the hardware; the parents are replayed from the model's streams and checked against its
+//! children).
 //!
 //! Run: `cargo run --release -p grip-hw --example clock_floors [cores] [iterations] [classes]`
 //! (defaults 29, 30, all; classes as in `grip report --models`).
 
 use grip_hw::cosim::accelerator::job_for_mesh;
-use grip_hw::cosim::schedule::ClockFloor;
+use grip_hw::cosim::schedule::{sample_work, ClockFloor, SampleWork};
+use grip_model::rng::HwRng;
+use grip_model::sampling::{diffuse_q, draw_noise, sigmas_at, Resampler};
 use grip_model::ycb::{find, MODELS};
 
 fn main() {
@@ -26,22 +31,84 @@ fn main() {
         "{cores} cores, M = 620, {iterations} iterations; rounds floor in clocks per iteration"
     );
     println!(
-        "| class | iteration 1 | iteration 2 | mean of 1-2 | mean of 3-{iterations} | mean of all | passes, mean of all | packed, mean of all |"
+        "| class | iteration 1 | iteration 2 | mean of 1-2 | mean of 3-{iterations} | mean of all | passes, mean of all | packed, mean of all | siblings together: mean of all | their passes | by box (oracle): mean of all | their passes | by projected centre: mean of all | their passes |"
     );
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for m in models {
         let k = MODELS.iter().position(|x| x.name == m.name).unwrap();
         let mut job = job_for_mesh(&m.mesh(), 200, 620, iterations, 1 + k as u64, (0.5, 0.8))
             .expect("the YCB models fit");
         job.cfg.tau_q16 = 0x1FFFF;
         let est = job.expected();
-        let floors = job.iteration_floors(&est, cores);
+        let works: Vec<Vec<SampleWork>> = est
+            .trace
+            .iter()
+            .map(|it| sample_work(&job.mesh, job.cam, &job.frame, &job.cfg, &it.poses))
+            .collect();
+        let floors: Vec<ClockFloor> = works.iter().map(|w| ClockFloor::of(w, cores)).collect();
+        // what if: each resampled iteration's slots launched grouped by parent (stable), the
+        // parents replayed from the iteration before's weights and the resampling stream
+        let mut rng = HwRng::new(job.seed);
+        let mut grouped = vec![floors[0]];
+        for (t, work_t) in works.iter().enumerate().skip(1) {
+            let w = &est.trace[t - 1].weights;
+            let rs = Resampler::for_iteration(w, job.cfg.sharpness, job.cfg.coarse_step);
+            let total = rs.total();
+            let sigma = sigmas_at(&job.cfg, t as u32 - 1);
+            let parents: Vec<u32> = (0..w.len())
+                .map(|s| {
+                    let p = rs.search(rng.resample.below(total)).0;
+                    // the replay is the model's: the child is its parent diffused
+                    let child = diffuse_q(
+                        &est.trace[t - 1].poses[p as usize],
+                        &draw_noise(&mut rng),
+                        &sigma,
+                    );
+                    assert_eq!(child, est.trace[t].poses[s], "iteration {t}, slot {s}");
+                    p
+                })
+                .collect();
+            let mut order: Vec<usize> = (0..parents.len()).collect();
+            order.sort_by_key(|&s| parents[s]);
+            let work: Vec<SampleWork> = order.iter().map(|&s| work_t[s]).collect();
+            grouped.push(ClockFloor::of(&work, cores));
+        }
+        // what if, an oracle: every iteration's slots launched in Morton order of their rendered
+        // boxes' centres (a bound on what ordering the rounds by where they land could save)
+        let by_box: Vec<ClockFloor> = works
+            .iter()
+            .map(|w| {
+                let mut w = w.clone();
+                w.sort_by_key(|x| {
+                    x.rect
+                        .map_or(0, |(a, b, c, d)| morton((a + b) / 2, (c + d) / 2))
+                });
+                ClockFloor::of(&w, cores)
+            })
+            .collect();
+        // what if: every iteration's slots launched in Morton order of their poses' projected
+        // centres (tx / tz, ty / tz), known before rendering
+        let by_centre: Vec<ClockFloor> = works
+            .iter()
+            .zip(&est.trace)
+            .map(|(w, it)| {
+                let mut order: Vec<usize> = (0..w.len()).collect();
+                order.sort_by_key(|&s| {
+                    let t = it.poses[s].t;
+                    let z = f64::from(t[2].max(1));
+                    let q = |x: i32| (f64::from(x) / z * 1024.0 + 1024.0).clamp(0.0, 2047.0) as u32;
+                    morton(q(t[0]), q(t[1]))
+                });
+                let w: Vec<SampleWork> = order.iter().map(|&s| w[s]).collect();
+                ClockFloor::of(&w, cores)
+            })
+            .collect();
         let mean = |f: &[ClockFloor], g: fn(&ClockFloor) -> u64| {
             f.iter().map(g).sum::<u64>() as f64 / f.len().max(1) as f64
         };
         let n = floors.len();
         println!(
-            "| {} | {} | {} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} |",
+            "| {} | {} | {} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} |",
             m.name,
             floors[0].rounds,
             floors.get(1).map_or(0, |f| f.rounds),
@@ -50,6 +117,19 @@ fn main() {
             mean(&floors, |f| f.rounds),
             mean(&floors, |f| f.round_passes),
             mean(&floors, |f| f.packed),
+            mean(&grouped, |f| f.rounds),
+            mean(&grouped, |f| f.round_passes),
+            mean(&by_box, |f| f.rounds),
+            mean(&by_box, |f| f.round_passes),
+            mean(&by_centre, |f| f.rounds),
+            mean(&by_centre, |f| f.round_passes),
         );
     }
+}
+
+/// Interleaved bits of two 11-bit pixel coordinates.
+fn morton(i: u32, j: u32) -> u64 {
+    (0..11).fold(0, |k, b| {
+        k | (u64::from((i >> b) & 1) << (2 * b)) | (u64::from((j >> b) & 1) << (2 * b + 1))
+    })
 }
