@@ -468,6 +468,7 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
     };
     let o = report("banana,foam_brick");
     let out = stdout(&o);
+    assert!(o.status.success(), "{out}{}", stderr(&o));
     // a class's detection does not depend on the other classes listed
     let alone = stdout(&report("foam_brick"));
     let foam = |text: &str| {
@@ -479,7 +480,6 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
         foam(&out).is_some() && foam(&out) == foam(&alone),
         "{out}\n{alone}"
     );
-    assert!(o.status.success(), "{out}{}", stderr(&o));
     assert!(
         out.contains("ms per detection (10 iterations: 2 simulated, 8 projected)"),
         "{out}"

@@ -11,9 +11,9 @@
 //! (defaults 29, 30, all; classes as in `grip report --models`).
 
 use grip_hw::cosim::accelerator::job_for_mesh;
-use grip_hw::cosim::schedule::{sample_work, ClockFloor, SampleWork};
+use grip_hw::cosim::schedule::{replay_draws, sample_work, ClockFloor, SampleWork};
 use grip_model::rng::HwRng;
-use grip_model::sampling::{diffuse_q, draw_noise, sigmas_at, Resampler};
+use grip_model::sampling::{diffuse_q, draw_noise, sigmas_at};
 use grip_model::ycb::{find, MODELS};
 
 fn main() {
@@ -47,27 +47,22 @@ fn main() {
             .collect();
         let floors: Vec<ClockFloor> = works.iter().map(|w| ClockFloor::of(w, cores)).collect();
         // what if: each resampled iteration's slots launched grouped by parent (stable), the
-        // parents replayed from the iteration before's weights and the resampling stream
-        let mut rng = HwRng::new(job.seed);
+        // parents replayed from the model's resampling stream
+        let draws = replay_draws(&est, &job.cfg, job.seed);
+        let mut noise = HwRng::new(job.seed);
         let mut grouped = vec![floors[0]];
         for (t, work_t) in works.iter().enumerate().skip(1) {
-            let w = &est.trace[t - 1].weights;
-            let rs = Resampler::for_iteration(w, job.cfg.sharpness, job.cfg.coarse_step);
-            let total = rs.total();
             let sigma = sigmas_at(&job.cfg, t as u32 - 1);
-            let parents: Vec<u32> = (0..w.len())
-                .map(|s| {
-                    let p = rs.search(rng.resample.below(total)).0;
-                    // the replay is the model's: the child is its parent diffused
-                    let child = diffuse_q(
-                        &est.trace[t - 1].poses[p as usize],
-                        &draw_noise(&mut rng),
-                        &sigma,
-                    );
-                    assert_eq!(child, est.trace[t].poses[s], "iteration {t}, slot {s}");
-                    p
-                })
-                .collect();
+            let parents: Vec<u32> = draws[t - 1].iter().map(|&(p, _)| p).collect();
+            for (s, &p) in parents.iter().enumerate() {
+                // the replay is the model's: the child is its parent diffused
+                let child = diffuse_q(
+                    &est.trace[t - 1].poses[p as usize],
+                    &draw_noise(&mut noise),
+                    &sigma,
+                );
+                assert_eq!(child, est.trace[t].poses[s], "iteration {t}, slot {s}");
+            }
             let mut order: Vec<usize> = (0..parents.len()).collect();
             order.sort_by_key(|&s| parents[s]);
             let work: Vec<SampleWork> = order.iter().map(|&s| work_t[s]).collect();

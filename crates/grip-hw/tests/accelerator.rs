@@ -5,7 +5,7 @@
 
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::cosim::accelerator::{self as acc, Job};
-use grip_hw::cosim::schedule::detection_clocks;
+use grip_hw::cosim::schedule::{detection_clocks, ClockFloor};
 use grip_hw::cosim::Sim;
 use grip_hw::testkit::work_dir;
 use grip_model::shapes::ellipsoid;
@@ -53,11 +53,17 @@ fn the_clock_floors_are_below_the_simulated_clocks() {
     for (job, r) in jobs.iter().zip(&rtl) {
         let e = job.expected();
         assert_eq!(r.iterations, e.iterations);
-        let f = job.clock_floor(&e, hw.cores);
+        let f = job.iteration_floors(&e, hw.cores);
         eprintln!("{f:?}, CYCLES {}", r.cycles);
-        assert!(f.packed > 0 && f.packed <= f.rounds, "{f:?}");
-        assert!(f.round_passes < f.rounds, "{f:?}");
-        assert!(f.rounds <= r.cycles, "{f:?} above CYCLES {}", r.cycles);
+        let sum = |g: fn(&ClockFloor) -> u64| f.iter().map(g).sum::<u64>();
+        let (rounds, passes, packed) = (
+            sum(|x| x.rounds),
+            sum(|x| x.round_passes),
+            sum(|x| x.packed),
+        );
+        assert!(packed > 0 && packed <= rounds, "{f:?}");
+        assert!(passes < rounds, "{f:?}");
+        assert!(rounds <= r.cycles, "{f:?} above CYCLES {}", r.cycles);
     }
 }
 

@@ -181,13 +181,6 @@ impl Job {
         super::schedule::resample_phase_clocks(est, &self.cfg, self.seed)
     }
 
-    /// The floors of the whole run `est`: [`Job::iteration_floors`] summed.
-    pub fn clock_floor(&self, est: &Estimate<PoseQ, u32>, cores: usize) -> ClockFloor {
-        self.iteration_floors(est, cores)
-            .into_iter()
-            .fold(ClockFloor::default(), ClockFloor::plus)
-    }
-
     /// The register writes of the job (everything but CONTROL).
     pub fn registers(&self) -> Vec<(u32, u32)> {
         let c = &self.cfg;

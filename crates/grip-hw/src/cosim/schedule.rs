@@ -72,15 +72,6 @@ impl ClockFloor {
         f.packed = total.div_ceil(cores as u64);
         f
     }
-
-    /// The sum of two iterations' floors.
-    pub fn plus(self, o: ClockFloor) -> ClockFloor {
-        ClockFloor {
-            rounds: self.rounds + o.rounds,
-            round_passes: self.round_passes + o.round_passes,
-            packed: self.packed + o.packed,
-        }
-    }
 }
 
 /// Clocks of a detection of `d` iterations, from the `simulated` clocks of its first `k`:
@@ -113,27 +104,46 @@ pub fn detection_clocks(
             .sum::<f64>()
 }
 
-/// The clocks of the resampling phase after each iteration of the model's run `est` but the
-/// last, counted as the accelerator runs it (`docs/accelerator.md`, "One iteration on chip"): the
-/// sort (`6 M + 1028`), the resampler's load (`M + 4`) and each draw's table and CDF reads plus
-/// its overhead, replayed from the iteration's weights and the run's resampling stream.
-pub fn resample_phase_clocks(
+/// The model's resampling draws after each iteration of the run `est` but the last, replayed
+/// from the iteration's weights and the run's resampling stream (`HwRng::new(seed).resample`,
+/// which only the draws step): each slot's parent and the draw's table and CDF reads.
+pub fn replay_draws(
     est: &Estimate<PoseQ, u32>,
     cfg: &SamplerConfig,
     seed: u64,
-) -> Vec<u64> {
+) -> Vec<Vec<(u32, u32)>> {
     let mut rng = HwRng::new(seed);
     let n = est.trace.len().saturating_sub(1);
     est.trace[..n]
         .iter()
         .map(|it| {
-            let m = it.weights.len();
             let rs = Resampler::for_iteration(&it.weights, cfg.sharpness, cfg.coarse_step);
             let total = rs.total();
-            let draws: u64 = (0..m)
-                .map(|_| u64::from(rs.search(rng.resample.below(total)).1) + DRAW_OVERHEAD)
+            (0..it.weights.len())
+                .map(|_| rs.search(rng.resample.below(total)))
+                .collect()
+        })
+        .collect()
+}
+
+/// The clocks of the resampling phase after each iteration of the model's run `est` but the
+/// last, counted as the accelerator runs it (`docs/accelerator.md`, "One iteration on chip"): the
+/// sort (`6 M + 1028`), the resampler's load (`M + 4`) and each draw's table and CDF reads plus
+/// its overhead ([`replay_draws`]).
+pub fn resample_phase_clocks(
+    est: &Estimate<PoseQ, u32>,
+    cfg: &SamplerConfig,
+    seed: u64,
+) -> Vec<u64> {
+    replay_draws(est, cfg, seed)
+        .iter()
+        .map(|draws| {
+            let m = draws.len();
+            let reads: u64 = draws
+                .iter()
+                .map(|&(_, r)| u64::from(r) + DRAW_OVERHEAD)
                 .sum();
-            sort_cycles(m) + m as u64 + 4 + draws
+            sort_cycles(m) + m as u64 + 4 + reads
         })
         .collect()
 }
