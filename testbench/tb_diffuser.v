@@ -31,6 +31,10 @@ module tb_diffuser;
     wire [15:0] r_roll, r_pitch, r_yaw;
     wire busy;
     wire [10:0] written;
+    // the child write's copy for the accelerator's launch keys (checked there, in tb_accelerator)
+    wire child_we;
+    wire [9:0] child_slot;
+    wire [24:0] child_tx, child_ty;
 
     grip_diffuser dut (
         .clock(clock), .seed_load(seed_load), .seed_dof(seed_dof), .seed(seed),
@@ -39,7 +43,8 @@ module tb_diffuser;
         .parent_valid(parent_valid), .parent(parent), .pose_we(pose_we), .pose_waddr(pose_waddr),
         .w_tx(w_tx), .w_ty(w_ty), .w_tz(w_tz), .w_roll(w_roll), .w_pitch(w_pitch), .w_yaw(w_yaw),
         .pose_raddr(pose_raddr), .r_tx(r_tx), .r_ty(r_ty), .r_tz(r_tz), .r_roll(r_roll),
-        .r_pitch(r_pitch), .r_yaw(r_yaw), .busy(busy), .written(written)
+        .r_pitch(r_pitch), .r_yaw(r_yaw), .busy(busy), .written(written),
+        .child_we(child_we), .child_slot(child_slot), .child_tx(child_tx), .child_ty(child_ty)
     );
 
     reg [191:0] mem [0:WORDS - 1];

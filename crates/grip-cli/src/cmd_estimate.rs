@@ -250,6 +250,7 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
                     cfg: cfg.clone(),
                     start: init,
                     seed,
+                    launch_ordered: true,
                 };
                 job.check(&hw).map_err(|e| bad_det(InputError::new(e)))?;
                 rtl_jobs.push(job);

@@ -40,6 +40,10 @@ pub struct ReportArgs {
     /// Keep the Verilator build and vectors in this folder.
     #[arg(long, value_name = "DIR")]
     pub work: Option<PathBuf>,
+    /// Launch every iteration's samples in sample order (LAUNCH_ORDER 0) instead of the
+    /// launch-key order that keeps a round's samples close together.
+    #[arg(long)]
+    pub sample_order: bool,
 }
 
 /// Paper table 1 (ms per detection, 620 samples): FPGA, Titan all-GPU, Jetson all-GPU.
@@ -89,6 +93,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             .map_err(|e| InputError::new(format!("{}: {e}", m.name)))?;
             // run the whole iteration count (no early stop), as the benchmark detections do
             job.cfg.tau_q16 = 0x1FFFF;
+            job.launch_ordered = !a.sample_order;
             job.check(&hw)
                 .map_err(|e| InputError::new(format!("{}: {e}", m.name)))?;
             Ok(job)
@@ -96,7 +101,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         .collect::<Result<Vec<_>, InputError>>()?;
     // the model's runs of the same detections over the whole detection's iterations (the first
     // `iterations` are the simulated ones): every iteration's clock floors
-    let floors: Vec<(Vec<ClockFloor>, Vec<u64>)> = jobs
+    let floors: Vec<(Vec<ClockFloor>, Vec<u64>, u64)> = jobs
         .iter()
         .map(|j| {
             let mut full = j.clone();
@@ -105,6 +110,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             (
                 full.iteration_floors(&e, hw.cores),
                 full.resample_clocks(&e),
+                full.once_clocks(),
             )
         })
         .collect();
@@ -139,12 +145,13 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     ));
     say("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut total_clocks = 0u64;
-    for (((m, job), r), (f, resample)) in models.iter().zip(&jobs).zip(&results).zip(&floors) {
+    for (((m, job), r), (f, resample, once)) in models.iter().zip(&jobs).zip(&results).zip(&floors)
+    {
         total_clocks += r.cycles;
         let its = f64::from(r.iterations.max(1));
         let per_it = r.cycles as f64 / its;
         let ms = per_it / 200e3;
-        let det = detection_clocks(r.cycles, r.iterations, f, resample, d);
+        let det = detection_clocks(r.cycles, r.iterations, f, resample, *once, d);
         // the floors' means over the detection's iterations
         let fd = &f[..f.len().min(d as usize)];
         let n = fd.len().max(1) as f64;
@@ -169,9 +176,15 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     say(&format!(
         "Floors (the model's renders of the same detection's samples over its {d} iterations, one \
          pixel per clock per core, no fixed costs): the rounds' slowest render plus their pass \
-         over the union of the {} cores' boxes; packed: every sample's render and own pass spread \
-         evenly over the cores, what no schedule at one pixel per clock can beat.",
-        hw.cores
+         over the union of the {} cores' boxes, the samples launched {}; packed: every sample's \
+         render and own pass spread evenly over the cores, what no schedule at one pixel per \
+         clock can beat.",
+        hw.cores,
+        if a.sample_order {
+            "in sample order (--sample-order)"
+        } else {
+            "in launch-key order"
+        }
     ));
     if d > k_sim {
         say(&format!(

@@ -11,7 +11,7 @@
 //! (defaults 29, 30, all; classes as in `grip report --models`).
 
 use grip_hw::cosim::accelerator::job_for_mesh;
-use grip_hw::cosim::schedule::{replay_draws, sample_work, ClockFloor, SampleWork};
+use grip_hw::cosim::schedule::{launch_key, replay_draws, sample_work, ClockFloor, SampleWork};
 use grip_model::rng::HwRng;
 use grip_model::sampling::{diffuse_q, draw_noise, sigmas_at};
 use grip_model::ycb::{find, MODELS};
@@ -98,6 +98,21 @@ fn main() {
                 ClockFloor::of(&w, cores)
             })
             .collect();
+        // what if: launched by the hardware's launch key (Morton code of tx, ty, no division)
+        let by_key: Vec<Vec<ClockFloor>> = (5..=10)
+            .map(|shift| {
+                works
+                    .iter()
+                    .zip(&est.trace)
+                    .map(|(w, it)| {
+                        let mut order: Vec<usize> = (0..w.len()).collect();
+                        order.sort_by_key(|&s| launch_key(&it.poses[s], shift));
+                        let w: Vec<SampleWork> = order.iter().map(|&s| w[s]).collect();
+                        ClockFloor::of(&w, cores)
+                    })
+                    .collect()
+            })
+            .collect();
         let mean = |f: &[ClockFloor], g: fn(&ClockFloor) -> u64| {
             f.iter().map(g).sum::<u64>() as f64 / f.len().max(1) as f64
         };
@@ -119,6 +134,11 @@ fn main() {
             mean(&by_centre, |f| f.rounds),
             mean(&by_centre, |f| f.round_passes),
         );
+        let keyed: Vec<String> = by_key
+            .iter()
+            .map(|f| format!("{:.0}", mean(f, |f| f.rounds)))
+            .collect();
+        println!("  by launch key, shift 5..=10: {}", keyed.join(" | "));
     }
 }
 

@@ -5,7 +5,7 @@
 
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::cosim::accelerator::{self as acc, Job};
-use grip_hw::cosim::schedule::{detection_clocks, ClockFloor};
+use grip_hw::cosim::schedule::{detection_clocks, launch_order, ClockFloor};
 use grip_hw::cosim::Sim;
 use grip_hw::testkit::work_dir;
 use grip_model::shapes::ellipsoid;
@@ -29,17 +29,57 @@ fn small_job(samples: usize, iterations: u32, seed: u64) -> Job {
     acc::job_for_mesh(&mesh, 24, samples, iterations, seed, (1.0, 1.5)).unwrap()
 }
 
+/// Whether some iteration of the model's run of `job` launches out of sample order.
+fn launches_out_of_order(job: &Job) -> bool {
+    job.expected()
+        .trace
+        .iter()
+        .any(|it| launch_order(&it.poses, true) != (0..it.poses.len()).collect::<Vec<_>>())
+}
+
 #[test]
 fn rust_hdl_simulation_matches_the_model() {
     let job = small_job(5, 3, 11);
     let e = job.expected();
     assert!(e.iterations >= 2, "{e:?}");
+    assert!(job.launch_ordered && launches_out_of_order(&job));
     let checks = acc::checks(&job.program());
     assert_eq!(checks, 5 * e.iterations as usize + 9);
     let out = acc::run(&small_hw(2), &[job], Sim::RustHdl, &tmp("acc_rust_hdl")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     assert_eq!(out.cases, checks);
     eprintln!("{out:?} {e:?}");
+}
+
+/// LAUNCH_ORDER 0: every iteration launched, weighed and traced in sample order, with the same
+/// results as in launch-key order.
+#[test]
+fn sample_order_runs_like_the_model_too() {
+    let mut job = small_job(5, 3, 11);
+    job.launch_ordered = false;
+    let out = acc::run(&small_hw(2), &[job], Sim::RustHdl, &tmp("acc_sample_order")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+/// Equal weights: with an empty observation every sample scores the same, so the best pose is
+/// the model's lowest index of the first iteration, which the launch order does not launch
+/// first: the controller's tie rule (an equal weight of a lower index in the same iteration
+/// wins) must find it.
+#[test]
+fn equal_weights_keep_the_lowest_index_whatever_the_launch_order() {
+    let mut job = small_job(5, 2, 11);
+    job.obs.depth.iter_mut().for_each(|d| *d = 0);
+    job.obs.edges.iter_mut().for_each(|e| *e = false);
+    let e = job.expected();
+    let first = &e.trace[0];
+    assert!(
+        first.weights.iter().all(|&w| w == first.weights[0]),
+        "{e:?}"
+    );
+    assert_eq!(e.best, first.poses[0]);
+    assert_ne!(launch_order(&first.poses, true)[0], 0);
+    let out = acc::run(&small_hw(2), &[job], Sim::RustHdl, &tmp("acc_ties")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
 }
 
 /// The floors `grip report` prints are floors: the rounds' renders and union passes fit in the
@@ -86,7 +126,7 @@ fn the_projected_detection_is_near_the_simulated_one() {
     assert_eq!((rtl[0].iterations, rtl[1].iterations), (2, 6), "{e:?}");
     let floors = long.iteration_floors(&e, hw.cores);
     let resample = long.resample_clocks(&e);
-    let projected = detection_clocks(rtl[0].cycles, 2, &floors, &resample, 6);
+    let projected = detection_clocks(rtl[0].cycles, 2, &floors, &resample, long.once_clocks(), 6);
     let simulated = rtl[1].cycles as f64;
     eprintln!(
         "projected {projected}, simulated {simulated}, floors {floors:?}, resampling {resample:?}"
@@ -135,11 +175,12 @@ fn verilator_runs_the_emitted_accelerator_like_the_model() {
     let hw = small_hw(3);
     // the second detection resamples in proportion to the weights (sharpness 0, the paper's
     // draw), which changes its second iteration's samples
-    let mut paper = small_job(4, 2, 22);
+    let mut paper = small_job(4, 2, 24);
     paper.cfg.sharpness = 0;
-    let sharp = small_job(4, 2, 22);
+    let sharp = small_job(4, 2, 24);
     assert_ne!(paper.expected().trace[1], sharp.expected().trace[1]);
-    let jobs = [small_job(7, 3, 21), paper];
+    let jobs = [small_job(7, 3, 20), paper];
+    assert!(jobs.iter().all(launches_out_of_order));
     let out = acc::run(&hw, &jobs, Sim::Verilator, &tmp("acc_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     eprintln!("{out:?}");
@@ -147,13 +188,9 @@ fn verilator_runs_the_emitted_accelerator_like_the_model() {
 
 #[test]
 fn icarus_runs_the_emitted_accelerator_like_the_model() {
-    let out = acc::run(
-        &small_hw(2),
-        &[small_job(3, 2, 31)],
-        Sim::Icarus,
-        &tmp("acc_icarus"),
-    )
-    .unwrap();
+    let job = small_job(3, 2, 32);
+    assert!(launches_out_of_order(&job));
+    let out = acc::run(&small_hw(2), &[job], Sim::Icarus, &tmp("acc_icarus")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 

@@ -44,7 +44,7 @@ registers! {
     STATUS = 0x04, ReadOnly, 3,
         "bit 0: busy; bit 1: done (the last run finished; cleared by a start); bit 2: converged (the mean weight reached TAU).";
     INFO = 0x08, ReadOnly, 32,
-        "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (2: with SHARPNESS).";
+        "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER).";
     SAMPLES = 0x0C, ReadWrite, 11,
         "M, samples per iteration, 1..=1024.";
     MAX_ITERATIONS = 0x10, ReadWrite, 16,
@@ -117,10 +117,13 @@ registers! {
     BEST_WEIGHT = 0xC8, ReadOnly, 17, "Weight of the best pose, Q1.16.";
     SHARPNESS = 0xCC, ReadWrite, 8,
         "Resampling sharpness beta: a sample is drawn in proportion to 2^(-beta (best weight - its weight)), linear between powers of two; 0 draws in proportion to the weight.";
+    LAUNCH_ORDER = 0xD0, ReadWrite, 1,
+        "1: launch each iteration's samples in the order of their launch keys (Morton code of x and y in 2 mm cells), so that a round's samples overlap and its inlier pass is short; 0: in sample order. The results do not depend on it; the trace comes in launch order.";
 }
 
-/// Version number in INFO (2: the SHARPNESS register and the draw-weight unit).
-pub const VERSION: u32 = 2;
+/// Version number in INFO (2: the SHARPNESS register and the draw-weight unit; 3: the
+/// LAUNCH_ORDER register and launches in key order).
+pub const VERSION: u32 = 3;
 
 /// The register at `offset`.
 pub fn at(offset: u32) -> Option<&'static Register> {
@@ -181,7 +184,7 @@ pub const STREAMS_DOC: &str = "\
 Other kinds are read and dropped (their `count` payload words too). `tlast` is ignored.
 
 `m_axis` (trace, only while CONTROL bit 1 was set at the start): one word per scored sample, in
-sample order, every iteration: lanes 0-5 the pose (as the load format), lane 6 the weight
+launch order (sample order when LAUNCH_ORDER is 0), every iteration: lanes 0-5 the pose (as the load format), lane 6 the weight
 (Q1.16), lane 7 the sample index in bits 15:0 and the iteration in bits 31:16; `tlast` on the
 last sample of an iteration. The accelerator waits for `tready`.
 ";

@@ -82,6 +82,7 @@ pub struct HostRegisters {
     pub seed_yaw: Signal<Out, Bits<32>>,
     pub seed_resample: Signal<Out, Bits<32>>,
     pub sharpness: Signal<Out, Bits<8>>,
+    pub launch_order: Signal<Out, Bits<1>>,
     /// Read-only registers (STATUS is busy | done << 1 | converged << 2).
     pub busy: Signal<In, Bit>,
     pub done: Signal<In, Bit>,
@@ -136,6 +137,7 @@ pub struct HostRegisters {
     r_seed_yaw: DFF<Bits<32>>,
     r_seed_resample: DFF<Bits<32>>,
     r_sharpness: DFF<Bits<8>>,
+    r_launch_order: DFF<Bits<1>>,
     start_reg: DFF<Bit>,
     trace_reg: DFF<Bit>,
     bvalid_reg: DFF<Bit>,
@@ -192,6 +194,7 @@ pub struct HostRegisters {
     a_seed_yaw: Constant<Bits<8>>,
     a_seed_resample: Constant<Bits<8>>,
     a_sharpness: Constant<Bits<8>>,
+    a_launch_order: Constant<Bits<8>>,
     a_best_tx: Constant<Bits<8>>,
     a_best_ty: Constant<Bits<8>>,
     a_best_tz: Constant<Bits<8>>,
@@ -264,6 +267,7 @@ impl Default for HostRegisters {
             seed_yaw: Default::default(),
             seed_resample: Default::default(),
             sharpness: Default::default(),
+            launch_order: Default::default(),
             busy: Default::default(),
             done: Default::default(),
             converged: Default::default(),
@@ -317,6 +321,7 @@ impl Default for HostRegisters {
             r_seed_yaw: Default::default(),
             r_seed_resample: Default::default(),
             r_sharpness: Default::default(),
+            r_launch_order: Default::default(),
             start_reg: Default::default(),
             trace_reg: Default::default(),
             bvalid_reg: Default::default(),
@@ -373,6 +378,7 @@ impl Default for HostRegisters {
             a_seed_yaw: addr(regmap::SEED_YAW),
             a_seed_resample: addr(regmap::SEED_RESAMPLE),
             a_sharpness: addr(regmap::SHARPNESS),
+            a_launch_order: addr(regmap::LAUNCH_ORDER),
             a_best_tx: addr(regmap::BEST_TX),
             a_best_ty: addr(regmap::BEST_TY),
             a_best_tz: addr(regmap::BEST_TZ),
@@ -430,6 +436,7 @@ impl Logic for HostRegisters {
             r_seed_yaw,
             r_seed_resample,
             r_sharpness,
+            r_launch_order,
             start_reg,
             trace_reg,
             bvalid_reg,
@@ -573,6 +580,9 @@ impl Logic for HostRegisters {
             if self.awaddr.val() == self.a_sharpness.val() {
                 self.r_sharpness.d.next = self.wdata.val().get_bits::<8>(0);
             }
+            if self.awaddr.val() == self.a_launch_order.val() {
+                self.r_launch_order.d.next = self.wdata.val().get_bits::<1>(0);
+            }
         }
         self.start.next = self.start_reg.q.val();
         self.trace.next = self.trace_reg.q.val();
@@ -616,6 +626,7 @@ impl Logic for HostRegisters {
         self.seed_yaw.next = self.r_seed_yaw.q.val();
         self.seed_resample.next = self.r_seed_resample.q.val();
         self.sharpness.next = self.r_sharpness.q.val();
+        self.launch_order.next = self.r_launch_order.q.val();
         self.status_word.next = bit_cast::<32, 1>(self.busy.val().into())
             | (bit_cast::<32, 1>(self.done.val().into()) << 1)
             | (bit_cast::<32, 1>(self.converged.val().into()) << 2);
@@ -742,6 +753,9 @@ impl Logic for HostRegisters {
         }
         if self.araddr.val() == self.a_sharpness.val() {
             self.read_word.next = bit_cast::<32, 8>(self.r_sharpness.q.val());
+        }
+        if self.araddr.val() == self.a_launch_order.val() {
+            self.read_word.next = bit_cast::<32, 1>(self.r_launch_order.q.val());
         }
         if self.araddr.val() == self.a_info.val() {
             self.read_word.next = self.info.val();

@@ -32,6 +32,7 @@ use crate::prim::sync_ram::SyncRam;
 use crate::raster_core::core::RasterCore;
 use crate::sampling::diffuser::Diffuser;
 use crate::sampling::draw_weight::DrawWeight;
+use crate::sampling::launch_key::LaunchKey;
 use crate::sampling::resampler::Resampler;
 use crate::sampling::sorter::Sorter;
 use crate::sampling::weight_unit::WeightUnit;
@@ -94,7 +95,13 @@ pub enum RunState {
     Idle,
     /// Load the seven random streams (one diffusion stream per clock).
     Seed,
-    /// The pose of sample `idx` is read from the sample buffer.
+    /// Sort the launch keys (the launch order of the iteration).
+    Order,
+    OrderWait,
+    /// The sample launched `idx`-th is looked up in the launch order (before an iteration's
+    /// first launch; `Launch` and `Pass` look up the next one themselves).
+    Lookup,
+    /// Its pose is read from the sample buffer.
     Fetch,
     /// Core `sel` starts with that pose.
     Launch,
@@ -167,6 +174,8 @@ pub struct Accelerator {
     draw: DrawWeight,
     resampler: Resampler,
     diffuser: Diffuser,
+    /// The launch key of the pose being written (loaded or diffused), into the sorter's memory.
+    key_unit: LaunchKey,
     // load stream decoder
     ld_active: DFF<Bit>,
     ld_kind: DFF<Bits<4>>,
@@ -176,6 +185,19 @@ pub struct Accelerator {
     ld_payload: Signal<Local, Bit>,
     /// A load payload word for the vertex memory (in its 4,096-word range).
     ld_vertex: Signal<Local, Bit>,
+    /// A load payload word for the start poses (entries 0..1023).
+    ld_pose: Signal<Local, Bit>,
+    /// The launch key as a sorter word: `0x1FFFF - key`, so that the sorter's descending
+    /// order is the keys' ascending one.
+    key_word: Signal<Local, Bits<17>>,
+    /// The sample launched (or weighed) `idx`-th: the launch order's entry `idx`, read a clock
+    /// after `idx` is set.
+    slot: Signal<Local, Bits<10>>,
+    /// The launch position whose sample is looked up (the sorter's rank outside `Load`).
+    lookup: Signal<Local, Bits<10>>,
+    /// Last clock's `lookup`: the slot in sample order (LAUNCH_ORDER 0, no key sort).
+    plain_slot: DFF<Bits<10>>,
+    ordered: Signal<Local, Bit>,
     // controller
     state: DFF<RunState>,
     seed_step: DFF<Bits<3>>,
@@ -192,6 +214,10 @@ pub struct Accelerator {
     push_valid: DFF<Bit>,
     sum: DFF<Bits<27>>,
     have_best: DFF<Bit>,
+    /// The best is of this iteration (`best_slot` is its sample index): an equal weight of a lower
+    /// index replaces it, as the model takes the lowest index among the iteration's highest.
+    best_now: DFF<Bit>,
+    best_slot: DFF<Bits<10>>,
     best_w: DFF<Bits<17>>,
     best_tx: DFF<Bits<25>>,
     best_ty: DFF<Bits<25>>,
@@ -246,6 +272,7 @@ pub struct Accelerator {
     zero16: Constant<Bits<16>>,
     one17: Constant<Bits<17>>,
     zero17: Constant<Bits<17>>,
+    all17: Constant<Bits<17>>,
     sigma_max: Constant<Bits<18>>,
     zero21: Constant<Bits<21>>,
     zero27: Constant<Bits<27>>,
@@ -313,6 +340,7 @@ impl Accelerator {
             draw: Default::default(),
             resampler: Default::default(),
             diffuser: Default::default(),
+            key_unit: LaunchKey::new(),
             ld_active: Default::default(),
             ld_kind: Default::default(),
             ld_left: Default::default(),
@@ -320,6 +348,12 @@ impl Accelerator {
             ld_take: Default::default(),
             ld_payload: Default::default(),
             ld_vertex: Default::default(),
+            ld_pose: Default::default(),
+            key_word: Default::default(),
+            slot: Default::default(),
+            lookup: Default::default(),
+            plain_slot: Default::default(),
+            ordered: Default::default(),
             state: Default::default(),
             seed_step: Default::default(),
             it: Default::default(),
@@ -333,6 +367,8 @@ impl Accelerator {
             push_valid: Default::default(),
             sum: Default::default(),
             have_best: Default::default(),
+            best_now: Default::default(),
+            best_slot: Default::default(),
             best_w: Default::default(),
             best_tx: Default::default(),
             best_ty: Default::default(),
@@ -384,6 +420,7 @@ impl Accelerator {
             zero16: k(0),
             one17: k(1),
             zero17: k(0),
+            all17: k(0x1FFFF),
             sigma_max: k(0x1FFFF),
             zero21: k(0),
             zero27: k(0),
@@ -425,6 +462,9 @@ impl Logic for Accelerator {
             push_valid,
             sum,
             have_best,
+            best_now,
+            best_slot,
+            plain_slot,
             best_w,
             best_tx,
             best_ty,
@@ -442,7 +482,7 @@ impl Logic for Accelerator {
         );
         clock!(
             self, clock, regs, obs, vram_x, vram_y, vram_z, weigh, sorter, draw, resampler,
-            diffuser, tau_mul
+            diffuser, key_unit, tau_mul
         );
         for i in 0..self.cores.len() {
             self.cores[i].clock.next = self.clock.val();
@@ -657,9 +697,10 @@ impl Logic for Accelerator {
         self.obs.write_data.next = self.s_axis_tdata.val().get_bits::<17>(0);
         self.obs.read_address.next = self.cores[0].obs_addr.val();
         // sample buffer: start poses into bank 0; reads at {bank, idx}
-        self.diffuser.pose_we.next = self.ld_payload.val()
+        self.ld_pose.next = self.ld_payload.val()
             & (self.ld_kind.q.val() == self.kind_poses.val())
             & (self.ld_addr.q.val().get_bits::<7>(10) == self.zero17.val().get_bits::<7>(0));
+        self.diffuser.pose_we.next = self.ld_pose.val();
         // bit 10 (the bank) is 0: the gate above passes entries 0..1023 only
         self.diffuser.pose_waddr.next = self.ld_addr.q.val().get_bits::<11>(0);
         self.diffuser.w_tx.next = self.s_axis_tdata.val().get_bits::<25>(0);
@@ -668,7 +709,14 @@ impl Logic for Accelerator {
         self.diffuser.w_roll.next = self.s_axis_tdata.val().get_bits::<16>(96);
         self.diffuser.w_pitch.next = self.s_axis_tdata.val().get_bits::<16>(128);
         self.diffuser.w_yaw.next = self.s_axis_tdata.val().get_bits::<16>(160);
-        self.diffuser.pose_raddr.next = self.idx.q.val().replace_bit(10, self.bank.q.val());
+        // the launch order (the sorted keys) maps the launch position idx to the sample
+        self.ordered.next = self.regs.launch_order.val().any();
+        self.slot.next = self.plain_slot.q.val();
+        if self.ordered.val() {
+            self.slot.next = self.sorter.index.val();
+        }
+        self.diffuser.pose_raddr.next =
+            bit_cast::<11, 10>(self.slot.val()).replace_bit(10, self.bank.q.val());
         // weight unit and sorter memory
         self.weigh.start.next = self.state.q.val() == RunState::WeighStart;
         self.weigh.rendered.next = self.c_rendered.val();
@@ -680,11 +728,48 @@ impl Logic for Accelerator {
         self.weigh.alpha_raw.next = self.regs.alpha_raw.val();
         self.weigh.alpha_edge.next = self.regs.alpha_edge.val();
         self.sorter.samples.next = self.m_eff.val();
+        // the sorter's memory: the weights as they are weighed, the launch keys of the start poses
+        // as they are loaded and of the children as they are written (never at the same time)
+        // (a key is written a clock after its pose: a child's after the diffuser's last write
+        // still lands before DrawWait ends, a start pose's while the accelerator is idle)
+        self.key_unit.enable.next = self.ordered.val();
+        self.key_unit.we.next = self.diffuser.child_we.val();
+        self.key_unit.addr.next = self.diffuser.child_slot.val();
+        self.key_unit.tx.next = self.diffuser.child_tx.val();
+        self.key_unit.ty.next = self.diffuser.child_ty.val();
+        if self.ld_pose.val() {
+            self.key_unit.we.next = true;
+            self.key_unit.addr.next = self.ld_addr.q.val().get_bits::<10>(0);
+            self.key_unit.tx.next = self.s_axis_tdata.val().get_bits::<25>(0);
+            self.key_unit.ty.next = self.s_axis_tdata.val().get_bits::<25>(32);
+        }
+        self.key_word.next = bit_cast::<17, 16>(self.key_unit.key.val()) ^ self.all17.val();
         self.sorter.w_we.next = (self.state.q.val() == RunState::WeighWait) & self.weigh.done.val();
-        self.sorter.w_addr.next = self.idx.q.val().get_bits::<10>(0);
+        self.sorter.w_addr.next = self.slot.val();
         self.sorter.w_data.next = self.weigh.weight.val();
-        self.sorter.start.next = self.state.q.val() == RunState::Sort;
-        self.sorter.rank.next = self.rank.q.val().get_bits::<10>(0);
+        if self.key_unit.key_we.val() {
+            self.sorter.w_we.next = true;
+            self.sorter.w_addr.next = self.key_unit.key_addr.val();
+            self.sorter.w_data.next = self.key_word.val();
+        }
+        self.sorter.start.next = (self.state.q.val() == RunState::Sort)
+            | ((self.state.q.val() == RunState::Order) & self.ordered.val());
+        // ranks: the weights' order while the resampler loads, else the launch order: entry idx,
+        // or the next one during a launch, so that the next launch's pose is read at its Fetch
+        // (launches stay two clocks apart, as the shared vertex words need)
+        self.lookup.next = self.idx.q.val().get_bits::<10>(0);
+        if self.state.q.val() == RunState::Launch {
+            self.lookup.next = self.idx_next.val().get_bits::<10>(0);
+        }
+        if self.state.q.val() == RunState::Pass {
+            // the next round's first launch (when the pass ends and that round follows)
+            self.lookup.next = self.round_end.q.val().get_bits::<10>(0);
+        }
+        self.plain_slot.d.next = self.lookup.val();
+        self.sorter.rank.next = self.lookup.val();
+        if self.state.q.val() == RunState::Load {
+            self.sorter.rank.next = self.rank.q.val().get_bits::<10>(0);
+        }
         self.sum_next.next = self.sum.q.val() + bit_cast::<27, 17>(self.weigh.weight.val());
         self.tau_mul.a.next = bit_cast::<18, 17>(self.regs.tau.val());
         self.tau_mul.b.next = bit_cast::<12, 11>(self.m_eff.val());
@@ -795,7 +880,7 @@ impl Logic for Accelerator {
             | (bit_cast::<256, 16>(self.diffuser.r_pitch.val()) << 128)
             | (bit_cast::<256, 16>(self.diffuser.r_yaw.val()) << 160)
             | (bit_cast::<256, 17>(self.weigh.weight.val()) << 192)
-            | (bit_cast::<256, 11>(self.idx.q.val()) << 224)
+            | (bit_cast::<256, 10>(self.slot.val()) << 224)
             | (bit_cast::<256, 16>(self.it.q.val()) << 240);
         self.m_axis_tdata.next = self.t_data.q.val();
         self.m_axis_tvalid.next = self.t_valid.q.val();
@@ -816,6 +901,7 @@ impl Logic for Accelerator {
                     self.it.d.next = self.zero16.val();
                     self.bank.d.next = false;
                     self.have_best.d.next = false;
+                    self.best_now.d.next = false;
                     self.overlapped.d.next = false;
                     for i in 0..6 {
                         self.sigma[i].d.next = self.sigma0[i].val();
@@ -830,8 +916,24 @@ impl Logic for Accelerator {
                     self.round_start.d.next = self.zero11.val();
                     self.sum.d.next = self.zero27.val();
                     self.sel[0].d.next = true;
-                    self.state.d.next = RunState::Fetch;
+                    self.state.d.next = RunState::Order;
                 }
+            }
+            RunState::Order => {
+                // in sample order there is nothing to sort
+                if self.ordered.val() {
+                    self.state.d.next = RunState::OrderWait;
+                } else {
+                    self.state.d.next = RunState::Lookup;
+                }
+            }
+            RunState::OrderWait => {
+                if self.sorter.done.val() {
+                    self.state.d.next = RunState::Lookup;
+                }
+            }
+            RunState::Lookup => {
+                self.state.d.next = RunState::Fetch;
             }
             RunState::Fetch => {
                 self.state.d.next = RunState::Launch;
@@ -891,8 +993,15 @@ impl Logic for Accelerator {
             RunState::WeighWait => {
                 if self.weigh.done.val() {
                     self.sum.d.next = self.sum_next.val();
-                    if !self.have_best.q.val() | (self.weigh.weight.val() > self.best_w.q.val()) {
+                    if !self.have_best.q.val()
+                        | (self.weigh.weight.val() > self.best_w.q.val())
+                        | ((self.weigh.weight.val() == self.best_w.q.val())
+                            & self.best_now.q.val()
+                            & (self.slot.val() < self.best_slot.q.val()))
+                    {
                         self.have_best.d.next = true;
+                        self.best_now.d.next = true;
+                        self.best_slot.d.next = self.slot.val();
                         self.best_w.d.next = self.weigh.weight.val();
                         self.best_tx.d.next = self.diffuser.r_tx.val();
                         self.best_ty.d.next = self.diffuser.r_ty.val();
@@ -979,10 +1088,11 @@ impl Logic for Accelerator {
                     self.sigma[i].d.next = self.annealed[i].val().get_bits::<17>(0);
                 }
                 self.bank.d.next = !self.bank.q.val();
+                self.best_now.d.next = false;
                 self.idx.d.next = self.zero11.val();
                 self.round_start.d.next = self.zero11.val();
                 self.sum.d.next = self.zero27.val();
-                self.state.d.next = RunState::Fetch;
+                self.state.d.next = RunState::Order;
             }
         }
     }

@@ -4,7 +4,7 @@
 //! convergence flag and the best pose and weight must equal `FixedEngine::run` with its trace.
 
 use super::bench::Bench;
-use super::schedule::{sample_work, ClockFloor};
+use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
 use super::{Outcome, Sim};
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
@@ -40,6 +40,10 @@ pub struct Job {
     pub cfg: SamplerConfig,
     pub start: Vec<PoseQ>,
     pub seed: u64,
+    /// LAUNCH_ORDER: launch each iteration's samples in launch-key order
+    /// ([`super::schedule::launch_order`]) rather than sample order. The results are the same;
+    /// the trace order and the clocks are not.
+    pub launch_ordered: bool,
 }
 
 /// A 256-bit stream word as eight 32-bit lanes, lane 0 least significant.
@@ -164,13 +168,16 @@ impl Job {
     }
 
     /// Every iteration's clock floors ([`ClockFloor`]) of the model's run `est` (with its trace)
-    /// on `cores` cores: each iteration's samples rendered by the model.
+    /// on `cores` cores: each iteration's samples rendered by the model, in the job's launch order.
     pub fn iteration_floors(&self, est: &Estimate<PoseQ, u32>, cores: usize) -> Vec<ClockFloor> {
         est.trace
             .iter()
             .map(|it| {
                 let work = sample_work(&self.mesh, self.cam, &self.frame, &self.cfg, &it.poses);
-                ClockFloor::of(&work, cores)
+                ClockFloor::of(
+                    &in_launch_order(&work, &it.poses, self.launch_ordered),
+                    cores,
+                )
             })
             .collect()
     }
@@ -178,7 +185,13 @@ impl Job {
     /// The clocks of the resampling phases of the model's run `est`
     /// ([`super::schedule::resample_phase_clocks`] with the job's seed).
     pub fn resample_clocks(&self, est: &Estimate<PoseQ, u32>) -> Vec<u64> {
-        super::schedule::resample_phase_clocks(est, &self.cfg, self.seed)
+        super::schedule::resample_phase_clocks(est, &self.cfg, self.seed, self.launch_ordered)
+    }
+
+    /// The clocks spent once before the first iteration: the start poses' key sort
+    /// ([`super::schedule::order_clocks`]).
+    pub fn once_clocks(&self) -> u64 {
+        super::schedule::order_clocks(self.start.len(), self.launch_ordered)
     }
 
     /// The register writes of the job (everything but CONTROL).
@@ -227,6 +240,7 @@ impl Job {
             (regmap::SEED_YAW, rng.dof[5].0),
             (regmap::SEED_RESAMPLE, rng.resample.0),
             (regmap::SHARPNESS, c.sharpness),
+            (regmap::LAUNCH_ORDER, u32::from(self.launch_ordered)),
         ]
     }
 
@@ -287,10 +301,11 @@ impl Job {
         ops.push(Op::Run(3));
         for (it, rec) in e.trace.iter().enumerate() {
             let m = rec.poses.len();
-            for (k, (p, &w)) in rec.poses.iter().zip(&rec.weights).enumerate() {
-                let mut word = pose_lanes(p);
-                word[6] = w;
-                word[7] = k as u32 | ((it as u32) << 16);
+            let order = launch_order(&rec.poses, self.launch_ordered);
+            for (k, &s) in order.iter().enumerate() {
+                let mut word = pose_lanes(&rec.poses[s]);
+                word[6] = rec.weights[s];
+                word[7] = s as u32 | ((it as u32) << 16);
                 ops.push(Op::Trace(word, k + 1 == m));
             }
         }
@@ -382,6 +397,7 @@ pub fn job_for_mesh(
         cfg,
         start: st.poses.iter().map(|p| p.quantize()).collect(),
         seed,
+        launch_ordered: true,
     })
 }
 

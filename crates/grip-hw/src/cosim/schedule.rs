@@ -10,6 +10,7 @@
 //! pipeline fill, the weighing of the last round, sort, resampling, diffusion).
 
 use crate::raster_core::depth_buffer::pass_clocks;
+use crate::sampling::launch_key::SHIFT;
 use crate::sampling::resampler::DRAW_OVERHEAD;
 use crate::sampling::sorter::sort_cycles;
 use grip_model::camera::{CameraQ, Frame};
@@ -79,13 +80,16 @@ impl ClockFloor {
 /// phase after it ([`resample_phase_clocks`]). Every iteration costs its floor, a fixed excess
 /// (launch, pipeline fill, the last round's weighing: the simulated clocks less the first `k`
 /// floors and the `k - 1` resampling phases between them, over `k`) and, from the second on, the
-/// resampling phase before it. With `d <= k`, the simulated mean times `d`. A model run that
-/// stopped early (fewer floors) projects only the iterations it ran.
+/// resampling phase before it. `once` are the clocks spent once, before the first iteration (the
+/// start poses' key sort, [`order_clocks`]): part of the simulated clocks, not of the excess.
+/// With `d <= k`, the simulated mean times `d`. A model run that stopped early (fewer floors)
+/// projects only the iterations it ran.
 pub fn detection_clocks(
     simulated: u64,
     k: u32,
     floors: &[ClockFloor],
     resample: &[u64],
+    once: u64,
     d: u32,
 ) -> f64 {
     let k = k.max(1) as usize;
@@ -95,7 +99,8 @@ pub fn detection_clocks(
     }
     let phase = |t: usize| resample.get(t).copied().unwrap_or(0) as f64;
     let sim_floor: f64 = floors.iter().take(k).map(|f| f.rounds as f64).sum::<f64>()
-        + (0..k - 1).map(phase).sum::<f64>();
+        + (0..k - 1).map(phase).sum::<f64>()
+        + once as f64;
     let excess = (simulated as f64 - sim_floor) / k as f64;
     let rest = floors.iter().enumerate().skip(k).take(d - k);
     simulated as f64
@@ -128,12 +133,14 @@ pub fn replay_draws(
 
 /// The clocks of the resampling phase after each iteration of the model's run `est` but the
 /// last, counted as the accelerator runs it (`docs/accelerator.md`, "One iteration on chip"): the
-/// sort (`6 M + 1028`), the resampler's load (`M + 4`) and each draw's table and CDF reads plus
-/// its overhead ([`replay_draws`]).
+/// sort (`6 M + 1028`), the resampler's load (`M + 4`), each draw's table and CDF reads plus
+/// its overhead ([`replay_draws`]), and, with `ordered` (LAUNCH_ORDER), the sort of the
+/// children's launch keys (`6 M + 1028`, and 2 clocks to start it and to read the first entry).
 pub fn resample_phase_clocks(
     est: &Estimate<PoseQ, u32>,
     cfg: &SamplerConfig,
     seed: u64,
+    ordered: bool,
 ) -> Vec<u64> {
     replay_draws(est, cfg, seed)
         .iter()
@@ -143,9 +150,19 @@ pub fn resample_phase_clocks(
                 .iter()
                 .map(|&(_, r)| u64::from(r) + DRAW_OVERHEAD)
                 .sum();
-            sort_cycles(m) + m as u64 + 4 + reads
+            sort_cycles(m) + m as u64 + 4 + reads + order_clocks(m, ordered)
         })
         .collect()
+}
+
+/// The clocks of one launch-order sort of M keys (before each iteration, with LAUNCH_ORDER): the
+/// sort and 2 clocks to start it and read the first entry; 0 in sample order.
+pub fn order_clocks(m: usize, ordered: bool) -> u64 {
+    if ordered {
+        sort_cycles(m) + 2
+    } else {
+        0
+    }
 }
 
 /// The work of every pose of `poses` (rendered by the model as the cores render them).
@@ -170,6 +187,39 @@ pub fn sample_work(
                 }
             },
         )
+        .collect()
+}
+
+/// The launch key of a pose: the Morton code (x in the even bits, y in the odd ones) of bits
+/// `shift .. shift + 7` of its translation's x and y (`I24F8` mm, two's complement, so the
+/// cells wrap every `2^(shift + 8)` / 256 mm). Samples whose keys are close sit close together
+/// in space, so their renders land in overlapping pixels: launched in key order, a round's
+/// samples share a small union rectangle. No division: within a detection the depth varies
+/// little, so x and y order the samples nearly as their projections would.
+pub fn launch_key(p: &PoseQ, shift: u32) -> u16 {
+    let cell = |v: i32| ((v >> shift) & 0xFF) as u16;
+    let (x, y) = (cell(p.t[0]), cell(p.t[1]));
+    (0..8).fold(0, |k, b| {
+        k | (((x >> b) & 1) << (2 * b)) | (((y >> b) & 1) << (2 * b + 1))
+    })
+}
+
+/// The order in which the accelerator launches an iteration's samples (LAUNCH_ORDER = 1): by
+/// ascending launch key (cells of [`SHIFT`]), equal keys by sample index (what the sorter, a
+/// stable radix sort, gives). With `ordered` off every key is 0: sample order.
+pub fn launch_order(poses: &[PoseQ], ordered: bool) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..poses.len()).collect();
+    if ordered {
+        order.sort_by_key(|&s| launch_key(&poses[s], SHIFT));
+    }
+    order
+}
+
+/// `work` in the launch order of `poses` (the samples' order in the rounds).
+pub fn in_launch_order(work: &[SampleWork], poses: &[PoseQ], ordered: bool) -> Vec<SampleWork> {
+    launch_order(poses, ordered)
+        .iter()
+        .map(|&s| work[s])
         .collect()
 }
 
@@ -234,16 +284,64 @@ mod tests {
         // resampling between them: 200 a iteration above; iteration 3 then takes 400 + 900 + 200
         // and iteration 4 500 + 1,500 + 200
         assert_eq!(
-            detection_clocks(2900, 2, &f, &r, 4),
+            detection_clocks(2900, 2, &f, &r, 0, 4),
             2900.0 + 1500.0 + 2200.0
         );
+        // 100 of the 2,900 spent once, before the first iteration: 150 a iteration above
+        assert_eq!(
+            detection_clocks(2900, 2, &f, &r, 100, 4),
+            2900.0 + 1450.0 + 2150.0
+        );
         // no projection when every iteration was simulated, or fewer are asked for
-        assert_eq!(detection_clocks(5000, 4, &f, &r, 4), 5000.0);
-        assert_eq!(detection_clocks(5000, 4, &f, &r, 2), 2500.0);
+        assert_eq!(detection_clocks(5000, 4, &f, &r, 0, 4), 5000.0);
+        assert_eq!(detection_clocks(5000, 4, &f, &r, 0, 2), 2500.0);
         // a model run that stopped early projects only the iterations it ran
         assert_eq!(
-            detection_clocks(2900, 2, &f[..3], &r[..2], 4),
+            detection_clocks(2900, 2, &f[..3], &r[..2], 0, 4),
             2900.0 + 1500.0
         );
+    }
+
+    fn at(x: i32, y: i32) -> PoseQ {
+        PoseQ {
+            t: [x, y, 600 << 8],
+            rpy: [0; 3],
+        }
+    }
+
+    #[test]
+    fn launch_keys_interleave_the_2_mm_cells_of_x_and_y() {
+        // 2 mm cells: x in cell 3 (bits 0, 1 -> key bits 0, 2), y in cell 1 (bit 0 -> key bit 1)
+        assert_eq!(launch_key(&at(3 * 512, 512), SHIFT), 0b111);
+        // within a cell the key does not change
+        assert_eq!(launch_key(&at(3 * 512 + 511, 512 + 100), SHIFT), 0b111);
+        // y alone sits in the odd bits; two's complement wraps: -1 mm is cell 255
+        assert_eq!(launch_key(&at(0, 2 * 512), SHIFT), 0b1000);
+        assert_eq!(launch_key(&at(-1, 0), SHIFT), 0x5555);
+        assert_eq!(launch_key(&at(0, -1), SHIFT), 0xAAAA);
+        // the cells wrap every 512 mm
+        assert_eq!(launch_key(&at(256 * 512 + 3 * 512, 512), SHIFT), 0b111);
+    }
+
+    #[test]
+    fn the_launch_order_is_by_key_then_by_index() {
+        let poses = [
+            at(2 * 512, 0),
+            at(0, 512),
+            at(0, 0),
+            at(2 * 512, 0),
+            at(512, 0),
+        ];
+        // keys 4, 2, 0, 4, 1
+        assert_eq!(launch_order(&poses, true), vec![2, 4, 1, 0, 3]);
+        assert_eq!(launch_order(&poses, false), vec![0, 1, 2, 3, 4]);
+        let work: Vec<SampleWork> = (0..5).map(|k| w(k, None)).collect();
+        let ordered: Vec<u64> = in_launch_order(&work, &poses, true)
+            .iter()
+            .map(|x| x.render)
+            .collect();
+        assert_eq!(ordered, vec![2, 4, 1, 0, 3]);
+        assert_eq!(order_clocks(620, true), 4750);
+        assert_eq!(order_clocks(620, false), 0);
     }
 }

@@ -185,6 +185,11 @@ pub struct Diffuser {
     pub busy: Signal<Out, Bit>,
     /// Children written since `start`.
     pub written: Signal<Out, Bits<11>>,
+    /// A child is written this clock: its slot and translation x, y (for the launch key).
+    pub child_we: Signal<Out, Bit>,
+    pub child_slot: Signal<Out, Bits<10>>,
+    pub child_tx: Signal<Out, Bits<T_BITS>>,
+    pub child_ty: Signal<Out, Bits<T_BITS>>,
     rng_x: GaussianRng,
     rng_y: GaussianRng,
     rng_z: GaussianRng,
@@ -287,6 +292,10 @@ impl Default for Diffuser {
             r_yaw: Default::default(),
             busy: Default::default(),
             written: Default::default(),
+            child_we: Default::default(),
+            child_slot: Default::default(),
+            child_tx: Default::default(),
+            child_ty: Default::default(),
             rng_x: Default::default(),
             rng_y: Default::default(),
             rng_z: Default::default(),
@@ -518,5 +527,9 @@ impl Logic for Diffuser {
         }
         self.busy.next = self.valid.q.val() != self.zero_valid.val();
         self.written.next = self.count.q.val();
+        self.child_we.next = self.valid.q.val().get_bit(5);
+        self.child_slot.next = self.slot6.q.val();
+        self.child_tx.next = self.c_tx.q.val();
+        self.child_ty.next = self.c_ty.q.val();
     }
 }
