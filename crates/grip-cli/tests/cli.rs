@@ -445,8 +445,9 @@ fn cosim_accelerator_runs_a_whole_estimate_bit_exact() {
 #[test]
 fn report_turns_simulated_clocks_into_milliseconds_per_class() {
     let work = tmp("report");
-    let report = |models: &str| {
-        grip(&[
+    let no_build = work.join("no-build");
+    let report_with = |models: &str, extra: &[&str]| {
+        let mut args = vec![
             "report",
             "--cores",
             "2",
@@ -463,9 +464,12 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
             "--work",
             work.to_str().unwrap(),
             "--build",
-            work.join("no-build").to_str().unwrap(),
-        ])
+            no_build.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        grip(&args)
     };
+    let report = |models: &str| report_with(models, &[]);
     let o = report("banana,foam_brick");
     let out = stdout(&o);
     assert!(o.status.success(), "{out}{}", stderr(&o));
@@ -480,6 +484,15 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
         foam(&out).is_some() && foam(&out) == foam(&alone),
         "{out}\n{alone}"
     );
+    assert!(out.contains("launched in launch-key order"), "{out}");
+    // --sample-order: LAUNCH_ORDER 0, no key sorts, so other clocks for the same detection
+    let plain = stdout(&report_with("foam_brick", &["--sample-order"]));
+    assert!(plain.contains("launched in sample order"), "{plain}");
+    let clocks = |text: &str| -> String {
+        let l = foam(text).unwrap_or_else(|| panic!("no foam brick row:\n{text}"));
+        l.split('|').nth(3).unwrap().trim().to_string()
+    };
+    assert_ne!(clocks(&plain), clocks(&out), "{plain}\n{out}");
     assert!(
         out.contains("ms per detection (10 iterations: 2 simulated, 8 projected)"),
         "{out}"

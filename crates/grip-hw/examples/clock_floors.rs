@@ -1,11 +1,13 @@
 //! The clock floors of `grip report` (`cosim::schedule`) over a whole detection: for each of the
 //! 15 YCB classes, the detection `grip report` simulates (`job_for_mesh`, 0.5-0.8 m, seed 1 + k,
 //! tau out of reach), run by the model for every iteration, and each iteration's floors on
-//! `cores` cores. `grip report` simulates 2 iterations and projects the rest from these floors;
-//! this shows how the later iterations differ from the first two, and what the rounds would cost
-//! if each resampled iteration launched its slots grouped by parent (a what-if of the schedule,
-//! not the hardware; the parents are replayed from the model's streams and checked against its
-//! children).
+//! `cores` cores, with the samples launched in sample order (LAUNCH_ORDER 0). `grip report`
+//! simulates 2 iterations and projects the rest from these floors; this shows how the later
+//! iterations differ from the first two, and what the rounds cost in other launch orders: grouped
+//! by parent (the parents are replayed from the model's streams and checked against its
+//! children), by the rendered boxes (an oracle), by the projected centres, and by the hardware's
+//! launch key (LAUNCH_ORDER 1, `schedule::launch_key`) at cell sizes 2^5 .. 2^10 / 256 mm (the
+//! hardware's is 2^9: 2 mm).
 //!
 //! Run: `cargo run --release -p grip-hw --example clock_floors [cores] [iterations] [classes]`
 //! (defaults 29, 30, all; classes as in `grip report --models`).
@@ -138,7 +140,11 @@ fn main() {
             .iter()
             .map(|f| format!("{:.0}", mean(f, |f| f.rounds)))
             .collect();
-        println!("  by launch key, shift 5..=10: {}", keyed.join(" | "));
+        println!(
+            "  {}: by launch key, shift 5..=10 (hardware 9): mean of all {}",
+            m.name,
+            keyed.join(" | ")
+        );
     }
 }
 

@@ -8,16 +8,20 @@
 //! of every iteration), formats in [`super::regmap::STREAMS_DOC`].
 //!
 //! One iteration:
-//! 1. Rounds of up to N samples: sample `base + c` goes to core c (two clocks per core: the pose is
-//!    read from the sample buffer, then the core starts). Cores render at their own pace and wait
+//! 0. With LAUNCH_ORDER, the sorter sorts the iteration's launch keys (made by the launch-key
+//!    unit as the poses were loaded or diffused, `docs/accelerator.md`, "The launch order"): launch
+//!    position `idx` holds the sample `slot` read from the sorter's result port. Without it,
+//!    `slot = idx`. The results do not depend on the order.
+//! 1. Rounds of up to N samples: the sample at launch position `base + c` goes to core c (two
+//!    clocks per core: the pose is read from the sample buffer, then the core starts). Cores render at their own pace and wait
 //!    at their inlier pass; when every started core waits, all passes start on the same clock over
 //!    the same rectangle (the union of the cores' fragment boxes), so every core reads the same
 //!    observation pixel each clock and one copy of the window serves them all (the depth
 //!    distributor is a broadcast of one block-RAM read port).
 //! 2. The round's counts go through the weight unit one sample after the other (20 clocks each);
-//!    each weight goes to the sorter's memory, into the sum, into the best-so-far comparison
-//!    (strictly greater, in sample order: the model's highest weight with the lowest index), and
-//!    onto the trace port. Unless it was the iteration's last round, the next round is launched
+//!    each weight goes to the sorter's memory (at its sample index), into the sum, into the
+//!    best-so-far comparison (strictly greater, or equal to this iteration's best at a higher
+//!    index: the model's highest weight with the lowest index), and onto the trace port. Unless it was the iteration's last round, the next round is launched
 //!    first and renders meanwhile (a core holds its counts until its next pass starts, and that
 //!    pass waits until the weighing is done), so weighing costs no render time.
 //! 3. After the last round: stop when `sum >= tau M` (converged) or at the iteration limit;

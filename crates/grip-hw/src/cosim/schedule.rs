@@ -59,7 +59,8 @@ pub struct ClockFloor {
 }
 
 impl ClockFloor {
-    /// The floors of one iteration whose samples, in sample order, did `work`.
+    /// The floors of one iteration whose samples, in launch order, did `work` (rounds of `cores`
+    /// consecutive entries).
     pub fn of(work: &[SampleWork], cores: usize) -> ClockFloor {
         assert!(cores > 0, "no cores");
         let mut f = ClockFloor::default();
