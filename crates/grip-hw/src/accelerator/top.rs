@@ -736,7 +736,6 @@ impl Logic for Accelerator {
         // as they are loaded and of the children as they are written (never at the same time)
         // (a key is written a clock after its pose: a child's after the diffuser's last write
         // still lands before DrawWait ends, a start pose's while the accelerator is idle)
-        self.key_unit.enable.next = self.ordered.val();
         self.key_unit.we.next = self.diffuser.child_we.val();
         self.key_unit.addr.next = self.diffuser.child_slot.val();
         self.key_unit.tx.next = self.diffuser.child_tx.val();

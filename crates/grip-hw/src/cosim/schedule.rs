@@ -207,7 +207,7 @@ pub fn launch_key(p: &PoseQ, shift: u32) -> u16 {
 
 /// The order in which the accelerator launches an iteration's samples (LAUNCH_ORDER = 1): by
 /// ascending launch key (cells of [`SHIFT`]), equal keys by sample index (what the sorter, a
-/// stable radix sort, gives). With `ordered` off every key is 0: sample order.
+/// stable radix sort, gives). With `ordered` off (no sort) it is sample order.
 pub fn launch_order(poses: &[PoseQ], ordered: bool) -> Vec<usize> {
     let mut order: Vec<usize> = (0..poses.len()).collect();
     if ordered {

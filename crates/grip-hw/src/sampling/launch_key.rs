@@ -26,8 +26,6 @@ pub struct LaunchKey {
     pub addr: Signal<In, Bits<10>>,
     pub tx: Signal<In, Bits<25>>,
     pub ty: Signal<In, Bits<25>>,
-    /// 0: every key is 0 (the sorter, stable, then keeps sample order).
-    pub enable: Signal<In, Bit>,
     /// The write of the clock before: its slot and the pose's key.
     pub key_we: Signal<Out, Bit>,
     pub key_addr: Signal<Out, Bits<10>>,
@@ -46,7 +44,6 @@ pub struct LaunchKey {
     m4: Constant<Bits<16>>,
     m2: Constant<Bits<16>>,
     m1: Constant<Bits<16>>,
-    zero: Constant<Bits<16>>,
 }
 
 impl LaunchKey {
@@ -62,7 +59,6 @@ impl LaunchKey {
             key_reg: Default::default(),
             tx: Default::default(),
             ty: Default::default(),
-            enable: Default::default(),
             key: Default::default(),
             x0: Default::default(),
             x1: Default::default(),
@@ -75,7 +71,6 @@ impl LaunchKey {
             m4: Constant::new(0x0F0Fu64.to_bits()),
             m2: Constant::new(0x3333u64.to_bits()),
             m1: Constant::new(0x5555u64.to_bits()),
-            zero: Constant::new(0u64.to_bits()),
         }
     }
 }
@@ -104,11 +99,7 @@ impl Logic for LaunchKey {
         self.y2.next = (self.y1.val() | (self.y1.val() << 2)) & self.m2.val();
         self.x3.next = (self.x2.val() | (self.x2.val() << 1)) & self.m1.val();
         self.y3.next = (self.y2.val() | (self.y2.val() << 1)) & self.m1.val();
-        if self.enable.val() {
-            self.key_reg.d.next = self.x3.val() | (self.y3.val() << 1);
-        } else {
-            self.key_reg.d.next = self.zero.val();
-        }
+        self.key_reg.d.next = self.x3.val() | (self.y3.val() << 1);
     }
 }
 
@@ -120,11 +111,10 @@ mod tests {
     use grip_model::PoseQ;
 
     /// The key of `t`, with a write to slot `addr` that must come out beside it a clock later.
-    fn key_of(u: &mut LaunchKey, t: [i32; 2], enable: bool, addr: u64) -> u16 {
+    fn key_of(u: &mut LaunchKey, t: [i32; 2], addr: u64) -> u16 {
         let bits = |v: i32| ((v as i64 as u64) & 0x1FF_FFFF).to_bits();
         u.tx.next = bits(t[0]);
         u.ty.next = bits(t[1]);
-        u.enable.next = enable;
         u.we.next = true;
         u.addr.next = addr.to_bits();
         crate::sim::cycle(u, |u| &mut u.clock);
@@ -169,12 +159,7 @@ mod tests {
                 rpy: [0; 3],
             };
             let addr = k as u64 % 1024;
-            assert_eq!(
-                key_of(&mut u, t, true, addr),
-                launch_key(&p, SHIFT),
-                "{t:?}"
-            );
-            assert_eq!(key_of(&mut u, t, false, addr), 0, "{t:?}");
+            assert_eq!(key_of(&mut u, t, addr), launch_key(&p, SHIFT), "{t:?}");
         }
     }
 }
