@@ -65,10 +65,7 @@ fn main() {
                 );
                 assert_eq!(child, est.trace[t].poses[s], "iteration {t}, slot {s}");
             }
-            let mut order: Vec<usize> = (0..parents.len()).collect();
-            order.sort_by_key(|&s| parents[s]);
-            let work: Vec<SampleWork> = order.iter().map(|&s| work_t[s]).collect();
-            grouped.push(ClockFloor::of(&work, cores));
+            grouped.push(floor_by_key(work_t, cores, |s| parents[s]));
         }
         // what if, an oracle: every iteration's slots launched in Morton order of their rendered
         // boxes' centres (a bound on what ordering the rounds by where they land could save)
@@ -89,15 +86,12 @@ fn main() {
             .iter()
             .zip(&est.trace)
             .map(|(w, it)| {
-                let mut order: Vec<usize> = (0..w.len()).collect();
-                order.sort_by_key(|&s| {
+                floor_by_key(w, cores, |s| {
                     let t = it.poses[s].t;
                     let z = f64::from(t[2].max(1));
                     let q = |x: i32| (f64::from(x) / z * 1024.0 + 1024.0).clamp(0.0, 2047.0) as u32;
                     morton(q(t[0]), q(t[1]))
-                });
-                let w: Vec<SampleWork> = order.iter().map(|&s| w[s]).collect();
-                ClockFloor::of(&w, cores)
+                })
             })
             .collect();
         // what if: launched by the hardware's launch key (Morton code of tx, ty, no division)
@@ -106,12 +100,7 @@ fn main() {
                 works
                     .iter()
                     .zip(&est.trace)
-                    .map(|(w, it)| {
-                        let mut order: Vec<usize> = (0..w.len()).collect();
-                        order.sort_by_key(|&s| launch_key(&it.poses[s], shift));
-                        let w: Vec<SampleWork> = order.iter().map(|&s| w[s]).collect();
-                        ClockFloor::of(&w, cores)
-                    })
+                    .map(|(w, it)| floor_by_key(w, cores, |s| launch_key(&it.poses[s], shift)))
                     .collect()
             })
             .collect();
@@ -146,6 +135,15 @@ fn main() {
             keyed.join(" | ")
         );
     }
+}
+
+/// The floors of `work` launched in ascending `key` of the sample index (stable: equal keys by
+/// index).
+fn floor_by_key<K: Ord>(work: &[SampleWork], cores: usize, key: impl Fn(usize) -> K) -> ClockFloor {
+    let mut order: Vec<usize> = (0..work.len()).collect();
+    order.sort_by_key(|&s| key(s));
+    let w: Vec<SampleWork> = order.iter().map(|&s| work[s]).collect();
+    ClockFloor::of(&w, cores)
 }
 
 /// Interleaved bits of two 11-bit pixel coordinates.

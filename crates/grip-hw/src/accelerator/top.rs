@@ -13,17 +13,18 @@
 //!    position `idx` holds the sample `slot` read from the sorter's result port. Without it,
 //!    `slot = idx`. The results do not depend on the order.
 //! 1. Rounds of up to N samples: the sample at launch position `base + c` goes to core c (two
-//!    clocks per core: the pose is read from the sample buffer, then the core starts). Cores render at their own pace and wait
-//!    at their inlier pass; when every started core waits, all passes start on the same clock over
-//!    the same rectangle (the union of the cores' fragment boxes), so every core reads the same
-//!    observation pixel each clock and one copy of the window serves them all (the depth
-//!    distributor is a broadcast of one block-RAM read port).
+//!    clocks per core: the pose is read from the sample buffer, then the core starts). Cores
+//!    render at their own pace and wait at their inlier pass; when every started core waits, all
+//!    passes start on the same clock over the same rectangle (the union of the cores' fragment
+//!    boxes), so every core reads the same observation pixel each clock and one copy of the window
+//!    serves them all (the depth distributor is a broadcast of one block-RAM read port).
 //! 2. The round's counts go through the weight unit one sample after the other (20 clocks each);
 //!    each weight goes to the sorter's memory (at its sample index), into the sum, into the
 //!    best-so-far comparison (strictly greater, or equal to this iteration's best at a higher
-//!    index: the model's highest weight with the lowest index), and onto the trace port. Unless it was the iteration's last round, the next round is launched
-//!    first and renders meanwhile (a core holds its counts until its next pass starts, and that
-//!    pass waits until the weighing is done), so weighing costs no render time.
+//!    index: the model's highest weight with the lowest index), and onto the trace port. Unless
+//!    it was the iteration's last round, the next round is launched first and renders meanwhile
+//!    (a core holds its counts until its next pass starts, and that pass waits until the weighing
+//!    is done), so weighing costs no render time.
 //! 3. After the last round: stop when `sum >= tau M` (converged) or at the iteration limit;
 //!    otherwise sort, load the resampler from the sorted order through the draw-weight unit (each
 //!    sample's draw against the best, `grip_model::sampling::draw_weight`), draw M parents straight into the
