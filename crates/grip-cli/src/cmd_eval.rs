@@ -56,6 +56,41 @@ pub struct InstanceError {
     pub visib_fract: Option<f64>,
 }
 
+/// Threshold of the "under 2 cm" shares, metres.
+const NEAR_M: f64 = 0.02;
+
+/// One row of the table for one results file. The ADD-S AUC scores every object, symmetric or
+/// not, by ADD-S (PoseCNN reports it beside the ADD(-S) AUC): it does not count whether a run
+/// chose the right one of a near-symmetric object's orientations, which is how far two engines'
+/// runs on the same detections move apart from chance alone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Figures {
+    /// AUC of ADD for non-symmetric and ADD-S for symmetric objects, 0..100.
+    pub auc_add_or_s: f64,
+    /// AUC of ADD-S for every object, 0..100.
+    pub auc_add_s: f64,
+    /// Percent of instances under 2 cm ADD-S.
+    pub under_2cm_add_s: f64,
+    /// Percent of instances under 2 cm ADD(-S).
+    pub under_2cm_add_or_s: f64,
+}
+
+impl Figures {
+    pub fn of(errs: &[&InstanceError]) -> Figures {
+        let e: Vec<f64> = errs.iter().map(|x| x.add_or_s).collect();
+        let es: Vec<f64> = errs.iter().map(|x| x.add_s).collect();
+        let share = |v: &[f64]| {
+            100.0 * v.iter().filter(|&&x| x < NEAR_M).count() as f64 / v.len().max(1) as f64
+        };
+        Figures {
+            auc_add_or_s: auc(&e),
+            auc_add_s: auc(&es),
+            under_2cm_add_s: share(&es),
+            under_2cm_add_or_s: share(&e),
+        }
+    }
+}
+
 /// Errors of one results file, one per ground-truth instance, in image order.
 pub fn evaluate(
     scene: &Scene,
@@ -183,8 +218,9 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
     let mut header = format!("{:<24} {:>4}", "object", "n");
     for l in &labels {
         header += &format!(
-            " | {:>16} {:>9} {:>9}",
+            " | {:>16} {:>9} {:>9} {:>9}",
             format!("{l} AUC ADD(-S)"),
+            "AUC ADD-S",
             "<2cm ADD-S",
             "<2cm ADD(-S)"
         );
@@ -200,21 +236,12 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
         let mut s = String::new();
         let mut n = 0;
         for errs in &all {
-            let e: Vec<f64> = errs
-                .iter()
-                .filter(|x| pick(x))
-                .map(|x| x.add_or_s)
-                .collect();
-            let es: Vec<f64> = errs.iter().filter(|x| pick(x)).map(|x| x.add_s).collect();
-            n = e.len();
-            let share = |v: &[f64]| {
-                100.0 * v.iter().filter(|&&x| x < 0.02).count() as f64 / v.len().max(1) as f64
-            };
+            let picked: Vec<&InstanceError> = errs.iter().filter(|x| pick(x)).collect();
+            n = picked.len();
+            let r = Figures::of(&picked);
             s += &format!(
-                " | {:>16.2} {:>8.1}% {:>8.1}%",
-                auc(&e),
-                share(&es),
-                share(&e)
+                " | {:>16.2} {:>9.2} {:>8.1}% {:>8.1}%",
+                r.auc_add_or_s, r.auc_add_s, r.under_2cm_add_s, r.under_2cm_add_or_s
             );
         }
         format!("{name:<24} {n:>4}{s}")
@@ -267,4 +294,47 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
         say(&format!("wrote {}", p.display()));
     }
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn instance(add_or_s: f64, add_s: f64) -> InstanceError {
+        InstanceError {
+            im_id: 1,
+            obj_id: 2,
+            candidates: 1,
+            score: Some(0.5),
+            add_or_s,
+            add_s,
+            best_candidate_add_s: add_s,
+            visib_fract: None,
+        }
+    }
+
+    /// A box turned half a turn (ADD 80 mm, ADD-S 5 mm), one found (10 / 10 mm) and one missed
+    /// (infinite without a result): each column takes its own error.
+    #[test]
+    fn each_column_scores_its_own_error() {
+        let errs = [
+            instance(0.080, 0.005),
+            instance(0.010, 0.010),
+            instance(f64::INFINITY, f64::INFINITY),
+        ];
+        let refs: Vec<&InstanceError> = errs.iter().collect();
+        let f = Figures::of(&refs);
+        // area under the accuracy curve up to 10 cm, by hand: an error e < 10 cm contributes
+        // (10 cm - e) / 10 cm of the full area, a larger one nothing (to a step of the 1,000)
+        assert!(
+            (f.auc_add_or_s - 100.0 * (0.2 + 0.9) / 3.0).abs() < 0.1,
+            "{f:?}"
+        );
+        assert!(
+            (f.auc_add_s - 100.0 * (0.95 + 0.9) / 3.0).abs() < 0.1,
+            "{f:?}"
+        );
+        assert_eq!(f.under_2cm_add_s, 100.0 * 2.0 / 3.0);
+        assert_eq!(f.under_2cm_add_or_s, 100.0 / 3.0);
+    }
 }
