@@ -1,26 +1,37 @@
 #!/usr/bin/env bash
 # The accuracy benchmark of docs/results.md: for each setting (occluded, dark) a generated scene of
 # 21 images x 5 objects over the 15 models (105 instances, every model 7 times, plus false
-# positives), stage 2 with the fixed and the float engine, and `grip eval` of both (the table, split
-# by visibility, the plot, and every instance's errors in instances.csv).
-# Usage: scripts/benchmark-accuracy.sh [OUT_DIR]   (default target/bench-accuracy; ~20 min)
+# positives), stage 2 with the fixed and the float engine for each seed, `grip eval` of both per
+# seed (the table, split by visibility, the plot, and every instance's errors), and the fixed-minus-
+# float gaps over the seeds (scripts/seed-gaps.py).
+# Usage: [SEEDS="1 2 3"] scripts/benchmark-accuracy.sh [OUT_DIR]
+#   (default seed 1, out target/bench-accuracy; about 15 minutes per seed on two cores)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${1:-$root/target/bench-accuracy}"
+seeds="${SEEDS:-1}"
 cd "$root"
 cargo build --release -q -p grip-cli
 grip="$root/target/release/grip"
 mkdir -p "$out"
 for preset in occluded dark; do
     id=$([ "$preset" = occluded ] && echo 000001 || echo 000002)
-    scene="$out/$preset/$id"
-    rm -rf "$out/$preset"
-    "$grip" scene --out "$scene" --preset "$preset" --models all --per-image 5 --images 21 --seed 2024
-    for engine in fixed float; do
-        start=$(date +%s)
-        bash scripts/estimate-scene.sh "$scene" "$engine" "$out/$preset/$engine.csv" > "$out/$preset/$engine.log"
-        echo "$preset $engine: $(( $(date +%s) - start )) s"
-    done
-    "$grip" eval --scene "$scene" --results "$out/$preset/fixed.csv" --results "$out/$preset/float.csv" \
-        --plot "$out/$preset/accuracy.png" --instances "$out/$preset/instances.csv" | tee "$out/$preset/eval.txt"
+    rm -rf "${out:?}/$preset"
+    "$grip" scene --out "$out/$preset/$id" --preset "$preset" --models all --per-image 5 --images 21 --seed 2024
 done
+for seed in $seeds; do
+    for preset in occluded dark; do
+        id=$([ "$preset" = occluded ] && echo 000001 || echo 000002)
+        scene="$out/$preset/$id"
+        for engine in fixed float; do
+            start=$(date +%s)
+            bash scripts/estimate-scene.sh "$scene" "$engine" "$out/$preset/$engine-s$seed.csv" --seed "$seed" \
+                > "$out/$preset/$engine-s$seed.log"
+            echo "$preset $engine seed $seed: $(( $(date +%s) - start )) s"
+        done
+        "$grip" eval --scene "$scene" --results "$out/$preset/fixed-s$seed.csv" --results "$out/$preset/float-s$seed.csv" \
+            --label fixed --label float --plot "$out/$preset/accuracy-s$seed.png" \
+            --instances "$out/$preset/instances-s$seed.csv" | tee "$out/$preset/eval-s$seed.txt"
+    done
+done
+python3 scripts/seed-gaps.py "$out"
