@@ -50,6 +50,8 @@ def main():
         sys.exit(__doc__)
     out = sys.argv[1]
     gaps = {"ADD(-S)": [], "ADD-S": []}
+    if not glob.glob(os.path.join(out, "*", "eval-s*.txt")):
+        sys.exit(f"{out}: no */eval-s*.txt")
     print("| setting | seed | fixed AUC ADD(-S) | float AUC ADD(-S) | gap | fixed AUC ADD-S "
           "| float AUC ADD-S | gap | fixed < 2 cm | float < 2 cm |")
     print("|---|---|---|---|---|---|---|---|---|---|")
@@ -70,7 +72,7 @@ def main():
         gaps["ADD-S"] += g2
         summary.append((f"{preset} ({len(seeds)} seeds)", g1, g2))
     if not summary:
-        sys.exit(f"{out}: no */eval-s*.txt")
+        sys.exit(f"{out}: no occluded/ or dark/ eval-s*.txt")
     summary.append((f"all ({len(gaps['ADD(-S)'])} runs)", gaps["ADD(-S)"], gaps["ADD-S"]))
     print()
     print("| runs | ADD(-S) gap: mean | SD | SE | ADD-S gap: mean | SD | SE |")
