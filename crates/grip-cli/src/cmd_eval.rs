@@ -60,9 +60,9 @@ pub struct InstanceError {
 const NEAR_M: f64 = 0.02;
 
 /// One row of the table for one results file. The ADD-S AUC scores every object, symmetric or
-/// not, by ADD-S (PoseCNN reports it beside the ADD(-S) AUC): it does not count whether a run
-/// chose the right one of a near-symmetric object's orientations, which is how far two engines'
-/// runs on the same detections move apart from chance alone.
+/// not, by ADD-S (PoseCNN reports it beside the ADD(-S) AUC). It leaves out whether a run chose
+/// the right one of a near-symmetric object's orientations, the part of ADD that chance decides
+/// most, so two engines' runs on the same detections can be compared without that luck.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Figures {
     /// AUC of ADD for non-symmetric and ADD-S for symmetric objects, 0..100.
