@@ -14,15 +14,15 @@ cd "$root"
 cargo build --release -q -p grip-cli
 grip="$root/target/release/grip"
 mkdir -p "$out"
+# the scene folder of a setting (BOP scene id 1 occluded, 2 dark)
+scene_of() { if [ "$1" = occluded ]; then echo "$out/$1/000001"; else echo "$out/$1/000002"; fi; }
 for preset in occluded dark; do
-    id=$([ "$preset" = occluded ] && echo 000001 || echo 000002)
     rm -rf "${out:?}/$preset"
-    "$grip" scene --out "$out/$preset/$id" --preset "$preset" --models all --per-image 5 --images 21 --seed 2024
+    "$grip" scene --out "$(scene_of "$preset")" --preset "$preset" --models all --per-image 5 --images 21 --seed 2024
 done
 for seed in $seeds; do
     for preset in occluded dark; do
-        id=$([ "$preset" = occluded ] && echo 000001 || echo 000002)
-        scene="$out/$preset/$id"
+        scene=$(scene_of "$preset")
         for engine in fixed float; do
             start=$(date +%s)
             bash scripts/estimate-scene.sh "$scene" "$engine" "$out/$preset/$engine-s$seed.csv" --seed "$seed" \

@@ -49,38 +49,33 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    gaps = {"ADD(-S)": [], "ADD-S": []}
-    if not glob.glob(os.path.join(out, "*", "eval-s*.txt")):
-        sys.exit(f"{out}: no */eval-s*.txt")
-    print("| setting | seed | fixed AUC ADD(-S) | float AUC ADD(-S) | gap | fixed AUC ADD-S "
-          "| float AUC ADD-S | gap | fixed < 2 cm | float < 2 cm |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    summary = []
+    # every table is read before anything is printed, so a bad one leaves no half-printed output
+    runs = {}  # setting -> [(seed, fixed figures, float figures)]
     for preset in ("occluded", "dark"):
         files = glob.glob(os.path.join(out, preset, "eval-s*.txt"))
         seeds = sorted(int(re.search(r"eval-s(\d+)\.txt$", f).group(1)) for f in files)
-        if not seeds:
-            continue
-        g1, g2 = [], []
-        for s in seeds:
-            (fa, fs, fn), (la, ls, ln) = all_row(os.path.join(out, preset, f"eval-s{s}.txt"))
-            g1.append(fa - la)
-            g2.append(fs - ls)
+        rows = [(s, *all_row(os.path.join(out, preset, f"eval-s{s}.txt"))) for s in seeds]
+        if rows:
+            runs[preset] = rows
+    if not runs:
+        sys.exit(f"{out}: no occluded/eval-s*.txt or dark/eval-s*.txt")
+    print("| setting | seed | fixed AUC ADD(-S) | float AUC ADD(-S) | gap | fixed AUC ADD-S "
+          "| float AUC ADD-S | gap | fixed < 2 cm | float < 2 cm |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for preset, rows in runs.items():
+        for s, (fa, fs, fn), (la, ls, ln) in rows:
             print(f"| {preset} | {s} | {fa:.2f} | {la:.2f} | {fa - la:+.2f} | {fs:.2f} | {ls:.2f} "
                   f"| {fs - ls:+.2f} | {fn:.1f}% | {ln:.1f}% |")
-        gaps["ADD(-S)"] += g1
-        gaps["ADD-S"] += g2
-        summary.append((f"{preset} ({len(seeds)} seeds)", g1, g2))
-    if not summary:
-        sys.exit(f"{out}: no occluded/ or dark/ eval-s*.txt")
-    summary.append((f"all ({len(gaps['ADD(-S)'])} runs)", gaps["ADD(-S)"], gaps["ADD-S"]))
+    # per setting and over all runs: the gaps of the ADD(-S) AUC and of the ADD-S AUC
+    summary = [(f"{p} ({len(rows)} seeds)", rows) for p, rows in runs.items()]
+    every = [r for rows in runs.values() for r in rows]
+    summary.append((f"all ({len(every)} runs)", every))
     print()
     print("| runs | ADD(-S) gap: mean | SD | SE | ADD-S gap: mean | SD | SE |")
     print("|---|---|---|---|---|---|---|")
-    for name, g1, g2 in summary:
-        m1, s1, e1 = spread(g1)
-        m2, s2, e2 = spread(g2)
+    for name, rows in summary:
+        m1, s1, e1 = spread([f[0] - l[0] for _, f, l in rows])
+        m2, s2, e2 = spread([f[1] - l[1] for _, f, l in rows])
         print(f"| {name} | {m1:+.2f} | {fmt(s1)} | {fmt(e1)} | {m2:+.2f} | {fmt(s2)} | {fmt(e2)} |")
-
 
 main()
