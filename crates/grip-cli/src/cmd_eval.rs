@@ -4,7 +4,7 @@
 use crate::common::say;
 use clap::Args;
 use grip_model::image_io::write_all_or_nothing;
-use grip_model::metrics::{accuracy_curve, add, add_s, auc, metric_points, Rigid, AUC_MAX_M};
+use grip_model::metrics::{accuracy_curve, auc, MetricPoints, Rigid, AUC_MAX_M};
 use grip_model::scene::{chosen, read_results, ResultRow, Scene};
 use grip_model::ycb::MODELS;
 use grip_model::{InputError, Mesh, MeshUnits};
@@ -95,7 +95,7 @@ impl Figures {
 pub fn evaluate(
     scene: &Scene,
     rows: &[ResultRow],
-    meshes: &BTreeMap<u32, (Vec<[f64; 3]>, bool)>,
+    meshes: &BTreeMap<u32, (MetricPoints, bool)>,
 ) -> Result<Vec<InstanceError>, InputError> {
     let mut out = Vec::new();
     for (&im, gts) in &scene.gt {
@@ -107,7 +107,7 @@ pub fn evaluate(
             let gt = Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c);
             let add_s_each: Vec<f64> = candidates
                 .iter()
-                .map(|r| add_s(pts, &Rigid::from_bop(&r.r, &r.t), &gt))
+                .map(|r| pts.add_s(&Rigid::from_bop(&r.r, &r.t), &gt))
                 .collect();
             let best = chosen(&candidates);
             let (add_or_s, es) = match best {
@@ -116,7 +116,7 @@ pub fn evaluate(
                     let e = if *symmetric {
                         es
                     } else {
-                        add(pts, &Rigid::from_bop(&r.r, &r.t), &gt)
+                        pts.add(&Rigid::from_bop(&r.r, &r.t), &gt)
                     };
                     (e, es)
                 }
@@ -185,7 +185,7 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
         let path = a.models.join(m.file_name());
         if scene.gt.values().flatten().any(|g| g.obj_id == m.obj_id) {
             let mesh = Mesh::load_obj(&path, MeshUnits::Metres)?;
-            meshes.insert(m.obj_id, (metric_points(&mesh.vertices), m.symmetric));
+            meshes.insert(m.obj_id, (MetricPoints::new(&mesh.vertices), m.symmetric));
         }
     }
     let labels: Vec<String> = (0..a.results.len())

@@ -14,7 +14,7 @@
 //! how far the nearest start translation lies from the ground truth across and along the view,
 //! the results file's score) and a summary of the misses (ADD-S >= 2 cm).
 
-use grip_model::metrics::{add_s, metric_points, Rigid};
+use grip_model::metrics::{MetricPoints, Rigid};
 use grip_model::sampling::{start, Detection, FixedEngine, SamplerConfig};
 use grip_model::scene::{chosen, read_detections, read_results, Scene};
 use grip_model::ycb::MODELS;
@@ -45,7 +45,7 @@ fn main() {
     let dets = read_detections(&scene.dir.join("detections.json")).unwrap_or_else(|e| fail(e));
     let cfg = SamplerConfig::default();
     // each class's mesh, its hardware form and its metric points, loaded once
-    let mut meshes: BTreeMap<u32, (Mesh, MeshQ, Vec<[f64; 3]>)> = BTreeMap::new();
+    let mut meshes: BTreeMap<u32, (Mesh, MeshQ, MetricPoints)> = BTreeMap::new();
     for m in &MODELS {
         if scene.gt.values().flatten().any(|g| g.obj_id == m.obj_id) {
             let mesh = Mesh::load_obj(&models.join(m.file_name()), MeshUnits::Metres)
@@ -53,7 +53,7 @@ fn main() {
             let mq = mesh
                 .quantize(&MeshCapacity::default())
                 .unwrap_or_else(|e| fail(grip_model::InputError::new(e)));
-            let pts = metric_points(&mesh.vertices);
+            let pts = MetricPoints::new(&mesh.vertices);
             meshes.insert(m.obj_id, (mesh, mq, pts));
         }
     }
@@ -99,8 +99,7 @@ fn main() {
             let est_pose = pose_of(&est.r, &est.t);
             let w = engine.weigh(&[gt_pose.quantize(), est_pose.quantize()]);
             let (w_gt, w_est) = (f64::from(w[0]) / 65536.0, f64::from(w[1]) / 65536.0);
-            let e = add_s(
-                pts,
+            let e = pts.add_s(
                 &Rigid::from_bop(&est.r, &est.t),
                 &Rigid::from_bop(&g.cam_r_m2c, &g.cam_t_m2c),
             );

@@ -1,6 +1,8 @@
-//! Pose accuracy (PoseCNN / YCB-Video definitions): ADD for non-symmetric and ADD-S for symmetric
-//! objects, the accuracy-threshold curve up to 10 cm and its area.
+//! Pose accuracy (PoseCNN / YCB-Video definitions, as the BOP toolkit computes them): ADD for
+//! non-symmetric and ADD-S for symmetric objects, the accuracy-threshold curve up to 10 cm and its
+//! area.
 
+use kd_tree::KdTree;
 use nalgebra::{Matrix3, Vector3};
 
 /// A rigid transform: rotation and translation in metres.
@@ -23,38 +25,58 @@ impl Rigid {
     }
 }
 
-/// Mean distance between corresponding model points (ADD), metres.
-pub fn add(points: &[[f64; 3]], est: &Rigid, gt: &Rigid) -> f64 {
-    points
-        .iter()
-        .map(|p| (est.apply(p) - gt.apply(p)).norm())
-        .sum::<f64>()
-        / points.len() as f64
+/// A model's points for the pose metrics: every vertex of the mesh (as the BOP toolkit uses them),
+/// with a k-d tree over them in the model frame for ADD-S's nearest-neighbour queries.
+pub struct MetricPoints {
+    points: Vec<[f64; 3]>,
+    tree: KdTree<[f64; 3]>,
 }
 
-/// Mean distance from each estimated point to the nearest ground-truth point (ADD-S), metres.
-pub fn add_s(points: &[[f64; 3]], est: &Rigid, gt: &Rigid) -> f64 {
-    let g: Vec<Vector3<f64>> = points.iter().map(|p| gt.apply(p)).collect();
-    points
-        .iter()
-        .map(|p| {
-            let e = est.apply(p);
-            g.iter()
-                .map(|q| (e - q).norm_squared())
-                .fold(f64::INFINITY, f64::min)
-                .sqrt()
-        })
-        .sum::<f64>()
-        / points.len() as f64
-}
+impl MetricPoints {
+    /// The metric points of a mesh's vertices (at least one).
+    pub fn new(vertices: &[[f64; 3]]) -> MetricPoints {
+        assert!(!vertices.is_empty(), "a mesh has at least one vertex");
+        MetricPoints {
+            points: vertices.to_vec(),
+            tree: KdTree::build_by_ordered_float(vertices.to_vec()),
+        }
+    }
 
-/// Up to this many points are used (a deterministic stride subsample of the vertices).
-pub const MAX_METRIC_POINTS: usize = 2000;
+    pub fn points(&self) -> &[[f64; 3]] {
+        &self.points
+    }
 
-/// Vertices for the metrics.
-pub fn metric_points(vertices: &[[f64; 3]]) -> Vec<[f64; 3]> {
-    let stride = vertices.len().div_ceil(MAX_METRIC_POINTS).max(1);
-    vertices.iter().step_by(stride).copied().collect()
+    /// ADD: the mean distance between corresponding model points, metres.
+    pub fn add(&self, est: &Rigid, gt: &Rigid) -> f64 {
+        self.points
+            .iter()
+            .map(|p| (est.apply(p) - gt.apply(p)).norm())
+            .sum::<f64>()
+            / self.points.len() as f64
+    }
+
+    /// ADD-S (Xiang et al., PoseCNN, 2018; the BOP toolkit's `adi` in `pose_error.py`): the mean,
+    /// over the points of the model at the ground-truth pose, of the distance to the nearest point
+    /// of the model at the estimated pose, metres.
+    ///
+    /// A rigid motion keeps distances, so the nearest estimated point of a ground-truth point g is
+    /// the nearest model point of est^-1(g), mapped by est: one tree in the model frame serves
+    /// every pose.
+    pub fn add_s(&self, est: &Rigid, gt: &Rigid) -> f64 {
+        let rt = est.r.transpose();
+        self.points
+            .iter()
+            .map(|p| {
+                let q = rt * (gt.apply(p) - est.t);
+                self.tree
+                    .nearest(&[q.x, q.y, q.z])
+                    .expect("the tree holds every vertex")
+                    .squared_distance
+                    .sqrt()
+            })
+            .sum::<f64>()
+            / self.points.len() as f64
+    }
 }
 
 /// Largest threshold of the accuracy curve, metres.
@@ -88,30 +110,93 @@ pub fn auc(errors: &[f64]) -> f64 {
 mod tests {
     use super::*;
 
+    fn shifted(gt: &Rigid, dx: f64) -> Rigid {
+        Rigid {
+            t: gt.t + Vector3::new(dx, 0.0, 0.0),
+            ..*gt
+        }
+    }
+
     #[test]
     fn add_and_add_s() {
-        let pts = [
+        let pts = MetricPoints::new(&[
             [0.1, 0.0, 0.0],
             [-0.1, 0.0, 0.0],
             [0.0, 0.1, 0.0],
             [0.0, -0.1, 0.0],
-        ];
+        ]);
         let gt = Rigid {
             r: Matrix3::identity(),
             t: Vector3::new(0.0, 0.0, 1.0),
         };
-        let shifted = Rigid {
-            t: Vector3::new(0.01, 0.0, 1.0),
-            ..gt
-        };
-        assert!((add(&pts, &shifted, &gt) - 0.01).abs() < 1e-12);
+        assert!((pts.add(&shifted(&gt, 0.01), &gt) - 0.01).abs() < 1e-12);
         // a 180 degree turn about z maps the point set onto itself: ADD-S 0, ADD 0.2
         let turned = Rigid {
             r: Matrix3::new(-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0),
             ..gt
         };
-        assert!(add_s(&pts, &turned, &gt) < 1e-12);
-        assert!((add(&pts, &turned, &gt) - 0.2).abs() < 1e-12);
+        assert!(pts.add_s(&turned, &gt) < 1e-12);
+        assert!((pts.add(&turned, &gt) - 0.2).abs() < 1e-12);
+    }
+
+    /// Three points on the x axis at 0, 2 and 10 cm, the estimate shifted 10 cm along x. At the
+    /// ground truth they sit at 0, 2, 10 cm; at the estimate at 10, 12, 20 cm. Over the ground
+    /// truth's points (the field's direction) the nearest estimated points are 10, 8 and 0 cm
+    /// away: ADD-S 6 cm. Over the estimate's points the nearest ground-truth points would be 0, 2
+    /// and 10 cm away: 4 cm, the direction that must not come back.
+    #[test]
+    fn add_s_averages_over_the_ground_truth_points() {
+        let pts = MetricPoints::new(&[[0.0, 0.0, 0.0], [0.02, 0.0, 0.0], [0.10, 0.0, 0.0]]);
+        let gt = Rigid {
+            r: Matrix3::identity(),
+            t: Vector3::new(0.0, 0.0, 1.0),
+        };
+        let est = shifted(&gt, 0.10);
+        assert!((pts.add_s(&est, &gt) - 0.06).abs() < 1e-12);
+        assert!((pts.add_s(&gt, &est) - 0.04).abs() < 1e-12);
+        // the same under a rotation of both poses: the tree's model-frame query holds for any R
+        let (c, s) = (0.6f64, 0.8f64);
+        let r = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+        let gt_r = Rigid { r, ..gt };
+        let est_r = Rigid {
+            r,
+            t: gt.t + r * Vector3::new(0.10, 0.0, 0.0),
+        };
+        assert!((pts.add_s(&est_r, &gt_r) - 0.06).abs() < 1e-12);
+    }
+
+    /// The tree's nearest neighbours against an all-pairs search, on scattered points plus a
+    /// grid (hundreds of points sharing each coordinate, as a box mesh's vertices do).
+    #[test]
+    fn add_s_equals_the_all_pairs_search() {
+        let mut r = crate::stimulus::SplitMix64::new(7);
+        let mut u = || (r.next_u64() % 2001) as f64 / 10_000.0 - 0.1;
+        let mut v: Vec<[f64; 3]> = (0..700).map(|_| [u(), u(), u()]).collect();
+        let at = |k: usize| 0.02 * k as f64 - 0.09;
+        for k in 0..1000 {
+            v.push([at(k % 10), at(k / 10 % 10), at(k / 100)]);
+        }
+        let pts = MetricPoints::new(&v);
+        let gt = Rigid {
+            r: Matrix3::identity(),
+            t: Vector3::new(0.01, -0.02, 0.8),
+        };
+        let (c, s) = (0.28f64, 0.96f64);
+        let est = Rigid {
+            r: Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+            t: Vector3::new(0.03, 0.0, 0.75),
+        };
+        let all_pairs = v
+            .iter()
+            .map(|p| {
+                let g = gt.apply(p);
+                v.iter()
+                    .map(|q| (est.apply(q) - g).norm())
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .sum::<f64>()
+            / v.len() as f64;
+        assert!((pts.add_s(&est, &gt) - all_pairs).abs() < 1e-12);
     }
 
     #[test]

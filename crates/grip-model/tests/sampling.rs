@@ -2,7 +2,7 @@
 //! an end-to-end estimate on a generated scene.
 
 use grip_model::camera::Camera;
-use grip_model::metrics::{add_s, metric_points, Rigid};
+use grip_model::metrics::{MetricPoints, Rigid};
 use grip_model::rng::Xorshift32;
 use grip_model::sampling::{
     diffuse_q, draw_weight, draw_weight_f64, sigmas_at, so3_spread, start, Detection, FixedEngine,
@@ -332,7 +332,7 @@ fn end_to_end_estimate_lands_within_2_cm_and_reproduces() {
         r: p.rotation(),
         t: p.translation(),
     };
-    let err = add_s(&metric_points(&mesh.vertices), &est, &gt);
+    let err = MetricPoints::new(&mesh.vertices).add_s(&est, &gt);
     assert!(err < 0.02, "ADD-S {err} m");
     // the same seed reproduces every sample and weight of every iteration; another seed differs
     let b = e.run(&init, 77, true);
