@@ -26,6 +26,26 @@ pub fn wrap(x: i64, n: usize) -> u64 {
     }
 }
 
+/// The product as a multiplier array forms it: the partial products `a 2^i` of the multiplier's
+/// bits added modulo 2^45, the sign bit's one subtracted (two's complement weight -2^17). The
+/// simulation computes the product this way, so that the tests' exact products (i128) check it
+/// against an independent formulation.
+pub fn shift_add_product(a: i64, b: i64) -> u64 {
+    let (a, b) = (wrap(a, P_BITS), wrap(b, B_BITS));
+    let mut acc = 0u64;
+    for i in 0..B_BITS {
+        if b >> i & 1 == 1 {
+            let partial = a << i;
+            acc = if i == B_BITS - 1 {
+                acc.wrapping_sub(partial)
+            } else {
+                acc.wrapping_add(partial)
+            };
+        }
+    }
+    acc & ((1 << P_BITS) - 1)
+}
+
 #[derive(LogicBlock, Default)]
 pub struct DspMul27x18 {
     pub clock: Signal<In, Clock>,
@@ -44,7 +64,7 @@ impl Logic for DspMul27x18 {
     fn update(&mut self) {
         if self.clock.pos_edge() {
             // every register takes its input at once: the product uses the old operand registers
-            self.p.next = wrap(self._a_reg * self._b_reg, P_BITS).to_bits();
+            self.p.next = shift_add_product(self._a_reg, self._b_reg).to_bits();
             self._a_reg = sext(self.a.val().to_u64(), A_BITS);
             self._b_reg = sext(self.b.val().to_u64(), B_BITS);
         }

@@ -10,9 +10,10 @@
 //! is the bit (`~S` registered as the chain's direct input, so the multiplexer merges into the
 //! next step's sum logic instead of needing a comparator, a subtractor and a multiplexer of its
 //! own). r < S, so 58-bit remainders and 59-bit step sums hold every value. A tag (the pixel)
-//! and a valid bit travel along. The simulation model computes the same function directly,
-//! exactly for every 34-bit D and 58-bit S (for S = 0, which never reaches the divider inside a
-//! triangle, both give 65535).
+//! and a valid bit travel along. The simulation model takes the same steps
+//! ([`restoring_division`]); [`depth`] is the function they compute, by one wide division, for
+//! every 34-bit D and 58-bit S (for S = 0, which never reaches the divider inside a triangle,
+//! both give 65535).
 
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
@@ -34,6 +35,26 @@ pub fn depth(d: u64, s: u64) -> u64 {
         return 65_535;
     }
     (num / s).max(1) as u64
+}
+
+/// The divider's steps as its Verilog takes them (module doc): `hi` and the saturation test,
+/// then 16 restoring steps on S's bits 16..1, then the clamp to 1. The simulation computes the
+/// depth this way; the tests compare it with [`depth`], the model's formula.
+pub fn restoring_division(d: u64, s: u64) -> u64 {
+    let d = d & ((1 << 34) - 1);
+    let s = s & ((1 << S_BITS) - 1);
+    let hi = (d << 14) + (s >> 17);
+    if hi >= s {
+        return 65_535;
+    }
+    let (mut r, mut q) = (hi, 0u64);
+    for b in (0..16).rev() {
+        let a = 2 * r + (s >> (b + 1) & 1);
+        let bit = a >= s;
+        r = if bit { a - s } else { a };
+        q = 2 * q + u64::from(bit);
+    }
+    q.max(1)
 }
 
 #[derive(LogicBlock)]
@@ -74,7 +95,7 @@ impl Logic for DepthDivider {
         if self.clock.pos_edge() {
             self._pipe.push_back((
                 self.in_valid.val(),
-                depth(self.d.val().to_u64(), self.s.val().to_u64()),
+                restoring_division(self.d.val().to_u64(), self.s.val().to_u64()),
                 self.tag.val().to_u64(),
             ));
             let (v, z, t) = self._pipe.pop_front().unwrap_or_default();
@@ -200,6 +221,25 @@ mod tests {
             let s = 1 + (x.rotate_left(17) >> 7) % (1 << 57);
             let num = (d << 30) + (s >> 1);
             assert_eq!(depth(d, s), (num / s).clamp(1, 65_535), "d {d} s {s}");
+        }
+    }
+
+    #[test]
+    fn the_steps_compute_the_function() {
+        // on any 34-bit D and 58-bit S, and on quotients next to the saturation boundary
+        let mut x = 777u64;
+        for k in 0..100_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let s = (x >> (k % 60)) & ((1 << S_BITS) - 1);
+            let d = if k % 2 == 0 {
+                x.rotate_left(23) & ((1 << 34) - 1)
+            } else {
+                // num just around 65535.5 S
+                ((65_535 * u128::from(s) + u128::from(s) / 2) >> 30) as u64 + k % 3
+            };
+            assert_eq!(restoring_division(d, s), depth(d, s), "d {d} s {s}");
         }
     }
 }
