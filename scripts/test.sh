@@ -1,8 +1,23 @@
 #!/usr/bin/env bash
-# The whole test suite on a fresh machine: installs what is missing, then formatting, lints and
-# every test. `.ci/run` calls exactly this.
+# The test suite on a fresh machine: installs what is missing, then formatting, lints and the
+# tests of one tier. `.ci/run` calls the default tier.
+#   bash scripts/test.sh          default tier: every block bit-exact in rust-hdl, Verilator and
+#                                 Icarus, lint, the benches shown able to fail, the CLI and the
+#                                 pipeline on small configurations
+#   bash scripts/test.sh --full   the default tier plus the Yosys resource and build runs, the
+#                                 larger random sweeps and the shipped configuration end to end
+#                                 (cargo feature `full-tier`)
+# Verilator bench builds are shared between the tests of a run (and kept for later runs) in
+# $GRIP_BENCH_CACHE, by default the system's temporary folder's grip-benches.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+tier=default
+case "${1:-}" in
+    "") ;;
+    --full) tier=full ;;
+    *) echo "usage: bash scripts/test.sh [--full]" >&2; exit 2 ;;
+esac
 
 # tool -> Debian package (tclsh checks the generated Vivado scripts without Vivado)
 need=()
@@ -19,4 +34,9 @@ fi
 
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
-cargo test --workspace --locked
+if [ "$tier" = full ]; then
+    cargo clippy --workspace --all-targets --locked --features grip-hw/full-tier,grip-cli/full-tier -- -D warnings
+    cargo test --workspace --locked --features grip-hw/full-tier,grip-cli/full-tier
+else
+    cargo test --workspace --locked
+fi

@@ -1,21 +1,29 @@
-// Test bench of the accelerator (grip_accelerator, emitted by grip-hw).
+// Test bench of the accelerator (grip_accelerator, emitted by grip-hw; with BLOCK_DESIGN defined,
+// through its block-design wrapper grip_accelerator_bd).
 // Runs a host program read from VECTORS ($readmemh, 320-bit entries: op [319:288], argument
 // [287:256], data [255:0] as eight 32-bit lanes):
 //   1 AXI4-Lite write (argument = offset, lane 0 = value)
 //   2 load-stream word (data)
 //   3 start: AXI4-Lite write of lane 0 to CONTROL; the op-4 entries that follow are the trace
 //     words the run must emit, in order (argument bit 0 = tlast); tready follows a fixed
-//     pseudo-random pattern (back-pressure)
-//   5 wait until STATUS says done (polling over AXI4-Lite); no further trace word may come
+//     pseudo-random pattern (back-pressure) until they have all come
+//   5 wait until STATUS says done (polling over AXI4-Lite, tready high); no further trace word
+//     may come
 //   6 AXI4-Lite read (argument = offset) that must return lane 0
 //   7 AXI4-Lite read (argument = offset), printed as "read <offset> <value>" (hex)
-// Every trace word and every read is a case. Stops at the first mismatch with $fatal; prints
-// "cycles: C" (the CYCLES register of each run, summed) and "bit-exact: K/N".
+// Every trace word and every op-6 read is a case. Every clock edge goes through `rise`, which
+// checks any trace word handed over on that edge (during the AXI4-Lite transactions too) against
+// the next expected one. Stops at the first mismatch with $fatal; prints "cycles: C" (the CYCLES
+// register of each run, summed), "compared: C cases, W words" (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_accelerator;
-    parameter ENTRIES = 1;
-    parameter CASES = 1;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
     // clocks a run may take before the bench gives up
     parameter LIMIT = 64'd4000000000;
 
@@ -38,8 +46,15 @@ module tb_accelerator;
     wire [31:0] rdata;
     wire [255:0] m_tdata;
 
+`ifdef BLOCK_DESIGN
+    // through the block-design wrapper (`grip build`'s grip_accelerator_bd: the same ports, the
+    // clock named aclk)
+    grip_accelerator_bd dut (
+        .aclk(clock),
+`else
     grip_accelerator dut (
         .clock(clock),
+`endif
         .s_axil_awaddr(awaddr), .s_axil_awvalid(awvalid), .s_axil_awready(awready),
         .s_axil_wdata(wdata), .s_axil_wstrb(4'hf), .s_axil_wvalid(wvalid), .s_axil_wready(wready),
         .s_axil_bresp(bresp), .s_axil_bvalid(bvalid), .s_axil_bready(bready),
@@ -51,7 +66,7 @@ module tb_accelerator;
         .m_axis_tlast(m_tlast), .busy(busy)
     );
 
-    reg [319:0] mem [0:ENTRIES - 1];
+    reg [319:0] mem [0:DEPTH - 1];
     reg [319:0] e;
     reg [15:0] lfsr = 16'hACE1;
     reg seen;
@@ -59,6 +74,8 @@ module tb_accelerator;
     reg [63:0] clocks;
     reg [63:0] cycles = 0;
     integer k, passed;
+    // the expected trace words of the current run: entries next_word .. last_word - 1
+    integer next_word = 0, last_word = 0;
 
     // one clock; `seen` takes `cond` as passed, so only for a ready that depends on registers
     // alone (s_axis_tready): a ready that follows this clock's valid (awready, arready) must be
@@ -66,6 +83,28 @@ module tb_accelerator;
     task edge_sampling(input cond);
         begin
             #1 seen = cond;
+            rise();
+        end
+    endtask
+
+    // a rising and a falling clock edge; a trace word handed over on the rising one (tvalid and
+    // tready high before it) must be the next expected one
+    task rise;
+        begin
+            if (m_tvalid === 1'b1 && m_tready === 1'b1) begin
+                if (next_word >= last_word) begin
+                    $display("mismatch: a trace word beyond the expected ones: %h", m_tdata);
+                    fail();
+                end
+                if (m_tdata !== mem[next_word][255:0] || m_tlast !== mem[next_word][256]) begin
+                    $display("mismatch: trace word %0d: %h last %b, expected %h last %b",
+                             passed, m_tdata, m_tlast, mem[next_word][255:0],
+                             mem[next_word][256]);
+                    fail();
+                end
+                passed = passed + 1;
+                next_word = next_word + 1;
+            end
             clock = 1;
             #1 clock = 0;
         end
@@ -96,8 +135,7 @@ module tb_accelerator;
             seen = 0;
             while (!seen) begin
                 #1 seen = awready & wready;
-                clock = 1;
-                #1 clock = 0;
+                rise();
             end
             awvalid = 0;
             wvalid = 0;
@@ -106,8 +144,7 @@ module tb_accelerator;
             while (!seen) begin
                 #1 seen = bvalid;
                 if (seen) check_response(bresp);
-                clock = 1;
-                #1 clock = 0;
+                rise();
             end
             bready = 0;
         end
@@ -120,8 +157,7 @@ module tb_accelerator;
             seen = 0;
             while (!seen) begin
                 #1 seen = arready;
-                clock = 1;
-                #1 clock = 0;
+                rise();
             end
             arvalid = 0;
             rready = 1;
@@ -132,21 +168,25 @@ module tb_accelerator;
                     got = rdata;
                     check_response(rresp);
                 end
-                clock = 1;
-                #1 clock = 0;
+                rise();
             end
             rready = 0;
         end
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         passed = 0;
         // a first clock, so that every simulator starts from settled outputs
-        #1 clock = 1;
-        #1 clock = 0;
+        #1 rise();
         k = 0;
-        while (k < ENTRIES) begin
+        while (k < WORDS) begin
             e = mem[k];
             case (e[295:288])
                 8'd1: axi_write(e[263:256], e[31:0]);
@@ -158,24 +198,16 @@ module tb_accelerator;
                     s_tvalid = 0;
                 end
                 8'd3: begin
+                    last_word = k + 1;
+                    while (last_word < WORDS && mem[last_word][295:288] == 8'd4)
+                        last_word = last_word + 1;
+                    next_word = k + 1;
                     axi_write(CONTROL, e[31:0]);
                     clocks = 0;
-                    while (k + 1 < ENTRIES && mem[k + 1][295:288] == 8'd4) begin
+                    while (next_word < last_word) begin
                         lfsr = {1'b0, lfsr[15:1]} ^ (lfsr[0] ? 16'hB400 : 16'h0000);
                         m_tready = lfsr[0] | lfsr[1];
-                        #1;
-                        if (m_tvalid && m_tready) begin
-                            if (m_tdata !== mem[k + 1][255:0] || m_tlast !== mem[k + 1][256]) begin
-                                $display("mismatch: trace word %0d: %h last %b, expected %h last %b",
-                                         passed, m_tdata, m_tlast, mem[k + 1][255:0],
-                                         mem[k + 1][256]);
-                                fail();
-                            end
-                            passed = passed + 1;
-                            k = k + 1;
-                        end
-                        clock = 1;
-                        #1 clock = 0;
+                        #1 rise();
                         clocks = clocks + 1;
                         if (clocks > LIMIT) begin
                             $display("mismatch: no trace word within %0d clocks", LIMIT);
@@ -183,17 +215,12 @@ module tb_accelerator;
                         end
                     end
                     m_tready = 0;
+                    k = last_word - 1;
                 end
                 8'd5: begin
                     m_tready = 1;
                     got = 0;
-                    while (got[1] !== 1'b1) begin
-                        if (m_tvalid) begin
-                            $display("mismatch: a trace word beyond the expected ones: %h", m_tdata);
-                            fail();
-                        end
-                        axi_read(STATUS);
-                    end
+                    while (got[1] !== 1'b1) axi_read(STATUS);
                     axi_read(CYCLES);
                     cycles = cycles + got;
                 end
@@ -218,6 +245,7 @@ module tb_accelerator;
             k = k + 1;
         end
         $display("cycles: %0d", cycles);
+        $display("compared: %0d cases, %0d words", passed, k);
         $display("bit-exact: %0d/%0d", passed, CASES);
         $finish;
     end

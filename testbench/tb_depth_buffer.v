@@ -7,12 +7,17 @@
 // clocks until `pass_done` while the bench answers the observation read port one clock after
 // `obs_addr`. Every pixel of the pass (depth and contour bit, row-major over the rectangle), the
 // four counts and the pass length must match. Stops at the first mismatch with $fatal; prints "cycles: C" (pass
-// clocks, summed) and "bit-exact: K/N".
+// clocks, summed) and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_depth_buffer;
-    parameter CASES = 1;
-    parameter WORDS = 9;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg [10:0] size = 0;
@@ -38,7 +43,7 @@ module tb_depth_buffer;
         .edges(edges), .edge_inliers(edge_inliers)
     );
 
-    reg [31:0] mem [0:WORDS - 1];
+    reg [31:0] mem [0:DEPTH - 1];
     reg [31:0] e;
     integer c, k, n, cells, pixels, pass, base, obs_base, px_base, got, a, clocks, limit;
     integer cycles = 0;
@@ -72,7 +77,13 @@ module tb_depth_buffer;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         for (c = 0; c < CASES; c = c + 1) begin
             size = mem[base][10:0];
@@ -119,7 +130,8 @@ module tb_depth_buffer;
             base = px_base + pixels;
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

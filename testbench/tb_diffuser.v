@@ -6,13 +6,18 @@
 // clock, then the pipeline must drain exactly LATENCY clocks after the last parent and every child
 // read back from the other bank must equal the expected pose. Stops at the first mismatch with
 // $fatal; prints "cycles: C" (clocks from the first parent to the drained pipeline, summed) and
-// "bit-exact: K/N".
+// "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_diffuser;
-    parameter CASES = 1;
-    parameter WORDS = 6;
     parameter LATENCY = 4;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg seed_load = 0;
@@ -47,7 +52,7 @@ module tb_diffuser;
         .child_we(child_we), .child_slot(child_slot), .child_tx(child_tx), .child_ty(child_ty)
     );
 
-    reg [191:0] mem [0:WORDS - 1];
+    reg [191:0] mem [0:DEPTH - 1];
     reg [191:0] v, w;
     integer c, i, m, base, lat;
     integer cycles = 0;
@@ -67,7 +72,13 @@ module tb_diffuser;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         for (c = 0; c < CASES; c = c + 1) begin
             m = mem[base][31:0];
@@ -136,7 +147,8 @@ module tb_diffuser;
             base = base + 3 + 3 * m;
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

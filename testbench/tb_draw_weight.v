@@ -4,12 +4,17 @@
 // weight, sharpness, expected outputs after the clock's edge (bit 0 busy, bit 1 out_valid),
 // expected index, expected draw weight). Per clock: inputs set, one edge, then busy and
 // out_valid are compared, and index and weight whenever out_valid is high. Stops at the first
-// mismatch with $fatal; prints "cycles: C" and "bit-exact: K/N" (K loads before the mismatch).
+// mismatch with $fatal; prints "cycles: C" and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N" (K loads before the mismatch).
 `timescale 1ns/1ps
 module tb_draw_weight;
-    parameter CASES = 1;
-    parameter CLOCKS = 1;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg clear = 0, push = 0;
@@ -26,14 +31,23 @@ module tb_draw_weight;
         .out_index(out_index), .out_weight(out_weight), .busy(busy)
     );
 
-    reg [223:0] mem [0:CLOCKS - 1];
+    reg [223:0] mem [0:DEPTH - 1];
     reg [223:0] v;
     integer t;
+    // loads seen: one more than the highest case number of the clocks walked through
+    integer loads = 0;
 
     initial begin
-        $readmemh(VECTORS, mem);
-        for (t = 0; t < CLOCKS; t = t + 1) begin
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
+        for (t = 0; t < WORDS; t = t + 1) begin
             v = mem[t];
+            if (v[31:8] + 1 > loads) loads = v[31:8] + 1;
             clear = v[0];
             push = v[1];
             push_index = v[41:32];
@@ -50,8 +64,9 @@ module tb_draw_weight;
                 $fatal(1);
             end
         end
-        $display("cycles: %0d", CLOCKS);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("cycles: %0d", WORDS);
+        $display("compared: %0d cases, %0d words", loads, t);
+        $display("bit-exact: %0d/%0d", loads, CASES);
         $finish;
     end
 endmodule

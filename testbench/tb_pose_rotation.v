@@ -2,12 +2,18 @@
 // Reads VECTORS ($readmemh, 384-bit words of 32-bit slots, slot 0 least significant): roll,
 // pitch, yaw, then the nine expected entries of R row-major (18-bit two's complement). Per case
 // one `start` clock, then `busy` must fall exactly LATENCY clocks after the start clock with R on
-// the outputs. Stops at the first mismatch with $fatal; prints "cycles: C" and "bit-exact: K/N".
+// the outputs. Stops at the first mismatch with $fatal; prints "cycles: C" and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_pose_rotation;
-    parameter CASES = 1;
     parameter LATENCY = 23;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg start = 0;
@@ -21,7 +27,7 @@ module tb_pose_rotation;
         .r20(r20), .r21(r21), .r22(r22)
     );
 
-    reg [383:0] mem [0:CASES - 1];
+    reg [383:0] mem [0:DEPTH - 1];
     reg [383:0] v;
     integer c, lat;
     integer cycles = 0;
@@ -34,7 +40,13 @@ module tb_pose_rotation;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         // one clock first, so that every simulator has evaluated the outputs
         tick();
         for (c = 0; c < CASES; c = c + 1) begin
@@ -59,7 +71,8 @@ module tb_pose_rotation;
             end
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, c);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

@@ -9,13 +9,17 @@
 // clock, then clocks until `done` while the bench answers the observation port one clock after
 // `obs_addr`; the core's pass rectangle is its own fragment box. The box, every pixel of the
 // inlier pass (rendered depth and contour bit) and the four counts must match. Prints "sample K: C clocks, bound B" per sample, stops at the first mismatch
-// with $fatal, and prints "cycles: C" and "bit-exact: K/N".
+// with $fatal, and prints "cycles: C" and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_raster_core;
-    parameter RUNS = 1;
-    parameter CASES = 1;
-    parameter WORDS = 16;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file), +RUNS=N (meshes),
+    // +VECTORS=PATH
+    integer CASES, WORDS, RUNS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg v_we = 0, t_we = 0;
@@ -55,7 +59,7 @@ module tb_raster_core;
         .px_contour(px_contour)
     );
 
-    reg [31:0] mem [0:WORDS - 1];
+    reg [31:0] mem [0:DEPTH - 1];
     reg [31:0] e;
     integer run, s, k, c, nv, nt, ns, cells, pixels, base, obs_base, px_base, got, a, clocks, bound;
     integer cycles = 0;
@@ -88,7 +92,13 @@ module tb_raster_core;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("RUNS=%d", RUNS) || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         c = 0;
         cells = 1;
@@ -157,7 +167,8 @@ module tb_raster_core;
             end
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

@@ -4,12 +4,17 @@
 // parents. Per case: seed loaded and the load cleared in one clock, the entries pushed one per
 // clock, one `start` clock, then every parent_valid pulse must carry the next expected parent,
 // and busy must stay high for exactly the expected number of clocks. Stops at the first mismatch
-// with $fatal; prints "cycles: C" (busy clocks, summed) and "bit-exact: K/N".
+// with $fatal; prints "cycles: C" (busy clocks, summed) and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_resampler;
-    parameter CASES = 1;
-    parameter WORDS = 5;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg [10:0] samples = 0;
@@ -32,7 +37,7 @@ module tb_resampler;
         .state_word(state_word)
     );
 
-    reg [31:0] mem [0:WORDS - 1];
+    reg [31:0] mem [0:DEPTH - 1];
     reg [31:0] v;
     integer c, i, m, base, lat, want_lat, got;
     integer cycles = 0;
@@ -52,7 +57,13 @@ module tb_resampler;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         for (c = 0; c < CASES; c = c + 1) begin
             m = mem[base];
@@ -98,7 +109,8 @@ module tb_resampler;
             base = base + 3 + 2 * m;
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

@@ -3,12 +3,17 @@
 // entries {index[9:0], weight[16:0]} by rank. Per case: weights written, one `start` clock,
 // `done` must come exactly 6 M + 1028 clocks after the start clock, then every rank is read back
 // and compared. Stops at the first mismatch with $fatal; prints "cycles: C" (start-to-done clocks,
-// summed) and "bit-exact: K/N".
+// summed) and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_sorter;
-    parameter CASES = 1;
-    parameter WORDS = 3;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg [10:0] samples = 0;
@@ -26,7 +31,7 @@ module tb_sorter;
         .start(start), .busy(busy), .done(done), .rank(rank), .index(index), .weight(weight)
     );
 
-    reg [31:0] mem [0:WORDS - 1];
+    reg [31:0] mem [0:DEPTH - 1];
     reg [31:0] want;
     integer c, i, m, base, lat;
     integer cycles = 0;
@@ -46,7 +51,13 @@ module tb_sorter;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         for (c = 0; c < CASES; c = c + 1) begin
             m = mem[base];
@@ -85,7 +96,8 @@ module tb_sorter;
             base = base + 1 + 2 * m;
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

@@ -5,13 +5,18 @@
 // {i, j, depth} in order. Per triangle: clocks until `ready`, then the setup on the inputs with
 // one `start` clock; after the last, clocks until `idle` and DRAIN more to empty the divider.
 // Every fragment must equal the next expected one, their count must be F and the clocks from the
-// first start to idle the expected count. Stops at the first mismatch with $fatal; prints "cycles: C" and "bit-exact: K/N".
+// first start to idle the expected count. Stops at the first mismatch with $fatal; prints "cycles: C" and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_traversal;
-    parameter CASES = 1;
-    parameter WORDS = 2;
     parameter DRAIN = 10;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg start = 0;
@@ -35,7 +40,7 @@ module tb_traversal;
         .frag_depth(frag_depth)
     );
 
-    reg [1023:0] mem [0:WORDS - 1];
+    reg [1023:0] mem [0:DEPTH - 1];
     reg [1023:0] h, e;
     integer c, t, nt, nf, base, got, busy, want_busy, k, limit;
     integer cycles = 0;
@@ -65,7 +70,13 @@ module tb_traversal;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         got = 0;
         nt = 0;
@@ -113,7 +124,8 @@ module tb_traversal;
             base = base + 1 + nt + nf;
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

@@ -5,13 +5,18 @@
 // edges 0..2, wa, wb, wc, i_lo, i_hi, j_lo, j_hi}. Triangles stream in one per clock; the k-th
 // output must appear exactly LATENCY clocks after the k-th input with the expected status and,
 // for a drawn triangle, every setup word. Stops at the first mismatch with $fatal; prints
-// "cycles: C" (N + LATENCY per case, summed) and "bit-exact: K/N".
+// "cycles: C" (N + LATENCY per case, summed) and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_triangle_setup;
-    parameter CASES = 1;
-    parameter WORDS = 3;
     parameter LATENCY = 4;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg in_valid = 0;
@@ -40,7 +45,7 @@ module tb_triangle_setup;
         .wa(wa), .wb(wb), .wc(wc), .i_lo(i_lo), .i_hi(i_hi), .j_lo(j_lo), .j_hi(j_hi)
     );
 
-    reg [1023:0] mem [0:WORDS - 1];
+    reg [1023:0] mem [0:DEPTH - 1];
     reg [1023:0] h, e;
     reg bad;
     integer c, n, base, got, clk;
@@ -61,7 +66,13 @@ module tb_triangle_setup;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         for (c = 0; c < CASES; c = c + 1) begin
             h = mem[base];
@@ -113,7 +124,8 @@ module tb_triangle_setup;
             base = base + 1 + 2 * n;
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

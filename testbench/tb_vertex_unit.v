@@ -5,13 +5,18 @@
 // visible}. Per case the vertices stream in one per clock; the k-th output must appear exactly
 // LATENCY clocks after the k-th input and equal the expected screen vertex in every field. Stops at
 // the first mismatch with $fatal; prints "cycles: C" (N + LATENCY per case, summed) and
-// "bit-exact: K/N".
+// "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_vertex_unit;
-    parameter CASES = 1;
-    parameter WORDS = 3;
     parameter LATENCY = 19;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg in_valid = 0;
@@ -34,7 +39,7 @@ module tb_vertex_unit;
         .out_valid(out_valid), .x(x), .y(y), .w(w), .z(z), .visible(visible)
     );
 
-    reg [383:0] mem [0:WORDS - 1];
+    reg [383:0] mem [0:DEPTH - 1];
     reg [383:0] h, e;
     integer c, k, n, base, got, clk;
     integer cycles = 0;
@@ -54,7 +59,13 @@ module tb_vertex_unit;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         for (c = 0; c < CASES; c = c + 1) begin
             h = mem[base];
@@ -96,7 +107,8 @@ module tb_vertex_unit;
             base = base + 2 + n;
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, base);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

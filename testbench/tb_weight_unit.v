@@ -3,12 +3,18 @@
 // significant: rendered, inliers, edges, edge_inliers, score, alpha_box, alpha_raw, alpha_edge,
 // expected weight). Per case: inputs set, one `start` clock, then `done` must rise exactly LATENCY
 // clocks after the start clock with the expected weight. Stops at the first mismatch with
-// $fatal; prints "cycles: C" (clocks from each start to its done, summed) and "bit-exact: K/N".
+// $fatal; prints "cycles: C" (clocks from each start to its done, summed) and "compared: C cases, W words"
+// (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_weight_unit;
-    parameter CASES = 1;
     parameter LATENCY = 20;
-    parameter VECTORS = "vectors.hex";
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg start = 0;
@@ -23,7 +29,7 @@ module tb_weight_unit;
         .alpha_raw(alpha_raw), .alpha_edge(alpha_edge), .busy(busy), .done(done), .weight(weight)
     );
 
-    reg [287:0] mem [0:CASES - 1];
+    reg [287:0] mem [0:DEPTH - 1];
     reg [287:0] v;
     integer c, lat;
     integer cycles = 0;
@@ -43,7 +49,13 @@ module tb_weight_unit;
     endtask
 
     initial begin
-        $readmemh(VECTORS, mem);
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
         for (c = 0; c < CASES; c = c + 1) begin
             v = mem[c];
             rendered = v[20:0];
@@ -74,7 +86,8 @@ module tb_weight_unit;
             end
         end
         $display("cycles: %0d", cycles);
-        $display("bit-exact: %0d/%0d", CASES, CASES);
+        $display("compared: %0d cases, %0d words", c, c);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule

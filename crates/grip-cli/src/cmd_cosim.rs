@@ -13,8 +13,16 @@ pub struct CosimArgs {
     /// The block: accelerator (the whole estimator on chip; needs --mesh), raster (the whole
     /// raster core; needs --mesh), its stages pose, vertex, setup, traverse and zbuffer, the
     /// sampling circuits weight, sort, draw (the draw-weight unit), resample and diffuse.
-    #[arg(value_name = "BLOCK")]
-    pub block: String,
+    #[arg(value_name = "BLOCK", required_unless_present = "list")]
+    pub block: Option<String>,
+    /// Print the block names, one per line, and exit.
+    #[arg(long, conflicts_with = "block")]
+    pub list: bool,
+    /// Flip one bit of one expected word in the vectors (Verilator or Icarus): shows that the
+    /// bench can fail. The bench must report the mismatch at that case, the last line is
+    /// `bit-exact: K/N` with K < N, and the exit status is non-zero.
+    #[arg(long)]
+    pub corrupt: bool,
     /// Mesh (raster and accelerator only), Wavefront OBJ.
     #[arg(long, value_name = "OBJ")]
     pub mesh: Option<PathBuf>,
@@ -25,9 +33,14 @@ pub struct CosimArgs {
     /// accelerator, detections, each a whole estimate. Default 100 (accelerator: 2).
     #[arg(long, value_name = "N")]
     pub cases: Option<usize>,
-    /// Accelerator only: raster cores.
-    #[arg(long, value_name = "N", default_value_t = 2)]
-    pub cores: usize,
+    /// Accelerator only: raster cores (default 2).
+    #[arg(long, value_name = "N", conflicts_with = "config")]
+    pub cores: Option<usize>,
+    /// Accelerator only: a `grip build` configuration (JSON, as `grip build --config` takes
+    /// it). The accelerator of that build runs through its block-design wrapper
+    /// `grip_accelerator_bd` and AXI ports, at the configuration's frame side.
+    #[arg(long, value_name = "FILE", conflicts_with = "size")]
+    pub config: Option<PathBuf>,
     /// Accelerator only: samples per iteration M (the paper's 620 is the full configuration).
     #[arg(long, value_name = "M", default_value_t = 16)]
     pub samples: usize,
@@ -64,8 +77,8 @@ fn parse_block(s: &str) -> Result<Target, InputError> {
         "raster" => Ok(Target::Raster),
         "accelerator" => Ok(Target::Accelerator),
         _ => Err(InputError::new(format!(
-            "BLOCK {s}: expected raster, pose, vertex, setup, traverse, zbuffer, weight, sort, draw, \
-             resample, diffuse or accelerator"
+            "BLOCK {s}: expected one of {} (grip cosim --list)",
+            cosim::targets().join(", ")
         ))),
     }
 }
@@ -74,8 +87,20 @@ fn parse_block(s: &str) -> Result<Target, InputError> {
 const MAX_CASES: usize = 1_000_000;
 
 pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
-    let target = parse_block(&a.block)?;
+    let Some(block) = a.block.as_deref() else {
+        // clap requires BLOCK unless --list is given
+        for t in cosim::targets() {
+            println!("{t}");
+        }
+        return Ok(ExitCode::SUCCESS);
+    };
+    let target = parse_block(block)?;
     let sim = Sim::parse(&a.sim).map_err(InputError::new)?;
+    if a.corrupt && sim == Sim::RustHdl {
+        return Err(InputError::new(
+            "--corrupt: the rust-hdl simulation reads no vectors; use --sim verilator or icarus",
+        ));
+    }
     let cases = a.cases.unwrap_or(match target {
         Target::Accelerator => 2,
         _ => 100,
@@ -133,11 +158,41 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     spinner.set_message(format!("simulating {name} in {sim}"));
     spinner.enable_steady_tick(std::time::Duration::from_millis(200));
     let started = std::time::Instant::now();
-    let result = match (&target, raster_run, &accelerator) {
-        (Target::Stage(b), _, _) => cosim::run(*b, cases, a.seed, sim, &work),
-        (Target::Raster, Some(run), _) => cosim::raster::run(&[run], sim, &work),
-        (Target::Accelerator, _, Some((hw, jobs))) => cosim::accelerator::run(hw, jobs, sim, &work),
-        _ => unreachable!("the raster run and the accelerator's jobs are built above"),
+    let result = if a.corrupt {
+        let bench = match (&target, raster_run, &accelerator) {
+            (Target::Stage(b), _, _) => Ok(cosim::bench_of(*b, cases, a.seed)),
+            (Target::Raster, Some(run), _) => Ok(cosim::raster::bench(&[run])),
+            (Target::Accelerator, _, Some((hw, jobs))) => {
+                let design = if a.config.is_some() {
+                    cosim::accelerator::Design::BlockDesign
+                } else {
+                    cosim::accelerator::Design::Accelerator
+                };
+                cosim::accelerator::bench_of_jobs(hw, jobs, design)
+            }
+            _ => unreachable!("the raster run and the accelerator's jobs are built above"),
+        };
+        bench
+            .and_then(|b| cosim::run_corrupted(b, sim, &work))
+            .map(|(o, p)| {
+                crate::common::say(&format!(
+                    "corrupted: bit {} of vector entry {} (an expected word of case {})",
+                    p.bit, p.entry, p.case
+                ));
+                o
+            })
+    } else {
+        match (&target, raster_run, &accelerator) {
+            (Target::Stage(b), _, _) => cosim::run(*b, cases, a.seed, sim, &work),
+            (Target::Raster, Some(run), _) => cosim::raster::run(&[run], sim, &work),
+            (Target::Accelerator, _, Some((hw, jobs))) if a.config.is_some() => {
+                cosim::accelerator::run_through_block_design(hw, jobs, sim, &work, &mut |_| {})
+            }
+            (Target::Accelerator, _, Some((hw, jobs))) => {
+                cosim::accelerator::run(hw, jobs, sim, &work)
+            }
+            _ => unreachable!("the raster run and the accelerator's jobs are built above"),
+        }
     };
     spinner.finish_and_clear();
     let out = match result {
@@ -216,8 +271,18 @@ fn accelerator_jobs(
     a: &CosimArgs,
     cases: usize,
 ) -> Result<(AcceleratorConfig, Vec<cosim::accelerator::Job>), InputError> {
-    let (path, mesh, size) = mesh_and_size(a, "accelerator")?;
-    let hw = crate::common::simulated_accelerator(a.cores, size)?;
+    let (path, mesh, size, hw) = match &a.config {
+        Some(cfg) => {
+            let hw = crate::cmd_build::load_config(Some(cfg))?;
+            let (path, mesh, _) = mesh_and_size(a, "accelerator")?;
+            (path, mesh, hw.max_size as u32, hw)
+        }
+        None => {
+            let (path, mesh, size) = mesh_and_size(a, "accelerator")?;
+            let hw = crate::common::simulated_accelerator(a.cores.unwrap_or(2), size)?;
+            (path, mesh, size, hw)
+        }
+    };
     crate::common::check_accelerator_samples(a.samples)?;
     if a.iterations == 0 || a.iterations > 0xFFFF {
         return Err(InputError::new(format!(

@@ -2,8 +2,6 @@
 //! for the Vivado commands) and names only files that exist, RTL that lints as one design, the
 //! register map in docs/ kept equal to its Rust definition, one-line errors and no partial output.
 
-use grip_hw::flow::reports::{DEVICE_BRAM36, DEVICE_DSP, DEVICE_FF, DEVICE_LUT};
-use grip_hw::testkit::CellCounts;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -156,6 +154,46 @@ fn build_writes_rtl_flow_constraints_header_and_reports() {
     assert!(!out.join("stale.txt").exists());
 }
 
+/// The shipped configuration (`grip build` without `--config`: 10 cores, 200 x 200, 4,096 /
+/// 4,096) as `grip build` writes it, linted as one design under `verilator --lint-only -Wall`
+/// with the explained waivers of the accelerator and its blocks (each re-targeted at the file
+/// that holds it): not one warning.
+#[test]
+fn the_shipped_configuration_lints_clean() {
+    let d = tmp("shipped");
+    let out = d.join("hdl-out");
+    let o = grip(&["build", "--no-synth", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let cfg = std::fs::read_to_string(out.join("config.json")).unwrap();
+    assert!(
+        cfg.contains("\"cores\": 10") && cfg.contains("\"max_size\": 200"),
+        "{cfg}"
+    );
+    let vlt = d.join("waivers.vlt");
+    std::fs::write(
+        &vlt,
+        grip_hw::testkit::accelerator_waivers("grip_raster_core.v"),
+    )
+    .unwrap();
+    let lint = Command::new("verilator")
+        .current_dir(out.join("rtl"))
+        .args([
+            "--lint-only",
+            "-Wall",
+            "--top-module",
+            "grip_accelerator_bd",
+        ])
+        .arg(&vlt)
+        .args(["-f", "files.f"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&lint.stderr);
+    assert!(
+        lint.status.success() && !text.contains("%Warning"),
+        "{text}"
+    );
+}
+
 #[test]
 fn build_bad_inputs_give_one_line_errors_and_leave_the_output_alone() {
     let d = tmp("bad");
@@ -191,77 +229,85 @@ fn build_bad_inputs_give_one_line_errors_and_leave_the_output_alone() {
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("/no/such/dir"));
 }
 
-/// The numbers of one row of `reports/resources.md`: LUT (all), SRL, LUT RAM, FF, DSP48E2,
-/// RAMB36E2, RAMB18E2, RAMB36 tiles.
-fn resource_row(report: &str, block: &str) -> [u64; 8] {
-    let line = report
-        .lines()
-        .find(|l| l.starts_with(&format!("| {block} |")))
-        .unwrap_or_else(|| panic!("no row {block:?} in:\n{report}"));
-    let cells: Vec<u64> = line
-        .split('|')
-        .skip(2)
-        .filter(|c| !c.trim().is_empty())
-        .map(|c| c.trim().parse().unwrap_or_else(|_| panic!("{line}")))
-        .collect();
-    cells.try_into().unwrap_or_else(|_| panic!("{line}"))
-}
+/// Full tier (`scripts/test.sh --full`): `grip build`'s Yosys path.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::flow::reports::{DEVICE_BRAM36, DEVICE_DSP, DEVICE_FF, DEVICE_LUT};
+    use grip_hw::testkit::CellCounts;
 
-#[test]
-fn build_estimates_every_block_with_yosys_and_sums_the_whole_design() {
-    // the Yosys path of `grip build`, on a small configuration (the full one takes minutes)
-    let d = tmp("synth");
-    let cfg = small_config(&d);
-    let out = d.join("hdl-out");
-    let o = grip_build(&cfg, &out, true);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let report = std::fs::read_to_string(out.join("reports/resources.md")).unwrap();
-    let blocks = [
-        "accelerator with two cores",
-        "raster core",
-        "accelerator with one core",
-        "weight unit",
-        "sorter",
-        "draw-weight unit",
-        "resampler",
-        "diffuser",
-    ];
-    for b in blocks {
-        let r = resource_row(&report, b);
-        assert!(r[0] > 0 && r[3] > 0, "{b}: {r:?}");
-        // the row is Yosys's own count: its FFs are the FD cells of the block's stat
-        let stat = std::fs::read_to_string(
-            out.join("reports/yosys")
-                .join(b.replace(' ', "_"))
-                .join("stat.txt"),
-        )
-        .unwrap();
-        assert_eq!(r[3], u64::from(CellCounts(stat).count("FD")), "{b}");
+    /// The numbers of one row of `reports/resources.md`: LUT (all), SRL, LUT RAM, FF, DSP48E2,
+    /// RAMB36E2, RAMB18E2, RAMB36 tiles.
+    fn resource_row(report: &str, block: &str) -> [u64; 8] {
+        let line = report
+            .lines()
+            .find(|l| l.starts_with(&format!("| {block} |")))
+            .unwrap_or_else(|| panic!("no row {block:?} in:\n{report}"));
+        let cells: Vec<u64> = line
+            .split('|')
+            .skip(2)
+            .filter(|c| !c.trim().is_empty())
+            .map(|c| c.trim().parse().unwrap_or_else(|_| panic!("{line}")))
+            .collect();
+        cells.try_into().unwrap_or_else(|_| panic!("{line}"))
     }
-    let core = resource_row(&report, "raster core");
-    assert!(core[4] > 0, "the core's multipliers are DSPs: {core:?}");
-    let one = resource_row(&report, "accelerator with one core");
-    let two = resource_row(&report, "accelerator with two cores");
-    let per = resource_row(&report, "each further core (two cores less one)");
-    let whole = resource_row(&report, "**whole design, 3 cores**");
-    for k in 0..7 {
-        assert_eq!(per[k], two[k].saturating_sub(one[k]), "column {k}");
-        assert_eq!(whole[k], one[k] + 2 * per[k], "column {k}");
+
+    #[test]
+    fn build_estimates_every_block_with_yosys_and_sums_the_whole_design() {
+        // the Yosys path of `grip build`, on a small configuration (the full one takes minutes)
+        let d = tmp("synth");
+        let cfg = small_config(&d);
+        let out = d.join("hdl-out");
+        let o = grip_build(&cfg, &out, true);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let report = std::fs::read_to_string(out.join("reports/resources.md")).unwrap();
+        let blocks = [
+            "accelerator with two cores",
+            "raster core",
+            "accelerator with one core",
+            "weight unit",
+            "sorter",
+            "draw-weight unit",
+            "resampler",
+            "diffuser",
+        ];
+        for b in blocks {
+            let r = resource_row(&report, b);
+            assert!(r[0] > 0 && r[3] > 0, "{b}: {r:?}");
+            // the row is Yosys's own count: its FFs are the FD cells of the block's stat
+            let stat = std::fs::read_to_string(
+                out.join("reports/yosys")
+                    .join(b.replace(' ', "_"))
+                    .join("stat.txt"),
+            )
+            .unwrap();
+            assert_eq!(r[3], u64::from(CellCounts(stat).count("FD")), "{b}");
+        }
+        let core = resource_row(&report, "raster core");
+        assert!(core[4] > 0, "the core's multipliers are DSPs: {core:?}");
+        let one = resource_row(&report, "accelerator with one core");
+        let two = resource_row(&report, "accelerator with two cores");
+        let per = resource_row(&report, "each further core (two cores less one)");
+        let whole = resource_row(&report, "**whole design, 3 cores**");
+        for k in 0..7 {
+            assert_eq!(per[k], two[k].saturating_sub(one[k]), "column {k}");
+            assert_eq!(whole[k], one[k] + 2 * per[k], "column {k}");
+        }
+        // the cores that fit: the most N with one + (N - 1) per inside each of the device's limits
+        let limits = [
+            (one[0], per[0], DEVICE_LUT),
+            (one[3], per[3], DEVICE_FF),
+            (one[4], per[4], DEVICE_DSP),
+            (one[7], per[7], DEVICE_BRAM36),
+        ];
+        let fit = limits
+            .iter()
+            .map(|&(b, p, dev)| (dev - b).checked_div(p).map_or(u64::MAX, |k| k + 1))
+            .min()
+            .unwrap();
+        assert!(
+            report.contains(&format!("**Cores that fit: {fit}**")),
+            "{fit}:\n{report}"
+        );
     }
-    // the cores that fit: the most N with one + (N - 1) per inside each of the device's limits
-    let limits = [
-        (one[0], per[0], DEVICE_LUT),
-        (one[3], per[3], DEVICE_FF),
-        (one[4], per[4], DEVICE_DSP),
-        (one[7], per[7], DEVICE_BRAM36),
-    ];
-    let fit = limits
-        .iter()
-        .map(|&(b, p, dev)| (dev - b).checked_div(p).map_or(u64::MAX, |k| k + 1))
-        .min()
-        .unwrap();
-    assert!(
-        report.contains(&format!("**Cores that fit: {fit}**")),
-        "{fit}:\n{report}"
-    );
 }

@@ -332,6 +332,42 @@ fn cosim_runs_every_sampling_block_and_ends_with_the_verdict() {
     assert!(work.join("vectors.hex").is_file());
 }
 
+/// `grip cosim --list` names every block `grip cosim` accepts; `--corrupt` flips one expected
+/// bit, and the bench reports it: a mismatch line, `bit-exact: K/N` with K < N, exit status 1.
+#[test]
+fn cosim_lists_its_blocks_and_a_corrupted_bench_fails() {
+    let o = grip(&["cosim", "--list"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stdout(&o).lines().collect::<Vec<_>>(),
+        [
+            "pose",
+            "vertex",
+            "setup",
+            "traverse",
+            "zbuffer",
+            "weight",
+            "sort",
+            "draw",
+            "resample",
+            "diffuse",
+            "raster",
+            "accelerator"
+        ]
+    );
+    for sim in ["verilator", "icarus"] {
+        let o = grip(&["cosim", "weight", "--cases", "8", "--corrupt", "--sim", sim]);
+        let out = stdout(&o);
+        assert_eq!(o.status.code(), Some(1), "{sim}: {out}{}", stderr(&o));
+        // the middle case's expected weight is the flipped one
+        assert!(out.contains("mismatch: case 4"), "{sim}: {out}");
+        assert_eq!(out.lines().last(), Some("bit-exact: 4/8"), "{sim}: {out}");
+    }
+    let o = grip(&["cosim", "weight", "--corrupt", "--sim", "rust-hdl"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--corrupt"), "{}", stderr(&o));
+}
+
 #[test]
 fn cosim_bad_inputs_give_one_line_errors() {
     for (args, names) in [
@@ -407,22 +443,28 @@ fn cosim_raster_renders_a_users_mesh_bit_exact() {
     assert_eq!(stdout(&o).lines().last(), Some("bit-exact: 3/3"));
 }
 
-/// The whole accelerator on a user's mesh in Verilator: every trace word (each iteration's
-/// samples and weights) and the result registers against the model.
+/// The whole accelerator of a user's build configuration on a user's mesh in Verilator, through
+/// the block-design wrapper: every trace word (each iteration's samples and weights) and the
+/// result registers against the model.
 #[test]
 fn cosim_accelerator_runs_a_whole_estimate_bit_exact() {
+    let d = tmp("cosim-config");
+    let cfg = d.join("build.json");
+    std::fs::write(
+        &cfg,
+        r#"{"cores": 2, "max_size": 48, "max_vertices": 4096, "max_triangles": 4096}"#,
+    )
+    .unwrap();
     let o = grip(&[
         "cosim",
         "accelerator",
         "--mesh",
         "models/025_mug.obj",
-        "--size",
-        "48",
+        "--config",
+        cfg.to_str().unwrap(),
         "--samples",
         "5",
         "--iterations",
-        "2",
-        "--cores",
         "2",
         "--cases",
         "1",

@@ -5,6 +5,19 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// Whether this build runs the full test tier (`scripts/test.sh --full`, the `full-tier`
+/// feature): the Yosys resource runs, the larger random sweeps, the shipped configuration.
+pub const FULL_TIER: bool = cfg!(feature = "full-tier");
+
+/// A case count by tier: `default` in the default tier, `full` in the full tier.
+pub const fn tier(default: usize, full: usize) -> usize {
+    if FULL_TIER {
+        full
+    } else {
+        default
+    }
+}
+
 /// A fresh, empty folder `name` under `base`.
 pub fn work_dir(base: &Path, name: &str) -> PathBuf {
     let d = base.join(name);
@@ -100,6 +113,30 @@ pub fn assert_named_and_lint_clean(dir: &Path, top: &str, verilog: &str) {
         Some(&format!("{top}.vlt")),
     );
     assert!(!out.contains("%Warning"), "{out}");
+}
+
+/// The accelerator's lint waivers: its own (`lint/grip_accelerator.vlt`) and its blocks', each
+/// block's re-targeted from the block's file to the file that holds it in the accelerator's
+/// RTL: `core_file` for the raster core's (`grip_raster_core.v` as `grip build` splits the RTL,
+/// `grip_accelerator.v` for the emitted accelerator in one file), `grip_accelerator.v` for the
+/// sampling blocks'.
+pub fn accelerator_waivers(core_file: &str) -> String {
+    let mut waivers = String::new();
+    for (block, file) in [
+        ("grip_raster_core", core_file),
+        ("grip_weight_unit", "grip_accelerator.v"),
+        ("grip_sorter", "grip_accelerator.v"),
+        ("grip_resampler", "grip_accelerator.v"),
+        ("grip_diffuser", "grip_accelerator.v"),
+        ("grip_accelerator", "grip_accelerator.v"),
+    ] {
+        let path = testbench(&format!("lint/{block}.vlt"));
+        let text = std::fs::read_to_string(&path)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+        waivers += &text.replace(&format!("{block}.v\""), &format!("{file}\""));
+        waivers.push('\n');
+    }
+    waivers
 }
 
 /// Yosys `synth_xilinx -family xcup -flatten -abc9` of `rtl` (top `top`); the cell statistics

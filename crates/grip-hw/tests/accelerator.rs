@@ -89,7 +89,8 @@ fn equal_weights_keep_the_lowest_index_whatever_the_launch_order() {
 fn the_clock_floors_are_below_the_simulated_clocks() {
     let hw = small_hw(2);
     let jobs = [small_job(5, 3, 11), small_job(7, 2, 13)];
-    let rtl = acc::estimate(&hw, &jobs, Sim::RustHdl, &tmp("acc_floor")).unwrap();
+    // in Verilator: the schedule is the subject here, and the rust-hdl runs above are slow
+    let rtl = acc::estimate(&hw, &jobs, Sim::Verilator, &tmp("acc_floor")).unwrap();
     for (job, r) in jobs.iter().zip(&rtl) {
         let e = job.expected();
         assert_eq!(r.iterations, e.iterations);
@@ -118,7 +119,7 @@ fn the_projected_detection_is_near_the_simulated_one() {
     let rtl = acc::estimate(
         &hw,
         &[short, long.clone()],
-        Sim::RustHdl,
+        Sim::Verilator,
         &tmp("acc_project"),
     )
     .unwrap();
@@ -181,8 +182,18 @@ fn verilator_runs_the_emitted_accelerator_like_the_model() {
     assert_ne!(paper.expected().trace[1], sharp.expected().trace[1]);
     let jobs = [small_job(7, 3, 20), paper];
     assert!(jobs.iter().all(launches_out_of_order));
-    let out = acc::run(&hw, &jobs, Sim::Verilator, &tmp("acc_verilator")).unwrap();
+    // through the block-design wrapper `grip build` ships, and its AXI ports
+    let out = acc::run_through_block_design(
+        &hw,
+        &jobs,
+        Sim::Verilator,
+        &tmp("acc_verilator"),
+        &mut |_| {},
+    )
+    .unwrap();
     assert!(out.bit_exact(), "{out:?}");
+    let checks: usize = jobs.iter().map(|j| acc::checks(&j.program())).sum();
+    assert_eq!(out.cases, checks);
     eprintln!("{out:?}");
 }
 
@@ -214,23 +225,12 @@ fn emitted_accelerator_is_named_and_lint_clean() {
     );
     assert_eq!(v.matches("grip_raster_core cores$").count(), 3);
     let rtl = grip_hw::testkit::write_rtl(&dir, acc::TOP, &v);
-    let mut waivers = String::new();
-    for block in [
-        "grip_raster_core",
-        "grip_weight_unit",
-        "grip_sorter",
-        "grip_resampler",
-        "grip_diffuser",
-        "grip_accelerator",
-    ] {
-        let text =
-            std::fs::read_to_string(grip_hw::testkit::testbench(&format!("lint/{block}.vlt")))
-                .unwrap();
-        waivers += &text.replace(&format!("{block}.v\""), "grip_accelerator.v\"");
-        waivers.push('\n');
-    }
     let vlt = dir.join("waivers.vlt");
-    std::fs::write(&vlt, waivers).unwrap();
+    std::fs::write(
+        &vlt,
+        grip_hw::testkit::accelerator_waivers("grip_accelerator.v"),
+    )
+    .unwrap();
     let out = grip_hw::testkit::run(
         std::process::Command::new("verilator")
             .args(["--lint-only", "-Wall", "--top-module", acc::TOP])
@@ -238,4 +238,53 @@ fn emitted_accelerator_is_named_and_lint_clean() {
             .arg(&rtl),
     );
     assert!(!out.contains("%Warning"), "{out}");
+}
+
+/// Full tier (`scripts/test.sh --full`): the shipped configuration.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_model::ycb::MODELS;
+
+    /// `grip build`'s default configuration (10 cores, 200 x 200 frames, 4,096 vertices and
+    /// triangles) through its block-design wrapper in Verilator: one whole detection of each
+    /// table-1 class at the paper's 620 samples for 2 iterations (no early stop), every trace
+    /// word and result register against the model.
+    #[test]
+    fn the_shipped_configuration_runs_a_detection_per_table_1_class_bit_exact() {
+        let hw = AcceleratorConfig::default();
+        let table_1 = [
+            "003_cracker_box",
+            "005_tomato_soup_can",
+            "006_mustard_bottle",
+            "010_potted_meat_can",
+            "011_banana",
+        ];
+        let jobs: Vec<Job> = table_1
+            .iter()
+            .map(|name| {
+                // seeded as `grip report` seeds a class: by its place among the 15
+                let k = MODELS.iter().position(|m| m.name == *name).unwrap();
+                let mesh = MODELS[k].mesh();
+                let mut job =
+                    acc::job_for_mesh(&mesh, 200, 620, 2, 1 + k as u64, (0.5, 0.8)).unwrap();
+                job.cfg.tau_q16 = 0x1FFFF;
+                assert_eq!(job.expected().iterations, 2, "{name}");
+                job
+            })
+            .collect();
+        let out = acc::run_through_block_design(
+            &hw,
+            &jobs,
+            Sim::Verilator,
+            &tmp("acc_shipped"),
+            &mut |_| {},
+        )
+        .unwrap();
+        assert!(out.bit_exact(), "{out:?}");
+        let checks: usize = jobs.iter().map(|j| acc::checks(&j.program())).sum();
+        assert_eq!(out.cases, checks);
+        // 620 samples traced in each of the 2 iterations of the 5 detections, and the registers
+        assert!(checks > 5 * 2 * 620, "{checks}");
+    }
 }

@@ -4,7 +4,7 @@
 //! back to back, so the pass's clearing is checked too); lint and a Yosys estimate.
 
 use grip_hw::cosim::{zbuffer, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -90,12 +90,19 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("zbuffer_lint"), zbuffer::TOP, &zbuffer::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("zbuffer_yosys");
-    let rtl = write_rtl(&dir, zbuffer::TOP, &zbuffer::verilog());
-    let stat = yosys_stat(&dir, &rtl, zbuffer::TOP);
-    // the z-buffer is block RAM; one multiplier: the pass rectangle's first address j_lo size
-    assert!(stat.count("RAMB") >= 1, "{}", stat.0);
-    assert!(stat.count("DSP48E2") <= 1, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("zbuffer_yosys");
+        let rtl = write_rtl(&dir, zbuffer::TOP, &zbuffer::verilog());
+        let stat = yosys_stat(&dir, &rtl, zbuffer::TOP);
+        // the z-buffer is block RAM; one multiplier: the pass rectangle's first address j_lo size
+        assert!(stat.count("RAMB") >= 1, "{}", stat.0);
+        assert!(stat.count("DSP48E2") <= 1, "{}", stat.0);
+    }
 }

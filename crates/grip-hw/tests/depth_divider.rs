@@ -5,7 +5,9 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::raster_core::depth_divider::{depth, DepthDivider, LATENCY, S_BITS};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
+use grip_hw::testkit::{
+    icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat, FULL_TIER,
+};
 use grip_model::fixed::{DEPTH_MAX, DEPTH_SHIFT};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -173,7 +175,10 @@ fn emitted_verilog_lints_clean_and_maps_to_logic_only() {
     let (rtl, _) = emit(&dir, 1);
     let out = lint(&rtl, "grip_depth_divider", Some("grip_depth_divider.vlt"));
     assert!(!out.contains("%Warning"), "{out}");
-    let stat = yosys_stat(&dir, &rtl, "grip_depth_divider");
-    assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);
-    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    // the Yosys estimate belongs to the full tier
+    if FULL_TIER {
+        let stat = yosys_stat(&dir, &rtl, "grip_depth_divider");
+        assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);
+        assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    }
 }

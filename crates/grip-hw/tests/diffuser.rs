@@ -3,7 +3,7 @@
 //! pose, the child count and the exact latency; lint and a Yosys estimate.
 
 use grip_hw::cosim::{diffuse, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -50,14 +50,21 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("diffuse_lint"), diffuse::TOP, &diffuse::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("diffuse_yosys");
-    let rtl = write_rtl(&dir, diffuse::TOP, &diffuse::verilog());
-    let stat = yosys_stat(&dir, &rtl, diffuse::TOP);
-    // two DSPs per DoF (its stream's sqrt(3) scale, its sigma); the two banks of six words in
-    // block RAM, not in LUTs
-    assert_eq!(stat.count("DSP48E2"), 12, "{}", stat.0);
-    assert!(stat.count("RAMB") >= 6, "{}", stat.0);
-    assert_eq!(stat.count("RAM64"), 0, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("diffuse_yosys");
+        let rtl = write_rtl(&dir, diffuse::TOP, &diffuse::verilog());
+        let stat = yosys_stat(&dir, &rtl, diffuse::TOP);
+        // two DSPs per DoF (its stream's sqrt(3) scale, its sigma); the two banks of six words in
+        // block RAM, not in LUTs
+        assert_eq!(stat.count("DSP48E2"), 12, "{}", stat.0);
+        assert!(stat.count("RAMB") >= 6, "{}", stat.0);
+        assert_eq!(stat.count("RAM64"), 0, "{}", stat.0);
+    }
 }

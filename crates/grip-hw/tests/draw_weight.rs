@@ -3,7 +3,7 @@
 //! clock, index and draw weight of every push); lint and a Yosys estimate.
 
 use grip_hw::cosim::{draw, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::Path;
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -32,37 +32,23 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 }
 
 #[test]
-fn a_wrong_expectation_is_reported_as_a_mismatch() {
-    // the bench must be able to fail: change one expected draw weight of the stream
-    let cases = draw::cases(8, 4);
-    let mut b = draw::bench(&cases);
-    let mut lines: Vec<String> = b.vectors.lines().map(str::to_string).collect();
-    // the first clock whose output is valid (slot 4 bit 1); slot 6, the weight, is the word's
-    // first 8 hex digits: flip its lowest bit
-    let t = lines
-        .iter()
-        .position(|l| u32::from_str_radix(&l[16..24], 16).unwrap() & 2 != 0)
-        .unwrap();
-    let mut chars: Vec<char> = lines[t].chars().collect();
-    chars[7] = std::char::from_digit(chars[7].to_digit(16).unwrap() ^ 1, 16).unwrap();
-    lines[t] = chars.into_iter().collect();
-    b.vectors = lines.join("\n") + "\n";
-    let out = grip_hw::cosim::bench::run(&b, Sim::Verilator, &tmp("draw_wrong")).unwrap();
-    assert!(!out.bit_exact(), "{out:?}");
-    assert!(out.mismatch.is_some_and(|m| m.contains("case 0")));
-}
-
-#[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("draw_lint"), draw::TOP, &draw::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("draw_yosys");
-    let rtl = write_rtl(&dir, draw::TOP, &draw::verilog());
-    let stat = yosys_stat(&dir, &rtl, draw::TOP);
-    // the gap times the sharpness is the unit's only multiplier; no memory
-    assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
-    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("draw_yosys");
+        let rtl = write_rtl(&dir, draw::TOP, &draw::verilog());
+        let stat = yosys_stat(&dir, &rtl, draw::TOP);
+        // the gap times the sharpness is the unit's only multiplier; no memory
+        assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
+        assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    }
 }

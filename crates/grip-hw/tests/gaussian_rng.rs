@@ -4,7 +4,7 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::sampling::gaussian::{sign_extend_20, GaussianRng, LATENCY};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
+use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
 use grip_model::rng::Xorshift32;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -164,11 +164,18 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert!(!out.contains("%Warning"), "{out}");
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gaussian_yosys");
-    let (rtl, _) = emit_with_vectors(&dir, 1, 1);
-    let stat = yosys_stat(&dir, &rtl, "grip_gaussian_rng");
-    // the multiply by sqrt(3) is one DSP, not an adder tree; the estimate itself is a report
-    assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::yosys_stat;
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gaussian_yosys");
+        let (rtl, _) = emit_with_vectors(&dir, 1, 1);
+        let stat = yosys_stat(&dir, &rtl, "grip_gaussian_rng");
+        // the multiply by sqrt(3) is one DSP, not an adder tree; the estimate itself is a report
+        assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
+    }
 }

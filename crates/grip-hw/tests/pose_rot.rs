@@ -5,7 +5,7 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::sext;
 use grip_hw::raster_core::pose_rot::{PoseRotation, LATENCY};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat};
+use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
 use grip_model::pose::rotation_q16;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -110,16 +110,23 @@ fn emitted_verilog_lints_clean() {
     assert!(!out.contains("%Warning"), "{out}");
 }
 
-#[test]
-fn synthesises_to_fourteen_dsp48e2() {
-    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "pose_rot_yosys");
-    let (rtl, _) = emit(&dir, 1);
-    let stat = yosys_stat(&dir, &rtl, "grip_pose_rot");
-    // one DSP per product; the tables in block RAM (the other counts are a report)
-    assert_eq!(stat.count("DSP48E2"), 14, "{}", stat.0);
-    assert!(
-        stat.count("RAMB18") + stat.count("RAMB36") > 0,
-        "{}",
-        stat.0
-    );
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::yosys_stat;
+
+    #[test]
+    fn synthesises_to_fourteen_dsp48e2() {
+        let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "pose_rot_yosys");
+        let (rtl, _) = emit(&dir, 1);
+        let stat = yosys_stat(&dir, &rtl, "grip_pose_rot");
+        // one DSP per product; the tables in block RAM (the other counts are a report)
+        assert_eq!(stat.count("DSP48E2"), 14, "{}", stat.0);
+        assert!(
+            stat.count("RAMB18") + stat.count("RAMB36") > 0,
+            "{}",
+            stat.0
+        );
+    }
 }

@@ -3,7 +3,7 @@
 //! emitted Verilog under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{pose, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -43,11 +43,18 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("pose_seq_lint"), pose::TOP, &pose::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("pose_seq_yosys");
-    let rtl = write_rtl(&dir, pose::TOP, &pose::verilog());
-    let stat = yosys_stat(&dir, &rtl, pose::TOP);
-    // one multiplier used in turn; one sine/cosine unit's two table copies
-    assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("pose_seq_yosys");
+        let rtl = write_rtl(&dir, pose::TOP, &pose::verilog());
+        let stat = yosys_stat(&dir, &rtl, pose::TOP);
+        // one multiplier used in turn; one sine/cosine unit's two table copies
+        assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
+    }
 }

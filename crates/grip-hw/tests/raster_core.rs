@@ -85,8 +85,9 @@ fn long_walk_then_small_triangles() -> grip_model::Mesh {
 
 #[test]
 fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
-    use grip_hw::raster_core::core::FIFO_DEPTH;
+    use grip_hw::raster_core::core::{RasterCore, FIFO_DEPTH};
     use grip_model::raster::{FixedRenderer, RasterConfig};
+    use rust_hdl::prelude::Block as _;
     let run = raster::run_for_mesh(
         &long_walk_then_small_triangles(),
         24,
@@ -112,8 +113,30 @@ fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
         })
         .count();
     assert!(full >= 2, "only {full} views fill the queue");
-    let out = raster::run(&[run], Sim::RustHdl, &tmp("raster_queue")).unwrap();
+    let out = raster::run(
+        std::slice::from_ref(&run),
+        Sim::RustHdl,
+        &tmp("raster_queue"),
+    )
+    .unwrap();
     assert!(out.bit_exact(), "{out:?}");
+    // the limit is tight: 6 credits more overrun the queue in those views
+    let loose = raster::run_rust_hdl_on(std::slice::from_ref(&run), |r| {
+        let mut uut = RasterCore::new(
+            r.size as usize,
+            r.mesh.vertices.len(),
+            r.mesh.triangles.len(),
+        )
+        .with_credit_limit(FIFO_DEPTH + 6);
+        uut.connect_all();
+        uut.pass_go.next = true;
+        uut
+    });
+    assert!(
+        !loose.bit_exact(),
+        "a credit limit of {} passed: {loose:?}",
+        FIFO_DEPTH + 6
+    );
 }
 
 #[test]

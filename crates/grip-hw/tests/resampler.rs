@@ -4,7 +4,7 @@
 //! Yosys estimate.
 
 use grip_hw::cosim::{resample, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -58,12 +58,19 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("resample_lint"), resample::TOP, &resample::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("resample_yosys");
-    let rtl = write_rtl(&dir, resample::TOP, &resample::verilog());
-    let stat = yosys_stat(&dir, &rtl, resample::TOP);
-    // the CDF and order RAMs are block RAM; the draw's product is on DSPs
-    assert!(stat.count("RAMB") >= 2, "{}", stat.0);
-    assert!(stat.count("DSP48E2") >= 1, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("resample_yosys");
+        let rtl = write_rtl(&dir, resample::TOP, &resample::verilog());
+        let stat = yosys_stat(&dir, &rtl, resample::TOP);
+        // the CDF and order RAMs are block RAM; the draw's product is on DSPs
+        assert!(stat.count("RAMB") >= 2, "{}", stat.0);
+        assert!(stat.count("DSP48E2") >= 1, "{}", stat.0);
+    }
 }

@@ -8,7 +8,7 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::shared_port_ram::SharedPortRam;
 use grip_hw::prim::sync_ram::SyncRam;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{lint, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{lint, work_dir, write_rtl, yosys_stat, FULL_TIER};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
@@ -76,6 +76,10 @@ fn maps_to_as_many_block_rams_as_one_simple_copy_and_lints_clean() {
         Some("grip_shared_port_ram.vlt"),
     );
     assert!(!out.contains("%Warning"), "{out}");
+    // the Yosys estimates belong to the full tier
+    if !FULL_TIER {
+        return;
+    }
     let stat = yosys_stat(&dir, &rtl, "grip_shared_port_ram");
     let mut one: SyncRam<58, 12> = SyncRam::new(2048);
     one.connect_all();

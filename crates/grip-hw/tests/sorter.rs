@@ -5,7 +5,7 @@
 use grip_hw::cosim::{sort, Sim};
 use grip_hw::sampling::sorter::sort_cycles;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -71,13 +71,20 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("sort_lint"), sort::TOP, &sort::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("sort_yosys");
-    let rtl = write_rtl(&dir, sort::TOP, &sort::verilog());
-    let stat = yosys_stat(&dir, &rtl, sort::TOP);
-    // the weight RAM and both 1024-entry buffers are block RAM (the histograms may be LUT RAM);
-    // no multiplier
-    assert!(stat.count("RAMB") >= 3, "{}", stat.0);
-    assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("sort_yosys");
+        let rtl = write_rtl(&dir, sort::TOP, &sort::verilog());
+        let stat = yosys_stat(&dir, &rtl, sort::TOP);
+        // the weight RAM and both 1024-entry buffers are block RAM (the histograms may be LUT RAM);
+        // no multiplier
+        assert!(stat.count("RAMB") >= 3, "{}", stat.0);
+        assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);
+    }
 }

@@ -4,7 +4,9 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::prim::sync_ram::SyncRam;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, run, verilator_bench, work_dir, yosys_stat};
+use grip_hw::testkit::{
+    icarus_bench, lint, quoted, run, verilator_bench, work_dir, yosys_stat, FULL_TIER,
+};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
@@ -125,6 +127,10 @@ fn emitted_verilog_lints_clean_and_maps_to_block_ram() {
     let (rtl, _) = emit(&dir, 1);
     let out = lint(&rtl, "grip_sync_ram", None);
     assert!(!out.contains("%Warning"), "{out}");
+    // the Yosys estimate belongs to the full tier
+    if !FULL_TIER {
+        return;
+    }
     // the 40,000-word memory itself: its zero fill is left out of synthesis, so Yosys maps it
     // in seconds (the fill took it about 20 minutes)
     let stat_dir = work_dir(tmp, "ram_yosys");
@@ -168,9 +174,12 @@ fn a_distributed_ram_behaves_alike_and_maps_to_lut_ram() {
     std::fs::write(&rtl, v).unwrap();
     let out = lint(&rtl, "grip_sync_ram", None);
     assert!(!out.contains("%Warning"), "{out}");
-    let stat = yosys_stat(&dir, &rtl, "grip_sync_ram");
-    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
-    assert!(stat.count("RAM64") > 0, "{}", stat.0);
+    // the Yosys estimate belongs to the full tier
+    if FULL_TIER {
+        let stat = yosys_stat(&dir, &rtl, "grip_sync_ram");
+        assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+        assert!(stat.count("RAM64") > 0, "{}", stat.0);
+    }
 }
 
 #[test]

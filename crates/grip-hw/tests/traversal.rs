@@ -4,7 +4,7 @@
 //! lint and a Yosys estimate.
 
 use grip_hw::cosim::{traverse, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -69,12 +69,19 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("traverse_lint"), traverse::TOP, &traverse::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("traverse_yosys");
-    let rtl = write_rtl(&dir, traverse::TOP, &traverse::verilog());
-    let stat = yosys_stat(&dir, &rtl, traverse::TOP);
-    // the per-triangle products are on DSPs
-    assert!(stat.count("DSP48E2") >= 15, "{}", stat.0);
-    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("traverse_yosys");
+        let rtl = write_rtl(&dir, traverse::TOP, &traverse::verilog());
+        let stat = yosys_stat(&dir, &rtl, traverse::TOP);
+        // the per-triangle products are on DSPs
+        assert!(stat.count("DSP48E2") >= 15, "{}", stat.0);
+        assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    }
 }

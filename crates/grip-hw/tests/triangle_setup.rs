@@ -4,7 +4,7 @@
 //! under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{setup, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -58,12 +58,19 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("setup_lint"), setup::TOP, &setup::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("setup_yosys");
-    let rtl = write_rtl(&dir, setup::TOP, &setup::verilog());
-    let stat = yosys_stat(&dir, &rtl, setup::TOP);
-    // the area's two 17 x 17 products
-    assert_eq!(stat.count("DSP48E2"), 2, "{}", stat.0);
-    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("setup_yosys");
+        let rtl = write_rtl(&dir, setup::TOP, &setup::verilog());
+        let stat = yosys_stat(&dir, &rtl, setup::TOP);
+        // the area's two 17 x 17 products
+        assert_eq!(stat.count("DSP48E2"), 2, "{}", stat.0);
+        assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    }
 }

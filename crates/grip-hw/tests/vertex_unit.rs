@@ -3,7 +3,7 @@
 //! and in the emitted Verilog under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{vertex, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -50,12 +50,19 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("vertex_lint"), vertex::TOP, &vertex::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("vertex_yosys");
-    let rtl = write_rtl(&dir, vertex::TOP, &vertex::verilog());
-    let stat = yosys_stat(&dir, &rtl, vertex::TOP);
-    // nine camera-point DSPs plus the projection's wide products
-    assert!(stat.count("DSP48E2") >= 9, "{}", stat.0);
-    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("vertex_yosys");
+        let rtl = write_rtl(&dir, vertex::TOP, &vertex::verilog());
+        let stat = yosys_stat(&dir, &rtl, vertex::TOP);
+        // nine camera-point DSPs plus the projection's wide products
+        assert!(stat.count("DSP48E2") >= 9, "{}", stat.0);
+        assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    }
 }

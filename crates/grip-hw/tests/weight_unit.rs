@@ -3,7 +3,7 @@
 //! exact latency; lint and a Yosys estimate.
 
 use grip_hw::cosim::{weight, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir, write_rtl, yosys_stat};
+use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
 use std::path::Path;
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -40,32 +40,23 @@ fn emitted_verilog_matches_the_model_in_icarus() {
 }
 
 #[test]
-fn a_wrong_expectation_is_reported_as_a_mismatch() {
-    // the bench must be able to fail: corrupt one expected weight
-    let cases = weight::cases(5, 4);
-    let mut b = weight::bench(&cases);
-    let mut bad: Vec<String> = b.vectors.lines().map(str::to_string).collect();
-    // slot 8 (the weight) is the word's first 8 hex digits: flip the lowest bit of case 3's
-    let mut chars: Vec<char> = bad[3].chars().collect();
-    chars[7] = std::char::from_digit(chars[7].to_digit(16).unwrap() ^ 1, 16).unwrap();
-    bad[3] = chars.into_iter().collect();
-    b.vectors = bad.join("\n") + "\n";
-    let out = grip_hw::cosim::bench::run(&b, Sim::Verilator, &tmp("weight_wrong")).unwrap();
-    assert_eq!(out.passed, 3, "{out:?}");
-    assert!(out.mismatch.is_some_and(|m| m.contains("case 3")));
-}
-
-#[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
     assert_named_and_lint_clean(&tmp("weight_lint"), weight::TOP, &weight::verilog());
 }
 
-#[test]
-fn emitted_verilog_synthesises_for_ultrascale_plus() {
-    let dir = tmp("weight_yosys");
-    let rtl = write_rtl(&dir, weight::TOP, &weight::verilog());
-    let stat = yosys_stat(&dir, &rtl, weight::TOP);
-    // the three products are the unit's only multipliers
-    assert_eq!(stat.count("DSP48E2"), 3, "{}", stat.0);
-    assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::testkit::{write_rtl, yosys_stat};
+
+    #[test]
+    fn emitted_verilog_synthesises_for_ultrascale_plus() {
+        let dir = tmp("weight_yosys");
+        let rtl = write_rtl(&dir, weight::TOP, &weight::verilog());
+        let stat = yosys_stat(&dir, &rtl, weight::TOP);
+        // the three products are the unit's only multipliers
+        assert_eq!(stat.count("DSP48E2"), 3, "{}", stat.0);
+        assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
+    }
 }

@@ -3,7 +3,7 @@
 //! scored sample of every iteration: pose, weight, index, iteration), the iteration count, the
 //! convergence flag and the best pose and weight must equal `FixedEngine::run` with its trace.
 
-use super::bench::Bench;
+use super::bench::{Bench, Probe};
 use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
 use super::{Outcome, Sim};
 use crate::accelerator::regmap::{self, load_kind};
@@ -623,26 +623,98 @@ pub fn vectors(ops: &[Op]) -> String {
 
 /// The bench run of `ops` on the accelerator built as `hw`.
 pub fn bench(hw: &AcceleratorConfig, ops: &[Op]) -> Bench {
+    bench_of_rtl(TOP, verilog(hw), Vec::new(), ops)
+}
+
+/// The bench run of `ops` on the design `rtl` whose top module is `top`.
+fn bench_of_rtl(top: &'static str, rtl: String, defines: Vec<&'static str>, ops: &[Op]) -> Bench {
     Bench {
-        top: TOP,
-        rtl: verilog(hw),
+        top,
+        rtl,
         tb_name: "tb_accelerator",
         tb_text: include_str!("../../../../testbench/tb_accelerator.v"),
         vectors: vectors(ops),
-        params: vec![
-            ("ENTRIES", ops.len().to_string()),
-            ("CASES", checks(ops).to_string()),
-        ],
+        params: Vec::new(),
+        args: Vec::new(),
+        defines,
         cases: checks(ops),
+        probe: probe(ops),
     }
+}
+
+/// The middle check: lane 0's lowest bit of its expected trace word or register value (none in
+/// a program without checks).
+fn probe(ops: &[Op]) -> Option<Probe> {
+    let middle = checks(ops) / 2;
+    let (entry, _) = ops
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| matches!(o, Op::Trace(..) | Op::Expect(..)))
+        .nth(middle)?;
+    Some(Probe {
+        entry,
+        bit: 0,
+        case: middle,
+    })
+}
+
+/// The jobs' programs one after the other, each job checked against the build first.
+fn programs(hw: &AcceleratorConfig, jobs: &[Job]) -> Result<Vec<Op>, String> {
+    for j in jobs {
+        j.check(hw)?;
+    }
+    Ok(jobs.iter().flat_map(|j| j.program()).collect())
+}
+
+/// Which top module a bench drives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Design {
+    /// `grip_accelerator` itself.
+    Accelerator,
+    /// `grip build`'s block-design wrapper `grip_accelerator_bd` around it.
+    BlockDesign,
+}
+
+/// The bench run of the jobs one after the other on one accelerator build.
+pub fn bench_of_jobs(
+    hw: &AcceleratorConfig,
+    jobs: &[Job],
+    design: Design,
+) -> Result<Bench, String> {
+    let ops = programs(hw, jobs)?;
+    Ok(match design {
+        Design::Accelerator => bench(hw, &ops),
+        Design::BlockDesign => bench_through_block_design(hw, &ops),
+    })
+}
+
+/// [`bench`] through the block-design wrapper: the RTL files `grip build` writes (the shared
+/// raster core, the accelerator, `grip_accelerator_bd`) and its AXI ports.
+pub fn bench_through_block_design(hw: &AcceleratorConfig, ops: &[Op]) -> Bench {
+    let rtl: String = crate::flow::rtl::files(hw)
+        .into_iter()
+        .map(|(_, text)| text)
+        .collect();
+    bench_of_rtl(crate::flow::rtl::WRAPPER, rtl, vec!["BLOCK_DESIGN"], ops)
+}
+
+/// The jobs one after the other through the block-design wrapper of the build `hw`, in
+/// Verilator or Icarus: what `grip build` ships, checked word for word against the model.
+/// `on_line` gets every line the bench prints (for progress).
+pub fn run_through_block_design(
+    hw: &AcceleratorConfig,
+    jobs: &[Job],
+    sim: Sim,
+    work: &Path,
+    on_line: &mut dyn FnMut(&str),
+) -> Result<Outcome, String> {
+    let b = bench_of_jobs(hw, jobs, Design::BlockDesign)?;
+    super::bench::run_streaming(&b, sim, work, on_line).map(|(o, _, _)| o)
 }
 
 /// The jobs one after the other on one accelerator build (rust-hdl or a bench).
 pub fn run(hw: &AcceleratorConfig, jobs: &[Job], sim: Sim, work: &Path) -> Result<Outcome, String> {
-    for j in jobs {
-        j.check(hw)?;
-    }
-    let ops: Vec<Op> = jobs.iter().flat_map(|j| j.program()).collect();
+    let ops = programs(hw, jobs)?;
     match sim {
         Sim::RustHdl => Ok(run_rust_hdl(hw, &ops)),
         _ => super::bench::run(&bench(hw, &ops), sim, work),

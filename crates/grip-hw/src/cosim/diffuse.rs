@@ -1,7 +1,7 @@
 //! Co-simulation of the diffuser against `grip_model::sampling::diffuse_q` with the model's six
 //! per-DoF Gaussian streams.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::{sext, wrap};
@@ -240,7 +240,16 @@ fn pose_slots(p: &PoseQ) -> String {
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
-    for k in cases {
+    // the first expected child's tx of the middle case (or of a later one with parents)
+    let mut probe = None;
+    for (c, k) in cases.iter().enumerate() {
+        if probe.is_none() && c >= cases.len() / 2 && !k.parents.is_empty() {
+            probe = Some(Probe {
+                entry: words + 3 + 2 * k.parents.len(),
+                bit: 0,
+                case: c,
+            });
+        }
         let m = k.parents.len() as u64;
         vectors += &hex_slots(&[m, u64::from(k.bank), 0, 0, 0, 0]);
         vectors += &hex_slots(&k.seeds.map(u64::from));
@@ -262,12 +271,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_diffuser",
         tb_text: include_str!("../../../../testbench/tb_diffuser.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("WORDS", words.to_string()),
-            ("LATENCY", LATENCY.to_string()),
-        ],
+        params: vec![("LATENCY", LATENCY.to_string())],
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe,
     }
 }
 

@@ -5,7 +5,7 @@
 //! clock's inputs carry the outputs expected after that clock's edge: `busy` and `out_valid`
 //! every clock, index and draw weight whenever `out_valid` is high.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::sampling::draw_weight::{DrawWeight, LATENCY};
@@ -209,11 +209,29 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_draw_weight",
         tb_text: include_str!("../../../../testbench/tb_draw_weight.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("CLOCKS", stream.len().to_string()),
-        ],
+        params: Vec::new(),
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe: Some(probe(&stream, cases.len() / 2)),
+    }
+}
+
+/// Load `case`'s first expected draw weight (slot 6), or its first clock's expected busy bit
+/// (slot 4) if it pushes nothing.
+fn probe(stream: &[Step], case: usize) -> Probe {
+    let first = stream.iter().position(|s| s.case == case).unwrap_or(0);
+    match stream.iter().position(|s| s.case == case && s.valid) {
+        Some(entry) => Probe {
+            entry,
+            bit: 192,
+            case,
+        },
+        None => Probe {
+            entry: first,
+            bit: 128,
+            case: stream[first].case,
+        },
     }
 }
 

@@ -73,16 +73,16 @@ pub enum Block {
 
 impl Block {
     pub const ALL: [Block; 10] = [
-        Block::Weight,
-        Block::Sort,
-        Block::Draw,
-        Block::Resample,
-        Block::Diffuse,
         Block::Pose,
         Block::Vertex,
         Block::Setup,
         Block::Traverse,
         Block::Zbuffer,
+        Block::Weight,
+        Block::Sort,
+        Block::Draw,
+        Block::Resample,
+        Block::Diffuse,
     ];
 
     pub fn name(self) -> &'static str {
@@ -152,6 +152,51 @@ fn run_on<C: ?Sized>(
         Sim::RustHdl => Ok(rust_hdl(cases)),
         _ => bench::run(&bench(cases), sim, work),
     }
+}
+
+/// The names `grip cosim` accepts, in the order `grip cosim --list` prints them: every
+/// [`Block`] (the raster core's stages in pipeline order, then the sampling circuits), the whole
+/// raster core and the whole accelerator.
+pub fn targets() -> Vec<&'static str> {
+    Block::ALL
+        .iter()
+        .map(|b| b.name())
+        .chain(["raster", "accelerator"])
+        .collect()
+}
+
+/// The Verilog bench run of `block` on `cases` cases generated from `seed`.
+pub fn bench_of(block: Block, cases: usize, seed: u64) -> bench::Bench {
+    match block {
+        Block::Weight => weight::bench(&weight::cases(cases, seed)),
+        Block::Diffuse => diffuse::bench(&diffuse::cases(cases, seed)),
+        Block::Sort => sort::bench(&sort::cases(cases, seed)),
+        Block::Draw => draw::bench(&draw::cases(cases, seed)),
+        Block::Resample => resample::bench(&resample::cases(cases, seed)),
+        Block::Pose => pose::bench(&pose::cases(cases, seed)),
+        Block::Vertex => vertex::bench(&vertex::cases(cases, seed)),
+        Block::Setup => setup::bench(&setup::cases(cases, seed)),
+        Block::Traverse => traverse::bench(&traverse::cases(cases, seed)),
+        Block::Zbuffer => zbuffer::bench(&zbuffer::cases(cases, seed)),
+    }
+}
+
+/// Run bench `b` with its probe's expected bit flipped, in Verilator or Icarus. A bench that can
+/// fail reports a mismatch at the probe's case: the outcome's `passed` equals the probe's `case`.
+pub fn run_corrupted(
+    b: bench::Bench,
+    sim: Sim,
+    work: &Path,
+) -> Result<(Outcome, bench::Probe), String> {
+    if sim == Sim::RustHdl {
+        return Err(
+            "--corrupt: the rust-hdl simulation reads no vectors; use --sim verilator or icarus"
+                .into(),
+        );
+    }
+    let b = b.corrupted()?;
+    let probe = b.probe.expect("a corrupted bench has its probe");
+    bench::run(&b, sim, work).map(|o| (o, probe))
 }
 
 /// Run `block` on `cases` cases generated from `seed` in `sim`; `work` is the folder for the

@@ -1,6 +1,6 @@
 //! Co-simulation of the sequential pose-to-rotation unit against `grip_model::pose::rotation_q16`.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::{sext, wrap};
@@ -100,11 +100,16 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_pose_rotation",
         tb_text: include_str!("../../../../testbench/tb_pose_rotation.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("LATENCY", CYCLES.to_string()),
-        ],
+        params: vec![("LATENCY", CYCLES.to_string())],
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        // the middle case's expected r00, slot 3
+        probe: Some(Probe {
+            entry: cases.len() / 2,
+            bit: 96,
+            case: cases.len() / 2,
+        }),
     }
 }
 

@@ -2,7 +2,7 @@
 //! depth word of the frame), `contour_map` (every edge bit) and `score` (the four counts), for a
 //! mesh loaded once and a series of samples (poses, frames, observations).
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::schedule::pass_steps;
 use super::{Outcome, Sim};
 use crate::cosim::zbuffer::{rect_pixels, rect_words};
@@ -324,10 +324,17 @@ fn compare(
 
 /// Every run's samples in the rust-hdl core (one core per run, sized for it).
 pub fn run_rust_hdl(runs: &[Run]) -> Outcome {
+    run_rust_hdl_on(runs, |run| {
+        circuit_for(run.size, run.mesh.vertices.len(), run.mesh.triangles.len())
+    })
+}
+
+/// [`run_rust_hdl`] on the connected core `core(run)` makes for each run.
+pub fn run_rust_hdl_on(runs: &[Run], core: impl Fn(&Run) -> RasterCore) -> Outcome {
     let total: usize = runs.iter().map(|r| r.samples.len()).sum();
     let (mut passed, mut cycles) = (0, 0);
     for run in runs {
-        let mut uut = circuit_for(run.size, run.mesh.vertices.len(), run.mesh.triangles.len());
+        let mut uut = core(run);
         load(&mut uut, run);
         for (k, (s, want)) in run.samples.iter().zip(run.expected()).enumerate() {
             let (px, counts, clocks, bb) = simulate(&mut uut, s);
@@ -365,6 +372,9 @@ pub fn bench(runs: &[Run]) -> Bench {
         *v += &hex_slots(&[x & 0xFFFF_FFFF]);
         words += 1;
     };
+    // the middle sample's expected rendered count, in its header
+    let middle = runs.iter().map(|r| r.samples.len()).sum::<usize>() / 2;
+    let (mut sample, mut probe) = (0, None);
     for run in runs {
         let c = run.cam.quantize();
         for h in [
@@ -392,6 +402,14 @@ pub fn bench(runs: &[Run]) -> Bench {
             w(&mut v, u64::from(t[2]));
         }
         for (s, e) in run.samples.iter().zip(run.expected()) {
+            if sample == middle {
+                probe = Some(Probe {
+                    entry: v.lines().count() + 8,
+                    bit: 0,
+                    case: sample,
+                });
+            }
+            sample += 1;
             for h in [
                 u64::from(s.frame.u0),
                 u64::from(s.frame.v0),
@@ -431,12 +449,11 @@ pub fn bench(runs: &[Run]) -> Bench {
         tb_name: "tb_raster_core",
         tb_text: include_str!("../../../../testbench/tb_raster_core.v"),
         vectors: v,
-        params: vec![
-            ("RUNS", runs.len().to_string()),
-            ("CASES", cases.to_string()),
-            ("WORDS", words.to_string()),
-        ],
+        params: Vec::new(),
+        args: vec![("RUNS", runs.len().to_string())],
+        defines: Vec::new(),
         cases,
+        probe,
     }
 }
 

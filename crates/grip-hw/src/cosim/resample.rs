@@ -1,7 +1,7 @@
 //! Co-simulation of the resampler against `grip_model::sampling::Resampler` and the model's
 //! resampling stream (`Xorshift32::below`).
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::sampling::resampler::{Resampler, CAPACITY, DRAW_OVERHEAD, STEP};
@@ -180,7 +180,16 @@ pub fn verilog() -> String {
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
-    for k in cases {
+    // the middle case's expected busy clocks
+    let mut probe = None;
+    for (c, k) in cases.iter().enumerate() {
+        if c == cases.len() / 2 {
+            probe = Some(Probe {
+                entry: words + 2,
+                bit: 0,
+                case: c,
+            });
+        }
         let want = k.expected();
         vectors += &hex_slots(&[k.weights.len() as u64]);
         vectors += &hex_slots(&[u64::from(k.seed)]);
@@ -199,11 +208,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_resampler",
         tb_text: include_str!("../../../../testbench/tb_resampler.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("WORDS", words.to_string()),
-        ],
+        params: Vec::new(),
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe,
     }
 }
 

@@ -1,6 +1,6 @@
 //! Co-simulation of the triangle setup unit against `grip_model::raster::TriangleSetup::new`.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::{sext, wrap};
@@ -296,7 +296,16 @@ pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words_count = 0;
     let widths = [16, 16, 17, 17, 1];
-    for k in cases {
+    // the first expected status of the middle case (or of a later one with triangles)
+    let mut probe = None;
+    for (c, k) in cases.iter().enumerate() {
+        if probe.is_none() && c >= cases.len() / 2 && !k.triangles.is_empty() {
+            probe = Some(Probe {
+                entry: words_count + 2,
+                bit: 0,
+                case: c,
+            });
+        }
         let mut head = vec![
             k.triangles.len() as u64,
             u64::from(k.size),
@@ -338,12 +347,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_triangle_setup",
         tb_text: include_str!("../../../../testbench/tb_triangle_setup.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("WORDS", words_count.to_string()),
-            ("LATENCY", LATENCY.to_string()),
-        ],
+        params: vec![("LATENCY", LATENCY.to_string())],
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe,
     }
 }
 

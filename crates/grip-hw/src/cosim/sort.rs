@@ -1,6 +1,6 @@
 //! Co-simulation of the sorter against `grip_model::sampling::sort_order`.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::sampling::sorter::{sort_cycles, Sorter, CAPACITY};
@@ -142,7 +142,16 @@ pub fn verilog() -> String {
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
-    for k in cases {
+    // the first expected rank of the middle case (or of a later one, if it has no samples)
+    let mut probe = None;
+    for (c, k) in cases.iter().enumerate() {
+        if probe.is_none() && c >= cases.len() / 2 && !k.weights.is_empty() {
+            probe = Some(Probe {
+                entry: words + 1 + k.weights.len(),
+                bit: 0,
+                case: c,
+            });
+        }
         vectors += &hex_slots(&[k.weights.len() as u64]);
         for &w in &k.weights {
             vectors += &hex_slots(&[u64::from(w)]);
@@ -158,11 +167,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_sorter",
         tb_text: include_str!("../../../../testbench/tb_sorter.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("WORDS", words.to_string()),
-        ],
+        params: Vec::new(),
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe,
     }
 }
 

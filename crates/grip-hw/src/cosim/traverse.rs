@@ -1,7 +1,7 @@
 //! Co-simulation of the traversal and depth unit against
 //! `grip_model::raster::TriangleSetup::for_each_fragment`.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::wrap;
@@ -252,7 +252,16 @@ pub fn verilog() -> String {
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
-    for k in cases {
+    // the middle case's expected clock count, in its header
+    let mut probe = None;
+    for (c, k) in cases.iter().enumerate() {
+        if c == cases.len() / 2 {
+            probe = Some(Probe {
+                entry: words,
+                bit: 64,
+                case: c,
+            });
+        }
         let frags = k.expected();
         let mut head = vec![k.triangles.len() as u64, frags.len() as u64, k.clocks()];
         head.resize(32, 0);
@@ -288,12 +297,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_traversal",
         tb_text: include_str!("../../../../testbench/tb_traversal.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("WORDS", words.to_string()),
-            ("DRAIN", (DIVIDER_LATENCY + 1).to_string()),
-        ],
+        params: vec![("DRAIN", (DIVIDER_LATENCY + 1).to_string())],
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe,
     }
 }
 

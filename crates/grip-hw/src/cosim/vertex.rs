@@ -1,6 +1,6 @@
 //! Co-simulation of the vertex unit against `grip_model::raster::transform_vertex`.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::{sext, wrap};
@@ -268,7 +268,16 @@ pub fn verilog() -> String {
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
-    for k in cases {
+    // the first expected x of the middle case (or of a later one with vertices)
+    let mut probe = None;
+    for (case, k) in cases.iter().enumerate() {
+        if probe.is_none() && case >= cases.len() / 2 && !k.vertices.is_empty() {
+            probe = Some(Probe {
+                entry: words + 2,
+                bit: 96,
+                case,
+            });
+        }
         let c = &k.cam;
         let mut head = vec![
             c.fx as u64,
@@ -308,12 +317,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_vertex_unit",
         tb_text: include_str!("../../../../testbench/tb_vertex_unit.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("WORDS", words.to_string()),
-            ("LATENCY", LATENCY.to_string()),
-        ],
+        params: vec![("LATENCY", LATENCY.to_string())],
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe,
     }
 }
 

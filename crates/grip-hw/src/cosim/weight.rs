@@ -1,6 +1,6 @@
 //! Co-simulation of the weight unit against `grip_model::likelihood::weight_q16`.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::sampling::weight_unit::{WeightUnit, COUNT_BITS, CYCLES};
@@ -213,11 +213,16 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_weight_unit",
         tb_text: include_str!("../../../../testbench/tb_weight_unit.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("LATENCY", CYCLES.to_string()),
-        ],
+        params: vec![("LATENCY", CYCLES.to_string())],
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        // the middle case's expected weight, slot 8
+        probe: Some(Probe {
+            entry: cases.len() / 2,
+            bit: 256,
+            case: cases.len() / 2,
+        }),
     }
 }
 

@@ -2,7 +2,7 @@
 //! against the model's z-buffer rule, `grip_model::edges::contour_map` and
 //! `grip_model::likelihood::score_reference`.
 
-use super::bench::{hex_slots, Bench};
+use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
 use crate::raster_core::depth_buffer::{pass_clocks, DepthBuffer, EMPTY_LO};
@@ -297,7 +297,16 @@ pub fn verilog() -> String {
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
-    for k in cases {
+    // the middle case's expected rendered count, in its header
+    let mut probe = None;
+    for (c, k) in cases.iter().enumerate() {
+        if c == cases.len() / 2 {
+            probe = Some(Probe {
+                entry: words + 4,
+                bit: 0,
+                case: c,
+            });
+        }
         let want = k.expected();
         let c = want.counts;
         for h in [
@@ -336,11 +345,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_depth_buffer",
         tb_text: include_str!("../../../../testbench/tb_depth_buffer.v"),
         vectors,
-        params: vec![
-            ("CASES", cases.len().to_string()),
-            ("WORDS", words.to_string()),
-        ],
+        params: Vec::new(),
+        args: Vec::new(),
+        defines: Vec::new(),
         cases: cases.len(),
+        probe,
     }
 }
 

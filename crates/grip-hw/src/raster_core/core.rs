@@ -256,6 +256,14 @@ impl RasterCore {
         Self::build(max_size, max_vertices, max_triangles, true)
     }
 
+    /// The same core with the fetch's credit limit (the drawn triangles queued or in flight) at
+    /// `limit` instead of the queue's [`FIFO_DEPTH`]: only for the test that shows the limit is
+    /// tight (a higher one overruns the queue). Call before `connect_all`.
+    pub fn with_credit_limit(mut self, limit: usize) -> Self {
+        self.fifo_depth = Constant::new((limit as u64).to_bits());
+        self
+    }
+
     fn build(max_size: usize, max_vertices: usize, max_triangles: usize, shared: bool) -> Self {
         assert!(
             max_vertices <= 4096 && max_triangles <= 4096,
