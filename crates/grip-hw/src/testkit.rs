@@ -69,6 +69,11 @@ pub fn verilator_bench(dir: &Path, tb_top: &str, rtl: &Path, params: &[(&str, St
 
 /// The same test bench in Icarus Verilog.
 pub fn icarus_bench(dir: &Path, tb_top: &str, rtl: &Path, params: &[(&str, String)]) -> String {
+    run(&mut icarus_command(dir, tb_top, rtl, params))
+}
+
+/// Compile test bench `tb_top` with `rtl` in Icarus inside `dir`; the command that runs it.
+fn icarus_command(dir: &Path, tb_top: &str, rtl: &Path, params: &[(&str, String)]) -> Command {
     let sim = dir.join(format!("{tb_top}.vvp"));
     let mut cmd = Command::new("iverilog");
     cmd.args(["-g2012", "-o"]).arg(&sim);
@@ -76,7 +81,61 @@ pub fn icarus_bench(dir: &Path, tb_top: &str, rtl: &Path, params: &[(&str, Strin
         cmd.arg(format!("-P{tb_top}.{k}={v}"));
     }
     run(cmd.arg(testbench(&format!("{tb_top}.v"))).arg(rtl));
-    run(Command::new("vvp").arg("-n").arg(&sim))
+    let mut vvp = Command::new("vvp");
+    vvp.arg("-n").arg(&sim);
+    vvp
+}
+
+/// A leaf's bench can fail: with bit `bit` of line `line` of the vector file `VECTORS` names
+/// (an expected word of case `case`) flipped, the bench in Icarus must exit non-zero after
+/// printing a `mismatch:` line and `bit-exact: case/N`.
+pub fn assert_bench_catches_a_flipped_bit(
+    dir: &Path,
+    tb_top: &str,
+    rtl: &Path,
+    params: &[(&str, String)],
+    (line, bit): (usize, usize),
+    case: usize,
+) {
+    let vectors = params
+        .iter()
+        .find(|(k, _)| *k == "VECTORS")
+        .map(|(_, v)| PathBuf::from(v.trim_matches('"')))
+        .expect("a VECTORS parameter");
+    let text = std::fs::read_to_string(&vectors)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", vectors.display()));
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut digits: Vec<char> = lines[line].chars().collect();
+    let at = digits.len() - 1 - bit / 4;
+    let d = digits[at].to_digit(16).expect("a hex word") ^ (1 << (bit % 4));
+    digits[at] = std::char::from_digit(d, 16).expect("a hex digit");
+    lines[line] = digits.into_iter().collect();
+    let bad = dir.join("vectors-corrupted.hex");
+    std::fs::write(&bad, lines.join("\n") + "\n").expect("write the corrupted vectors");
+    let params: Vec<(&str, String)> = params
+        .iter()
+        .map(|(k, v)| match *k {
+            "VECTORS" => (*k, quoted(&bad)),
+            _ => (*k, v.clone()),
+        })
+        .collect();
+    let o = icarus_command(dir, tb_top, rtl, &params)
+        .output()
+        .expect("run vvp");
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        !o.status.success(),
+        "{tb_top}: a corrupted bench passed:\n{out}"
+    );
+    assert!(out.contains("mismatch:"), "{tb_top}:\n{out}");
+    let verdict = out
+        .lines()
+        .rev()
+        .find_map(|l| l.trim().strip_prefix("bit-exact: "))
+        .unwrap_or_else(|| panic!("{tb_top} printed no verdict:\n{out}"));
+    let (k, n) = verdict.split_once('/').expect("K/N");
+    assert_eq!(k, case.to_string(), "{tb_top}:\n{out}");
+    assert_ne!(k, n, "{tb_top}:\n{out}");
 }
 
 /// `verilator --lint-only -Wall` on `rtl` with top module `top` and, if given, the waiver file

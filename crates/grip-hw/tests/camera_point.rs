@@ -5,7 +5,9 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::{sext, wrap};
 use grip_hw::raster_core::camera_point::{CameraPoint, LATENCY};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
+use grip_hw::testkit::{
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
+};
 use grip_model::pose::rotation_q16;
 use grip_model::raster::camera_point;
 use grip_model::stimulus::SplitMix64;
@@ -108,16 +110,18 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     (rtl, vec)
 }
 
+/// The bench's parameters for `n` vectors in `vec`.
+fn params(n: usize, vec: &Path) -> [(&'static str, String); 3] {
+    [
+        ("N", n.to_string()),
+        ("LATENCY", LATENCY.to_string()),
+        ("VECTORS", quoted(vec)),
+    ]
+}
+
 #[test]
 fn emitted_verilog_matches_in_verilator_and_icarus() {
     let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
-    let params = |n: usize, vec: &Path| {
-        [
-            ("N", n.to_string()),
-            ("LATENCY", LATENCY.to_string()),
-            ("VECTORS", quoted(vec)),
-        ]
-    };
     let n = 50000;
     let dir = work_dir(tmp, "camera_point_verilator");
     let (rtl, vec) = emit(&dir, n);
@@ -137,4 +141,23 @@ fn emitted_verilog_lints_clean() {
     let (rtl, _) = emit(&dir, 1);
     let out = lint(&rtl, "grip_camera_point", Some("grip_camera_point.vlt"));
     assert!(!out.contains("%Warning"), "{out}");
+}
+
+/// The bench can fail: the x of vertex 10, one bit flipped in the vectors, is reported at its case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(
+        Path::new(env!("CARGO_TARGET_TMPDIR")),
+        "camera_point_corrupt",
+    );
+    let (rtl, vec) = emit(&dir, 20);
+    let params = params(20, &vec);
+    assert_bench_catches_a_flipped_bit(
+        &dir,
+        "tb_camera_point",
+        &rtl,
+        &params,
+        (18 * 10 + 15, 0),
+        10,
+    );
 }

@@ -6,7 +6,8 @@ use grip_hw::emit::verilog_named;
 use grip_hw::raster_core::depth_divider::{depth, DepthDivider, LATENCY, S_BITS};
 use grip_hw::sim::cycle;
 use grip_hw::testkit::{
-    icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat, FULL_TIER,
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
+    yosys_stat, FULL_TIER,
 };
 use grip_model::fixed::{DEPTH_MAX, DEPTH_SHIFT};
 use grip_model::stimulus::SplitMix64;
@@ -181,4 +182,23 @@ fn emitted_verilog_lints_clean_and_maps_to_logic_only() {
         assert_eq!(stat.count("DSP48E2"), 0, "{}", stat.0);
         assert_eq!(stat.count("RAMB"), 0, "{}", stat.0);
     }
+}
+
+/// The bench can fail: the depth of input 10, one bit flipped in the vectors, is reported at its case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(
+        Path::new(env!("CARGO_TARGET_TMPDIR")),
+        "depth_divider_corrupt",
+    );
+    let (rtl, vec) = emit(&dir, 20);
+    let params = bench_params(20, &vec);
+    assert_bench_catches_a_flipped_bit(
+        &dir,
+        "tb_depth_divider",
+        &rtl,
+        &params,
+        (4 * 10 + 3, 0),
+        10,
+    );
 }

@@ -6,7 +6,8 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::{sext, wrap, DspMul27x18, A_BITS, B_BITS, P_BITS};
 use grip_hw::sim::cycle;
 use grip_hw::testkit::{
-    icarus_bench, lint, quoted, verilator_bench, work_dir, yosys_stat, FULL_TIER,
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
+    yosys_stat, FULL_TIER,
 };
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -115,4 +116,13 @@ fn emitted_verilog_lints_clean_and_maps_to_one_dsp48e2() {
         let stat = yosys_stat(&dir, &rtl, "grip_dsp_mul");
         assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
     }
+}
+
+/// The bench can fail: the product of pair 10, one bit flipped in the vectors, is reported at its case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "dsp_mul_corrupt");
+    let (rtl, vec) = emit(&dir, 20);
+    let params = [("N", "20".to_string()), ("VECTORS", quoted(&vec))];
+    assert_bench_catches_a_flipped_bit(&dir, "tb_dsp_mul", &rtl, &params, (3 * 10 + 2, 0), 10);
 }

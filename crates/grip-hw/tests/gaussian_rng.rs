@@ -4,7 +4,9 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::sampling::gaussian::{sign_extend_20, GaussianRng, LATENCY};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
+use grip_hw::testkit::{
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
+};
 use grip_model::rng::Xorshift32;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -178,4 +180,23 @@ mod full_tier {
         // the multiply by sqrt(3) is one DSP, not an adder tree; the estimate itself is a report
         assert_eq!(stat.count("DSP48E2"), 1, "{}", stat.0);
     }
+}
+
+/// The bench can fail: the last expected state of case 10 of 20, one bit flipped in the vectors,
+/// is reported at its case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "gauss_corrupt");
+    let (cases, steps) = (20, 10);
+    let clocks = steps + LATENCY - 1;
+    let (rtl, vec) = emit_with_vectors(&dir, cases, steps);
+    let params = [
+        ("CASES", cases.to_string()),
+        ("STEPS", steps.to_string()),
+        ("CLOCKS", clocks.to_string()),
+        ("VECTORS", quoted(&vec)),
+    ];
+    // case c: a seed word, then one word per clock, the state in bits 63..32
+    let line = 10 * (clocks + 1) + clocks;
+    assert_bench_catches_a_flipped_bit(&dir, "tb_gaussian_rng", &rtl, &params, (line, 32), 10);
 }

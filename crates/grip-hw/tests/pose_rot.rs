@@ -5,7 +5,9 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::sext;
 use grip_hw::raster_core::pose_rot::{PoseRotation, LATENCY};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
+use grip_hw::testkit::{
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
+};
 use grip_model::pose::rotation_q16;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -79,16 +81,18 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     (rtl, vec)
 }
 
+/// The bench's parameters for `n` vectors in `vec`.
+fn params(n: usize, vec: &Path) -> [(&'static str, String); 3] {
+    [
+        ("N", n.to_string()),
+        ("LATENCY", LATENCY.to_string()),
+        ("VECTORS", quoted(vec)),
+    ]
+}
+
 #[test]
 fn emitted_verilog_matches_in_verilator_and_icarus() {
     let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
-    let params = |n: usize, vec: &Path| {
-        [
-            ("N", n.to_string()),
-            ("LATENCY", LATENCY.to_string()),
-            ("VECTORS", quoted(vec)),
-        ]
-    };
     let n = 20000;
     let dir = work_dir(tmp, "pose_rot_verilator");
     let (rtl, vec) = emit(&dir, n);
@@ -129,4 +133,13 @@ mod full_tier {
             stat.0
         );
     }
+}
+
+/// The bench can fail: r00 of pose 10, one bit flipped in the vectors, is reported at its case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "pose_rot_corrupt");
+    let (rtl, vec) = emit(&dir, 20);
+    let params = params(20, &vec);
+    assert_bench_catches_a_flipped_bit(&dir, "tb_pose_rot", &rtl, &params, (10 * 10 + 1, 0), 10);
 }

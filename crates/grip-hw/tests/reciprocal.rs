@@ -4,7 +4,9 @@
 
 use grip_hw::emit::verilog_named;
 use grip_hw::raster_core::reciprocal::{reciprocal_steps, Reciprocal, LATENCY};
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
+use grip_hw::testkit::{
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
+};
 use grip_model::fixed::{Z_FAR_L, Z_NEAR_L};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -94,4 +96,13 @@ fn emitted_verilog_lints_clean() {
     let (rtl, _) = emit(&dir, 1);
     let out = lint(&rtl, "grip_reciprocal", Some("grip_reciprocal.vlt"));
     assert!(!out.contains("%Warning"), "{out}");
+}
+
+/// The bench can fail: the reciprocal of input 10, one bit flipped in the vectors, is reported at its case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "reciprocal_corrupt");
+    let (rtl, vec) = emit(&dir, 20);
+    let params = params(20, &vec);
+    assert_bench_catches_a_flipped_bit(&dir, "tb_reciprocal", &rtl, &params, (2 * 10 + 1, 0), 10);
 }

@@ -5,7 +5,9 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::sext;
 use grip_hw::raster_core::sincos::SinCos;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{icarus_bench, lint, quoted, verilator_bench, work_dir};
+use grip_hw::testkit::{
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
+};
 use grip_model::pose::{cos_q16, sin_q16};
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
@@ -70,4 +72,16 @@ fn emitted_verilog_lints_clean() {
     let (rtl, _) = emit(&dir, &[0]);
     let out = lint(&rtl, "grip_sincos", Some("grip_sincos.vlt"));
     assert!(!out.contains("%Warning"), "{out}");
+}
+
+/// The bench can fail: the sine and cosine of angle 10 of 20, one bit flipped in the vectors,
+/// are reported at their case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "sincos_corrupt");
+    let angles: Vec<u16> = (0..20).map(|k| k * 3_001).collect();
+    let (rtl, vec) = emit(&dir, &angles);
+    let params = [("N", "20".to_string()), ("VECTORS", quoted(&vec))];
+    // the expected words follow the 20 angles
+    assert_bench_catches_a_flipped_bit(&dir, "tb_sincos", &rtl, &params, (20 + 10, 0), 10);
 }

@@ -5,7 +5,8 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::sync_ram::SyncRam;
 use grip_hw::sim::cycle;
 use grip_hw::testkit::{
-    icarus_bench, lint, quoted, run, verilator_bench, work_dir, yosys_stat, FULL_TIER,
+    assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, run, verilator_bench, work_dir,
+    yosys_stat, FULL_TIER,
 };
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -234,4 +235,15 @@ fn a_rom_keeps_every_word_through_synthesis() {
         );
     }
     assert!(words.iter().filter(|&&w| w == 0).count() > 50);
+}
+
+/// The bench can fail: the read of operation 10 of 20, one bit flipped in the vectors, is
+/// reported at its case.
+#[test]
+fn the_bench_reports_a_flipped_expected_bit() {
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "ram_corrupt");
+    let (rtl, vec) = emit(&dir, 20);
+    let params = [("N_OPS", "20".to_string()), ("VECTORS", quoted(&vec))];
+    // the expected reads follow the 20 operations
+    assert_bench_catches_a_flipped_bit(&dir, "tb_sync_ram", &rtl, &params, (20 + 10, 0), 10);
 }
