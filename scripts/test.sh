@@ -32,11 +32,15 @@ if [ ${#need[@]} -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
 fi
 
+features=()
+[ "$tier" = full ] && features=(--features grip-hw/full-tier,grip-cli/full-tier)
+
 cargo fmt --all -- --check
-cargo clippy --workspace --all-targets --locked -- -D warnings
-if [ "$tier" = full ]; then
-    cargo clippy --workspace --all-targets --locked --features grip-hw/full-tier,grip-cli/full-tier -- -D warnings
-    cargo test --workspace --locked --features grip-hw/full-tier,grip-cli/full-tier
+cargo clippy --workspace --all-targets --locked "${features[@]}" -- -D warnings
+# cargo-nextest, where the machine has it, runs the test binaries side by side (cargo test runs
+# them one after the other); the crates hold no doctests, which nextest would not run
+if command -v cargo-nextest >/dev/null 2>&1; then
+    cargo nextest run --workspace --locked --no-fail-fast "${features[@]}"
 else
-    cargo test --workspace --locked
+    cargo test --workspace --locked "${features[@]}"
 fi

@@ -4,7 +4,7 @@
 //! back to back, so the pass's clearing is checked too); lint and a Yosys estimate.
 
 use grip_hw::cosim::{zbuffer, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -73,7 +73,7 @@ fn rust_hdl_simulation_matches_the_model() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = zbuffer::cases(150, 2);
+    let cases = zbuffer::cases(tier(150, 750), 2);
     let out = zbuffer::run(&cases, Sim::Verilator, &tmp("zbuffer_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }

@@ -3,7 +3,7 @@
 //! pose, the child count and the exact latency; lint and a Yosys estimate.
 
 use grip_hw::cosim::{diffuse, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -30,7 +30,7 @@ fn edge_cases_saturate_and_wrap() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = diffuse::cases(60, 2);
+    let cases = diffuse::cases(tier(60, 300), 2);
     let out = diffuse::run(&cases, Sim::Verilator, &tmp("diffuse_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     let slots: usize = cases.iter().map(|k| k.parents.len()).sum();

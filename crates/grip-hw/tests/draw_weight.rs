@@ -3,7 +3,7 @@
 //! clock, index and draw weight of every push); lint and a Yosys estimate.
 
 use grip_hw::cosim::{draw, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::Path;
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -19,7 +19,7 @@ fn rust_hdl_simulation_matches_the_model() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = draw::cases(5_000, 2);
+    let cases = draw::cases(tier(5_000, 25_000), 2);
     let out = draw::run(&cases, Sim::Verilator, &tmp("draw_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }

@@ -3,7 +3,7 @@
 //! emitted Verilog under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{pose, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -24,7 +24,7 @@ fn rust_hdl_simulation_matches_the_model() {
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
     let out = pose::run(
-        &pose::cases(20_000, 2),
+        &pose::cases(tier(20_000, 100_000), 2),
         Sim::Verilator,
         &tmp("pose_seq_verilator"),
     )

@@ -6,7 +6,7 @@
 //! Yosys estimate.
 
 use grip_hw::cosim::{raster, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use grip_model::raster::Cull;
 use grip_model::shapes::ellipsoid;
 use std::path::{Path, PathBuf};
@@ -171,13 +171,23 @@ fn samples_cover_full_empty_and_near_plane_renders() {
     );
 }
 
-/// The 15 YCB models, two random views each plus the empty and near-plane views, 200 x 200.
+/// The 15 YCB models, 200 x 200: the empty and near-plane views and random ones (two each in
+/// the default tier, ten in the full tier).
 fn ycb_runs() -> Vec<raster::Run> {
+    let views = tier(4, 12);
     grip_model::ycb::MODELS
         .iter()
         .enumerate()
         .map(|(k, m)| {
-            raster::run_for_mesh(&m.mesh(), 200, 4, 100 + k as u64, Cull::Back, (0.4, 1.2)).unwrap()
+            raster::run_for_mesh(
+                &m.mesh(),
+                200,
+                views,
+                100 + k as u64,
+                Cull::Back,
+                (0.4, 1.2),
+            )
+            .unwrap()
         })
         .collect()
 }

@@ -4,7 +4,7 @@
 //! Yosys estimate.
 
 use grip_hw::cosim::{resample, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -39,7 +39,7 @@ fn edge_cases_do_what_the_model_does() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = resample::cases(200, 2);
+    let cases = resample::cases(tier(200, 1_000), 2);
     let out = resample::run(&cases, Sim::Verilator, &tmp("resample_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     let want: u64 = cases.iter().map(|k| k.expected().cycles).sum();

@@ -5,7 +5,7 @@
 use grip_hw::cosim::{sort, Sim};
 use grip_hw::sampling::sorter::sort_cycles;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -52,7 +52,7 @@ fn zero_samples_finish_at_once_and_nothing_hangs() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = sort::cases(200, 2);
+    let cases = sort::cases(tier(200, 1_000), 2);
     let out = sort::run(&cases, Sim::Verilator, &tmp("sort_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     let want: u64 = cases.iter().map(|k| sort_cycles(k.weights.len())).sum();

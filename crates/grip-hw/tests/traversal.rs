@@ -4,7 +4,7 @@
 //! lint and a Yosys estimate.
 
 use grip_hw::cosim::{traverse, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -52,7 +52,7 @@ fn rust_hdl_simulation_matches_the_model() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = traverse::cases(400, 2);
+    let cases = traverse::cases(tier(400, 2_000), 2);
     let out = traverse::run(&cases, Sim::Verilator, &tmp("traverse_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }

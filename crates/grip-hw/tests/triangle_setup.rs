@@ -4,7 +4,7 @@
 //! under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{setup, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -41,7 +41,7 @@ fn rust_hdl_simulation_matches_the_model() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = setup::cases(3000, 2);
+    let cases = setup::cases(tier(3_000, 15_000), 2);
     let out = setup::run(&cases, Sim::Verilator, &tmp("setup_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }

@@ -3,7 +3,7 @@
 //! and in the emitted Verilog under Verilator and Icarus; lint and a Yosys estimate.
 
 use grip_hw::cosim::{vertex, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -33,7 +33,7 @@ fn rust_hdl_simulation_matches_the_model() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = vertex::cases(2000, 2);
+    let cases = vertex::cases(tier(2_000, 10_000), 2);
     let out = vertex::run(&cases, Sim::Verilator, &tmp("vertex_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }

@@ -3,7 +3,7 @@
 //! exact latency; lint and a Yosys estimate.
 
 use grip_hw::cosim::{weight, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, work_dir};
+use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
 use std::path::Path;
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -23,12 +23,12 @@ fn rust_hdl_simulation_matches_the_model() {
 
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = weight::cases(20_000, 2);
+    let cases = weight::cases(tier(20_000, 100_000), 2);
     let out = weight::run(&cases, Sim::Verilator, &tmp("weight_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     assert_eq!(
         out.cycles,
-        20_000 * u64::from(grip_hw::sampling::weight_unit::CYCLES)
+        cases.len() as u64 * u64::from(grip_hw::sampling::weight_unit::CYCLES)
     );
 }
 
