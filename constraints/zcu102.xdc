@@ -1,10 +1,12 @@
 ## ZCU102 constraints of the GRIP accelerator (read by hdl-out/vivado/build.tcl).
 ##
-## Clocking: the accelerator, the AXI DMA and the interconnects run on the processing system's
-## PL clock 0, configured to 200 MHz in the block design (the paper's clock). The PS8 IP derives
-## that clock itself; the constraint below states the 200 MHz target for the accelerator clock
-## explicitly so timing is closed at 200 MHz even if the PS configuration is edited.
-create_clock -period 5.000 -name grip_clk [get_pins -hierarchical -filter {NAME =~ "*zynq_ultra_ps_e_0/inst/PS8_i/PLCLK[0]"}]
+## Clocking: the accelerator, the AXI DMA and the interconnects run on the clocking wizard's
+## clk_out1 (200 MHz, the paper's clock), which the block design makes from the processing
+## system's PL clock 0 (100 MHz). Both clocks are constrained by their IP: the PS8 IP creates the
+## clock on its PLCLK[0] pin and the clocking wizard's own XDC the generated clock on clk_out1.
+## A create_clock here would override the PS's and check timing at a period the clock does not
+## have, so this file constrains nothing the design's IP already does; build.tcl checks the
+## generated clock's period (5.000 ns) after synthesis.
 
 ## The board's 125 MHz system clock (CLK_125_P / CLK_125_N on G21 / F21, LVDS_25) is not used by
 ## this design: its clock comes from the PS. A design that used it would constrain it so:

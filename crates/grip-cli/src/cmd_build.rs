@@ -241,8 +241,16 @@ fn assemble(hw: &AcceleratorConfig, dir: &Path, no_synth: bool) -> Result<Vec<St
     write(dir, "vivado/build.tcl", &vivado::build_tcl(&names))?;
     write(dir, "vivado/block_design.tcl", &vivado::block_design_tcl())?;
     write(dir, "constraints/zcu102.xdc", XDC)?;
-    write(dir, "include/grip_accelerator.h", &regmap::c_header())?;
-    write(dir, "register-map.md", &regmap::markdown())?;
+    write(
+        dir,
+        "include/grip_accelerator.h",
+        &regmap::c_header_with(&vivado::c_defines()),
+    )?;
+    write(
+        dir,
+        "register-map.md",
+        &(regmap::markdown() + &vivado::markdown()),
+    )?;
     write(dir, "config.json", &config_json(hw))?;
     write(
         dir,

@@ -116,6 +116,22 @@ fn build_writes_rtl_flow_constraints_header_and_reports() {
         "{said}{}",
         String::from_utf8_lossy(&tcl.stderr)
     );
+    // the clock and the pinned addresses the flow makes are the ones the header gives
+    let h = std::fs::read_to_string(out.join("include/grip_accelerator.h")).unwrap();
+    for (line, define) in [
+        ("clock 200000000", "#define GRIP_CLOCK_HZ 200000000u"),
+        (
+            "address grip_accelerator_0/s_axil/reg0 0xA0000000",
+            "#define GRIP_ACCEL_BASE 0xA0000000u",
+        ),
+        (
+            "address axi_dma_0/S_AXI_LITE/Reg 0xA0010000",
+            "#define GRIP_DMA_BASE 0xA0010000u",
+        ),
+    ] {
+        assert!(said.lines().any(|l| l == line), "{line}:\n{said}");
+        assert!(h.contains(define), "{define}:\n{h}");
+    }
     let build = std::fs::read_to_string(out.join("vivado/build.tcl")).unwrap();
     for step in [
         "xczu9eg-ffvb1156-2-e",
@@ -129,13 +145,19 @@ fn build_writes_rtl_flow_constraints_header_and_reports() {
         "report_timing_summary",
         "report_power",
         "write_bitstream",
+        "write_hw_platform -fixed -include_bit",
     ] {
         assert!(build.contains(step), "build.tcl lacks {step}");
     }
     let bd = std::fs::read_to_string(out.join("vivado/block_design.tcl")).unwrap();
     assert!(bd.contains("zynq_ultra_ps_e") && bd.contains("grip_accelerator_bd"));
     let xdc = std::fs::read_to_string(out.join("constraints/zcu102.xdc")).unwrap();
-    assert!(xdc.contains("create_clock -period 5.000"));
+    // the XDC creates no clock: the PS and the clocking wizard constrain theirs
+    assert!(
+        !xdc.lines()
+            .any(|l| l.trim_start().starts_with("create_clock")),
+        "{xdc}"
+    );
     // the register map: the committed docs equal what the Rust table emits
     let md = std::fs::read_to_string(out.join("register-map.md")).unwrap();
     let docs = std::fs::read_to_string(repo_root().join("docs/register-map.md")).unwrap();
@@ -152,6 +174,128 @@ fn build_writes_rtl_flow_constraints_header_and_reports() {
     let o = grip_build(&cfg, &out, false);
     assert!(o.status.success());
     assert!(!out.join("stale.txt").exists());
+}
+
+/// `tclsh testbench/vivado_stubs.tcl DIR [extra]`: the Vivado flow in `DIR` under the Tcl
+/// stand-ins.
+fn stubs(dir: &Path, extra: &[&str]) -> Output {
+    Command::new("tclsh")
+        .arg(repo_root().join("testbench/vivado_stubs.tcl"))
+        .arg(dir)
+        .args(extra)
+        .output()
+        .expect("tclsh (apt-get install -y tcl)")
+}
+
+/// The Tcl stand-ins enforce what a real Vivado run does: the generated flow passes them (twice
+/// in a row: a rerun removes the first run's block design), stops with an error without the
+/// ZCU102 board part, and each of ten flows that break one rule fails with that rule.
+#[test]
+fn the_vivado_flow_keeps_the_rules_a_real_run_enforces() {
+    let d = tmp("rules");
+    let cfg = small_config(&d);
+    let out = d.join("hdl-out");
+    let o = grip_build(&cfg, &out, false);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let vivado = out.join("vivado");
+    for run in 0..2 {
+        let o = stubs(&vivado, &[]);
+        assert!(
+            o.status.success(),
+            "run {run}: {}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let o = stubs(&vivado, &["--no-board"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no ZCU102 board part"));
+
+    let build = std::fs::read_to_string(vivado.join("build.tcl")).unwrap();
+    let bd = std::fs::read_to_string(vivado.join("block_design.tcl")).unwrap();
+    let xdc = std::fs::read_to_string(out.join("constraints/zcu102.xdc")).unwrap();
+    // each breach: (file, text, replacement, the rule's words)
+    let s2mm_on_master = "    [get_bd_intf_pins axi_dma_0/M_AXI_S2MM]";
+    let s2mm_on_slave = "    [get_bd_intf_pins zynq_ultra_ps_e_0/S_AXI_HP0_FPD]\n# DMA completion";
+    let breaches: [(&str, &str, &str, &str); 10] = [
+        ("build.tcl", "set_property source_mgmt_mode All [current_project]", "", "source_mgmt_mode"),
+        (
+            "block_design.tcl",
+            "set_property synth_checkpoint_mode None",
+            "# set_property synth_checkpoint_mode None",
+            "synth_checkpoint_mode",
+        ),
+        ("block_design.tcl", "PL0_REF_CTRL__FREQMHZ {100}", "PL0_REF_CTRL__FREQMHZ {200}", "200 MHz exactly"),
+        (
+            "block_design.tcl",
+            "[get_bd_pins clk_wiz_0/clk_out1] [get_bd_pins grip_accelerator_0/aclk]",
+            "[get_bd_pins zynq_ultra_ps_e_0/pl_clk0] [get_bd_pins grip_accelerator_0/aclk]",
+            "declares 200000000",
+        ),
+        (
+            "zcu102.xdc",
+            "set_property BITSTREAM",
+            "create_clock -period 5.000 [get_pins -hierarchical -filter {NAME =~ \"*PS8_i/PLCLK[0]\"}]\nset_property BITSTREAM",
+            "PLCLK",
+        ),
+        ("build.tcl", "write_hw_platform", "# write_hw_platform", "XSA"),
+        ("block_design.tcl", "CONFIG.c_addr_width {64}", "CONFIG.c_addr_width {32}", "64"),
+        // a comment that ends in a backslash goes on over the next line
+        (
+            "block_design.tcl",
+            "assign_bd_address -offset",
+            "# assign_bd_address -offset",
+            "not pinned",
+        ),
+        ("block_design.tcl", s2mm_on_master, s2mm_on_slave, "earlier automation"),
+        ("block_design.tcl", "file delete -force $bd_dir", "", "previous run"),
+    ];
+    for (k, (file, text, with, rule)) in breaches.iter().enumerate() {
+        let bad = d.join(format!("breach-{k}"));
+        let _ = std::fs::remove_dir_all(&bad);
+        std::fs::create_dir_all(bad.join("hdl-out/vivado")).unwrap();
+        let copy = |name: &str, sub: &str, content: &str| {
+            let t = if name == *file {
+                assert!(content.contains(text), "{name} lacks {text:?}");
+                content.replace(text, with)
+            } else {
+                content.to_string()
+            };
+            let p = bad.join("hdl-out").join(sub).join(name);
+            std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+            std::fs::write(p, t).unwrap();
+        };
+        copy("build.tcl", "vivado", &build);
+        copy("block_design.tcl", "vivado", &bd);
+        copy("zcu102.xdc", "constraints", &xdc);
+        copy_dir(&out.join("rtl"), &bad.join("hdl-out/rtl"));
+        let dir = bad.join("hdl-out/vivado");
+        // the rerun rule shows on the second run
+        if *rule == "previous run" {
+            let first = stubs(&dir, &[]);
+            assert!(
+                first.status.success(),
+                "{}",
+                String::from_utf8_lossy(&first.stdout)
+            );
+        }
+        let o = stubs(&dir, &[]);
+        let said = String::from_utf8_lossy(&o.stdout);
+        assert!(!o.status.success(), "breach {k} ({text}) passed:\n{said}");
+        assert!(
+            said.contains("rule:") && said.contains(rule),
+            "breach {k} ({text}):\n{said}{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+    }
 }
 
 /// The shipped configuration (`grip build` without `--config`: 10 cores, 200 x 200, 4,096 /

@@ -191,6 +191,12 @@ last sample of an iteration. The accelerator waits for `tready`.
 
 /// The register map as a C header.
 pub fn c_header() -> String {
+    c_header_with("")
+}
+
+/// The register map as a C header, with `system` (the block design's definitions: base
+/// addresses, clock) before its end.
+pub fn c_header_with(system: &str) -> String {
     let mut s = String::from(
         "/* grip_accelerator register map.\n * Generated from crates/grip-hw/src/accelerator/regmap.rs by `grip build`: do not edit.\n */\n\
          #ifndef GRIP_ACCELERATOR_H\n#define GRIP_ACCELERATOR_H\n\n",
@@ -218,7 +224,12 @@ pub fn c_header() -> String {
     ] {
         s += &format!("#define GRIP_LOAD_{n} {v}u\n");
     }
-    s += &format!("\n#define GRIP_VERSION {VERSION}u\n\n#endif /* GRIP_ACCELERATOR_H */\n");
+    s += &format!("\n#define GRIP_VERSION {VERSION}u\n\n");
+    if !system.is_empty() {
+        s += system;
+        s.push('\n');
+    }
+    s += "#endif /* GRIP_ACCELERATOR_H */\n";
     s
 }
 
