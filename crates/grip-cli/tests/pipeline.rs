@@ -338,11 +338,10 @@ fn without_time(csv: &str) -> Vec<String> {
 
 /// `grip estimate --engine rtl` runs the emitted accelerator in Verilator on every detection and
 /// writes the results of `--engine fixed`, bit for bit (scores, rotations, translations).
-/// GRIP_FULL=1 runs the paper's 620 samples instead of the small configuration.
+/// The full tier runs the paper's 620 samples on 10 cores instead of the small configuration.
 #[test]
 fn estimate_rtl_writes_the_fixed_engines_results() {
-    let full = std::env::var("GRIP_FULL").is_ok_and(|v| v == "1");
-    let (samples, iterations, cores) = if full {
+    let (samples, iterations, cores) = if grip_hw::testkit::FULL_TIER {
         ("620", "3", "10")
     } else {
         ("12", "3", "3")

@@ -104,14 +104,9 @@ pub fn assert_bench_catches_a_flipped_bit(
         .expect("a VECTORS parameter");
     let text = std::fs::read_to_string(&vectors)
         .unwrap_or_else(|e| panic!("cannot read {}: {e}", vectors.display()));
-    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    let mut digits: Vec<char> = lines[line].chars().collect();
-    let at = digits.len() - 1 - bit / 4;
-    let d = digits[at].to_digit(16).expect("a hex word") ^ (1 << (bit % 4));
-    digits[at] = std::char::from_digit(d, 16).expect("a hex digit");
-    lines[line] = digits.into_iter().collect();
     let bad = dir.join("vectors-corrupted.hex");
-    std::fs::write(&bad, lines.join("\n") + "\n").expect("write the corrupted vectors");
+    std::fs::write(&bad, crate::cosim::bench::flip_hex_bit(&text, line, bit))
+        .expect("write the corrupted vectors");
     let params: Vec<(&str, String)> = params
         .iter()
         .map(|(k, v)| match *k {

@@ -45,14 +45,7 @@ impl Bench {
         let p = self
             .probe
             .ok_or_else(|| format!("{}: this run checks no output to corrupt", self.tb_name))?;
-        let mut lines: Vec<String> = self.vectors.lines().map(str::to_string).collect();
-        let line = &mut lines[p.entry];
-        let mut digits: Vec<char> = line.chars().collect();
-        let at = digits.len() - 1 - p.bit / 4;
-        let d = digits[at].to_digit(16).expect("a hex digit") ^ (1 << (p.bit % 4));
-        digits[at] = std::char::from_digit(d, 16).expect("a hex digit");
-        *line = digits.into_iter().collect();
-        self.vectors = lines.join("\n") + "\n";
+        self.vectors = flip_hex_bit(&self.vectors, p.entry, p.bit);
         Ok(self)
     }
 
@@ -63,6 +56,18 @@ impl Bench {
             .filter(|l| !l.trim().is_empty())
             .count()
     }
+}
+
+/// `vectors` (one hex word per line, most significant digit first) with bit `bit` of line
+/// `entry` flipped.
+pub fn flip_hex_bit(vectors: &str, entry: usize, bit: usize) -> String {
+    let mut lines: Vec<String> = vectors.lines().map(str::to_string).collect();
+    let mut digits: Vec<char> = lines[entry].chars().collect();
+    let at = digits.len() - 1 - bit / 4;
+    let d = digits[at].to_digit(16).expect("a hex digit") ^ (1 << (bit % 4));
+    digits[at] = std::char::from_digit(d, 16).expect("a hex digit");
+    lines[entry] = digits.into_iter().collect();
+    lines.join("\n") + "\n"
 }
 
 /// The 64-bit hex word of `slots` 32-bit fields, slot 0 least significant, most significant first.
