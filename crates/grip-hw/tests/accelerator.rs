@@ -183,18 +183,19 @@ fn verilator_runs_the_emitted_accelerator_like_the_model() {
     let jobs = [small_job(7, 3, 20), paper];
     assert!(jobs.iter().all(launches_out_of_order));
     // through the block-design wrapper `grip build` ships, and its AXI ports
-    let out = acc::run_through_block_design(
-        &hw,
-        &jobs,
-        Sim::Verilator,
-        &tmp("acc_verilator"),
-        &mut |_| {},
-    )
-    .unwrap();
+    assert_bit_exact_through_block_design(&hw, &jobs, "acc_verilator");
+}
+
+/// The jobs through the block-design wrapper of `hw` in Verilator: every check passes, and the
+/// bench made exactly the jobs' checks. Returns how many.
+fn assert_bit_exact_through_block_design(hw: &AcceleratorConfig, jobs: &[Job], dir: &str) -> usize {
+    let out =
+        acc::run_through_block_design(hw, jobs, Sim::Verilator, &tmp(dir), &mut |_| {}).unwrap();
     assert!(out.bit_exact(), "{out:?}");
     let checks: usize = jobs.iter().map(|j| acc::checks(&j.program())).sum();
     assert_eq!(out.cases, checks);
     eprintln!("{out:?}");
+    checks
 }
 
 #[test]
@@ -273,17 +274,7 @@ mod full_tier {
                 job
             })
             .collect();
-        let out = acc::run_through_block_design(
-            &hw,
-            &jobs,
-            Sim::Verilator,
-            &tmp("acc_shipped"),
-            &mut |_| {},
-        )
-        .unwrap();
-        assert!(out.bit_exact(), "{out:?}");
-        let checks: usize = jobs.iter().map(|j| acc::checks(&j.program())).sum();
-        assert_eq!(out.cases, checks);
+        let checks = assert_bit_exact_through_block_design(&hw, &jobs, "acc_shipped");
         // 620 samples traced in each of the 2 iterations of the 5 detections, and the registers
         assert!(checks > 5 * 2 * 620, "{checks}");
     }
