@@ -158,16 +158,17 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     spinner.set_message(format!("simulating {name} in {sim}"));
     spinner.enable_steady_tick(std::time::Duration::from_millis(200));
     let started = std::time::Instant::now();
+    // a build configuration's accelerator runs as `grip build` ships it, in its wrapper
+    let design = if a.config.is_some() {
+        cosim::accelerator::Design::BlockDesign
+    } else {
+        cosim::accelerator::Design::Accelerator
+    };
     let result = if a.corrupt {
         let bench = match (&target, raster_run, &accelerator) {
             (Target::Stage(b), _, _) => Ok(cosim::bench_of(*b, cases, a.seed)),
             (Target::Raster, Some(run), _) => Ok(cosim::raster::bench(&[run])),
             (Target::Accelerator, _, Some((hw, jobs))) => {
-                let design = if a.config.is_some() {
-                    cosim::accelerator::Design::BlockDesign
-                } else {
-                    cosim::accelerator::Design::Accelerator
-                };
                 cosim::accelerator::bench_of_jobs(hw, jobs, design)
             }
             _ => unreachable!("the raster run and the accelerator's jobs are built above"),
@@ -185,7 +186,9 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
         match (&target, raster_run, &accelerator) {
             (Target::Stage(b), _, _) => cosim::run(*b, cases, a.seed, sim, &work),
             (Target::Raster, Some(run), _) => cosim::raster::run(&[run], sim, &work),
-            (Target::Accelerator, _, Some((hw, jobs))) if a.config.is_some() => {
+            (Target::Accelerator, _, Some((hw, jobs)))
+                if design == cosim::accelerator::Design::BlockDesign =>
+            {
                 cosim::accelerator::run_through_block_design(hw, jobs, sim, &work, &mut |_| {})
             }
             (Target::Accelerator, _, Some((hw, jobs))) => {
