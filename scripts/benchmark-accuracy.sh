@@ -5,7 +5,7 @@
 # seed (the table, split by visibility, the plot, and every instance's errors), and the fixed-minus-
 # float gaps over the seeds (scripts/seed-gaps.py).
 # Usage: [SEEDS="1 2 3"] scripts/benchmark-accuracy.sh [OUT_DIR]
-#   (default seed 1, out target/bench-accuracy; about 15 minutes per seed on two cores)
+#   (default seed 1, out target/bench-accuracy; about 20 minutes per seed on two cores)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${1:-$root/target/bench-accuracy}"
