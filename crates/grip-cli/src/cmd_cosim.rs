@@ -97,9 +97,8 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     let target = parse_block(block)?;
     let sim = Sim::parse(&a.sim).map_err(InputError::new)?;
     if a.corrupt && sim == Sim::RustHdl {
-        return Err(InputError::new(
-            "--corrupt: the rust-hdl simulation reads no vectors; use --sim verilator or icarus",
-        ));
+        // before any case is generated or built
+        return Err(InputError::new(cosim::CORRUPT_NEEDS_A_BENCH));
     }
     let cases = a.cases.unwrap_or(match target {
         Target::Accelerator => 2,

@@ -181,6 +181,10 @@ pub fn bench_of(block: Block, cases: usize, seed: u64) -> bench::Bench {
     }
 }
 
+/// Why `--corrupt` needs a Verilog simulator.
+pub const CORRUPT_NEEDS_A_BENCH: &str =
+    "--corrupt: the rust-hdl simulation reads no vectors; use --sim verilator or icarus";
+
 /// Run bench `b` with its probe's expected bit flipped, in Verilator or Icarus. A bench that can
 /// fail reports a mismatch at the probe's case: the outcome's `passed` equals the probe's `case`.
 pub fn run_corrupted(
@@ -189,10 +193,7 @@ pub fn run_corrupted(
     work: &Path,
 ) -> Result<(Outcome, bench::Probe), String> {
     if sim == Sim::RustHdl {
-        return Err(
-            "--corrupt: the rust-hdl simulation reads no vectors; use --sim verilator or icarus"
-                .into(),
-        );
+        return Err(CORRUPT_NEEDS_A_BENCH.into());
     }
     let b = b.corrupted()?;
     let probe = b.probe.expect("a corrupted bench has its probe");
