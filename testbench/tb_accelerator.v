@@ -11,6 +11,12 @@
 //     may come
 //   6 AXI4-Lite read (argument = offset) that must return lane 0
 //   7 AXI4-Lite read (argument = offset), printed as "read <offset> <value>" (hex)
+//   8 `argument` clocks with the back-pressure pattern, trace words taken and not compared (a
+//     run to be cut short)
+//   9 abort: AXI4-Lite write of CONTROL bit 2, then polling until STATUS says not busy (tready
+//     high, trace words not compared)
+//  10 reset: aresetn low for `argument` clocks, in which and in the clock after which no AXI
+//     channel may be valid or ready, then polling until STATUS says not busy
 // Every trace word and every op-6 read is a case. Every clock edge goes through `rise`, which
 // checks any trace word handed over on that edge (during the AXI4-Lite transactions too) against
 // the next expected one. Stops at the first mismatch with $fatal; prints "cycles: C" (the CYCLES
@@ -30,6 +36,9 @@ module tb_accelerator;
     localparam [7:0] CONTROL = 8'h00, STATUS = 8'h04, CYCLES = 8'h18;
 
     reg clock = 0;
+    reg aresetn = 1;
+    // trace words handed over now are not compared (ops 8-10)
+    reg discard = 0;
     reg [7:0] awaddr = 0;
     reg awvalid = 0;
     reg [31:0] wdata = 0;
@@ -50,10 +59,10 @@ module tb_accelerator;
     // through the block-design wrapper (`grip build`'s grip_accelerator_bd: the same ports, the
     // clock named aclk)
     grip_accelerator_bd dut (
-        .aclk(clock),
+        .aclk(clock), .aresetn(aresetn),
 `else
     grip_accelerator dut (
-        .clock(clock),
+        .clock(clock), .aresetn(aresetn),
 `endif
         .s_axil_awaddr(awaddr), .s_axil_awvalid(awvalid), .s_axil_awready(awready),
         .s_axil_wdata(wdata), .s_axil_wstrb(4'hf), .s_axil_wvalid(wvalid), .s_axil_wready(wready),
@@ -72,6 +81,7 @@ module tb_accelerator;
     reg seen;
     reg [31:0] got;
     reg [63:0] clocks;
+    reg [63:0] op_clocks = 0;
     reg [63:0] cycles = 0;
     integer k, passed;
     // the expected trace words of the current run: entries next_word .. last_word - 1
@@ -91,7 +101,7 @@ module tb_accelerator;
     // tready high before it) must be the next expected one
     task rise;
         begin
-            if (m_tvalid === 1'b1 && m_tready === 1'b1) begin
+            if (m_tvalid === 1'b1 && m_tready === 1'b1 && !discard) begin
                 if (next_word >= last_word) begin
                     $display("mismatch: a trace word beyond the expected ones: %h", m_tdata);
                     fail();
@@ -107,6 +117,12 @@ module tb_accelerator;
             end
             clock = 1;
             #1 clock = 0;
+            // no op may hang the bench: an AXI4-Lite answer or a STATUS that never comes
+            op_clocks = op_clocks + 1;
+            if (op_clocks > LIMIT) begin
+                $display("mismatch: entry %0d not done within %0d clocks", k, LIMIT);
+                fail();
+            end
         end
     endtask
 
@@ -188,6 +204,7 @@ module tb_accelerator;
         k = 0;
         while (k < WORDS) begin
             e = mem[k];
+            op_clocks = 0;
             case (e[295:288])
                 8'd1: axi_write(e[263:256], e[31:0]);
                 8'd2: begin
@@ -236,6 +253,53 @@ module tb_accelerator;
                 8'd7: begin
                     axi_read(e[263:256]);
                     $display("read %h %h", e[263:256], got);
+                end
+                8'd8: begin
+                    discard = 1;
+                    repeat (e[287:256]) begin
+                        lfsr = {1'b0, lfsr[15:1]} ^ (lfsr[0] ? 16'hB400 : 16'h0000);
+                        m_tready = lfsr[0] | lfsr[1];
+                        #1 rise();
+                    end
+                    m_tready = 0;
+                    discard = 0;
+                end
+                8'd9: begin
+                    discard = 1;
+                    m_tready = 1;
+                    axi_write(CONTROL, 32'h4);
+                    got = 1;
+                    while (got[0] !== 1'b0) axi_read(STATUS);
+                    m_tready = 0;
+                    discard = 0;
+                end
+                8'd10: begin
+                    discard = 1;
+                    m_tready = 1;
+                    aresetn = 0;
+                    repeat (e[287:256]) begin
+                        #1 if ({awready, wready, bvalid, arready, rvalid, s_tready, m_tvalid}
+                               !== 7'b0) begin
+                            $display("mismatch: an AXI channel valid or ready in reset: %b",
+                                     {awready, wready, bvalid, arready, rvalid, s_tready,
+                                      m_tvalid});
+                            fail();
+                        end
+                        rise();
+                    end
+                    aresetn = 1;
+                    // the first clock after it: the accelerator's registered reset still holds
+                    // every channel (checked as above)
+                    #1 if ({awready, wready, bvalid, arready, rvalid, s_tready, m_tvalid} !== 7'b0)
+                    begin
+                        $display("mismatch: an AXI channel valid or ready in the clock after reset");
+                        fail();
+                    end
+                    rise();
+                    got = 1;
+                    while (got[0] !== 1'b0) axi_read(STATUS);
+                    m_tready = 0;
+                    discard = 0;
                 end
                 default: begin
                     $display("mismatch: unknown op %0d in entry %0d", e[295:288], k);

@@ -34,7 +34,7 @@ module tb_depth_buffer;
     wire [20:0] rendered, inliers, edges, edge_inliers;
 
     grip_depth_buffer dut (
-        .clock(clock), .size(size), .epsilon(epsilon), .depth_step(depth_step),
+        .clock(clock), .reset(1'b0), .size(size), .epsilon(epsilon), .depth_step(depth_step),
         .frag_valid(frag_valid), .frag_addr(frag_addr), .frag_depth(frag_depth),
         .pass_start(pass_start), .pass_i_lo(pass_i_lo), .pass_i_hi(pass_i_hi),
         .pass_j_lo(pass_j_lo), .pass_j_hi(pass_j_hi), .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),

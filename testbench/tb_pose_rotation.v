@@ -22,7 +22,7 @@ module tb_pose_rotation;
     wire [17:0] r00, r01, r02, r10, r11, r12, r20, r21, r22;
 
     grip_pose_rotation dut (
-        .clock(clock), .start(start), .roll(roll), .pitch(pitch), .yaw(yaw), .busy(busy),
+        .clock(clock), .reset(1'b0), .start(start), .roll(roll), .pitch(pitch), .yaw(yaw), .busy(busy),
         .r00(r00), .r01(r01), .r02(r02), .r10(r10), .r11(r11), .r12(r12),
         .r20(r20), .r21(r21), .r22(r22)
     );

@@ -44,7 +44,7 @@ module tb_raster_core;
     wire [15:0] px_depth;
 
     grip_raster_core dut (
-        .clock(clock), .v_we(v_we), .v_addr(v_addr), .v_x(v_x), .v_y(v_y), .v_z(v_z),
+        .clock(clock), .reset(1'b0), .v_we(v_we), .v_addr(v_addr), .v_x(v_x), .v_y(v_y), .v_z(v_z),
         .t_we(t_we), .t_addr(t_addr), .t_a(t_a), .t_b(t_b), .t_c(t_c),
         .v_read(), .vin_x(20'd0), .vin_y(20'd0), .vin_z(20'd0), .vout_x(), .vout_y(), .vout_z(),
         .vertices(vertices), .triangles(triangles), .fx(fx), .fy(fy), .cx(cx), .cy(cy),

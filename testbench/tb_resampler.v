@@ -31,7 +31,7 @@ module tb_resampler;
     wire [31:0] state_word;
 
     grip_resampler dut (
-        .clock(clock), .samples(samples), .clear(clear), .push(push), .push_index(push_index),
+        .clock(clock), .reset(1'b0), .samples(samples), .clear(clear), .push(push), .push_index(push_index),
         .push_weight(push_weight), .seed_load(seed_load), .seed(seed), .start(start),
         .busy(busy), .parent_valid(parent_valid), .parent(parent), .total(total),
         .state_word(state_word)

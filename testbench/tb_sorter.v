@@ -27,7 +27,7 @@ module tb_sorter;
     wire [16:0] weight;
 
     grip_sorter dut (
-        .clock(clock), .samples(samples), .w_we(w_we), .w_addr(w_addr), .w_data(w_data),
+        .clock(clock), .reset(1'b0), .samples(samples), .w_we(w_we), .w_addr(w_addr), .w_data(w_data),
         .start(start), .busy(busy), .done(done), .rank(rank), .index(index), .weight(weight)
     );
 

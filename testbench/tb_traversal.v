@@ -31,7 +31,7 @@ module tb_traversal;
     wire [15:0] frag_depth;
 
     grip_traversal dut (
-        .clock(clock), .start(start), .d(d),
+        .clock(clock), .reset(1'b0), .start(start), .d(d),
         .e0_xa(e0_xa), .e0_ya(e0_ya), .e0_dx(e0_dx), .e0_dy(e0_dy), .e0_bias(e0_bias),
         .e1_xa(e1_xa), .e1_ya(e1_ya), .e1_dx(e1_dx), .e1_dy(e1_dy), .e1_bias(e1_bias),
         .e2_xa(e2_xa), .e2_ya(e2_ya), .e2_dx(e2_dx), .e2_dy(e2_dy), .e2_bias(e2_bias),

@@ -24,7 +24,7 @@ module tb_weight_unit;
     wire [16:0] weight;
 
     grip_weight_unit dut (
-        .clock(clock), .start(start), .rendered(rendered), .inliers(inliers), .edges(edges),
+        .clock(clock), .reset(1'b0), .start(start), .rendered(rendered), .inliers(inliers), .edges(edges),
         .edge_inliers(edge_inliers), .score(score), .alpha_box(alpha_box),
         .alpha_raw(alpha_raw), .alpha_edge(alpha_edge), .busy(busy), .done(done), .weight(weight)
     );

@@ -15,6 +15,8 @@
 #   - create_bd_design fails where a previous run's design exists (as Vivado's does): a flow
 #     that runs twice must remove it first
 #   - without a ZCU102 board part (--no-board) the flow must stop with an error
+#   - the accelerator's aresetn driven by a processor-system reset's peripheral_aresetn that is
+#     synchronous to the accelerator's clock (AXI: ARESETn, synchronous to ACLK)
 # Prints "read N files", "clock HZ" and "address SEGMENT OFFSET" lines.
 set ::board [expr {[lsearch $argv --no-board] < 0}]
 set ::read {}
@@ -174,6 +176,13 @@ foreach f $::read {
 set aclk [driver grip_accelerator_0/aclk]
 set hz [clock_hz $aclk]
 if {$hz != 200000000} { fail "grip_accelerator_0/aclk runs at $hz Hz from $aclk, but declares 200000000" }
+set rstn [driver grip_accelerator_0/aresetn]
+if {![regexp {^(proc_sys_reset_\d+)/peripheral_aresetn$} $rstn -> rcell]} {
+    fail "grip_accelerator_0/aresetn is driven by '$rstn', not by a processor-system reset's peripheral_aresetn"
+}
+if {[driver $rcell/slowest_sync_clk] ne $aclk} {
+    fail "$rcell is synchronous to '[driver $rcell/slowest_sync_clk]', not to the accelerator's clock $aclk"
+}
 if {[prop axi_dma_0 CONFIG.c_addr_width 32] != 64} { fail "the AXI DMA has [prop axi_dma_0 CONFIG.c_addr_width 32]-bit addresses, not 64" }
 foreach seg {grip_accelerator_0/s_axil/reg0 axi_dma_0/S_AXI_LITE/Reg} {
     if {![dict exists $::pinned $seg]} { fail "the address of $seg is not pinned (assign_bd_address -offset)" }

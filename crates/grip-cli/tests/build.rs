@@ -217,7 +217,7 @@ fn the_vivado_flow_keeps_the_rules_a_real_run_enforces() {
     // each breach: (file, text, replacement, the rule's words)
     let s2mm_on_master = "    [get_bd_intf_pins axi_dma_0/M_AXI_S2MM]";
     let s2mm_on_slave = "    [get_bd_intf_pins zynq_ultra_ps_e_0/S_AXI_HP0_FPD]\n# DMA completion";
-    let breaches: [(&str, &str, &str, &str); 10] = [
+    let breaches: [(&str, &str, &str, &str); 12] = [
         ("build.tcl", "set_property source_mgmt_mode All [current_project]", "", "source_mgmt_mode"),
         (
             "block_design.tcl",
@@ -249,6 +249,18 @@ fn the_vivado_flow_keeps_the_rules_a_real_run_enforces() {
         ),
         ("block_design.tcl", s2mm_on_master, s2mm_on_slave, "earlier automation"),
         ("block_design.tcl", "file delete -force $bd_dir", "", "previous run"),
+        (
+            "block_design.tcl",
+            "connect_bd_net [get_bd_pins proc_sys_reset_0/peripheral_aresetn] [get_bd_pins grip_accelerator_0/aresetn]",
+            "",
+            "grip_accelerator_0/aresetn is driven by ''",
+        ),
+        (
+            "block_design.tcl",
+            "[get_bd_pins clk_wiz_0/clk_out1] [get_bd_pins proc_sys_reset_0/slowest_sync_clk]",
+            "[get_bd_pins zynq_ultra_ps_e_0/pl_clk0] [get_bd_pins proc_sys_reset_0/slowest_sync_clk]",
+            "not to the accelerator's clock",
+        ),
     ];
     for (k, (file, text, with, rule)) in breaches.iter().enumerate() {
         let bad = d.join(format!("breach-{k}"));

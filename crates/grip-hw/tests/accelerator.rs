@@ -4,7 +4,7 @@
 //! configurations; lint.
 
 use grip_hw::accelerator::top::AcceleratorConfig;
-use grip_hw::cosim::accelerator::{self as acc, Job};
+use grip_hw::cosim::accelerator::{self as acc, Design, Job};
 use grip_hw::cosim::schedule::{detection_clocks, launch_order, ClockFloor};
 use grip_hw::cosim::Sim;
 use grip_hw::testkit::work_dir;
@@ -204,6 +204,63 @@ fn icarus_runs_the_emitted_accelerator_like_the_model() {
     assert!(launches_out_of_order(&job));
     let out = acc::run(&small_hw(2), &[job], Sim::Icarus, &tmp("acc_icarus")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
+}
+
+/// Runs cut short by an abort and by `aresetn`, early and late in a run, leave nothing behind:
+/// with only the start poses loaded again, the run after them is bit-exact, in rust-hdl, in Icarus and, through the block-design wrapper, in Verilator; and
+/// no AXI channel is valid or ready while `aresetn` is low.
+#[test]
+fn a_run_cut_short_by_an_abort_or_a_reset_leaves_nothing_behind() {
+    let hw = small_hw(2);
+    let job = small_job(5, 3, 11);
+    let whole = acc::run(
+        &hw,
+        std::slice::from_ref(&job),
+        Sim::Verilator,
+        &tmp("acc_cut_whole"),
+    )
+    .unwrap();
+    assert!(whole.bit_exact(), "{whole:?}");
+    // the cut-short runs start from other poses (the cloud turned by about 50 and 20 degrees),
+    // so that what they leave behind differs from what the whole run draws
+    let mut other = job.clone();
+    for p in &mut other.start {
+        p.rpy[1] = p.rpy[1].wrapping_add(3600);
+        p.rpy[2] = p.rpy[2].wrapping_add(9000);
+    }
+    // Verilator cuts at twelve points through the run (the render, the passes, the weighing,
+    // the sort and the resampling each get some); Icarus and rust-hdl, slower, at three
+    let c = whole.cycles as u32;
+    let dense: Vec<u32> = (1..=12).map(|k| c * k / 13).collect();
+    let sparse = [c / 13, 6 * c / 13, 11 * c / 13];
+    for (sim, design, cuts, dir) in [
+        (
+            Sim::Verilator,
+            Design::BlockDesign,
+            &dense[..],
+            "acc_cut_verilator",
+        ),
+        (
+            Sim::Icarus,
+            Design::Accelerator,
+            &sparse[..],
+            "acc_cut_icarus",
+        ),
+        (
+            Sim::RustHdl,
+            Design::Accelerator,
+            &sparse[..],
+            "acc_cut_rust_hdl",
+        ),
+    ] {
+        let ops = job.interrupted_program(&other, cuts);
+        let checks = acc::checks(&ops);
+        assert_eq!(checks, acc::checks(&job.program()) + cuts.len());
+        let out = acc::run_ops(&hw, &ops, design, sim, &tmp(dir)).unwrap();
+        assert!(out.bit_exact(), "{sim:?}: {out:?}");
+        assert_eq!(out.cases, checks, "{sim:?}");
+        eprintln!("{sim:?}: {out:?}");
+    }
 }
 
 /// Module names free of `$`, one `grip_raster_core` for all cores, and `verilator --lint-only

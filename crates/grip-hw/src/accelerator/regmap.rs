@@ -39,12 +39,12 @@ macro_rules! registers {
 }
 
 registers! {
-    CONTROL = 0x00, WriteOnly, 2,
-        "bit 0: start a run (ignored while busy); bit 1: emit the trace stream during this run.";
+    CONTROL = 0x00, WriteOnly, 3,
+        "bit 0: start a run (ignored while busy); bit 1: emit the trace stream during this run; bit 2: abort the run (every unit back to idle, the depth buffers cleared; load the start poses again before the next start).";
     STATUS = 0x04, ReadOnly, 3,
-        "bit 0: busy; bit 1: done (the last run finished; cleared by a start); bit 2: converged (the mean weight reached TAU).";
+        "bit 0: busy (a run, or the clean-up after an abort or a reset; a start is ignored while busy); bit 1: done (the last run finished; cleared by a start and by an abort); bit 2: converged (the mean weight reached TAU).";
     INFO = 0x08, ReadOnly, 32,
-        "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER).";
+        "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort).";
     SAMPLES = 0x0C, ReadWrite, 11,
         "M, samples per iteration, 1..=1024.";
     MAX_ITERATIONS = 0x10, ReadWrite, 16,
@@ -122,8 +122,17 @@ registers! {
 }
 
 /// Version number in INFO (2: the SHARPNESS register and the draw-weight unit; 3: the
-/// LAUNCH_ORDER register and launches in key order).
-pub const VERSION: u32 = 3;
+/// LAUNCH_ORDER register and launches in key order; 4: the `aresetn` port and CONTROL's abort).
+pub const VERSION: u32 = 4;
+
+/// CONTROL's bits.
+pub const CONTROL_START: u32 = 0x1;
+pub const CONTROL_TRACE: u32 = 0x2;
+pub const CONTROL_ABORT: u32 = 0x4;
+/// STATUS's bits.
+pub const STATUS_BUSY: u32 = 0x1;
+pub const STATUS_DONE: u32 = 0x2;
+pub const STATUS_CONVERGED: u32 = 0x4;
 
 /// The register at `offset`.
 pub fn at(offset: u32) -> Option<&'static Register> {
@@ -164,8 +173,30 @@ pub fn markdown() -> String {
     }
     s += "\n";
     s += STREAMS_DOC;
+    s += "\n";
+    s += RESET_DOC;
     s
 }
+
+/// What a reset and an abort do, for the Markdown.
+pub const RESET_DOC: &str = "\
+## Reset and abort
+
+`aresetn` (active low, synchronous to `aclk`; in the block design the processor-system reset's
+`peripheral_aresetn`) and CONTROL bit 2 (abort) both stop whatever runs: the controller, the
+raster cores, the weight unit, the sorter and the resampler return to idle and are held there for
+64 clocks, long enough for every pipeline to empty; then every core clears its depth buffer
+(one clock per pixel of the largest frame). STATUS reads busy until all of it is done, and a start
+is ignored until then. While `aresetn` is low and for one clock after, no AXI channel is
+valid or ready; it drops the AXI4-Lite responses in flight and the load stream's header state, and
+withdraws a trace word not yet taken (`tvalid` low, as AXI4-Stream allows only under reset). An abort keeps the AXI4-Stream rule instead: a trace word already offered stays on
+`m_axis` until it is taken, and no further word follows (the trace packet ends without `tlast`;
+reset the DMA's S2MM channel before the next run).
+
+Neither touches the configuration registers or the mesh and observation memories. The start
+poses may have been overwritten by the diffusion of the cut-short run: load them again (kind 4)
+before the next start.
+";
 
 /// The two AXI4-Stream ports, described once for the Markdown and the C header.
 pub const STREAMS_DOC: &str = "\
@@ -213,9 +244,18 @@ pub fn c_header_with(system: &str) -> String {
             if r.bits >= 32 { u32::MAX } else { (1u32 << r.bits) - 1 }
         );
     }
-    s += "\n#define GRIP_CONTROL_START 0x1u\n#define GRIP_CONTROL_TRACE 0x2u\n\
-          #define GRIP_STATUS_BUSY 0x1u\n#define GRIP_STATUS_DONE 0x2u\n#define GRIP_STATUS_CONVERGED 0x4u\n\n\
-          /* load stream (s_axis) header kinds */\n";
+    s.push('\n');
+    for (n, v) in [
+        ("CONTROL_START", CONTROL_START),
+        ("CONTROL_TRACE", CONTROL_TRACE),
+        ("CONTROL_ABORT", CONTROL_ABORT),
+        ("STATUS_BUSY", STATUS_BUSY),
+        ("STATUS_DONE", STATUS_DONE),
+        ("STATUS_CONVERGED", STATUS_CONVERGED),
+    ] {
+        s += &format!("#define GRIP_{n} 0x{v:X}u\n");
+    }
+    s += "\n/* load stream (s_axis) header kinds */\n";
     for (n, v) in [
         ("VERTICES", load_kind::VERTICES),
         ("TRIANGLES", load_kind::TRIANGLES),

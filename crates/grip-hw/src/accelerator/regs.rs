@@ -6,7 +6,8 @@
 //! decoder compares the 8 low address bits (`araddr[1:0]` and `awaddr[1:0]` are ignored).
 //!
 //! Read-write registers drive the outputs of the same name; read-only registers read the inputs
-//! of the same name. CONTROL bit 0 pulses `start` for one clock; bit 1 is `trace` of that write.
+//! of the same name. CONTROL bit 0 pulses `start` for one clock; bit 1 is `trace` of that write; bit 2 pulses
+//! `abort`. `reset` (the AXI ARESETn, inverted) drops the responses in flight.
 
 use super::regmap;
 use rust_hdl::prelude::*;
@@ -18,6 +19,10 @@ fn addr(offset: u32) -> Constant<Bits<8>> {
 #[derive(LogicBlock)]
 pub struct HostRegisters {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high, the AXI ARESETn inverted): the AXI4-Lite channels return to idle.
+    pub reset: Signal<In, Bit>,
+    /// The AXI ARESETn itself: while it (or `reset`) is low, no channel is valid or ready.
+    pub aresetn: Signal<In, Bit>,
     /// AXI4-Lite write address, data and response channels.
     pub awaddr: Signal<In, Bits<8>>,
     pub awvalid: Signal<In, Bit>,
@@ -41,6 +46,8 @@ pub struct HostRegisters {
     pub start: Signal<Out, Bit>,
     /// CONTROL bit 1 of that write (valid with `start`).
     pub trace: Signal<Out, Bit>,
+    /// CONTROL written with bit 2 set: one clock.
+    pub abort: Signal<Out, Bit>,
     /// Read-write registers.
     pub samples: Signal<Out, Bits<11>>,
     pub max_iterations: Signal<Out, Bits<16>>,
@@ -140,9 +147,12 @@ pub struct HostRegisters {
     r_launch_order: DFF<Bits<1>>,
     start_reg: DFF<Bit>,
     trace_reg: DFF<Bit>,
+    abort_reg: DFF<Bit>,
     bvalid_reg: DFF<Bit>,
     rvalid_reg: DFF<Bit>,
     rdata_reg: DFF<Bits<32>>,
+    /// Neither reset is active.
+    live: Signal<Local, Bit>,
     take_write: Signal<Local, Bit>,
     take_read: Signal<Local, Bit>,
     read_word: Signal<Local, Bits<32>>,
@@ -208,6 +218,9 @@ impl Default for HostRegisters {
     fn default() -> Self {
         HostRegisters {
             clock: Default::default(),
+            reset: Default::default(),
+            aresetn: Default::default(),
+            live: Default::default(),
             awaddr: Default::default(),
             awvalid: Default::default(),
             awready: Default::default(),
@@ -324,6 +337,8 @@ impl Default for HostRegisters {
             r_launch_order: Default::default(),
             start_reg: Default::default(),
             trace_reg: Default::default(),
+            abort_reg: Default::default(),
+            abort: Default::default(),
             bvalid_reg: Default::default(),
             rvalid_reg: Default::default(),
             rdata_reg: Default::default(),
@@ -439,26 +454,31 @@ impl Logic for HostRegisters {
             r_launch_order,
             start_reg,
             trace_reg,
+            abort_reg,
             bvalid_reg,
             rvalid_reg,
             rdata_reg
         );
         // write channel: address and data together, one response at a time
-        self.take_write.next = self.awvalid.val() & self.wvalid.val() & !self.bvalid_reg.q.val();
+        self.live.next = self.aresetn.val() & !self.reset.val();
+        self.take_write.next =
+            self.awvalid.val() & self.wvalid.val() & !self.bvalid_reg.q.val() & self.live.val();
         self.awready.next = self.take_write.val();
         self.wready.next = self.take_write.val();
         self.bresp.next = self.zero2.val();
-        self.bvalid.next = self.bvalid_reg.q.val();
+        self.bvalid.next = self.bvalid_reg.q.val() & self.live.val();
         if self.take_write.val() {
             self.bvalid_reg.d.next = true;
         } else if self.bready.val() {
             self.bvalid_reg.d.next = false;
         }
         self.start_reg.d.next = false;
+        self.abort_reg.d.next = false;
         if self.take_write.val() {
             if self.awaddr.val() == self.a_control.val() {
                 self.start_reg.d.next = self.wdata.val().get_bit(0);
                 self.trace_reg.d.next = self.wdata.val().get_bit(1);
+                self.abort_reg.d.next = self.wdata.val().get_bit(2);
             }
             if self.awaddr.val() == self.a_samples.val() {
                 self.r_samples.d.next = self.wdata.val().get_bits::<11>(0);
@@ -586,6 +606,7 @@ impl Logic for HostRegisters {
         }
         self.start.next = self.start_reg.q.val();
         self.trace.next = self.trace_reg.q.val();
+        self.abort.next = self.abort_reg.q.val();
         self.samples.next = self.r_samples.q.val();
         self.max_iterations.next = self.r_max_iterations.q.val();
         self.vertices.next = self.r_vertices.q.val();
@@ -788,16 +809,24 @@ impl Logic for HostRegisters {
             self.read_word.next = bit_cast::<32, 17>(self.best_weight.val());
         }
         // read channel: the word is registered, answered the clock after the address
-        self.take_read.next = self.arvalid.val() & !self.rvalid_reg.q.val();
-        self.arready.next = !self.rvalid_reg.q.val();
+        self.take_read.next = self.arvalid.val() & !self.rvalid_reg.q.val() & self.live.val();
+        self.arready.next = !self.rvalid_reg.q.val() & self.live.val();
         self.rresp.next = self.zero2.val();
-        self.rvalid.next = self.rvalid_reg.q.val();
+        self.rvalid.next = self.rvalid_reg.q.val() & self.live.val();
         self.rdata.next = self.rdata_reg.q.val();
         if self.take_read.val() {
             self.rvalid_reg.d.next = true;
             self.rdata_reg.d.next = self.read_word.val();
         } else if self.rready.val() {
             self.rvalid_reg.d.next = false;
+        }
+        // a reset drops the responses in flight and any pending command; the configuration
+        // registers keep what was written (the host writes them for every job)
+        if self.reset.val() {
+            self.bvalid_reg.d.next = false;
+            self.rvalid_reg.d.next = false;
+            self.start_reg.d.next = false;
+            self.abort_reg.d.next = false;
         }
     }
 }

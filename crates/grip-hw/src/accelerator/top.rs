@@ -47,6 +47,9 @@ use rust_hdl::prelude::*;
 pub const MAX_CORES: usize = 32;
 /// Largest M (the sampling blocks' capacity).
 pub const MAX_SAMPLES: usize = 1024;
+/// Clocks a reset or an abort holds every unit idle: longer than the deepest pipeline, so that
+/// nothing started before it is still under way after it (see the test beside it).
+pub const RESET_HOLD_CLOCKS: u64 = 64;
 
 /// What is built: the core count and every core's capacities.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -134,6 +137,9 @@ pub enum RunState {
 #[derive(LogicBlock)]
 pub struct Accelerator {
     pub clock: Signal<In, Clock>,
+    /// AXI ARESETn: active low, synchronous to `clock` (the block design's processor-system
+    /// reset). While low, and for one clock after, no AXI channel is valid or ready.
+    pub aresetn: Signal<In, Bit>,
     /// AXI4-Lite control and status (see the register map).
     pub s_axil_awaddr: Signal<In, Bits<8>>,
     pub s_axil_awvalid: Signal<In, Bit>,
@@ -165,6 +171,22 @@ pub struct Accelerator {
     /// High from a start until the run's result is in the registers.
     pub busy: Signal<Out, Bit>,
     regs: HostRegisters,
+    /// `aresetn` low, registered (the reset's fanout starts at a flip-flop).
+    in_reset: DFF<Bit>,
+    /// Clocks left of a reset's or an abort's hold.
+    hold: DFF<Bits<7>>,
+    /// Every unit's reset: high while the hold lasts.
+    unit_reset: DFF<Bit>,
+    /// A reset's or an abort's clean-up is under way (the hold, the depth buffers' clear, a trace
+    /// word still offered): a start waits.
+    settling: Signal<Local, Bit>,
+    any_clearing: Signal<Local, Bit>,
+    /// Neither `aresetn` nor its registered copy is low: the AXI channels may be valid or ready
+    /// (the registered reset still drops a response taken in its last clock).
+    axi_live: Signal<Local, Bit>,
+    hold_clocks: Constant<Bits<7>>,
+    zero7: Constant<Bits<7>>,
+    one7: Constant<Bits<7>>,
     cores: Vec<RasterCore>,
     /// One-hot core select of the launch and weigh loops.
     sel: Vec<DFF<Bit>>,
@@ -299,6 +321,16 @@ impl Accelerator {
         cfg.validate().expect("accelerator configuration");
         Accelerator {
             clock: Default::default(),
+            aresetn: Default::default(),
+            in_reset: Default::default(),
+            hold: Default::default(),
+            unit_reset: Default::default(),
+            settling: Default::default(),
+            any_clearing: Default::default(),
+            axi_live: Default::default(),
+            hold_clocks: k(RESET_HOLD_CLOCKS),
+            zero7: k(0),
+            one7: k(1),
             s_axil_awaddr: Default::default(),
             s_axil_awvalid: Default::default(),
             s_axil_awready: Default::default(),
@@ -450,6 +482,9 @@ impl Logic for Accelerator {
         dff_setup!(
             self,
             clock,
+            in_reset,
+            hold,
+            unit_reset,
             ld_active,
             ld_kind,
             ld_left,
@@ -499,7 +534,33 @@ impl Logic for Accelerator {
             self.sigma[i].clock.next = self.clock.val();
             self.sigma[i].d.next = self.sigma[i].q.val();
         }
-        // host registers
+        // reset and abort: the hold starts the clock after the request, every unit's reset the
+        // clock after that
+        self.in_reset.d.next = !self.aresetn.val();
+        self.regs.reset.next = self.in_reset.q.val();
+        self.regs.aresetn.next = self.aresetn.val();
+        self.axi_live.next = self.aresetn.val() & !self.in_reset.q.val();
+        if self.in_reset.q.val() | self.regs.abort.val() {
+            self.hold.d.next = self.hold_clocks.val();
+        } else if self.hold.q.val() != self.zero7.val() {
+            self.hold.d.next = self.hold.q.val() - self.one7.val();
+        }
+        self.unit_reset.d.next = self.hold.q.val() != self.zero7.val();
+        self.weigh.reset.next = self.unit_reset.q.val();
+        self.sorter.reset.next = self.unit_reset.q.val();
+        self.resampler.reset.next = self.unit_reset.q.val();
+        self.any_clearing.next = false;
+        for i in 0..self.cores.len() {
+            self.cores[i].reset.next = self.unit_reset.q.val();
+            if self.cores[i].clearing.val() {
+                self.any_clearing.next = true;
+            }
+        }
+        self.settling.next = (self.hold.q.val() != self.zero7.val())
+            | self.unit_reset.q.val()
+            | self.any_clearing.val()
+            | self.t_valid.q.val();
+        // host registers (they keep their channels idle in reset)
         self.regs.awaddr.next = self.s_axil_awaddr.val();
         self.regs.awvalid.next = self.s_axil_awvalid.val();
         self.s_axil_awready.next = self.regs.awready.val();
@@ -517,8 +578,8 @@ impl Logic for Accelerator {
         self.s_axil_rresp.next = self.regs.rresp.val();
         self.s_axil_rvalid.next = self.regs.rvalid.val();
         self.regs.rready.next = self.s_axil_rready.val();
-        self.regs.busy.next = self.state.q.val() != RunState::Idle;
-        self.busy.next = self.state.q.val() != RunState::Idle;
+        self.regs.busy.next = (self.state.q.val() != RunState::Idle) | self.settling.val();
+        self.busy.next = (self.state.q.val() != RunState::Idle) | self.settling.val();
         self.regs.done.next = self.done_flag.q.val();
         self.regs.converged.next = self.converged.q.val();
         self.regs.info.next = self.info.val();
@@ -609,8 +670,9 @@ impl Logic for Accelerator {
             }
         }
         // load stream: a header (lane 0 kind, lane 1 count), then count payload words
-        self.s_axis_tready.next = self.state.q.val() == RunState::Idle;
-        self.ld_take.next = self.s_axis_tvalid.val() & (self.state.q.val() == RunState::Idle);
+        self.s_axis_tready.next =
+            (self.state.q.val() == RunState::Idle) & !self.unit_reset.q.val() & self.axi_live.val();
+        self.ld_take.next = self.s_axis_tvalid.val() & self.s_axis_tready.val();
         self.ld_payload.next = self.ld_take.val() & self.ld_active.q.val();
         if self.ld_take.val() {
             if self.ld_active.q.val() {
@@ -887,7 +949,7 @@ impl Logic for Accelerator {
             | (bit_cast::<256, 10>(self.slot.val()) << 224)
             | (bit_cast::<256, 16>(self.it.q.val()) << 240);
         self.m_axis_tdata.next = self.t_data.q.val();
-        self.m_axis_tvalid.next = self.t_valid.q.val();
+        self.m_axis_tvalid.next = self.t_valid.q.val() & self.axi_live.val();
         self.m_axis_tlast.next = self.t_last.q.val();
         // run clock count (saturating)
         if (self.state.q.val() != RunState::Idle) & (self.cycles.q.val() != self.all32.val()) {
@@ -896,7 +958,11 @@ impl Logic for Accelerator {
         self.push_valid.d.next = false;
         match self.state.q.val() {
             RunState::Idle => {
-                if self.regs.start.val() {
+                // a trace word an abort left offered
+                if self.m_axis_tready.val() {
+                    self.t_valid.d.next = false;
+                }
+                if self.regs.start.val() & !self.settling.val() {
                     self.trace_on.d.next = self.regs.trace.val();
                     self.done_flag.d.next = false;
                     self.converged.d.next = false;
@@ -1099,5 +1165,43 @@ impl Logic for Accelerator {
                 self.state.d.next = RunState::Order;
             }
         }
+        // a reset or an abort: every unit idle. An abort leaves a trace word already offered on
+        // the port until it is taken (AXI4-Stream); `aresetn` withdraws it.
+        if self.unit_reset.q.val() {
+            self.state.d.next = RunState::Idle;
+            self.ld_active.d.next = false;
+            self.push_valid.d.next = false;
+            self.done_flag.d.next = false;
+            self.converged.d.next = false;
+            for i in 0..self.cores.len() {
+                self.sel[i].d.next = false;
+            }
+        }
+        if self.in_reset.q.val() {
+            self.t_valid.d.next = false;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster_core::{core, triangle_setup, vertex_unit};
+    use crate::sampling::{diffuser, draw_weight, gaussian};
+
+    /// The hold outlasts every pipeline that has no reset of its own, even all of them in one
+    /// chain: the vertex unit, the triangle fetch (3 clocks) and setup, the traversal's fragments
+    /// to the z-buffer (divider, address register, read-modify-write), the draw-weight unit, the
+    /// Gaussian streams and the diffuser. Nothing started before a reset lands after it.
+    #[test]
+    fn the_reset_hold_outlasts_the_pipelines() {
+        let chain = vertex_unit::LATENCY as u64
+            + 3
+            + triangle_setup::LATENCY as u64
+            + core::DRAIN_CLOCKS
+            + u64::from(draw_weight::LATENCY)
+            + gaussian::LATENCY as u64
+            + diffuser::LATENCY as u64;
+        assert!(chain < RESET_HOLD_CLOCKS, "{chain} clocks of pipeline");
     }
 }

@@ -66,6 +66,14 @@ pub enum Op {
     Expect(u32, u32),
     /// AXI4-Lite read whose value is reported (the RTL's own answer, not compared).
     Print(u32),
+    /// This many clocks with the trace port's back-pressure, its words taken and not compared
+    /// (a run to be cut short: [`Op::Run`] with no [`Op::Trace`] after it, then this).
+    Clocks(u32),
+    /// CONTROL's abort, then wait until STATUS says not busy (trace words not compared).
+    Abort,
+    /// `aresetn` low for this many clocks (no AXI channel may be valid or ready meanwhile, nor in
+    /// the clock after), then wait until STATUS says not busy.
+    Reset(u32),
 }
 
 /// What the accelerator answered for one job ([`Job::readback_program`]).
@@ -268,13 +276,20 @@ impl Job {
                 w.push([word, 0, 0, 0, 0, 0, 0, 0]);
             }
         }
-        w.push(header(load_kind::POSES, self.start.len()));
+        w.extend(self.pose_words());
+        w
+    }
+
+    /// The start poses' part of the load stream (header and payload): all that must be loaded
+    /// again after an abort or a reset.
+    pub fn pose_words(&self) -> Vec<Word> {
+        let mut w = vec![[load_kind::POSES, self.start.len() as u32, 0, 0, 0, 0, 0, 0]];
         w.extend(self.start.iter().map(pose_lanes));
         w
     }
 
     /// The register writes and load-stream words every program starts with.
-    fn load_program(&self) -> Vec<Op> {
+    pub fn load_program(&self) -> Vec<Op> {
         let mut ops: Vec<Op> = self
             .registers()
             .into_iter()
@@ -296,9 +311,36 @@ impl Job {
 
     /// The whole host program with the model's expectations.
     pub fn program(&self) -> Vec<Op> {
-        let e = self.expected();
         let mut ops = self.load_program();
-        ops.push(Op::Run(3));
+        ops.extend(self.run_program());
+        ops
+    }
+
+    /// Runs cut short, then the whole run: load; for each of `cuts` (clocks), the start poses of
+    /// `cut_short` (another job on the same mesh and window) and a run with the trace, stopped
+    /// after that many clocks by an abort (even entries) or by `aresetn` held low for 16 clocks
+    /// (odd ones), then the idle STATUS checked; then this job's start poses again and
+    /// [`Job::run_program`]. Nothing of a cut-short run may reach the next: its half-rendered
+    /// depth buffers hold other poses' pixels.
+    pub fn interrupted_program(&self, cut_short: &Job, cuts: &[u32]) -> Vec<Op> {
+        let mut ops = self.load_program();
+        for (k, &c) in cuts.iter().enumerate() {
+            ops.extend(cut_short.pose_words().into_iter().map(Op::Stream));
+            ops.push(Op::Run(regmap::CONTROL_START | regmap::CONTROL_TRACE));
+            ops.push(Op::Clocks(c));
+            ops.push(if k % 2 == 0 { Op::Abort } else { Op::Reset(16) });
+            ops.push(Op::Expect(regmap::STATUS, 0));
+        }
+        ops.extend(self.pose_words().into_iter().map(Op::Stream));
+        ops.extend(self.run_program());
+        ops
+    }
+
+    /// A run of the loaded job with the trace, and every expectation of the model: every trace
+    /// word, the status and the result registers.
+    pub fn run_program(&self) -> Vec<Op> {
+        let e = self.expected();
+        let mut ops = vec![Op::Run(regmap::CONTROL_START | regmap::CONTROL_TRACE)];
         for (it, rec) in e.trace.iter().enumerate() {
             let m = rec.poses.len();
             let order = launch_order(&rec.poses, self.launch_ordered);
@@ -404,6 +446,7 @@ pub fn job_for_mesh(
 /// The accelerator for `hw`, connected.
 pub fn circuit(hw: &AcceleratorConfig) -> Accelerator {
     let mut uut = Accelerator::new(hw);
+    uut.aresetn.next = true;
     uut.connect_all();
     uut
 }
@@ -575,6 +618,49 @@ fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, 
             Op::Print(a) => {
                 printed.push((*a, axi_read(&mut u, *a)));
             }
+            Op::Clocks(n) => {
+                for _ in 0..*n {
+                    lfsr = (lfsr >> 1) ^ (0u16.wrapping_sub(lfsr & 1) & 0xB400);
+                    u.m_axis_tready.next = lfsr & 3 != 0;
+                    tick(&mut u);
+                }
+                u.m_axis_tready.next = false;
+            }
+            Op::Abort => {
+                u.m_axis_tready.next = true;
+                axi_write(&mut u, regmap::CONTROL, regmap::CONTROL_ABORT);
+                while axi_read(&mut u, regmap::STATUS) & regmap::STATUS_BUSY != 0 {}
+                u.m_axis_tready.next = false;
+            }
+            Op::Reset(n) => {
+                u.m_axis_tready.next = true;
+                u.aresetn.next = false;
+                for k in 0..=*n {
+                    // the clock after the reset too (the registered reset still holds)
+                    u.aresetn.next = k == *n;
+                    settle(&mut u);
+                    let live = [
+                        u.s_axil_awready.val(),
+                        u.s_axil_wready.val(),
+                        u.s_axil_bvalid.val(),
+                        u.s_axil_arready.val(),
+                        u.s_axil_rvalid.val(),
+                        u.s_axis_tready.val(),
+                        u.m_axis_tvalid.val(),
+                    ];
+                    if live.iter().any(|&b| b) {
+                        return Outcome::failed(
+                            passed,
+                            cases,
+                            cycles,
+                            format!("mismatch: an AXI channel valid or ready in reset: {live:?}"),
+                        );
+                    }
+                    tick(&mut u);
+                }
+                while axi_read(&mut u, regmap::STATUS) & regmap::STATUS_BUSY != 0 {}
+                u.m_axis_tready.next = false;
+            }
             Op::Expect(a, v) => {
                 let got = axi_read(&mut u, *a);
                 if got != *v {
@@ -617,6 +703,9 @@ pub fn vectors(ops: &[Op]) -> String {
             Op::WaitDone => entry(5, regmap::STATUS, &z),
             Op::Expect(a, v) => entry(6, *a, &one(*v)),
             Op::Print(a) => entry(7, *a, &z),
+            Op::Clocks(n) => entry(8, *n, &z),
+            Op::Abort => entry(9, regmap::CONTROL, &z),
+            Op::Reset(n) => entry(10, *n, &z),
         })
         .collect()
 }
@@ -710,6 +799,23 @@ pub fn run_through_block_design(
 ) -> Result<Outcome, String> {
     let b = bench_of_jobs(hw, jobs, Design::BlockDesign)?;
     super::bench::run_streaming(&b, sim, work, on_line).map(|(o, _, _)| o)
+}
+
+/// A host program on one build of `design`: in rust-hdl (the accelerator itself) or a bench.
+pub fn run_ops(
+    hw: &AcceleratorConfig,
+    ops: &[Op],
+    design: Design,
+    sim: Sim,
+    work: &Path,
+) -> Result<Outcome, String> {
+    match (sim, design) {
+        (Sim::RustHdl, _) => Ok(run_rust_hdl(hw, ops)),
+        (_, Design::Accelerator) => super::bench::run(&bench(hw, ops), sim, work),
+        (_, Design::BlockDesign) => {
+            super::bench::run(&bench_through_block_design(hw, ops), sim, work)
+        }
+    }
 }
 
 /// The jobs one after the other on one accelerator build (rust-hdl or a bench).

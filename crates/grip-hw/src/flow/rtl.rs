@@ -3,6 +3,7 @@
 
 use crate::accelerator::top::AcceleratorConfig;
 use crate::cosim::accelerator::{verilog, CORE_MODULE, TOP};
+use crate::flow::vivado::CLOCK_HZ;
 
 /// Module of the block-design wrapper.
 pub const WRAPPER: &str = "grip_accelerator_bd";
@@ -48,7 +49,8 @@ pub fn split_modules(verilog: &str, prefix: &str) -> (String, String) {
 }
 
 /// The block-design wrapper: the accelerator's ports with Vivado interface attributes (AXI4-Lite
-/// slave `s_axil`, AXI4-Stream slave `s_axis` and master `m_axis`, all on clock `aclk`).
+/// slave `s_axil`, AXI4-Stream slave `s_axis` and master `m_axis`, all on clock `aclk` with the
+/// active-low reset `aresetn`).
 pub fn wrapper(hw: &AcceleratorConfig) -> String {
     let lite = [
         ("awaddr", "input", 8, "AWADDR"),
@@ -82,9 +84,13 @@ pub fn wrapper(hw: &AcceleratorConfig) -> String {
         ("tlast", "output", 1, "TLAST"),
     ];
     let mut ports = vec![
-        "    (* X_INTERFACE_INFO = \"xilinx.com:signal:clock:1.0 aclk CLK\" *)\n    (* X_INTERFACE_PARAMETER = \"ASSOCIATED_BUSIF s_axil:s_axis:m_axis, FREQ_HZ 200000000\" *)\n    input wire aclk".to_string(),
+        format!("    (* X_INTERFACE_INFO = \"xilinx.com:signal:clock:1.0 aclk CLK\" *)\n    (* X_INTERFACE_PARAMETER = \"ASSOCIATED_BUSIF s_axil:s_axis:m_axis, ASSOCIATED_RESET aresetn, FREQ_HZ {CLOCK_HZ}\" *)\n    input wire aclk"),
+        "    (* X_INTERFACE_INFO = \"xilinx.com:signal:reset:1.0 aresetn RST\" *)\n    (* X_INTERFACE_PARAMETER = \"POLARITY ACTIVE_LOW\" *)\n    input wire aresetn".to_string(),
     ];
-    let mut conns = vec!["        .clock(aclk)".to_string()];
+    let mut conns = vec![
+        "        .clock(aclk)".to_string(),
+        "        .aresetn(aresetn)".to_string(),
+    ];
     let mut group = |bus: &str,
                      kind: &str,
                      sigs: &[(&str, &str, usize, &str)],

@@ -162,6 +162,8 @@ connect_bd_net [get_bd_pins zynq_ultra_ps_e_0/pl_resetn0] [get_bd_pins proc_sys_
 connect_bd_net [get_bd_pins clk_wiz_0/locked] [get_bd_pins proc_sys_reset_0/dcm_locked]
 
 set acc [create_bd_cell -type module -reference {WRAPPER} grip_accelerator_0]
+# the accelerator's reset: the processor-system reset of its clock (held until the MMCM locks)
+connect_bd_net [get_bd_pins proc_sys_reset_0/peripheral_aresetn] [get_bd_pins grip_accelerator_0/aresetn]
 
 set dma [create_bd_cell -type ip -vlnv xilinx.com:ip:axi_dma axi_dma_0]
 set_property -dict [list \

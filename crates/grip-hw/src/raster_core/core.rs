@@ -56,6 +56,8 @@ pub enum CoreState {
 #[derive(LogicBlock)]
 pub struct RasterCore {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): the sample stops, every unit returns to idle and the z-buffer clears itself (`clearing`) once the reset is released.
+    pub reset: Signal<In, Bit>,
     /// Mesh vertex write port: vertex `v_addr`, model coordinates in 1/256 mm (20-bit).
     pub v_we: Signal<In, Bit>,
     pub v_addr: Signal<In, Bits<12>>,
@@ -125,6 +127,8 @@ pub struct RasterCore {
     pub pass_j_lo: Signal<In, Bits<11>>,
     pub pass_j_hi: Signal<In, Bits<11>>,
     pub busy: Signal<Out, Bit>,
+    /// The z-buffer is being cleared after a reset (a start waits until it is done).
+    pub clearing: Signal<Out, Bit>,
     /// High for one clock when the counts of the sample are ready (held until the next).
     pub done: Signal<Out, Bit>,
     pub rendered: Signal<Out, Bits<21>>,
@@ -226,6 +230,7 @@ pub struct RasterCore {
     one4: Constant<Bits<4>>,
     /// Queue pointers and counts.
     one_ptr: Constant<Bits<5>>,
+    zero_ptr: Constant<Bits<5>>,
     zero_n: Constant<Bits<6>>,
     one_n: Constant<Bits<6>>,
     zero13: Constant<Bits<13>>,
@@ -272,6 +277,8 @@ impl RasterCore {
         let own_vertices = if shared { 1 } else { max_vertices };
         RasterCore {
             clock: Default::default(),
+            reset: Default::default(),
+            clearing: Default::default(),
             v_we: Default::default(),
             v_addr: Default::default(),
             v_x: Default::default(),
@@ -401,6 +408,7 @@ impl RasterCore {
             zero4: Constant::new(0u64.to_bits()),
             one4: Constant::new(1u64.to_bits()),
             one_ptr: Constant::new(1u64.to_bits()),
+            zero_ptr: Constant::new(0u64.to_bits()),
             zero_n: Constant::new(0u64.to_bits()),
             one_n: Constant::new(1u64.to_bits()),
             zero13: Constant::new(0u64.to_bits()),
@@ -469,6 +477,10 @@ impl Logic for RasterCore {
         );
         clock!(self, clock, rot, vunit, setup, walk, zbuf, vram_x, vram_y, vram_z, tram, sv0, fifo);
         self.busy.next = self.state.q.val() != CoreState::Idle;
+        self.clearing.next = self.zbuf.clearing.val();
+        self.rot.reset.next = self.reset.val();
+        self.walk.reset.next = self.reset.val();
+        self.zbuf.reset.next = self.reset.val();
         self.pass_wait.next =
             (self.state.q.val() == CoreState::Drain) & (self.count.q.val() == self.drain_end.val());
         self.done_reg.d.next = false;
@@ -820,6 +832,24 @@ impl Logic for RasterCore {
                     self.state.d.next = CoreState::Idle;
                 }
             }
+        }
+        // a reset stops the sample where it is; the z-buffer clears itself after it
+        if self.reset.val() {
+            self.vu_valid.d.next = false;
+            self.f_first.d.next = false;
+            self.f_pair.d.next = false;
+            self.f_c.d.next = false;
+            self.f_rest.d.next = false;
+            self.g_c.d.next = false;
+            self.g_rest.d.next = false;
+            self.pushed_last.d.next = false;
+            self.fr_valid.d.next = false;
+            self.done_reg.d.next = false;
+            self.in_flight.d.next = self.zero_n.val();
+            self.queued.d.next = self.zero_n.val();
+            self.head.d.next = self.zero_ptr.val();
+            self.tail.d.next = self.zero_ptr.val();
+            self.state.d.next = CoreState::Idle;
         }
     }
 }

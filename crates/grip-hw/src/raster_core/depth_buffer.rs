@@ -53,11 +53,17 @@ pub enum PassState {
     Stream,
     /// The last step's data are in; the counts settle.
     Drain,
+    /// After a reset: every word of the z-buffer is written 0, one per clock, so that a render
+    /// cut short leaves nothing behind for the next pass.
+    Clear,
 }
 
 #[derive(LogicBlock)]
 pub struct DepthBuffer {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): the fragment pipeline and the pass stop, and the z-buffer
+    /// is cleared (`clearing`, one clock per word) once the reset is released.
+    pub reset: Signal<In, Bit>,
     /// Frame side (held), 1..=256 for this buffer's 16 address bits.
     pub size: Signal<In, Bits<11>>,
     /// Thresholds (held): inlier distance epsilon and contour depth step, mm.
@@ -86,6 +92,8 @@ pub struct DepthBuffer {
     /// High for one clock at the end of the pass, with the counts.
     pub pass_done: Signal<Out, Bit>,
     pub busy: Signal<Out, Bit>,
+    /// The z-buffer is being cleared after a reset (`busy` too).
+    pub clearing: Signal<Out, Bit>,
     pub rendered: Signal<Out, Bits<COUNT_BITS>>,
     pub inliers: Signal<Out, Bits<COUNT_BITS>>,
     pub edges: Signal<Out, Bits<COUNT_BITS>>,
@@ -168,6 +176,9 @@ pub struct DepthBuffer {
     zero17: Constant<Bits<17>>,
     one11: Constant<Bits<11>>,
     one_a: Constant<Bits<ADDR_BITS>>,
+    zero_a: Constant<Bits<ADDR_BITS>>,
+    /// The z-buffer's last address (`max_size^2 - 1`), where the clear ends.
+    last_a: Constant<Bits<ADDR_BITS>>,
     one_c: Constant<Bits<COUNT_BITS>>,
     zero_c: Constant<Bits<COUNT_BITS>>,
 }
@@ -184,6 +195,8 @@ impl DepthBuffer {
         assert!((1..=256).contains(&max_size), "frame side {max_size}");
         DepthBuffer {
             clock: Default::default(),
+            reset: Default::default(),
+            clearing: Default::default(),
             size: Default::default(),
             epsilon: Default::default(),
             depth_step: Default::default(),
@@ -278,6 +291,8 @@ impl DepthBuffer {
             zero17: Constant::new(0u64.to_bits()),
             one11: Constant::new(1u64.to_bits()),
             one_a: Constant::new(1u64.to_bits()),
+            zero_a: Constant::new(0u64.to_bits()),
+            last_a: Constant::new(((max_size * max_size - 1) as u64).to_bits()),
             one_c: Constant::new(1u64.to_bits()),
             zero_c: Constant::new(0u64.to_bits()),
         }
@@ -325,6 +340,7 @@ impl Logic for DepthBuffer {
         );
         clock!(self, clock, zbuf, lb0, lb1);
         self.busy.next = self.state.q.val() != PassState::Idle;
+        self.clearing.next = self.state.q.val() == PassState::Clear;
         // fragments: read now, decide and write next clock
         self.f_valid.d.next = self.frag_valid.val();
         self.f_addr.d.next = self.frag_addr.val();
@@ -367,6 +383,11 @@ impl Logic for DepthBuffer {
             self.zbuf.write_address.next = self.read_addr.q.val();
             self.zbuf.write_data.next = self.zero16.val();
             self.zbuf.write_enable.next = self.in_frame.val();
+        } else if self.state.q.val() == PassState::Clear {
+            self.zbuf.read_address.next = self.read_addr.q.val();
+            self.zbuf.write_address.next = self.read_addr.q.val();
+            self.zbuf.write_data.next = self.zero16.val();
+            self.zbuf.write_enable.next = true;
         } else {
             self.zbuf.read_address.next = self.frag_addr.val();
             self.zbuf.write_address.next = self.f_addr.q.val();
@@ -514,6 +535,25 @@ impl Logic for DepthBuffer {
                 self.done_reg.d.next = true;
                 self.state.d.next = PassState::Idle;
             }
+            PassState::Clear => {
+                self.read_addr.d.next = self.read_addr.q.val() + self.one_a.val();
+                if self.read_addr.q.val() == self.last_a.val() {
+                    self.state.d.next = PassState::Idle;
+                }
+            }
+        }
+        if self.reset.val() {
+            self.f_valid.d.next = false;
+            self.f_prev_valid.d.next = false;
+            self.d_in_frame.d.next = false;
+            self.d_lb_ok.d.next = false;
+            self.d_right_ok.d.next = false;
+            self.d_above_ok.d.next = false;
+            self.d_centre_ok.d.next = false;
+            self.d_last.d.next = false;
+            self.done_reg.d.next = false;
+            self.read_addr.d.next = self.zero_a.val();
+            self.state.d.next = PassState::Clear;
         }
     }
 }

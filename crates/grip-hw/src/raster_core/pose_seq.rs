@@ -20,6 +20,8 @@ pub const CYCLES: u64 = LAST_STEP + 2;
 #[derive(LogicBlock)]
 pub struct PoseRotationSeq {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): back to idle.
+    pub reset: Signal<In, Bit>,
     /// Compute R for these angles (taken when not busy).
     pub start: Signal<In, Bit>,
     /// Binary angles, 65536 per turn.
@@ -105,6 +107,7 @@ impl Default for PoseRotationSeq {
     fn default() -> Self {
         PoseRotationSeq {
             clock: Default::default(),
+            reset: Default::default(),
             start: Default::default(),
             roll: Default::default(),
             pitch: Default::default(),
@@ -336,5 +339,8 @@ impl Logic for PoseRotationSeq {
         self.r20.next = self.o_r20.q.val();
         self.r21.next = self.o_r21.q.val();
         self.r22.next = self.o_r22.q.val();
+        if self.reset.val() {
+            self.active.d.next = false;
+        }
     }
 }

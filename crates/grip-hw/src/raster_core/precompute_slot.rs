@@ -36,6 +36,8 @@ pub enum SlotState {
 #[derive(LogicBlock)]
 pub struct PrecomputeSlot {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): the slot empties.
+    pub reset: Signal<In, Bit>,
     /// Take the setup on the inputs (when `idle`).
     pub load: Signal<In, Bit>,
     /// The setup of one drawn triangle (`TriangleSetupUnit`'s outputs).
@@ -171,6 +173,7 @@ impl Default for PrecomputeSlot {
     fn default() -> Self {
         PrecomputeSlot {
             clock: Default::default(),
+            reset: Default::default(),
             load: Default::default(),
             d: Default::default(),
             e0_xa: Default::default(),
@@ -423,6 +426,9 @@ impl Logic for PrecomputeSlot {
                     self.state.d.next = SlotState::Idle;
                 }
             }
+        }
+        if self.reset.val() {
+            self.state.d.next = SlotState::Idle;
         }
     }
 }

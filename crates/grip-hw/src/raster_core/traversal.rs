@@ -61,6 +61,8 @@ pub fn schedule_clocks(walks: &[u64]) -> u64 {
 #[derive(LogicBlock)]
 pub struct Traversal {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): the slots empty and the walk stops.
+    pub reset: Signal<In, Bit>,
     /// Take the setup on the inputs (when `ready`).
     pub start: Signal<In, Bit>,
     /// The setup of one drawn triangle (`TriangleSetupUnit`'s outputs).
@@ -283,6 +285,7 @@ impl Default for Traversal {
     fn default() -> Self {
         Traversal {
             clock: Default::default(),
+            reset: Default::default(),
             start: Default::default(),
             d: Default::default(),
             e0_xa: Default::default(),
@@ -535,6 +538,9 @@ impl Logic for Traversal {
         self.slot0.ds_in.next = self.ds_sum.val();
         self.slot0.dsy_in.next = self.dsy_sum.val();
         self.slot0.s_sum.next = self.s_sum.val();
+        self.slot0.reset.next = self.reset.val();
+        self.slot1.reset.next = self.reset.val();
+        self.slot2.reset.next = self.reset.val();
         self.slot0.load.next = self.start.val() & (self.fill.q.val() == self.zero2.val());
         self.slot1.d.next = self.d.val();
         self.slot1.e0_xa.next = self.e0_xa.val();
@@ -978,6 +984,14 @@ impl Logic for Traversal {
             self.w_dx2.d.next = self.h_dx2.val();
             self.w_dy2.d.next = self.h_dy2.val();
             self.w_bias2.d.next = self.h_bias2.val();
+        }
+        // a reset empties the slots and stops the walk (the divider's pipeline drains by itself)
+        if self.reset.val() {
+            self.fill.d.next = self.zero2.val();
+            self.take.d.next = self.zero2.val();
+            self.loaded1.d.next = false;
+            self.loaded2.d.next = false;
+            self.w_active.d.next = false;
         }
     }
 }

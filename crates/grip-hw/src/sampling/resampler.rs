@@ -49,6 +49,8 @@ pub enum ResampleState {
 #[derive(LogicBlock)]
 pub struct Resampler {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): back to idle (the next load begins with `clear`).
+    pub reset: Signal<In, Bit>,
     /// M, 1..=1024 (held while loading and drawing).
     pub samples: Signal<In, Bits<11>>,
     /// Begin a new load (the next push is rank 0).
@@ -115,6 +117,7 @@ impl Default for Resampler {
     fn default() -> Self {
         Resampler {
             clock: Default::default(),
+            reset: Default::default(),
             samples: Default::default(),
             clear: Default::default(),
             push: Default::default(),
@@ -298,6 +301,9 @@ impl Logic for Resampler {
                     self.state.d.next = ResampleState::Rand;
                 }
             }
+        }
+        if self.reset.val() {
+            self.state.d.next = ResampleState::Idle;
         }
     }
 }

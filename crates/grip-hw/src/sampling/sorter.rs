@@ -48,6 +48,8 @@ pub enum SortState {
 #[derive(LogicBlock)]
 pub struct Sorter {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): back to idle (the next start sorts afresh).
+    pub reset: Signal<In, Bit>,
     /// M, 1..=1024 (held while sorting).
     pub samples: Signal<In, Bits<11>>,
     /// Weight write port: weight of sample `w_addr`, Q1.16 (any 17-bit value sorts).
@@ -98,6 +100,7 @@ impl Default for Sorter {
     fn default() -> Self {
         Sorter {
             clock: Default::default(),
+            reset: Default::default(),
             samples: Default::default(),
             w_we: Default::default(),
             w_addr: Default::default(),
@@ -300,6 +303,10 @@ impl Logic for Sorter {
                 self.done_reg.d.next = true;
                 self.state.d.next = SortState::Idle;
             }
+        }
+        if self.reset.val() {
+            self.done_reg.d.next = false;
+            self.state.d.next = SortState::Idle;
         }
     }
 }

@@ -36,6 +36,8 @@ pub enum WeightState {
 #[derive(LogicBlock)]
 pub struct WeightUnit {
     pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): back to idle.
+    pub reset: Signal<In, Bit>,
     /// Begin a sample (ignored while `busy`); counts and score are taken at this edge.
     pub start: Signal<In, Bit>,
     /// |r|: rendered pixels.
@@ -102,6 +104,7 @@ impl Default for WeightUnit {
     fn default() -> Self {
         WeightUnit {
             clock: Default::default(),
+            reset: Default::default(),
             start: Default::default(),
             rendered: Default::default(),
             inliers: Default::default(),
@@ -258,6 +261,10 @@ impl Logic for WeightUnit {
                 self.done_reg.d.next = true;
                 self.state.d.next = WeightState::Idle;
             }
+        }
+        if self.reset.val() {
+            self.done_reg.d.next = false;
+            self.state.d.next = WeightState::Idle;
         }
     }
 }
