@@ -10,6 +10,7 @@ mod cmd_models;
 mod cmd_render;
 mod cmd_report;
 mod cmd_scene;
+mod cmd_timing;
 mod common;
 mod plot;
 
@@ -38,6 +39,8 @@ enum Command {
     Eval(cmd_eval::EvalArgs),
     /// Emit the accelerator's Verilog, the Vivado flow for the ZCU102 and resource reports.
     Build(cmd_build::BuildArgs),
+    /// A static timing estimate of an emitted design at the accelerator's clock.
+    Timing(cmd_timing::TimingArgs),
     /// The accelerator's latency per detection from RTL simulation, next to the paper's tables.
     Report(cmd_report::ReportArgs),
     /// Run a block's emitted Verilog (or rust-hdl circuit) against the model, bit for bit.
@@ -87,6 +90,7 @@ fn main() -> ExitCode {
         Command::Gallery(a) => cmd_gallery::run(a),
         Command::Cosim(a) => cmd_cosim::run(a),
         Command::Build(a) => cmd_build::run(a),
+        Command::Timing(a) => cmd_timing::run(a),
         Command::Report(a) => cmd_report::run(a),
     };
     match result {

@@ -607,3 +607,62 @@ fn report_bad_inputs_give_one_line_errors() {
         assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
     }
 }
+
+/// `grip timing` on a small design: the spec's one line, the report, and one-line errors for a
+/// missing folder, an empty one, a stale files.f, a bad period and a missing module.
+#[test]
+fn timing_prints_the_verdict_and_refuses_bad_inputs() {
+    let dir = tmp("timing");
+    let rtl = dir.join("rtl");
+    std::fs::create_dir_all(&rtl).unwrap();
+    std::fs::write(
+        rtl.join("top.v"),
+        "module top(input clk, input [15:0] a, b, output reg [15:0] y);\n  reg [15:0] ra, rb;\n  \
+         always @(posedge clk) begin ra <= a; rb <= b; y <= ra + rb; end\nendmodule\n",
+    )
+    .unwrap();
+    let report = dir.join("timing.md");
+    let r = rtl.to_str().unwrap();
+    let o = grip(&[
+        "timing",
+        "--rtl",
+        r,
+        "--top",
+        "top",
+        "--report",
+        report.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let line = out.lines().next().unwrap_or("");
+    assert!(
+        line.starts_with("timing: worst slack ")
+            && line.ends_with("ns at 200 MHz (estimate) -> meets"),
+        "{out}"
+    );
+    let text = std::fs::read_to_string(&report).unwrap();
+    assert!(text.contains("The worst path") && text.contains("| slack | end points |"));
+    // at 0.5 ns the same adder fails
+    let o = grip(&["timing", "--rtl", r, "--top", "top", "--period", "0.5"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("at 2000 MHz (estimate) -> fails"));
+    let empty = dir.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let stale = dir.join("stale");
+    std::fs::create_dir_all(&stale).unwrap();
+    std::fs::write(stale.join("files.f"), "gone.v\n").unwrap();
+    for (args, words) in [
+        (vec!["--rtl", "/nonexistent/rtl"], "/nonexistent/rtl"),
+        (vec!["--rtl", empty.to_str().unwrap()], "no Verilog files"),
+        (vec!["--rtl", stale.to_str().unwrap()], "gone.v"),
+        (vec!["--rtl", r, "--period", "0"], "--period 0"),
+        (vec!["--rtl", r, "--top", "nothere"], "nothere"),
+    ] {
+        let mut a = vec!["timing"];
+        a.extend(args);
+        let o = grip(&a);
+        assert!(!o.status.success(), "{a:?}");
+        let e = stderr(&o);
+        assert!(e.contains(words), "{a:?}: {e}");
+        assert_eq!(e.trim().lines().count(), 1, "{a:?}: {e}");
+    }
+}

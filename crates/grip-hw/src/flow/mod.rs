@@ -4,6 +4,7 @@
 
 pub mod reports;
 pub mod rtl;
+pub mod timing;
 pub mod vivado;
 
 /// The FPGA of the ZCU102.

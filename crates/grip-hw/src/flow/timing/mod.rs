@@ -1,0 +1,55 @@
+//! A static timing estimate of a synthesised design at the accelerator's clock: Yosys's netlist
+//! ([`netlist`]), what each primitive contributes ([`cells`], with the figures of [`delays`]), the
+//! longest paths ([`sta`]) and the report ([`report`]). It is an estimate before placement: nets
+//! are charged by fanout, not by distance. `docs/timing.md` gives the model and its sources.
+
+pub mod cells;
+pub mod delays;
+pub mod netlist;
+pub mod report;
+pub mod sta;
+#[cfg(test)]
+mod tests;
+
+use std::path::Path;
+use std::process::Command;
+
+/// The accelerator's clock period, ns (200 MHz).
+pub const PERIOD_NS: f64 = 5.0;
+
+/// Synthesises the Verilog files `rtl` with Yosys (`synth_xilinx -family xcup -flatten`, no I/O
+/// buffers) for top module `top` and returns its JSON netlist. `work` holds Yosys's files.
+pub fn synthesise(rtl: &[&Path], top: &str, work: &Path) -> Result<String, String> {
+    std::fs::create_dir_all(work).map_err(|e| format!("{}: {e}", work.display()))?;
+    let json = work.join(format!("{top}.json"));
+    let reads: Vec<String> = rtl
+        .iter()
+        .map(|p| format!("read_verilog {}", p.display()))
+        .collect();
+    let script = format!(
+        "{}; synth_xilinx -family xcup -flatten -noiopad -top {top}; write_json {}",
+        reads.join("; "),
+        json.display()
+    );
+    let out = Command::new("yosys")
+        .arg("-q")
+        .arg("-p")
+        .arg(&script)
+        .output()
+        .map_err(|e| format!("cannot run yosys: {e} (install the Debian package `yosys`)"))?;
+    if !out.status.success() {
+        let err = String::from_utf8_lossy(&out.stderr);
+        let tail: Vec<&str> = err.lines().rev().take(5).collect();
+        return Err(format!(
+            "yosys failed on {top}: {}",
+            tail.into_iter().rev().collect::<Vec<_>>().join("\n")
+        ));
+    }
+    std::fs::read_to_string(&json).map_err(|e| format!("{}: {e}", json.display()))
+}
+
+/// The estimate of top module `top` in the JSON netlist `json` at `period` ns.
+pub fn estimate(json: &str, top: &str, period: f64) -> Result<sta::Analysis, String> {
+    let n = netlist::Netlist::from_json(json, top)?;
+    sta::analyse(&n, period)
+}
