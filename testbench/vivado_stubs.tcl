@@ -15,10 +15,16 @@
 #   - create_bd_design fails where a previous run's design exists (as Vivado's does): a flow
 #     that runs twice must remove it first
 #   - without a ZCU102 board part (--no-board) the flow must stop with an error
+#   - no write_bitstream unless the worst slack after route_design was read first (a design that
+#     misses its clock must stop before the bitstream); the stand-in reports the slack given by
+#     --wns NS (default 0.1), and a negative one must stop the flow with an error
 #   - the accelerator's aresetn driven by a processor-system reset's peripheral_aresetn that is
 #     synchronous to the accelerator's clock (AXI: ARESETn, synchronous to ACLK)
 # Prints "read N files", "clock HZ" and "address SEGMENT OFFSET" lines.
 set ::board [expr {[lsearch $argv --no-board] < 0}]
+set ::wns 0.1
+if {[set at [lsearch $argv --wns]] >= 0} { set ::wns [lindex $argv [expr {$at + 1}]] }
+set ::slack_read 0
 set ::read {}
 set ::done {}
 set ::props [dict create]
@@ -107,7 +113,14 @@ proc generate_target {args} {
         fail "generate_target before set_property synth_checkpoint_mode None on the .bd (AR 67849)"
     }
 }
-proc write_bitstream {args} { set ::bitstream 1 }
+proc write_bitstream {args} {
+    if {!$::slack_read} { fail "write_bitstream without reading the worst slack after route_design first" }
+    set allowed [expr {[info exists ::env(GRIP_ALLOW_NEGATIVE_SLACK)] && $::env(GRIP_ALLOW_NEGATIVE_SLACK) eq "1"}]
+    if {$::wns < 0 && !$allowed} { fail "write_bitstream with a worst negative slack of $::wns ns" }
+    set ::bitstream 1
+}
+proc get_timing_paths {args} { if {[done? route_design]} { set ::slack_read 1 }; return timing_path_1 }
+proc route_design {args} { did route_design }
 proc write_hw_platform {args} {
     if {!$::bitstream} { fail "write_hw_platform before write_bitstream" }
     if {[lsearch $args -fixed] < 0 || [lsearch $args -include_bit] < 0} {
@@ -157,6 +170,7 @@ proc get_property {args} {
     set key [lindex $args end-1]
     set obj [lindex $args end]
     if {$key eq "CONFIG.FREQ_HZ"} { return [clock_hz $obj] }
+    if {$key eq "SLACK"} { return $::wns }
     if {$key eq "PERIOD"} { return [format %.3f [expr {1e9 / [clock_hz [string map {_clk_out1 /clk_out1} $obj]]}]] }
     return ""
 }

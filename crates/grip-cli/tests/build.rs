@@ -189,7 +189,8 @@ fn stubs(dir: &Path, extra: &[&str]) -> Output {
 
 /// The Tcl stand-ins enforce what a real Vivado run does: the generated flow passes them (twice
 /// in a row: a rerun removes the first run's block design), stops with an error without the
-/// ZCU102 board part, and each of ten flows that break one rule fails with that rule.
+/// ZCU102 board part or when the routed design misses its clock, and each of thirteen flows that
+/// break one rule fails with that rule.
 #[test]
 fn the_vivado_flow_keeps_the_rules_a_real_run_enforces() {
     let d = tmp("rules");
@@ -210,6 +211,18 @@ fn the_vivado_flow_keeps_the_rules_a_real_run_enforces() {
     let o = stubs(&vivado, &["--no-board"]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("no ZCU102 board part"));
+    // a routed design that misses its clock stops before the bitstream, unless the user says
+    let o = stubs(&vivado, &["--wns", "-0.2"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("timing fails after route_design"));
+    let o = Command::new("tclsh")
+        .arg(repo_root().join("testbench/vivado_stubs.tcl"))
+        .arg(&vivado)
+        .args(["--wns", "-0.2"])
+        .env("GRIP_ALLOW_NEGATIVE_SLACK", "1")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stdout));
 
     let build = std::fs::read_to_string(vivado.join("build.tcl")).unwrap();
     let bd = std::fs::read_to_string(vivado.join("block_design.tcl")).unwrap();
@@ -217,7 +230,7 @@ fn the_vivado_flow_keeps_the_rules_a_real_run_enforces() {
     // each breach: (file, text, replacement, the rule's words)
     let s2mm_on_master = "    [get_bd_intf_pins axi_dma_0/M_AXI_S2MM]";
     let s2mm_on_slave = "    [get_bd_intf_pins zynq_ultra_ps_e_0/S_AXI_HP0_FPD]\n# DMA completion";
-    let breaches: [(&str, &str, &str, &str); 12] = [
+    let breaches: [(&str, &str, &str, &str); 13] = [
         ("build.tcl", "set_property source_mgmt_mode All [current_project]", "", "source_mgmt_mode"),
         (
             "block_design.tcl",
@@ -249,6 +262,12 @@ fn the_vivado_flow_keeps_the_rules_a_real_run_enforces() {
         ),
         ("block_design.tcl", s2mm_on_master, s2mm_on_slave, "earlier automation"),
         ("block_design.tcl", "file delete -force $bd_dir", "", "previous run"),
+        (
+            "build.tcl",
+            "set grip_wns [get_property SLACK [get_timing_paths -max_paths 1 -nworst 1 -setup]]",
+            "set grip_wns 0",
+            "without reading the worst slack",
+        ),
         (
             "block_design.tcl",
             "connect_bd_net [get_bd_pins proc_sys_reset_0/peripheral_aresetn] [get_bd_pins grip_accelerator_0/aresetn]",
