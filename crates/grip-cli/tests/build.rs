@@ -402,6 +402,13 @@ fn build_bad_inputs_give_one_line_errors_and_leave_the_output_alone() {
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("/no/such.json"));
     let o = grip(&["build", "--out", "/no/such/dir/out", "--no-synth"]);
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("/no/such/dir"));
+    let out_arg = out.to_str().unwrap();
+    let o = grip(&["build", "--out", out_arg, "--no-synth", "--require-timing"]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--require-timing"));
+    assert_eq!(
+        std::fs::read_to_string(out.join("keep.txt")).unwrap(),
+        "mine"
+    );
 }
 
 /// Full tier (`scripts/test.sh --full`): `grip build`'s Yosys path.
@@ -458,6 +465,40 @@ mod full_tier {
             .unwrap();
             assert_eq!(r[3], u64::from(CellCounts(stat).count("FD")), "{b}");
         }
+        // the timing estimate of every block, from the same netlists (removed after)
+        let timing = std::fs::read_to_string(out.join("reports/timing.md")).unwrap();
+        for b in blocks {
+            assert!(timing.contains(&format!("| {b} | ")), "{b}");
+            assert!(timing.contains(&format!("## {b}\n")), "{b}");
+            let json = out
+                .join("reports/yosys")
+                .join(b.replace(' ', "_"))
+                .join("netlist.json");
+            assert!(!json.exists(), "{}", json.display());
+        }
+        let said = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            said.lines().any(|l| l.starts_with("timing: worst slack ")
+                && l.contains(" ns at 200 MHz (estimate) -> ")
+                && l.contains("reports/timing.md")),
+            "{said}"
+        );
+        // the estimate fails today: --require-timing then writes nothing
+        let strict = d.join("strict-out");
+        let o = grip(&[
+            "build",
+            "--config",
+            cfg.to_str().unwrap(),
+            "--out",
+            strict.to_str().unwrap(),
+            "--require-timing",
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            !o.status.success() && err.contains("-> fails") && err.contains("nothing written"),
+            "{err}"
+        );
+        assert!(!strict.exists());
         let core = resource_row(&report, "raster core");
         assert!(core[4] > 0, "the core's multipliers are DSPs: {core:?}");
         let one = resource_row(&report, "accelerator with one core");

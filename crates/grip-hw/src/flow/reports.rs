@@ -95,7 +95,13 @@ pub const DEVICE_BRAM36: u64 = 912;
 /// Paper table 2, one GRIP raster core: LUT, FF, DSP, BRAM.
 pub const PAPER_CORE: (u64, u64, u64, u64) = (10_315, 11_585, 56, 28);
 
-/// Synthesise `verilog` (top module `top`) in `dir`; the Yosys log and `stat` text stay there.
+/// The JSON netlist [`synthesize`] leaves in `dir` (for the timing estimate).
+pub fn netlist(dir: &Path) -> std::path::PathBuf {
+    dir.join("netlist.json")
+}
+
+/// Synthesise `verilog` (top module `top`) in `dir`; the Yosys log and `stat` text stay there,
+/// and the netlist ([`netlist`]).
 pub fn synthesize(dir: &Path, top: &str, verilog: &str) -> Result<Resources, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let rtl = dir.join(format!("{top}.v"));
@@ -108,9 +114,10 @@ pub fn synthesize(dir: &Path, top: &str, verilog: &str) -> Result<Resources, Str
         .arg(&log)
         .arg("-p")
         .arg(format!(
-            "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top {top}; tee -q -o {} stat",
+            "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top {top}; tee -q -o {} stat; write_json {}",
             rtl.display(),
-            stat.display()
+            stat.display(),
+            netlist(dir).display()
         ))
         .output()
         .map_err(|e| format!("cannot run yosys ({e}); install it with `apt-get install -y yosys`"))?;
