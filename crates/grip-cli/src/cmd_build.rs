@@ -214,11 +214,15 @@ fn resources_report(hw: &AcceleratorConfig, synth: Option<&[(String, Resources)]
     let whole = one.plus(&per_core, hw.cores as u64 - 1);
     s += &reports::row(&format!("**whole design, {} cores**", hw.cores), &whole);
     let (fit, limit) = reports::cores_that_fit(&one, &per_core);
+    let (routable, routable_limit) =
+        reports::cores_that_fit_within(&one, &per_core, &reports::ROUTABLE);
     let pct = |a: u64, b: u64| 100.0 * a as f64 / b as f64;
     s += &format!(
         "\nDevice: {} LUT, {} FF, {} DSP48E2, {} RAMB36. The {} cores use {:.1}% of the LUTs, \
          {:.1}% of the FFs, {:.1}% of the DSPs and {:.1}% of the block RAM.\n\n\
-         **Cores that fit: {fit}** (limited by {limit}).\n\n",
+         **Cores that fit: {fit}** (limited by {limit}); **cores that fit a routable budget: \
+         {routable}** (limited by {routable_limit}; at most {}% of the LUTs and FFs and {}% of the \
+         DSPs and block RAM, the room placement and routing at 200 MHz need).\n\n",
         reports::DEVICE_LUT,
         reports::DEVICE_FF,
         reports::DEVICE_DSP,
@@ -228,6 +232,8 @@ fn resources_report(hw: &AcceleratorConfig, synth: Option<&[(String, Resources)]
         pct(whole.ff, reports::DEVICE_FF),
         pct(whole.dsp, reports::DEVICE_DSP),
         pct(whole.bram36(), reports::DEVICE_BRAM36),
+        reports::ROUTABLE.lut,
+        reports::ROUTABLE.dsp,
     );
     let (pl, pf, pd, pb) = reports::PAPER_CORE;
     s += &format!(
@@ -439,6 +445,11 @@ mod tests {
         // 13,000 + 19 x 9,100
         assert!(r.contains("| **whole design, 20 cores** | 185900 |"), "{r}");
         assert!(r.contains("**Cores that fit: 29** (limited by LUT)"), "{r}");
+        // routable: 13,000 + 9,100 k <= 219,264 (80% of the LUTs) -> k = 22: 23 cores
+        assert!(
+            r.contains("**cores that fit a routable budget: 23** (limited by LUT;"),
+            "{r}"
+        );
         assert!(r.contains("LUT 9000 vs 10315"), "{r}");
     }
 }

@@ -136,17 +136,70 @@ pub fn synthesize(dir: &Path, top: &str, verilog: &str) -> Result<Resources, Str
     Ok(Resources::from_stat(&CellCounts(text)))
 }
 
+/// Shares of the device a build may fill: LUT, FF, DSP48E2, RAMB36 (percent).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Budget {
+    pub lut: u64,
+    pub ff: u64,
+    pub dsp: u64,
+    pub bram: u64,
+}
+
+/// All of the device.
+pub const WHOLE_DEVICE: Budget = Budget {
+    lut: 100,
+    ff: 100,
+    dsp: 100,
+    bram: 100,
+};
+
+/// What a build can fill and still place and route at 200 MHz: LUTs and FFs are the fabric the
+/// router needs room in (a fit at 97-100% of the LUTs does not route), so 80%; DSP48E2 and
+/// block RAM are hard columns whose own wiring is dedicated, so 90%.
+pub const ROUTABLE: Budget = Budget {
+    lut: 80,
+    ff: 80,
+    dsp: 90,
+    bram: 90,
+};
+
 /// The largest N with `base + (N - 1) core` inside the device, and the resource that limits it.
 pub fn cores_that_fit(base_with_one_core: &Resources, core: &Resources) -> (u64, &'static str) {
+    cores_that_fit_within(base_with_one_core, core, &WHOLE_DEVICE)
+}
+
+/// The largest N with `base + (N - 1) core` inside `budget` of the device, and the resource that
+/// limits it.
+pub fn cores_that_fit_within(
+    base_with_one_core: &Resources,
+    core: &Resources,
+    budget: &Budget,
+) -> (u64, &'static str) {
+    let share = |cap: u64, pct: u64| cap * pct / 100;
     let limits = [
-        ("LUT", base_with_one_core.luts(), core.luts(), DEVICE_LUT),
-        ("FF", base_with_one_core.ff, core.ff, DEVICE_FF),
-        ("DSP48E2", base_with_one_core.dsp, core.dsp, DEVICE_DSP),
+        (
+            "LUT",
+            base_with_one_core.luts(),
+            core.luts(),
+            share(DEVICE_LUT, budget.lut),
+        ),
+        (
+            "FF",
+            base_with_one_core.ff,
+            core.ff,
+            share(DEVICE_FF, budget.ff),
+        ),
+        (
+            "DSP48E2",
+            base_with_one_core.dsp,
+            core.dsp,
+            share(DEVICE_DSP, budget.dsp),
+        ),
         (
             "RAMB36",
             base_with_one_core.bram36(),
             core.bram36(),
-            DEVICE_BRAM36,
+            share(DEVICE_BRAM36, budget.bram),
         ),
     ];
     limits
@@ -203,6 +256,11 @@ mod tests {
         };
         // BRAM: 12 + (N - 1) 59 <= 912 -> N = 16; LUT: 1 + 264080 / 8000 = 34
         assert_eq!(cores_that_fit(&base, &core), (16, "RAMB36"));
+        // routable: 12 + (N - 1) 59 <= 820 (90% of 912) -> N = 14; LUT: 1 + 209264 / 8000 = 27
+        assert_eq!(
+            cores_that_fit_within(&base, &core, &ROUTABLE),
+            (14, "RAMB36")
+        );
         assert_eq!(core.bram36(), 59);
         assert_eq!(base.plus(&core, 2).dsp, 118);
         let two = base.plus(&core, 1);
