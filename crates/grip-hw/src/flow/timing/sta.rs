@@ -10,6 +10,9 @@ use std::collections::HashMap;
 /// A net's sink: (cell, pin index), or `None` for an output port.
 type Sink = Option<(usize, usize)>;
 
+/// A combinational input of an output: the input net, the sink pin (cell, pin) and the arc delay.
+type ArcIn = (Net, (usize, usize), f64);
+
 /// Who drives a net.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Driver {
@@ -117,33 +120,34 @@ impl Graph<'_> {
         if let Some(&a) = self.arrival.get(&net) {
             return Ok(a);
         }
-        // (net, inputs pushed?) ; `on_stack` catches combinational loops
-        let mut stack = vec![(net, false)];
+        // (net, its inputs once they are pushed); `on_stack` catches combinational loops
+        let mut stack: Vec<(Net, Option<Vec<ArcIn>>)> = vec![(net, None)];
         let mut on_stack: HashMap<Net, bool> = HashMap::new();
         while let Some((x, expanded)) = stack.pop() {
             if self.arrival.contains_key(&x) {
                 continue;
             }
-            let arcs_in = self.inputs_of(x);
-            if !expanded {
+            let Some(arcs_in) = expanded else {
+                let arcs_in = self.inputs_of(x);
                 if on_stack.get(&x) == Some(&true) {
                     return Err(format!("a combinational loop through {}", self.n.name(x)));
                 }
                 on_stack.insert(x, true);
-                stack.push((x, true));
-                for (inp, _, _) in &arcs_in {
-                    if !self.arrival.contains_key(inp) {
-                        if on_stack.get(inp) == Some(&true) {
+                let inputs: Vec<Net> = arcs_in.iter().map(|a| a.0).collect();
+                stack.push((x, Some(arcs_in)));
+                for inp in inputs {
+                    if !self.arrival.contains_key(&inp) {
+                        if on_stack.get(&inp) == Some(&true) {
                             return Err(format!(
                                 "a combinational loop through {}",
-                                self.n.name(*inp)
+                                self.n.name(inp)
                             ));
                         }
-                        stack.push((*inp, false));
+                        stack.push((inp, None));
                     }
                 }
                 continue;
-            }
+            };
             let (a, f) = self.settle(x, &arcs_in);
             self.arrival.insert(x, a);
             self.from.insert(x, f);
@@ -153,7 +157,7 @@ impl Graph<'_> {
     }
 
     /// The combinational inputs of the output that drives `net`: (input net, sink pin, arc delay).
-    fn inputs_of(&self, net: Net) -> Vec<(Net, (usize, usize), f64)> {
+    fn inputs_of(&self, net: Net) -> Vec<ArcIn> {
         let Some(Driver::Cell { cell, pin }) = self.driver.get(&net).copied() else {
             return Vec::new();
         };
@@ -178,11 +182,7 @@ impl Graph<'_> {
     }
 
     /// Arrival at `net` from its inputs' arrivals (all known), and the input that set it.
-    fn settle(
-        &self,
-        net: Net,
-        arcs_in: &[(Net, (usize, usize), f64)],
-    ) -> (f64, (Option<Net>, usize)) {
+    fn settle(&self, net: Net, arcs_in: &[ArcIn]) -> (f64, (Option<Net>, usize)) {
         let start = match self.driver.get(&net) {
             None | Some(Driver::Port) => Some(0.0),
             Some(Driver::Cell { cell, pin }) => {
