@@ -225,3 +225,33 @@ pub fn run(
         Block::Zbuffer => zbuffer::run(&zbuffer::cases(cases, seed), sim, work),
     }
 }
+
+/// A block whose emitted Verilog the timing estimate reads at its test size.
+pub struct TimedBlock {
+    /// Short name (`grip cosim`'s where it has one).
+    pub name: &'static str,
+    /// Its top module.
+    pub top: &'static str,
+    /// The Verilog of that test size.
+    pub verilog: fn() -> String,
+}
+
+/// The frame side of the raster core's timing estimate (its Verilator cases' largest).
+pub const TIMED_RASTER_SIZE: u32 = 24;
+
+/// Every block of the raster core and of the sampling stage, at the sizes their benches use.
+pub fn timed_blocks() -> Vec<TimedBlock> {
+    let b = |name, top, verilog| TimedBlock { name, top, verilog };
+    vec![
+        b("vertex", vertex::TOP, vertex::verilog),
+        b("setup", setup::TOP, setup::verilog),
+        b("traverse", traverse::TOP, traverse::verilog),
+        b("zbuffer", zbuffer::TOP, zbuffer::verilog),
+        b("raster", raster::TOP, || raster::verilog(TIMED_RASTER_SIZE)),
+        b("weight", weight::TOP, weight::verilog),
+        b("sort", sort::TOP, sort::verilog),
+        b("draw", draw::TOP, draw::verilog),
+        b("resample", resample::TOP, resample::verilog),
+        b("diffuse", diffuse::TOP, diffuse::verilog),
+    ]
+}

@@ -1,28 +1,31 @@
-//! The high word of an unsigned 32 x 28 product, `(a b) >> 32`, with registered operands and a
-//! registered result: latency 2 clocks. The resampler's draw `(u total) >> 32` (an xorshift32
-//! word times the CDF total, at most 1024 * (2^17 - 1) < 2^28). A leaf with hand-written Verilog:
-//! rust-hdl multiplies only 16 x 16 bits. Synthesis splits the 60-bit product over DSP48E2s.
+//! The high word of an unsigned 32 x 28 product, `(a b) >> 32`, latency 2 clocks: the resampler's
+//! draw `(u total) >> 32` (an xorshift32 word times the CDF total, at most 1024 * (2^17 - 1) <
+//! 2^28). A leaf with hand-written Verilog: rust-hdl multiplies only 16 x 16 bits.
+//!
+//! The product is split in four 16 x 14 partial products, one DSP48E2 each, taken straight from
+//! the operands (the caller drives them from registers) and registered in the first clock; the
+//! second clock sums them in the fabric and registers the high word. No path holds a DSP and a
+//! wide adder in series, which one registered 32 x 28 multiply did (`docs/timing.md`).
 
 use rust_hdl::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct MulHi32x28 {
     pub clock: Signal<In, Clock>,
+    /// Operands: drive them from registers (they go straight into the DSPs).
     pub a: Signal<In, Bits<32>>,
     pub b: Signal<In, Bits<28>>,
     /// `(a b) >> 32` of the operands presented two clocks earlier.
     pub hi: Signal<Out, Bits<28>>,
-    /// Operand registers of the simulation (underscored: the derive skips them).
-    _a_reg: u64,
-    _b_reg: u64,
+    /// The registered product of the simulation (underscored: the derive skips it).
+    _product: u64,
 }
 
 impl Logic for MulHi32x28 {
     fn update(&mut self) {
         if self.clock.pos_edge() {
-            self.hi.next = ((self._a_reg * self._b_reg) >> 32).to_bits();
-            self._a_reg = self.a.val().to_u64();
-            self._b_reg = self.b.val().to_u64();
+            self.hi.next = (self._product >> 32).to_bits();
+            self._product = self.a.val().to_u64() * self.b.val().to_u64();
         }
     }
 
@@ -33,20 +36,29 @@ impl Logic for MulHi32x28 {
     fn hdl(&self) -> Verilog {
         Verilog::Custom(
             "\
-reg [31:0] a_reg;
-reg [27:0] b_reg;
-// the full 60-bit product: a narrower expression context would drop its high bits
-wire [59:0] product = a_reg * b_reg;
+// a = a_hi 2^16 + a_lo, b = b_hi 2^14 + b_lo: four 16 x 14 products, one DSP48E2 each
+reg [29:0] p_ll;
+reg [29:0] p_lh;
+reg [29:0] p_hl;
+reg [29:0] p_hh;
+// the sums at the product's full 60 bits, two halves then the whole
+wire [59:0] low_sum = {30'd0, p_ll} + {16'd0, p_lh, 14'd0};
+wire [59:0] high_sum = {14'd0, p_hl, 16'd0} + {p_hh, 30'd0};
+wire [59:0] product = low_sum + high_sum;
 
 initial begin
-   a_reg = 32'd0;
-   b_reg = 28'd0;
+   p_ll = 30'd0;
+   p_lh = 30'd0;
+   p_hl = 30'd0;
+   p_hh = 30'd0;
    hi = 28'd0;
 end
 
 always @(posedge clock) begin
-   a_reg <= a;
-   b_reg <= b;
+   p_ll <= a[15:0] * b[13:0];
+   p_lh <= a[15:0] * b[27:14];
+   p_hl <= a[31:16] * b[13:0];
+   p_hh <= a[31:16] * b[27:14];
    hi <= product[59:32];
 end
 "

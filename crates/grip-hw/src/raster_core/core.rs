@@ -37,7 +37,7 @@ use rust_hdl::prelude::*;
 pub const FIFO_DEPTH: usize = 32;
 /// Clocks between the last triangle leaving the traversal and the inlier pass: the depth
 /// divider, the fragment address register and the z-test's read-modify-write.
-pub const DRAIN_CLOCKS: u64 = 13;
+pub const DRAIN_CLOCKS: u64 = 14;
 
 fn bits_one<const N: usize>() -> Bits<N> {
     Bits::<N>::default().replace_bit(0, true)

@@ -4,8 +4,11 @@
 //!
 //! Fragments (one per clock): a pixel is written when it is empty or the fragment is strictly
 //! nearer (`old == 0 || z < old`, the model's `old.wrapping_sub(1) >= z`), ties keep the earlier
-//! fragment. The RAM returns the old word when one address is read and written in the same clock,
-//! so the previous fragment's result is forwarded when two consecutive fragments hit one pixel.
+//! fragment. Three stages, so that no path runs from the RAM's output through the compare into
+//! its write enable: the read is issued, its word is registered, the test decides and writes
+//! ([`FRAGMENT_CLOCKS`] clocks from a fragment to its write). The RAM returns the old word when
+//! one address is read and written in the same clock, and a fragment's read comes before the
+//! writes of the two fragments ahead of it, so their results are forwarded when they hit its pixel.
 //!
 //! Inlier pass (`pass_start` with a rectangle `[i_lo, i_hi] x [j_lo, j_hi]` that holds every
 //! covered pixel, the core's fragment box): `(w + 1)(h + 1)` steps for a `w x h` rectangle (none
@@ -32,6 +35,8 @@ pub const ADDR_BITS: usize = 16;
 pub const MAX_SIDE: usize = 1024;
 /// Width of the counts.
 pub const COUNT_BITS: usize = 21;
+/// Clocks from a fragment on `frag_*` to its z-buffer write (read, registered word, test).
+pub const FRAGMENT_CLOCKS: u64 = 3;
 
 /// Clocks of the inlier pass over the inclusive rectangle `(i_lo, i_hi, j_lo, j_hi)` (`None`:
 /// empty), from `pass_start` to `pass_done`.
@@ -103,13 +108,24 @@ pub struct DepthBuffer {
     /// hold 200 words of its 2,048).
     lb0: SyncRam<16, 10>,
     lb1: SyncRam<16, 10>,
-    // fragment read-modify-write
+    // fragment read-modify-write: `f_` the fragment whose word the RAM returns this clock, `g_`
+    // the one tested and written, `p1_`, `p2_` the results of the one and two clocks before
     f_valid: DFF<Bit>,
     f_addr: DFF<Bits<ADDR_BITS>>,
     f_depth: DFF<Bits<16>>,
-    f_prev_valid: DFF<Bit>,
-    f_prev_addr: DFF<Bits<ADDR_BITS>>,
-    f_prev_new: DFF<Bits<16>>,
+    g_valid: DFF<Bit>,
+    g_addr: DFF<Bits<ADDR_BITS>>,
+    g_depth: DFF<Bits<16>>,
+    /// The RAM's word for `g_`.
+    g_word: DFF<Bits<16>>,
+    /// `g_`'s pixel is the one of the result one (two) clocks before `g_`'s test.
+    g_hit1: DFF<Bit>,
+    g_hit2: DFF<Bit>,
+    p1_valid: DFF<Bit>,
+    p1_addr: DFF<Bits<ADDR_BITS>>,
+    p1_new: DFF<Bits<16>>,
+    p2_valid: DFF<Bit>,
+    p2_new: DFF<Bits<16>>,
     f_old: Signal<Local, Bits<16>>,
     f_take: Signal<Local, Bit>,
     f_new: Signal<Local, Bits<16>>,
@@ -226,9 +242,17 @@ impl DepthBuffer {
             f_valid: Default::default(),
             f_addr: Default::default(),
             f_depth: Default::default(),
-            f_prev_valid: Default::default(),
-            f_prev_addr: Default::default(),
-            f_prev_new: Default::default(),
+            g_valid: Default::default(),
+            g_addr: Default::default(),
+            g_depth: Default::default(),
+            g_word: Default::default(),
+            g_hit1: Default::default(),
+            g_hit2: Default::default(),
+            p1_valid: Default::default(),
+            p1_addr: Default::default(),
+            p1_new: Default::default(),
+            p2_valid: Default::default(),
+            p2_new: Default::default(),
             f_old: Default::default(),
             f_take: Default::default(),
             f_new: Default::default(),
@@ -308,9 +332,17 @@ impl Logic for DepthBuffer {
             f_valid,
             f_addr,
             f_depth,
-            f_prev_valid,
-            f_prev_addr,
-            f_prev_new,
+            g_valid,
+            g_addr,
+            g_depth,
+            g_word,
+            g_hit1,
+            g_hit2,
+            p1_valid,
+            p1_addr,
+            p1_new,
+            p2_valid,
+            p2_new,
             state,
             ic,
             jc,
@@ -341,25 +373,36 @@ impl Logic for DepthBuffer {
         clock!(self, clock, zbuf, lb0, lb1);
         self.busy.next = self.state.q.val() != PassState::Idle;
         self.clearing.next = self.state.q.val() == PassState::Clear;
-        // fragments: read now, decide and write next clock
+        // fragments: read now, register the word next clock, decide and write the clock after
         self.f_valid.d.next = self.frag_valid.val();
         self.f_addr.d.next = self.frag_addr.val();
         self.f_depth.d.next = self.frag_depth.val();
-        if self.f_prev_valid.q.val() & (self.f_prev_addr.q.val() == self.f_addr.q.val()) {
-            self.f_old.next = self.f_prev_new.q.val();
+        self.g_valid.d.next = self.f_valid.q.val();
+        self.g_addr.d.next = self.f_addr.q.val();
+        self.g_depth.d.next = self.f_depth.q.val();
+        self.g_word.d.next = self.zbuf.read_data.val();
+        // at `f_`'s test, the result one clock before is `g_`'s of now, two before `p1_`'s
+        self.g_hit1.d.next = self.g_valid.q.val() & (self.g_addr.q.val() == self.f_addr.q.val());
+        self.g_hit2.d.next = self.p1_valid.q.val() & (self.p1_addr.q.val() == self.f_addr.q.val());
+        if self.g_hit1.q.val() {
+            self.f_old.next = self.p1_new.q.val();
+        } else if self.g_hit2.q.val() {
+            self.f_old.next = self.p2_new.q.val();
         } else {
-            self.f_old.next = self.zbuf.read_data.val();
+            self.f_old.next = self.g_word.q.val();
         }
         self.f_take.next =
-            (self.f_old.val() == self.zero16.val()) | (self.f_depth.q.val() < self.f_old.val());
+            (self.f_old.val() == self.zero16.val()) | (self.g_depth.q.val() < self.f_old.val());
         if self.f_take.val() {
-            self.f_new.next = self.f_depth.q.val();
+            self.f_new.next = self.g_depth.q.val();
         } else {
             self.f_new.next = self.f_old.val();
         }
-        self.f_prev_valid.d.next = self.f_valid.q.val();
-        self.f_prev_addr.d.next = self.f_addr.q.val();
-        self.f_prev_new.d.next = self.f_new.val();
+        self.p1_valid.d.next = self.g_valid.q.val();
+        self.p1_addr.d.next = self.g_addr.q.val();
+        self.p1_new.d.next = self.f_new.val();
+        self.p2_valid.d.next = self.p1_valid.q.val();
+        self.p2_new.d.next = self.p1_new.q.val();
         // the pass's step: which reads are inside the rectangle
         self.i_end.next = self.r_i_hi.q.val() + self.one11.val();
         self.j_end.next = self.r_j_hi.q.val() + self.one11.val();
@@ -390,9 +433,9 @@ impl Logic for DepthBuffer {
             self.zbuf.write_enable.next = true;
         } else {
             self.zbuf.read_address.next = self.frag_addr.val();
-            self.zbuf.write_address.next = self.f_addr.q.val();
-            self.zbuf.write_data.next = self.f_depth.q.val();
-            self.zbuf.write_enable.next = self.f_valid.q.val() & self.f_take.val();
+            self.zbuf.write_address.next = self.g_addr.q.val();
+            self.zbuf.write_data.next = self.g_depth.q.val();
+            self.zbuf.write_enable.next = self.g_valid.q.val() & self.f_take.val();
         }
         self.lb0.read_address.next = self.ic.q.val().get_bits::<10>(0);
         self.lb1.read_address.next = self.ic.q.val().get_bits::<10>(0);
@@ -544,7 +587,9 @@ impl Logic for DepthBuffer {
         }
         if self.reset.val() {
             self.f_valid.d.next = false;
-            self.f_prev_valid.d.next = false;
+            self.g_valid.d.next = false;
+            self.p1_valid.d.next = false;
+            self.p2_valid.d.next = false;
             self.d_in_frame.d.next = false;
             self.d_lb_ok.d.next = false;
             self.d_right_ok.d.next = false;

@@ -34,7 +34,7 @@ pub enum ResampleState {
     Idle,
     /// Step the stream.
     Rand,
-    /// The multiplier's operand register takes the new word.
+    /// The multiplier registers its partial products of the new word.
     Wait1,
     /// The multiplier's product register takes `(u total) >> 32`; table entry 0 is read.
     Wait2,
@@ -90,6 +90,8 @@ pub struct Resampler {
     sum: Signal<Local, Bits<28>>,
     last: Signal<Local, Bits<11>>,
     total_local: Signal<Local, Bits<28>>,
+    /// The total, registered for the multiplier (steady from the last push on).
+    total_q: DFF<Bits<28>>,
     t_next: Signal<Local, Bits<5>>,
     k_next: Signal<Local, Bits<10>>,
     t_plus_one: Signal<Local, Bits<6>>,
@@ -97,6 +99,9 @@ pub struct Resampler {
     uniform_threshold: Signal<Local, Bits<11>>,
     threshold: Signal<Local, Bits<28>>,
     cumulative: Signal<Local, Bits<28>>,
+    /// This step's threshold, this sample's cumulative weight, is at most the draw.
+    below_threshold: Signal<Local, Bit>,
+    below_cumulative: Signal<Local, Bit>,
     step_start: Signal<Local, Bits<10>>,
     k_is_last: Signal<Local, Bit>,
     t_is_last: Signal<Local, Bit>,
@@ -149,11 +154,14 @@ impl Default for Resampler {
             sum: Default::default(),
             last: Default::default(),
             total_local: Default::default(),
+            total_q: Default::default(),
             t_next: Default::default(),
             k_next: Default::default(),
             t_plus_one: Default::default(),
             k_plus_one: Default::default(),
             uniform_threshold: Default::default(),
+            below_threshold: Default::default(),
+            below_cumulative: Default::default(),
             threshold: Default::default(),
             cumulative: Default::default(),
             step_start: Default::default(),
@@ -177,7 +185,7 @@ impl Default for Resampler {
 impl Logic for Resampler {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, state, rng, acc, nonzero, k_load, t, k, slot);
+        dff_setup!(self, clock, state, rng, acc, nonzero, k_load, t, k, slot, total_q);
         clock!(self, clock, cdf, order, thresholds, mul);
         // xorshift32 (13, 17, 5)
         self.x1.next = self.rng.q.val() ^ (self.rng.q.val() << 13);
@@ -225,7 +233,9 @@ impl Logic for Resampler {
         }
         // drawing: r = (u total) >> 32, held on mul.hi while the stream does not step
         self.mul.a.next = self.rng.q.val();
-        self.mul.b.next = self.total_local.val();
+        // the total of the clock before: a draw's product is taken two clocks after `start`
+        self.total_q.d.next = self.total_local.val();
+        self.mul.b.next = self.total_q.q.val();
         self.t_next.next = self.t.q.val() + self.one5.val();
         self.k_next.next = self.k.q.val() + self.one10.val();
         self.step_start.next = bit_cast::<10, 5>(self.t.q.val()) << 5;
@@ -234,16 +244,20 @@ impl Logic for Resampler {
         self.k_plus_one.next = bit_cast::<11, 10>(self.k.q.val()) + self.one11.val();
         self.t_plus_one.next = bit_cast::<6, 5>(self.t.q.val()) + self.one6.val();
         self.uniform_threshold.next = bit_cast::<11, 6>(self.t_plus_one.val()) << 5;
-        if self.nonzero.q.val() {
-            self.threshold.next = self.thresholds.read_data.val();
-            self.cumulative.next = self.cdf.read_data.val();
+        // the uniform threshold and cumulative weight, compared apart from the RAMs' words so
+        // that the RAM reads go through one compare and one select
+        if self.uniform_threshold.val() > self.samples.val() {
+            self.threshold.next = bit_cast::<28, 11>(self.samples.val());
         } else {
-            if self.uniform_threshold.val() > self.samples.val() {
-                self.threshold.next = bit_cast::<28, 11>(self.samples.val());
-            } else {
-                self.threshold.next = bit_cast::<28, 11>(self.uniform_threshold.val());
-            }
-            self.cumulative.next = bit_cast::<28, 11>(self.k_plus_one.val());
+            self.threshold.next = bit_cast::<28, 11>(self.uniform_threshold.val());
+        }
+        self.cumulative.next = bit_cast::<28, 11>(self.k_plus_one.val());
+        if self.nonzero.q.val() {
+            self.below_threshold.next = self.thresholds.read_data.val() <= self.mul.hi.val();
+            self.below_cumulative.next = self.cdf.read_data.val() <= self.mul.hi.val();
+        } else {
+            self.below_threshold.next = self.threshold.val() <= self.mul.hi.val();
+            self.below_cumulative.next = self.cumulative.val() <= self.mul.hi.val();
         }
         self.k_is_last.next = (bit_cast::<11, 10>(self.k.q.val()) == self.last.val())
             | (self.k.q.val() == self.last_word.val());
@@ -276,20 +290,23 @@ impl Logic for Resampler {
                 self.state.d.next = ResampleState::Table;
             }
             ResampleState::Table => {
-                if (self.threshold.val() <= self.mul.hi.val()) & !self.t_is_last.val() {
+                // read step t's first CDF word whether or not the draw lies in step t, so that
+                // no address waits for the threshold compare (a read the scan does not use is
+                // harmless)
+                self.cdf.read_address.next = self.step_start.val();
+                if self.below_threshold.val() & !self.t_is_last.val() {
                     self.t.d.next = self.t_next.val();
                 } else {
                     // the draw lies in step t: scan it from its first sample
-                    self.cdf.read_address.next = self.step_start.val();
                     self.k.d.next = self.step_start.val();
                     self.state.d.next = ResampleState::Cdf;
                 }
             }
             ResampleState::Cdf => {
-                if (self.cumulative.val() <= self.mul.hi.val()) & !self.k_is_last.val() {
+                // the order RAM reads k every clock: the parent is ready whichever way this goes
+                if self.below_cumulative.val() & !self.k_is_last.val() {
                     self.k.d.next = self.k_next.val();
                 } else {
-                    self.order.read_address.next = self.k.q.val();
                     self.state.d.next = ResampleState::Emit;
                 }
             }

@@ -27,7 +27,7 @@ pub fn synthesise(rtl: &[&Path], top: &str, work: &Path) -> Result<String, Strin
         .map(|p| format!("read_verilog {}", p.display()))
         .collect();
     let script = format!(
-        "{}; synth_xilinx -family xcup -flatten -noiopad -top {top}; write_json {}",
+        "{}; synth_xilinx -family xcup -flatten -abc9 -noiopad -top {top}; write_json {}",
         reads.join("; "),
         json.display()
     );

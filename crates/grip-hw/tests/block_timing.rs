@@ -1,0 +1,59 @@
+//! The timing estimate (`docs/timing.md`) of each block at its test size: every path meets the
+//! 200 MHz clock with the 0.5 ns margin the design keeps for placement. One test per block, so
+//! that the Yosys runs spread over the cores.
+
+use grip_hw::cosim::timed_blocks;
+use grip_hw::flow::timing::{self, report};
+use std::path::PathBuf;
+
+fn worst_slack(name: &str) -> f64 {
+    let block = timed_blocks()
+        .into_iter()
+        .find(|b| b.name == name)
+        .unwrap_or_else(|| panic!("no timed block {name}"));
+    let dir: PathBuf = std::env::temp_dir().join(format!("grip-block-timing-test-{name}"));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rtl = dir.join(format!("{}.v", block.top));
+    std::fs::write(&rtl, (block.verilog)()).unwrap();
+    let json = timing::synthesise(&[rtl.as_path()], block.top, &dir).unwrap();
+    let a = timing::estimate(&json, block.top, timing::PERIOD_NS).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let worst = a.worst_slack().expect("a block with end points");
+    assert!(
+        worst >= report::MARGIN_NS,
+        "{name}: {}\n{}",
+        report::verdict(&a),
+        report::markdown(name, &a, 5)
+    );
+    worst
+}
+
+#[test]
+fn vertex_unit_meets_200_mhz_with_margin() {
+    worst_slack("vertex");
+}
+
+#[test]
+fn depth_buffer_meets_200_mhz_with_margin() {
+    worst_slack("zbuffer");
+}
+
+#[test]
+fn weight_unit_meets_200_mhz_with_margin() {
+    worst_slack("weight");
+}
+
+#[test]
+fn draw_weight_unit_meets_200_mhz_with_margin() {
+    worst_slack("draw");
+}
+
+#[test]
+fn resampler_meets_200_mhz_with_margin() {
+    worst_slack("resample");
+}
+
+#[test]
+fn diffuser_meets_200_mhz_with_margin() {
+    worst_slack("diffuse");
+}
