@@ -2,6 +2,7 @@
 
 pub mod delay_line;
 pub mod dsp_mul;
+pub mod kept_copies;
 pub mod mul_hi;
 pub mod mul_wide;
 pub mod sext;

@@ -24,7 +24,8 @@
 //!    given its fragment box `bb_*`, cores sharing one observation stream the union of theirs),
 //!    since the pixels outside it are empty and count nothing.
 
-use super::depth_buffer::DepthBuffer;
+use super::depth_buffer::{DepthBuffer, FRAGMENT_CLOCKS};
+use super::depth_divider;
 use super::pose_seq::PoseRotationSeq;
 use super::traversal::Traversal;
 use super::triangle_setup::{status, TriangleSetupUnit};
@@ -36,8 +37,11 @@ use rust_hdl::prelude::*;
 /// Entries of the setup-to-traversal queue.
 pub const FIFO_DEPTH: usize = 32;
 /// Clocks between the last triangle leaving the traversal and the inlier pass: the depth
-/// divider, the fragment address register and the z-test's read-modify-write.
-pub const DRAIN_CLOCKS: u64 = 14;
+/// divider, the fragment address register, the z-test's read-modify-write and one more.
+pub const DRAIN_CLOCKS: u64 = depth_divider::LATENCY as u64 + FRAGMENT_CLOCKS + 2;
+/// Width of the drain counter.
+const DRAIN_BITS: usize = 5;
+const _: () = assert!(DRAIN_CLOCKS < 1 << DRAIN_BITS);
 
 fn bits_one<const N: usize>() -> Bits<N> {
     Bits::<N>::default().replace_bit(0, true)
@@ -160,6 +164,12 @@ pub struct RasterCore {
     /// triangle's three corners together).
     corner_a: DFF<Bits<58>>,
     corner_b: DFF<Bits<58>>,
+    /// A triangle's three corners and its valid bit, registered before the setup unit: no path
+    /// then runs from the block RAM's output through the setup's first stage.
+    s_corner0: DFF<Bits<58>>,
+    s_corner1: DFF<Bits<58>>,
+    s_corner2: DFF<Bits<58>>,
+    s_valid: DFF<Bit>,
     /// The c index of the word read the clock before (a triangle reads its c a clock after its
     /// first clock, when the memory may already give the next triangle's word).
     c_index: DFF<Bits<12>>,
@@ -176,7 +186,7 @@ pub struct RasterCore {
     vz_hop2: DFF<Bits<20>>,
     zero20: Constant<Bits<20>>,
     state: DFF<CoreState>,
-    count: DFF<Bits<4>>,
+    count: DFF<Bits<DRAIN_BITS>>,
     l_tx: DFF<Bits<25>>,
     l_ty: DFF<Bits<25>>,
     l_tz: DFF<Bits<25>>,
@@ -226,8 +236,8 @@ pub struct RasterCore {
     push: Signal<Local, Bit>,
     pop: Signal<Local, Bit>,
     credits: Signal<Local, Bits<7>>,
-    zero4: Constant<Bits<4>>,
-    one4: Constant<Bits<4>>,
+    zero_drain: Constant<Bits<DRAIN_BITS>>,
+    one_drain: Constant<Bits<DRAIN_BITS>>,
     /// Queue pointers and counts.
     one_ptr: Constant<Bits<5>>,
     zero_ptr: Constant<Bits<5>>,
@@ -235,7 +245,7 @@ pub struct RasterCore {
     one_n: Constant<Bits<6>>,
     zero13: Constant<Bits<13>>,
     one13: Constant<Bits<13>>,
-    drain_end: Constant<Bits<4>>,
+    drain_end: Constant<Bits<DRAIN_BITS>>,
     fifo_depth: Constant<Bits<7>>,
     zero58: Constant<Bits<58>>,
     ok58: Constant<Bits<58>>,
@@ -351,6 +361,10 @@ impl RasterCore {
             sv0: SharedPortRam::new(max_vertices),
             corner_a: Default::default(),
             corner_b: Default::default(),
+            s_corner0: Default::default(),
+            s_corner1: Default::default(),
+            s_corner2: Default::default(),
+            s_valid: Default::default(),
             c_index: Default::default(),
             t_cur: Default::default(),
             fifo: SyncRam::distributed(FIFO_DEPTH),
@@ -405,8 +419,8 @@ impl RasterCore {
             push: Default::default(),
             pop: Default::default(),
             credits: Default::default(),
-            zero4: Constant::new(0u64.to_bits()),
-            one4: Constant::new(1u64.to_bits()),
+            zero_drain: Constant::new(0u64.to_bits()),
+            one_drain: Constant::new(1u64.to_bits()),
             one_ptr: Constant::new(1u64.to_bits()),
             zero_ptr: Constant::new(0u64.to_bits()),
             zero_n: Constant::new(0u64.to_bits()),
@@ -457,6 +471,10 @@ impl Logic for RasterCore {
             g_rest,
             corner_a,
             corner_b,
+            s_corner0,
+            s_corner1,
+            s_corner2,
+            s_valid,
             c_index,
             t_cur,
             pushed_last,
@@ -584,26 +602,30 @@ impl Logic for RasterCore {
         }
         self.corner_a.d.next = self.sv0.read_data_b.val();
         self.corner_b.d.next = self.sv0.read_data_a.val();
-        self.setup.in_valid.next = self.g_c.q.val() | self.g_rest.q.val();
+        self.s_valid.d.next = self.g_c.q.val() | self.g_rest.q.val();
+        self.setup.in_valid.next = self.s_valid.q.val();
         self.setup.cull.next = self.cull.val();
         self.setup.size.next = self.size.val();
-        self.setup.x0.next = self.corner_a.q.val().get_bits::<16>(0);
-        self.setup.y0.next = self.corner_a.q.val().get_bits::<16>(16);
-        self.setup.w0.next = self.corner_a.q.val().get_bits::<25>(32);
-        self.setup.ok0.next = self.corner_a.q.val().get_bit(57);
         if self.g_rest.q.val() {
             self.corner1.next = self.sv0.read_data_b.val();
         } else {
             self.corner1.next = self.corner_b.q.val();
         }
-        self.setup.x1.next = self.corner1.val().get_bits::<16>(0);
-        self.setup.y1.next = self.corner1.val().get_bits::<16>(16);
-        self.setup.w1.next = self.corner1.val().get_bits::<25>(32);
-        self.setup.ok1.next = self.corner1.val().get_bit(57);
-        self.setup.x2.next = self.sv0.read_data_a.val().get_bits::<16>(0);
-        self.setup.y2.next = self.sv0.read_data_a.val().get_bits::<16>(16);
-        self.setup.w2.next = self.sv0.read_data_a.val().get_bits::<25>(32);
-        self.setup.ok2.next = self.sv0.read_data_a.val().get_bit(57);
+        self.s_corner0.d.next = self.corner_a.q.val();
+        self.s_corner1.d.next = self.corner1.val();
+        self.s_corner2.d.next = self.sv0.read_data_a.val();
+        self.setup.x0.next = self.s_corner0.q.val().get_bits::<16>(0);
+        self.setup.y0.next = self.s_corner0.q.val().get_bits::<16>(16);
+        self.setup.w0.next = self.s_corner0.q.val().get_bits::<25>(32);
+        self.setup.ok0.next = self.s_corner0.q.val().get_bit(57);
+        self.setup.x1.next = self.s_corner1.q.val().get_bits::<16>(0);
+        self.setup.y1.next = self.s_corner1.q.val().get_bits::<16>(16);
+        self.setup.w1.next = self.s_corner1.q.val().get_bits::<25>(32);
+        self.setup.ok1.next = self.s_corner1.q.val().get_bit(57);
+        self.setup.x2.next = self.s_corner2.q.val().get_bits::<16>(0);
+        self.setup.y2.next = self.s_corner2.q.val().get_bits::<16>(16);
+        self.setup.w2.next = self.s_corner2.q.val().get_bits::<25>(32);
+        self.setup.ok2.next = self.s_corner2.q.val().get_bit(57);
         if self.setup.e0_bias.val() {
             self.b0.next = self.bias_bit.val() << 100;
         } else {
@@ -777,7 +799,7 @@ impl Logic for RasterCore {
                     self.l_tx.d.next = self.tx.val();
                     self.l_ty.d.next = self.ty.val();
                     self.l_tz.d.next = self.tz.val();
-                    self.count.d.next = self.zero4.val();
+                    self.count.d.next = self.zero_drain.val();
                     self.v_issue.d.next = self.zero13.val();
                     self.v_done.d.next = self.zero13.val();
                     self.t_issue.d.next = self.zero13.val();
@@ -812,7 +834,7 @@ impl Logic for RasterCore {
                     & (self.queued.q.val() == self.zero_n.val())
                     & self.walk.idle.val()
                 {
-                    self.count.d.next = self.zero4.val();
+                    self.count.d.next = self.zero_drain.val();
                     self.state.d.next = CoreState::Drain;
                 }
             }
@@ -823,7 +845,7 @@ impl Logic for RasterCore {
                         self.state.d.next = CoreState::Pass;
                     }
                 } else {
-                    self.count.d.next = self.count.q.val() + self.one4.val();
+                    self.count.d.next = self.count.q.val() + self.one_drain.val();
                 }
             }
             CoreState::Pass => {

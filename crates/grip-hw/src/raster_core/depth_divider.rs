@@ -5,7 +5,8 @@
 //! `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)` meets S at full width (`num >= 2^16 S`
 //! iff `hi >= S`), and the 16 bits below it, `num mod 2^16 = floor(S / 2) mod 2^16`, are S's
 //! own bits 16..1 shifted in one per step. Stage 0 forms hi and the saturation test; then a
-//! restoring division finds the 16 quotient bits, two per pipeline stage: `a = 2 r + num[b]`,
+//! restoring division finds the 16 quotient bits, one per pipeline stage (two dependent
+//! 59-bit carry chains in one clock do not meet 200 MHz): `a = 2 r + num[b]`,
 //! bit b = (a >= S), `r <- bit ? a - S : a`, each step one carry chain `~S + a + 1` whose carry
 //! is the bit (`~S` registered as the chain's direct input, so the multiplexer merges into the
 //! next step's sum logic instead of needing a comparator, a subtractor and a multiplexer of its
@@ -19,7 +20,7 @@ use rust_hdl::prelude::*;
 use std::collections::VecDeque;
 
 /// Quotient bits per pipeline stage; clocks from the inputs to the depth.
-pub const BITS_PER_STAGE: usize = 2;
+pub const BITS_PER_STAGE: usize = 1;
 pub const LATENCY: usize = 1 + 16 / BITS_PER_STAGE;
 /// Width of S at the divider (inside a triangle S < 2^57).
 pub const S_BITS: usize = 58;

@@ -13,3 +13,4 @@ pub mod sincos;
 pub mod traversal;
 pub mod triangle_setup;
 pub mod vertex_unit;
+pub mod walker;

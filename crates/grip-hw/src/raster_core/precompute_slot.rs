@@ -8,8 +8,9 @@
 //!   (`(16 i_hi - xa) dy`): the slot is `front` and drives those multipliers' operands;
 //! - pre 2: edge values at the first pixel and S's steps, formed by the traversal from the
 //!   products; pre 3: the edge values at the last column;
-//! - pre 3, 4, 5: `E_k w_k` on the one shared wide multiplier (`sw_turn`), summed by the
-//!   traversal's one accumulator at pre 5 (`sum_first`), 6, 7, when the slot takes the sum as
+//! - pre 3, 4, 5: `E_k w_k` on the one shared wide multiplier (`sw_turn`; the traversal
+//!   registers its operands, then the split product takes two clocks), summed by the
+//!   traversal's one accumulator at pre 6 (`sum_first`), 7, 8, when the slot takes the sum as
 //!   `S00`; then the slot is `done` until `take`.
 //!
 //! The sums and differences of the shared products are formed once in the traversal, not per
@@ -19,7 +20,7 @@ use crate::prim::sext::Sext;
 use rust_hdl::prelude::*;
 
 /// Clocks from a slot's `load` to its first `done` clock.
-pub const PRE_CLOCKS: u64 = 9;
+pub const PRE_CLOCKS: u64 = 10;
 
 /// Fewest clocks between two loads: the shared wide multiplier serves a slot three clocks.
 pub const START_GAP: u64 = 3;
@@ -120,7 +121,12 @@ pub struct PrecomputeSlot {
     pub r_bias1: Signal<Out, Bit>,
     pub r_bias2: Signal<Out, Bit>,
     state: DFF<SlotState>,
-    pre: DFF<Bits<3>>,
+    /// `front` next clock (pre 0 follows the load, pre 1 pre 0), so that the select of twelve
+    /// multipliers' operands comes from a register.
+    front_q: DFF<Bit>,
+    /// `sw_turn` next clock (pre 3 to 5 follow pre 2 to 4), for the same reason.
+    sw_turn_q: DFF<Bit>,
+    pre: DFF<Bits<4>>,
     l_d: DFF<Bits<34>>,
     l_e0_xa: DFF<Bits<16>>,
     l_e0_ya: DFF<Bits<16>>,
@@ -160,13 +166,14 @@ pub struct PrecomputeSlot {
     xa18_2: Sext<16, 18>,
     ya18_2: Sext<16, 18>,
     col: Signal<Local, Bits<10>>,
-    zero3: Constant<Bits<3>>,
-    one3: Constant<Bits<3>>,
-    pre_products: Constant<Bits<3>>,
-    pre_sw0: Constant<Bits<3>>,
-    pre_sw1: Constant<Bits<3>>,
-    pre_sum0: Constant<Bits<3>>,
-    pre_last: Constant<Bits<3>>,
+    zero4: Constant<Bits<4>>,
+    one4: Constant<Bits<4>>,
+    pre_products: Constant<Bits<4>>,
+    pre_sw0: Constant<Bits<4>>,
+    pre_sw1: Constant<Bits<4>>,
+    pre_sw2: Constant<Bits<4>>,
+    pre_sum0: Constant<Bits<4>>,
+    pre_last: Constant<Bits<4>>,
 }
 
 impl Default for PrecomputeSlot {
@@ -208,6 +215,8 @@ impl Default for PrecomputeSlot {
             idle: Default::default(),
             done: Default::default(),
             front: Default::default(),
+            front_q: Default::default(),
+            sw_turn_q: Default::default(),
             sw_turn: Default::default(),
             sum_first: Default::default(),
             ox0: Default::default(),
@@ -285,13 +294,14 @@ impl Default for PrecomputeSlot {
             xa18_2: Default::default(),
             ya18_2: Default::default(),
             col: Default::default(),
-            zero3: Constant::new(0u64.to_bits()),
-            one3: Constant::new(1u64.to_bits()),
+            zero4: Constant::new(0u64.to_bits()),
+            one4: Constant::new(1u64.to_bits()),
             pre_products: Constant::new(2u64.to_bits()),
             pre_sw0: Constant::new(3u64.to_bits()),
             pre_sw1: Constant::new(4u64.to_bits()),
-            pre_sum0: Constant::new(5u64.to_bits()),
-            pre_last: Constant::new(7u64.to_bits()),
+            pre_sw2: Constant::new(5u64.to_bits()),
+            pre_sum0: Constant::new(6u64.to_bits()),
+            pre_last: Constant::new(8u64.to_bits()),
         }
     }
 }
@@ -300,22 +310,24 @@ impl Logic for PrecomputeSlot {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clock, state, pre, l_d, l_e0_xa, l_e0_ya, l_e0_dx, l_e0_dy, l_e1_xa, l_e1_ya,
-            l_e1_dx, l_e1_dy, l_e2_xa, l_e2_ya, l_e2_dx, l_e2_dy, l_w0, l_w1, l_w2, l_i_lo, l_i_hi,
-            l_j_lo, l_j_hi, l_e0_bias, l_e1_bias, l_e2_bias, a0, a1, a2, end0, end1, end2, ds, dsy,
-            s00
+            self, clock, state, front_q, sw_turn_q, pre, l_d, l_e0_xa, l_e0_ya, l_e0_dx, l_e0_dy,
+            l_e1_xa, l_e1_ya, l_e1_dx, l_e1_dy, l_e2_xa, l_e2_ya, l_e2_dx, l_e2_dy, l_w0, l_w1,
+            l_w2, l_i_lo, l_i_hi, l_j_lo, l_j_hi, l_e0_bias, l_e1_bias, l_e2_bias, a0, a1, a2,
+            end0, end1, end2, ds, dsy, s00
         );
         self.idle.next = self.state.q.val() == SlotState::Idle;
         self.done.next = self.state.q.val() == SlotState::Done;
-        self.front.next =
-            (self.state.q.val() == SlotState::Pre) & (self.pre.q.val() < self.pre_products.val());
-        self.sw_turn.next = (self.state.q.val() == SlotState::Pre)
-            & (self.pre.q.val() >= self.pre_sw0.val())
-            & (self.pre.q.val() <= self.pre_sum0.val());
+        self.front.next = self.front_q.q.val();
+        self.front_q.d.next = ((self.state.q.val() == SlotState::Idle) & self.load.val())
+            | ((self.state.q.val() == SlotState::Pre) & (self.pre.q.val() == self.zero4.val()));
+        self.sw_turn.next = self.sw_turn_q.q.val();
+        self.sw_turn_q.d.next = (self.state.q.val() == SlotState::Pre)
+            & (self.pre.q.val() >= self.pre_products.val())
+            & (self.pre.q.val() < self.pre_sw2.val());
         self.sum_first.next =
             (self.state.q.val() == SlotState::Pre) & (self.pre.q.val() == self.pre_sum0.val());
         // the first column at pre 0, the last at pre 1
-        if self.pre.q.val() == self.one3.val() {
+        if self.pre.q.val() == self.one4.val() {
             self.col.next = self.l_i_hi.q.val();
         } else {
             self.col.next = self.l_i_lo.q.val();
@@ -395,12 +407,12 @@ impl Logic for PrecomputeSlot {
                     self.l_e0_bias.d.next = self.e0_bias.val();
                     self.l_e1_bias.d.next = self.e1_bias.val();
                     self.l_e2_bias.d.next = self.e2_bias.val();
-                    self.pre.d.next = self.zero3.val();
+                    self.pre.d.next = self.zero4.val();
                     self.state.d.next = SlotState::Pre;
                 }
             }
             SlotState::Pre => {
-                self.pre.d.next = self.pre.q.val() + self.one3.val();
+                self.pre.d.next = self.pre.q.val() + self.one4.val();
                 if self.pre.q.val() == self.pre_products.val() {
                     // the first column's products: edge values at the first pixel, S's steps
                     self.a0.d.next = self.e0.val();
@@ -429,6 +441,8 @@ impl Logic for PrecomputeSlot {
         }
         if self.reset.val() {
             self.state.d.next = SlotState::Idle;
+            self.front_q.d.next = false;
+            self.sw_turn_q.d.next = false;
         }
     }
 }

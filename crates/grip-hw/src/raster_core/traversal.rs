@@ -2,14 +2,15 @@
 //! for_each_fragment` (fragments in row-major order, the same depths), one pixel per clock,
 //! pixels proven outside skipped.
 //!
-//! Two stages, so that triangles' precomputations overlap the walk of the ones before:
+//! Three stages, so that triangles' precomputations overlap the walk of the ones before:
 //! - Precompute: three [`PrecomputeSlot`]s, loaded in turn (`start` while `ready`, at least
 //!   [`START_GAP`] clocks apart), each computing in [`PRE_CLOCKS`] clocks the edge functions at
 //!   its box's first pixel centre and last column and the interpolated reciprocal sum there and
 //!   its steps (`S00 = sum E_k w_k`, per pixel `sum 16 dy_k w_k`, per row `-sum 16 dx_k w_k`) on
 //!   multipliers the slots share: 12 products on their own multipliers, the three wide
-//!   `E_k w_k` one after another on one more. A slot holds its result until the walker takes it.
-//! - Walk: the box row by row, one step per clock, the edge values and S advanced by additions
+//!   `E_k w_k` one after another on one more. A slot holds its result until the walker takes it
+//!   into its stage (slots in load order), in the first clock both are ready.
+//! - Walk ([`Walker`]): the box row by row, one step per clock, the edge values and S advanced by additions
 //!   exactly as the model's increments; an inside pixel (every biased edge value >= 0) goes into
 //!   the depth divider with its S. Runs of pixels proven outside are not visited (the schedule of
 //!   `grip_model::raster::TriangleSetup::walk_clocks`): the rest of a row when one edge is
@@ -21,16 +22,17 @@
 //!
 //! [`schedule_clocks`] is the exact number of clocks for a stream of triangles.
 
-use super::depth_divider::{DepthDivider, S_BITS};
+use super::depth_divider::DepthDivider;
 use super::precompute_slot::PrecomputeSlot;
 pub use super::precompute_slot::{PRE_CLOCKS, START_GAP};
+use super::walker::Walker;
+use crate::prim::kept_copies::KeptCopies;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sext::Sext;
-use grip_model::raster::WALK_SKIP;
 use rust_hdl::prelude::*;
 
-// the skipping step multiplies by WALK_SKIP as a shift by 2
-const _: () = assert!(WALK_SKIP == 4);
+/// Copies of `take`, one per group of the slots' results the walker's next triangle selects.
+const TAKE_COPIES: usize = 8;
 
 /// Precompute slots: with loads [`START_GAP`] apart and [`PRE_CLOCKS`] each, three keep the
 /// walker fed while its walks are short.
@@ -39,21 +41,24 @@ pub const SLOTS: usize = 3;
 /// Clocks from the first `start` until the unit is idle again, for triangles with these walk
 /// clocks (`TriangleSetup::walk_clocks`) started as soon as `ready` allows: triangle n loads
 /// `START_GAP` clocks after triangle n-1 or the clock after triangle n-SLOTS left its slot,
-/// whichever is later; it is precomputed `PRE_CLOCKS` later; the walker takes it then or in the
-/// clock of triangle n-1's last step, whichever is later.
+/// whichever is later; it is precomputed `PRE_CLOCKS` later; it moves into the walker's stage
+/// then or in the clock the walker takes triangle n-1, whichever is later; the walker takes it
+/// the clock after it moved or in the clock of triangle n-1's last step, whichever is later.
 pub fn schedule_clocks(walks: &[u64]) -> u64 {
-    let (mut loads, mut handoffs) = (Vec::<u64>::new(), Vec::<u64>::new());
-    let mut last = None::<u64>;
+    let (mut loads, mut moves) = (Vec::<u64>::new(), Vec::<u64>::new());
+    let (mut handoff, mut last) = (None::<u64>, None::<u64>);
     for (n, &p) in walks.iter().enumerate() {
         let mut load = loads.last().map_or(0, |&l| l + START_GAP);
         if n >= SLOTS {
-            load = load.max(handoffs[n - SLOTS] + 1);
+            load = load.max(moves[n - SLOTS] + 1);
         }
         let ready = load + PRE_CLOCKS;
-        let handoff = last.map_or(ready, |l: u64| l.max(ready));
-        last = Some(handoff + p);
+        let moved = handoff.map_or(ready, |h: u64| h.max(ready));
+        let taken = last.map_or(moved + 1, |l: u64| l.max(moved + 1));
+        last = Some(taken + p);
+        handoff = Some(taken);
         loads.push(load);
-        handoffs.push(handoff);
+        moves.push(moved);
     }
     last.map_or(0, |l| l + 1)
 }
@@ -107,31 +112,6 @@ pub struct Traversal {
     loaded1: DFF<Bit>,
     loaded2: DFF<Bit>,
     fill_idle: Signal<Local, Bit>,
-    // the walker's next triangle: the `take` slot's result
-    h_done: Signal<Local, Bit>,
-    h_d: Signal<Local, Bits<34>>,
-    h_dx0: Signal<Local, Bits<17>>,
-    h_dy0: Signal<Local, Bits<17>>,
-    h_bias0: Signal<Local, Bit>,
-    h_a0: Signal<Local, Bits<36>>,
-    h_end0: Signal<Local, Bits<36>>,
-    h_dx1: Signal<Local, Bits<17>>,
-    h_dy1: Signal<Local, Bits<17>>,
-    h_bias1: Signal<Local, Bit>,
-    h_a1: Signal<Local, Bits<36>>,
-    h_end1: Signal<Local, Bits<36>>,
-    h_dx2: Signal<Local, Bits<17>>,
-    h_dy2: Signal<Local, Bits<17>>,
-    h_bias2: Signal<Local, Bit>,
-    h_a2: Signal<Local, Bits<36>>,
-    h_end2: Signal<Local, Bits<36>>,
-    h_ilo: Signal<Local, Bits<10>>,
-    h_ihi: Signal<Local, Bits<10>>,
-    h_jlo: Signal<Local, Bits<10>>,
-    h_jhi: Signal<Local, Bits<10>>,
-    h_ds: Signal<Local, Bits<64>>,
-    h_dsy: Signal<Local, Bits<64>>,
-    h_s00: Signal<Local, Bits<64>>,
     // the shared multipliers and their operands (from the slot whose turn it is)
     f_ox0: Signal<Local, Bits<18>>,
     f_oy0: Signal<Local, Bits<18>>,
@@ -185,97 +165,22 @@ pub struct Traversal {
     acc: DFF<Bits<64>>,
     sw_a: Signal<Local, Bits<36>>,
     sw_b: Signal<Local, Bits<25>>,
-    // the walker: its triangle's copies, so the next ones can be precomputed meanwhile
-    i: DFF<Bits<10>>,
-    j: DFF<Bits<10>>,
-    w_ilo: DFF<Bits<10>>,
-    w_ihi: DFF<Bits<10>>,
-    w_jhi: DFF<Bits<10>>,
-    w_active: DFF<Bit>,
-    w_d: DFF<Bits<34>>,
-    w_ds: DFF<Bits<64>>,
-    w_dsy: DFF<Bits<64>>,
-    s: DFF<Bits<64>>,
-    s_row: DFF<Bits<64>>,
-    w_dx0: DFF<Bits<17>>,
-    w_dy0: DFF<Bits<17>>,
-    w_bias0: DFF<Bit>,
-    dy36_0: Sext<17, 36>,
-    dx36_0: Sext<17, 36>,
-    sx0: Signal<Local, Bits<36>>,
-    sy0: Signal<Local, Bits<36>>,
-    /// Edge value at this pixel and at this row's first pixel.
-    b0: DFF<Bits<36>>,
-    row0: DFF<Bits<36>>,
-    /// Biased edge value at this row's last pixel.
-    w_end0: DFF<Bits<36>>,
-    t0: Signal<Local, Bits<36>>,
-    bias36_0: Signal<Local, Bits<36>>,
-    /// The next triangle's bias: its row-end edge values enter the walker biased.
-    hbias36_0: Signal<Local, Bits<36>>,
-    sx3_0: Signal<Local, Bits<36>>,
-    t1_0: Signal<Local, Bits<36>>,
-    t3_0: Signal<Local, Bits<36>>,
-    w_dx1: DFF<Bits<17>>,
-    w_dy1: DFF<Bits<17>>,
-    w_bias1: DFF<Bit>,
-    dy36_1: Sext<17, 36>,
-    dx36_1: Sext<17, 36>,
-    sx1: Signal<Local, Bits<36>>,
-    sy1: Signal<Local, Bits<36>>,
-    /// Edge value at this pixel and at this row's first pixel.
-    b1: DFF<Bits<36>>,
-    row1: DFF<Bits<36>>,
-    /// Biased edge value at this row's last pixel.
-    w_end1: DFF<Bits<36>>,
-    t1: Signal<Local, Bits<36>>,
-    bias36_1: Signal<Local, Bits<36>>,
-    /// The next triangle's bias: its row-end edge values enter the walker biased.
-    hbias36_1: Signal<Local, Bits<36>>,
-    sx3_1: Signal<Local, Bits<36>>,
-    t1_1: Signal<Local, Bits<36>>,
-    t3_1: Signal<Local, Bits<36>>,
-    w_dx2: DFF<Bits<17>>,
-    w_dy2: DFF<Bits<17>>,
-    w_bias2: DFF<Bit>,
-    dy36_2: Sext<17, 36>,
-    dx36_2: Sext<17, 36>,
-    sx2: Signal<Local, Bits<36>>,
-    sy2: Signal<Local, Bits<36>>,
-    /// Edge value at this pixel and at this row's first pixel.
-    b2: DFF<Bits<36>>,
-    row2: DFF<Bits<36>>,
-    /// Biased edge value at this row's last pixel.
-    w_end2: DFF<Bits<36>>,
-    t2: Signal<Local, Bits<36>>,
-    bias36_2: Signal<Local, Bits<36>>,
-    /// The next triangle's bias: its row-end edge values enter the walker biased.
-    hbias36_2: Signal<Local, Bits<36>>,
-    sx3_2: Signal<Local, Bits<36>>,
-    t1_2: Signal<Local, Bits<36>>,
-    t3_2: Signal<Local, Bits<36>>,
-    in_triangle: Signal<Local, Bit>,
-    /// Every pixel from this one to the row's end is outside (one edge is negative at both).
-    rest_out: Signal<Local, Bit>,
-    /// The next `WALK_SKIP` pixels lie in the row and are all outside.
-    seg_out: Signal<Local, Bit>,
-    /// Every pixel after this one to the row's end is outside.
-    exit_after: Signal<Local, Bit>,
-    /// This clock ends the row: skipped to its end, or its last inside pixel visited.
-    row_end: Signal<Local, Bit>,
-    i_skip: Signal<Local, Bits<11>>,
-    last_pixel: Signal<Local, Bit>,
-    handoff: Signal<Local, Bit>,
+    /// The wide multiplier's operands, registered: its split product takes them straight
+    /// into its DSP48E2s.
+    sw_a_q: DFF<Bits<36>>,
+    sw_b_q: DFF<Bits<25>>,
+    // the walker, and copies of `take` for the select of its next triangle (each copy selects
+    // one group of the slots' results)
+    walk: Walker,
+    take_next: Signal<Local, Bits<2>>,
+    take_lo: KeptCopies<TAKE_COPIES>,
+    take_hi: KeptCopies<TAKE_COPIES>,
     div: DepthDivider,
     zero17: Constant<Bits<17>>,
     zero18: Constant<Bits<18>>,
     zero25: Constant<Bits<25>>,
     zero36: Constant<Bits<36>>,
-    one36: Constant<Bits<36>>,
     zero64: Constant<Bits<64>>,
-    one10: Constant<Bits<10>>,
-    skip10: Constant<Bits<10>>,
-    skip_reach11: Constant<Bits<11>>,
     zero2: Constant<Bits<2>>,
     one2: Constant<Bits<2>>,
     two2: Constant<Bits<2>>,
@@ -324,30 +229,6 @@ impl Default for Traversal {
             loaded1: Default::default(),
             loaded2: Default::default(),
             fill_idle: Default::default(),
-            h_done: Default::default(),
-            h_d: Default::default(),
-            h_dx0: Default::default(),
-            h_dy0: Default::default(),
-            h_bias0: Default::default(),
-            h_a0: Default::default(),
-            h_end0: Default::default(),
-            h_dx1: Default::default(),
-            h_dy1: Default::default(),
-            h_bias1: Default::default(),
-            h_a1: Default::default(),
-            h_end1: Default::default(),
-            h_dx2: Default::default(),
-            h_dy2: Default::default(),
-            h_bias2: Default::default(),
-            h_a2: Default::default(),
-            h_end2: Default::default(),
-            h_ilo: Default::default(),
-            h_ihi: Default::default(),
-            h_jlo: Default::default(),
-            h_jhi: Default::default(),
-            h_ds: Default::default(),
-            h_dsy: Default::default(),
-            h_s00: Default::default(),
             f_ox0: Default::default(),
             f_oy0: Default::default(),
             f_dx0: Default::default(),
@@ -398,83 +279,18 @@ impl Default for Traversal {
             acc: Default::default(),
             sw_a: Default::default(),
             sw_b: Default::default(),
-            i: Default::default(),
-            j: Default::default(),
-            w_ilo: Default::default(),
-            w_ihi: Default::default(),
-            w_jhi: Default::default(),
-            w_active: Default::default(),
-            w_d: Default::default(),
-            w_ds: Default::default(),
-            w_dsy: Default::default(),
-            s: Default::default(),
-            s_row: Default::default(),
-            w_dx0: Default::default(),
-            w_dy0: Default::default(),
-            w_bias0: Default::default(),
-            dy36_0: Default::default(),
-            dx36_0: Default::default(),
-            sx0: Default::default(),
-            sy0: Default::default(),
-            b0: Default::default(),
-            row0: Default::default(),
-            w_end0: Default::default(),
-            t0: Default::default(),
-            bias36_0: Default::default(),
-            hbias36_0: Default::default(),
-            sx3_0: Default::default(),
-            t1_0: Default::default(),
-            t3_0: Default::default(),
-            w_dx1: Default::default(),
-            w_dy1: Default::default(),
-            w_bias1: Default::default(),
-            dy36_1: Default::default(),
-            dx36_1: Default::default(),
-            sx1: Default::default(),
-            sy1: Default::default(),
-            b1: Default::default(),
-            row1: Default::default(),
-            w_end1: Default::default(),
-            t1: Default::default(),
-            bias36_1: Default::default(),
-            hbias36_1: Default::default(),
-            sx3_1: Default::default(),
-            t1_1: Default::default(),
-            t3_1: Default::default(),
-            w_dx2: Default::default(),
-            w_dy2: Default::default(),
-            w_bias2: Default::default(),
-            dy36_2: Default::default(),
-            dx36_2: Default::default(),
-            sx2: Default::default(),
-            sy2: Default::default(),
-            b2: Default::default(),
-            row2: Default::default(),
-            w_end2: Default::default(),
-            t2: Default::default(),
-            bias36_2: Default::default(),
-            hbias36_2: Default::default(),
-            sx3_2: Default::default(),
-            t1_2: Default::default(),
-            t3_2: Default::default(),
-            in_triangle: Default::default(),
-            rest_out: Default::default(),
-            seg_out: Default::default(),
-            exit_after: Default::default(),
-            row_end: Default::default(),
-            i_skip: Default::default(),
-            last_pixel: Default::default(),
-            handoff: Default::default(),
+            sw_a_q: Default::default(),
+            sw_b_q: Default::default(),
+            walk: Default::default(),
+            take_next: Default::default(),
+            take_lo: Default::default(),
+            take_hi: Default::default(),
             div: Default::default(),
             zero17: Constant::new(0u64.to_bits()),
             zero18: Constant::new(0u64.to_bits()),
             zero25: Constant::new(0u64.to_bits()),
             zero36: Constant::new(0u64.to_bits()),
-            one36: Constant::new(1u64.to_bits()),
             zero64: Constant::new(0u64.to_bits()),
-            one10: Constant::new(1u64.to_bits()),
-            skip10: Constant::new(u64::from(WALK_SKIP).to_bits()),
-            skip_reach11: Constant::new(u64::from(WALK_SKIP - 1).to_bits()),
             zero2: Constant::new(0u64.to_bits()),
             one2: Constant::new(1u64.to_bits()),
             two2: Constant::new(2u64.to_bits()),
@@ -485,14 +301,10 @@ impl Default for Traversal {
 impl Logic for Traversal {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(
-            self, clock, acc, fill, take, loaded1, loaded2, i, j, w_ilo, w_ihi, w_jhi, w_active,
-            w_d, w_ds, w_dsy, s, s_row, w_dx0, w_dy0, w_bias0, b0, row0, w_end0, w_dx1, w_dy1,
-            w_bias1, b1, row1, w_end1, w_dx2, w_dy2, w_bias2, b2, row2, w_end2
-        );
+        dff_setup!(self, clock, acc, fill, take, loaded1, loaded2, sw_a_q, sw_b_q);
         clock!(
             self, clock, slot0, slot1, slot2, mx0, my0, mwdy0, mwdx0, mx1, my1, mwdy1, mwdx1, mx2,
-            my2, mwdy2, mwdx2, sw, div
+            my2, mwdy2, mwdx2, sw, div, walk, take_lo, take_hi
         );
         self.e_val0.next = self.mx36_0.y.val() - self.my36_0.y.val();
         self.e_val1.next = self.mx36_1.y.val() - self.my36_1.y.val();
@@ -613,7 +425,7 @@ impl Logic for Traversal {
         self.idle.next = self.slot0.idle.val()
             & self.slot1.idle.val()
             & self.slot2.idle.val()
-            & !self.w_active.q.val();
+            & self.walk.idle.val();
         self.loaded1.d.next = self.start.val();
         self.loaded2.d.next = self.loaded1.q.val();
         if self.start.val() {
@@ -702,97 +514,175 @@ impl Logic for Traversal {
             self.sw_a.next = self.slot2.sw_a.val();
             self.sw_b.next = self.slot2.sw_b.val();
         }
-        // the walker's next triangle
-        if self.take.q.val() == self.zero2.val() {
-            self.h_done.next = self.slot0.done.val();
-            self.h_d.next = self.slot0.r_d.val();
-            self.h_dx0.next = self.slot0.r_dx0.val();
-            self.h_dy0.next = self.slot0.r_dy0.val();
-            self.h_bias0.next = self.slot0.r_bias0.val();
-            self.h_a0.next = self.slot0.r_a0.val();
-            self.h_end0.next = self.slot0.r_end0.val();
-            self.h_dx1.next = self.slot0.r_dx1.val();
-            self.h_dy1.next = self.slot0.r_dy1.val();
-            self.h_bias1.next = self.slot0.r_bias1.val();
-            self.h_a1.next = self.slot0.r_a1.val();
-            self.h_end1.next = self.slot0.r_end1.val();
-            self.h_dx2.next = self.slot0.r_dx2.val();
-            self.h_dy2.next = self.slot0.r_dy2.val();
-            self.h_bias2.next = self.slot0.r_bias2.val();
-            self.h_a2.next = self.slot0.r_a2.val();
-            self.h_end2.next = self.slot0.r_end2.val();
-            self.h_ilo.next = self.slot0.r_ilo.val();
-            self.h_ihi.next = self.slot0.r_ihi.val();
-            self.h_jlo.next = self.slot0.r_jlo.val();
-            self.h_jhi.next = self.slot0.r_jhi.val();
-            self.h_ds.next = self.slot0.r_ds.val();
-            self.h_dsy.next = self.slot0.r_dsy.val();
-            self.h_s00.next = self.slot0.r_s00.val();
-        } else if self.take.q.val() == self.one2.val() {
-            self.h_done.next = self.slot1.done.val();
-            self.h_d.next = self.slot1.r_d.val();
-            self.h_dx0.next = self.slot1.r_dx0.val();
-            self.h_dy0.next = self.slot1.r_dy0.val();
-            self.h_bias0.next = self.slot1.r_bias0.val();
-            self.h_a0.next = self.slot1.r_a0.val();
-            self.h_end0.next = self.slot1.r_end0.val();
-            self.h_dx1.next = self.slot1.r_dx1.val();
-            self.h_dy1.next = self.slot1.r_dy1.val();
-            self.h_bias1.next = self.slot1.r_bias1.val();
-            self.h_a1.next = self.slot1.r_a1.val();
-            self.h_end1.next = self.slot1.r_end1.val();
-            self.h_dx2.next = self.slot1.r_dx2.val();
-            self.h_dy2.next = self.slot1.r_dy2.val();
-            self.h_bias2.next = self.slot1.r_bias2.val();
-            self.h_a2.next = self.slot1.r_a2.val();
-            self.h_end2.next = self.slot1.r_end2.val();
-            self.h_ilo.next = self.slot1.r_ilo.val();
-            self.h_ihi.next = self.slot1.r_ihi.val();
-            self.h_jlo.next = self.slot1.r_jlo.val();
-            self.h_jhi.next = self.slot1.r_jhi.val();
-            self.h_ds.next = self.slot1.r_ds.val();
-            self.h_dsy.next = self.slot1.r_dsy.val();
-            self.h_s00.next = self.slot1.r_s00.val();
+        // the walker's next triangle: the result of the `take` slot, each group of values
+        // selected by its own copy of `take`
+        if !self.take_hi.q.val().get_bit(7) & !self.take_lo.q.val().get_bit(7) {
+            self.walk.next_done.next = self.slot0.done.val();
+        } else if !self.take_hi.q.val().get_bit(7) {
+            self.walk.next_done.next = self.slot1.done.val();
         } else {
-            self.h_done.next = self.slot2.done.val();
-            self.h_d.next = self.slot2.r_d.val();
-            self.h_dx0.next = self.slot2.r_dx0.val();
-            self.h_dy0.next = self.slot2.r_dy0.val();
-            self.h_bias0.next = self.slot2.r_bias0.val();
-            self.h_a0.next = self.slot2.r_a0.val();
-            self.h_end0.next = self.slot2.r_end0.val();
-            self.h_dx1.next = self.slot2.r_dx1.val();
-            self.h_dy1.next = self.slot2.r_dy1.val();
-            self.h_bias1.next = self.slot2.r_bias1.val();
-            self.h_a1.next = self.slot2.r_a1.val();
-            self.h_end1.next = self.slot2.r_end1.val();
-            self.h_dx2.next = self.slot2.r_dx2.val();
-            self.h_dy2.next = self.slot2.r_dy2.val();
-            self.h_bias2.next = self.slot2.r_bias2.val();
-            self.h_a2.next = self.slot2.r_a2.val();
-            self.h_end2.next = self.slot2.r_end2.val();
-            self.h_ilo.next = self.slot2.r_ilo.val();
-            self.h_ihi.next = self.slot2.r_ihi.val();
-            self.h_jlo.next = self.slot2.r_jlo.val();
-            self.h_jhi.next = self.slot2.r_jhi.val();
-            self.h_ds.next = self.slot2.r_ds.val();
-            self.h_dsy.next = self.slot2.r_dsy.val();
-            self.h_s00.next = self.slot2.r_s00.val();
+            self.walk.next_done.next = self.slot2.done.val();
         }
-        if self.h_bias0.val() {
-            self.hbias36_0.next = self.one36.val();
+        if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
+            self.walk.next_d.next = self.slot0.r_d.val();
+        } else if !self.take_hi.q.val().get_bit(6) {
+            self.walk.next_d.next = self.slot1.r_d.val();
         } else {
-            self.hbias36_0.next = self.zero36.val();
+            self.walk.next_d.next = self.slot2.r_d.val();
         }
-        if self.h_bias1.val() {
-            self.hbias36_1.next = self.one36.val();
+        if !self.take_hi.q.val().get_bit(3) & !self.take_lo.q.val().get_bit(3) {
+            self.walk.next_ds.next = self.slot0.r_ds.val();
+        } else if !self.take_hi.q.val().get_bit(3) {
+            self.walk.next_ds.next = self.slot1.r_ds.val();
         } else {
-            self.hbias36_1.next = self.zero36.val();
+            self.walk.next_ds.next = self.slot2.r_ds.val();
         }
-        if self.h_bias2.val() {
-            self.hbias36_2.next = self.one36.val();
+        if !self.take_hi.q.val().get_bit(4) & !self.take_lo.q.val().get_bit(4) {
+            self.walk.next_dsy.next = self.slot0.r_dsy.val();
+        } else if !self.take_hi.q.val().get_bit(4) {
+            self.walk.next_dsy.next = self.slot1.r_dsy.val();
         } else {
-            self.hbias36_2.next = self.zero36.val();
+            self.walk.next_dsy.next = self.slot2.r_dsy.val();
+        }
+        if !self.take_hi.q.val().get_bit(5) & !self.take_lo.q.val().get_bit(5) {
+            self.walk.next_s00.next = self.slot0.r_s00.val();
+        } else if !self.take_hi.q.val().get_bit(5) {
+            self.walk.next_s00.next = self.slot1.r_s00.val();
+        } else {
+            self.walk.next_s00.next = self.slot2.r_s00.val();
+        }
+        if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
+            self.walk.next_ilo.next = self.slot0.r_ilo.val();
+        } else if !self.take_hi.q.val().get_bit(6) {
+            self.walk.next_ilo.next = self.slot1.r_ilo.val();
+        } else {
+            self.walk.next_ilo.next = self.slot2.r_ilo.val();
+        }
+        if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
+            self.walk.next_ihi.next = self.slot0.r_ihi.val();
+        } else if !self.take_hi.q.val().get_bit(6) {
+            self.walk.next_ihi.next = self.slot1.r_ihi.val();
+        } else {
+            self.walk.next_ihi.next = self.slot2.r_ihi.val();
+        }
+        if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
+            self.walk.next_jlo.next = self.slot0.r_jlo.val();
+        } else if !self.take_hi.q.val().get_bit(6) {
+            self.walk.next_jlo.next = self.slot1.r_jlo.val();
+        } else {
+            self.walk.next_jlo.next = self.slot2.r_jlo.val();
+        }
+        if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
+            self.walk.next_jhi.next = self.slot0.r_jhi.val();
+        } else if !self.take_hi.q.val().get_bit(6) {
+            self.walk.next_jhi.next = self.slot1.r_jhi.val();
+        } else {
+            self.walk.next_jhi.next = self.slot2.r_jhi.val();
+        }
+        if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
+            self.walk.next_a0.next = self.slot0.r_a0.val();
+        } else if !self.take_hi.q.val().get_bit(0) {
+            self.walk.next_a0.next = self.slot1.r_a0.val();
+        } else {
+            self.walk.next_a0.next = self.slot2.r_a0.val();
+        }
+        if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
+            self.walk.next_end0.next = self.slot0.r_end0.val();
+        } else if !self.take_hi.q.val().get_bit(0) {
+            self.walk.next_end0.next = self.slot1.r_end0.val();
+        } else {
+            self.walk.next_end0.next = self.slot2.r_end0.val();
+        }
+        if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
+            self.walk.next_dx0.next = self.slot0.r_dx0.val();
+        } else if !self.take_hi.q.val().get_bit(0) {
+            self.walk.next_dx0.next = self.slot1.r_dx0.val();
+        } else {
+            self.walk.next_dx0.next = self.slot2.r_dx0.val();
+        }
+        if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
+            self.walk.next_dy0.next = self.slot0.r_dy0.val();
+        } else if !self.take_hi.q.val().get_bit(0) {
+            self.walk.next_dy0.next = self.slot1.r_dy0.val();
+        } else {
+            self.walk.next_dy0.next = self.slot2.r_dy0.val();
+        }
+        if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
+            self.walk.next_bias0.next = self.slot0.r_bias0.val();
+        } else if !self.take_hi.q.val().get_bit(0) {
+            self.walk.next_bias0.next = self.slot1.r_bias0.val();
+        } else {
+            self.walk.next_bias0.next = self.slot2.r_bias0.val();
+        }
+        if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
+            self.walk.next_a1.next = self.slot0.r_a1.val();
+        } else if !self.take_hi.q.val().get_bit(1) {
+            self.walk.next_a1.next = self.slot1.r_a1.val();
+        } else {
+            self.walk.next_a1.next = self.slot2.r_a1.val();
+        }
+        if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
+            self.walk.next_end1.next = self.slot0.r_end1.val();
+        } else if !self.take_hi.q.val().get_bit(1) {
+            self.walk.next_end1.next = self.slot1.r_end1.val();
+        } else {
+            self.walk.next_end1.next = self.slot2.r_end1.val();
+        }
+        if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
+            self.walk.next_dx1.next = self.slot0.r_dx1.val();
+        } else if !self.take_hi.q.val().get_bit(1) {
+            self.walk.next_dx1.next = self.slot1.r_dx1.val();
+        } else {
+            self.walk.next_dx1.next = self.slot2.r_dx1.val();
+        }
+        if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
+            self.walk.next_dy1.next = self.slot0.r_dy1.val();
+        } else if !self.take_hi.q.val().get_bit(1) {
+            self.walk.next_dy1.next = self.slot1.r_dy1.val();
+        } else {
+            self.walk.next_dy1.next = self.slot2.r_dy1.val();
+        }
+        if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
+            self.walk.next_bias1.next = self.slot0.r_bias1.val();
+        } else if !self.take_hi.q.val().get_bit(1) {
+            self.walk.next_bias1.next = self.slot1.r_bias1.val();
+        } else {
+            self.walk.next_bias1.next = self.slot2.r_bias1.val();
+        }
+        if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
+            self.walk.next_a2.next = self.slot0.r_a2.val();
+        } else if !self.take_hi.q.val().get_bit(2) {
+            self.walk.next_a2.next = self.slot1.r_a2.val();
+        } else {
+            self.walk.next_a2.next = self.slot2.r_a2.val();
+        }
+        if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
+            self.walk.next_end2.next = self.slot0.r_end2.val();
+        } else if !self.take_hi.q.val().get_bit(2) {
+            self.walk.next_end2.next = self.slot1.r_end2.val();
+        } else {
+            self.walk.next_end2.next = self.slot2.r_end2.val();
+        }
+        if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
+            self.walk.next_dx2.next = self.slot0.r_dx2.val();
+        } else if !self.take_hi.q.val().get_bit(2) {
+            self.walk.next_dx2.next = self.slot1.r_dx2.val();
+        } else {
+            self.walk.next_dx2.next = self.slot2.r_dx2.val();
+        }
+        if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
+            self.walk.next_dy2.next = self.slot0.r_dy2.val();
+        } else if !self.take_hi.q.val().get_bit(2) {
+            self.walk.next_dy2.next = self.slot1.r_dy2.val();
+        } else {
+            self.walk.next_dy2.next = self.slot2.r_dy2.val();
+        }
+        if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
+            self.walk.next_bias2.next = self.slot0.r_bias2.val();
+        } else if !self.take_hi.q.val().get_bit(2) {
+            self.walk.next_bias2.next = self.slot1.r_bias2.val();
+        } else {
+            self.walk.next_bias2.next = self.slot2.r_bias2.val();
         }
         self.mx0.a.next = self.f_ox0.val();
         self.mx0.b.next = self.f_dy0.val();
@@ -806,20 +696,6 @@ impl Logic for Traversal {
         self.my36_0.a.next = self.my0.p.val();
         self.wdy64_0.a.next = self.mwdy0.p.val();
         self.wdx64_0.a.next = self.mwdx0.p.val();
-        // the walker's steps, from its own copies
-        self.dy36_0.a.next = self.w_dy0.q.val();
-        self.dx36_0.a.next = self.w_dx0.q.val();
-        self.sx0.next = self.dy36_0.y.val() << 4;
-        self.sy0.next = self.zero36.val() - (self.dx36_0.y.val() << 4);
-        if self.w_bias0.q.val() {
-            self.bias36_0.next = self.one36.val();
-        } else {
-            self.bias36_0.next = self.zero36.val();
-        }
-        self.t0.next = self.b0.q.val() - self.bias36_0.val();
-        self.sx3_0.next = self.sx0.val() + (self.sx0.val() << 1);
-        self.t1_0.next = self.t0.val() + self.sx0.val();
-        self.t3_0.next = self.t0.val() + self.sx3_0.val();
         self.mx1.a.next = self.f_ox1.val();
         self.mx1.b.next = self.f_dy1.val();
         self.my1.a.next = self.f_oy1.val();
@@ -832,20 +708,6 @@ impl Logic for Traversal {
         self.my36_1.a.next = self.my1.p.val();
         self.wdy64_1.a.next = self.mwdy1.p.val();
         self.wdx64_1.a.next = self.mwdx1.p.val();
-        // the walker's steps, from its own copies
-        self.dy36_1.a.next = self.w_dy1.q.val();
-        self.dx36_1.a.next = self.w_dx1.q.val();
-        self.sx1.next = self.dy36_1.y.val() << 4;
-        self.sy1.next = self.zero36.val() - (self.dx36_1.y.val() << 4);
-        if self.w_bias1.q.val() {
-            self.bias36_1.next = self.one36.val();
-        } else {
-            self.bias36_1.next = self.zero36.val();
-        }
-        self.t1.next = self.b1.q.val() - self.bias36_1.val();
-        self.sx3_1.next = self.sx1.val() + (self.sx1.val() << 1);
-        self.t1_1.next = self.t1.val() + self.sx1.val();
-        self.t3_1.next = self.t1.val() + self.sx3_1.val();
         self.mx2.a.next = self.f_ox2.val();
         self.mx2.b.next = self.f_dy2.val();
         self.my2.a.next = self.f_oy2.val();
@@ -858,140 +720,42 @@ impl Logic for Traversal {
         self.my36_2.a.next = self.my2.p.val();
         self.wdy64_2.a.next = self.mwdy2.p.val();
         self.wdx64_2.a.next = self.mwdx2.p.val();
-        // the walker's steps, from its own copies
-        self.dy36_2.a.next = self.w_dy2.q.val();
-        self.dx36_2.a.next = self.w_dx2.q.val();
-        self.sx2.next = self.dy36_2.y.val() << 4;
-        self.sy2.next = self.zero36.val() - (self.dx36_2.y.val() << 4);
-        if self.w_bias2.q.val() {
-            self.bias36_2.next = self.one36.val();
-        } else {
-            self.bias36_2.next = self.zero36.val();
-        }
-        self.t2.next = self.b2.q.val() - self.bias36_2.val();
-        self.sx3_2.next = self.sx2.val() + (self.sx2.val() << 1);
-        self.t1_2.next = self.t2.val() + self.sx2.val();
-        self.t3_2.next = self.t2.val() + self.sx3_2.val();
-        self.sw.a.next = self.sw_a.val();
-        self.sw.b.next = bit_cast::<26, 25>(self.sw_b.val());
+        self.sw_a_q.d.next = self.sw_a.val();
+        self.sw_b_q.d.next = self.sw_b.val();
+        self.sw.a.next = self.sw_a_q.q.val();
+        self.sw.b.next = bit_cast::<26, 25>(self.sw_b_q.q.val());
         self.sw64.a.next = self.sw.p.val();
-        self.in_triangle.next =
-            !(self.t0.val().get_bit(35) | self.t1.val().get_bit(35) | self.t2.val().get_bit(35));
-        // skipping: an edge function negative at both ends of a run of pixels in a row is
-        // negative on all of it (it is linear), so those pixels are outside and need no visit
-        self.rest_out.next = (self.t0.val().get_bit(35) & self.w_end0.q.val().get_bit(35))
-            | (self.t1.val().get_bit(35) & self.w_end1.q.val().get_bit(35))
-            | (self.t2.val().get_bit(35) & self.w_end2.q.val().get_bit(35));
-        self.i_skip.next = bit_cast::<11, 10>(self.i.q.val()) + self.skip_reach11.val();
-        self.seg_out.next = (self.i_skip.val() <= bit_cast::<11, 10>(self.w_ihi.q.val()))
-            & ((self.t0.val().get_bit(35) & self.t3_0.val().get_bit(35))
-                | (self.t1.val().get_bit(35) & self.t3_1.val().get_bit(35))
-                | (self.t2.val().get_bit(35) & self.t3_2.val().get_bit(35)));
-        self.exit_after.next = (self.t1_0.val().get_bit(35) & self.w_end0.q.val().get_bit(35))
-            | (self.t1_1.val().get_bit(35) & self.w_end1.q.val().get_bit(35))
-            | (self.t1_2.val().get_bit(35) & self.w_end2.q.val().get_bit(35));
-        self.row_end.next = self.rest_out.val()
-            | (!self.seg_out.val()
-                & ((self.i.q.val() == self.w_ihi.q.val()) | self.exit_after.val()));
-        self.last_pixel.next =
-            self.w_active.q.val() & self.row_end.val() & (self.j.q.val() == self.w_jhi.q.val());
-        // the walker is free now or after this clock's step
-        self.handoff.next = self.h_done.val() & (!self.w_active.q.val() | self.last_pixel.val());
-        self.slot0.take.next = self.handoff.val() & (self.take.q.val() == self.zero2.val());
-        self.slot1.take.next = self.handoff.val() & (self.take.q.val() == self.one2.val());
-        self.slot2.take.next = self.handoff.val() & (self.take.q.val() == self.two2.val());
-        if self.handoff.val() {
+        // the walker takes the `take` slot's triangle into its stage; the slot is free after
+        self.walk.reset.next = self.reset.val();
+        self.slot0.take.next = self.walk.take.val() & (self.take.q.val() == self.zero2.val());
+        self.slot1.take.next = self.walk.take.val() & (self.take.q.val() == self.one2.val());
+        self.slot2.take.next = self.walk.take.val() & (self.take.q.val() == self.two2.val());
+        self.take_next.next = self.take.q.val();
+        if self.walk.take.val() {
             if self.take.q.val() == self.two2.val() {
-                self.take.d.next = self.zero2.val();
+                self.take_next.next = self.zero2.val();
             } else {
-                self.take.d.next = self.take.q.val() + self.one2.val();
+                self.take_next.next = self.take.q.val() + self.one2.val();
             }
-        }
-        // only inside pixels are valid (a skipping clock's pixel is outside)
-        self.div.in_valid.next = self.w_active.q.val()
-            & self.in_triangle.val()
-            & !self.rest_out.val()
-            & !self.seg_out.val();
-        self.div.d.next = self.w_d.q.val();
-        self.div.s.next = self.s.q.val().get_bits::<S_BITS>(0);
-        self.div.tag.next =
-            (bit_cast::<20, 10>(self.j.q.val()) << 10) | bit_cast::<20, 10>(self.i.q.val());
-        self.frag_valid.next = self.div.out_valid.val();
-        self.frag_depth.next = self.div.depth.val();
-        self.frag_i.next = self.div.out_tag.val().get_bits::<10>(0);
-        self.frag_j.next = self.div.out_tag.val().get_bits::<10>(10);
-        // the walker: advance, or finish, or take the next precomputed triangle
-        if self.w_active.q.val() {
-            if self.row_end.val() {
-                // next row: back to the box's first column
-                self.i.d.next = self.w_ilo.q.val();
-                self.j.d.next = self.j.q.val() + self.one10.val();
-                self.s_row.d.next = self.s_row.q.val() + self.w_dsy.q.val();
-                self.s.d.next = self.s_row.q.val() + self.w_dsy.q.val();
-                self.row0.d.next = self.row0.q.val() + self.sy0.val();
-                self.b0.d.next = self.row0.q.val() + self.sy0.val();
-                self.w_end0.d.next = self.w_end0.q.val() + self.sy0.val();
-                self.row1.d.next = self.row1.q.val() + self.sy1.val();
-                self.b1.d.next = self.row1.q.val() + self.sy1.val();
-                self.w_end1.d.next = self.w_end1.q.val() + self.sy1.val();
-                self.row2.d.next = self.row2.q.val() + self.sy2.val();
-                self.b2.d.next = self.row2.q.val() + self.sy2.val();
-                self.w_end2.d.next = self.w_end2.q.val() + self.sy2.val();
-            } else if self.seg_out.val() {
-                self.i.d.next = self.i.q.val() + self.skip10.val();
-                self.s.d.next = self.s.q.val() + (self.w_ds.q.val() << 2);
-                self.b0.d.next = self.b0.q.val() + (self.sx0.val() << 2);
-                self.b1.d.next = self.b1.q.val() + (self.sx1.val() << 2);
-                self.b2.d.next = self.b2.q.val() + (self.sx2.val() << 2);
-            } else {
-                self.i.d.next = self.i.q.val() + self.one10.val();
-                self.s.d.next = self.s.q.val() + self.w_ds.q.val();
-                self.b0.d.next = self.b0.q.val() + self.sx0.val();
-                self.b1.d.next = self.b1.q.val() + self.sx1.val();
-                self.b2.d.next = self.b2.q.val() + self.sx2.val();
-            }
-            if self.last_pixel.val() {
-                self.w_active.d.next = false;
-            }
-        }
-        if self.handoff.val() {
-            self.w_active.d.next = true;
-            self.i.d.next = self.h_ilo.val();
-            self.j.d.next = self.h_jlo.val();
-            self.w_ilo.d.next = self.h_ilo.val();
-            self.w_ihi.d.next = self.h_ihi.val();
-            self.w_jhi.d.next = self.h_jhi.val();
-            self.w_d.d.next = self.h_d.val();
-            self.w_ds.d.next = self.h_ds.val();
-            self.w_dsy.d.next = self.h_dsy.val();
-            self.s.d.next = self.h_s00.val();
-            self.s_row.d.next = self.h_s00.val();
-            self.b0.d.next = self.h_a0.val();
-            self.row0.d.next = self.h_a0.val();
-            self.w_end0.d.next = self.h_end0.val() - self.hbias36_0.val();
-            self.w_dx0.d.next = self.h_dx0.val();
-            self.w_dy0.d.next = self.h_dy0.val();
-            self.w_bias0.d.next = self.h_bias0.val();
-            self.b1.d.next = self.h_a1.val();
-            self.row1.d.next = self.h_a1.val();
-            self.w_end1.d.next = self.h_end1.val() - self.hbias36_1.val();
-            self.w_dx1.d.next = self.h_dx1.val();
-            self.w_dy1.d.next = self.h_dy1.val();
-            self.w_bias1.d.next = self.h_bias1.val();
-            self.b2.d.next = self.h_a2.val();
-            self.row2.d.next = self.h_a2.val();
-            self.w_end2.d.next = self.h_end2.val() - self.hbias36_2.val();
-            self.w_dx2.d.next = self.h_dx2.val();
-            self.w_dy2.d.next = self.h_dy2.val();
-            self.w_bias2.d.next = self.h_bias2.val();
         }
         // a reset empties the slots and stops the walk (the divider's pipeline drains by itself)
         if self.reset.val() {
             self.fill.d.next = self.zero2.val();
-            self.take.d.next = self.zero2.val();
+            self.take_next.next = self.zero2.val();
             self.loaded1.d.next = false;
             self.loaded2.d.next = false;
-            self.w_active.d.next = false;
         }
+        self.take.d.next = self.take_next.val();
+        self.take_lo.d.next = self.take_next.val().get_bit(0);
+        self.take_hi.d.next = self.take_next.val().get_bit(1);
+        self.div.in_valid.next = self.walk.visit.val();
+        self.div.d.next = self.walk.visit_d.val();
+        self.div.s.next = self.walk.visit_s.val();
+        self.div.tag.next = (bit_cast::<20, 10>(self.walk.visit_j.val()) << 10)
+            | bit_cast::<20, 10>(self.walk.visit_i.val());
+        self.frag_valid.next = self.div.out_valid.val();
+        self.frag_depth.next = self.div.depth.val();
+        self.frag_i.next = self.div.out_tag.val().get_bits::<10>(0);
+        self.frag_j.next = self.div.out_tag.val().get_bits::<10>(10);
     }
 }
