@@ -372,9 +372,16 @@ pub struct TriangleSetupUnit {
     edge0: EdgeSetup,
     edge1: EdgeSetup,
     edge2: EdgeSetup,
+    /// The edges of the flipped order (v0, v2, v1), formed beside the kept order's so that
+    /// D's sign selects results rather than operands.
+    edge0f: EdgeSetup,
+    edge1f: EdgeSetup,
+    edge2f: EdgeSetup,
     box_i: BoxAxis,
     box_j: BoxAxis,
     status_next: Signal<Local, Bits<3>>,
+    status_front: Signal<Local, Bits<3>>,
+    may_cull: Signal<Local, Bit>,
     r_valid: DFF<Bit>,
     r_status: DFF<Bits<3>>,
     r_d: DFF<Bits<34>>,
@@ -486,9 +493,14 @@ impl Default for TriangleSetupUnit {
             edge0: Default::default(),
             edge1: Default::default(),
             edge2: Default::default(),
+            edge0f: Default::default(),
+            edge1f: Default::default(),
+            edge2f: Default::default(),
             box_i: Default::default(),
             box_j: Default::default(),
             status_next: Default::default(),
+            status_front: Default::default(),
+            may_cull: Default::default(),
             r_valid: Default::default(),
             r_status: Default::default(),
             r_d: Default::default(),
@@ -616,34 +628,59 @@ impl Logic for TriangleSetupUnit {
         self.ax.next = self.vx_line.q.val().get_bits::<16>(0);
         self.ay.next = self.vy_line.q.val().get_bits::<16>(0);
         self.r_wa.d.next = self.w01_line.q.val().get_bits::<25>(0);
-        // E12, E20, E01 of the reordered vertices: (b, c), (c, a), (a, b)
-        self.edge0.ax.next = self.bx.val();
-        self.edge0.ay.next = self.by.val();
-        self.edge0.bx.next = self.cx.val();
-        self.edge0.by.next = self.cy.val();
-        self.edge1.ax.next = self.cx.val();
-        self.edge1.ay.next = self.cy.val();
+        // E12, E20, E01 of the reordered vertices: (b, c), (c, a), (a, b), in both orders
+        // (kept: b = v1, c = v2; flipped: b = v2, c = v1)
+        self.edge0.ax.next = self.vx_line.q.val().get_bits::<16>(16);
+        self.edge0.ay.next = self.vy_line.q.val().get_bits::<16>(16);
+        self.edge0.bx.next = self.vx_line.q.val().get_bits::<16>(32);
+        self.edge0.by.next = self.vy_line.q.val().get_bits::<16>(32);
+        self.edge1.ax.next = self.vx_line.q.val().get_bits::<16>(32);
+        self.edge1.ay.next = self.vy_line.q.val().get_bits::<16>(32);
         self.edge1.bx.next = self.ax.val();
         self.edge1.by.next = self.ay.val();
         self.edge2.ax.next = self.ax.val();
         self.edge2.ay.next = self.ay.val();
-        self.edge2.bx.next = self.bx.val();
-        self.edge2.by.next = self.by.val();
+        self.edge2.bx.next = self.vx_line.q.val().get_bits::<16>(16);
+        self.edge2.by.next = self.vy_line.q.val().get_bits::<16>(16);
+        self.edge0f.ax.next = self.vx_line.q.val().get_bits::<16>(32);
+        self.edge0f.ay.next = self.vy_line.q.val().get_bits::<16>(32);
+        self.edge0f.bx.next = self.vx_line.q.val().get_bits::<16>(16);
+        self.edge0f.by.next = self.vy_line.q.val().get_bits::<16>(16);
+        self.edge1f.ax.next = self.vx_line.q.val().get_bits::<16>(16);
+        self.edge1f.ay.next = self.vy_line.q.val().get_bits::<16>(16);
+        self.edge1f.bx.next = self.ax.val();
+        self.edge1f.by.next = self.ay.val();
+        self.edge2f.ax.next = self.ax.val();
+        self.edge2f.ay.next = self.ay.val();
+        self.edge2f.bx.next = self.vx_line.q.val().get_bits::<16>(32);
+        self.edge2f.by.next = self.vy_line.q.val().get_bits::<16>(32);
+        if self.d_signed.val().get_bit(34) {
+            self.r_e0_dx.d.next = self.edge0f.dx.val();
+            self.r_e0_dy.d.next = self.edge0f.dy.val();
+            self.r_e0_bias.d.next = self.edge0f.bias.val();
+            self.r_e1_dx.d.next = self.edge1f.dx.val();
+            self.r_e1_dy.d.next = self.edge1f.dy.val();
+            self.r_e1_bias.d.next = self.edge1f.bias.val();
+            self.r_e2_dx.d.next = self.edge2f.dx.val();
+            self.r_e2_dy.d.next = self.edge2f.dy.val();
+            self.r_e2_bias.d.next = self.edge2f.bias.val();
+        } else {
+            self.r_e0_dx.d.next = self.edge0.dx.val();
+            self.r_e0_dy.d.next = self.edge0.dy.val();
+            self.r_e0_bias.d.next = self.edge0.bias.val();
+            self.r_e1_dx.d.next = self.edge1.dx.val();
+            self.r_e1_dy.d.next = self.edge1.dy.val();
+            self.r_e1_bias.d.next = self.edge1.bias.val();
+            self.r_e2_dx.d.next = self.edge2.dx.val();
+            self.r_e2_dy.d.next = self.edge2.dy.val();
+            self.r_e2_bias.d.next = self.edge2.bias.val();
+        }
         self.r_e0_xa.d.next = self.bx.val();
         self.r_e0_ya.d.next = self.by.val();
-        self.r_e0_dx.d.next = self.edge0.dx.val();
-        self.r_e0_dy.d.next = self.edge0.dy.val();
-        self.r_e0_bias.d.next = self.edge0.bias.val();
         self.r_e1_xa.d.next = self.cx.val();
         self.r_e1_ya.d.next = self.cy.val();
-        self.r_e1_dx.d.next = self.edge1.dx.val();
-        self.r_e1_dy.d.next = self.edge1.dy.val();
-        self.r_e1_bias.d.next = self.edge1.bias.val();
         self.r_e2_xa.d.next = self.ax.val();
         self.r_e2_ya.d.next = self.ay.val();
-        self.r_e2_dx.d.next = self.edge2.dx.val();
-        self.r_e2_dy.d.next = self.edge2.dy.val();
-        self.r_e2_bias.d.next = self.edge2.bias.val();
         self.r_d.d.next = self.d_abs.val().get_bits::<34>(0);
         self.box_i.min.next = self.box_line.q.val().get_bits::<16>(0);
         self.box_i.max.next = self.box_line.q.val().get_bits::<16>(16);
@@ -655,16 +692,24 @@ impl Logic for TriangleSetupUnit {
         self.r_i_hi.d.next = self.box_i.hi.val().get_bits::<10>(0);
         self.r_j_lo.d.next = self.box_j.lo.val().get_bits::<10>(0);
         self.r_j_hi.d.next = self.box_j.hi.val().get_bits::<10>(0);
+        // the status without the back-facing test, then that test: D's sign (a large net)
+        // decides last
         if !(self.ok0_line.q.val() & self.ok1_line.q.val() & self.ok2_line.q.val()) {
-            self.status_next.next = self.st_clipped.val();
+            self.status_front.next = self.st_clipped.val();
         } else if self.d_signed.val() == self.zero35.val() {
-            self.status_next.next = self.st_degenerate.val();
-        } else if self.d_signed.val().get_bit(34) & self.cull.val() {
-            self.status_next.next = self.st_back.val();
+            self.status_front.next = self.st_degenerate.val();
         } else if self.box_i.empty.val() | self.box_j.empty.val() {
-            self.status_next.next = self.st_outside.val();
+            self.status_front.next = self.st_outside.val();
         } else {
-            self.status_next.next = self.st_draw.val();
+            self.status_front.next = self.st_draw.val();
+        }
+        self.may_cull.next = self.cull.val()
+            & (self.ok0_line.q.val() & self.ok1_line.q.val() & self.ok2_line.q.val())
+            & (self.d_signed.val() != self.zero35.val());
+        if self.d_signed.val().get_bit(34) & self.may_cull.val() {
+            self.status_next.next = self.st_back.val();
+        } else {
+            self.status_next.next = self.status_front.val();
         }
         self.r_status.d.next = self.status_next.val();
         self.r_valid.d.next = self.valid_line.q.val();
