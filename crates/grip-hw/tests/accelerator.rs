@@ -207,17 +207,19 @@ fn icarus_runs_the_emitted_accelerator_like_the_model() {
 }
 
 /// Runs cut short by an abort and by `aresetn`, early and late in a run, leave nothing behind:
-/// with only the start poses loaded again, the run after them is bit-exact, in rust-hdl, in Icarus and, through the block-design wrapper, in Verilator; and
-/// no AXI channel is valid or ready while `aresetn` is low.
-#[test]
-fn a_run_cut_short_by_an_abort_or_a_reset_leaves_nothing_behind() {
+/// with only the start poses loaded again, the run after them is bit-exact; and no AXI channel
+/// is valid or ready while `aresetn` is low. Verilator (through the block-design wrapper) cuts
+/// at twelve points through the run (the render, the passes, the weighing, the sort and the
+/// resampling each get some), Icarus and rust-hdl, slower, at three: one test per simulator, so
+/// that they run side by side.
+fn cut_short_runs_leave_nothing_behind(sim: Sim, design: Design, dense: bool, dir: &str) {
     let hw = small_hw(2);
     let job = small_job(5, 3, 11);
     let whole = acc::run(
         &hw,
         std::slice::from_ref(&job),
         Sim::Verilator,
-        &tmp("acc_cut_whole"),
+        &tmp(&format!("{dir}_whole")),
     )
     .unwrap();
     assert!(whole.bit_exact(), "{whole:?}");
@@ -228,39 +230,43 @@ fn a_run_cut_short_by_an_abort_or_a_reset_leaves_nothing_behind() {
         p.rpy[1] = p.rpy[1].wrapping_add(3600);
         p.rpy[2] = p.rpy[2].wrapping_add(9000);
     }
-    // Verilator cuts at twelve points through the run (the render, the passes, the weighing,
-    // the sort and the resampling each get some); Icarus and rust-hdl, slower, at three
     let c = whole.cycles as u32;
-    let dense: Vec<u32> = (1..=12).map(|k| c * k / 13).collect();
-    let sparse = [c / 13, 6 * c / 13, 11 * c / 13];
-    for (sim, design, cuts, dir) in [
-        (
-            Sim::Verilator,
-            Design::BlockDesign,
-            &dense[..],
-            "acc_cut_verilator",
-        ),
-        (
-            Sim::Icarus,
-            Design::Accelerator,
-            &sparse[..],
-            "acc_cut_icarus",
-        ),
-        (
-            Sim::RustHdl,
-            Design::Accelerator,
-            &sparse[..],
-            "acc_cut_rust_hdl",
-        ),
-    ] {
-        let ops = job.interrupted_program(&other, cuts);
-        let checks = acc::checks(&ops);
-        assert_eq!(checks, acc::checks(&job.program()) + cuts.len());
-        let out = acc::run_ops(&hw, &ops, design, sim, &tmp(dir)).unwrap();
-        assert!(out.bit_exact(), "{sim:?}: {out:?}");
-        assert_eq!(out.cases, checks, "{sim:?}");
-        eprintln!("{sim:?}: {out:?}");
-    }
+    let cuts: Vec<u32> = if dense {
+        (1..=12).map(|k| c * k / 13).collect()
+    } else {
+        vec![c / 13, 6 * c / 13, 11 * c / 13]
+    };
+    let ops = job.interrupted_program(&other, &cuts);
+    let checks = acc::checks(&ops);
+    assert_eq!(checks, acc::checks(&job.program()) + cuts.len());
+    let out = acc::run_ops(&hw, &ops, design, sim, &tmp(dir)).unwrap();
+    assert!(out.bit_exact(), "{sim:?}: {out:?}");
+    assert_eq!(out.cases, checks, "{sim:?}");
+}
+
+#[test]
+fn a_run_cut_short_leaves_nothing_behind_in_verilator_through_the_block_design() {
+    cut_short_runs_leave_nothing_behind(
+        Sim::Verilator,
+        Design::BlockDesign,
+        true,
+        "acc_cut_verilator",
+    );
+}
+
+#[test]
+fn a_run_cut_short_leaves_nothing_behind_in_icarus() {
+    cut_short_runs_leave_nothing_behind(Sim::Icarus, Design::Accelerator, false, "acc_cut_icarus");
+}
+
+#[test]
+fn a_run_cut_short_leaves_nothing_behind_in_rust_hdl() {
+    cut_short_runs_leave_nothing_behind(
+        Sim::RustHdl,
+        Design::Accelerator,
+        false,
+        "acc_cut_rust_hdl",
+    );
 }
 
 /// Module names free of `$`, one `grip_raster_core` for all cores, and `verilator --lint-only

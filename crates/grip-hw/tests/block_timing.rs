@@ -57,3 +57,13 @@ fn resampler_meets_200_mhz_with_margin() {
 fn diffuser_meets_200_mhz_with_margin() {
     worst_slack("diffuse");
 }
+
+#[test]
+fn triangle_setup_meets_200_mhz_with_margin() {
+    worst_slack("setup");
+}
+
+#[test]
+fn traversal_meets_200_mhz_with_margin() {
+    worst_slack("traverse");
+}
