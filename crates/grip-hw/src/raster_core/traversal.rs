@@ -8,17 +8,18 @@
 //!   its box's first pixel centre and last column and the interpolated reciprocal sum there and
 //!   its steps (`S00 = sum E_k w_k`, per pixel `sum 16 dy_k w_k`, per row `-sum 16 dx_k w_k`) on
 //!   multipliers the slots share: 12 products on their own multipliers, the three wide
-//!   `E_k w_k` one after another on one more. A slot holds its result until the walker takes it
-//!   into its stage (slots in load order), in the first clock both are ready.
-//! - Walk ([`Walker`]): the box row by row, one step per clock, the edge values and S advanced by additions
-//!   exactly as the model's increments; an inside pixel (every biased edge value >= 0) goes into
-//!   the depth divider with its S. Runs of pixels proven outside are not visited (the schedule of
-//!   `grip_model::raster::TriangleSetup::walk_clocks`): the rest of a row when one edge is
-//!   negative at this pixel and at the row's last (its value there is kept per row), the next
-//!   `WALK_SKIP` pixels when one edge is negative at both ends of them, and the rest of a row
-//!   after a visit when one edge is negative at the next pixel and the row's last. The walker
-//!   takes the next slot's triangle (slots in load order) in the clock of its current triangle's
-//!   last step, so back-to-back triangles leave no gap.
+//!   `E_k w_k` one after another on one more. A slot holds its result until the walker's stage
+//!   takes it (slots in load order), in the first clock both are ready.
+//! - Stage: the walker's next triangle, turned into its start terms ([`Walker`]).
+//! - Walk ([`Walker`]): the box row by row, one step per clock, the edge values and S advanced
+//!   by additions exactly as the model's increments; an inside pixel (every biased edge value
+//!   >= 0) goes into the depth divider with its S. Runs of pixels proven outside are not visited
+//!   (the schedule of `grip_model::raster::TriangleSetup::walk_clocks`): the rest of a row when
+//!   one edge is negative at this pixel and at the row's last (its value there is kept per row),
+//!   the next `WALK_SKIP` pixels when one edge is negative at both ends of them, and the rest of
+//!   a row after a visit when one edge is negative at the next pixel and the row's last. The
+//!   walker takes the staged triangle in the clock of its current triangle's last step, so
+//!   back-to-back triangles leave no gap.
 //!
 //! [`schedule_clocks`] is the exact number of clocks for a stream of triangles.
 
@@ -31,7 +32,9 @@ use crate::prim::mul_wide::MulWide;
 use crate::prim::sext::Sext;
 use rust_hdl::prelude::*;
 
-/// Copies of `take`, one per group of the slots' results the walker's next triangle selects.
+/// Copies of `take`, one per group of the slots' results the walker's next triangle selects:
+/// copy `e` edge e's values, 3 S's per-pixel step, 4 its per-row step, 5 S at the first pixel,
+/// 6 D and the box, 7 `done`.
 const TAKE_COPIES: usize = 8;
 
 /// Precompute slots: with loads [`START_GAP`] apart and [`PRE_CLOCKS`] each, three keep the
