@@ -67,3 +67,8 @@ fn triangle_setup_meets_200_mhz_with_margin() {
 fn traversal_meets_200_mhz_with_margin() {
     worst_slack("traverse");
 }
+
+#[test]
+fn raster_core_meets_200_mhz_with_margin() {
+    worst_slack("raster");
+}

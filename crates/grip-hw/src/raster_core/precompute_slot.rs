@@ -383,30 +383,32 @@ impl Logic for PrecomputeSlot {
         self.r_s00.next = self.s00.q.val();
         match self.state.q.val() {
             SlotState::Idle => {
+                // an idle slot's latches follow the inputs (nothing reads them), so that their
+                // enable is the state, not the queue's pop behind `load`
+                self.l_d.d.next = self.d.val();
+                self.l_e0_xa.d.next = self.e0_xa.val();
+                self.l_e0_ya.d.next = self.e0_ya.val();
+                self.l_e0_dx.d.next = self.e0_dx.val();
+                self.l_e0_dy.d.next = self.e0_dy.val();
+                self.l_e1_xa.d.next = self.e1_xa.val();
+                self.l_e1_ya.d.next = self.e1_ya.val();
+                self.l_e1_dx.d.next = self.e1_dx.val();
+                self.l_e1_dy.d.next = self.e1_dy.val();
+                self.l_e2_xa.d.next = self.e2_xa.val();
+                self.l_e2_ya.d.next = self.e2_ya.val();
+                self.l_e2_dx.d.next = self.e2_dx.val();
+                self.l_e2_dy.d.next = self.e2_dy.val();
+                self.l_w0.d.next = self.w0.val();
+                self.l_w1.d.next = self.w1.val();
+                self.l_w2.d.next = self.w2.val();
+                self.l_i_lo.d.next = self.i_lo.val();
+                self.l_i_hi.d.next = self.i_hi.val();
+                self.l_j_lo.d.next = self.j_lo.val();
+                self.l_j_hi.d.next = self.j_hi.val();
+                self.l_e0_bias.d.next = self.e0_bias.val();
+                self.l_e1_bias.d.next = self.e1_bias.val();
+                self.l_e2_bias.d.next = self.e2_bias.val();
                 if self.load.val() {
-                    self.l_d.d.next = self.d.val();
-                    self.l_e0_xa.d.next = self.e0_xa.val();
-                    self.l_e0_ya.d.next = self.e0_ya.val();
-                    self.l_e0_dx.d.next = self.e0_dx.val();
-                    self.l_e0_dy.d.next = self.e0_dy.val();
-                    self.l_e1_xa.d.next = self.e1_xa.val();
-                    self.l_e1_ya.d.next = self.e1_ya.val();
-                    self.l_e1_dx.d.next = self.e1_dx.val();
-                    self.l_e1_dy.d.next = self.e1_dy.val();
-                    self.l_e2_xa.d.next = self.e2_xa.val();
-                    self.l_e2_ya.d.next = self.e2_ya.val();
-                    self.l_e2_dx.d.next = self.e2_dx.val();
-                    self.l_e2_dy.d.next = self.e2_dy.val();
-                    self.l_w0.d.next = self.w0.val();
-                    self.l_w1.d.next = self.w1.val();
-                    self.l_w2.d.next = self.w2.val();
-                    self.l_i_lo.d.next = self.i_lo.val();
-                    self.l_i_hi.d.next = self.i_hi.val();
-                    self.l_j_lo.d.next = self.j_lo.val();
-                    self.l_j_hi.d.next = self.j_hi.val();
-                    self.l_e0_bias.d.next = self.e0_bias.val();
-                    self.l_e1_bias.d.next = self.e1_bias.val();
-                    self.l_e2_bias.d.next = self.e2_bias.val();
                     self.pre.d.next = self.zero4.val();
                     self.state.d.next = SlotState::Pre;
                 }
