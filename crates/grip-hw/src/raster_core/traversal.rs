@@ -12,14 +12,14 @@
 //!   takes it (slots in load order), in the first clock both are ready.
 //! - Stage: the walker's next triangle, turned into its start terms ([`Walker`]).
 //! - Walk ([`Walker`]): the box row by row, one step per clock, the edge values and S advanced
-//!   by additions exactly as the model's increments; an inside pixel (every biased edge value
-//!   >= 0) goes into the depth divider with its S. Runs of pixels proven outside are not visited
-//!   (the schedule of `grip_model::raster::TriangleSetup::walk_clocks`): the rest of a row when
-//!   one edge is negative at this pixel and at the row's last (its value there is kept per row),
-//!   the next `WALK_SKIP` pixels when one edge is negative at both ends of them, and the rest of
-//!   a row after a visit when one edge is negative at the next pixel and the row's last. The
-//!   walker takes the staged triangle in the clock of its current triangle's last step, so
-//!   back-to-back triangles leave no gap.
+//!   by additions exactly as the model's increments; an inside pixel (no biased edge value
+//!   negative) goes into the depth divider with its S. Runs of pixels proven outside are not
+//!   visited (the schedule of `grip_model::raster::TriangleSetup::walk_clocks`): the rest of a
+//!   row when one edge is negative at this pixel and at the row's last (its value there is kept
+//!   per row), the next `WALK_SKIP` pixels when one edge is negative at both ends of them, and
+//!   the rest of a row after a visit when one edge is negative at the next pixel and the row's
+//!   last. The walker takes the staged triangle in the clock of its current triangle's last
+//!   step, so back-to-back triangles leave no gap.
 //!
 //! [`schedule_clocks`] is the exact number of clocks for a stream of triangles.
 
