@@ -193,13 +193,14 @@ pub fn accelerator_waivers(core_file: &str) -> String {
     waivers
 }
 
-/// Yosys `synth_xilinx -family xcup -flatten -abc9` of `rtl` (top `top`); the cell statistics
+/// Yosys ([`crate::flow::timing::SYNTH`]) of `rtl` (top `top`); the cell statistics
 /// are written to `dir/stat.txt` and returned.
 pub fn yosys_stat(dir: &Path, rtl: &Path, top: &str) -> CellCounts {
     let stat = dir.join("stat.txt");
     run(Command::new("yosys").arg("-q").arg("-p").arg(format!(
-        "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top {top}; tee -q -o {} stat",
+        "read_verilog {}; {} -top {top}; tee -q -o {} stat",
         rtl.display(),
+        crate::flow::timing::SYNTH,
         stat.display()
     )));
     CellCounts(

@@ -114,13 +114,16 @@ pub fn synthesize(dir: &Path, top: &str, verilog: &str) -> Result<Resources, Str
         .arg(&log)
         .arg("-p")
         .arg(format!(
-            "read_verilog {}; synth_xilinx -family xcup -flatten -abc9 -top {top}; tee -q -o {} stat; write_json {}",
+            "read_verilog {}; {} -top {top}; tee -q -o {} stat; write_json {}",
             rtl.display(),
+            super::timing::SYNTH,
             stat.display(),
             netlist(dir).display()
         ))
         .output()
-        .map_err(|e| format!("cannot run yosys ({e}); install it with `apt-get install -y yosys`"))?;
+        .map_err(|e| {
+            format!("cannot run yosys ({e}); install it with `apt-get install -y yosys`")
+        })?;
     if !out.status.success() {
         return Err(format!(
             "yosys failed on {top} (log: {}): {}",

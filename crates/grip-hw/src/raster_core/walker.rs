@@ -388,7 +388,6 @@ pub struct Walker {
     f_covered: DFF<Bit>,
     f_rest_out: DFF<Bit>,
     f_seg_out: DFF<Bit>,
-    f_row_end: DFF<Bit>,
     f_last: DFF<Bit>,
     /// This clock's decision, formed the clock before: take the staged triangle, next row,
     /// skip (at most one; none is a step, or no triangle). The copies (rust-hdl emits no named index, hence the numbers):
@@ -497,7 +496,6 @@ impl Default for Walker {
             f_covered: Default::default(),
             f_rest_out: Default::default(),
             f_seg_out: Default::default(),
-            f_row_end: Default::default(),
             f_last: Default::default(),
             go_hand: Default::default(),
             go_row: Default::default(),
@@ -533,7 +531,7 @@ impl Logic for Walker {
         dff_setup!(
             self, clock, n_full, n_d, n_ds, n_dsy, n_s00, n_ilo, n_ihi, n_jlo, n_jhi, n_ilast,
             n_ifits, n_jlast, active, i, j, ilo, ihi, jhi, jlast, row_ilast, row_ifits, w_d, ds,
-            dsy, s, s_row, f_covered, f_rest_out, f_seg_out, f_row_end, f_last
+            dsy, s, s_row, f_covered, f_rest_out, f_seg_out, f_last
         );
         clock!(self, clock, start0, start1, start2, edge0, edge1, edge2, go_hand, go_row, go_skip);
         // the stage: the slot's triangle moves in when the stage is free or handed off now. The
@@ -713,7 +711,6 @@ impl Logic for Walker {
         self.f_covered.d.next = self.nx_covered.val();
         self.f_rest_out.d.next = self.nx_rest_out.val();
         self.f_seg_out.d.next = self.nx_seg_out.val();
-        self.f_row_end.d.next = self.nx_row_end.val();
         self.f_last.d.next = self.nx_last.val();
         // the next clock's decision: walking after this clock unless this is the last step
         // without a hand-off; the stage full unless handed off now

@@ -14,10 +14,13 @@ mod tests;
 use std::path::Path;
 use std::process::Command;
 
+/// The Yosys synthesis every estimate of this project reads (resources and timing alike).
+pub const SYNTH: &str = "synth_xilinx -family xcup -flatten -abc9";
+
 /// The accelerator's clock period, ns (200 MHz).
 pub const PERIOD_NS: f64 = 5.0;
 
-/// Synthesises the Verilog files `rtl` with Yosys (`synth_xilinx -family xcup -flatten`, no I/O
+/// Synthesises the Verilog files `rtl` with Yosys ([`SYNTH`], no I/O
 /// buffers) for top module `top` and returns its JSON netlist. `work` holds Yosys's files.
 pub fn synthesise(rtl: &[&Path], top: &str, work: &Path) -> Result<String, String> {
     std::fs::create_dir_all(work).map_err(|e| format!("{}: {e}", work.display()))?;
@@ -27,7 +30,7 @@ pub fn synthesise(rtl: &[&Path], top: &str, work: &Path) -> Result<String, Strin
         .map(|p| format!("read_verilog {}", p.display()))
         .collect();
     let script = format!(
-        "{}; synth_xilinx -family xcup -flatten -abc9 -noiopad -top {top}; write_json {}",
+        "{}; {SYNTH} -noiopad -top {top}; write_json {}",
         reads.join("; "),
         json.display()
     );
