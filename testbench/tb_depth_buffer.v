@@ -4,7 +4,7 @@
 // fragments {addr[15:0], depth[31:16]}, the size^2 observation words {depth[15:0], edge[16]},
 // then the P expected pixels of the pass's rectangle {depth, contour[16]}. Per case: the
 // fragments one per clock, two idle clocks, one `pass_start` clock with the rectangle, then
-// clocks until `pass_done` while the bench answers the observation read port one clock after
+// clocks until `pass_done` while the bench answers the observation read port two clocks after
 // `obs_addr`. Every pixel of the pass (depth and contour bit, row-major over the rectangle), the
 // four counts and the pass length must match. Stops at the first mismatch with $fatal; prints "cycles: C" (pass
 // clocks, summed) and "compared: C cases, W words"
@@ -45,7 +45,7 @@ module tb_depth_buffer;
 
     reg [31:0] mem [0:DEPTH - 1];
     reg [31:0] e;
-    integer c, k, n, cells, pixels, pass, base, obs_base, px_base, got, a, clocks, limit;
+    integer c, k, n, cells, pixels, pass, base, obs_base, px_base, got, a, asked, clocks, limit;
     integer cycles = 0;
 
     task fail;
@@ -55,10 +55,11 @@ module tb_depth_buffer;
         end
     endtask
 
-    // one clock: the observation port answers the address of this clock, a pixel is checked
+    // one clock: the observation port answers the address of the clock before, a pixel is checked
     task tick;
         begin
-            a = obs_addr;
+            a = asked;
+            asked = obs_addr;
             #1 clock = 1;
             #1 clock = 0;
             e = mem[obs_base + (a < cells ? a : 0)];
@@ -77,6 +78,7 @@ module tb_depth_buffer;
     endtask
 
     initial begin
+        asked = 0;
         if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
             || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
             $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",

@@ -6,7 +6,7 @@
 // the P expected pixels {depth | contour << 16} of the covered pixels' box (i_lo..=i_hi x
 // j_lo..=j_hi, row-major; lo > hi and P = 0 for an empty render: outside the box the model's
 // frame is empty). Per run the mesh is written through the core's ports; per sample one `start`
-// clock, then clocks until `done` while the bench answers the observation port one clock after
+// clock, then clocks until `done` while the bench answers the observation port two clocks after
 // `obs_addr`; the core's pass rectangle is its own fragment box. The box, every pixel of the
 // inlier pass (rendered depth and contour bit) and the four counts must match. Prints "sample K: C clocks, bound B" per sample, stops at the first mismatch
 // with $fatal, and prints "cycles: C" and "compared: C cases, W words"
@@ -61,7 +61,7 @@ module tb_raster_core;
 
     reg [31:0] mem [0:DEPTH - 1];
     reg [31:0] e;
-    integer run, s, k, c, nv, nt, ns, cells, pixels, base, obs_base, px_base, got, a, clocks, bound;
+    integer run, s, k, c, nv, nt, ns, cells, pixels, base, obs_base, px_base, got, a, asked, clocks, bound;
     integer cycles = 0;
 
     task fail;
@@ -73,7 +73,8 @@ module tb_raster_core;
 
     task tick;
         begin
-            a = obs_addr;
+            a = asked;
+            asked = obs_addr;
             #1 clock = 1;
             #1 clock = 0;
             e = mem[obs_base + (a < cells ? a : 0)];
@@ -92,6 +93,7 @@ module tb_raster_core;
     endtask
 
     initial begin
+        asked = 0;
         if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
             || !$value$plusargs("RUNS=%d", RUNS) || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
             $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",

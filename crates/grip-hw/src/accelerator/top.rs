@@ -30,8 +30,11 @@
 //!    sample's draw against the best, `grip_model::sampling::draw_weight`), draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
 
+use super::box_union::{union_levels, BoxUnionNode, BOUND_BITS};
 use super::regmap;
 use super::regs::HostRegisters;
+use crate::prim::kept_copies::KeptCopies;
+use crate::prim::kept_word::KeptWord;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sync_ram::SyncRam;
 use crate::raster_core::core::RasterCore;
@@ -50,6 +53,10 @@ pub const MAX_SAMPLES: usize = 1024;
 /// Clocks a reset or an abort holds every unit idle: longer than the deepest pipeline, so that
 /// nothing started before it is still under way after it (see the test beside it).
 pub const RESET_HOLD_CLOCKS: u64 = 64;
+/// Cores served by one register copy of the observation window's read word.
+pub const OBS_GROUP: usize = 4;
+// the broadcast's index `i / 4` below is written as a literal for the Verilog generator
+const _: () = assert!(OBS_GROUP == 4);
 
 /// What is built: the core count and every core's capacities.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -191,6 +198,9 @@ pub struct Accelerator {
     /// One-hot core select of the launch and weigh loops.
     sel: Vec<DFF<Bit>>,
     obs: SyncRam<17, 16>,
+    /// The window's read word, one kept register per group of [`OBS_GROUP`] cores (the depth
+    /// distributor's fanout; the cores take it `OBS_LATENCY` clocks after the address).
+    obs_copy: Vec<KeptWord<17>>,
     /// The mesh's vertices, one memory for all cores (their vertex passes run two clocks apart,
     /// so the words pass from core to core: `RasterCore::with_shared_vertices`).
     vram_x: SyncRam<20, 12>,
@@ -263,23 +273,36 @@ pub struct Accelerator {
     m_eff: Signal<Local, Bits<11>>,
     idx_next: Signal<Local, Bits<11>>,
     last_core: Signal<Local, Bit>,
-    all_wait: Signal<Local, Bit>,
-    /// The union of the started cores' fragment boxes, core by core (entry k: cores below k),
-    /// and the whole union: the rectangle every pass scans.
-    u_i_lo: Vec<Signal<Local, Bits<11>>>,
-    u_i_hi: Vec<Signal<Local, Bits<11>>>,
-    u_j_lo: Vec<Signal<Local, Bits<11>>>,
-    u_j_hi: Vec<Signal<Local, Bits<11>>>,
-    rect_i_lo: Signal<Local, Bits<11>>,
-    rect_i_hi: Signal<Local, Bits<11>>,
-    rect_j_lo: Signal<Local, Bits<11>>,
-    rect_j_hi: Signal<Local, Bits<11>>,
-    empty_lo: Constant<Bits<11>>,
-    any_busy: Signal<Local, Bit>,
-    c_rendered: Signal<Local, Bits<21>>,
-    c_inliers: Signal<Local, Bits<21>>,
-    c_edges: Signal<Local, Bits<21>>,
-    c_edge_inliers: Signal<Local, Bits<21>>,
+    /// The union tree's leaves, a power of two of them (`docs/accelerator.md`, "The round's
+    /// union"): core `i`'s state, then idle ones.
+    leaf_busy: Vec<Signal<Local, Bit>>,
+    leaf_ready: Vec<Signal<Local, Bit>>,
+    leaf_i_lo: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    leaf_i_hi: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    leaf_j_lo: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    leaf_j_hi: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    /// The tree in heap order: entry `h - 1` is node `h`, whose children are nodes `2h` and
+    /// `2h + 1` (the leaves, for the last half); entry 0 is the root, the whole round's state
+    /// as it was `union_levels` clocks ago.
+    union: Vec<BoxUnionNode>,
+    /// `state == Render`, delayed as the tree delays the cores' state: the root's state was
+    /// taken while rendering, after the round's last launch.
+    render_seen: Vec<DFF<Bit>>,
+    render_then: Signal<Local, Bit>,
+    /// Every started core waits at its pass, with the union in the root: the passes start.
+    pass_ready: Signal<Local, Bit>,
+    /// The passes' start, one kept register per core.
+    pass_go: Vec<KeptCopies<1>>,
+    /// The weighed core's counts, registered (the select is one-hot over `sel`), and the weight
+    /// unit's start a clock after `WeighStart`, when they are in.
+    c_rendered: DFF<Bits<21>>,
+    c_inliers: DFF<Bits<21>>,
+    c_edges: DFF<Bits<21>>,
+    c_edge_inliers: DFF<Bits<21>>,
+    weigh_go: DFF<Bit>,
+    /// `slot` a clock later, for the best-so-far comparison (the weight comes 20 clocks after
+    /// the slot is read).
+    slot_q: DFF<Bits<10>>,
     sum_next: Signal<Local, Bits<27>>,
     /// `sigma decay` per DoF and `tau M` (static operands; latency 2 is long past when read).
     anneal_mul: Vec<MulWide<18, 18, 34>>,
@@ -301,7 +324,6 @@ pub struct Accelerator {
     zero17: Constant<Bits<17>>,
     all17: Constant<Bits<17>>,
     sigma_max: Constant<Bits<18>>,
-    zero21: Constant<Bits<21>>,
     zero27: Constant<Bits<27>>,
     one32: Constant<Bits<32>>,
     zero32: Constant<Bits<32>>,
@@ -319,6 +341,8 @@ fn k<const N: usize>(v: u64) -> Constant<Bits<N>> {
 impl Accelerator {
     pub fn new(cfg: &AcceleratorConfig) -> Self {
         cfg.validate().expect("accelerator configuration");
+        let levels = union_levels(cfg.cores);
+        let leaves = 1 << levels;
         Accelerator {
             clock: Default::default(),
             aresetn: Default::default(),
@@ -369,6 +393,9 @@ impl Accelerator {
                 .collect(),
             sel: (0..cfg.cores).map(|_| Default::default()).collect(),
             obs: SyncRam::new(cfg.max_size * cfg.max_size),
+            obs_copy: (0..cfg.cores.div_ceil(OBS_GROUP))
+                .map(|_| Default::default())
+                .collect(),
             vram_x: SyncRam::new(cfg.max_vertices),
             vram_y: SyncRam::new(cfg.max_vertices),
             vram_z: SyncRam::new(cfg.max_vertices),
@@ -424,21 +451,23 @@ impl Accelerator {
             m_eff: Default::default(),
             idx_next: Default::default(),
             last_core: Default::default(),
-            all_wait: Default::default(),
-            u_i_lo: (0..=cfg.cores).map(|_| Default::default()).collect(),
-            u_i_hi: (0..=cfg.cores).map(|_| Default::default()).collect(),
-            u_j_lo: (0..=cfg.cores).map(|_| Default::default()).collect(),
-            u_j_hi: (0..=cfg.cores).map(|_| Default::default()).collect(),
-            rect_i_lo: Default::default(),
-            rect_i_hi: Default::default(),
-            rect_j_lo: Default::default(),
-            rect_j_hi: Default::default(),
-            empty_lo: k(crate::raster_core::depth_buffer::EMPTY_LO),
-            any_busy: Default::default(),
+            leaf_busy: (0..leaves).map(|_| Default::default()).collect(),
+            leaf_ready: (0..leaves).map(|_| Default::default()).collect(),
+            leaf_i_lo: (0..leaves).map(|_| Default::default()).collect(),
+            leaf_i_hi: (0..leaves).map(|_| Default::default()).collect(),
+            leaf_j_lo: (0..leaves).map(|_| Default::default()).collect(),
+            leaf_j_hi: (0..leaves).map(|_| Default::default()).collect(),
+            union: (1..leaves).map(|_| Default::default()).collect(),
+            render_seen: (0..levels).map(|_| Default::default()).collect(),
+            render_then: Default::default(),
+            pass_ready: Default::default(),
+            pass_go: (0..cfg.cores).map(|_| Default::default()).collect(),
             c_rendered: Default::default(),
             c_inliers: Default::default(),
             c_edges: Default::default(),
             c_edge_inliers: Default::default(),
+            weigh_go: Default::default(),
+            slot_q: Default::default(),
             sum_next: Default::default(),
             anneal_mul: (0..6).map(|_| Default::default()).collect(),
             tau_mul: Default::default(),
@@ -459,7 +488,6 @@ impl Accelerator {
             zero17: k(0),
             all17: k(0x1FFFF),
             sigma_max: k(0x1FFFF),
-            zero21: k(0),
             zero27: k(0),
             one32: k(1),
             zero32: k(0),
@@ -518,7 +546,13 @@ impl Logic for Accelerator {
             t_data,
             done_flag,
             converged,
-            cycles
+            cycles,
+            c_rendered,
+            c_inliers,
+            c_edges,
+            c_edge_inliers,
+            weigh_go,
+            slot_q
         );
         clock!(
             self, clock, regs, obs, vram_x, vram_y, vram_z, weigh, sorter, draw, resampler,
@@ -528,6 +562,16 @@ impl Logic for Accelerator {
             self.cores[i].clock.next = self.clock.val();
             self.sel[i].clock.next = self.clock.val();
             self.sel[i].d.next = self.sel[i].q.val();
+            self.pass_go[i].clock.next = self.clock.val();
+        }
+        for g in 0..self.obs_copy.len() {
+            self.obs_copy[g].clock.next = self.clock.val();
+        }
+        for h in 0..self.union.len() {
+            self.union[h].clock.next = self.clock.val();
+        }
+        for l in 0..self.render_seen.len() {
+            self.render_seen[l].clock.next = self.clock.val();
         }
         for i in 0..6 {
             self.anneal_mul[i].clock.next = self.clock.val();
@@ -618,55 +662,76 @@ impl Logic for Accelerator {
         for i in 0..self.cores.len() {
             self.last_core.next = self.sel[i].q.val();
         }
-        self.all_wait.next = true;
-        self.any_busy.next = false;
-        self.c_rendered.next = self.zero21.val();
-        self.c_inliers.next = self.zero21.val();
-        self.c_edges.next = self.zero21.val();
-        self.c_edge_inliers.next = self.zero21.val();
-        self.u_i_lo[0].next = self.empty_lo.val();
-        self.u_i_hi[0].next = self.zero11.val();
-        self.u_j_lo[0].next = self.empty_lo.val();
-        self.u_j_hi[0].next = self.zero11.val();
+        // the round's union tree: the cores' states into the leaves (idle leaves past the last
+        // core), two children into each node, the root a whole round's state `levels` clocks on
         for i in 0..self.cores.len() {
-            self.u_i_lo[i + 1].next = self.u_i_lo[i].val();
-            self.u_i_hi[i + 1].next = self.u_i_hi[i].val();
-            self.u_j_lo[i + 1].next = self.u_j_lo[i].val();
-            self.u_j_hi[i + 1].next = self.u_j_hi[i].val();
-            if self.cores[i].busy.val() {
-                if self.cores[i].bb_i_lo.val() < self.u_i_lo[i].val() {
-                    self.u_i_lo[i + 1].next = self.cores[i].bb_i_lo.val();
-                }
-                if self.cores[i].bb_i_hi.val() > self.u_i_hi[i].val() {
-                    self.u_i_hi[i + 1].next = self.cores[i].bb_i_hi.val();
-                }
-                if self.cores[i].bb_j_lo.val() < self.u_j_lo[i].val() {
-                    self.u_j_lo[i + 1].next = self.cores[i].bb_j_lo.val();
-                }
-                if self.cores[i].bb_j_hi.val() > self.u_j_hi[i].val() {
-                    self.u_j_hi[i + 1].next = self.cores[i].bb_j_hi.val();
-                }
+            self.leaf_busy[i].next = self.cores[i].busy.val();
+            self.leaf_ready[i].next = !self.cores[i].busy.val() | self.cores[i].pass_wait.val();
+            self.leaf_i_lo[i].next = self.cores[i].bb_i_lo.val();
+            self.leaf_i_hi[i].next = self.cores[i].bb_i_hi.val();
+            self.leaf_j_lo[i].next = self.cores[i].bb_j_lo.val();
+            self.leaf_j_hi[i].next = self.cores[i].bb_j_hi.val();
+        }
+        for i in self.cores.len()..self.leaf_busy.len() {
+            self.leaf_busy[i].next = false;
+            self.leaf_ready[i].next = true;
+            self.leaf_i_lo[i].next = self.zero11.val();
+            self.leaf_i_hi[i].next = self.zero11.val();
+            self.leaf_j_lo[i].next = self.zero11.val();
+            self.leaf_j_hi[i].next = self.zero11.val();
+        }
+        // the last half of the nodes take the leaves: node h the leaves 2h - p and 2h - p + 1
+        // (p the leaf count; the one-pass loop names it for the Verilog generator's indices)
+        for p in self.leaf_busy.len()..(self.leaf_busy.len() + 1) {
+            for h in (self.leaf_busy.len() / 2)..self.leaf_busy.len() {
+                self.union[h - 1].a_busy.next = self.leaf_busy[2 * h - p].val();
+                self.union[h - 1].a_ready.next = self.leaf_ready[2 * h - p].val();
+                self.union[h - 1].a_i_lo.next = self.leaf_i_lo[2 * h - p].val();
+                self.union[h - 1].a_i_hi.next = self.leaf_i_hi[2 * h - p].val();
+                self.union[h - 1].a_j_lo.next = self.leaf_j_lo[2 * h - p].val();
+                self.union[h - 1].a_j_hi.next = self.leaf_j_hi[2 * h - p].val();
+                self.union[h - 1].b_busy.next = self.leaf_busy[2 * h - p + 1].val();
+                self.union[h - 1].b_ready.next = self.leaf_ready[2 * h - p + 1].val();
+                self.union[h - 1].b_i_lo.next = self.leaf_i_lo[2 * h - p + 1].val();
+                self.union[h - 1].b_i_hi.next = self.leaf_i_hi[2 * h - p + 1].val();
+                self.union[h - 1].b_j_lo.next = self.leaf_j_lo[2 * h - p + 1].val();
+                self.union[h - 1].b_j_hi.next = self.leaf_j_hi[2 * h - p + 1].val();
             }
         }
-        // the last entry is the whole union (the loop's last assignment wins)
-        for i in 0..self.cores.len() {
-            self.rect_i_lo.next = self.u_i_lo[i + 1].val();
-            self.rect_i_hi.next = self.u_i_hi[i + 1].val();
-            self.rect_j_lo.next = self.u_j_lo[i + 1].val();
-            self.rect_j_hi.next = self.u_j_hi[i + 1].val();
+        for h in 1..(self.leaf_busy.len() / 2) {
+            self.union[h - 1].a_busy.next = self.union[2 * h - 1].busy.val();
+            self.union[h - 1].a_ready.next = self.union[2 * h - 1].ready.val();
+            self.union[h - 1].a_i_lo.next = self.union[2 * h - 1].i_lo.val();
+            self.union[h - 1].a_i_hi.next = self.union[2 * h - 1].i_hi.val();
+            self.union[h - 1].a_j_lo.next = self.union[2 * h - 1].j_lo.val();
+            self.union[h - 1].a_j_hi.next = self.union[2 * h - 1].j_hi.val();
+            self.union[h - 1].b_busy.next = self.union[2 * h].busy.val();
+            self.union[h - 1].b_ready.next = self.union[2 * h].ready.val();
+            self.union[h - 1].b_i_lo.next = self.union[2 * h].i_lo.val();
+            self.union[h - 1].b_i_hi.next = self.union[2 * h].i_hi.val();
+            self.union[h - 1].b_j_lo.next = self.union[2 * h].j_lo.val();
+            self.union[h - 1].b_j_hi.next = self.union[2 * h].j_hi.val();
         }
+        // the root's state was taken while rendering (no launch since, so every core of the
+        // round was busy in it) and every busy core waited: they wait still, their boxes final
+        self.render_seen[0].d.next = self.state.q.val() == RunState::Render;
+        for l in 1..self.render_seen.len() {
+            self.render_seen[l].d.next = self.render_seen[l - 1].q.val();
+        }
+        for l in 0..self.render_seen.len() {
+            self.render_then.next = self.render_seen[l].q.val();
+        }
+        self.pass_ready.next = (self.state.q.val() == RunState::Render)
+            & self.render_then.val()
+            & self.union[0].ready.val();
+        // the weighed core's counts (registered; the weight unit starts a clock later)
+        self.weigh_go.d.next = self.state.q.val() == RunState::WeighStart;
         for i in 0..self.cores.len() {
-            if self.cores[i].busy.val() & !self.cores[i].pass_wait.val() {
-                self.all_wait.next = false;
-            }
-            if self.cores[i].busy.val() {
-                self.any_busy.next = true;
-            }
             if self.sel[i].q.val() {
-                self.c_rendered.next = self.cores[i].rendered.val();
-                self.c_inliers.next = self.cores[i].inliers.val();
-                self.c_edges.next = self.cores[i].edges.val();
-                self.c_edge_inliers.next = self.cores[i].edge_inliers.val();
+                self.c_rendered.d.next = self.cores[i].rendered.val();
+                self.c_inliers.d.next = self.cores[i].inliers.val();
+                self.c_edges.d.next = self.cores[i].edges.val();
+                self.c_edge_inliers.d.next = self.cores[i].edge_inliers.val();
             }
         }
         // load stream: a header (lane 0 kind, lane 1 count), then count payload words
@@ -747,15 +812,20 @@ impl Logic for Accelerator {
             self.cores[i].yaw.next = self.diffuser.r_yaw.val();
             self.cores[i].start.next =
                 (self.state.q.val() == RunState::Launch) & self.sel[i].q.val();
-            // the depth distributor: one window read port, every core reads the same pixel
-            self.cores[i].obs_depth.next = self.obs.read_data.val().get_bits::<16>(0);
-            self.cores[i].obs_edge.next = self.obs.read_data.val().get_bit(16);
-            self.cores[i].pass_go.next =
-                (self.state.q.val() == RunState::Render) & self.all_wait.val();
-            self.cores[i].pass_i_lo.next = self.rect_i_lo.val();
-            self.cores[i].pass_i_hi.next = self.rect_i_hi.val();
-            self.cores[i].pass_j_lo.next = self.rect_j_lo.val();
-            self.cores[i].pass_j_hi.next = self.rect_j_hi.val();
+            // the depth distributor: one window read port, every core reads the same pixel,
+            // through its group's copy of the word (`i / 4`: OBS_GROUP)
+            self.cores[i].obs_depth.next = self.obs_copy[i / 4].q.val().get_bits::<16>(0);
+            self.cores[i].obs_edge.next = self.obs_copy[i / 4].q.val().get_bit(16);
+            // the passes start together over the round's union (still the root's a clock on)
+            self.pass_go[i].d.next = self.pass_ready.val();
+            self.cores[i].pass_go.next = self.pass_go[i].q.val().any();
+            self.cores[i].pass_i_lo.next = self.union[0].i_lo.val();
+            self.cores[i].pass_i_hi.next = self.union[0].i_hi.val();
+            self.cores[i].pass_j_lo.next = self.union[0].j_lo.val();
+            self.cores[i].pass_j_hi.next = self.union[0].j_hi.val();
+        }
+        for g in 0..self.obs_copy.len() {
+            self.obs_copy[g].d.next = self.obs.read_data.val();
         }
         self.obs.write_enable.next = self.ld_payload.val()
             & (self.ld_kind.q.val() == self.kind_observation.val())
@@ -785,11 +855,12 @@ impl Logic for Accelerator {
         self.diffuser.pose_raddr.next =
             bit_cast::<11, 10>(self.slot.val()).replace_bit(10, self.bank.q.val());
         // weight unit and sorter memory
-        self.weigh.start.next = self.state.q.val() == RunState::WeighStart;
-        self.weigh.rendered.next = self.c_rendered.val();
-        self.weigh.inliers.next = self.c_inliers.val();
-        self.weigh.edges.next = self.c_edges.val();
-        self.weigh.edge_inliers.next = self.c_edge_inliers.val();
+        self.weigh.start.next = self.weigh_go.q.val();
+        self.weigh.rendered.next = self.c_rendered.q.val();
+        self.weigh.inliers.next = self.c_inliers.q.val();
+        self.weigh.edges.next = self.c_edges.q.val();
+        self.weigh.edge_inliers.next = self.c_edge_inliers.q.val();
+        self.slot_q.d.next = self.slot.val();
         self.weigh.score.next = self.regs.score.val();
         self.weigh.alpha_box.next = self.regs.alpha_box.val();
         self.weigh.alpha_raw.next = self.regs.alpha_raw.val();
@@ -1034,12 +1105,14 @@ impl Logic for Accelerator {
                 }
             }
             RunState::Render => {
-                if self.all_wait.val() {
+                if self.pass_ready.val() {
                     self.state.d.next = RunState::Pass;
                 }
             }
             RunState::Pass => {
-                if !self.any_busy.val() {
+                // (the root is `levels` clocks late; every core of the round was busy since its
+                // launch, so an idle root means every pass is done)
+                if !self.union[0].busy.val() {
                     for i in 0..self.cores.len() {
                         self.sel[i].d.next = false;
                     }
@@ -1067,11 +1140,11 @@ impl Logic for Accelerator {
                         | (self.weigh.weight.val() > self.best_w.q.val())
                         | ((self.weigh.weight.val() == self.best_w.q.val())
                             & self.best_now.q.val()
-                            & (self.slot.val() < self.best_slot.q.val()))
+                            & (self.slot_q.q.val() < self.best_slot.q.val()))
                     {
                         self.have_best.d.next = true;
                         self.best_now.d.next = true;
-                        self.best_slot.d.next = self.slot.val();
+                        self.best_slot.d.next = self.slot_q.q.val();
                         self.best_w.d.next = self.weigh.weight.val();
                         self.best_tx.d.next = self.diffuser.r_tx.val();
                         self.best_ty.d.next = self.diffuser.r_ty.val();

@@ -9,6 +9,7 @@ use crate::cosim::zbuffer::{rect_pixels, rect_words};
 use crate::emit::verilog_named;
 use crate::prim::dsp_mul::wrap;
 use crate::raster_core::core::RasterCore;
+use crate::raster_core::depth_buffer::OBS_LATENCY;
 use crate::sim::cycle;
 use grip_model::camera::{Camera, Frame};
 use grip_model::compare::frame_for_pose;
@@ -197,8 +198,16 @@ pub fn circuit_for(size: u32, vertices: usize, triangles: usize) -> RasterCore {
     uut
 }
 
-fn tick(uut: &mut RasterCore, window: &[(u16, bool)], px: &mut Vec<(u16, bool)>) {
-    let a = uut.obs_addr.val().to_u64() as usize;
+// the benches answer the observation port with the word of the address of a clock before
+const _: () = assert!(OBS_LATENCY == 2);
+
+fn tick(
+    uut: &mut RasterCore,
+    window: &[(u16, bool)],
+    asked: &mut usize,
+    px: &mut Vec<(u16, bool)>,
+) {
+    let a = std::mem::replace(asked, uut.obs_addr.val().to_u64() as usize);
     // a core on its own: the pass rectangle is its fragment box
     uut.pass_i_lo.next = uut.bb_i_lo.val();
     uut.pass_i_hi.next = uut.bb_i_hi.val();
@@ -222,7 +231,7 @@ pub fn load(uut: &mut RasterCore, run: &Run) {
         uut.v_x.next = wrap(i64::from(v[0]), 20).to_bits();
         uut.v_y.next = wrap(i64::from(v[1]), 20).to_bits();
         uut.v_z.next = wrap(i64::from(v[2]), 20).to_bits();
-        tick(uut, &[], &mut none);
+        tick(uut, &[], &mut 0, &mut none);
     }
     uut.v_we.next = false;
     for (k, t) in run.mesh.triangles.iter().enumerate() {
@@ -231,7 +240,7 @@ pub fn load(uut: &mut RasterCore, run: &Run) {
         uut.t_a.next = u64::from(t[0]).to_bits();
         uut.t_b.next = u64::from(t[1]).to_bits();
         uut.t_c.next = u64::from(t[2]).to_bits();
-        tick(uut, &[], &mut none);
+        tick(uut, &[], &mut 0, &mut none);
     }
     uut.t_we.next = false;
     let c = run.cam.quantize();
@@ -258,12 +267,13 @@ pub fn simulate(uut: &mut RasterCore, s: &Sample) -> (Vec<(u16, bool)>, Counts, 
     uut.pitch.next = u64::from(s.pose.rpy[1]).to_bits();
     uut.yaw.next = u64::from(s.pose.rpy[2]).to_bits();
     let mut px = Vec::new();
+    let mut asked = 0;
     uut.start.next = true;
-    tick(uut, &s.window, &mut px);
+    tick(uut, &s.window, &mut asked, &mut px);
     uut.start.next = false;
     let mut clocks = 1u64;
     while !uut.done.val() && clocks < 50_000_000 {
-        tick(uut, &s.window, &mut px);
+        tick(uut, &s.window, &mut asked, &mut px);
         clocks += 1;
     }
     let counts = Counts {

@@ -9,7 +9,7 @@
 //! steps over a `w x h` rectangle. The floors leave out every fixed cost (pose unit, launch,
 //! pipeline fill, the weighing of the last round, sort, resampling, diffusion).
 
-use crate::raster_core::depth_buffer::pass_clocks;
+use crate::raster_core::depth_buffer::{pass_clocks, PASS_FIXED_CLOCKS};
 use crate::sampling::launch_key::SHIFT;
 use crate::sampling::resampler::DRAW_OVERHEAD;
 use crate::sampling::sorter::sort_cycles;
@@ -32,9 +32,12 @@ pub struct SampleWork {
     pub rect: Rect,
 }
 
-/// Steps of an inlier pass over `rect` (the pass's clocks less its 2 fixed ones).
+/// Steps of an inlier pass over `rect` (the pass's clocks less its fixed ones).
 pub fn pass_steps(rect: Rect) -> u64 {
-    pass_clocks(rect) - 2
+    match rect {
+        Some(_) => pass_clocks(rect) - PASS_FIXED_CLOCKS,
+        None => 0,
+    }
 }
 
 /// The smallest rectangle holding both.

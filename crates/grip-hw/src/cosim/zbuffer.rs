@@ -5,7 +5,7 @@
 use super::bench::{hex_slots, Bench, Probe};
 use super::{Outcome, Sim};
 use crate::emit::verilog_named;
-use crate::raster_core::depth_buffer::{pass_clocks, DepthBuffer, EMPTY_LO};
+use crate::raster_core::depth_buffer::{pass_clocks, DepthBuffer, EMPTY_LO, OBS_LATENCY};
 use crate::sim::cycle;
 use grip_model::camera::Frame;
 use grip_model::edges::contour_map;
@@ -204,9 +204,12 @@ pub fn simulate(uut: &mut DepthBuffer, k: &Case) -> (Vec<(u16, bool)>, Counts, u
     uut.epsilon.next = u64::from(k.params.epsilon_mm).to_bits();
     uut.depth_step.next = u64::from(k.params.depth_step_mm).to_bits();
     let mut px = Vec::new();
-    // a clock, with the observation port's synchronous read and the pixel stream sampled
-    let tick = |uut: &mut DepthBuffer, px: &mut Vec<(u16, bool)>| {
-        let a = uut.obs_addr.val().to_u64() as usize;
+    // a clock, with the observation port's read (the word of the address of a clock before
+    // this one) and the pixel stream sampled
+    const _: () = assert!(OBS_LATENCY == 2);
+    let mut asked = 0usize;
+    let mut tick = |uut: &mut DepthBuffer, px: &mut Vec<(u16, bool)>| {
+        let a = std::mem::replace(&mut asked, uut.obs_addr.val().to_u64() as usize);
         cycle(uut, |u| &mut u.clock);
         uut.obs_depth.next = u64::from(k.obs_depth.get(a).copied().unwrap_or(0)).to_bits();
         uut.obs_edge.next = k.obs_edges.get(a).copied().unwrap_or(false);

@@ -3,6 +3,7 @@
 pub mod delay_line;
 pub mod dsp_mul;
 pub mod kept_copies;
+pub mod kept_word;
 pub mod mul_hi;
 pub mod mul_wide;
 pub mod sext;

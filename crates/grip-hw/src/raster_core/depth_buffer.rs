@@ -22,9 +22,15 @@
 //! registers, the centre, its left neighbour, the pixel above and the one below. The centre is a
 //! contour pixel when it is covered and a 4-neighbour inside the frame is uncovered or more than
 //! `depth_step` mm deeper (`grip_model::edges::is_contour`); the observation word of the centre
-//! (depth in mm, edge bit) comes from a synchronous read port one clock after `obs_addr`. Counts
-//! as `grip_model::likelihood::score_reference`. Every centre's depth and contour bit also leave on
-//! `px_*` (the edge map, for verification and pictures): the rectangle's pixels, row-major.
+//! (depth in mm, edge bit) comes [`OBS_LATENCY`] clocks after `obs_addr` (a block-RAM read and
+//! the register that copies it out to a group of cores), so the centre and its contour bit wait
+//! a clock for it in the count stage. Counts as `grip_model::likelihood::score_reference`. Every
+//! centre's depth and contour bit also leave on `px_*` (the edge map, for verification and
+//! pictures): the rectangle's pixels, row-major.
+//!
+//! The pass takes its rectangle with `pass_start` and spends two clocks aiming (the first row's
+//! address `j_lo size` is a registered product, then `+ i_lo`), so that nothing runs from
+//! `pass_start` or the rectangle's inputs through a multiplier; [`pass_clocks`] counts them.
 
 use crate::prim::sync_ram::SyncRam;
 use rust_hdl::prelude::*;
@@ -37,17 +43,24 @@ pub const MAX_SIDE: usize = 1024;
 pub const COUNT_BITS: usize = 21;
 /// Clocks from a fragment on `frag_*` to its z-buffer write (read, registered word, test).
 pub const FRAGMENT_CLOCKS: u64 = 3;
+/// Clocks from `obs_addr` to its word on `obs_depth`/`obs_edge`: the window's block-RAM read,
+/// then the register of the broadcast to the cores.
+pub const OBS_LATENCY: u64 = 2;
 
 /// Clocks of the inlier pass over the inclusive rectangle `(i_lo, i_hi, j_lo, j_hi)` (`None`:
-/// empty), from `pass_start` to `pass_done`.
+/// empty), from `pass_start` to `pass_done`: the steps, two clocks aiming, the last window,
+/// its count and the done clock (an empty pass: the latch, the count and the done clock).
 pub fn pass_clocks(rect: Option<(u32, u32, u32, u32)>) -> u64 {
     match rect {
         Some((i_lo, i_hi, j_lo, j_hi)) => {
-            u64::from(i_hi - i_lo + 2) * u64::from(j_hi - j_lo + 2) + 2
+            u64::from(i_hi - i_lo + 2) * u64::from(j_hi - j_lo + 2) + PASS_FIXED_CLOCKS
         }
-        None => 2,
+        None => 3,
     }
 }
+
+/// The clocks of a non-empty pass besides its steps.
+pub const PASS_FIXED_CLOCKS: u64 = 5;
 
 /// The value of an empty rectangle's `lo` bounds (any `lo > hi` is empty).
 pub const EMPTY_LO: u64 = 0x7FF;
@@ -55,9 +68,15 @@ pub const EMPTY_LO: u64 = 0x7FF;
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
 pub enum PassState {
     Idle,
+    /// The rectangle is latched; the first row's product is formed.
+    Setup,
+    /// The first step's address and the row skip are formed.
+    Aim,
     Stream,
-    /// The last step's data are in; the counts settle.
+    /// The last step's window is formed.
     Drain,
+    /// The last centre is counted.
+    Tally,
     /// After a reset: every word of the z-buffer is written 0, one per clock, so that a render
     /// cut short leaves nothing behind for the next pass.
     Clear,
@@ -86,7 +105,7 @@ pub struct DepthBuffer {
     pub pass_i_hi: Signal<In, Bits<11>>,
     pub pass_j_lo: Signal<In, Bits<11>>,
     pub pass_j_hi: Signal<In, Bits<11>>,
-    /// Observation read port: window pixel `obs_addr` (row-major) one clock later.
+    /// Observation read port: window pixel `obs_addr` (row-major) [`OBS_LATENCY`] clocks later.
     pub obs_addr: Signal<Out, Bits<ADDR_BITS>>,
     pub obs_depth: Signal<In, Bits<16>>,
     pub obs_edge: Signal<In, Bit>,
@@ -141,7 +160,9 @@ pub struct DepthBuffer {
     r_j_hi: DFF<Bits<11>>,
     /// `size - w`: from a row's last step to the next row's first.
     r_skip: DFF<Bits<ADDR_BITS>>,
-    start_row: Signal<Local, Bits<32>>,
+    /// `j_lo size`, registered (the multiplier's output).
+    start_row: DFF<Bits<ADDR_BITS>>,
+    row_product: Signal<Local, Bits<32>>,
     i_end: Signal<Local, Bits<11>>,
     j_end: Signal<Local, Bits<11>>,
     j_lo1: Signal<Local, Bits<11>>,
@@ -180,6 +201,10 @@ pub struct DepthBuffer {
     far_below: Signal<Local, Bit>,
     covered: Signal<Local, Bit>,
     contour: Signal<Local, Bit>,
+    // the count stage, a clock after the window: the centre waits for its observation word
+    k_ok: DFF<Bit>,
+    k_centre: DFF<Bits<16>>,
+    k_contour: DFF<Bit>,
     diff: Signal<Local, Bits<17>>,
     abs_diff: Signal<Local, Bits<17>>,
     inlier: Signal<Local, Bit>,
@@ -266,6 +291,7 @@ impl DepthBuffer {
             r_j_hi: Default::default(),
             r_skip: Default::default(),
             start_row: Default::default(),
+            row_product: Default::default(),
             i_end: Default::default(),
             j_end: Default::default(),
             j_lo1: Default::default(),
@@ -303,6 +329,9 @@ impl DepthBuffer {
             far_below: Default::default(),
             covered: Default::default(),
             contour: Default::default(),
+            k_ok: Default::default(),
+            k_centre: Default::default(),
+            k_contour: Default::default(),
             diff: Default::default(),
             abs_diff: Default::default(),
             inlier: Default::default(),
@@ -352,6 +381,10 @@ impl Logic for DepthBuffer {
             r_j_lo,
             r_j_hi,
             r_skip,
+            start_row,
+            k_ok,
+            k_centre,
+            k_contour,
             d_in_frame,
             d_lb_ok,
             d_right_ok,
@@ -416,10 +449,11 @@ impl Logic for DepthBuffer {
             (self.ic.q.val() > self.r_i_lo.q.val()) & (self.jc.q.val() > self.r_j_lo.q.val());
         self.row_end.next = self.ic.q.val() == self.i_end.val();
         self.last_step.next = self.row_end.val() & (self.jc.q.val() == self.j_end.val());
-        self.start_row.next =
-            bit_cast::<16, 11>(self.pass_j_lo.val()) * bit_cast::<16, 11>(self.size.val());
-        self.empty.next = (self.pass_i_lo.val() > self.pass_i_hi.val())
-            | (self.pass_j_lo.val() > self.pass_j_hi.val());
+        self.row_product.next =
+            bit_cast::<16, 11>(self.r_j_lo.q.val()) * bit_cast::<16, 11>(self.size.val());
+        self.start_row.d.next = self.row_product.val().get_bits::<ADDR_BITS>(0);
+        self.empty.next = (self.r_i_lo.q.val() > self.r_i_hi.q.val())
+            | (self.r_j_lo.q.val() > self.r_j_hi.q.val());
         // z-buffer port: the pass reads (and clears) while streaming, else the fragments use it
         if self.state.q.val() == PassState::Stream {
             self.zbuf.read_address.next = self.read_addr.q.val();
@@ -490,8 +524,13 @@ impl Logic for DepthBuffer {
                 | self.far_right.val()
                 | self.far_above.val()
                 | self.far_below.val());
+        // the count stage: the centre of a clock ago and its observation word
+        self.k_ok.d.next =
+            self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle) & self.covered.val();
+        self.k_centre.d.next = self.centre.q.val();
+        self.k_contour.d.next = self.contour.val();
         self.diff.next =
-            bit_cast::<17, 16>(self.centre.q.val()) - bit_cast::<17, 16>(self.obs_depth.val());
+            bit_cast::<17, 16>(self.k_centre.q.val()) - bit_cast::<17, 16>(self.obs_depth.val());
         if self.diff.val().get_bit(16) {
             self.abs_diff.next = self.zero17.val() - self.diff.val();
         } else {
@@ -502,12 +541,12 @@ impl Logic for DepthBuffer {
         self.px_valid.next = self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle);
         self.px_depth.next = self.centre.q.val();
         self.px_contour.next = self.contour.val();
-        if self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle) & self.covered.val() {
+        if self.k_ok.q.val() {
             self.n_rendered.d.next = self.n_rendered.q.val() + self.one_c.val();
             if self.inlier.val() {
                 self.n_inliers.d.next = self.n_inliers.q.val() + self.one_c.val();
             }
-            if self.contour.val() {
+            if self.k_contour.q.val() {
                 self.n_edges.d.next = self.n_edges.q.val() + self.one_c.val();
                 if self.inlier.val() & self.obs_edge.val() {
                     self.n_edge_inliers.d.next = self.n_edge_inliers.q.val() + self.one_c.val();
@@ -540,25 +579,31 @@ impl Logic for DepthBuffer {
                     self.r_i_hi.d.next = self.pass_i_hi.val();
                     self.r_j_lo.d.next = self.pass_j_lo.val();
                     self.r_j_hi.d.next = self.pass_j_hi.val();
-                    self.ic.d.next = self.pass_i_lo.val();
-                    self.jc.d.next = self.pass_j_lo.val();
-                    self.read_addr.d.next = self.start_row.val().get_bits::<ADDR_BITS>(0)
-                        + bit_cast::<ADDR_BITS, 11>(self.pass_i_lo.val());
-                    // size - (i_hi - i_lo + 1)
-                    self.r_skip.d.next = bit_cast::<ADDR_BITS, 11>(self.size.val())
-                        + bit_cast::<ADDR_BITS, 11>(self.pass_i_lo.val())
-                        - bit_cast::<ADDR_BITS, 11>(self.pass_i_hi.val())
-                        - self.one_a.val();
                     self.n_rendered.d.next = self.zero_c.val();
                     self.n_inliers.d.next = self.zero_c.val();
                     self.n_edges.d.next = self.zero_c.val();
                     self.n_edge_inliers.d.next = self.zero_c.val();
-                    if self.empty.val() {
-                        self.state.d.next = PassState::Drain;
-                    } else {
-                        self.state.d.next = PassState::Stream;
-                    }
+                    self.state.d.next = PassState::Setup;
                 }
+            }
+            PassState::Setup => {
+                if self.empty.val() {
+                    self.state.d.next = PassState::Tally;
+                } else {
+                    self.state.d.next = PassState::Aim;
+                }
+            }
+            PassState::Aim => {
+                self.ic.d.next = self.r_i_lo.q.val();
+                self.jc.d.next = self.r_j_lo.q.val();
+                self.read_addr.d.next =
+                    self.start_row.q.val() + bit_cast::<ADDR_BITS, 11>(self.r_i_lo.q.val());
+                // size - (i_hi - i_lo + 1)
+                self.r_skip.d.next = bit_cast::<ADDR_BITS, 11>(self.size.val())
+                    + bit_cast::<ADDR_BITS, 11>(self.r_i_lo.q.val())
+                    - bit_cast::<ADDR_BITS, 11>(self.r_i_hi.q.val())
+                    - self.one_a.val();
+                self.state.d.next = PassState::Stream;
             }
             PassState::Stream => {
                 if self.row_end.val() {
@@ -574,6 +619,9 @@ impl Logic for DepthBuffer {
                 }
             }
             PassState::Drain => {
+                self.state.d.next = PassState::Tally;
+            }
+            PassState::Tally => {
                 // the last step's centre is counted this clock
                 self.done_reg.d.next = true;
                 self.state.d.next = PassState::Idle;
@@ -596,6 +644,7 @@ impl Logic for DepthBuffer {
             self.d_above_ok.d.next = false;
             self.d_centre_ok.d.next = false;
             self.d_last.d.next = false;
+            self.k_ok.d.next = false;
             self.done_reg.d.next = false;
             self.read_addr.d.next = self.zero_a.val();
             self.state.d.next = PassState::Clear;
