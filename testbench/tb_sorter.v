@@ -1,7 +1,7 @@
 // Test bench of the sorter (grip_sorter, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 32-bit words): per case M, the M weights, then the M expected
 // entries {index[9:0], weight[16:0]} by rank. Per case: weights written, one `start` clock,
-// `done` must come exactly 6 M + 1028 clocks after the start clock, then every rank is read back
+// `done` must come exactly 6 M + 1031 clocks after the start clock, then every rank is read back
 // and compared. Stops at the first mismatch with $fatal; prints "cycles: C" (start-to-done clocks,
 // summed) and "compared: C cases, W words"
 // (counted) and "bit-exact: K/N".
@@ -78,9 +78,9 @@ module tb_sorter;
                 lat = lat + 1;
             end
             cycles = cycles + lat;
-            if (lat != 6 * m + 1028) begin
+            if (lat != 6 * m + 1031) begin
                 $display("mismatch: case %0d: done after %0d clocks, expected %0d", c, lat,
-                         6 * m + 1028);
+                         6 * m + 1031);
                 fail();
             end
             for (i = 0; i < m; i = i + 1) begin

@@ -72,3 +72,26 @@ fn traversal_meets_200_mhz_with_margin() {
 fn raster_core_meets_200_mhz_with_margin() {
     worst_slack("raster");
 }
+
+/// Full tier (`scripts/test.sh --full`): the whole accelerator of `grip build`'s default
+/// configuration (10 cores, 200 x 200 frames, 4,096-entry meshes), every path with the margin.
+#[cfg(feature = "full-tier")]
+#[test]
+fn the_shipped_accelerator_meets_200_mhz_with_margin() {
+    use grip_hw::accelerator::top::AcceleratorConfig;
+    use grip_hw::cosim::accelerator as acc;
+    let dir: PathBuf = std::env::temp_dir().join("grip-block-timing-test-shipped");
+    std::fs::create_dir_all(&dir).unwrap();
+    let rtl = dir.join("grip_accelerator.v");
+    std::fs::write(&rtl, acc::verilog(&AcceleratorConfig::default())).unwrap();
+    let json = timing::synthesise(&[rtl.as_path()], acc::TOP, &dir).unwrap();
+    let a = timing::estimate(&json, acc::TOP, timing::PERIOD_NS).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let worst = a.worst_slack().expect("end points");
+    assert!(
+        worst >= report::MARGIN_NS,
+        "{}\n{}",
+        report::verdict(&a),
+        report::markdown("the shipped accelerator", &a, 10)
+    );
+}

@@ -127,6 +127,8 @@ pub enum RunState {
     /// The weight unit takes the counts of core `sel`.
     WeighStart,
     WeighWait,
+    /// The weighed sample's trace word, and its pose if it is the new best.
+    Record,
     /// The trace word of sample `idx` waits for `m_axis_tready`.
     Trace,
     /// Convergence and iteration limit.
@@ -182,8 +184,12 @@ pub struct Accelerator {
     in_reset: DFF<Bit>,
     /// Clocks left of a reset's or an abort's hold.
     hold: DFF<Bits<7>>,
-    /// Every unit's reset: high while the hold lasts.
+    /// Every unit's reset: high while the hold lasts (the controller's copy).
     unit_reset: DFF<Bit>,
+    /// The same, one kept copy per core and one for each of the weight unit, the sorter and the
+    /// resampler (bits 0, 1, 2), so that no net carries the whole design's reset.
+    core_reset: Vec<KeptCopies<1>>,
+    sampling_reset: KeptCopies<3>,
     /// A reset's or an abort's clean-up is under way (the hold, the depth buffers' clear, a trace
     /// word still offered): a start waits.
     settling: Signal<Local, Bit>,
@@ -197,6 +203,15 @@ pub struct Accelerator {
     cores: Vec<RasterCore>,
     /// One-hot core select of the launch and weigh loops.
     sel: Vec<DFF<Bit>>,
+    /// Core `i` starts: `Fetch` with core `i` selected, registered (`Launch` follows `Fetch`).
+    core_go: Vec<DFF<Bit>>,
+    /// A start accepted (registered: the run begins a clock after the CONTROL write), and the
+    /// trace bit of that write.
+    start_go: DFF<Bit>,
+    trace_req: DFF<Bit>,
+    start_ok: Signal<Local, Bit>,
+    /// The sample just weighed beats the best: its pose is copied in `Record`.
+    better: DFF<Bit>,
     obs: SyncRam<17, 16>,
     /// The window's read word, one kept register per group of [`OBS_GROUP`] cores (the depth
     /// distributor's fanout; the cores take it `OBS_LATENCY` clocks after the address).
@@ -219,6 +234,11 @@ pub struct Accelerator {
     ld_left: DFF<Bits<17>>,
     ld_addr: DFF<Bits<17>>,
     ld_take: Signal<Local, Bit>,
+    /// The word taken (registered, so that nothing runs from the port's handshake into the
+    /// memories' write enables): `ld_took` and the used bits of its 32-bit lanes.
+    ld_took: DFF<Bit>,
+    ld_lane: Vec<DFF<Bits<25>>>,
+    ld_lane16: Vec<DFF<Bits<16>>>,
     ld_payload: Signal<Local, Bit>,
     /// A load payload word for the vertex memory (in its 4,096-word range).
     ld_vertex: Signal<Local, Bit>,
@@ -349,6 +369,8 @@ impl Accelerator {
             in_reset: Default::default(),
             hold: Default::default(),
             unit_reset: Default::default(),
+            core_reset: (0..cfg.cores).map(|_| Default::default()).collect(),
+            sampling_reset: Default::default(),
             settling: Default::default(),
             any_clearing: Default::default(),
             axi_live: Default::default(),
@@ -392,6 +414,11 @@ impl Accelerator {
                 })
                 .collect(),
             sel: (0..cfg.cores).map(|_| Default::default()).collect(),
+            core_go: (0..cfg.cores).map(|_| Default::default()).collect(),
+            start_go: Default::default(),
+            trace_req: Default::default(),
+            start_ok: Default::default(),
+            better: Default::default(),
             obs: SyncRam::new(cfg.max_size * cfg.max_size),
             obs_copy: (0..cfg.cores.div_ceil(OBS_GROUP))
                 .map(|_| Default::default())
@@ -410,6 +437,9 @@ impl Accelerator {
             ld_left: Default::default(),
             ld_addr: Default::default(),
             ld_take: Default::default(),
+            ld_took: Default::default(),
+            ld_lane: (0..3).map(|_| Default::default()).collect(),
+            ld_lane16: (0..3).map(|_| Default::default()).collect(),
             ld_payload: Default::default(),
             ld_vertex: Default::default(),
             ld_pose: Default::default(),
@@ -547,6 +577,10 @@ impl Logic for Accelerator {
             done_flag,
             converged,
             cycles,
+            start_go,
+            trace_req,
+            better,
+            ld_took,
             c_rendered,
             c_inliers,
             c_edges,
@@ -555,14 +589,36 @@ impl Logic for Accelerator {
             slot_q
         );
         clock!(
-            self, clock, regs, obs, vram_x, vram_y, vram_z, weigh, sorter, draw, resampler,
-            diffuser, key_unit, tau_mul
+            self,
+            clock,
+            regs,
+            obs,
+            vram_x,
+            vram_y,
+            vram_z,
+            weigh,
+            sorter,
+            draw,
+            resampler,
+            diffuser,
+            key_unit,
+            tau_mul,
+            sampling_reset
         );
+        for l in 0..3 {
+            self.ld_lane[l].clock.next = self.clock.val();
+            self.ld_lane16[l].clock.next = self.clock.val();
+        }
         for i in 0..self.cores.len() {
             self.cores[i].clock.next = self.clock.val();
+            self.core_go[i].clock.next = self.clock.val();
             self.sel[i].clock.next = self.clock.val();
             self.sel[i].d.next = self.sel[i].q.val();
+            self.core_go[i].d.next = (self.state.q.val() == RunState::Fetch)
+                & self.sel[i].q.val()
+                & !self.unit_reset.q.val();
             self.pass_go[i].clock.next = self.clock.val();
+            self.core_reset[i].clock.next = self.clock.val();
         }
         for g in 0..self.obs_copy.len() {
             self.obs_copy[g].clock.next = self.clock.val();
@@ -590,12 +646,14 @@ impl Logic for Accelerator {
             self.hold.d.next = self.hold.q.val() - self.one7.val();
         }
         self.unit_reset.d.next = self.hold.q.val() != self.zero7.val();
-        self.weigh.reset.next = self.unit_reset.q.val();
-        self.sorter.reset.next = self.unit_reset.q.val();
-        self.resampler.reset.next = self.unit_reset.q.val();
+        self.sampling_reset.d.next = self.hold.q.val() != self.zero7.val();
+        self.weigh.reset.next = self.sampling_reset.q.val().get_bit(0);
+        self.sorter.reset.next = self.sampling_reset.q.val().get_bit(1);
+        self.resampler.reset.next = self.sampling_reset.q.val().get_bit(2);
         self.any_clearing.next = false;
         for i in 0..self.cores.len() {
-            self.cores[i].reset.next = self.unit_reset.q.val();
+            self.core_reset[i].d.next = self.hold.q.val() != self.zero7.val();
+            self.cores[i].reset.next = self.core_reset[i].q.val().any();
             if self.cores[i].clearing.val() {
                 self.any_clearing.next = true;
             }
@@ -622,8 +680,23 @@ impl Logic for Accelerator {
         self.s_axil_rresp.next = self.regs.rresp.val();
         self.s_axil_rvalid.next = self.regs.rvalid.val();
         self.regs.rready.next = self.s_axil_rready.val();
-        self.regs.busy.next = (self.state.q.val() != RunState::Idle) | self.settling.val();
-        self.busy.next = (self.state.q.val() != RunState::Idle) | self.settling.val();
+        self.regs.busy.next =
+            (self.state.q.val() != RunState::Idle) | self.settling.val() | self.start_go.q.val();
+        self.busy.next =
+            (self.state.q.val() != RunState::Idle) | self.settling.val() | self.start_go.q.val();
+        self.start_ok.next = self.regs.start.val()
+            & !self.settling.val()
+            & (self.state.q.val() == RunState::Idle)
+            & !self.start_go.q.val();
+        self.start_go.d.next = self.start_ok.val();
+        // the run's results clear at once, so that a host polling DONE never sees the last run's
+        if self.start_ok.val() {
+            self.done_flag.d.next = false;
+            self.converged.d.next = false;
+        }
+        if self.regs.start.val() {
+            self.trace_req.d.next = self.regs.trace.val();
+        }
         self.regs.done.next = self.done_flag.q.val();
         self.regs.converged.next = self.converged.q.val();
         self.regs.info.next = self.info.val();
@@ -738,18 +811,25 @@ impl Logic for Accelerator {
         self.s_axis_tready.next =
             (self.state.q.val() == RunState::Idle) & !self.unit_reset.q.val() & self.axi_live.val();
         self.ld_take.next = self.s_axis_tvalid.val() & self.s_axis_tready.val();
-        self.ld_payload.next = self.ld_take.val() & self.ld_active.q.val();
-        if self.ld_take.val() {
+        self.ld_took.d.next = self.ld_take.val();
+        self.ld_lane[0].d.next = self.s_axis_tdata.val().get_bits::<25>(0);
+        self.ld_lane[1].d.next = self.s_axis_tdata.val().get_bits::<25>(32);
+        self.ld_lane[2].d.next = self.s_axis_tdata.val().get_bits::<25>(64);
+        self.ld_lane16[0].d.next = self.s_axis_tdata.val().get_bits::<16>(96);
+        self.ld_lane16[1].d.next = self.s_axis_tdata.val().get_bits::<16>(128);
+        self.ld_lane16[2].d.next = self.s_axis_tdata.val().get_bits::<16>(160);
+        self.ld_payload.next = self.ld_took.q.val() & self.ld_active.q.val();
+        if self.ld_took.q.val() {
             if self.ld_active.q.val() {
                 self.ld_addr.d.next = self.ld_addr.q.val() + self.one17.val();
                 self.ld_left.d.next = self.ld_left.q.val() - self.one17.val();
                 self.ld_active.d.next = self.ld_left.q.val() != self.one17.val();
             } else {
-                self.ld_kind.d.next = self.s_axis_tdata.val().get_bits::<4>(0);
-                self.ld_left.d.next = self.s_axis_tdata.val().get_bits::<17>(32);
+                self.ld_kind.d.next = self.ld_lane[0].q.val().get_bits::<4>(0);
+                self.ld_left.d.next = self.ld_lane[1].q.val().get_bits::<17>(0);
                 self.ld_addr.d.next = self.zero17.val();
                 self.ld_active.d.next =
-                    self.s_axis_tdata.val().get_bits::<17>(32) != self.zero17.val();
+                    self.ld_lane[1].q.val().get_bits::<17>(0) != self.zero17.val();
             }
         }
         // the shared vertex memory: written by the load stream, read at the first core's vertex
@@ -759,15 +839,15 @@ impl Logic for Accelerator {
             & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
         self.vram_x.write_enable.next = self.ld_vertex.val();
         self.vram_x.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
-        self.vram_x.write_data.next = self.s_axis_tdata.val().get_bits::<20>(0);
+        self.vram_x.write_data.next = self.ld_lane[0].q.val().get_bits::<20>(0);
         self.vram_x.read_address.next = self.cores[0].v_read.val();
         self.vram_y.write_enable.next = self.ld_vertex.val();
         self.vram_y.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
-        self.vram_y.write_data.next = self.s_axis_tdata.val().get_bits::<20>(32);
+        self.vram_y.write_data.next = self.ld_lane[1].q.val().get_bits::<20>(0);
         self.vram_y.read_address.next = self.cores[0].v_read.val();
         self.vram_z.write_enable.next = self.ld_vertex.val();
         self.vram_z.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
-        self.vram_z.write_data.next = self.s_axis_tdata.val().get_bits::<20>(64);
+        self.vram_z.write_data.next = self.ld_lane[2].q.val().get_bits::<20>(0);
         self.vram_z.read_address.next = self.cores[0].v_read.val();
         self.cores[0].vin_x.next = self.vram_x.read_data.val();
         self.cores[0].vin_y.next = self.vram_y.read_data.val();
@@ -781,16 +861,16 @@ impl Logic for Accelerator {
             // the cores' own vertex memories are one unused word each
             self.cores[i].v_we.next = false;
             self.cores[i].v_addr.next = self.ld_addr.q.val().get_bits::<12>(0);
-            self.cores[i].v_x.next = self.s_axis_tdata.val().get_bits::<20>(0);
-            self.cores[i].v_y.next = self.s_axis_tdata.val().get_bits::<20>(32);
-            self.cores[i].v_z.next = self.s_axis_tdata.val().get_bits::<20>(64);
+            self.cores[i].v_x.next = self.ld_lane[0].q.val().get_bits::<20>(0);
+            self.cores[i].v_y.next = self.ld_lane[1].q.val().get_bits::<20>(0);
+            self.cores[i].v_z.next = self.ld_lane[2].q.val().get_bits::<20>(0);
             self.cores[i].t_we.next = self.ld_payload.val()
                 & (self.ld_kind.q.val() == self.kind_triangles.val())
                 & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
             self.cores[i].t_addr.next = self.ld_addr.q.val().get_bits::<12>(0);
-            self.cores[i].t_a.next = self.s_axis_tdata.val().get_bits::<12>(0);
-            self.cores[i].t_b.next = self.s_axis_tdata.val().get_bits::<12>(32);
-            self.cores[i].t_c.next = self.s_axis_tdata.val().get_bits::<12>(64);
+            self.cores[i].t_a.next = self.ld_lane[0].q.val().get_bits::<12>(0);
+            self.cores[i].t_b.next = self.ld_lane[1].q.val().get_bits::<12>(0);
+            self.cores[i].t_c.next = self.ld_lane[2].q.val().get_bits::<12>(0);
             self.cores[i].vertices.next = self.regs.vertices.val();
             self.cores[i].triangles.next = self.regs.triangles.val();
             self.cores[i].fx.next = self.regs.fx.val();
@@ -810,8 +890,7 @@ impl Logic for Accelerator {
             self.cores[i].roll.next = self.diffuser.r_roll.val();
             self.cores[i].pitch.next = self.diffuser.r_pitch.val();
             self.cores[i].yaw.next = self.diffuser.r_yaw.val();
-            self.cores[i].start.next =
-                (self.state.q.val() == RunState::Launch) & self.sel[i].q.val();
+            self.cores[i].start.next = self.core_go[i].q.val();
             // the depth distributor: one window read port, every core reads the same pixel,
             // through its group's copy of the word (`i / 4`: OBS_GROUP)
             self.cores[i].obs_depth.next = self.obs_copy[i / 4].q.val().get_bits::<16>(0);
@@ -831,7 +910,7 @@ impl Logic for Accelerator {
             & (self.ld_kind.q.val() == self.kind_observation.val())
             & !self.ld_addr.q.val().get_bit(16);
         self.obs.write_address.next = self.ld_addr.q.val().get_bits::<16>(0);
-        self.obs.write_data.next = self.s_axis_tdata.val().get_bits::<17>(0);
+        self.obs.write_data.next = self.ld_lane[0].q.val().get_bits::<17>(0);
         self.obs.read_address.next = self.cores[0].obs_addr.val();
         // sample buffer: start poses into bank 0; reads at {bank, idx}
         self.ld_pose.next = self.ld_payload.val()
@@ -840,12 +919,12 @@ impl Logic for Accelerator {
         self.diffuser.pose_we.next = self.ld_pose.val();
         // bit 10 (the bank) is 0: the gate above passes entries 0..1023 only
         self.diffuser.pose_waddr.next = self.ld_addr.q.val().get_bits::<11>(0);
-        self.diffuser.w_tx.next = self.s_axis_tdata.val().get_bits::<25>(0);
-        self.diffuser.w_ty.next = self.s_axis_tdata.val().get_bits::<25>(32);
-        self.diffuser.w_tz.next = self.s_axis_tdata.val().get_bits::<25>(64);
-        self.diffuser.w_roll.next = self.s_axis_tdata.val().get_bits::<16>(96);
-        self.diffuser.w_pitch.next = self.s_axis_tdata.val().get_bits::<16>(128);
-        self.diffuser.w_yaw.next = self.s_axis_tdata.val().get_bits::<16>(160);
+        self.diffuser.w_tx.next = self.ld_lane[0].q.val();
+        self.diffuser.w_ty.next = self.ld_lane[1].q.val();
+        self.diffuser.w_tz.next = self.ld_lane[2].q.val();
+        self.diffuser.w_roll.next = self.ld_lane16[0].q.val();
+        self.diffuser.w_pitch.next = self.ld_lane16[1].q.val();
+        self.diffuser.w_yaw.next = self.ld_lane16[2].q.val();
         // the launch order (the sorted keys) maps the launch position idx to the sample
         self.ordered.next = self.regs.launch_order.val().any();
         self.slot.next = self.plain_slot.q.val();
@@ -877,8 +956,8 @@ impl Logic for Accelerator {
         if self.ld_pose.val() {
             self.key_unit.we.next = true;
             self.key_unit.addr.next = self.ld_addr.q.val().get_bits::<10>(0);
-            self.key_unit.tx.next = self.s_axis_tdata.val().get_bits::<25>(0);
-            self.key_unit.ty.next = self.s_axis_tdata.val().get_bits::<25>(32);
+            self.key_unit.tx.next = self.ld_lane[0].q.val();
+            self.key_unit.ty.next = self.ld_lane[1].q.val();
         }
         self.key_word.next = bit_cast::<17, 16>(self.key_unit.key.val()) ^ self.all17.val();
         self.sorter.w_we.next = (self.state.q.val() == RunState::WeighWait) & self.weigh.done.val();
@@ -1033,10 +1112,8 @@ impl Logic for Accelerator {
                 if self.m_axis_tready.val() {
                     self.t_valid.d.next = false;
                 }
-                if self.regs.start.val() & !self.settling.val() {
-                    self.trace_on.d.next = self.regs.trace.val();
-                    self.done_flag.d.next = false;
-                    self.converged.d.next = false;
+                if self.start_go.q.val() {
+                    self.trace_on.d.next = self.trace_req.q.val();
                     self.cycles.d.next = self.zero32.val();
                     self.seed_step.d.next = self.zero3.val();
                     self.it.d.next = self.zero16.val();
@@ -1146,18 +1223,27 @@ impl Logic for Accelerator {
                         self.best_now.d.next = true;
                         self.best_slot.d.next = self.slot_q.q.val();
                         self.best_w.d.next = self.weigh.weight.val();
-                        self.best_tx.d.next = self.diffuser.r_tx.val();
-                        self.best_ty.d.next = self.diffuser.r_ty.val();
-                        self.best_tz.d.next = self.diffuser.r_tz.val();
-                        self.best_roll.d.next = self.diffuser.r_roll.val();
-                        self.best_pitch.d.next = self.diffuser.r_pitch.val();
-                        self.best_yaw.d.next = self.diffuser.r_yaw.val();
+                        self.better.d.next = true;
                     }
-                    self.t_data.d.next = self.trace_word.val();
-                    self.t_last.d.next = self.idx_next.val() == self.m_eff.val();
-                    self.t_valid.d.next = self.trace_on.q.val();
-                    self.state.d.next = RunState::Trace;
+                    self.state.d.next = RunState::Record;
                 }
+            }
+            RunState::Record => {
+                // the wide copies a clock after the weight: the sample's pose, slot and weight
+                // are still there
+                self.better.d.next = false;
+                if self.better.q.val() {
+                    self.best_tx.d.next = self.diffuser.r_tx.val();
+                    self.best_ty.d.next = self.diffuser.r_ty.val();
+                    self.best_tz.d.next = self.diffuser.r_tz.val();
+                    self.best_roll.d.next = self.diffuser.r_roll.val();
+                    self.best_pitch.d.next = self.diffuser.r_pitch.val();
+                    self.best_yaw.d.next = self.diffuser.r_yaw.val();
+                }
+                self.t_data.d.next = self.trace_word.val();
+                self.t_last.d.next = self.idx_next.val() == self.m_eff.val();
+                self.t_valid.d.next = self.trace_on.q.val();
+                self.state.d.next = RunState::Trace;
             }
             RunState::Trace => {
                 if !self.t_valid.q.val() | self.m_axis_tready.val() {
@@ -1242,6 +1328,7 @@ impl Logic for Accelerator {
         // the port until it is taken (AXI4-Stream); `aresetn` withdraws it.
         if self.unit_reset.q.val() {
             self.state.d.next = RunState::Idle;
+            self.better.d.next = false;
             self.ld_active.d.next = false;
             self.push_valid.d.next = false;
             self.done_flag.d.next = false;

@@ -137,9 +137,9 @@ pub fn replay_draws(
 
 /// The clocks of the resampling phase after each iteration of the model's run `est` but the
 /// last, counted as the accelerator runs it (`docs/accelerator.md`, "One iteration on chip"): the
-/// sort (`6 M + 1028`), the resampler's load (`M + 4`), each draw's table and CDF reads plus
+/// sort (`6 M + 1031`), the resampler's load (`M + 4`), each draw's table and CDF reads plus
 /// its overhead ([`replay_draws`]), and, with `ordered` (LAUNCH_ORDER), the sort of the
-/// children's launch keys (`6 M + 1028`, and 2 clocks to start it and to read the first entry).
+/// children's launch keys (`6 M + 1031`, and 2 clocks to start it and to read the first entry).
 pub fn resample_phase_clocks(
     est: &Estimate<PoseQ, u32>,
     cfg: &SamplerConfig,

@@ -16,6 +16,7 @@
 //! The sums and differences of the shared products are formed once in the traversal, not per
 //! slot: a slot only captures them at its clocks.
 
+use crate::prim::kept_copies::KeptCopies;
 use crate::prim::sext::Sext;
 use rust_hdl::prelude::*;
 
@@ -121,6 +122,11 @@ pub struct PrecomputeSlot {
     pub r_bias1: Signal<Out, Bit>,
     pub r_bias2: Signal<Out, Bit>,
     state: DFF<SlotState>,
+    /// `state != Idle`, in four kept copies that enable the latches' four groups, so that the
+    /// state's decode for `idle` (the traversal's `ready`) drives a few gates, not 400 enables.
+    /// Each copy takes the state's next value as the state does.
+    held: KeptCopies<4>,
+    next_idle: Signal<Local, Bit>,
     /// `front` next clock (pre 0 follows the load, pre 1 pre 0), so that the select of twelve
     /// multipliers' operands comes from a register.
     front_q: DFF<Bit>,
@@ -254,6 +260,8 @@ impl Default for PrecomputeSlot {
             r_bias1: Default::default(),
             r_bias2: Default::default(),
             state: Default::default(),
+            held: Default::default(),
+            next_idle: Default::default(),
             pre: Default::default(),
             l_d: Default::default(),
             l_e0_xa: Default::default(),
@@ -315,6 +323,44 @@ impl Logic for PrecomputeSlot {
             l_w2, l_i_lo, l_i_hi, l_j_lo, l_j_hi, l_e0_bias, l_e1_bias, l_e2_bias, a0, a1, a2,
             end0, end1, end2, ds, dsy, s00
         );
+        self.held.clock.next = self.clock.val();
+        self.next_idle.next = self.reset.val()
+            | ((self.state.q.val() == SlotState::Idle) & !self.load.val())
+            | ((self.state.q.val() == SlotState::Done) & self.take.val());
+        self.held.d.next = !self.next_idle.val();
+        // an idle slot's latches follow the inputs (nothing reads them), so that their enable
+        // is the state (its kept copies), not the queue's pop behind `load`
+        if !self.held.q.val().get_bit(0) {
+            self.l_d.d.next = self.d.val();
+            self.l_e0_xa.d.next = self.e0_xa.val();
+            self.l_e0_ya.d.next = self.e0_ya.val();
+            self.l_e0_dx.d.next = self.e0_dx.val();
+            self.l_e0_dy.d.next = self.e0_dy.val();
+        }
+        if !self.held.q.val().get_bit(1) {
+            self.l_e1_xa.d.next = self.e1_xa.val();
+            self.l_e1_ya.d.next = self.e1_ya.val();
+            self.l_e1_dx.d.next = self.e1_dx.val();
+            self.l_e1_dy.d.next = self.e1_dy.val();
+            self.l_w0.d.next = self.w0.val();
+        }
+        if !self.held.q.val().get_bit(2) {
+            self.l_e2_xa.d.next = self.e2_xa.val();
+            self.l_e2_ya.d.next = self.e2_ya.val();
+            self.l_e2_dx.d.next = self.e2_dx.val();
+            self.l_e2_dy.d.next = self.e2_dy.val();
+            self.l_w1.d.next = self.w1.val();
+        }
+        if !self.held.q.val().get_bit(3) {
+            self.l_w2.d.next = self.w2.val();
+            self.l_i_lo.d.next = self.i_lo.val();
+            self.l_i_hi.d.next = self.i_hi.val();
+            self.l_j_lo.d.next = self.j_lo.val();
+            self.l_j_hi.d.next = self.j_hi.val();
+            self.l_e0_bias.d.next = self.e0_bias.val();
+            self.l_e1_bias.d.next = self.e1_bias.val();
+            self.l_e2_bias.d.next = self.e2_bias.val();
+        }
         self.idle.next = self.state.q.val() == SlotState::Idle;
         self.done.next = self.state.q.val() == SlotState::Done;
         self.front.next = self.front_q.q.val();
@@ -383,31 +429,6 @@ impl Logic for PrecomputeSlot {
         self.r_s00.next = self.s00.q.val();
         match self.state.q.val() {
             SlotState::Idle => {
-                // an idle slot's latches follow the inputs (nothing reads them), so that their
-                // enable is the state, not the queue's pop behind `load`
-                self.l_d.d.next = self.d.val();
-                self.l_e0_xa.d.next = self.e0_xa.val();
-                self.l_e0_ya.d.next = self.e0_ya.val();
-                self.l_e0_dx.d.next = self.e0_dx.val();
-                self.l_e0_dy.d.next = self.e0_dy.val();
-                self.l_e1_xa.d.next = self.e1_xa.val();
-                self.l_e1_ya.d.next = self.e1_ya.val();
-                self.l_e1_dx.d.next = self.e1_dx.val();
-                self.l_e1_dy.d.next = self.e1_dy.val();
-                self.l_e2_xa.d.next = self.e2_xa.val();
-                self.l_e2_ya.d.next = self.e2_ya.val();
-                self.l_e2_dx.d.next = self.e2_dx.val();
-                self.l_e2_dy.d.next = self.e2_dy.val();
-                self.l_w0.d.next = self.w0.val();
-                self.l_w1.d.next = self.w1.val();
-                self.l_w2.d.next = self.w2.val();
-                self.l_i_lo.d.next = self.i_lo.val();
-                self.l_i_hi.d.next = self.i_hi.val();
-                self.l_j_lo.d.next = self.j_lo.val();
-                self.l_j_hi.d.next = self.j_hi.val();
-                self.l_e0_bias.d.next = self.e0_bias.val();
-                self.l_e1_bias.d.next = self.e1_bias.val();
-                self.l_e2_bias.d.next = self.e2_bias.val();
                 if self.load.val() {
                     self.pre.d.next = self.zero4.val();
                     self.state.d.next = SlotState::Pre;

@@ -8,8 +8,10 @@
 //! weight RAM -> buffer A by the low digit, buffer A -> buffer B by the high digit. Every pass
 //! takes 2 clocks per entry (a block-RAM read, then the histogram read-modify-write; the next
 //! entry's read overlaps the write, and the histogram word is read again no sooner than the
-//! clock after its write, so no forwarding is needed). One sort takes
-//! `6 M + 1028` clocks ([`sort_cycles`]): 4,748 for M = 620.
+//! clock after its write, so no forwarding is needed). Each pass reads its block RAM (the
+//! weights, buffer A) one entry ahead into a register, primed by one clock before the pass, so
+//! that no path runs from a block RAM's output through a histogram's address. One sort takes
+//! `6 M + 1031` clocks ([`sort_cycles`]): 4,751 for M = 620.
 //!
 //! Ports: the weight unit writes weight `i` through `w_we`/`w_addr`/`w_data`; `start` sorts the
 //! first `samples` weights; afterwards `rank` reads the entry of that rank (sample index and
@@ -24,7 +26,7 @@ pub const CAPACITY: usize = 1024;
 
 /// Clocks from the `start` clock to the clock in which `done` is high, for M samples.
 pub fn sort_cycles(m: usize) -> u64 {
-    6 * m as u64 + 2 * 512 + 4
+    6 * m as u64 + 2 * 512 + 7
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
@@ -32,14 +34,20 @@ pub enum SortState {
     Idle,
     /// Zero both histograms.
     Clear,
+    /// The first key into `key_ahead`.
+    PrimeCount,
     /// Count both digits of every key.
     Count,
     /// Counts to start offsets.
     Prefix,
+    /// The first key into `key_ahead`.
+    PrimeLo,
     /// Weight RAM -> buffer A, by the low digit.
     ScatterLo,
     /// A clock between the passes: buffer A's last write must land before its first read.
     Turn,
+    /// Buffer A's entry 0 into `ahead`.
+    PrimeHi,
     /// Buffer A -> buffer B, by the high digit.
     ScatterHi,
     Finish,
@@ -77,6 +85,10 @@ pub struct Sorter {
     j: DFF<Bits<10>>,
     key_reg: DFF<Bits<17>>,
     entry_reg: DFF<Bits<27>>,
+    /// The high-digit pass's next entry of buffer A, read a clock ahead.
+    ahead: DFF<Bits<27>>,
+    /// The count's and the low-digit pass's next key, read a clock ahead.
+    key_ahead: DFF<Bits<17>>,
     acc_lo: DFF<Bits<11>>,
     acc_hi: DFF<Bits<11>>,
     done_reg: DFF<Bit>,
@@ -122,6 +134,8 @@ impl Default for Sorter {
             j: Default::default(),
             key_reg: Default::default(),
             entry_reg: Default::default(),
+            ahead: Default::default(),
+            key_ahead: Default::default(),
             acc_lo: Default::default(),
             acc_hi: Default::default(),
             done_reg: Default::default(),
@@ -146,7 +160,10 @@ impl Default for Sorter {
 impl Logic for Sorter {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, state, phase, i, j, key_reg, entry_reg, acc_lo, acc_hi, done_reg);
+        dff_setup!(
+            self, clock, state, phase, i, j, key_reg, entry_reg, ahead, key_ahead, acc_lo, acc_hi,
+            done_reg
+        );
         clock!(self, clock, wram, buf_a, buf_b, hist_lo, hist_hi);
         self.last.next = self.samples.val() - self.one11.val();
         // the last entry is M - 1, or the last word when M exceeds the capacity
@@ -171,8 +188,8 @@ impl Logic for Sorter {
         self.buf_b.write_address.next = self.zero10.val();
         self.buf_b.write_data.next = self.entry_reg.q.val();
         self.buf_b.write_enable.next = false;
-        self.hist_lo.read_address.next = self.key.val().get_bits::<9>(0);
-        self.hist_hi.read_address.next = self.key.val().get_bits::<8>(9);
+        self.hist_lo.read_address.next = self.key_ahead.q.val().get_bits::<9>(0);
+        self.hist_hi.read_address.next = self.key_ahead.q.val().get_bits::<8>(9);
         self.hist_lo.write_address.next = self.key_reg.q.val().get_bits::<9>(0);
         self.hist_hi.write_address.next = self.key_reg.q.val().get_bits::<8>(9);
         self.hist_lo.write_data.next = self.hist_lo.read_data.val() + self.one11.val();
@@ -207,15 +224,23 @@ impl Logic for Sorter {
                     self.wram.read_address.next = self.zero10.val();
                     self.i.d.next = self.zero10.val();
                     self.phase.d.next = false;
-                    self.state.d.next = SortState::Count;
+                    self.state.d.next = SortState::PrimeCount;
                 }
             }
+            SortState::PrimeCount => {
+                self.key_ahead.d.next = self.key.val();
+                self.wram.read_address.next = self.next_i.val();
+                self.state.d.next = SortState::Count;
+            }
             SortState::Count => {
+                // key i is in `key_ahead` (both histogram words of it are read now); key i + 1
+                // is read meanwhile, into `key_ahead` at phase 1
+                self.wram.read_address.next = self.next_i.val();
                 if !self.phase.q.val() {
-                    // the weight is here: read both histogram words of its key
-                    self.key_reg.d.next = self.key.val();
+                    self.key_reg.d.next = self.key_ahead.q.val();
                     self.phase.d.next = true;
                 } else {
+                    self.key_ahead.d.next = self.key.val();
                     self.hist_lo.write_enable.next = true;
                     self.hist_hi.write_enable.next = true;
                     self.phase.d.next = false;
@@ -225,7 +250,6 @@ impl Logic for Sorter {
                         self.acc_hi.d.next = self.zero11.val();
                         self.state.d.next = SortState::Prefix;
                     } else {
-                        self.wram.read_address.next = self.next_i.val();
                         self.i.d.next = self.next_i.val();
                     }
                 }
@@ -251,14 +275,21 @@ impl Logic for Sorter {
                     self.wram.read_address.next = self.zero10.val();
                     self.i.d.next = self.zero10.val();
                     self.phase.d.next = false;
-                    self.state.d.next = SortState::ScatterLo;
+                    self.state.d.next = SortState::PrimeLo;
                 }
             }
+            SortState::PrimeLo => {
+                self.key_ahead.d.next = self.key.val();
+                self.wram.read_address.next = self.next_i.val();
+                self.state.d.next = SortState::ScatterLo;
+            }
             SortState::ScatterLo => {
+                self.wram.read_address.next = self.next_i.val();
                 if !self.phase.q.val() {
-                    self.key_reg.d.next = self.key.val();
+                    self.key_reg.d.next = self.key_ahead.q.val();
                     self.phase.d.next = true;
                 } else {
+                    self.key_ahead.d.next = self.key.val();
                     // the offset of the key's low digit: place the entry, bump the offset
                     self.buf_a.write_address.next = self.hist_lo.read_data.val().get_bits::<10>(0);
                     self.buf_a.write_data.next = (bit_cast::<27, 10>(self.i.q.val()) << 17)
@@ -269,7 +300,6 @@ impl Logic for Sorter {
                     if self.is_last.val() {
                         self.state.d.next = SortState::Turn;
                     } else {
-                        self.wram.read_address.next = self.next_i.val();
                         self.i.d.next = self.next_i.val();
                     }
                 }
@@ -278,15 +308,23 @@ impl Logic for Sorter {
                 self.buf_a.read_address.next = self.zero10.val();
                 self.i.d.next = self.zero10.val();
                 self.phase.d.next = false;
+                self.state.d.next = SortState::PrimeHi;
+            }
+            SortState::PrimeHi => {
+                self.ahead.d.next = self.buf_a.read_data.val();
+                self.buf_a.read_address.next = self.next_i.val();
                 self.state.d.next = SortState::ScatterHi;
             }
             SortState::ScatterHi => {
-                self.hist_hi.read_address.next = self.buf_a.read_data.val().get_bits::<8>(9);
+                // entry i is in `ahead`; entry i + 1 is read meanwhile, into `ahead` at phase 1
+                self.buf_a.read_address.next = self.next_i.val();
+                self.hist_hi.read_address.next = self.ahead.q.val().get_bits::<8>(9);
                 self.hist_hi.write_address.next = self.entry_reg.q.val().get_bits::<8>(9);
                 if !self.phase.q.val() {
-                    self.entry_reg.d.next = self.buf_a.read_data.val();
+                    self.entry_reg.d.next = self.ahead.q.val();
                     self.phase.d.next = true;
                 } else {
+                    self.ahead.d.next = self.buf_a.read_data.val();
                     self.buf_b.write_address.next = self.hist_hi.read_data.val().get_bits::<10>(0);
                     self.buf_b.write_enable.next = true;
                     self.hist_hi.write_enable.next = true;
@@ -294,7 +332,6 @@ impl Logic for Sorter {
                     if self.is_last.val() {
                         self.state.d.next = SortState::Finish;
                     } else {
-                        self.buf_a.read_address.next = self.next_i.val();
                         self.i.d.next = self.next_i.val();
                     }
                 }

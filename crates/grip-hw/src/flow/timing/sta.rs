@@ -238,8 +238,13 @@ impl Graph<'_> {
     }
 }
 
-/// Every end point of `netlist` at `period` ns.
+/// Every end point of `netlist` at `period` ns, the worst [`PATHS_KEPT`] with their paths.
 pub fn analyse(netlist: &Netlist, period: f64) -> Result<Analysis, String> {
+    analyse_keeping(netlist, period, PATHS_KEPT)
+}
+
+/// [`analyse`], keeping the paths of the worst `kept` end points.
+pub fn analyse_keeping(netlist: &Netlist, period: f64, kept: usize) -> Result<Analysis, String> {
     let mut timing = Vec::with_capacity(netlist.cells.len());
     for c in &netlist.cells {
         timing.push(timing_of(c)?);
@@ -335,7 +340,7 @@ pub fn analyse(netlist: &Netlist, period: f64) -> Result<Analysis, String> {
         });
     }
     endpoints.sort_by(|a, b| a.slack.total_cmp(&b.slack));
-    for e in endpoints.iter_mut().take(PATHS_KEPT) {
+    for e in endpoints.iter_mut().take(kept) {
         e.path = g.path(e.net);
     }
     Ok(Analysis { period, endpoints })
