@@ -72,6 +72,10 @@ fn config_json(hw: &AcceleratorConfig) -> String {
     )
 }
 
+/// The mesh capacity of the second count of cores that fit (`reports/resources.md`).
+const SMALL_MESH: usize = 2048;
+const SMALL_CORE: &str = "raster core, 2,048-entry meshes";
+
 /// The blocks Yosys estimates: (name, top module, Verilog).
 fn synth_blocks(hw: &AcceleratorConfig) -> Vec<(&'static str, String, String)> {
     let one = AcceleratorConfig { cores: 1, ..*hw };
@@ -79,6 +83,11 @@ fn synth_blocks(hw: &AcceleratorConfig) -> Vec<(&'static str, String, String)> {
     // the core as the accelerator builds it: the vertex memory is the accelerator's, shared
     let mut core = RasterCore::with_shared_vertices(hw.max_size, hw.max_vertices, hw.max_triangles);
     core.connect_all();
+    // the same core with 2,048-entry mesh memories: the second count of cores that fit
+    let small = SMALL_MESH.min(hw.max_vertices);
+    let mut small_core =
+        RasterCore::with_shared_vertices(hw.max_size, small, SMALL_MESH.min(hw.max_triangles));
+    small_core.connect_all();
     // the longest synthesis first, so that the two threads finish together
     vec![
         ("accelerator with two cores", TOP.to_string(), verilog(&two)),
@@ -88,6 +97,11 @@ fn synth_blocks(hw: &AcceleratorConfig) -> Vec<(&'static str, String, String)> {
             verilog_named(&core, CORE_MODULE),
         ),
         ("accelerator with one core", TOP.to_string(), verilog(&one)),
+        (
+            SMALL_CORE,
+            CORE_MODULE.to_string(),
+            verilog_named(&small_core, CORE_MODULE),
+        ),
         (
             "weight unit",
             "grip_weight_unit".into(),
@@ -216,13 +230,20 @@ fn resources_report(hw: &AcceleratorConfig, synth: Option<&[(String, Resources)]
     let (fit, limit) = reports::cores_that_fit(&one, &per_core);
     let (routable, routable_limit) =
         reports::cores_that_fit_within(&one, &per_core, &reports::ROUTABLE);
+    // with 2,048-entry mesh memories: each further core less what its smaller memories save
+    let small_per_core = per_core.minus(&core.minus(&get(SMALL_CORE)));
+    let (small_routable, small_limit) =
+        reports::cores_that_fit_within(&one, &small_per_core, &reports::ROUTABLE);
     let pct = |a: u64, b: u64| 100.0 * a as f64 / b as f64;
     s += &format!(
         "\nDevice: {} LUT, {} FF, {} DSP48E2, {} RAMB36. The {} cores use {:.1}% of the LUTs, \
          {:.1}% of the FFs, {:.1}% of the DSPs and {:.1}% of the block RAM.\n\n\
          **Cores that fit: {fit}** (limited by {limit}); **cores that fit a routable budget: \
          {routable}** (limited by {routable_limit}; at most {}% of the LUTs and FFs and {}% of the \
-         DSPs and block RAM, the room placement and routing at 200 MHz need).\n\n",
+         DSPs and block RAM, the room placement and routing at 200 MHz need). With 2,048-entry \
+         mesh memories (meshes up to 2,048 vertices and triangles; each further core less what \
+         the smaller memories save, the shared part as built): **{small_routable}** fit the \
+         routable budget (limited by {small_limit}).\n\n",
         reports::DEVICE_LUT,
         reports::DEVICE_FF,
         reports::DEVICE_DSP,

@@ -447,6 +447,7 @@ mod full_tier {
             "accelerator with two cores",
             "raster core",
             "accelerator with one core",
+            "raster core, 2,048-entry meshes",
             "weight unit",
             "sorter",
             "draw-weight unit",
@@ -483,7 +484,10 @@ mod full_tier {
                 && l.contains("reports/timing.md")),
             "{said}"
         );
-        // the estimate fails today: --require-timing then writes nothing
+        // --require-timing follows the verdict: a failing estimate writes nothing
+        let meets = said
+            .lines()
+            .any(|l| l.starts_with("timing: ") && l.contains("-> meets"));
         let strict = d.join("strict-out");
         let o = grip(&[
             "build",
@@ -494,11 +498,16 @@ mod full_tier {
             "--require-timing",
         ]);
         let err = String::from_utf8_lossy(&o.stderr);
-        assert!(
-            !o.status.success() && err.contains("-> fails") && err.contains("nothing written"),
-            "{err}"
-        );
-        assert!(!strict.exists());
+        if meets {
+            assert!(o.status.success(), "{err}");
+            assert!(strict.join("reports/timing.md").exists());
+        } else {
+            assert!(
+                !o.status.success() && err.contains("-> fails") && err.contains("nothing written"),
+                "{err}"
+            );
+            assert!(!strict.exists());
+        }
         let core = resource_row(&report, "raster core");
         assert!(core[4] > 0, "the core's multipliers are DSPs: {core:?}");
         let one = resource_row(&report, "accelerator with one core");
@@ -524,6 +533,25 @@ mod full_tier {
         assert!(
             report.contains(&format!("**Cores that fit: {fit}**")),
             "{fit}:\n{report}"
+        );
+        // with 2,048-entry meshes: each further core less what the smaller memories save, in
+        // 80% of the LUTs and FFs, 90% of the DSPs and block RAM
+        let small = resource_row(&report, "raster core, 2,048-entry meshes");
+        let col = |k: usize| per[k].saturating_sub(core[k].saturating_sub(small[k]));
+        let small_limits = [
+            (one[0], col(0), DEVICE_LUT * 80 / 100),
+            (one[3], col(3), DEVICE_FF * 80 / 100),
+            (one[4], col(4), DEVICE_DSP * 90 / 100),
+            (one[7], col(7), DEVICE_BRAM36 * 90 / 100),
+        ];
+        let small_fit = small_limits
+            .iter()
+            .map(|&(b, p, cap)| (cap - b).checked_div(p).map_or(u64::MAX, |k| k + 1))
+            .min()
+            .unwrap();
+        assert!(
+            report.contains(&format!("**{small_fit}** fit the routable budget")),
+            "{small_fit}:\n{report}"
         );
     }
 }

@@ -2,7 +2,7 @@
 //! fixed engine estimates one detection per YCB model on a generated occluded scene, and each
 //! iteration's weights go through the circuits' cycle formulas (each proven equal to the
 //! simulated circuit by the tests: sorter `6 M + 1031`, resampler the model's reads per draw plus
-//! 4, diffuser M + 6, weight unit 20 per sample), with the same resampling stream as the run.
+//! 5, diffuser M + 6, weight unit 20 per sample), with the same resampling stream as the run.
 //!
 //! Run: `cargo run --release -p grip-hw --example sampling_cycles [seed]`.
 

@@ -212,6 +212,8 @@ pub struct Accelerator {
     start_ok: Signal<Local, Bit>,
     /// The sample just weighed beats the best: its pose is copied in `Record`.
     better: DFF<Bit>,
+    /// The last clock was `Anneal`: the sigmas take their annealed values.
+    annealing: DFF<Bit>,
     obs: SyncRam<17, 16>,
     /// The window's read word, one kept register per group of [`OBS_GROUP`] cores (the depth
     /// distributor's fanout; the cores take it `OBS_LATENCY` clocks after the address).
@@ -419,6 +421,7 @@ impl Accelerator {
             trace_req: Default::default(),
             start_ok: Default::default(),
             better: Default::default(),
+            annealing: Default::default(),
             obs: SyncRam::new(cfg.max_size * cfg.max_size),
             obs_copy: (0..cfg.cores.div_ceil(OBS_GROUP))
                 .map(|_| Default::default())
@@ -580,6 +583,7 @@ impl Logic for Accelerator {
             start_go,
             trace_req,
             better,
+            annealing,
             ld_took,
             c_rendered,
             c_inliers,
@@ -689,6 +693,7 @@ impl Logic for Accelerator {
             & (self.state.q.val() == RunState::Idle)
             & !self.start_go.q.val();
         self.start_go.d.next = self.start_ok.val();
+        self.annealing.d.next = self.state.q.val() == RunState::Anneal;
         // the run's results clear at once, so that a host polling DONE never sees the last run's
         if self.start_ok.val() {
             self.done_flag.d.next = false;
@@ -1088,6 +1093,16 @@ impl Logic for Accelerator {
         if self.annealed[5].val() < bit_cast::<18, 17>(self.sigma_min[5].val()) {
             self.annealed[5].next = bit_cast::<18, 17>(self.sigma_min[5].val());
         }
+        // the sigmas load from registered flags, not from a decode of the state: at the start,
+        // and the clock after `Anneal` (the diffuser reads them only when drawing)
+        for i in 0..6 {
+            if self.start_go.q.val() {
+                self.sigma[i].d.next = self.sigma0[i].val();
+            }
+            if self.annealing.q.val() {
+                self.sigma[i].d.next = self.annealed[i].val().get_bits::<17>(0);
+            }
+        }
         // trace word of the sample being weighed (its pose is on the buffer's read port)
         self.trace_word.next = bit_cast::<256, 25>(self.diffuser.r_tx.val())
             | (bit_cast::<256, 25>(self.diffuser.r_ty.val()) << 32)
@@ -1121,9 +1136,6 @@ impl Logic for Accelerator {
                     self.have_best.d.next = false;
                     self.best_now.d.next = false;
                     self.overlapped.d.next = false;
-                    for i in 0..6 {
-                        self.sigma[i].d.next = self.sigma0[i].val();
-                    }
                     self.state.d.next = RunState::Seed;
                 }
             }
@@ -1313,9 +1325,6 @@ impl Logic for Accelerator {
                 }
             }
             RunState::Anneal => {
-                for i in 0..6 {
-                    self.sigma[i].d.next = self.annealed[i].val().get_bits::<17>(0);
-                }
                 self.bank.d.next = !self.bank.q.val();
                 self.best_now.d.next = false;
                 self.idx.d.next = self.zero11.val();

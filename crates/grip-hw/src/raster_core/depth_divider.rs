@@ -115,7 +115,8 @@ impl Logic for DepthDivider {
     fn hdl(&self) -> Verilog {
         // Restoring division on the high part of the numerator (module doc). Stage 0 forms
         // `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)`, saturation `hi >= S`, and
-        // registers `ns = ~S` (59 bits) for the steps. Step b: `a = 2 r + num[b]` with
+        // registers `ns = ~S` for the steps (58 bits: the 59-bit `~{0, S}` less its constant top
+        // bit, which as a register would be one flip-flop merged across every divider). Step b: `a = 2 r + num[b]` with
         // num[b] = S[b + 1]; `dq = {ns, 1} + {a, 1}` is `2 (a - S + 2^59)`, so its bit 59 is
         // the sign of `a - S` (quotient bit b = ~dq[59]) and dq[58:1] the difference; then
         // `r = bit ? a - S : a`. Putting `ns` first makes it the carry chain's direct input, so
@@ -123,13 +124,13 @@ impl Logic for DepthDivider {
         let (sm, pm) = (S_BITS - 1, P_BITS - 1);
         let mut v = format!(
             "wire [{pm}:0] hi_in = {{{zd}'d0, d, 14'd0}} + {{{zs}'d0, s[{sm}:17]}};\n\
-             reg [{rm}:0] r0;\nreg [{pm}:0] ns0;\nreg sat0;\nreg v0;\nreg [19:0] t0;\n",
+             reg [{rm}:0] r0;\nreg [{sm}:0] ns0;\nreg sat0;\nreg v0;\nreg [19:0] t0;\n",
             zd = P_BITS - 34 - 14,
             zs = P_BITS - (S_BITS - 17),
             rm = sm,
         );
         let mut seq = format!(
-            "   r0 <= hi_in[{sm}:0];\n   ns0 <= ~{{1'b0, s}};\n   sat0 <= hi_in >= {{1'b0, s}};\n   \
+            "   r0 <= hi_in[{sm}:0];\n   ns0 <= ~s;\n   sat0 <= hi_in >= {{1'b0, s}};\n   \
              v0 <= in_valid;\n   t0 <= tag;\n"
         );
         let mut init =
@@ -148,7 +149,7 @@ impl Logic for DepthDivider {
                 );
                 v += &format!(
                     "wire [{pm}:0] {a} = {{{r_prev}, ~ns{q}[{nb}]}};\n\
-                     wire [{pw}:0] {dq} = {{ns{q}, 1'b1}} + {{{a}, 1'b1}};\n",
+                     wire [{pw}:0] {dq} = {{1'b1, ns{q}, 1'b1}} + {{{a}, 1'b1}};\n",
                     pw = P_BITS,
                     q = k - 1,
                     nb = bit + 1,
@@ -167,7 +168,7 @@ impl Logic for DepthDivider {
             // the last stage keeps only the quotient, saturation, valid bit and tag
             let last = k == stages;
             if !last {
-                v += &format!("reg [{sm}:0] r{k};\nreg [{pm}:0] ns{k};\n");
+                v += &format!("reg [{sm}:0] r{k};\nreg [{sm}:0] ns{k};\n");
                 seq += &format!("   r{k} <= {r_prev};\n   ns{k} <= ns{q};\n", q = k - 1);
                 init += &format!("   r{k} = 0;\n   ns{k} = 0;\n");
             }

@@ -84,7 +84,9 @@ impl Logic for Reciprocal {
         let mut comb = String::new();
         let mut seq = String::new();
         let mut init = String::new();
-        decl += "wire [24:0] r0 = 25'd8192;\nwire [25:0] nz0 = ~{1'b0, z};\n";
+        // `~Z` without its constant top bit (1): a register of a constant would be one flip-flop
+        // that synthesis merges across every unit, a net to hundreds of sinks
+        decl += "wire [24:0] r0 = 25'd8192;\nwire [24:0] nz0 = ~z;\n";
         let mut done = 0;
         for k in 1..=LATENCY {
             let steps = BITS_PER_STAGE.min(QUOTIENT_BITS - done);
@@ -99,7 +101,7 @@ impl Logic for Reciprocal {
                 );
                 comb += &format!(
                     "wire [25:0] {a} = {{{r_in}, 1'b0}};\n\
-                     wire [26:0] {dq} = {{{nz_in}, 1'b1}} + {{{a}, 1'b1}};\n"
+                     wire [26:0] {dq} = {{1'b1, {nz_in}, 1'b1}} + {{{a}, 1'b1}};\n"
                 );
                 // the very last step needs only its quotient bit
                 if k < LATENCY || s + 1 < steps {
@@ -119,9 +121,9 @@ impl Logic for Reciprocal {
             seq += &format!("   q{k} <= {{{q_in}}};\n");
             init += &format!("   q{k} = {done}'d0;\n");
             if k < LATENCY {
-                decl += &format!("reg [24:0] r{k};\nreg [25:0] nz{k};\n");
+                decl += &format!("reg [24:0] r{k};\nreg [24:0] nz{k};\n");
                 seq += &format!("   r{k} <= {r_in};\n   nz{k} <= {nz_in};\n");
-                init += &format!("   r{k} = 25'd0;\n   nz{k} = 26'd0;\n");
+                init += &format!("   r{k} = 25'd0;\n   nz{k} = 25'd0;\n");
             }
         }
         let last = LATENCY;

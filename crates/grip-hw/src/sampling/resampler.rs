@@ -11,10 +11,12 @@
 //! Drawing (`start`: M draws): step the xorshift32 stream, `r = (u total) >> 32` (a 32 x 28
 //! multiplier, 2 clocks), scan the table from entry 0 for the first threshold above `r` (one
 //! entry per clock: the next address is read speculatively), scan the CDF from that step's first
-//! sample the same way, read the parent's index from the order RAM. A draw that reads `t + 1`
-//! table entries and `j + 1` CDF words takes `t + j + 6` clocks: the model's count of table and
-//! CDF reads (`Resampler::search`) plus 4 (the stream step, the multiplier's two clocks and the
-//! order read).
+//! sample the same way, read the parent's index from the order RAM. The CDF scan compares each
+//! word as it leaves the RAM into a register and decides on the registered compare a clock later
+//! (reading two words ahead), so no path runs from the RAM through the compare into the scan's
+//! state. A draw that reads `t + 1` table entries and `j + 1` CDF words takes `t + j + 7`
+//! clocks: the model's count of table and CDF reads (`Resampler::search`) plus 5 (the stream
+//! step, the multiplier's two clocks, the first CDF word's compare and the order read).
 //!
 //! Each parent appears on `parent` while `parent_valid` is high for one clock, in slot order.
 
@@ -27,7 +29,7 @@ pub const CAPACITY: usize = 1024;
 /// Samples per step of the coarse threshold table (the model's default `coarse_step`).
 pub const STEP: usize = 32;
 /// Clocks a draw spends beyond the model's read count.
-pub const DRAW_OVERHEAD: u64 = 4;
+pub const DRAW_OVERHEAD: u64 = 5;
 
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
 pub enum ResampleState {
@@ -40,7 +42,9 @@ pub enum ResampleState {
     Wait2,
     /// One coarse threshold per clock.
     Table,
-    /// One cumulative weight per clock inside the step.
+    /// The step's first cumulative weight is compared into `le`; the next one is read.
+    CdfFirst,
+    /// One cumulative weight per clock inside the step, decided on `le`.
     Cdf,
     /// The parent's index is on `parent`.
     Emit,
@@ -102,6 +106,13 @@ pub struct Resampler {
     /// This step's threshold, this sample's cumulative weight, is at most the draw.
     below_threshold: Signal<Local, Bit>,
     below_cumulative: Signal<Local, Bit>,
+    /// The same for sample `k + 1`, whose word is on the CDF port while the scan is at `k`.
+    below_next: Signal<Local, Bit>,
+    k_next2: Signal<Local, Bits<10>>,
+    k_plus_two: Signal<Local, Bits<11>>,
+    cumulative_next: Signal<Local, Bits<28>>,
+    /// `cdf[k] <= r` (or its uniform value), registered a clock before the scan decides on it.
+    le: DFF<Bit>,
     step_start: Signal<Local, Bits<10>>,
     k_is_last: Signal<Local, Bit>,
     t_is_last: Signal<Local, Bit>,
@@ -162,6 +173,11 @@ impl Default for Resampler {
             uniform_threshold: Default::default(),
             below_threshold: Default::default(),
             below_cumulative: Default::default(),
+            below_next: Default::default(),
+            k_next2: Default::default(),
+            k_plus_two: Default::default(),
+            cumulative_next: Default::default(),
+            le: Default::default(),
             threshold: Default::default(),
             cumulative: Default::default(),
             step_start: Default::default(),
@@ -185,7 +201,7 @@ impl Default for Resampler {
 impl Logic for Resampler {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, state, rng, acc, nonzero, k_load, t, k, slot, total_q);
+        dff_setup!(self, clock, state, rng, acc, nonzero, k_load, t, k, slot, total_q, le);
         clock!(self, clock, cdf, order, thresholds, mul);
         // xorshift32 (13, 17, 5)
         self.x1.next = self.rng.q.val() ^ (self.rng.q.val() << 13);
@@ -252,12 +268,17 @@ impl Logic for Resampler {
             self.threshold.next = bit_cast::<28, 11>(self.uniform_threshold.val());
         }
         self.cumulative.next = bit_cast::<28, 11>(self.k_plus_one.val());
+        self.k_plus_two.next = self.k_plus_one.val() + self.one11.val();
+        self.cumulative_next.next = bit_cast::<28, 11>(self.k_plus_two.val());
+        self.k_next2.next = self.k_next.val() + self.one10.val();
         if self.nonzero.q.val() {
             self.below_threshold.next = self.thresholds.read_data.val() <= self.mul.hi.val();
             self.below_cumulative.next = self.cdf.read_data.val() <= self.mul.hi.val();
+            self.below_next.next = self.cdf.read_data.val() <= self.mul.hi.val();
         } else {
             self.below_threshold.next = self.threshold.val() <= self.mul.hi.val();
             self.below_cumulative.next = self.cumulative.val() <= self.mul.hi.val();
+            self.below_next.next = self.cumulative_next.val() <= self.mul.hi.val();
         }
         self.k_is_last.next = (bit_cast::<11, 10>(self.k.q.val()) == self.last.val())
             | (self.k.q.val() == self.last_word.val());
@@ -299,13 +320,21 @@ impl Logic for Resampler {
                 } else {
                     // the draw lies in step t: scan it from its first sample
                     self.k.d.next = self.step_start.val();
-                    self.state.d.next = ResampleState::Cdf;
+                    self.state.d.next = ResampleState::CdfFirst;
                 }
             }
+            ResampleState::CdfFirst => {
+                // cdf[k] is on the port (read in Table); k + 1 is read now
+                self.le.d.next = self.below_cumulative.val();
+                self.state.d.next = ResampleState::Cdf;
+            }
             ResampleState::Cdf => {
-                // the order RAM reads k every clock: the parent is ready whichever way this goes
-                if self.below_cumulative.val() & !self.k_is_last.val() {
+                // the order RAM reads k every clock: the parent is ready whichever way this goes;
+                // cdf[k + 1] is on the port, k + 2 is read
+                if self.le.q.val() & !self.k_is_last.val() {
                     self.k.d.next = self.k_next.val();
+                    self.le.d.next = self.below_next.val();
+                    self.cdf.read_address.next = self.k_next2.val();
                 } else {
                     self.state.d.next = ResampleState::Emit;
                 }
