@@ -5,7 +5,9 @@
 //! Semantics (both simulations and the Verilog): on each rising edge `read_data` takes the word at
 //! `read_address` as it was before the edge (a write to the same address in the same cycle is
 //! not forwarded), then the write, if enabled, happens. Addresses at or beyond `depth` read 0 and
-//! ignore writes.
+//! ignore writes. A RAM whose writes are in range by construction ([`SyncRam::in_range_writes`])
+//! leaves the write's guard out of its Verilog, so the write enable reaches the block RAMs
+//! without an address compare.
 
 use rust_hdl::prelude::*;
 
@@ -63,6 +65,8 @@ pub struct SyncRam<const D: usize, const N: usize> {
     _mem: Vec<Bits<D>>,
     /// Ask synthesis for LUT RAM (`ram_style = "distributed"`) instead of block RAM.
     _distributed: bool,
+    /// Every write's address is below the depth: no guard on the write port.
+    _in_range_writes: bool,
 }
 
 impl<const D: usize, const N: usize> SyncRam<D, N> {
@@ -83,6 +87,15 @@ impl<const D: usize, const N: usize> SyncRam<D, N> {
     pub fn distributed(depth: usize) -> Self {
         SyncRam {
             _distributed: true,
+            ..Self::new(depth)
+        }
+    }
+
+    /// A RAM whose user never writes at or beyond `depth` (a simulation that does panics), so
+    /// its Verilog needs no address compare on the write enable.
+    pub fn in_range_writes(depth: usize) -> Self {
+        SyncRam {
+            _in_range_writes: true,
             ..Self::new(depth)
         }
     }
@@ -108,6 +121,11 @@ impl<const D: usize, const N: usize> Logic for SyncRam<D, N> {
             if self.write_enable.val() && w < self._mem.len() {
                 self._mem[w] = self.write_data.val();
             }
+            assert!(
+                !(self._in_range_writes && self.write_enable.val() && w >= self._mem.len()),
+                "a write at {w}, beyond the {} words of an in-range RAM",
+                self._mem.len()
+            );
         }
     }
 
@@ -124,7 +142,11 @@ impl<const D: usize, const N: usize> Logic for SyncRam<D, N> {
         } else {
             (
                 format!("(read_address < {N}'d{depth}) ? mem[read_address] : {D}'d0"),
-                format!("write_enable && (write_address < {N}'d{depth})"),
+                if self._in_range_writes {
+                    "write_enable".to_string()
+                } else {
+                    format!("write_enable && (write_address < {N}'d{depth})")
+                },
             )
         };
         let style = if self._distributed {

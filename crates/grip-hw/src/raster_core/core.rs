@@ -30,6 +30,7 @@ use super::pose_seq::PoseRotationSeq;
 use super::traversal::Traversal;
 use super::triangle_setup::{status, TriangleSetupUnit};
 use super::vertex_unit::VertexUnit;
+use crate::prim::kept_word::KeptWord;
 use crate::prim::shared_port_ram::SharedPortRam;
 use crate::prim::sync_ram::SyncRam;
 use rust_hdl::prelude::*;
@@ -143,6 +144,11 @@ pub struct RasterCore {
     pub px_valid: Signal<Out, Bit>,
     pub px_depth: Signal<Out, Bits<16>>,
     pub px_contour: Signal<Out, Bit>,
+    /// The configuration inputs (`vertices` .. `depth_step` but `cull`), registered: bits
+    /// vertices 0..13, triangles 13..26, fx 26..47, fy 47..68, cx 68..90, cy 90..112, u0 112..125, v0 125..138, size 138..149, epsilon 149..165, depth_step 165..181.
+    cfg: KeptWord<181>,
+    /// Its `size`.
+    size_q: Signal<Local, Bits<11>>,
     rot: PoseRotationSeq,
     vunit: VertexUnit,
     setup: TriangleSetupUnit,
@@ -347,6 +353,8 @@ impl RasterCore {
             px_valid: Default::default(),
             px_depth: Default::default(),
             px_contour: Default::default(),
+            cfg: Default::default(),
+            size_q: Default::default(),
             rot: Default::default(),
             vunit: Default::default(),
             setup: Default::default(),
@@ -564,12 +572,28 @@ impl Logic for RasterCore {
         self.vunit.tx.next = self.l_tx.q.val();
         self.vunit.ty.next = self.l_ty.q.val();
         self.vunit.tz.next = self.l_tz.q.val();
-        self.vunit.fx.next = self.fx.val();
-        self.vunit.fy.next = self.fy.val();
-        self.vunit.cx.next = self.cx.val();
-        self.vunit.cy.next = self.cy.val();
-        self.vunit.u0.next = self.u0.val();
-        self.vunit.v0.next = self.v0.val();
+        // the configuration, registered in the core's own kept copy (one flip-flop per bit and
+        // core, not one net from the host registers to every core): it takes effect a clock
+        // after it is written, long before a start
+        self.cfg.clock.next = self.clock.val();
+        self.cfg.d.next = bit_cast::<181, 13>(self.vertices.val())
+            | (bit_cast::<181, 13>(self.triangles.val()) << 13)
+            | (bit_cast::<181, 21>(self.fx.val()) << 26)
+            | (bit_cast::<181, 21>(self.fy.val()) << 47)
+            | (bit_cast::<181, 22>(self.cx.val()) << 68)
+            | (bit_cast::<181, 22>(self.cy.val()) << 90)
+            | (bit_cast::<181, 13>(self.u0.val()) << 112)
+            | (bit_cast::<181, 13>(self.v0.val()) << 125)
+            | (bit_cast::<181, 11>(self.size.val()) << 138)
+            | (bit_cast::<181, 16>(self.epsilon.val()) << 149)
+            | (bit_cast::<181, 16>(self.depth_step.val()) << 165);
+        self.size_q.next = self.cfg.q.val().get_bits::<11>(138);
+        self.vunit.fx.next = self.cfg.q.val().get_bits::<21>(26);
+        self.vunit.fy.next = self.cfg.q.val().get_bits::<21>(47);
+        self.vunit.cx.next = self.cfg.q.val().get_bits::<22>(68);
+        self.vunit.cy.next = self.cfg.q.val().get_bits::<22>(90);
+        self.vunit.u0.next = self.cfg.q.val().get_bits::<13>(112);
+        self.vunit.v0.next = self.cfg.q.val().get_bits::<13>(125);
         if self.vunit.visible.val() {
             self.ok_bit.next = self.ok58.val();
         } else {
@@ -605,7 +629,7 @@ impl Logic for RasterCore {
         self.s_valid.d.next = self.g_c.q.val() | self.g_rest.q.val();
         self.setup.in_valid.next = self.s_valid.q.val();
         self.setup.cull.next = self.cull.val();
-        self.setup.size.next = self.size.val();
+        self.setup.size.next = self.cfg.q.val().get_bits::<11>(138);
         if self.g_rest.q.val() {
             self.corner1.next = self.sv0.read_data_b.val();
         } else {
@@ -704,7 +728,7 @@ impl Logic for RasterCore {
         // not the clock before both ports read a pair's second triangle (`f_rest`); a
         // triangle issued in a first clock pairs with it
         self.issue.next = (self.state.q.val() == CoreState::Triangles)
-            & (self.t_issue.q.val() < self.triangles.val())
+            & (self.t_issue.q.val() < self.cfg.q.val().get_bits::<13>(13))
             & (self.credits.val() < self.fifo_depth.val())
             & !self.f_pair.q.val();
         self.f_first.d.next = self.issue.val() & !self.f_first.q.val();
@@ -744,7 +768,7 @@ impl Logic for RasterCore {
         }
         // fragments: pixel address j size + i, one register, then the z-test
         self.row_base.next =
-            bit_cast::<16, 10>(self.walk.frag_j.val()) * bit_cast::<16, 11>(self.size.val());
+            bit_cast::<16, 10>(self.walk.frag_j.val()) * bit_cast::<16, 11>(self.size_q.val());
         self.fr_valid.d.next = self.walk.frag_valid.val();
         self.fr_addr.d.next =
             self.row_base.val().get_bits::<16>(0) + bit_cast::<16, 10>(self.walk.frag_i.val());
@@ -778,9 +802,9 @@ impl Logic for RasterCore {
         self.zbuf.frag_addr.next = self.fr_addr.q.val();
         self.zbuf.frag_depth.next = self.fr_depth.q.val();
         // 4. the inlier pass
-        self.zbuf.size.next = self.size.val();
-        self.zbuf.epsilon.next = self.epsilon.val();
-        self.zbuf.depth_step.next = self.depth_step.val();
+        self.zbuf.size.next = self.cfg.q.val().get_bits::<11>(138);
+        self.zbuf.epsilon.next = self.cfg.q.val().get_bits::<16>(149);
+        self.zbuf.depth_step.next = self.cfg.q.val().get_bits::<16>(165);
         self.zbuf.pass_start.next = false;
         self.obs_addr.next = self.zbuf.obs_addr.val();
         self.zbuf.obs_depth.next = self.obs_depth.val();
@@ -817,19 +841,19 @@ impl Logic for RasterCore {
                 }
             }
             CoreState::Vertices => {
-                if self.v_issue.q.val() < self.vertices.val() {
+                if self.v_issue.q.val() < self.cfg.q.val().get_bits::<13>(0) {
                     self.vu_valid.d.next = true;
                     self.v_issue.d.next = self.v_issue.q.val() + self.one13.val();
                 }
                 if self.vunit.out_valid.val() {
                     self.v_done.d.next = self.v_done.q.val() + self.one13.val();
                 }
-                if self.v_done.q.val() == self.vertices.val() {
+                if self.v_done.q.val() == self.cfg.q.val().get_bits::<13>(0) {
                     self.state.d.next = CoreState::Triangles;
                 }
             }
             CoreState::Triangles => {
-                if (self.t_issue.q.val() == self.triangles.val())
+                if (self.t_issue.q.val() == self.cfg.q.val().get_bits::<13>(13))
                     & (self.in_flight.q.val() == self.zero_n.val())
                     & (self.queued.q.val() == self.zero_n.val())
                     & self.walk.idle.val()

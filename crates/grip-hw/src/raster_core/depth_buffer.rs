@@ -150,6 +150,10 @@ pub struct DepthBuffer {
     f_new: Signal<Local, Bits<16>>,
     // the pass
     state: DFF<PassState>,
+    /// `state` is `Stream` or `Clear` (`Clear`): the z-buffer port is the pass's, each the
+    /// state's next value registered.
+    port_pass: DFF<Bit>,
+    port_clear: DFF<Bit>,
     ic: DFF<Bits<11>>,
     jc: DFF<Bits<11>>,
     /// `jc size + ic` of the step.
@@ -261,7 +265,7 @@ impl DepthBuffer {
             inliers: Default::default(),
             edges: Default::default(),
             edge_inliers: Default::default(),
-            zbuf: SyncRam::new(max_size * max_size),
+            zbuf: SyncRam::in_range_writes(max_size * max_size),
             lb0: SyncRam::distributed(max_size),
             lb1: SyncRam::distributed(max_size),
             f_valid: Default::default(),
@@ -282,6 +286,8 @@ impl DepthBuffer {
             f_take: Default::default(),
             f_new: Default::default(),
             state: Default::default(),
+            port_pass: Default::default(),
+            port_clear: Default::default(),
             ic: Default::default(),
             jc: Default::default(),
             read_addr: Default::default(),
@@ -373,6 +379,8 @@ impl Logic for DepthBuffer {
             p2_valid,
             p2_new,
             state,
+            port_pass,
+            port_clear,
             ic,
             jc,
             read_addr,
@@ -454,17 +462,14 @@ impl Logic for DepthBuffer {
         self.start_row.d.next = self.row_product.val().get_bits::<ADDR_BITS>(0);
         self.empty.next = (self.r_i_lo.q.val() > self.r_i_hi.q.val())
             | (self.r_j_lo.q.val() > self.r_j_hi.q.val());
-        // z-buffer port: the pass reads (and clears) while streaming, else the fragments use it
-        if self.state.q.val() == PassState::Stream {
+        // z-buffer port: the pass reads (and clears) while streaming, else the fragments use it;
+        // the select is a registered copy of the state (a few dozen block RAMs' address and
+        // write-enable decode hang on it)
+        if self.port_pass.q.val() {
             self.zbuf.read_address.next = self.read_addr.q.val();
             self.zbuf.write_address.next = self.read_addr.q.val();
             self.zbuf.write_data.next = self.zero16.val();
-            self.zbuf.write_enable.next = self.in_frame.val();
-        } else if self.state.q.val() == PassState::Clear {
-            self.zbuf.read_address.next = self.read_addr.q.val();
-            self.zbuf.write_address.next = self.read_addr.q.val();
-            self.zbuf.write_data.next = self.zero16.val();
-            self.zbuf.write_enable.next = true;
+            self.zbuf.write_enable.next = self.in_frame.val() | self.port_clear.q.val();
         } else {
             self.zbuf.read_address.next = self.frag_addr.val();
             self.zbuf.write_address.next = self.g_addr.q.val();
@@ -649,5 +654,8 @@ impl Logic for DepthBuffer {
             self.read_addr.d.next = self.zero_a.val();
             self.state.d.next = PassState::Clear;
         }
+        self.port_pass.d.next =
+            (self.state.d.val() == PassState::Stream) | (self.state.d.val() == PassState::Clear);
+        self.port_clear.d.next = self.state.d.val() == PassState::Clear;
     }
 }
