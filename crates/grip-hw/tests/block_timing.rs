@@ -87,11 +87,15 @@ fn the_shipped_accelerator_meets_200_mhz_with_margin() {
     let json = timing::synthesise(&[rtl.as_path()], acc::TOP, &dir).unwrap();
     let a = timing::estimate(&json, acc::TOP, timing::PERIOD_NS).unwrap();
     let _ = std::fs::remove_dir_all(&dir);
+    // the report stays beside the test's other output, for the docs' figures
+    let kept = std::env::temp_dir().join("grip-shipped-accelerator-timing.md");
+    std::fs::write(&kept, report::markdown("the shipped accelerator", &a, 20)).unwrap();
     let worst = a.worst_slack().expect("end points");
     assert!(
         worst >= report::MARGIN_NS,
-        "{}\n{}",
+        "{} ({})\n{}",
         report::verdict(&a),
+        kept.display(),
         report::markdown("the shipped accelerator", &a, 10)
     );
 }

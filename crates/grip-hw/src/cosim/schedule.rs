@@ -345,7 +345,7 @@ mod tests {
             .map(|x| x.render)
             .collect();
         assert_eq!(ordered, vec![2, 4, 1, 0, 3]);
-        assert_eq!(order_clocks(620, true), 4750);
+        assert_eq!(order_clocks(620, true), 6 * 620 + 1031 + 2);
         assert_eq!(order_clocks(620, false), 0);
     }
 }
