@@ -92,7 +92,9 @@ pub struct Sorter {
     acc_lo: DFF<Bits<11>>,
     acc_hi: DFF<Bits<11>>,
     done_reg: DFF<Bit>,
-    last: Signal<Local, Bits<11>>,
+    /// `samples - 1`, registered (`samples` is held while sorting, and the first test of an
+    /// entry comes after the 512 clearing clocks).
+    last: DFF<Bits<11>>,
     is_last: Signal<Local, Bit>,
     next_i: Signal<Local, Bits<10>>,
     key: Signal<Local, Bits<17>>,
@@ -162,12 +164,12 @@ impl Logic for Sorter {
     fn update(&mut self) {
         dff_setup!(
             self, clock, state, phase, i, j, key_reg, entry_reg, ahead, key_ahead, acc_lo, acc_hi,
-            done_reg
+            done_reg, last
         );
         clock!(self, clock, wram, buf_a, buf_b, hist_lo, hist_hi);
-        self.last.next = self.samples.val() - self.one11.val();
+        self.last.d.next = self.samples.val() - self.one11.val();
         // the last entry is M - 1, or the last word when M exceeds the capacity
-        self.is_last.next = (bit_cast::<11, 10>(self.i.q.val()) == self.last.val())
+        self.is_last.next = (bit_cast::<11, 10>(self.i.q.val()) == self.last.q.val())
             | (self.i.q.val() == self.last_word.val());
         self.next_i.next = self.i.q.val() + self.one10.val();
         self.key.next = self.wram.read_data.val() ^ self.key_mask.val();
