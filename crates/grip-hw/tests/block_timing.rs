@@ -73,6 +73,11 @@ fn raster_core_meets_200_mhz_with_margin() {
     worst_slack("raster");
 }
 
+#[test]
+fn sorter_meets_200_mhz_with_margin() {
+    worst_slack("sort");
+}
+
 /// Full tier (`scripts/test.sh --full`): the whole accelerator of `grip build`'s default
 /// configuration (10 cores, 200 x 200 frames, 4,096-entry meshes), every path with the margin.
 #[cfg(feature = "full-tier")]
