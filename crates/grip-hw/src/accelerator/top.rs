@@ -18,7 +18,8 @@
 //!    passes start on the same clock over the same rectangle (the union of the cores' fragment
 //!    boxes), so every core reads the same observation pixel each clock and one copy of the window
 //!    serves them all (the depth distributor is a broadcast of one block-RAM read port).
-//! 2. The round's counts go through the weight unit one sample after the other (20 clocks each);
+//! 2. The round's counts go through the weight unit one sample after the other (24 clocks each:
+//!    the unit's 20, the counts registered, its start, the weight taken, the trace recorded);
 //!    each weight goes to the sorter's memory (at its sample index), into the sum, into the
 //!    best-so-far comparison (strictly greater, or equal to this iteration's best at a higher
 //!    index: the model's highest weight with the lowest index), and onto the trace port. Unless
