@@ -191,6 +191,8 @@ pub struct Accelerator {
     /// resampler (bits 0, 1, 2), so that no net carries the whole design's reset.
     core_reset: Vec<KeptCopies<1>>,
     sampling_reset: KeptCopies<3>,
+    /// The hold lasts (the D of every reset copy).
+    holding: Signal<Local, Bit>,
     /// A reset's or an abort's clean-up is under way (the hold, the depth buffers' clear, a trace
     /// word still offered): a start waits.
     settling: Signal<Local, Bit>,
@@ -374,6 +376,7 @@ impl Accelerator {
             unit_reset: Default::default(),
             core_reset: (0..cfg.cores).map(|_| Default::default()).collect(),
             sampling_reset: Default::default(),
+            holding: Default::default(),
             settling: Default::default(),
             any_clearing: Default::default(),
             axi_live: Default::default(),
@@ -645,25 +648,26 @@ impl Logic for Accelerator {
         self.regs.reset.next = self.in_reset.q.val();
         self.regs.aresetn.next = self.aresetn.val();
         self.axi_live.next = self.aresetn.val() & !self.in_reset.q.val();
+        self.holding.next = self.hold.q.val() != self.zero7.val();
         if self.in_reset.q.val() | self.regs.abort.val() {
             self.hold.d.next = self.hold_clocks.val();
-        } else if self.hold.q.val() != self.zero7.val() {
+        } else if self.holding.val() {
             self.hold.d.next = self.hold.q.val() - self.one7.val();
         }
-        self.unit_reset.d.next = self.hold.q.val() != self.zero7.val();
-        self.sampling_reset.d.next = self.hold.q.val() != self.zero7.val();
+        self.unit_reset.d.next = self.holding.val();
+        self.sampling_reset.d.next = self.holding.val();
         self.weigh.reset.next = self.sampling_reset.q.val().get_bit(0);
         self.sorter.reset.next = self.sampling_reset.q.val().get_bit(1);
         self.resampler.reset.next = self.sampling_reset.q.val().get_bit(2);
         self.any_clearing.next = false;
         for i in 0..self.cores.len() {
-            self.core_reset[i].d.next = self.hold.q.val() != self.zero7.val();
+            self.core_reset[i].d.next = self.holding.val();
             self.cores[i].reset.next = self.core_reset[i].q.val().any();
             if self.cores[i].clearing.val() {
                 self.any_clearing.next = true;
             }
         }
-        self.settling.next = (self.hold.q.val() != self.zero7.val())
+        self.settling.next = self.holding.val()
             | self.unit_reset.q.val()
             | self.any_clearing.val()
             | self.t_valid.q.val();

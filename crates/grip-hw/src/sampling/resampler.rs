@@ -274,7 +274,8 @@ impl Logic for Resampler {
         if self.nonzero.q.val() {
             self.below_threshold.next = self.thresholds.read_data.val() <= self.mul.hi.val();
             self.below_cumulative.next = self.cdf.read_data.val() <= self.mul.hi.val();
-            self.below_next.next = self.cdf.read_data.val() <= self.mul.hi.val();
+            // the word on the port is sample k + 1's in `Cdf`: the same compare
+            self.below_next.next = self.below_cumulative.val();
         } else {
             self.below_threshold.next = self.threshold.val() <= self.mul.hi.val();
             self.below_cumulative.next = self.cumulative.val() <= self.mul.hi.val();
