@@ -167,7 +167,6 @@ pub struct DepthBuffer {
     /// `j_lo size`, registered (the multiplier's output).
     start_row: DFF<Bits<ADDR_BITS>>,
     row_product: Signal<Local, Bits<32>>,
-    i_end: Signal<Local, Bits<11>>,
     j_end: Signal<Local, Bits<11>>,
     j_lo1: Signal<Local, Bits<11>>,
     empty: Signal<Local, Bit>,
@@ -176,8 +175,12 @@ pub struct DepthBuffer {
     right_ok: Signal<Local, Bit>,
     above_ok: Signal<Local, Bit>,
     centre_ok: Signal<Local, Bit>,
-    row_end: Signal<Local, Bit>,
-    last_step: Signal<Local, Bit>,
+    /// The next step is the last of its row, `ic = i_hi + 1` (`row_end`), and of the pass
+    /// (`last_step`); each formed a clock ahead, as the step's counters and the state's next
+    /// value hang on them.
+    row_next: Signal<Local, Bit>,
+    row_end: DFF<Bit>,
+    last_step: DFF<Bit>,
     // one clock after the step: what the step read, and where its centre is
     d_in_frame: DFF<Bit>,
     d_lb_ok: DFF<Bit>,
@@ -298,7 +301,6 @@ impl DepthBuffer {
             r_skip: Default::default(),
             start_row: Default::default(),
             row_product: Default::default(),
-            i_end: Default::default(),
             j_end: Default::default(),
             j_lo1: Default::default(),
             empty: Default::default(),
@@ -307,6 +309,7 @@ impl DepthBuffer {
             right_ok: Default::default(),
             above_ok: Default::default(),
             centre_ok: Default::default(),
+            row_next: Default::default(),
             row_end: Default::default(),
             last_step: Default::default(),
             d_in_frame: Default::default(),
@@ -390,6 +393,8 @@ impl Logic for DepthBuffer {
             r_j_hi,
             r_skip,
             start_row,
+            row_end,
+            last_step,
             k_ok,
             k_centre,
             k_contour,
@@ -445,7 +450,6 @@ impl Logic for DepthBuffer {
         self.p2_valid.d.next = self.p1_valid.q.val();
         self.p2_new.d.next = self.p1_new.q.val();
         // the pass's step: which reads are inside the rectangle
-        self.i_end.next = self.r_i_hi.q.val() + self.one11.val();
         self.j_end.next = self.r_j_hi.q.val() + self.one11.val();
         self.j_lo1.next = self.r_j_lo.q.val() + self.one11.val();
         self.in_frame.next =
@@ -455,8 +459,12 @@ impl Logic for DepthBuffer {
         self.above_ok.next = self.lb_ok.val() & (self.jc.q.val() > self.j_lo1.val());
         self.centre_ok.next =
             (self.ic.q.val() > self.r_i_lo.q.val()) & (self.jc.q.val() > self.r_j_lo.q.val());
-        self.row_end.next = self.ic.q.val() == self.i_end.val();
-        self.last_step.next = self.row_end.val() & (self.jc.q.val() == self.j_end.val());
+        // from `ic = i_hi` the next step is the row's last; after a row's last, the first
+        self.row_next.next = (self.state.q.val() == PassState::Stream)
+            & !self.row_end.q.val()
+            & (self.ic.q.val() == self.r_i_hi.q.val());
+        self.row_end.d.next = self.row_next.val();
+        self.last_step.d.next = self.row_next.val() & (self.jc.q.val() == self.j_end.val());
         self.row_product.next =
             bit_cast::<16, 11>(self.r_j_lo.q.val()) * bit_cast::<16, 11>(self.size.val());
         self.start_row.d.next = self.row_product.val().get_bits::<ADDR_BITS>(0);
@@ -570,7 +578,7 @@ impl Logic for DepthBuffer {
         self.d_centre_ok.d.next = self.centre_ok.val() & (self.state.q.val() == PassState::Stream);
         self.d_ic.d.next = self.ic.q.val();
         self.d_jc.d.next = self.jc.q.val();
-        self.d_last.d.next = self.last_step.val() & (self.state.q.val() == PassState::Stream);
+        self.d_last.d.next = self.last_step.q.val() & (self.state.q.val() == PassState::Stream);
         self.done_reg.d.next = false;
         self.pass_done.next = self.done_reg.q.val();
         self.rendered.next = self.n_rendered.q.val();
@@ -611,7 +619,7 @@ impl Logic for DepthBuffer {
                 self.state.d.next = PassState::Stream;
             }
             PassState::Stream => {
-                if self.row_end.val() {
+                if self.row_end.q.val() {
                     self.ic.d.next = self.r_i_lo.q.val();
                     self.jc.d.next = self.jc.q.val() + self.one11.val();
                     self.read_addr.d.next = self.read_addr.q.val() + self.r_skip.q.val();
@@ -619,7 +627,7 @@ impl Logic for DepthBuffer {
                     self.ic.d.next = self.ic.q.val() + self.one11.val();
                     self.read_addr.d.next = self.read_addr.q.val() + self.one_a.val();
                 }
-                if self.last_step.val() {
+                if self.last_step.q.val() {
                     self.state.d.next = PassState::Drain;
                 }
             }
