@@ -5,16 +5,17 @@
 //! `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)` meets S at full width (`num >= 2^16 S`
 //! iff `hi >= S`), and the 16 bits below it, `num mod 2^16 = floor(S / 2) mod 2^16`, are S's
 //! own bits 16..1 shifted in one per step. Stage 0 forms hi and the saturation test; then a
-//! restoring division finds the 16 quotient bits, one per pipeline stage (two dependent
-//! 59-bit carry chains in one clock do not meet 200 MHz): `a = 2 r + num[b]`,
-//! bit b = (a >= S), `r <- bit ? a - S : a`, each step one carry chain `~S + a + 1` whose carry
-//! is the bit (`~S` registered as the chain's direct input, so the multiplexer merges into the
-//! next step's sum logic instead of needing a comparator, a subtractor and a multiplexer of its
-//! own). r < S, so 58-bit remainders and 59-bit step sums hold every value. A tag (the pixel)
-//! and a valid bit travel along. The simulation model takes the same steps
-//! ([`restoring_division`]); [`depth`] is the function they compute, by one wide division, for
-//! every 34-bit D and 58-bit S (for S = 0, which never reaches the divider inside a triangle,
-//! both give 65535).
+//! non-restoring division finds the 16 quotient bits, one per pipeline stage (two dependent
+//! 59-bit carry chains in one clock do not meet 200 MHz): from `p = hi`, `a = 2 p + num[b]`,
+//! `p <- a - S` when p >= 0, else `a + S`, bit b = (p >= 0). A partial remainder p >= 0 is the
+//! restoring division's remainder, a p < 0 that remainder less S, so the bits are the same;
+//! each step is one carry chain whose operand S is inverted by the sign of p in the LUTs in
+//! front of the chain, with no multiplexer after it (a restoring step's `bit ? a - S : a` cost
+//! a LUT per bit more). -S <= p < S, so 59-bit partial remainders hold every value. A tag (the
+//! pixel) and a valid bit travel along. The simulation model takes the same steps
+//! ([`nonrestoring_division`]); [`depth`] is the function they compute, by one wide division,
+//! for every 34-bit D and 58-bit S (for S = 0, which never reaches the divider inside a
+//! triangle, both give 65535).
 
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
@@ -24,7 +25,7 @@ pub const BITS_PER_STAGE: usize = 1;
 pub const LATENCY: usize = 1 + 16 / BITS_PER_STAGE;
 /// Width of S at the divider (inside a triangle S < 2^57).
 pub const S_BITS: usize = 58;
-/// Width of `2 r + 1` (r < S) and of `~S` in the steps.
+/// Width of a partial remainder p (-S <= p < S) and of the steps' sums.
 const P_BITS: usize = S_BITS + 1;
 
 /// The divider's function on any inputs (its Verilog computes the same).
@@ -39,21 +40,21 @@ pub fn depth(d: u64, s: u64) -> u64 {
 }
 
 /// The divider's steps as its Verilog takes them (module doc): `hi` and the saturation test,
-/// then 16 restoring steps on S's bits 16..1, then the clamp to 1. The simulation computes the
-/// depth this way; the tests compare it with [`depth`], the model's formula.
-pub fn restoring_division(d: u64, s: u64) -> u64 {
+/// then 16 non-restoring steps on S's bits 16..1, then the clamp to 1. The simulation computes
+/// the depth this way; the tests compare it with [`depth`], the model's formula.
+pub fn nonrestoring_division(d: u64, s: u64) -> u64 {
     let d = d & ((1 << 34) - 1);
     let s = s & ((1 << S_BITS) - 1);
     let hi = (d << 14) + (s >> 17);
     if hi >= s {
         return 65_535;
     }
-    let (mut r, mut q) = (hi, 0u64);
+    // the partial remainder p: the remainder when p >= 0, the remainder less S when p < 0
+    let (s_wide, mut p, mut q) = (i64::try_from(s).unwrap(), i64::try_from(hi).unwrap(), 0u64);
     for b in (0..16).rev() {
-        let a = 2 * r + (s >> (b + 1) & 1);
-        let bit = a >= s;
-        r = if bit { a - s } else { a };
-        q = 2 * q + u64::from(bit);
+        let a = 2 * p + ((s_wide >> (b + 1)) & 1);
+        p = if p >= 0 { a - s_wide } else { a + s_wide };
+        q = 2 * q + u64::from(p >= 0);
     }
     q.max(1)
 }
@@ -96,7 +97,7 @@ impl Logic for DepthDivider {
         if self.clock.pos_edge() {
             self._pipe.push_back((
                 self.in_valid.val(),
-                restoring_division(self.d.val().to_u64(), self.s.val().to_u64()),
+                nonrestoring_division(self.d.val().to_u64(), self.s.val().to_u64()),
                 self.tag.val().to_u64(),
             ));
             let (v, z, t) = self._pipe.pop_front().unwrap_or_default();
@@ -113,64 +114,71 @@ impl Logic for DepthDivider {
     }
 
     fn hdl(&self) -> Verilog {
-        // Restoring division on the high part of the numerator (module doc). Stage 0 forms
+        // Non-restoring division on the high part of the numerator (module doc). Stage 0 forms
         // `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)`, saturation `hi >= S`, and
-        // registers `ns = ~S` for the steps (58 bits: the 59-bit `~{0, S}` less its constant top
-        // bit, which as a register would be one flip-flop merged across every divider). Step b: `a = 2 r + num[b]` with
-        // num[b] = S[b + 1]; `dq = {ns, 1} + {a, 1}` is `2 (a - S + 2^59)`, so its bit 59 is
-        // the sign of `a - S` (quotient bit b = ~dq[59]) and dq[58:1] the difference; then
-        // `r = bit ? a - S : a`. Putting `ns` first makes it the carry chain's direct input, so
-        // each step's multiplexer merges into the next step's sum logic.
+        // registers `p0 = hi` (>= 0: its sign is not a register, which would be one flip-flop
+        // of a constant merged across every divider) and S. Step b: `a = 2 p + num[b]` with
+        // num[b] = S[b + 1]; `p' = a - S` when p >= 0, else `a + S`; quotient bit b = (p' >= 0).
+        // -S <= p < S, so p holds in 59 bits and `a` modulo 2^59 gives p' exactly. The add or
+        // subtract is one carry chain `{a, c} - {S ^ {neg}, 1}`, whose top bits are
+        // `a - (S ^ {neg}) - neg`, i.e. `a - S` or `a + S` (c = ~neg): written as a subtraction,
+        // Yosys puts `a` (registers) on the chain's direct inputs and S, neg and `a` into one
+        // LUT per bit; the chain's sum is the next register.
         let (sm, pm) = (S_BITS - 1, P_BITS - 1);
         let mut v = format!(
             "wire [{pm}:0] hi_in = {{{zd}'d0, d, 14'd0}} + {{{zs}'d0, s[{sm}:17]}};\n\
-             reg [{rm}:0] r0;\nreg [{sm}:0] ns0;\nreg sat0;\nreg v0;\nreg [19:0] t0;\n",
+             reg [{sm}:0] p0;\nreg [{sm}:0] sv0;\nreg sat0;\nreg v0;\nreg [19:0] t0;\n",
             zd = P_BITS - 34 - 14,
             zs = P_BITS - (S_BITS - 17),
-            rm = sm,
         );
         let mut seq = format!(
-            "   r0 <= hi_in[{sm}:0];\n   ns0 <= ~s;\n   sat0 <= hi_in >= {{1'b0, s}};\n   \
+            "   p0 <= hi_in[{sm}:0];\n   sv0 <= s;\n   sat0 <= hi_in >= {{1'b0, s}};\n   \
              v0 <= in_valid;\n   t0 <= tag;\n"
         );
         let mut init =
-            "   r0 = 0;\n   ns0 = 0;\n   sat0 = 1'b0;\n   v0 = 1'b0;\n   t0 = 20'd0;\n".to_string();
+            "   p0 = 0;\n   sv0 = 0;\n   sat0 = 1'b0;\n   v0 = 1'b0;\n   t0 = 20'd0;\n".to_string();
         let mut bit = 16usize;
         let stages = 16 / BITS_PER_STAGE;
         for k in 1..=stages {
-            let mut r_prev = format!("r{}", k - 1);
+            let q = k - 1;
+            // the first step's p is hi (>= 0, 58 bits): subtract
+            let (mut p_prev, mut add) = if k == 1 {
+                (format!("p{q}"), "1'b0".to_string())
+            } else {
+                (format!("p{q}"), format!("p{q}[{pm}]"))
+            };
             let mut bits = Vec::new();
             for _ in 0..BITS_PER_STAGE {
                 bit -= 1;
-                let (a, dq, r) = (
+                let (a, dq, c, pn) = (
                     format!("a{k}_{bit}"),
                     format!("dq{k}_{bit}"),
-                    format!("r{k}_{bit}"),
+                    format!("c{k}_{bit}"),
+                    format!("pn{k}_{bit}"),
                 );
                 v += &format!(
-                    "wire [{pm}:0] {a} = {{{r_prev}, ~ns{q}[{nb}]}};\n\
-                     wire [{pw}:0] {dq} = {{1'b1, ns{q}, 1'b1}} + {{{a}, 1'b1}};\n",
+                    "wire [{pm}:0] {a} = {{{p_prev}[{rm}:0], sv{q}[{nb}]}};\n\
+                     wire {c} = ~{add};\n\
+                     wire [{pw}:0] {dq} = {{{a}, {c}}} - {{{{1'b0, sv{q}}} ^ {{{pw}{{{add}}}}}, 1'b1}};\n",
                     pw = P_BITS,
-                    q = k - 1,
+                    rm = pm - 1,
                     nb = bit + 1,
                 );
                 // the very last step needs only its quotient bit
-                if bit > 0 {
-                    v += &format!(
-                        "wire [{sm}:0] {r} = {dq}[{pw}] ? {a}[{sm}:0] : {dq}[{pm}:1];\n",
-                        pw = P_BITS
-                    );
+                if k < stages || bit > 0 {
+                    v += &format!("wire [{pm}:0] {pn} = {dq}[{pw}:1];\n", pw = P_BITS);
                 }
                 bits.push(format!("~{dq}[{}]", P_BITS));
-                r_prev = r;
+                add = format!("{pn}[{pm}]");
+                p_prev = pn;
             }
             let done = 16 - bit;
             // the last stage keeps only the quotient, saturation, valid bit and tag
             let last = k == stages;
             if !last {
-                v += &format!("reg [{sm}:0] r{k};\nreg [{sm}:0] ns{k};\n");
-                seq += &format!("   r{k} <= {r_prev};\n   ns{k} <= ns{q};\n", q = k - 1);
-                init += &format!("   r{k} = 0;\n   ns{k} = 0;\n");
+                v += &format!("reg [{pm}:0] p{k};\nreg [{sm}:0] sv{k};\n");
+                seq += &format!("   p{k} <= {p_prev};\n   sv{k} <= sv{q};\n");
+                init += &format!("   p{k} = 0;\n   sv{k} = 0;\n");
             }
             v += &format!(
                 "reg sat{k};\nreg v{k};\nreg [19:0] t{k};\nreg [{qm}:0] q{k};\n",
@@ -241,7 +249,7 @@ mod tests {
                 // num just around 65535.5 S
                 ((65_535 * u128::from(s) + u128::from(s) / 2) >> 30) as u64 + k % 3
             };
-            assert_eq!(restoring_division(d, s), depth(d, s), "d {d} s {s}");
+            assert_eq!(nonrestoring_division(d, s), depth(d, s), "d {d} s {s}");
         }
     }
 }

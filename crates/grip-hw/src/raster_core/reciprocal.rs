@@ -3,9 +3,13 @@
 //!
 //! For `Z` in the near/far range [2^14, 2^24) the quotient is below 2^25, so the division starts
 //! with the remainder of the dividend's top 14 bits (2^13, smaller than Z: those quotient bits are
-//! 0) and produces quotient bits 24..0: `r <- 2 r; if r >= Z { r -= Z; bit = 1 }`. The simulation
-//! model runs the same steps (also for inputs outside the range, where the quotient is meaningless
-//! and the vertex is culled anyway), so the leaf's two descriptions agree on every input.
+//! 0) and produces quotient bits 24..0 by non-restoring steps: `a = 2 p`, `p <- a - Z` when
+//! p >= 0, else `a + Z`, bit = (p >= 0). A partial remainder p >= 0 is the restoring division's
+//! remainder, a p < 0 that remainder less Z, so the bits are the restoring division's; a step is
+//! one carry chain with no multiplexer after it. The simulation model runs the same steps,
+//! modulo 2^26 as the Verilog (also for inputs outside the range, where the quotient is
+//! meaningless and the vertex is culled anyway), so the leaf's two descriptions agree on every
+//! input.
 
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
@@ -17,20 +21,19 @@ pub const BITS_PER_STAGE: usize = 2;
 pub const LATENCY: usize = QUOTIENT_BITS.div_ceil(BITS_PER_STAGE);
 
 /// The circuit's division steps on any 25-bit input (exactly `floor(2^38 / z)` for z in
-/// [2^14, 2^25)): the remainder doubled, `a - z` formed modulo 2^26, its sign bit choosing the
-/// quotient bit and the next remainder, as the Verilog does bit for bit.
+/// [2^14, 2^25)): the partial remainder p doubled, then `a - z` or `a + z` by p's sign, modulo
+/// 2^26, the new sign giving the quotient bit, as the Verilog does bit for bit.
 pub fn reciprocal_steps(z: u64) -> u64 {
     let mask = (1u64 << QUOTIENT_BITS) - 1;
     let wide = (1u64 << (QUOTIENT_BITS + 1)) - 1;
-    let nz = !(z & mask) & wide;
-    let mut r: u64 = 1 << 13;
+    let z = z & mask;
+    let mut p: u64 = 1 << 13;
     let mut q = 0u64;
     for _ in 0..QUOTIENT_BITS {
-        let a = (r << 1) & wide;
-        let diff = (a + nz + 1) & wide;
-        let negative = diff >> QUOTIENT_BITS == 1;
-        r = if negative { a } else { diff } & mask;
-        q = (q << 1) | u64::from(!negative);
+        let negative = p >> QUOTIENT_BITS == 1;
+        let a = (p << 1) & wide;
+        p = if negative { a + z } else { a.wrapping_sub(z) } & wide;
+        q = (q << 1) | u64::from(p >> QUOTIENT_BITS == 0);
     }
     q & mask
 }
@@ -72,43 +75,52 @@ impl Logic for Reciprocal {
     }
 
     fn hdl(&self) -> Verilog {
-        // stage k (1..=LATENCY) takes stage k-1's remainder, quotient bits and inverted divisor
-        // (stage 0 is the port with remainder 2^13) and does up to two steps; the quotient
-        // register of stage k holds exactly the bits found so far, and the last stage keeps only
-        // the quotient. A step: `a = 2 r`, `dq = {~Z, 1} + {a, 1} = 2 (a - Z + 2^26)`, so dq[26]
-        // is the sign of `a - Z` (quotient bit = ~dq[26]) and dq[25:1] its low bits; `r = sign ?
-        // a : a - Z`. With ~Z the carry chain's direct input, each step's multiplexer merges into
-        // the next step's sum logic (one LUT per bit and step, plus the multiplexer before each
-        // stage register).
+        // stage k (1..=LATENCY) takes stage k-1's partial remainder, quotient bits and divisor
+        // (stage 0 is the port with p = 2^13) and does two steps (the first stage one); the
+        // quotient register of stage k holds exactly the bits found so far, and the last stage
+        // keeps only the quotient. A step: `a = 2 p` (26 bits, modulo 2^26), `dq = {a, c} - {Z ^ {neg}, 1}`
+        // with neg the sign of p and c = ~neg, whose top bits are `a - Z` (p >= 0) or `a + Z`
+        // (p < 0); the new sign dq[26] gives the quotient bit ~dq[26]. As a subtraction, Yosys
+        // puts `a` on the carry chain's direct inputs and Z, neg and `a` into one LUT per bit.
         let mut decl = String::new();
         let mut comb = String::new();
         let mut seq = String::new();
         let mut init = String::new();
-        // `~Z` without its constant top bit (1): a register of a constant would be one flip-flop
-        // that synthesis merges across every unit, a net to hundreds of sinks
-        decl += "wire [24:0] r0 = 25'd8192;\nwire [24:0] nz0 = ~z;\n";
+        decl += "wire [24:0] p0 = 25'd8192;\nwire [24:0] z0 = z;\n";
         let mut done = 0;
         for k in 1..=LATENCY {
-            let steps = BITS_PER_STAGE.min(QUOTIENT_BITS - done);
-            let mut r_in = format!("r{}", k - 1);
-            let nz_in = format!("nz{}", k - 1);
+            // the odd step goes first, where p is the constant 2^13 (the port's z has no
+            // register in front of it)
+            let steps = if k == 1 {
+                QUOTIENT_BITS - (LATENCY - 1) * BITS_PER_STAGE
+            } else {
+                BITS_PER_STAGE
+            };
+            let mut p_in = format!("p{}", k - 1);
+            let z_in = format!("z{}", k - 1);
             let mut q_bits = Vec::new();
             for s in 0..steps {
-                let (a, dq, r) = (
+                let (a, dq, pn) = (
                     format!("a{k}_{s}"),
                     format!("dq{k}_{s}"),
-                    format!("rr{k}_{s}"),
+                    format!("pp{k}_{s}"),
                 );
+                // the first step's p is 2^13 (>= 0): subtract
+                let neg = if k == 1 && s == 0 {
+                    "1'b0".to_string()
+                } else {
+                    format!("{p_in}[25]")
+                };
                 comb += &format!(
-                    "wire [25:0] {a} = {{{r_in}, 1'b0}};\n\
-                     wire [26:0] {dq} = {{1'b1, {nz_in}, 1'b1}} + {{{a}, 1'b1}};\n"
+                    "wire [25:0] {a} = {{{p_in}[24:0], 1'b0}};\n\
+                     wire [26:0] {dq} = {{{a}, ~{neg}}} - {{{{1'b0, {z_in}}} ^ {{26{{{neg}}}}}, 1'b1}};\n"
                 );
                 // the very last step needs only its quotient bit
                 if k < LATENCY || s + 1 < steps {
-                    comb += &format!("wire [24:0] {r} = {dq}[26] ? {a}[24:0] : {dq}[25:1];\n");
+                    comb += &format!("wire [25:0] {pn} = {dq}[26:1];\n");
                 }
                 q_bits.push(format!("~{dq}[26]"));
-                r_in = r;
+                p_in = pn;
             }
             let bits = q_bits.join(", ");
             let q_in = if done == 0 {
@@ -121,9 +133,9 @@ impl Logic for Reciprocal {
             seq += &format!("   q{k} <= {{{q_in}}};\n");
             init += &format!("   q{k} = {done}'d0;\n");
             if k < LATENCY {
-                decl += &format!("reg [24:0] r{k};\nreg [24:0] nz{k};\n");
-                seq += &format!("   r{k} <= {r_in};\n   nz{k} <= {nz_in};\n");
-                init += &format!("   r{k} = 25'd0;\n   nz{k} = 25'd0;\n");
+                decl += &format!("reg [25:0] p{k};\nreg [24:0] z{k};\n");
+                seq += &format!("   p{k} <= {p_in};\n   z{k} <= {z_in};\n");
+                init += &format!("   p{k} = 26'd0;\n   z{k} = 25'd0;\n");
             }
         }
         let last = LATENCY;

@@ -176,7 +176,6 @@ pub struct EdgeWalk {
     step_t: Signal<Local, Bits<36>>,
     step_t1: Signal<Local, Bits<36>>,
     step_t3: Signal<Local, Bits<36>>,
-    skip_t: Signal<Local, Bits<36>>,
     skip_t1: Signal<Local, Bits<36>>,
     skip_t3: Signal<Local, Bits<36>>,
     row_t: Signal<Local, Bits<36>>,
@@ -193,7 +192,6 @@ impl Logic for EdgeWalk {
         self.step_t.next = self.t.q.val() + self.sx.q.val();
         self.step_t1.next = self.t1.q.val() + self.sx.q.val();
         self.step_t3.next = self.t3.q.val() + self.sx.q.val();
-        self.skip_t.next = self.t.q.val() + self.sx4.val();
         self.skip_t1.next = self.t1.q.val() + self.sx4.val();
         self.skip_t3.next = self.t3.q.val() + self.sx4.val();
         self.row_t.next = self.r.q.val() + self.sy.q.val();
@@ -204,7 +202,8 @@ impl Logic for EdgeWalk {
         self.step_neg_t.next = self.step_t.val().get_bit(35);
         self.step_neg_t1.next = self.step_t1.val().get_bit(35);
         self.step_neg_t3.next = self.step_t3.val().get_bit(35);
-        self.skip_neg_t.next = self.skip_t.val().get_bit(35);
+        // four pixels on is three on after a step (`t3 = t + 3 sx` always): one adder less
+        self.skip_neg_t.next = self.step_t3.val().get_bit(35);
         self.skip_neg_t1.next = self.skip_t1.val().get_bit(35);
         self.skip_neg_t3.next = self.skip_t3.val().get_bit(35);
         self.row_neg_t.next = self.row_t.val().get_bit(35);
@@ -221,7 +220,7 @@ impl Logic for EdgeWalk {
             self.t1.d.next = self.row_t1.val();
             self.t3.d.next = self.row_t3.val();
         } else if self.go_skip.val() {
-            self.t.d.next = self.skip_t.val();
+            self.t.d.next = self.step_t3.val();
             self.t1.d.next = self.skip_t1.val();
             self.t3.d.next = self.skip_t3.val();
         } else {
