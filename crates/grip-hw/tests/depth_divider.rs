@@ -98,12 +98,25 @@ fn the_leaf_function_is_the_models_depth_in_range() {
     }
 }
 
+/// The `out_tag` with each input's output: the tag of the last valid input up to it (0 before).
+fn held_tags(ins: &[Input]) -> Vec<u64> {
+    ins.iter()
+        .scan(0, |held, &(_, _, valid, tag)| {
+            if valid {
+                *held = tag;
+            }
+            Some(*held)
+        })
+        .collect()
+}
+
 #[test]
 fn rust_hdl_simulation_gives_each_depth_after_the_latency() {
     let mut uut = DepthDivider::default();
     uut.connect_all();
     check_all(&uut).unwrap();
     let ins = inputs(600);
+    let tags = held_tags(&ins);
     for k in 0..ins.len() + LATENCY - 1 {
         if let Some(&(d, s, valid, tag)) = ins.get(k) {
             uut.d.next = d.to_bits();
@@ -115,9 +128,9 @@ fn rust_hdl_simulation_gives_each_depth_after_the_latency() {
         }
         cycle(&mut uut, |u| &mut u.clock);
         if k + 1 >= LATENCY {
-            let (d, s, valid, tag) = ins[k + 1 - LATENCY];
+            let (d, s, valid, _) = ins[k + 1 - LATENCY];
             assert_eq!(uut.out_valid.val(), valid);
-            assert_eq!(uut.out_tag.val().to_u64(), tag);
+            assert_eq!(uut.out_tag.val().to_u64(), tags[k + 1 - LATENCY]);
             assert_eq!(uut.depth.val().to_u64(), depth(d, s), "d {d} s {s}");
         }
     }
@@ -128,14 +141,14 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
     uut.connect_all();
     let rtl = dir.join("grip_depth_divider.v");
     std::fs::write(&rtl, verilog_named(&uut, "grip_depth_divider")).unwrap();
-    let hex: String = inputs(n)
+    let ins = inputs(n);
+    let hex: String = ins
         .iter()
-        .map(|&(d, s, valid, tag)| {
+        .zip(held_tags(&ins))
+        .map(|(&(d, s, valid, tag), out_tag)| {
             let vt = (u64::from(valid) << 20) | tag;
-            format!(
-                "{d:016x}\n{s:016x}\n{vt:016x}\n{:016x}\n",
-                (vt << 16) | depth(d, s)
-            )
+            let want = (((u64::from(valid) << 20) | out_tag) << 16) | depth(d, s);
+            format!("{d:016x}\n{s:016x}\n{vt:016x}\n{want:016x}\n")
         })
         .collect();
     let vec = dir.join("vectors.hex");

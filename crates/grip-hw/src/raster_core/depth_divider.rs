@@ -5,23 +5,25 @@
 //! `hi = floor(num / 2^16) = D 2^14 + floor(S / 2^17)` meets S at full width (`num >= 2^16 S`
 //! iff `hi >= S`), and the 16 bits below it, `num mod 2^16 = floor(S / 2) mod 2^16`, are S's
 //! own bits 16..1 shifted in one per step. Stage 0 forms hi and the saturation test; then a
-//! non-restoring division finds the 16 quotient bits, one per pipeline stage (two dependent
-//! 59-bit carry chains in one clock do not meet 200 MHz): from `p = hi`, `a = 2 p + num[b]`,
-//! `p <- a - S` when p >= 0, else `a + S`, bit b = (p >= 0). A partial remainder p >= 0 is the
-//! restoring division's remainder, a p < 0 that remainder less S, so the bits are the same;
-//! each step is one carry chain whose operand S is inverted by the sign of p in the LUTs in
-//! front of the chain, with no multiplexer after it (a restoring step's `bit ? a - S : a` cost
-//! a LUT per bit more). -S <= p < S, so 59-bit partial remainders hold every value. A tag (the
-//! pixel) and a valid bit travel along. The simulation model takes the same steps
-//! ([`nonrestoring_division`]); [`depth`] is the function they compute, by one wide division,
-//! for every 34-bit D and 58-bit S (for S = 0, which never reaches the divider inside a
-//! triangle, both give 65535).
+//! non-restoring division finds the 16 quotient bits, two per pipeline stage: from `p = hi`,
+//! `a = 2 p + num[b]`, `p <- a - S` when p >= 0, else `a + S`, bit b = (p >= 0). A partial
+//! remainder p >= 0 is the restoring division's remainder, a p < 0 that remainder less S, so the
+//! bits are the same. Each step is one carry chain whose operand S is inverted by the sign of p
+//! in the LUTs in front of the chain, with no multiplexer after it, so two steps fit a clock (a
+//! restoring step's `bit ? a - S : a` cost a LUT per bit and its delay). -S <= p < S, so 59-bit
+//! partial remainders hold every value. A tag (the pixel) and a valid bit travel along. The
+//! simulation model takes the same steps ([`nonrestoring_division`]); [`depth`] is the function
+//! they compute, by one wide division, for every 34-bit D and 58-bit S (for S = 0, which never
+//! reaches the divider inside a triangle, both give 65535).
 
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
 
 /// Quotient bits per pipeline stage; clocks from the inputs to the depth.
-pub const BITS_PER_STAGE: usize = 1;
+pub const BITS_PER_STAGE: usize = 2;
+// a stage's last quotient bit is taken from the next stage's registered sign (`hdl`), so each
+// stage keeps at least one bit of its own
+const _: () = assert!(BITS_PER_STAGE >= 2 && 16 % BITS_PER_STAGE == 0);
 pub const LATENCY: usize = 1 + 16 / BITS_PER_STAGE;
 /// Width of S at the divider (inside a triangle S < 2^57).
 pub const S_BITS: usize = 58;
@@ -67,7 +69,7 @@ pub struct DepthDivider {
     pub d: Signal<In, Bits<34>>,
     /// The fragment's interpolated reciprocal sum.
     pub s: Signal<In, Bits<S_BITS>>,
-    /// Carried along (the pixel).
+    /// Carried along (the pixel); `out_tag` holds the last valid output's.
     pub tag: Signal<In, Bits<20>>,
     pub out_valid: Signal<Out, Bit>,
     /// Depth in mm, 1..=65535.
@@ -103,7 +105,9 @@ impl Logic for DepthDivider {
             let (v, z, t) = self._pipe.pop_front().unwrap_or_default();
             self.out_valid.next = v;
             self.depth.next = z.to_bits();
-            self.out_tag.next = t.to_bits();
+            if v {
+                self.out_tag.next = t.to_bits();
+            }
         }
     }
 
@@ -147,8 +151,14 @@ impl Logic for DepthDivider {
             } else {
                 (format!("p{q}"), format!("p{q}[{pm}]"))
             };
+            // the previous stage's last bit is the sign of its registered p: taken from there,
+            // no carry chain ends in the shift registers Yosys makes of the quotient's bits
+            let last = k == stages;
             let mut bits = Vec::new();
-            for _ in 0..BITS_PER_STAGE {
+            if k > 1 {
+                bits.push(format!("~p{q}[{pm}]"));
+            }
+            for step in 0..BITS_PER_STAGE {
                 bit -= 1;
                 let (a, dq, c, pn) = (
                     format!("a{k}_{bit}"),
@@ -168,13 +178,16 @@ impl Logic for DepthDivider {
                 if k < stages || bit > 0 {
                     v += &format!("wire [{pm}:0] {pn} = {dq}[{pw}:1];\n", pw = P_BITS);
                 }
-                bits.push(format!("~{dq}[{}]", P_BITS));
+                if last || step + 1 < BITS_PER_STAGE {
+                    bits.push(format!("~{dq}[{}]", P_BITS));
+                }
                 add = format!("{pn}[{pm}]");
                 p_prev = pn;
             }
-            let done = 16 - bit;
+            // the quotient bits in q{k}: all of them at the last stage, else all but the last
+            // step's
+            let done = if last { 16 } else { 16 - bit - 1 };
             // the last stage keeps only the quotient, saturation, valid bit and tag
-            let last = k == stages;
             if !last {
                 v += &format!("reg [{pm}:0] p{k};\nreg [{sm}:0] sv{k};\n");
                 seq += &format!("   p{k} <= {p_prev};\n   sv{k} <= sv{q};\n");
@@ -190,7 +203,10 @@ impl Logic for DepthDivider {
                 format!("q{}, {}", k - 1, bits.join(", "))
             };
             seq += &format!(
-                "   sat{k} <= sat{p};\n   v{k} <= v{p};\n   t{k} <= t{p};\n   q{k} <= {{{q_in}}};\n",
+                "   sat{k} <= sat{p};\n   v{k} <= v{p};\n   {hold}t{k} <= t{p};\n   q{k} <= {{{q_in}}};\n",
+                // the output tag holds the last valid one: its enable ends the tag's shift
+                // chain, so `out_tag` is a flip-flop, not a shift register's slow output
+                hold = if last { format!("if (v{}) ", k - 1) } else { String::new() },
                 p = k - 1
             );
             init +=
