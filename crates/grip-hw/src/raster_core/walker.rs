@@ -18,6 +18,7 @@
 
 use super::depth_divider::S_BITS;
 use crate::prim::kept_copies::KeptCopies;
+use crate::prim::kept_word::KeptWord;
 use crate::prim::sext::Sext;
 use grip_model::raster::WALK_SKIP;
 use rust_hdl::prelude::*;
@@ -170,8 +171,10 @@ pub struct EdgeWalk {
     r1: DFF<Bits<36>>,
     r3: DFF<Bits<36>>,
     w: DFF<Bits<36>>,
-    sx: DFF<Bits<36>>,
-    sy: DFF<Bits<36>>,
+    /// The steps, kept word by word: bits 20..35 of each are copies of one sign, which
+    /// synthesis would merge into one flip-flop driving every adder's top 16 bits.
+    sx: KeptWord<36>,
+    sy: KeptWord<36>,
     sx4: Signal<Local, Bits<36>>,
     step_t: Signal<Local, Bits<36>>,
     step_t1: Signal<Local, Bits<36>>,
@@ -187,7 +190,10 @@ pub struct EdgeWalk {
 impl Logic for EdgeWalk {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clock, t, t1, t3, r, r1, r3, w, sx, sy);
+        dff_setup!(self, clock, t, t1, t3, r, r1, r3, w);
+        clock!(self, clock, sx, sy);
+        self.sx.d.next = self.sx.q.val();
+        self.sy.d.next = self.sy.q.val();
         self.sx4.next = self.sx.q.val() << 2;
         self.step_t.next = self.t.q.val() + self.sx.q.val();
         self.step_t1.next = self.t1.q.val() + self.sx.q.val();
