@@ -27,8 +27,9 @@ pub struct BuildArgs {
     /// Output folder (replaced as a whole when the build succeeds).
     #[arg(long, value_name = "DIR", default_value = "hdl-out")]
     pub out: PathBuf,
-    /// Skip the Yosys estimates (about 8 minutes on two cores, whatever the core count: three
-    /// syntheses stand for every core); reports/resources.md then says so.
+    /// Skip the Yosys estimates (the accelerator with one and two cores and the core at two mesh
+    /// sizes stand for every core: about 13 minutes on two cores at 24 x 24 frames, longer at
+    /// 200 x 200); reports/resources.md then says so.
     #[arg(long)]
     pub no_synth: bool,
     /// Fail (non-zero exit, nothing written) when the timing estimate of a block misses the
