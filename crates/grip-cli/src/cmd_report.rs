@@ -1,15 +1,21 @@
 //! `grip report`: the accelerator's latency per detection, measured by running the emitted RTL in
-//! Verilator on one generated detection per object class, in milliseconds at 200 MHz, next to the
-//! paper's table 1; and the resources of a `grip build` next to table 2.
+//! Verilator, in milliseconds at 200 MHz, next to the paper's table 1; and the resources of a
+//! `grip build` next to table 2. The detections are a BOP scene's (`--scene`, the estimator's
+//! start for each, as `grip estimate` makes it) or one generated detection per class
+//! (`--synthetic`, the default without `--scene`).
 
 use crate::common::say;
 use clap::Args;
-use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh};
+use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh, Job};
 use grip_hw::cosim::schedule::{detection_clocks, ClockFloor};
 use grip_hw::cosim::Sim;
-use grip_model::ycb::{find, MODELS};
+use grip_model::image_io::write_all_or_nothing;
+use grip_model::sampling::{start, Detection, SamplerConfig};
+use grip_model::scene::{read_detections, Scene};
+use grip_model::ycb::{find, YcbModel, MODELS};
 use grip_model::InputError;
-use std::path::PathBuf;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Args, Debug)]
@@ -44,6 +50,52 @@ pub struct ReportArgs {
     /// launch-key order that keeps a round's samples close together.
     #[arg(long)]
     pub sample_order: bool,
+    /// A BOP scene folder (`grip scene`'s output, with its `detections.json`): simulate its
+    /// detections, each from the estimator's start, instead of generated ones.
+    #[arg(long, value_name = "DIR", conflicts_with = "synthetic")]
+    pub scene: Option<PathBuf>,
+    /// With --scene: the detections simulated per class (the first ones of the file).
+    #[arg(long, value_name = "K", default_value_t = 3)]
+    pub per_class: usize,
+    /// One generated detection per class: the object at a random view, a 2/3-frame box on a flat
+    /// background (the default without --scene).
+    #[arg(long)]
+    pub synthetic: bool,
+    /// Write one row per simulated detection to this CSV file.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+}
+
+/// One simulated detection: its class, where it comes from (a scene's detection, or generated)
+/// and the accelerator's job.
+struct Case {
+    class: &'static YcbModel,
+    origin: Option<Origin>,
+    job: Job,
+}
+
+/// A scene detection: scene and image ids and its place in `detections.json`.
+#[derive(Clone, Copy)]
+struct Origin {
+    scene: u32,
+    image: u32,
+    detection: usize,
+}
+
+/// What one detection's simulation and floors give, per detection of `d` iterations.
+struct Figures {
+    clocks_per_iteration: f64,
+    ms_per_detection: f64,
+    /// The floors' means per iteration over the detection's iterations, clocks.
+    rounds: f64,
+    passes: f64,
+    packed: f64,
+}
+
+impl Figures {
+    fn floor_ms(clocks_per_iteration: f64, d: u32) -> f64 {
+        clocks_per_iteration * f64::from(d) / 200e3
+    }
 }
 
 /// Paper table 1 (ms per detection, 620 samples): FPGA, Titan all-GPU, Jetson all-GPU.
@@ -66,7 +118,10 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             "--iterations and --detection-iterations: expected at least 1 (at most 1000 simulated)",
         ));
     }
-    let models: Vec<_> = match &a.models {
+    if a.per_class == 0 {
+        return Err(InputError::new("--per-class 0: expected at least 1"));
+    }
+    let models: Vec<&'static YcbModel> = match &a.models {
         None => MODELS.iter().collect(),
         Some(list) => list
             .split(',')
@@ -76,29 +131,19 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             })
             .collect::<Result<_, _>>()?,
     };
-    let jobs = models
-        .iter()
-        .map(|m| {
-            // a class's detection is the same whichever classes are listed: seeded by its place
-            // among the 15
-            let k = MODELS.iter().position(|x| x.name == m.name).unwrap_or(0);
-            let mut job = job_for_mesh(
-                &m.mesh(),
-                a.size,
-                a.samples,
-                a.iterations,
-                1 + k as u64,
-                (0.5, 0.8),
-            )
-            .map_err(|e| InputError::new(format!("{}: {e}", m.name)))?;
-            // run the whole iteration count (no early stop), as the benchmark detections do
-            job.cfg.tau_q16 = 0x1FFFF;
-            job.launch_ordered = !a.sample_order;
-            job.check(&hw)
-                .map_err(|e| InputError::new(format!("{}: {e}", m.name)))?;
-            Ok(job)
-        })
-        .collect::<Result<Vec<_>, InputError>>()?;
+    let mut cases = match &a.scene {
+        Some(dir) => scene_cases(&a, dir, &models)?,
+        None => synthetic_cases(&a, &models)?,
+    };
+    for c in &mut cases {
+        // run the whole iteration count (no early stop), as the benchmark detections do
+        c.job.cfg.tau_q16 = 0x1FFFF;
+        c.job.launch_ordered = !a.sample_order;
+        c.job.check(&hw).map_err(|e| {
+            InputError::new(format!("{}{}: {e}", c.class.name, origin_text(c.origin)))
+        })?;
+    }
+    let jobs: Vec<Job> = cases.iter().map(|c| c.job.clone()).collect();
     // the model's runs of the same detections over the whole detection's iterations (the first
     // `iterations` are the simulated ones): every iteration's clock floors
     let floors: Vec<(Vec<ClockFloor>, Vec<u64>, u64)> = jobs
@@ -117,11 +162,16 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     let work = a.work.clone().unwrap_or_else(|| {
         std::env::temp_dir().join(format!("grip-report-{}", std::process::id()))
     });
+    let what = if a.scene.is_some() {
+        format!("{} scene detections", jobs.len())
+    } else {
+        format!("{} classes", jobs.len())
+    };
     say(&format!(
-        "simulating the accelerator ({} cores, M = {}, {} iterations, {} x {} frame) in Verilator on {} classes",
-        hw.cores, a.samples, a.iterations, a.size, a.size, jobs.len()
+        "simulating the accelerator ({} cores, M = {}, {} iterations, {} x {} frame) in Verilator on {what}",
+        hw.cores, a.samples, a.iterations, a.size, a.size
     ));
-    let bar = crate::common::progress(jobs.len() as u64, "classes simulated");
+    let bar = crate::common::progress(jobs.len() as u64, "detections simulated");
     bar.enable_steady_tick(std::time::Duration::from_millis(500));
     let started = std::time::Instant::now();
     let results = estimate_with_progress(&hw, &jobs, Sim::Verilator, &work, &mut |_| bar.inc(1));
@@ -137,39 +187,42 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         let _ = std::fs::remove_dir_all(&work);
     }
     let secs = started.elapsed().as_secs_f64();
-    say("");
     let (k_sim, d) = (a.iterations, a.detection_iterations);
-    say(&format!(
-        "| class | triangles | clocks per iteration | ms per iteration | ms per detection ({d} iterations{}) | floor of the rounds, clocks per iteration (mean of the {d}) | of which passes | packed floor, ms per detection | paper FPGA | Titan all-GPU | Jetson all-GPU |",
-        if d > k_sim { format!(": {k_sim} simulated, {} projected", d - k_sim) } else { String::new() }
-    ));
-    say("|---|---|---|---|---|---|---|---|---|---|---|");
-    let mut total_clocks = 0u64;
-    for (((m, job), r), (f, resample, once)) in models.iter().zip(&jobs).zip(&results).zip(&floors)
-    {
-        total_clocks += r.cycles;
-        let its = f64::from(r.iterations.max(1));
-        let per_it = r.cycles as f64 / its;
-        let ms = per_it / 200e3;
-        let det = detection_clocks(r.cycles, r.iterations, f, resample, *once, d);
-        // the floors' means over the detection's iterations
-        let fd = &f[..f.len().min(d as usize)];
-        let n = fd.len().max(1) as f64;
-        let mean = |g: fn(&ClockFloor) -> u64| fd.iter().map(g).sum::<u64>() as f64 / n;
-        let packed_ms = mean(|x| x.packed) / 200e3 * f64::from(d);
-        let (p, t, j) = paper(m.name).map_or(("".into(), "".into(), "".into()), |(p, t, j)| {
-            (format!("{p} ms"), format!("{t} ms"), format!("{j} ms"))
-        });
-        say(&format!(
-            "| {} | {} | {:.0} | {ms:.2} | {:.1} | {:.0} | {:.0} | {packed_ms:.1} | {p} | {t} | {j} |",
-            m.name,
-            job.mesh.triangles.len(),
-            per_it,
-            det / 200e3,
-            mean(|x| x.rounds),
-            mean(|x| x.round_passes),
-        ));
+    let figures: Vec<Figures> = results
+        .iter()
+        .zip(&floors)
+        .map(|(r, (f, resample, once))| {
+            let its = f64::from(r.iterations.max(1));
+            // the floors' means over the detection's iterations
+            let fd = &f[..f.len().min(d as usize)];
+            let n = fd.len().max(1) as f64;
+            let mean = |g: fn(&ClockFloor) -> u64| fd.iter().map(g).sum::<u64>() as f64 / n;
+            Figures {
+                clocks_per_iteration: r.cycles as f64 / its,
+                ms_per_detection: detection_clocks(r.cycles, r.iterations, f, resample, *once, d)
+                    / 200e3,
+                rounds: mean(|x| x.rounds),
+                passes: mean(|x| x.round_passes),
+                packed: mean(|x| x.packed),
+            }
+        })
+        .collect();
+    if let Some(path) = &a.csv {
+        let text = csv(&cases, &results, &figures, &a);
+        write_all_or_nothing(&[(path.clone(), text.into_bytes())])?;
     }
+    say("");
+    let projected = if d > k_sim {
+        format!(": {k_sim} simulated, {} projected", d - k_sim)
+    } else {
+        String::new()
+    };
+    if a.scene.is_some() {
+        scene_table(&cases, &figures, d, &projected);
+    } else {
+        synthetic_table(&cases, &figures, d, &projected);
+    }
+    let total_clocks: u64 = results.iter().map(|r| r.cycles).sum();
     say(&format!(
         "\n{total_clocks} clocks simulated in {secs:.0} s (the Verilator build included)."
     ));
@@ -193,6 +246,13 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
              draws) and the simulated iterations' mean clocks above their floors and resampling."
         ));
     }
+    if let Some(path) = &a.csv {
+        say(&format!(
+            "wrote {} ({} detections)",
+            path.display(),
+            cases.len()
+        ));
+    }
     let res = a.build.join("reports/resources.md");
     if let Ok(text) = std::fs::read_to_string(&res) {
         say(&format!(
@@ -204,4 +264,236 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+fn origin_text(o: Option<Origin>) -> String {
+    o.map_or(String::new(), |o| {
+        format!(" (detection {}, image {})", o.detection, o.image)
+    })
+}
+
+/// One generated detection per class, seeded by the class's place among the 15 (the same
+/// whichever classes are listed).
+fn synthetic_cases(a: &ReportArgs, models: &[&'static YcbModel]) -> Result<Vec<Case>, InputError> {
+    models
+        .iter()
+        .map(|&m| {
+            let k = MODELS.iter().position(|x| x.name == m.name).unwrap_or(0);
+            let job = job_for_mesh(
+                &m.mesh(),
+                a.size,
+                a.samples,
+                a.iterations,
+                1 + k as u64,
+                (0.5, 0.8),
+            )
+            .map_err(|e| InputError::new(format!("{}: {e}", m.name)))?;
+            Ok(Case {
+                class: m,
+                origin: None,
+                job,
+            })
+        })
+        .collect()
+}
+
+/// The first `--per-class` detections of each listed class in the scene's `detections.json`,
+/// each with the estimator's start (`grip estimate`'s default sampler, `--samples` and
+/// `--iterations` aside) and its seed `1 + ` its place in the file.
+fn scene_cases(
+    a: &ReportArgs,
+    dir: &Path,
+    models: &[&'static YcbModel],
+) -> Result<Vec<Case>, InputError> {
+    let scene = Scene::open(dir)?;
+    let file = dir.join("detections.json");
+    let all = read_detections(&file)?;
+    let cfg = SamplerConfig {
+        samples: a.samples,
+        max_iterations: a.iterations,
+        size: a.size,
+        ..SamplerConfig::default()
+    };
+    cfg.validate()?;
+    let mut meshes = BTreeMap::new();
+    let mut observations = BTreeMap::new();
+    let mut cases = Vec::new();
+    for &m in models {
+        let mine = all
+            .iter()
+            .enumerate()
+            .filter(|(_, d)| {
+                d.category_id == m.obj_id && scene.scene_id.is_none_or(|s| s == d.scene_id)
+            })
+            .take(a.per_class);
+        for (k, d) in mine {
+            let bad = |e: String| {
+                InputError::new(format!(
+                    "--scene '{}': detection {k} (image {}, {}): {e}",
+                    dir.display(),
+                    d.image_id,
+                    m.name
+                ))
+            };
+            if !scene.cameras.contains_key(&d.image_id) {
+                return Err(bad("its image is not in the scene".into()));
+            }
+            let mesh = meshes.entry(m.obj_id).or_insert_with(|| m.mesh());
+            let mq = mesh
+                .quantize(&grip_model::MeshCapacity::default())
+                .map_err(bad)?;
+            if let std::collections::btree_map::Entry::Vacant(slot) = observations.entry(d.image_id)
+            {
+                slot.insert(scene.observation(d.image_id)?);
+            }
+            let (cam, obs) = &observations[&d.image_id];
+            let det = Detection {
+                bbox: d.bbox,
+                score: d.score,
+            };
+            let st = start(&det, obs, cam, mesh, &cfg).map_err(|e| bad(e.to_string()))?;
+            cases.push(Case {
+                class: m,
+                origin: Some(Origin {
+                    scene: d.scene_id,
+                    image: d.image_id,
+                    detection: k,
+                }),
+                job: Job {
+                    mesh: mq,
+                    cam: cam.quantize(),
+                    obs: st.view(obs),
+                    frame: st.frame,
+                    det,
+                    cfg: cfg.clone(),
+                    start: st.poses.iter().map(|p| p.quantize()).collect(),
+                    seed: 1 + k as u64,
+                    launch_ordered: true,
+                },
+            });
+        }
+    }
+    if cases.is_empty() {
+        return Err(InputError::new(format!(
+            "--scene '{}': no detection of the listed classes in {}",
+            dir.display(),
+            file.display()
+        )));
+    }
+    Ok(cases)
+}
+
+fn paper_columns(name: &str) -> (String, String, String) {
+    paper(name).map_or(("".into(), "".into(), "".into()), |(p, t, j)| {
+        (format!("{p} ms"), format!("{t} ms"), format!("{j} ms"))
+    })
+}
+
+/// One row per generated detection (one per class).
+fn synthetic_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
+    say(&format!(
+        "| class | triangles | clocks per iteration | ms per iteration | ms per detection ({d} iterations{projected}) | floor of the rounds, clocks per iteration (mean of the {d}) | of which passes | packed floor, ms per detection | paper FPGA | Titan all-GPU | Jetson all-GPU |"
+    ));
+    say("|---|---|---|---|---|---|---|---|---|---|---|");
+    for (c, f) in cases.iter().zip(figures) {
+        let (p, t, j) = paper_columns(c.class.name);
+        say(&format!(
+            "| {} | {} | {:.0} | {:.2} | {:.1} | {:.0} | {:.0} | {:.1} | {p} | {t} | {j} |",
+            c.class.name,
+            c.job.mesh.triangles.len(),
+            f.clocks_per_iteration,
+            f.clocks_per_iteration / 200e3,
+            f.ms_per_detection,
+            f.rounds,
+            f.passes,
+            Figures::floor_ms(f.packed, d),
+        ));
+    }
+}
+
+/// One row per class over its scene detections: median, min and max ms per detection and the
+/// floors' medians.
+fn scene_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
+    say(&format!(
+        "| class | detections | ms per detection ({d} iterations{projected}): median | min | max | clocks per iteration, median | floor of the rounds, ms per detection, median | packed floor, ms per detection, median | paper FPGA | Titan all-GPU | Jetson all-GPU |"
+    ));
+    say("|---|---|---|---|---|---|---|---|---|---|---|");
+    let mut classes: Vec<&'static str> = Vec::new();
+    for c in cases {
+        if !classes.contains(&c.class.name) {
+            classes.push(c.class.name);
+        }
+    }
+    for name in classes {
+        let mine: Vec<&Figures> = cases
+            .iter()
+            .zip(figures)
+            .filter(|(c, _)| c.class.name == name)
+            .map(|(_, f)| f)
+            .collect();
+        let med = |g: &dyn Fn(&Figures) -> f64| median(mine.iter().map(|f| g(f)).collect());
+        let ms: Vec<f64> = mine.iter().map(|f| f.ms_per_detection).collect();
+        let (lo, hi) = ms
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
+        let (p, t, j) = paper_columns(name);
+        say(&format!(
+            "| {name} | {} | {:.1} | {lo:.1} | {hi:.1} | {:.0} | {:.1} | {:.1} | {p} | {t} | {j} |",
+            mine.len(),
+            med(&|f| f.ms_per_detection),
+            med(&|f| f.clocks_per_iteration),
+            med(&|f| Figures::floor_ms(f.rounds, d)),
+            med(&|f| Figures::floor_ms(f.packed, d)),
+        ));
+    }
+}
+
+/// The median (the mean of the middle two of an even count).
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => v[n / 2],
+        _ => (v[n / 2 - 1] + v[n / 2]) / 2.0,
+    }
+}
+
+/// One row per detection: where it comes from, the configuration, the simulated clocks and the
+/// per-detection figures.
+fn csv(
+    cases: &[Case],
+    results: &[grip_hw::cosim::accelerator::RtlResult],
+    figures: &[Figures],
+    a: &ReportArgs,
+) -> String {
+    let d = a.detection_iterations;
+    let mut s = String::from(
+        "class,scene,image,detection,cores,samples,iterations_simulated,clocks_simulated,\
+         ms_per_detection,detection_iterations,floor_rounds_ms,floor_passes_ms,floor_packed_ms\n",
+    );
+    for ((c, r), f) in cases.iter().zip(results).zip(figures) {
+        let (scene, image, det) =
+            c.origin
+                .map_or((String::new(), String::new(), String::new()), |o| {
+                    (
+                        o.scene.to_string(),
+                        o.image.to_string(),
+                        o.detection.to_string(),
+                    )
+                });
+        s += &format!(
+            "{},{scene},{image},{det},{},{},{},{},{:.3},{d},{:.3},{:.3},{:.3}\n",
+            c.class.name,
+            a.cores,
+            c.job.cfg.samples,
+            r.iterations,
+            r.cycles,
+            f.ms_per_detection,
+            Figures::floor_ms(f.rounds, d),
+            Figures::floor_ms(f.passes, d),
+            Figures::floor_ms(f.packed, d),
+        );
+    }
+    s
 }

@@ -590,6 +590,136 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
     let _ = std::fs::remove_dir_all(&work);
 }
 
+/// `grip report --scene` on a small generated scene: the first `--per-class` detections of each
+/// class, one table row per class whose median, min and max are those of its CSV rows, and a
+/// CSV row per detection that names the scene's detection it simulated.
+#[test]
+fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
+    let work = tmp("report-scene");
+    let scene = work.join("000001");
+    let o = grip(&[
+        "scene",
+        "--out",
+        scene.to_str().unwrap(),
+        "--models",
+        "banana,foam_brick",
+        "--per-image",
+        "2",
+        "--images",
+        "2",
+        "--seed",
+        "3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = work.join("latency.csv");
+    let o = grip(&[
+        "report",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--per-class",
+        "2",
+        "--cores",
+        "2",
+        "--samples",
+        "6",
+        "--iterations",
+        "2",
+        "--detection-iterations",
+        "10",
+        "--size",
+        "48",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--work",
+        work.join("sim").to_str().unwrap(),
+        "--build",
+        work.join("no-build").to_str().unwrap(),
+    ]);
+    let out = stdout(&o);
+    assert!(o.status.success(), "{out}{}", stderr(&o));
+    let dets: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(scene.join("detections.json")).unwrap())
+            .unwrap();
+    let dets = dets.as_array().unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    for (name, obj_id) in [("011_banana", 10), ("061_foam_brick", 21)] {
+        // the class's first two detections of the file, in order
+        let want: Vec<String> = dets
+            .iter()
+            .enumerate()
+            .filter(|(_, d)| d["category_id"] == obj_id)
+            .take(2)
+            .map(|(k, _)| k.to_string())
+            .collect();
+        let mine: Vec<&Vec<&str>> = rows.iter().filter(|r| r[col("class")] == name).collect();
+        let got: Vec<String> = mine
+            .iter()
+            .map(|r| r[col("detection")].to_string())
+            .collect();
+        assert_eq!(got, want, "{name}:\n{text}");
+        for r in &mine {
+            let d = &dets[r[col("detection")].parse::<usize>().unwrap()];
+            assert_eq!(r[col("image")], d["image_id"].to_string(), "{r:?}");
+            assert_eq!(r[col("iterations_simulated")], "2", "{r:?}");
+            let f = |c: &str| r[col(c)].parse::<f64>().unwrap();
+            // 2 simulated, 8 projected at least their floors; the packed floor below the rounds'
+            assert!(
+                f("ms_per_detection") + 0.005
+                    >= f("clocks_simulated") / 200e3 + 0.8 * f("floor_rounds_ms"),
+                "{r:?}"
+            );
+            assert!(
+                f("floor_packed_ms") <= f("floor_rounds_ms") + 0.001,
+                "{r:?}"
+            );
+            assert!(f("floor_passes_ms") < f("floor_rounds_ms"), "{r:?}");
+        }
+        // the table's median, min and max are the CSV's
+        let mut ms: Vec<f64> = mine
+            .iter()
+            .map(|r| r[col("ms_per_detection")].parse().unwrap())
+            .collect();
+        ms.sort_by(f64::total_cmp);
+        let row: Vec<String> = out
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("no row for {name}:\n{out}"))
+            .trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect();
+        assert_eq!(row[1], "2", "{row:?}");
+        let cell = |k: usize| row[k].parse::<f64>().unwrap();
+        let close = |a: f64, b: f64| (a - b).abs() <= 0.05 + 1e-9;
+        assert!(close(cell(2), (ms[0] + ms[1]) / 2.0), "{row:?} {ms:?}");
+        assert!(
+            close(cell(3), ms[0]) && close(cell(4), ms[1]),
+            "{row:?} {ms:?}"
+        );
+    }
+    assert_eq!(rows.len(), 4, "{text}");
+    // a bad scene writes no CSV
+    let none = work.join("none.csv");
+    let o = grip(&[
+        "report",
+        "--scene",
+        work.join("no-scene").to_str().unwrap(),
+        "--csv",
+        none.to_str().unwrap(),
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("--scene"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!none.exists());
+    let _ = std::fs::remove_dir_all(&work);
+}
+
 #[test]
 fn report_bad_inputs_give_one_line_errors() {
     for (args, needle) in [
@@ -597,6 +727,9 @@ fn report_bad_inputs_give_one_line_errors() {
         (vec!["--models", "nosuch"], "unknown class 'nosuch'"),
         (vec!["--samples", "0"], "--samples 0"),
         (vec!["--cores", "0"], "--cores 0"),
+        (vec!["--per-class", "0"], "--per-class 0"),
+        (vec!["--scene", "no-such-scene"], "--scene 'no-such-scene'"),
+        (vec!["--scene", "x", "--synthetic"], "cannot be used with"),
     ] {
         let mut a = vec!["report"];
         a.extend(args.iter());
