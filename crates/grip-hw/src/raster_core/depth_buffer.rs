@@ -181,6 +181,9 @@ pub struct DepthBuffer {
     row_next: Signal<Local, Bit>,
     row_end: DFF<Bit>,
     last_step: DFF<Bit>,
+    /// The step is in the row below the rectangle, `jc = j_hi + 1`, registered as `jc` changes:
+    /// with `row_end` it makes `in_frame`, which the z-buffer's 40 write enables hang on.
+    last_row: DFF<Bit>,
     // one clock after the step: what the step read, and where its centre is
     d_in_frame: DFF<Bit>,
     d_lb_ok: DFF<Bit>,
@@ -312,6 +315,7 @@ impl DepthBuffer {
             row_next: Default::default(),
             row_end: Default::default(),
             last_step: Default::default(),
+            last_row: Default::default(),
             d_in_frame: Default::default(),
             d_lb_ok: Default::default(),
             d_right_ok: Default::default(),
@@ -395,6 +399,7 @@ impl Logic for DepthBuffer {
             start_row,
             row_end,
             last_step,
+            last_row,
             k_ok,
             k_centre,
             k_contour,
@@ -452,8 +457,8 @@ impl Logic for DepthBuffer {
         // the pass's step: which reads are inside the rectangle
         self.j_end.next = self.r_j_hi.q.val() + self.one11.val();
         self.j_lo1.next = self.r_j_lo.q.val() + self.one11.val();
-        self.in_frame.next =
-            (self.ic.q.val() <= self.r_i_hi.q.val()) & (self.jc.q.val() <= self.r_j_hi.q.val());
+        // while streaming, ic <= i_hi + 1 and jc <= j_hi + 1
+        self.in_frame.next = !self.row_end.q.val() & !self.last_row.q.val();
         self.lb_ok.next = self.ic.q.val() <= self.r_i_hi.q.val();
         self.right_ok.next = self.lb_ok.val() & (self.jc.q.val() > self.r_j_lo.q.val());
         self.above_ok.next = self.lb_ok.val() & (self.jc.q.val() > self.j_lo1.val());
@@ -609,6 +614,8 @@ impl Logic for DepthBuffer {
             PassState::Aim => {
                 self.ic.d.next = self.r_i_lo.q.val();
                 self.jc.d.next = self.r_j_lo.q.val();
+                // a non-empty rectangle's first row is in it
+                self.last_row.d.next = false;
                 self.read_addr.d.next =
                     self.start_row.q.val() + bit_cast::<ADDR_BITS, 11>(self.r_i_lo.q.val());
                 // size - (i_hi - i_lo + 1)
@@ -622,6 +629,7 @@ impl Logic for DepthBuffer {
                 if self.row_end.q.val() {
                     self.ic.d.next = self.r_i_lo.q.val();
                     self.jc.d.next = self.jc.q.val() + self.one11.val();
+                    self.last_row.d.next = self.jc.q.val() == self.r_j_hi.q.val();
                     self.read_addr.d.next = self.read_addr.q.val() + self.r_skip.q.val();
                 } else {
                     self.ic.d.next = self.ic.q.val() + self.one11.val();
