@@ -146,10 +146,11 @@ impl Logic for DepthDivider {
         for k in 1..=stages {
             let q = k - 1;
             // the first step's p is hi (>= 0, 58 bits): subtract
-            let (mut p_prev, mut add) = if k == 1 {
-                (format!("p{q}"), "1'b0".to_string())
+            let mut p_prev = format!("p{q}");
+            let mut add = if k == 1 {
+                "1'b0".to_string()
             } else {
-                (format!("p{q}"), format!("p{q}[{pm}]"))
+                format!("p{q}[{pm}]")
             };
             // the previous stage's last bit is the sign of its registered p: taken from there,
             // no carry chain ends in the shift registers Yosys makes of the quotient's bits
