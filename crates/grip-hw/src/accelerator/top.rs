@@ -45,6 +45,7 @@ use crate::sampling::launch_key::LaunchKey;
 use crate::sampling::resampler::Resampler;
 use crate::sampling::sorter::Sorter;
 use crate::sampling::weight_unit::WeightUnit;
+use crate::sampling::weight_unit::COUNT_BITS;
 use rust_hdl::prelude::*;
 
 /// Largest number of raster cores.
@@ -318,12 +319,20 @@ pub struct Accelerator {
     pass_ready: Signal<Local, Bit>,
     /// The passes' start, one kept register per core.
     pass_go: Vec<KeptCopies<1>>,
-    /// The weighed core's counts, registered (the select is one-hot over `sel`), and the weight
-    /// unit's start a clock after `WeighStart`, when they are in.
-    c_rendered: DFF<Bits<21>>,
-    c_inliers: DFF<Bits<21>>,
-    c_edges: DFF<Bits<21>>,
-    c_edge_inliers: DFF<Bits<21>>,
+    /// The weighed core's counts, registered, and the weight unit's start a clock after
+    /// `WeighStart`, when they are in. The select is an AND-OR over the one-hot `sel`, loaded
+    /// every clock: as a priority chain of enables it hung a decode of `sel` on the enable of
+    /// all 84 registers (the weight unit reads them only at its start).
+    c_rendered: DFF<Bits<COUNT_BITS>>,
+    c_inliers: DFF<Bits<COUNT_BITS>>,
+    c_edges: DFF<Bits<COUNT_BITS>>,
+    c_edge_inliers: DFF<Bits<COUNT_BITS>>,
+    /// The AND-OR's running terms: entry `i` ors the counts of the selected core among 0..=i.
+    or_rendered: Vec<Signal<Local, Bits<COUNT_BITS>>>,
+    or_inliers: Vec<Signal<Local, Bits<COUNT_BITS>>>,
+    or_edges: Vec<Signal<Local, Bits<COUNT_BITS>>>,
+    or_edge_inliers: Vec<Signal<Local, Bits<COUNT_BITS>>>,
+    zero_count: Constant<Bits<COUNT_BITS>>,
     weigh_go: DFF<Bit>,
     /// `slot` a clock later, for the best-so-far comparison (the weight comes 20 clocks after
     /// the slot is read).
@@ -503,6 +512,11 @@ impl Accelerator {
             c_inliers: Default::default(),
             c_edges: Default::default(),
             c_edge_inliers: Default::default(),
+            or_rendered: (0..cfg.cores).map(|_| Default::default()).collect(),
+            or_inliers: (0..cfg.cores).map(|_| Default::default()).collect(),
+            or_edges: (0..cfg.cores).map(|_| Default::default()).collect(),
+            or_edge_inliers: (0..cfg.cores).map(|_| Default::default()).collect(),
+            zero_count: k(0),
             weigh_go: Default::default(),
             slot_q: Default::default(),
             sum_next: Default::default(),
@@ -809,13 +823,37 @@ impl Logic for Accelerator {
             & self.union[0].ready.val();
         // the weighed core's counts (registered; the weight unit starts a clock later)
         self.weigh_go.d.next = self.state.q.val() == RunState::WeighStart;
-        for i in 0..self.cores.len() {
+        self.or_rendered[0].next = self.zero_count.val();
+        self.or_inliers[0].next = self.zero_count.val();
+        self.or_edges[0].next = self.zero_count.val();
+        self.or_edge_inliers[0].next = self.zero_count.val();
+        if self.sel[0].q.val() {
+            self.or_rendered[0].next = self.cores[0].rendered.val();
+            self.or_inliers[0].next = self.cores[0].inliers.val();
+            self.or_edges[0].next = self.cores[0].edges.val();
+            self.or_edge_inliers[0].next = self.cores[0].edge_inliers.val();
+        }
+        for i in 1..self.cores.len() {
+            self.or_rendered[i].next = self.or_rendered[i - 1].val();
+            self.or_inliers[i].next = self.or_inliers[i - 1].val();
+            self.or_edges[i].next = self.or_edges[i - 1].val();
+            self.or_edge_inliers[i].next = self.or_edge_inliers[i - 1].val();
             if self.sel[i].q.val() {
-                self.c_rendered.d.next = self.cores[i].rendered.val();
-                self.c_inliers.d.next = self.cores[i].inliers.val();
-                self.c_edges.d.next = self.cores[i].edges.val();
-                self.c_edge_inliers.d.next = self.cores[i].edge_inliers.val();
+                self.or_rendered[i].next =
+                    self.or_rendered[i - 1].val() | self.cores[i].rendered.val();
+                self.or_inliers[i].next =
+                    self.or_inliers[i - 1].val() | self.cores[i].inliers.val();
+                self.or_edges[i].next = self.or_edges[i - 1].val() | self.cores[i].edges.val();
+                self.or_edge_inliers[i].next =
+                    self.or_edge_inliers[i - 1].val() | self.cores[i].edge_inliers.val();
             }
+        }
+        for i in 0..self.cores.len() {
+            // the last entry's terms (a loop: the kernel knows no `len() - 1` index)
+            self.c_rendered.d.next = self.or_rendered[i].val();
+            self.c_inliers.d.next = self.or_inliers[i].val();
+            self.c_edges.d.next = self.or_edges[i].val();
+            self.c_edge_inliers.d.next = self.or_edge_inliers[i].val();
         }
         // load stream: a header (lane 0 kind, lane 1 count), then count payload words
         self.s_axis_tready.next =
