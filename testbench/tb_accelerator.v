@@ -115,6 +115,11 @@ module tb_accelerator;
                 passed = passed + 1;
                 next_word = next_word + 1;
             end
+            // the load port takes nothing while the accelerator is busy (docs/accelerator.md)
+            if (busy === 1'b1 && s_tready === 1'b1) begin
+                $display("mismatch: the load port ready while busy");
+                fail();
+            end
             clock = 1;
             #1 clock = 0;
             // no op may hang the bench: an AXI4-Lite answer or a STATUS that never comes

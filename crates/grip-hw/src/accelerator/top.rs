@@ -197,6 +197,8 @@ pub struct Accelerator {
     /// A reset's or an abort's clean-up is under way (the hold, the depth buffers' clear, a trace
     /// word still offered): a start waits.
     settling: Signal<Local, Bit>,
+    /// The `busy` output: a run, a start under way or the clean-up.
+    busy_now: Signal<Local, Bit>,
     any_clearing: Signal<Local, Bit>,
     /// Neither `aresetn` nor its registered copy is low: the AXI channels may be valid or ready
     /// (the registered reset still drops a response taken in its last clock).
@@ -387,6 +389,7 @@ impl Accelerator {
             sampling_reset: Default::default(),
             holding: Default::default(),
             settling: Default::default(),
+            busy_now: Default::default(),
             any_clearing: Default::default(),
             axi_live: Default::default(),
             hold_clocks: k(RESET_HOLD_CLOCKS),
@@ -703,10 +706,10 @@ impl Logic for Accelerator {
         self.s_axil_rresp.next = self.regs.rresp.val();
         self.s_axil_rvalid.next = self.regs.rvalid.val();
         self.regs.rready.next = self.s_axil_rready.val();
-        self.regs.busy.next =
+        self.busy_now.next =
             (self.state.q.val() != RunState::Idle) | self.settling.val() | self.start_go.q.val();
-        self.busy.next =
-            (self.state.q.val() != RunState::Idle) | self.settling.val() | self.start_go.q.val();
+        self.regs.busy.next = self.busy_now.val();
+        self.busy.next = self.busy_now.val();
         self.start_ok.next = self.regs.start.val()
             & !self.settling.val()
             & (self.state.q.val() == RunState::Idle)
@@ -856,8 +859,9 @@ impl Logic for Accelerator {
             self.c_edge_inliers.d.next = self.or_edge_inliers[i].val();
         }
         // load stream: a header (lane 0 kind, lane 1 count), then count payload words
-        self.s_axis_tready.next =
-            (self.state.q.val() == RunState::Idle) & !self.unit_reset.q.val() & self.axi_live.val();
+        // ready only while not busy: not in a reset's or an abort's hold (the first clock of
+        // which the unit reset does not show yet), nor while the depth buffers clear
+        self.s_axis_tready.next = !self.busy_now.val() & self.axi_live.val();
         self.ld_take.next = self.s_axis_tvalid.val() & self.s_axis_tready.val();
         self.ld_took.d.next = self.ld_take.val();
         self.ld_lane[0].d.next = self.s_axis_tdata.val().get_bits::<25>(0);
