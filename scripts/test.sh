@@ -19,9 +19,10 @@ case "${1:-}" in
     *) echo "usage: bash scripts/test.sh [--full]" >&2; exit 2 ;;
 esac
 
-# tool -> Debian package (tclsh checks the generated Vivado scripts without Vivado)
+# tool -> Debian package (tclsh checks the generated Vivado scripts without Vivado; z3 is the
+# solver of the formal checks)
 need=()
-for pair in iverilog:iverilog verilator:verilator yosys:yosys tclsh:tcl; do
+for pair in iverilog:iverilog verilator:verilator yosys:yosys z3:z3 tclsh:tcl; do
     command -v "${pair%%:*}" >/dev/null 2>&1 || need+=("${pair##*:}")
 done
 if [ ${#need[@]} -gt 0 ]; then

@@ -5,6 +5,7 @@ mod cmd_compare;
 mod cmd_cosim;
 mod cmd_estimate;
 mod cmd_eval;
+mod cmd_formal;
 mod cmd_gallery;
 mod cmd_models;
 mod cmd_render;
@@ -41,6 +42,8 @@ enum Command {
     Build(cmd_build::BuildArgs),
     /// A static timing estimate of an emitted design at the accelerator's clock.
     Timing(cmd_timing::TimingArgs),
+    /// Check the host interface's AXI protocol properties formally (Yosys, yosys-smtbmc, z3).
+    Formal(cmd_formal::FormalArgs),
     /// The accelerator's latency per detection from RTL simulation, next to the paper's tables.
     Report(cmd_report::ReportArgs),
     /// Run a block's emitted Verilog (or rust-hdl circuit) against the model, bit for bit.
@@ -91,6 +94,7 @@ fn main() -> ExitCode {
         Command::Cosim(a) => cmd_cosim::run(a),
         Command::Build(a) => cmd_build::run(a),
         Command::Timing(a) => cmd_timing::run(a),
+        Command::Formal(a) => cmd_formal::run(a),
         Command::Report(a) => cmd_report::run(a),
     };
     match result {

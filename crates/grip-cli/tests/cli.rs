@@ -799,3 +799,82 @@ fn timing_prints_the_verdict_and_refuses_bad_inputs() {
         assert_eq!(e.trim().lines().count(), 1, "{a:?}: {e}");
     }
 }
+
+/// `grip formal` on an emitted design whose load port ignores `busy`: that property fails with
+/// its trace, the others keep their verdicts, the exit status is 1; bad arguments are one line.
+#[test]
+fn formal_reports_a_broken_port_with_its_trace_and_refuses_bad_inputs() {
+    let dir = tmp("formal");
+    let config = dir.join("small.json");
+    std::fs::write(
+        &config,
+        r#"{"cores": 1, "max_size": 4, "max_vertices": 8, "max_triangles": 8}"#,
+    )
+    .unwrap();
+    let out = dir.join("build");
+    let o = grip(&[
+        "build",
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-synth",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rtl = out.join("rtl");
+    let top = rtl.join("grip_accelerator.v");
+    let text = std::fs::read_to_string(&top).unwrap();
+    let sound = "s_axis_tready = ~busy_now & axi_live;";
+    assert!(
+        text.contains(sound),
+        "the emitted load port's ready changed"
+    );
+    std::fs::write(&top, text.replace(sound, "s_axis_tready = axi_live;")).unwrap();
+    let traces = dir.join("traces");
+    let o = grip(&[
+        "formal",
+        "--rtl",
+        rtl.to_str().unwrap(),
+        "--depth",
+        "8",
+        "--traces",
+        traces.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let printed = stdout(&o);
+    let lines: Vec<&str> = printed.lines().collect();
+    assert_eq!(lines.len(), 14, "{printed}");
+    let failed: Vec<&&str> = lines.iter().filter(|l| l.contains("FAILED")).collect();
+    assert_eq!(failed.len(), 1, "{printed}");
+    assert!(
+        failed[0].starts_with("axis_load_not_busy: FAILED at clock "),
+        "{printed}"
+    );
+    assert!(traces.join("axis_load_not_busy.vcd").is_file());
+    assert!(
+        lines.contains(&"axil_b_held: proven (k-induction, k = 4)"),
+        "{printed}"
+    );
+    assert_eq!(
+        lines[13], "formal: 11 proven, 1 bounded to 8 clocks, 1 failed",
+        "{printed}"
+    );
+    for (args, words) in [
+        (vec!["--depth", "0"], "--depth 0"),
+        (vec!["--depth", "4", "--induction", "6"], "--induction 6"),
+        (vec!["--rtl", "/nonexistent/rtl"], "/nonexistent/rtl"),
+        (
+            vec!["--config", "/nonexistent/c.json"],
+            "/nonexistent/c.json",
+        ),
+    ] {
+        let mut a = vec!["formal"];
+        a.extend(args);
+        let o = grip(&a);
+        assert!(!o.status.success(), "{a:?}");
+        let e = stderr(&o);
+        assert!(e.contains(words), "{a:?}: {e}");
+        assert_eq!(e.trim().lines().count(), 1, "{a:?}: {e}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

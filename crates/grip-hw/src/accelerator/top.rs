@@ -169,7 +169,7 @@ pub struct Accelerator {
     pub s_axil_rresp: Signal<Out, Bits<2>>,
     pub s_axil_rvalid: Signal<Out, Bit>,
     pub s_axil_rready: Signal<In, Bit>,
-    /// AXI4-Stream load port: header words and payloads (accepted while idle).
+    /// AXI4-Stream load port: header words and payloads (ready only while `busy` is low).
     pub s_axis_tdata: Signal<In, Bits<256>>,
     pub s_axis_tvalid: Signal<In, Bit>,
     pub s_axis_tready: Signal<Out, Bit>,

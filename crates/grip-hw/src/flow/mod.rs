@@ -2,6 +2,7 @@
 //! non-project flow and block design for the ZCU102, the XDC, the register map (Markdown and C
 //! header) and the Yosys resource reports. Every text is generated here; nothing is edited by hand.
 
+pub mod formal;
 pub mod reports;
 pub mod rtl;
 pub mod timing;
@@ -11,3 +12,22 @@ pub mod vivado;
 pub const PART: &str = "xczu9eg-ffvb1156-2-e";
 /// The board's constraints (the repository's `constraints/zcu102.xdc`).
 pub const XDC: &str = include_str!("../../../../constraints/zcu102.xdc");
+
+/// Runs Yosys quietly with `args` (`-p SCRIPT` or `-s FILE`); on failure the error names `what`
+/// and gives the last lines Yosys wrote.
+pub(crate) fn run_yosys<S: AsRef<std::ffi::OsStr>>(args: &[S], what: &str) -> Result<(), String> {
+    let out = std::process::Command::new("yosys")
+        .arg("-q")
+        .args(args)
+        .output()
+        .map_err(|e| format!("cannot run yosys: {e} (install the Debian package `yosys`)"))?;
+    if !out.status.success() {
+        let err = String::from_utf8_lossy(&out.stderr);
+        let tail: Vec<&str> = err.lines().rev().take(5).collect();
+        return Err(format!(
+            "yosys failed on {what}: {}",
+            tail.into_iter().rev().collect::<Vec<_>>().join("\n")
+        ));
+    }
+    Ok(())
+}

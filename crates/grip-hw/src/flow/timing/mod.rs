@@ -12,7 +12,6 @@ pub mod sta;
 mod tests;
 
 use std::path::Path;
-use std::process::Command;
 
 /// The Yosys synthesis every estimate of this project reads (resources and timing alike).
 pub const SYNTH: &str = "synth_xilinx -family xcup -flatten -abc9";
@@ -34,20 +33,7 @@ pub fn synthesise(rtl: &[&Path], top: &str, work: &Path) -> Result<String, Strin
         reads.join("; "),
         json.display()
     );
-    let out = Command::new("yosys")
-        .arg("-q")
-        .arg("-p")
-        .arg(&script)
-        .output()
-        .map_err(|e| format!("cannot run yosys: {e} (install the Debian package `yosys`)"))?;
-    if !out.status.success() {
-        let err = String::from_utf8_lossy(&out.stderr);
-        let tail: Vec<&str> = err.lines().rev().take(5).collect();
-        return Err(format!(
-            "yosys failed on {top}: {}",
-            tail.into_iter().rev().collect::<Vec<_>>().join("\n")
-        ));
-    }
+    super::run_yosys(&["-p", script.as_str()], top)?;
     std::fs::read_to_string(&json).map_err(|e| format!("{}: {e}", json.display()))
 }
 

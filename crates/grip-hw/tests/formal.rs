@@ -1,0 +1,225 @@
+//! The host interface's protocol properties (`flow/formal/host_interface.sv`) on the emitted
+//! accelerator of a small configuration, and each property shown able to fail: a top that breaks
+//! the behaviour it checks is reported failed by it.
+
+use grip_hw::accelerator::top::AcceleratorConfig;
+use grip_hw::cosim::accelerator as acc;
+use grip_hw::flow::formal::{self, Verdict, LABELS};
+use std::path::{Path, PathBuf};
+
+/// One raster core, 4 x 4 frames, 8-entry meshes: the interface logic of every configuration.
+fn small() -> AcceleratorConfig {
+    AcceleratorConfig {
+        cores: 1,
+        max_size: 4,
+        max_vertices: 8,
+        max_triangles: 8,
+    }
+}
+
+/// The small design, emitted and cut, in a folder of its own for the test `name`.
+fn cut(name: &str) -> (PathBuf, PathBuf) {
+    formal::check_tools().unwrap();
+    let dir = std::env::temp_dir().join(format!("grip-formal-test-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let rtl = dir.join("grip_accelerator.v");
+    std::fs::write(&rtl, acc::verilog(&small())).unwrap();
+    let il = formal::cut_design(&[rtl.as_path()], &dir).unwrap();
+    (dir, il)
+}
+
+#[test]
+fn the_host_interface_follows_the_axi_protocols() {
+    let (dir, il) = cut("sound");
+    let smt = formal::prepare(&il, None, &dir).unwrap();
+    let verdicts = formal::check(&smt, formal::DEPTH, formal::INDUCTION_DEPTH, &dir).unwrap();
+    let listed: Vec<&str> = verdicts.iter().map(|(l, _)| *l).collect();
+    assert_eq!(listed, LABELS);
+    for (l, v) in &verdicts {
+        println!("{l}: {v}");
+        assert!(!matches!(v, Verdict::Failed { .. }), "{l}: {v}");
+    }
+    // the AXI4-Lite slave's properties close by induction: they hold in every reachable state
+    for (l, v) in verdicts.iter().filter(|(l, _)| l.starts_with("axil_")) {
+        assert!(matches!(v, Verdict::Proven { .. }), "{l}: {v}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A top with the accelerator's ports that passes every port through except `altered`
+/// (`assign PORT = EXPR;` lines replacing the plain ones); `flip` toggles every clock.
+fn altered_top(altered: &[(&str, &str)]) -> String {
+    const OUTPUTS: [(&str, u32); 13] = [
+        ("s_axil_awready", 1),
+        ("s_axil_wready", 1),
+        ("s_axil_bresp", 2),
+        ("s_axil_bvalid", 1),
+        ("s_axil_arready", 1),
+        ("s_axil_rdata", 32),
+        ("s_axil_rresp", 2),
+        ("s_axil_rvalid", 1),
+        ("s_axis_tready", 1),
+        ("m_axis_tdata", 256),
+        ("m_axis_tvalid", 1),
+        ("m_axis_tlast", 1),
+        ("busy", 1),
+    ];
+    const INPUTS: [(&str, u32); 15] = [
+        ("clock", 1),
+        ("aresetn", 1),
+        ("s_axil_awaddr", 8),
+        ("s_axil_awvalid", 1),
+        ("s_axil_wdata", 32),
+        ("s_axil_wstrb", 4),
+        ("s_axil_wvalid", 1),
+        ("s_axil_bready", 1),
+        ("s_axil_araddr", 8),
+        ("s_axil_arvalid", 1),
+        ("s_axil_rready", 1),
+        ("s_axis_tdata", 256),
+        ("s_axis_tvalid", 1),
+        ("s_axis_tlast", 1),
+        ("m_axis_tready", 1),
+    ];
+    let width = |w: u32| {
+        if w == 1 {
+            String::new()
+        } else {
+            format!("[{}:0] ", w - 1)
+        }
+    };
+    let mut ports = Vec::new();
+    let mut v = String::new();
+    for (n, w) in INPUTS {
+        ports.push(n.to_string());
+        v += &format!("    input wire {}{n};\n", width(w));
+    }
+    for (n, w) in OUTPUTS {
+        ports.push(n.to_string());
+        v += &format!(
+            "    output wire {}{n};\n    wire {}e_{n};\n",
+            width(w),
+            width(w)
+        );
+    }
+    v += "    reg flip = 1'b0;\n    always @(posedge clock) flip <= !flip;\n";
+    v += "    reg e_bvalid_q = 1'b0;\n    always @(posedge clock) e_bvalid_q <= e_s_axil_bvalid;\n";
+    let conns: Vec<String> = INPUTS
+        .iter()
+        .map(|(n, _)| format!(".{n}({n})"))
+        .chain(OUTPUTS.iter().map(|(n, _)| format!(".{n}(e_{n})")))
+        .collect();
+    v += &format!(
+        "    grip_accelerator_as_emitted emitted({});\n",
+        conns.join(", ")
+    );
+    for (n, _) in OUTPUTS {
+        match altered.iter().find(|(p, _)| *p == n) {
+            Some((_, e)) => v += &format!("    assign {n} = {e};\n"),
+            None => v += &format!("    assign {n} = e_{n};\n"),
+        }
+    }
+    format!(
+        "module grip_accelerator({});\n{v}endmodule\n",
+        ports.join(", ")
+    )
+}
+
+/// Each property against a top that breaks it: the property's bounded check fails.
+#[test]
+fn each_property_reports_the_behaviour_it_forbids() {
+    let breaks: [(&str, &[(&str, &str)]); 13] = [
+        (
+            "axil_idle_in_reset",
+            &[("s_axil_arready", "e_s_axil_arready | !aresetn")],
+        ),
+        // BVALID dropped before BREADY
+        (
+            "axil_b_held",
+            &[("s_axil_bvalid", "e_s_axil_bvalid & flip")],
+        ),
+        (
+            "axil_r_held",
+            &[("s_axil_rdata", "e_s_axil_rdata ^ {31'b0, flip}")],
+        ),
+        // a response nobody asked for
+        (
+            "axil_b_requested",
+            &[("s_axil_bvalid", "e_s_axil_bvalid | (aresetn & flip)")],
+        ),
+        (
+            "axil_r_requested",
+            &[("s_axil_rvalid", "e_s_axil_rvalid | (aresetn & flip)")],
+        ),
+        // a second write taken while the first one's response waits
+        (
+            "axil_one_in_flight",
+            &[
+                (
+                    "s_axil_awready",
+                    "e_s_axil_awready | (e_s_axil_bvalid & s_axil_awvalid & s_axil_wvalid)",
+                ),
+                (
+                    "s_axil_wready",
+                    "e_s_axil_wready | (e_s_axil_bvalid & s_axil_awvalid & s_axil_wvalid)",
+                ),
+            ],
+        ),
+        // the write response a clock late
+        (
+            "axil_b_answered",
+            &[("s_axil_bvalid", "e_bvalid_q & e_s_axil_bvalid")],
+        ),
+        (
+            "axil_r_answered",
+            &[("s_axil_rvalid", "e_s_axil_rvalid & flip")],
+        ),
+        // data taken without its address
+        (
+            "axil_write_whole",
+            &[("s_axil_wready", "e_s_axil_wready ^ (aresetn & flip)")],
+        ),
+        (
+            "axis_trace_idle_in_reset",
+            &[("m_axis_tvalid", "e_m_axis_tvalid | !aresetn")],
+        ),
+        // TVALID lowered before TREADY
+        (
+            "axis_trace_held",
+            &[("m_axis_tvalid", "e_m_axis_tvalid & flip")],
+        ),
+        (
+            "axis_load_idle_in_reset",
+            &[("s_axis_tready", "e_s_axis_tready | !aresetn")],
+        ),
+        // the load port ready while a run is under way
+        (
+            "axis_load_not_busy",
+            &[("s_axis_tready", "e_s_axis_tready | busy")],
+        ),
+    ];
+    let listed: Vec<&str> = breaks.iter().map(|(l, _)| *l).collect();
+    assert_eq!(listed, LABELS, "one broken top per property");
+    let (dir, il) = cut("broken");
+    for (label, altered) in breaks {
+        let work = dir.join(label);
+        std::fs::create_dir_all(&work).unwrap();
+        let smt = formal::prepare(&il, Some(&altered_top(altered)), &work).unwrap();
+        let i = LABELS.iter().position(|l| *l == label).unwrap();
+        let v = formal::bounded(&smt[i], formal::DEPTH, &work.join("trace.vcd")).unwrap();
+        match &v {
+            Verdict::Failed { trace, .. } => assert!(trace.is_file(), "{label}: no trace"),
+            _ => panic!("{label} missed the top that breaks it: {v}"),
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_unknown_file_is_a_clear_error() {
+    let dir = std::env::temp_dir().join(format!("grip-formal-test-missing-{}", std::process::id()));
+    let e = formal::cut_design(&[Path::new("/nonexistent/grip_accelerator.v")], &dir).unwrap_err();
+    assert!(e.contains("yosys failed"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
