@@ -101,6 +101,14 @@ impl AcceleratorConfig {
         Ok(())
     }
 
+    /// "1 raster core", "10 raster cores": the count as the generated files name it.
+    pub fn cores_phrase(&self) -> String {
+        match self.cores {
+            1 => "1 raster core".into(),
+            n => format!("{n} raster cores"),
+        }
+    }
+
     /// The INFO register's value.
     pub fn info(&self) -> u32 {
         self.cores as u32 | ((self.max_size as u32) << 8) | (regmap::VERSION << 18)
