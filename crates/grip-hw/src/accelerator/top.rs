@@ -306,7 +306,10 @@ pub struct Accelerator {
     done_flag: DFF<Bit>,
     converged: DFF<Bit>,
     cycles: DFF<Bits<32>>,
-    m_eff: Signal<Local, Bits<11>>,
+    /// M as run, registered: it derives from the SAMPLES register alone, and its clamps and
+    /// the sorter's last index behind it made the 21-core build's longest path into the
+    /// resampler's address (a start comes clocks after any register write).
+    m_eff: DFF<Bits<11>>,
     idx_next: Signal<Local, Bits<11>>,
     last_core: Signal<Local, Bit>,
     /// The union tree's leaves, a power of two of them (`docs/accelerator.md`, "The round's
@@ -609,6 +612,7 @@ impl Logic for Accelerator {
             done_flag,
             converged,
             cycles,
+            m_eff,
             start_go,
             trace_req,
             better,
@@ -757,12 +761,12 @@ impl Logic for Accelerator {
         self.sigma_min[4].next = self.regs.sigma_min_pitch.val();
         self.sigma_min[5].next = self.regs.sigma_min_yaw.val();
         // M as run: 0 counts as 1, more than the capacity as the capacity
-        self.m_eff.next = self.regs.samples.val();
+        self.m_eff.d.next = self.regs.samples.val();
         if self.regs.samples.val() == self.zero11.val() {
-            self.m_eff.next = self.one11.val();
+            self.m_eff.d.next = self.one11.val();
         }
         if self.regs.samples.val() > self.max_m.val() {
-            self.m_eff.next = self.max_m.val();
+            self.m_eff.d.next = self.max_m.val();
         }
         // round bookkeeping
         self.idx_next.next = self.idx.q.val() + self.one11.val();
@@ -1004,7 +1008,7 @@ impl Logic for Accelerator {
         self.weigh.alpha_box.next = self.regs.alpha_box.val();
         self.weigh.alpha_raw.next = self.regs.alpha_raw.val();
         self.weigh.alpha_edge.next = self.regs.alpha_edge.val();
-        self.sorter.samples.next = self.m_eff.val();
+        self.sorter.samples.next = self.m_eff.q.val();
         // the sorter's memory: the weights as they are weighed, the launch keys of the start poses
         // as they are loaded and of the children as they are written (never at the same time)
         // (a key is written a clock after its pose: a child's after the diffuser's last write
@@ -1048,9 +1052,9 @@ impl Logic for Accelerator {
         }
         self.sum_next.next = self.sum.q.val() + bit_cast::<27, 17>(self.weigh.weight.val());
         self.tau_mul.a.next = bit_cast::<18, 17>(self.regs.tau.val());
-        self.tau_mul.b.next = bit_cast::<12, 11>(self.m_eff.val());
+        self.tau_mul.b.next = bit_cast::<12, 11>(self.m_eff.q.val());
         // resampler and diffuser
-        self.resampler.samples.next = self.m_eff.val();
+        self.resampler.samples.next = self.m_eff.q.val();
         self.resampler.clear.next = self.state.q.val() == RunState::SortWait;
         // sorted entries -> draw weights -> the resampler's CDF
         self.draw.sharpness.next = self.regs.sharpness.val();
@@ -1225,7 +1229,7 @@ impl Logic for Accelerator {
             }
             RunState::Launch => {
                 self.idx.d.next = self.idx_next.val();
-                if self.last_core.val() | (self.idx_next.val() == self.m_eff.val()) {
+                if self.last_core.val() | (self.idx_next.val() == self.m_eff.q.val()) {
                     if self.overlapped.q.val() {
                         // the next round renders: now weigh the one before
                         self.overlapped.d.next = false;
@@ -1261,7 +1265,7 @@ impl Logic for Accelerator {
                         self.sel[i].d.next = false;
                     }
                     self.sel[0].d.next = true;
-                    if self.round_end.q.val() == self.m_eff.val() {
+                    if self.round_end.q.val() == self.m_eff.q.val() {
                         // the iteration's last round: weigh it
                         self.idx.d.next = self.round_start.q.val();
                         self.state.d.next = RunState::WeighStart;
@@ -1308,7 +1312,7 @@ impl Logic for Accelerator {
                     self.best_yaw.d.next = self.diffuser.r_yaw.val();
                 }
                 self.t_data.d.next = self.trace_word.val();
-                self.t_last.d.next = self.idx_next.val() == self.m_eff.val();
+                self.t_last.d.next = self.idx_next.val() == self.m_eff.q.val();
                 self.t_valid.d.next = self.trace_on.q.val();
                 self.state.d.next = RunState::Trace;
             }
@@ -1325,7 +1329,7 @@ impl Logic for Accelerator {
                             self.sel[i].d.next = false;
                         }
                         self.sel[0].d.next = true;
-                        if self.round_end.q.val() == self.m_eff.val() {
+                        if self.round_end.q.val() == self.m_eff.q.val() {
                             self.state.d.next = RunState::Check;
                         } else {
                             // the next round was launched before this one was weighed
@@ -1361,7 +1365,7 @@ impl Logic for Accelerator {
                 }
             }
             RunState::Load => {
-                if self.rank.q.val() < self.m_eff.val() {
+                if self.rank.q.val() < self.m_eff.q.val() {
                     self.rank.d.next = self.rank.q.val() + self.one11.val();
                     self.push_valid.d.next = true;
                 } else if !self.push_valid.q.val() & !self.draw.busy.val() {
@@ -1374,7 +1378,7 @@ impl Logic for Accelerator {
             RunState::DrawWait => {
                 if !self.resampler.busy.val()
                     & !self.diffuser.busy.val()
-                    & (self.diffuser.written.val() == self.m_eff.val())
+                    & (self.diffuser.written.val() == self.m_eff.q.val())
                 {
                     self.state.d.next = RunState::Anneal;
                 }
