@@ -83,12 +83,7 @@ fn check(a: &FormalArgs, work: &Path) -> Result<Vec<(&'static str, Verdict)>, In
         None => {
             let hw = match &a.config {
                 Some(p) => crate::cmd_build::load_config(Some(p))?,
-                None => grip_hw::accelerator::top::AcceleratorConfig {
-                    cores: 1,
-                    max_size: 4,
-                    max_vertices: 8,
-                    max_triangles: 8,
-                },
+                None => formal::small_config(),
             };
             let rtl = work.join("grip_accelerator.v");
             std::fs::write(&rtl, acc::verilog(&hw))

@@ -26,6 +26,17 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// `grip COMMAND ARGS...` fails with one line on stderr that contains `words`.
+fn refuses(command: &str, args: &[&str], words: &str) {
+    let mut a = vec![command];
+    a.extend(args);
+    let o = grip(&a);
+    assert!(!o.status.success(), "{a:?}");
+    let e = stderr(&o);
+    assert!(e.contains(words), "{a:?}: {e}");
+    assert_eq!(e.trim().lines().count(), 1, "{a:?}: {e}");
+}
+
 #[test]
 fn render_writes_depth_and_edges_for_both_engines() {
     let d = tmp("render");
@@ -731,13 +742,7 @@ fn report_bad_inputs_give_one_line_errors() {
         (vec!["--scene", "no-such-scene"], "--scene 'no-such-scene'"),
         (vec!["--scene", "x", "--synthetic"], "cannot be used with"),
     ] {
-        let mut a = vec!["report"];
-        a.extend(args.iter());
-        let o = grip(&a);
-        assert!(!o.status.success(), "{args:?}");
-        let e = stderr(&o);
-        assert!(e.contains(needle), "{args:?}: {e}");
-        assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
+        refuses("report", &args, needle);
     }
 }
 
@@ -790,13 +795,7 @@ fn timing_prints_the_verdict_and_refuses_bad_inputs() {
         (vec!["--rtl", r, "--period", "0"], "--period 0"),
         (vec!["--rtl", r, "--top", "nothere"], "nothere"),
     ] {
-        let mut a = vec!["timing"];
-        a.extend(args);
-        let o = grip(&a);
-        assert!(!o.status.success(), "{a:?}");
-        let e = stderr(&o);
-        assert!(e.contains(words), "{a:?}: {e}");
-        assert_eq!(e.trim().lines().count(), 1, "{a:?}: {e}");
+        refuses("timing", &args, words);
     }
 }
 
@@ -868,13 +867,7 @@ fn formal_reports_a_broken_port_with_its_trace_and_refuses_bad_inputs() {
             "/nonexistent/c.json",
         ),
     ] {
-        let mut a = vec!["formal"];
-        a.extend(args);
-        let o = grip(&a);
-        assert!(!o.status.success(), "{a:?}");
-        let e = stderr(&o);
-        assert!(e.contains(words), "{a:?}: {e}");
-        assert_eq!(e.trim().lines().count(), 1, "{a:?}: {e}");
+        refuses("formal", &args, words);
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

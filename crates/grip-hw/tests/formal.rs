@@ -2,20 +2,9 @@
 //! accelerator of a small configuration, and each property shown able to fail: a top that breaks
 //! the behaviour it checks is reported failed by it.
 
-use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::cosim::accelerator as acc;
 use grip_hw::flow::formal::{self, Verdict, LABELS};
 use std::path::{Path, PathBuf};
-
-/// One raster core, 4 x 4 frames, 8-entry meshes: the interface logic of every configuration.
-fn small() -> AcceleratorConfig {
-    AcceleratorConfig {
-        cores: 1,
-        max_size: 4,
-        max_vertices: 8,
-        max_triangles: 8,
-    }
-}
 
 /// The small design, emitted and cut, in a folder of its own for the test `name`.
 fn cut(name: &str) -> (PathBuf, PathBuf) {
@@ -24,7 +13,7 @@ fn cut(name: &str) -> (PathBuf, PathBuf) {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let rtl = dir.join("grip_accelerator.v");
-    std::fs::write(&rtl, acc::verilog(&small())).unwrap();
+    std::fs::write(&rtl, acc::verilog(&formal::small_config())).unwrap();
     let il = formal::cut_design(&[rtl.as_path()], &dir).unwrap();
     (dir, il)
 }

@@ -6,10 +6,12 @@
 //! sampling units and the large memories ([`CUT`]) become free inputs (Yosys `cutpoint`). That
 //! over-approximates what the cut blocks can do, so a property proven with them cut holds for the
 //! whole design; a failure may then be one the real blocks cannot produce, which its trace shows.
-//! Each property is first checked by bounded model checking from the bitstream's initial state
-//! (ARESETn free at every clock); those that pass are then tried together by k-induction, and
-//! the ones induction cannot carry stay "bounded".
+//! The properties are first tried together by k-induction, dropping those it cannot carry; the
+//! rest are proven once their base case, bounded model checking from the bitstream's initial
+//! state (ARESETn free at every clock), passes. The others are checked bounded and stay
+//! "bounded" unless they fail.
 
+use crate::accelerator::top::AcceleratorConfig;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -58,6 +60,18 @@ pub const CUT: [&str; 11] = [
 pub const DEPTH: u32 = 24;
 /// Depth of the k-induction (at most the bounded depth).
 pub const INDUCTION_DEPTH: u32 = 4;
+
+/// The configuration the checks run on unless told otherwise: one raster core, 4 x 4 frames,
+/// 8-entry meshes. The host interface does not depend on the sizes, and the solver's work grows
+/// with the cores.
+pub fn small_config() -> AcceleratorConfig {
+    AcceleratorConfig {
+        cores: 1,
+        max_size: 4,
+        max_vertices: 8,
+        max_triangles: 8,
+    }
+}
 
 /// What a check concluded about one property.
 #[derive(Clone, Debug, PartialEq, Eq)]
