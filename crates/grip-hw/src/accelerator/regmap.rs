@@ -46,9 +46,9 @@ registers! {
     INFO = 0x08, ReadOnly, 32,
         "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort).";
     SAMPLES = 0x0C, ReadWrite, 11,
-        "M, samples per iteration, 1..=1024.";
+        "M, samples per iteration, 1..=1024 (taken when a run starts: a write during a run counts for the next).";
     MAX_ITERATIONS = 0x10, ReadWrite, 16,
-        "Iteration limit, 1..=65535.";
+        "Iteration limit, 1..=65535 (taken when a run starts, as SAMPLES).";
     ITERATIONS = 0x14, ReadOnly, 16,
         "Iterations the last run made.";
     CYCLES = 0x18, ReadOnly, 32,

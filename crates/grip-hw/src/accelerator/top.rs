@@ -308,8 +308,11 @@ pub struct Accelerator {
     cycles: DFF<Bits<32>>,
     /// M as run, registered: it derives from the SAMPLES register alone, and its clamps and
     /// the sorter's last index behind it made the 21-core build's longest path into the
-    /// resampler's address (a start comes clocks after any register write).
+    /// resampler's address (a start comes clocks after any register write). Held through a
+    /// run, with the iteration limit, so that a write during a run cannot move the ends the
+    /// controller waits for (the diffuser's children count would never equal a smaller M).
     m_eff: DFF<Bits<11>>,
+    run_iterations: DFF<Bits<16>>,
     idx_next: Signal<Local, Bits<11>>,
     last_core: Signal<Local, Bit>,
     /// The union tree's leaves, a power of two of them (`docs/accelerator.md`, "The round's
@@ -509,6 +512,7 @@ impl Accelerator {
             converged: Default::default(),
             cycles: Default::default(),
             m_eff: Default::default(),
+            run_iterations: Default::default(),
             idx_next: Default::default(),
             last_core: Default::default(),
             leaf_busy: (0..leaves).map(|_| Default::default()).collect(),
@@ -613,6 +617,7 @@ impl Logic for Accelerator {
             converged,
             cycles,
             m_eff,
+            run_iterations,
             start_go,
             trace_req,
             better,
@@ -729,11 +734,10 @@ impl Logic for Accelerator {
         self.start_go.d.next = self.start_ok.val();
         self.annealing.d.next = self.state.q.val() == RunState::Anneal;
         // the run's results clear at once, so that a host polling DONE never sees the last run's
+        // (a start while busy changes nothing, not even the next run's trace request)
         if self.start_ok.val() {
             self.done_flag.d.next = false;
             self.converged.d.next = false;
-        }
-        if self.regs.start.val() {
             self.trace_req.d.next = self.regs.trace.val();
         }
         self.regs.done.next = self.done_flag.q.val();
@@ -760,13 +764,19 @@ impl Logic for Accelerator {
         self.sigma_min[3].next = self.regs.sigma_min_roll.val();
         self.sigma_min[4].next = self.regs.sigma_min_pitch.val();
         self.sigma_min[5].next = self.regs.sigma_min_yaw.val();
-        // M as run: 0 counts as 1, more than the capacity as the capacity
-        self.m_eff.d.next = self.regs.samples.val();
-        if self.regs.samples.val() == self.zero11.val() {
-            self.m_eff.d.next = self.one11.val();
-        }
-        if self.regs.samples.val() > self.max_m.val() {
-            self.m_eff.d.next = self.max_m.val();
+        // M and the iteration limit as run, taken while idle: 0 samples count as 1, more than
+        // the capacity as the capacity
+        self.m_eff.d.next = self.m_eff.q.val();
+        self.run_iterations.d.next = self.run_iterations.q.val();
+        if self.state.q.val() == RunState::Idle {
+            self.run_iterations.d.next = self.regs.max_iterations.val();
+            self.m_eff.d.next = self.regs.samples.val();
+            if self.regs.samples.val() == self.zero11.val() {
+                self.m_eff.d.next = self.one11.val();
+            }
+            if self.regs.samples.val() > self.max_m.val() {
+                self.m_eff.d.next = self.max_m.val();
+            }
         }
         // round bookkeeping
         self.idx_next.next = self.idx.q.val() + self.one11.val();
@@ -1348,7 +1358,7 @@ impl Logic for Accelerator {
                     self.converged.d.next = true;
                     self.done_flag.d.next = true;
                     self.state.d.next = RunState::Idle;
-                } else if (self.it.q.val() + self.one16.val()) >= self.regs.max_iterations.val() {
+                } else if (self.it.q.val() + self.one16.val()) >= self.run_iterations.q.val() {
                     self.done_flag.d.next = true;
                     self.state.d.next = RunState::Idle;
                 } else {
