@@ -1,12 +1,13 @@
-//! `grip formal [--config FILE | --rtl DIR] [--depth N] [--induction K] [--traces DIR]`: the
-//! host interface's protocol properties (AXI4-Lite slave, AXI4-Stream load and trace ports)
-//! checked on an emitted accelerator with Yosys and yosys-smtbmc (z3), one line per property:
+//! `grip formal [--config FILE | --rtl DIR] [--depth N] [--induction K] [--bound]
+//! [--traces DIR]`: the host interface's protocol properties (AXI4-Lite slave, AXI4-Stream load
+//! and trace ports) and the controller's (a start while busy changes nothing; with `--bound`,
+//! every run ends within its bound) checked on an emitted accelerator with Yosys and yosys-smtbmc (z3), one line per property:
 //! proven, bounded to N clocks, or failed with its counterexample trace (VCD).
 
 use crate::common::say;
 use clap::Args;
 use grip_hw::cosim::accelerator as acc;
-use grip_hw::flow::formal::{self, Verdict};
+use grip_hw::flow::formal::{self, bound, restart, Verdict};
 use grip_model::InputError;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -27,6 +28,10 @@ pub struct FormalArgs {
     /// Depth of the k-induction that proves a property for every clock.
     #[arg(long, value_name = "K", default_value_t = formal::INDUCTION_DEPTH)]
     pub induction: u32,
+    /// Also check the controller's bound (every run ends with DONE within a bound of the
+    /// configuration): bounded checks as deep as whole runs, several minutes each.
+    #[arg(long)]
+    pub bound: bool,
     /// Where counterexample traces (one VCD per failed property) are written; created only when
     /// a property fails.
     #[arg(long, value_name = "DIR", default_value = "formal-traces")]
@@ -66,9 +71,8 @@ pub fn run(a: FormalArgs) -> Result<ExitCode, InputError> {
         .filter(|(_, v)| matches!(v, Verdict::Proven { .. }))
         .count();
     say(&format!(
-        "formal: {proven} proven, {} bounded to {} clocks, {failed} failed",
-        verdicts.len() - proven - failed,
-        a.depth
+        "formal: {proven} proven, {} bounded, {failed} failed",
+        verdicts.len() - proven - failed
     ));
     Ok(if failed == 0 {
         ExitCode::SUCCESS
@@ -108,6 +112,25 @@ fn check(a: &FormalArgs, work: &Path) -> Result<Vec<(&'static str, Verdict)>, In
                 a.depth
             ));
             formal::check(&smt, a.depth, a.induction, &work.join("traces"))
+        })
+        .and_then(|mut verdicts| {
+            spinner.set_message("a start while busy: two copies side by side (Yosys, z3)");
+            let smt = restart::prepare(&paths, &work.join("restart"))?;
+            let v = restart::check(&smt, a.depth, a.induction, &work.join("traces"))?;
+            verdicts.push((restart::LABEL, v));
+            if a.bound {
+                for (n, c) in bound::CHECKED.iter().enumerate() {
+                    let (s, i) = (c.samples, c.iterations);
+                    spinner.set_message(format!(
+                        "every run ends: {s} sample(s), {i} iteration(s) (Yosys, z3; minutes)"
+                    ));
+                    let work = work.join(format!("bound-{n}"));
+                    let (smt, clocks, depth) = bound::prepare(&paths, c, &work)?;
+                    let v = bound::check(&smt, depth, clocks, &work.join("traces"))?;
+                    verdicts.push((bound::LABELS[n], v));
+                }
+            }
+            Ok(verdicts)
         });
     spinner.finish_and_clear();
     result.map_err(InputError::new)

@@ -42,7 +42,8 @@ enum Command {
     Build(cmd_build::BuildArgs),
     /// A static timing estimate of an emitted design at the accelerator's clock.
     Timing(cmd_timing::TimingArgs),
-    /// Check the host interface's AXI protocol properties formally (Yosys, yosys-smtbmc, z3).
+    /// Check the host interface's AXI protocol properties and the controller formally (Yosys,
+    /// yosys-smtbmc, z3).
     Formal(cmd_formal::FormalArgs),
     /// The accelerator's latency per detection from RTL simulation, next to the paper's tables.
     Report(cmd_report::ReportArgs),

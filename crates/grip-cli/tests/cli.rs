@@ -842,7 +842,7 @@ fn formal_reports_a_broken_port_with_its_trace_and_refuses_bad_inputs() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let printed = stdout(&o);
     let lines: Vec<&str> = printed.lines().collect();
-    assert_eq!(lines.len(), 14, "{printed}");
+    assert_eq!(lines.len(), 15, "{printed}");
     let failed: Vec<&&str> = lines.iter().filter(|l| l.contains("FAILED")).collect();
     assert_eq!(failed.len(), 1, "{printed}");
     assert!(
@@ -855,7 +855,11 @@ fn formal_reports_a_broken_port_with_its_trace_and_refuses_bad_inputs() {
         "{printed}"
     );
     assert_eq!(
-        lines[13], "formal: 11 proven, 1 bounded to 8 clocks, 1 failed",
+        lines[13], "start_while_busy_ignored: proven (k-induction, k = 4)",
+        "{printed}"
+    );
+    assert_eq!(
+        lines[14], "formal: 12 proven, 1 bounded, 1 failed",
         "{printed}"
     );
     for (args, words) in [

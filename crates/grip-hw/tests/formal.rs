@@ -3,7 +3,7 @@
 //! the behaviour it checks is reported failed by it.
 
 use grip_hw::cosim::accelerator as acc;
-use grip_hw::flow::formal::{self, Verdict, LABELS};
+use grip_hw::flow::formal::{self, restart, Verdict, LABELS};
 use std::path::{Path, PathBuf};
 
 /// The small design, emitted and cut, in a folder of its own for the test `name`.
@@ -211,4 +211,113 @@ fn an_unknown_file_is_a_clear_error() {
     let e = formal::cut_design(&[Path::new("/nonexistent/grip_accelerator.v")], &dir).unwrap_err();
     assert!(e.contains("yosys failed"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The small design's Verilog, with `edit` applied (`from` replaced by `to`, which must occur),
+/// in a folder of its own for the test `name`.
+fn emitted(name: &str, edit: Option<(&str, &str)>) -> (PathBuf, PathBuf) {
+    formal::check_tools().unwrap();
+    let dir = std::env::temp_dir().join(format!("grip-formal-test-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut verilog = acc::verilog(&formal::small_config());
+    if let Some((from, to)) = edit {
+        assert_eq!(verilog.matches(from).count(), 1, "{from}");
+        verilog = verilog.replace(from, to);
+    }
+    let rtl = dir.join("grip_accelerator.v");
+    std::fs::write(&rtl, verilog).unwrap();
+    (dir, rtl)
+}
+
+#[test]
+fn a_start_while_busy_changes_nothing() {
+    let (dir, rtl) = emitted("restart", None);
+    let smt = restart::prepare(&[rtl.as_path()], &dir).unwrap();
+    let v = restart::check(&smt, formal::DEPTH, formal::INDUCTION_DEPTH, &dir).unwrap();
+    println!("{}: {v}", restart::LABEL);
+    assert!(matches!(v, Verdict::Proven { .. }), "{v}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_start_taken_while_busy_is_reported() {
+    // a start in the middle of a run restarts it; a start while busy sets the next run's trace
+    // request
+    let edits = [
+        (
+            "start_ok = regs$start & ~settling & (state$q == RunState$Idle) & ~start_go$q;",
+            "start_ok = regs$start & ~settling & ~start_go$q;",
+        ),
+        (
+            "trace_req$d = trace_req$q;",
+            "trace_req$d = regs$start ? regs$trace : trace_req$q;",
+        ),
+    ];
+    for (n, edit) in edits.into_iter().enumerate() {
+        let (dir, rtl) = emitted(&format!("restart-broken-{n}"), Some(edit));
+        let smt = restart::prepare(&[rtl.as_path()], &dir).unwrap();
+        let v = restart::check(&smt, formal::DEPTH, formal::INDUCTION_DEPTH, &dir).unwrap();
+        println!("{}: {v}", edit.1);
+        match v {
+            Verdict::Failed { trace, .. } => assert!(trace.exists(), "{}", trace.display()),
+            v => panic!("{}: {v}", edit.1),
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// The controller's bound prepared for both checked runs, and a run that ends reached under the
+/// contracts: the deep checks (full tier) say something.
+#[test]
+fn a_run_ends_under_the_blocks_contracts() {
+    use grip_hw::flow::formal::bound;
+    let (dir, rtl) = emitted("bound-cover", None);
+    for (n, c) in bound::CHECKED.iter().enumerate() {
+        let work = dir.join(format!("run-{n}"));
+        let (smt, bound, depth) = bound::prepare(&[rtl.as_path()], c, &work).unwrap();
+        assert_eq!(u64::from(depth), bound + bound::PRELUDE);
+        assert!(bound::run_ends(&smt, depth, &work).unwrap(), "{c:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Full tier (`scripts/test.sh --full`): the controller's bound, deep checks that take minutes.
+#[cfg(feature = "full-tier")]
+mod full_tier {
+    use super::*;
+    use grip_hw::flow::formal::bound;
+
+    #[test]
+    fn every_run_ends_within_its_bound() {
+        let (dir, rtl) = emitted("bound", None);
+        for (n, c) in bound::CHECKED.iter().enumerate() {
+            let work = dir.join(format!("run-{n}"));
+            let (smt, bound, depth) = bound::prepare(&[rtl.as_path()], c, &work).unwrap();
+            let v = bound::check(&smt, depth, bound, &work).unwrap();
+            println!("{} ({c:?}, bound {bound}): {v}", bound::LABEL);
+            assert_eq!(v, Verdict::Bounded { depth }, "{c:?}");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// A controller that waits at the end of the resampling phase for one child more than there
+    /// are samples never ends its run: the bound fails with a trace.
+    #[test]
+    fn a_run_that_never_ends_is_reported() {
+        let edit = (
+            "(diffuser$written == m_eff$q)",
+            "(diffuser$written == (m_eff$q + 11'd1))",
+        );
+        let (dir, rtl) = emitted("bound-broken", Some(edit));
+        let c = bound::CHECKED[1];
+        let (smt, bound, depth) = bound::prepare(&[rtl.as_path()], &c, &dir).unwrap();
+        let v = bound::check(&smt, depth, bound, &dir).unwrap();
+        println!("{}: {v}", edit.1);
+        match v {
+            Verdict::Failed { trace, .. } => assert!(trace.exists(), "{}", trace.display()),
+            v => panic!("{}: {v}", edit.1),
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

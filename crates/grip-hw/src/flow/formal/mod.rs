@@ -11,6 +11,10 @@
 //! state (ARESETn free at every clock), passes. The others are checked bounded and stay
 //! "bounded" unless they fail.
 
+pub mod bound;
+mod everted;
+pub mod restart;
+
 use crate::accelerator::top::AcceleratorConfig;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -125,11 +129,9 @@ fn yosys(script: &str, work: &Path, name: &str) -> Result<(), String> {
     )
 }
 
-/// The accelerator of the Verilog files `rtl` with its datapath cut ([`CUT`]), flattened, as
-/// Yosys RTLIL in `work` (module `grip_accelerator`). The slow step, done once per design.
-pub fn cut_design(rtl: &[&Path], work: &Path) -> Result<PathBuf, String> {
-    std::fs::create_dir_all(work).map_err(|e| format!("{}: {e}", work.display()))?;
-    let il = work.join("grip_accelerator_cut.il");
+/// A Yosys script that reads the Verilog files `rtl` (top `grip_accelerator`) and leaves the
+/// cells of the blocks of [`CUT`] selected, each pattern required to match.
+fn read_with_cut_cells(rtl: &[&Path]) -> String {
     let mut s = String::new();
     for p in rtl {
         s += &format!("read_verilog {}\n", p.display());
@@ -142,7 +144,39 @@ pub fn cut_design(rtl: &[&Path], work: &Path) -> Result<PathBuf, String> {
         .iter()
         .map(|c| format!("grip_accelerator/t:{c}"))
         .collect();
-    s += &format!("cutpoint {}\n", cells.join(" "));
+    s += &format!("select {}\n", cells.join(" "));
+    s
+}
+
+/// The formal wrapper `top` of the Verilog file `wrapper` around the design `il`, with the one
+/// assertion it holds, as an SMT-LIB file in `work` (Yosys step `name`).
+fn wrapped_smt2(
+    il: &Path,
+    wrapper: &Path,
+    top: &str,
+    work: &Path,
+    name: &str,
+) -> Result<PathBuf, String> {
+    let smt = work.join(format!("{name}.smt2"));
+    let script = format!(
+        "read_rtlil {}\nread_verilog -sv -formal {}\nhierarchy -check -top {top}\n\
+         proc\nflatten\nopt_clean\nasync2sync\nopt -fast\ndffunmap\n\
+         select -assert-count 1 t:$assert\nwrite_smt2 -wires {}\n",
+        il.display(),
+        wrapper.display(),
+        smt.display()
+    );
+    yosys(&script, work, name)?;
+    Ok(smt)
+}
+
+/// The accelerator of the Verilog files `rtl` with its datapath cut ([`CUT`]), flattened, as
+/// Yosys RTLIL in `work` (module `grip_accelerator`). The slow step, done once per design.
+pub fn cut_design(rtl: &[&Path], work: &Path) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(work).map_err(|e| format!("{}: {e}", work.display()))?;
+    let il = work.join("grip_accelerator_cut.il");
+    let mut s = read_with_cut_cells(rtl);
+    s += "cutpoint %\nselect -clear\n";
     s += "hierarchy -top grip_accelerator\nflatten\nopt_clean\n";
     s += &format!("write_rtlil {}\n", il.display());
     yosys(&s, work, "cut")?;
@@ -196,15 +230,28 @@ enum Run {
     Failed(u32, Vec<String>),
 }
 
-fn smtbmc(smt: &Path, depth: u32, induction: bool, vcd: &Path) -> Result<Run, String> {
+/// What a solver run looks for.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Assertions, checked from step `skip` to `depth`.
+    Bounded { skip: u32 },
+    /// k-induction at `depth`.
+    Induction,
+    /// Every cover statement reached within `depth` (passes when all are).
+    Cover,
+}
+
+fn smtbmc(smt: &Path, depth: u32, mode: Mode, vcd: &Path) -> Result<Run, String> {
     let mut c = Command::new("yosys-smtbmc");
     // --unroll: z3 4.8 given the per-state functions of `write_smt2` did not finish the first
     // step in ten minutes; with the steps unrolled into plain terms a step takes about a second
     c.args(["-s", "z3", "--unroll", "--noprogress"]);
-    if induction {
-        c.arg("-i");
-    }
-    c.arg("-t").arg(depth.to_string());
+    match mode {
+        Mode::Bounded { skip } if skip > 0 => c.arg("-t").arg(format!("{skip}:{depth}")),
+        Mode::Bounded { .. } => c.arg("-t").arg(depth.to_string()),
+        Mode::Induction => c.arg("-i").arg("-t").arg(depth.to_string()),
+        Mode::Cover => c.arg("-c").arg("-t").arg(depth.to_string()),
+    };
     c.arg("--dump-vcd").arg(vcd).arg(smt);
     let out = c.output().map_err(|e| {
         format!("cannot run yosys-smtbmc: {e} (install the Debian packages `yosys` and `z3`)")
@@ -251,7 +298,7 @@ fn smtbmc(smt: &Path, depth: u32, induction: bool, vcd: &Path) -> Result<Run, St
 /// The bounded check of one prepared property file (from [`prepare`]) to `depth` clocks, the
 /// counterexample to `vcd`.
 pub fn bounded(smt: &Path, depth: u32, vcd: &Path) -> Result<Verdict, String> {
-    Ok(match smtbmc(smt, depth, false, vcd)? {
+    Ok(match smtbmc(smt, depth, Mode::Bounded { skip: 0 }, vcd)? {
         Run::Passed => Verdict::Bounded { depth },
         Run::Failed(step, _) => Verdict::Failed {
             step,
@@ -278,7 +325,7 @@ pub fn check(
     while !inductive.is_empty() {
         let labels: Vec<&str> = inductive.iter().map(|&i| LABELS[i]).collect();
         join_properties(smt, &labels, &set)?;
-        match smtbmc(&set, k, true, &vcd)? {
+        match smtbmc(&set, k, Mode::Induction, &vcd)? {
             Run::Passed => break,
             Run::Failed(_, failed) => {
                 let before = inductive.len();
