@@ -301,6 +301,35 @@ mod full_tier {
         let _ = std::fs::remove_dir_all(&dir);
     }
 
+    /// The shipped configuration's host interface (`grip build`'s default: 10 cores, 200 x 200,
+    /// 4,096-entry meshes): the same verdicts as the small one's.
+    #[test]
+    fn the_shipped_configuration_follows_the_axi_protocols() {
+        use grip_hw::accelerator::top::AcceleratorConfig;
+        formal::check_tools().unwrap();
+        let dir =
+            std::env::temp_dir().join(format!("grip-formal-test-shipped-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let rtl = dir.join("grip_accelerator.v");
+        std::fs::write(&rtl, acc::verilog(&AcceleratorConfig::default())).unwrap();
+        let il = formal::cut_design(&[rtl.as_path()], &dir).unwrap();
+        let smt = formal::prepare(&il, None, &dir).unwrap();
+        let verdicts = formal::check(&smt, formal::DEPTH, formal::INDUCTION_DEPTH, &dir).unwrap();
+        for (l, v) in &verdicts {
+            println!("{l}: {v}");
+            assert!(!matches!(v, Verdict::Failed { .. }), "{l}: {v}");
+        }
+        for (l, v) in verdicts.iter().filter(|(l, _)| l.starts_with("axil_")) {
+            assert!(matches!(v, Verdict::Proven { .. }), "{l}: {v}");
+        }
+        let smt = restart::prepare(&[rtl.as_path()], &dir.join("restart")).unwrap();
+        let v = restart::check(&smt, formal::DEPTH, formal::INDUCTION_DEPTH, &dir).unwrap();
+        println!("{}: {v}", restart::LABEL);
+        assert!(matches!(v, Verdict::Proven { .. }), "{v}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
     /// A controller that waits at the end of the resampling phase for one child more than there
     /// are samples never ends its run: the bound fails with a trace.
     #[test]
