@@ -5,10 +5,11 @@ use clap::Args;
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::cosim::accelerator::Job;
 use grip_hw::cosim::Sim;
+use grip_model::frame_scale::{margin_at, FrameScale, ImageViews};
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::sampling::{start, Detection, FixedEngine, FloatEngine, SamplerConfig};
 use grip_model::scene::{read_detections, results_csv, DetectionEntry, ResultRow, Scene};
-use grip_model::{Camera, InputError, Observation, Pose};
+use grip_model::{InputError, Pose};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -73,6 +74,12 @@ pub struct EstimateArgs {
     /// the samples are shared among them in turn.
     #[arg(long, value_name = "P,P", default_value = "25,50")]
     pub start_depths: String,
+    /// full: every detection at the image's resolution (the paper); auto: a detection whose box
+    /// is wider or taller than the frame is rendered and scored at half resolution (a halved
+    /// camera, a 2x2-reduced depth image, docs/sampler.md); a number N: one whose box is wider
+    /// or taller than N pixels.
+    #[arg(long, value_name = "S", default_value = "full")]
+    pub frame_scale: String,
     /// Output BOP results CSV.
     #[arg(long, value_name = "RESULTS.csv")]
     pub out: PathBuf,
@@ -151,6 +158,7 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         sharpness: a.sharpness,
         window_margin: (!a.whole_frame).then_some(a.window_margin),
         start_percentiles,
+        frame_scale: FrameScale::parse(&a.frame_scale)?,
         ..SamplerConfig::default()
     };
     Ok(cfg)
@@ -196,16 +204,17 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         );
     }
     let bar = crate::common::progress(mine.len() as u64, "detections");
-    let mut cache: BTreeMap<u32, (Camera, Observation)> = BTreeMap::new();
+    let mut cache: BTreeMap<u32, ImageViews> = BTreeMap::new();
     let mut rows = Vec::new();
     // the rtl engine runs every detection in one simulation after this loop
     let mut rtl_jobs = Vec::new();
+    let mut rtl_factors = Vec::new();
     for (k, d) in mine.iter().enumerate() {
         if let std::collections::btree_map::Entry::Vacant(slot) = cache.entry(d.image_id) {
-            slot.insert(scene.observation(d.image_id)?);
+            let (cam, obs) = scene.observation(d.image_id)?;
+            slot.insert(ImageViews::new(cam, obs));
         }
-        let (cam, obs) = &cache[&d.image_id];
-        let det = Detection {
+        let full = Detection {
             bbox: d.bbox,
             score: d.score,
         };
@@ -216,6 +225,17 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
                 k,
                 d.image_id
             ))
+        };
+        // the detection's resolution: its camera, observation, box and window margin
+        let factor = cfg.frame_scale.factor(&full, cfg.size);
+        let (cam, obs, det) = cache
+            .get_mut(&d.image_id)
+            .expect("cached above")
+            .for_detection(&full, factor)
+            .map_err(|e| bad_det(InputError::new(e)))?;
+        let cfg = SamplerConfig {
+            window_margin: margin_at(cfg.window_margin, factor),
+            ..cfg.clone()
         };
         let st = start(&det, obs, cam, &mesh, &cfg).map_err(bad_det)?;
         // what the engines and the accelerator score against: the detection's inlier window
@@ -254,12 +274,13 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
                 };
                 job.check(&hw).map_err(|e| bad_det(InputError::new(e)))?;
                 rtl_jobs.push(job);
+                rtl_factors.push(factor);
                 continue;
             }
         };
         let time = t0.elapsed().as_secs_f64();
         let row = result_row(d, a.obj_id, &pose, weight, time);
-        bar.suspend(|| say(&summary_line(d, &row, iters, converged, time)));
+        bar.suspend(|| say(&summary_line(d, &row, iters, converged, time, factor)));
         rows.push(row);
         bar.inc(1);
     }
@@ -294,12 +315,21 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         if a.work.is_none() {
             let _ = std::fs::remove_dir_all(&work);
         }
-        for (d, r) in mine.iter().zip(&results) {
+        for ((d, r), &factor) in mine.iter().zip(&results).zip(&rtl_factors) {
             // the accelerator's time at its 200 MHz clock
             let time = r.cycles as f64 / ACCELERATOR_HZ;
             let weight = f64::from(r.best_weight) / 65536.0;
             let row = result_row(d, a.obj_id, &r.best.to_pose(), weight, time);
-            bar.suspend(|| say(&summary_line(d, &row, r.iterations, r.converged, time)));
+            bar.suspend(|| {
+                say(&summary_line(
+                    d,
+                    &row,
+                    r.iterations,
+                    r.converged,
+                    time,
+                    factor,
+                ))
+            });
             rows.push(row);
             bar.inc(1);
         }
@@ -351,9 +381,15 @@ fn summary_line(
     iters: u32,
     converged: bool,
     time: f64,
+    factor: u32,
 ) -> String {
+    let half = if factor == 2 {
+        " at half resolution"
+    } else {
+        ""
+    };
     format!(
-        "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}: weight {:.4} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
+        "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}: weight {:.4}{half} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
         d.scene_id, d.image_id, row.obj_id, d.bbox[0], d.bbox[1], d.bbox[2], d.bbox[3], d.score, row.score,
         if converged { " (converged)" } else { "" }, time, 1000.0 * time / f64::from(iters.max(1)), row.t[0], row.t[1], row.t[2]
     )

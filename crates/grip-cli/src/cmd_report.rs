@@ -9,6 +9,7 @@ use clap::Args;
 use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh, Job};
 use grip_hw::cosim::schedule::{detection_clocks, ClockFloor};
 use grip_hw::cosim::Sim;
+use grip_model::frame_scale::{margin_at, FrameScale, ImageViews};
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::sampling::{start, Detection, SamplerConfig};
 use grip_model::scene::{read_detections, Scene};
@@ -61,6 +62,14 @@ pub struct ReportArgs {
     /// background (the default without --scene).
     #[arg(long)]
     pub synthetic: bool,
+    /// With --scene: full, auto (a box larger than the frame rendered and scored at half
+    /// resolution) or a box side N in pixels above which it is (as `grip estimate`).
+    #[arg(long, value_name = "S", default_value = "full")]
+    pub frame_scale: String,
+    /// Draw the paper's figure 5 for this design (ms per iteration per class, split into render,
+    /// pass, weighing and sampling) beside table 1's per-detection bars, as a PNG.
+    #[arg(long, value_name = "PNG")]
+    pub plot: Option<PathBuf>,
     /// Write one row per simulated detection to this CSV file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
@@ -72,6 +81,8 @@ struct Case {
     class: &'static YcbModel,
     origin: Option<Origin>,
     job: Job,
+    /// 2 when the detection is rendered and scored at half resolution (`--frame-scale auto`).
+    factor: u32,
 }
 
 /// A scene detection: scene and image ids and its place in `detections.json`.
@@ -90,6 +101,8 @@ struct Figures {
     rounds: f64,
     passes: f64,
     packed: f64,
+    /// The resampling phases' clocks (and the start's key sort) per iteration of the detection.
+    sampling: f64,
 }
 
 impl Figures {
@@ -118,6 +131,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             "--iterations and --detection-iterations: expected at least 1 (at most 1000 simulated)",
         ));
     }
+    FrameScale::parse(&a.frame_scale)?;
     if a.per_class == 0 {
         return Err(InputError::new("--per-class 0: expected at least 1"));
     }
@@ -204,12 +218,29 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
                 rounds: mean(|x| x.rounds),
                 passes: mean(|x| x.round_passes),
                 packed: mean(|x| x.packed),
+                sampling: (resample
+                    .iter()
+                    .take(fd.len().saturating_sub(1))
+                    .sum::<u64>()
+                    + once) as f64
+                    / n,
             }
         })
         .collect();
     if let Some(path) = &a.csv {
         let text = csv(&cases, &results, &figures, &a);
         write_all_or_nothing(&[(path.clone(), text.into_bytes())])?;
+    }
+    if let Some(path) = &a.plot {
+        let title = format!(
+            "{} cores, M = {}, {} x {} frame, {} iterations per detection, 200 MHz",
+            hw.cores, a.samples, a.size, a.size, a.detection_iterations
+        );
+        crate::plot::latency_plot(
+            path,
+            &title,
+            &latency_bars(&cases, &figures, a.detection_iterations),
+        )?;
     }
     say("");
     let projected = if d > k_sim {
@@ -292,6 +323,7 @@ fn synthetic_cases(a: &ReportArgs, models: &[&'static YcbModel]) -> Result<Vec<C
                 class: m,
                 origin: None,
                 job,
+                factor: 1,
             })
         })
         .collect()
@@ -312,6 +344,7 @@ fn scene_cases(
         samples: a.samples,
         max_iterations: a.iterations,
         size: a.size,
+        frame_scale: FrameScale::parse(&a.frame_scale)?,
         ..SamplerConfig::default()
     };
     cfg.validate()?;
@@ -344,12 +377,22 @@ fn scene_cases(
                 .map_err(bad)?;
             if let std::collections::btree_map::Entry::Vacant(slot) = observations.entry(d.image_id)
             {
-                slot.insert(scene.observation(d.image_id)?);
+                let (cam, obs) = scene.observation(d.image_id)?;
+                slot.insert(ImageViews::new(cam, obs));
             }
-            let (cam, obs) = &observations[&d.image_id];
-            let det = Detection {
+            let full = Detection {
                 bbox: d.bbox,
                 score: d.score,
+            };
+            let factor = cfg.frame_scale.factor(&full, cfg.size);
+            let (cam, obs, det) = observations
+                .get_mut(&d.image_id)
+                .expect("cached above")
+                .for_detection(&full, factor)
+                .map_err(bad)?;
+            let cfg = SamplerConfig {
+                window_margin: margin_at(cfg.window_margin, factor),
+                ..cfg.clone()
             };
             let st = start(&det, obs, cam, mesh, &cfg).map_err(|e| bad(e.to_string()))?;
             cases.push(Case {
@@ -370,6 +413,7 @@ fn scene_cases(
                     seed: 1 + k as u64,
                     launch_ordered: true,
                 },
+                factor,
             });
         }
     }
@@ -448,6 +492,45 @@ fn scene_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
     }
 }
 
+/// Per class (in the order of `cases`), the medians over its detections of each phase's ms per
+/// iteration and of the ms per detection. The phases of a detection: render, the rounds' slowest
+/// renders (the rounds floor less its passes); pass, the union passes; sampling, the resampling
+/// phases from the model's draws; weighing and fixed costs, what the detection's clocks hold
+/// beyond those (the weighing of the last round, launches, pipeline fill).
+fn latency_bars(cases: &[Case], figures: &[Figures], d: u32) -> Vec<crate::plot::LatencyBar> {
+    let mut classes: Vec<&'static str> = Vec::new();
+    for c in cases {
+        if !classes.contains(&c.class.name) {
+            classes.push(c.class.name);
+        }
+    }
+    let ms = |clocks: f64| clocks / 200e3;
+    classes
+        .into_iter()
+        .map(|name| {
+            let mine: Vec<&Figures> = cases
+                .iter()
+                .zip(figures)
+                .filter(|(c, _)| c.class.name == name)
+                .map(|(_, f)| f)
+                .collect();
+            let med = |g: &dyn Fn(&Figures) -> f64| median(mine.iter().map(|f| g(f)).collect());
+            let per_iteration = |f: &Figures| f.ms_per_detection / f64::from(d.max(1));
+            crate::plot::LatencyBar {
+                class: name.to_string(),
+                phases_ms: [
+                    med(&|f| ms(f.rounds - f.passes)),
+                    med(&|f| ms(f.passes)),
+                    med(&|f| (per_iteration(f) - ms(f.rounds + f.sampling)).max(0.0)),
+                    med(&|f| ms(f.sampling)),
+                ],
+                detection_ms: med(&|f| f.ms_per_detection),
+                paper_ms: paper(name).map(|(p, t, _)| (f64::from(p), f64::from(t))),
+            }
+        })
+        .collect()
+}
+
 /// The median (the mean of the middle two of an even count).
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -470,7 +553,8 @@ fn csv(
     let d = a.detection_iterations;
     let mut s = String::from(
         "class,scene,image,detection,cores,samples,iterations_simulated,clocks_simulated,\
-         ms_per_detection,detection_iterations,floor_rounds_ms,floor_passes_ms,floor_packed_ms\n",
+         ms_per_detection,detection_iterations,floor_rounds_ms,floor_passes_ms,floor_packed_ms,\
+         resolution_divisor\n",
     );
     for ((c, r), f) in cases.iter().zip(results).zip(figures) {
         let (scene, image, det) =
@@ -483,7 +567,7 @@ fn csv(
                     )
                 });
         s += &format!(
-            "{},{scene},{image},{det},{},{},{},{},{:.3},{d},{:.3},{:.3},{:.3}\n",
+            "{},{scene},{image},{det},{},{},{},{},{:.3},{d},{:.3},{:.3},{:.3},{}\n",
             c.class.name,
             a.cores,
             c.job.cfg.samples,
@@ -493,6 +577,7 @@ fn csv(
             Figures::floor_ms(f.rounds, d),
             Figures::floor_ms(f.passes, d),
             Figures::floor_ms(f.packed, d),
+            c.factor,
         );
     }
     s

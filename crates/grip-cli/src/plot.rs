@@ -1,5 +1,5 @@
-//! A small PNG line plot (accuracy against threshold), drawn directly into an RGB buffer with a
-//! built-in 5 x 7 pixel font, so no font files or system libraries are needed.
+//! Small PNG plots (accuracy against threshold; latency per class), drawn directly into an RGB
+//! buffer with a built-in 5 x 7 pixel font, so no font files or system libraries are needed.
 
 use grip_model::image_io::{encode_rgb, write_all_or_nothing};
 use grip_model::InputError;
@@ -21,14 +21,33 @@ const COLOURS: [[u8; 3]; 6] = [
 ];
 
 struct Canvas {
+    w: i32,
+    h: i32,
     px: Vec<[u8; 3]>,
 }
 
 impl Canvas {
-    fn set(&mut self, x: i32, y: i32, c: [u8; 3]) {
-        if (0..W).contains(&x) && (0..H).contains(&y) {
-            self.px[(y * W + x) as usize] = c;
+    fn new(w: i32, h: i32) -> Canvas {
+        Canvas {
+            w,
+            h,
+            px: vec![[255, 255, 255]; (w * h) as usize],
         }
+    }
+    fn set(&mut self, x: i32, y: i32, c: [u8; 3]) {
+        if (0..self.w).contains(&x) && (0..self.h).contains(&y) {
+            self.px[(y * self.w + x) as usize] = c;
+        }
+    }
+    fn rect(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: [u8; 3]) {
+        for y in y0.min(y1)..y0.max(y1) {
+            for x in x0.min(x1)..x0.max(x1) {
+                self.set(x, y, c);
+            }
+        }
+    }
+    fn png(&self) -> Vec<u8> {
+        encode_rgb(self.w as u32, self.h as u32, &self.px)
     }
     fn line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: [u8; 3], thick: i32) {
         let n = (x1 - x0).abs().max((y1 - y0).abs()).max(1);
@@ -71,9 +90,7 @@ pub fn accuracy_plot(
     th: &[f64],
     curves: &[(String, Vec<f64>)],
 ) -> Result<(), InputError> {
-    let mut c = Canvas {
-        px: vec![[255, 255, 255]; (W * H) as usize],
-    };
+    let mut c = Canvas::new(W, H);
     let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let xmax = th.last().copied().unwrap_or(0.1);
     let map = |x: f64, y: f64| {
@@ -114,7 +131,145 @@ pub fn accuracy_plot(
         c.line(LEFT + pw - 300, ly + 6, LEFT + pw - 270, ly + 6, col, 4);
         c.text(LEFT + pw - 262, ly, name, [0, 0, 0], 2);
     }
-    write_all_or_nothing(&[(path.to_path_buf(), encode_rgb(W as u32, H as u32, &c.px))])
+    write_all_or_nothing(&[(path.to_path_buf(), c.png())])
+}
+
+/// One class of the latency plot.
+pub struct LatencyBar {
+    pub class: String,
+    /// ms per iteration spent in each of [`PHASES`].
+    pub phases_ms: [f64; 4],
+    /// ms per detection of this design.
+    pub detection_ms: f64,
+    /// The paper's table 1, ms per detection: FPGA and Titan all-GPU.
+    pub paper_ms: Option<(f64, f64)>,
+}
+
+/// The parts of an iteration in the latency plot.
+pub const PHASES: [&str; 4] = ["render", "pass", "weighing, fixed", "sampling"];
+
+/// The paper's figure 5 for this design (ms per iteration per class, stacked by phase) beside
+/// table 1's per-detection bars (this design, the paper's FPGA and its Titan) for the classes
+/// the paper measured.
+pub fn latency_plot(path: &Path, title: &str, bars: &[LatencyBar]) -> Result<(), InputError> {
+    let (w, h) = (1200, 620);
+    let (top, bottom) = (60, 210);
+    let ph = h - top - bottom;
+    let mut c = Canvas::new(w, h);
+    let black = [0, 0, 0];
+    let grey = [225, 225, 225];
+    c.text(20, 12, title, black, 2);
+    // a panel: axes, a "nice" scale and its grid; returns the pixels per ms
+    let panel = |c: &mut Canvas, x0: i32, x1: i32, max: f64, label: &str| -> f64 {
+        let step = nice_step(max / 5.0);
+        let top_ms = (max / step).ceil().max(1.0) * step;
+        let scale = f64::from(ph) / top_ms;
+        let mut k = 0.0;
+        while k <= top_ms + 1e-9 {
+            let y = top + ph - (k * scale) as i32;
+            c.line(x0, y, x1, y, grey, 1);
+            let text = if step < 1.0 {
+                format!("{k:.1}")
+            } else {
+                format!("{k:.0}")
+            };
+            c.text(x0 - 8 - 12 * text.len() as i32, y - 6, &text, black, 2);
+            k += step;
+        }
+        c.line(x0, top, x0, top + ph, black, 2);
+        c.line(x0, top + ph, x1, top + ph, black, 2);
+        c.text(x0, top - 22, label, black, 2);
+        scale
+    };
+    // left: ms per iteration, stacked by phase
+    let (lx0, lx1) = (80, 760);
+    let max_it = bars
+        .iter()
+        .map(|b| b.phases_ms.iter().sum::<f64>())
+        .fold(0.0, f64::max);
+    let scale = panel(&mut c, lx0, lx1, max_it.max(1e-3), "ms per iteration");
+    let slot = (lx1 - lx0) / bars.len().max(1) as i32;
+    for (k, b) in bars.iter().enumerate() {
+        let x = lx0 + slot * k as i32 + slot / 6;
+        let mut y = top + ph;
+        for (p, &ms) in b.phases_ms.iter().enumerate() {
+            let dy = (ms.max(0.0) * scale).round() as i32;
+            c.rect(x, y - dy, x + slot * 2 / 3, y, COLOURS[p]);
+            y -= dy;
+        }
+        // the class name, written downwards one character per line
+        let name = b.class.split_once('_').map_or(b.class.as_str(), |(_, n)| n);
+        for (i, ch) in name.chars().take(10).enumerate() {
+            c.text(
+                x + slot / 3 - 6,
+                top + ph + 8 + 14 * i as i32,
+                &ch.to_string(),
+                black,
+                2,
+            );
+        }
+    }
+    for (p, name) in PHASES.iter().enumerate() {
+        let x = lx0 + 10 + 170 * p as i32;
+        c.rect(x, h - 22, x + 20, h - 8, COLOURS[p]);
+        c.text(x + 26, h - 22, name, black, 2);
+    }
+    // right: ms per detection against the paper's table 1
+    let (rx0, rx1) = (880, 1180);
+    let table: Vec<&LatencyBar> = bars.iter().filter(|b| b.paper_ms.is_some()).collect();
+    let max_det = table
+        .iter()
+        .map(|b| {
+            let (f, t) = b.paper_ms.unwrap_or_default();
+            b.detection_ms.max(f).max(t)
+        })
+        .fold(0.0, f64::max);
+    let scale = panel(&mut c, rx0, rx1, max_det.max(1e-3), "ms per detection");
+    let slot = (rx1 - rx0) / table.len().max(1) as i32;
+    let series = [[23, 190, 207], [127, 127, 127], [188, 189, 34]];
+    for (k, b) in table.iter().enumerate() {
+        let (f, t) = b.paper_ms.unwrap_or_default();
+        for (s, ms) in [b.detection_ms, f, t].into_iter().enumerate() {
+            let x = rx0 + slot * k as i32 + 4 + (slot - 8) / 3 * s as i32;
+            let dy = (ms * scale).round() as i32;
+            c.rect(
+                x,
+                top + ph - dy,
+                x + (slot - 8) / 3 - 1,
+                top + ph,
+                series[s],
+            );
+        }
+        let name = b.class.split_once('_').map_or(b.class.as_str(), |(_, n)| n);
+        for (i, ch) in name.chars().take(10).enumerate() {
+            c.text(
+                rx0 + slot * k as i32 + slot / 2 - 6,
+                top + ph + 8 + 14 * i as i32,
+                &ch.to_string(),
+                black,
+                2,
+            );
+        }
+    }
+    for (s, name) in ["this design", "paper fpga", "paper titan"]
+        .iter()
+        .enumerate()
+    {
+        let x = rx0 - 60 + 130 * s as i32;
+        c.rect(x, h - 48, x + 20, h - 34, series[s]);
+        c.text(x + 26, h - 48, name, black, 2);
+    }
+    write_all_or_nothing(&[(path.to_path_buf(), c.png())])
+}
+
+/// 1, 2 or 5 times a power of ten, at least `x`.
+fn nice_step(x: f64) -> f64 {
+    let p = 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|&s| s >= x)
+        .unwrap_or(10.0 * p)
 }
 
 /// 5 x 7 glyphs, one byte per row, bit 4 the leftmost column. Upper case draws as lower case;

@@ -713,6 +713,63 @@ fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
         );
     }
     assert_eq!(rows.len(), 4, "{text}");
+    assert!(
+        rows.iter().all(|r| r[col("resolution_divisor")] == "1"),
+        "{text}"
+    );
+    // --frame-scale 1 halves every detection: the same detections, divisor 2, other clocks; and
+    // --plot draws figure 5 as a 1200 x 620 PNG
+    let half_csv = work.join("half.csv");
+    let png = work.join("fig5.png");
+    let o = grip(&[
+        "report",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--per-class",
+        "2",
+        "--cores",
+        "2",
+        "--samples",
+        "6",
+        "--iterations",
+        "2",
+        "--detection-iterations",
+        "10",
+        "--size",
+        "48",
+        "--frame-scale",
+        "1",
+        "--csv",
+        half_csv.to_str().unwrap(),
+        "--plot",
+        png.to_str().unwrap(),
+        "--work",
+        work.join("sim-half").to_str().unwrap(),
+        "--build",
+        work.join("no-build").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    let half = std::fs::read_to_string(&half_csv).unwrap();
+    let half_rows: Vec<Vec<&str>> = half
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(half_rows.len(), rows.len(), "{half}");
+    for (h, f) in half_rows.iter().zip(&rows) {
+        assert_eq!(h[..4], f[..4], "{half}\n{text}");
+        assert_eq!(h[col("resolution_divisor")], "2", "{half}");
+    }
+    let clocks = |rs: &[Vec<&str>]| -> Vec<String> {
+        rs.iter()
+            .map(|r| r[col("clocks_simulated")].to_string())
+            .collect()
+    };
+    assert_ne!(clocks(&half_rows), clocks(&rows), "{half}\n{text}");
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let be = |k: usize| u32::from_be_bytes(bytes[k..k + 4].try_into().unwrap());
+    assert_eq!((be(16), be(20)), (1200, 620));
     // a bad scene writes no CSV
     let none = work.join("none.csv");
     let o = grip(&[
@@ -739,6 +796,7 @@ fn report_bad_inputs_give_one_line_errors() {
         (vec!["--samples", "0"], "--samples 0"),
         (vec!["--cores", "0"], "--cores 0"),
         (vec!["--per-class", "0"], "--per-class 0"),
+        (vec!["--frame-scale", "quarter"], "--frame-scale 'quarter'"),
         (vec!["--scene", "no-such-scene"], "--scene 'no-such-scene'"),
         (vec!["--scene", "x", "--synthetic"], "cannot be used with"),
     ] {

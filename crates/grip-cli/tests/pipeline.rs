@@ -183,6 +183,61 @@ fn scene_estimate_eval_round_trip() {
     assert!(line.contains("100.0%"), "{report}");
 }
 
+/// `--frame-scale 1` halves every detection: the estimate says so on each line, and the soup can
+/// is still found (every instance under 2 cm ADD-S) from the halved camera, box and depth.
+#[test]
+fn estimate_at_half_resolution_still_finds_the_soup_can() {
+    let d = tmp("half");
+    let scene = d.join("000007");
+    let s = scene.to_str().unwrap();
+    ok(&grip(&[
+        "scene",
+        "--out",
+        s,
+        "--models",
+        "tomato_soup_can,foam_brick",
+        "--images",
+        "2",
+        "--seed",
+        "4",
+    ]));
+    let out = d.join("half.csv");
+    let text = ok(&grip(&[
+        "estimate",
+        "--scene",
+        s,
+        "--mesh",
+        "models/005_tomato_soup_can.obj",
+        "--obj-id",
+        "3",
+        "--detections",
+        scene.join("detections.json").to_str().unwrap(),
+        "--frame-scale",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let lines: Vec<&str> = text.lines().filter(|l| l.starts_with("scene 7")).collect();
+    assert_eq!(lines.len(), 2, "{text}");
+    assert!(
+        lines.iter().all(|l| l.contains("at half resolution")),
+        "{text}"
+    );
+    let report = ok(&grip(&[
+        "eval",
+        "--scene",
+        s,
+        "--results",
+        out.to_str().unwrap(),
+    ]));
+    let line = report
+        .lines()
+        .find(|l| l.starts_with("005_tomato_soup_can"))
+        .unwrap_or_else(|| panic!("{report}"));
+    assert!(line.ends_with("100.0%    100.0%"), "{report}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
 #[test]
 fn estimate_and_eval_bad_inputs() {
     let d = tmp("bad");
@@ -250,6 +305,14 @@ fn estimate_and_eval_bad_inputs() {
     one_line_error(&est(&s, &garbage, &[]), "garbage.json");
     one_line_error(&est(&s, &dets, &["--engine", "gpu"]), "--engine");
     one_line_error(&est(&s, &dets, &["--samples", "0"]), "--samples");
+    one_line_error(
+        &est(&s, &dets, &["--frame-scale", "0"]),
+        "--frame-scale '0'",
+    );
+    one_line_error(
+        &est(&s, &dets, &["--frame-scale", "half"]),
+        "--frame-scale 'half'",
+    );
     one_line_error(&est(&s, &dets, &["--alphas", "0.5,0.5,0.5"]), "--alphas");
     one_line_error(&est(&s, &dets, &["--sharpness", "256"]), "--sharpness 256");
     one_line_error(

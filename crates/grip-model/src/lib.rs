@@ -11,6 +11,7 @@ pub mod edges;
 pub mod error;
 pub mod fixed;
 pub mod float_raster;
+pub mod frame_scale;
 pub mod image_io;
 pub mod likelihood;
 pub mod mesh;

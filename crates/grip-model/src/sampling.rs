@@ -7,6 +7,7 @@
 
 use crate::camera::{Camera, CameraQ, Frame};
 use crate::fixed::{Length, RATIO_ONE};
+use crate::frame_scale::FrameScale;
 use crate::likelihood::{score, weight_f64, weight_q16, Alphas, Observation, ScoreParams};
 use crate::mesh::{Mesh, MeshQ};
 use crate::pose::{Pose, PoseQ, MAX_TRANSLATION_M};
@@ -48,6 +49,9 @@ pub struct SamplerConfig {
     /// Start depths as percentiles (0..=100) of the observed depth inside the box: sample i
     /// starts at the `i mod K`-th of these K depths (see [`start`]).
     pub start_percentiles: Vec<u32>,
+    /// Which detections are rendered and scored at half resolution
+    /// ([`crate::frame_scale`]); the engines take the scaled inputs, this only says which.
+    pub frame_scale: FrameScale,
 }
 
 /// Default resampling sharpness (`docs/sampler.md`, step 6).
@@ -98,6 +102,7 @@ impl Default for SamplerConfig {
             sharpness: DEFAULT_SHARPNESS,
             window_margin: Some(DEFAULT_WINDOW_MARGIN),
             start_percentiles: DEFAULT_START_PERCENTILES.to_vec(),
+            frame_scale: FrameScale::Full,
         }
     }
 }
