@@ -3,8 +3,9 @@
 //!
 //! Run: `cargo run --release -p grip-hw --example timing_paths -- (--rtl FILE.v | --json FILE)
 //! --top NAME [--below NS] [--detail N] [--keep-json FILE]`; `--detail N` prints the worst path
-//! of the first N groups. `--rtl` synthesises with the flow's Yosys
-//! script; `--keep-json` saves its netlist for later runs with `--json`.
+//! of the first N groups. The first line is the worst slack over all end points. `--rtl`
+//! synthesises with the flow's Yosys script; `--keep-json` saves its netlist for later runs
+//! with `--json`.
 
 use grip_hw::flow::timing::{self, netlist::Netlist, sta};
 use std::collections::BTreeMap;
@@ -83,6 +84,21 @@ fn main() {
     }
     let mut rows: Vec<_> = groups.into_iter().collect();
     rows.sort_by(|a, b| a.1 .1.total_cmp(&b.1 .1));
+    // the worst slack over every end point, so that a design with none below the margin still
+    // says how close it comes
+    let worst = all
+        .endpoints
+        .iter()
+        .min_by(|a, b| a.slack.total_cmp(&b.slack));
+    if let Some(w) = worst {
+        println!(
+            "worst slack {:+.3} ns over {} end points ({}, {} levels)",
+            w.slack,
+            all.endpoints.len(),
+            w.name,
+            w.levels
+        );
+    }
     println!(
         "{} end points below {below} ns",
         rows.iter().map(|r| r.1 .0).sum::<usize>()

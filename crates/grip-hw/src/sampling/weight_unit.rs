@@ -16,8 +16,8 @@
 use crate::prim::dsp_mul::DspMul27x18;
 use rust_hdl::prelude::*;
 
-/// Width of the four counts.
-pub const COUNT_BITS: usize = 21;
+/// Width of the four counts: the raster core's counters, whose outputs they are.
+pub use crate::raster_core::depth_buffer::COUNT_BITS;
 /// `done` is high (with the weight) this many clocks after the clock in which `start` was taken.
 pub const CYCLES: u32 = 20;
 
