@@ -153,7 +153,7 @@ pub const PHASES: [&str; 4] = ["render", "pass", "weighing, fixed", "sampling"];
 /// the paper measured.
 pub fn latency_plot(path: &Path, title: &str, bars: &[LatencyBar]) -> Result<(), InputError> {
     let (w, h) = (1200, 620);
-    let (top, bottom) = (60, 210);
+    let (top, bottom) = (60, 130);
     let ph = h - top - bottom;
     let mut c = Canvas::new(w, h);
     let black = [0, 0, 0];
@@ -168,11 +168,9 @@ pub fn latency_plot(path: &Path, title: &str, bars: &[LatencyBar]) -> Result<(),
         while k <= top_ms + 1e-9 {
             let y = top + ph - (k * scale) as i32;
             c.line(x0, y, x1, y, grey, 1);
-            let text = if step < 1.0 {
-                format!("{k:.1}")
-            } else {
-                format!("{k:.0}")
-            };
+            // as many decimals as the step needs (0.05 -> 2)
+            let decimals = (-step.log10().floor()).max(0.0) as usize;
+            let text = format!("{k:.decimals$}");
             c.text(x0 - 8 - 12 * text.len() as i32, y - 6, &text, black, 2);
             k += step;
         }
@@ -197,22 +195,13 @@ pub fn latency_plot(path: &Path, title: &str, bars: &[LatencyBar]) -> Result<(),
             c.rect(x, y - dy, x + slot * 2 / 3, y, COLOURS[p]);
             y -= dy;
         }
-        // the class name, written downwards one character per line
-        let name = b.class.split_once('_').map_or(b.class.as_str(), |(_, n)| n);
-        for (i, ch) in name.chars().take(10).enumerate() {
-            c.text(
-                x + slot / 3 - 6,
-                top + ph + 8 + 14 * i as i32,
-                &ch.to_string(),
-                black,
-                2,
-            );
-        }
+        class_label(&mut c, &b.class, lx0 + slot * k as i32, slot, top + ph + 8);
     }
+    let mut x = lx0;
     for (p, name) in PHASES.iter().enumerate() {
-        let x = lx0 + 10 + 170 * p as i32;
         c.rect(x, h - 22, x + 20, h - 8, COLOURS[p]);
         c.text(x + 26, h - 22, name, black, 2);
+        x += 26 + 12 * name.len() as i32 + 30;
     }
     // right: ms per detection against the paper's table 1
     let (rx0, rx1) = (880, 1180);
@@ -240,26 +229,36 @@ pub fn latency_plot(path: &Path, title: &str, bars: &[LatencyBar]) -> Result<(),
                 series[s],
             );
         }
-        let name = b.class.split_once('_').map_or(b.class.as_str(), |(_, n)| n);
-        for (i, ch) in name.chars().take(10).enumerate() {
-            c.text(
-                rx0 + slot * k as i32 + slot / 2 - 6,
-                top + ph + 8 + 14 * i as i32,
-                &ch.to_string(),
-                black,
-                2,
-            );
-        }
+        class_label(&mut c, &b.class, rx0 + slot * k as i32, slot, top + ph + 8);
     }
     for (s, name) in ["this design", "paper fpga", "paper titan"]
         .iter()
         .enumerate()
     {
-        let x = rx0 - 60 + 130 * s as i32;
-        c.rect(x, h - 48, x + 20, h - 34, series[s]);
-        c.text(x + 26, h - 48, name, black, 2);
+        let y = h - 70 + 22 * s as i32;
+        c.rect(rx0, y, rx0 + 20, y + 14, series[s]);
+        c.text(rx0 + 26, y, name, black, 2);
     }
     write_all_or_nothing(&[(path.to_path_buf(), c.png())])
+}
+
+/// A class name without its number, one word per line, centred under its slot: at twice the
+/// glyph size where the longest word fits the slot, else at the glyph size.
+fn class_label(c: &mut Canvas, class: &str, x0: i32, slot: i32, y0: i32) {
+    let name = class.split_once('_').map_or(class, |(_, n)| n);
+    let words: Vec<&str> = name.split('_').collect();
+    let longest = words.iter().map(|w| w.len() as i32).max().unwrap_or(0);
+    let scale = if 12 * longest + 4 <= slot { 2 } else { 1 };
+    for (i, w) in words.iter().enumerate() {
+        let width = 6 * scale * w.len() as i32;
+        c.text(
+            x0 + (slot - width) / 2,
+            y0 + (9 * scale + 2) * i as i32,
+            w,
+            [0, 0, 0],
+            scale,
+        );
+    }
 }
 
 /// 1, 2 or 5 times a power of ten, at least `x`.
