@@ -5,12 +5,12 @@ use clap::Args;
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::cosim::accelerator::Job;
 use grip_hw::cosim::Sim;
-use grip_model::frame_scale::{margin_at, FrameScale, ImageViews};
+use grip_model::frame_scale::{FrameScale, ImageViews, ScaledDetection};
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::sampling::{start, Detection, FixedEngine, FloatEngine, SamplerConfig};
 use grip_model::scene::{read_detections, results_csv, DetectionEntry, ResultRow, Scene};
 use grip_model::{InputError, Pose};
-use std::collections::BTreeMap;
+use std::collections::btree_map::{BTreeMap, Entry};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -210,10 +210,13 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
     let mut rtl_jobs = Vec::new();
     let mut rtl_factors = Vec::new();
     for (k, d) in mine.iter().enumerate() {
-        if let std::collections::btree_map::Entry::Vacant(slot) = cache.entry(d.image_id) {
-            let (cam, obs) = scene.observation(d.image_id)?;
-            slot.insert(ImageViews::new(cam, obs));
-        }
+        let views = match cache.entry(d.image_id) {
+            Entry::Occupied(views) => views.into_mut(),
+            Entry::Vacant(slot) => {
+                let (cam, obs) = scene.observation(d.image_id)?;
+                slot.insert(ImageViews::new(cam, obs))
+            }
+        };
         let full = Detection {
             bbox: d.bbox,
             score: d.score,
@@ -227,16 +230,15 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
             ))
         };
         // the detection's resolution: its camera, observation, box and window margin
-        let factor = cfg.frame_scale.factor(&full, cfg.size);
-        let (cam, obs, det) = cache
-            .get_mut(&d.image_id)
-            .expect("cached above")
-            .for_detection(&full, factor)
+        let ScaledDetection {
+            cam,
+            obs,
+            det,
+            cfg,
+            factor,
+        } = views
+            .for_detection(&full, &cfg)
             .map_err(|e| bad_det(InputError::new(e)))?;
-        let cfg = SamplerConfig {
-            window_margin: margin_at(cfg.window_margin, factor),
-            ..cfg.clone()
-        };
         let st = start(&det, obs, cam, &mesh, &cfg).map_err(bad_det)?;
         // what the engines and the accelerator score against: the detection's inlier window
         let view = st.view(obs);

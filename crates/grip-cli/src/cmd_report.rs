@@ -9,13 +9,13 @@ use clap::Args;
 use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh, Job};
 use grip_hw::cosim::schedule::{detection_clocks, ClockFloor};
 use grip_hw::cosim::Sim;
-use grip_model::frame_scale::{margin_at, FrameScale, ImageViews};
+use grip_model::frame_scale::{FrameScale, ImageViews, ScaledDetection};
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::sampling::{start, Detection, SamplerConfig};
 use grip_model::scene::{read_detections, Scene};
 use grip_model::ycb::{find, YcbModel, MODELS};
 use grip_model::InputError;
-use std::collections::BTreeMap;
+use std::collections::btree_map::{BTreeMap, Entry};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -131,7 +131,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             "--iterations and --detection-iterations: expected at least 1 (at most 1000 simulated)",
         ));
     }
-    FrameScale::parse(&a.frame_scale)?;
+    let frame_scale = FrameScale::parse(&a.frame_scale)?;
     if a.per_class == 0 {
         return Err(InputError::new("--per-class 0: expected at least 1"));
     }
@@ -146,7 +146,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             .collect::<Result<_, _>>()?,
     };
     let mut cases = match &a.scene {
-        Some(dir) => scene_cases(&a, dir, &models)?,
+        Some(dir) => scene_cases(&a, dir, &models, frame_scale)?,
         None => synthetic_cases(&a, &models)?,
     };
     for c in &mut cases {
@@ -336,6 +336,7 @@ fn scene_cases(
     a: &ReportArgs,
     dir: &Path,
     models: &[&'static YcbModel],
+    frame_scale: FrameScale,
 ) -> Result<Vec<Case>, InputError> {
     let scene = Scene::open(dir)?;
     let file = dir.join("detections.json");
@@ -344,7 +345,7 @@ fn scene_cases(
         samples: a.samples,
         max_iterations: a.iterations,
         size: a.size,
-        frame_scale: FrameScale::parse(&a.frame_scale)?,
+        frame_scale,
         ..SamplerConfig::default()
     };
     cfg.validate()?;
@@ -375,25 +376,24 @@ fn scene_cases(
             let mq = mesh
                 .quantize(&grip_model::MeshCapacity::default())
                 .map_err(bad)?;
-            if let std::collections::btree_map::Entry::Vacant(slot) = observations.entry(d.image_id)
-            {
-                let (cam, obs) = scene.observation(d.image_id)?;
-                slot.insert(ImageViews::new(cam, obs));
-            }
+            let views = match observations.entry(d.image_id) {
+                Entry::Occupied(views) => views.into_mut(),
+                Entry::Vacant(slot) => {
+                    let (cam, obs) = scene.observation(d.image_id)?;
+                    slot.insert(ImageViews::new(cam, obs))
+                }
+            };
             let full = Detection {
                 bbox: d.bbox,
                 score: d.score,
             };
-            let factor = cfg.frame_scale.factor(&full, cfg.size);
-            let (cam, obs, det) = observations
-                .get_mut(&d.image_id)
-                .expect("cached above")
-                .for_detection(&full, factor)
-                .map_err(bad)?;
-            let cfg = SamplerConfig {
-                window_margin: margin_at(cfg.window_margin, factor),
-                ..cfg.clone()
-            };
+            let ScaledDetection {
+                cam,
+                obs,
+                det,
+                cfg,
+                factor,
+            } = views.for_detection(&full, &cfg).map_err(bad)?;
             let st = start(&det, obs, cam, mesh, &cfg).map_err(|e| bad(e.to_string()))?;
             cases.push(Case {
                 class: m,
@@ -455,6 +455,18 @@ fn synthetic_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str)
     }
 }
 
+/// The detections' figures grouped by class, the classes in the order of `cases`.
+fn by_class<'a>(cases: &[Case], figures: &'a [Figures]) -> Vec<(&'static str, Vec<&'a Figures>)> {
+    let mut groups: Vec<(&'static str, Vec<&'a Figures>)> = Vec::new();
+    for (c, f) in cases.iter().zip(figures) {
+        match groups.iter_mut().find(|(name, _)| *name == c.class.name) {
+            Some((_, mine)) => mine.push(f),
+            None => groups.push((c.class.name, vec![f])),
+        }
+    }
+    groups
+}
+
 /// One row per class over its scene detections: median, min and max ms per detection and the
 /// floors' medians.
 fn scene_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
@@ -462,19 +474,7 @@ fn scene_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
         "| class | detections | ms per detection ({d} iterations{projected}): median | min | max | clocks per iteration, median | floor of the rounds, ms per detection, median | packed floor, ms per detection, median | paper FPGA | Titan all-GPU | Jetson all-GPU |"
     ));
     say("|---|---|---|---|---|---|---|---|---|---|---|");
-    let mut classes: Vec<&'static str> = Vec::new();
-    for c in cases {
-        if !classes.contains(&c.class.name) {
-            classes.push(c.class.name);
-        }
-    }
-    for name in classes {
-        let mine: Vec<&Figures> = cases
-            .iter()
-            .zip(figures)
-            .filter(|(c, _)| c.class.name == name)
-            .map(|(_, f)| f)
-            .collect();
+    for (name, mine) in by_class(cases, figures) {
         let med = |g: &dyn Fn(&Figures) -> f64| median(mine.iter().map(|f| g(f)).collect());
         let ms: Vec<f64> = mine.iter().map(|f| f.ms_per_detection).collect();
         let (lo, hi) = ms
@@ -498,22 +498,10 @@ fn scene_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
 /// phases from the model's draws; weighing and fixed costs, what the detection's clocks hold
 /// beyond those (the weighing of the last round, launches, pipeline fill).
 fn latency_bars(cases: &[Case], figures: &[Figures], d: u32) -> Vec<crate::plot::LatencyBar> {
-    let mut classes: Vec<&'static str> = Vec::new();
-    for c in cases {
-        if !classes.contains(&c.class.name) {
-            classes.push(c.class.name);
-        }
-    }
-    let ms = |clocks: f64| clocks / 200e3;
-    classes
+    let ms = |clocks: f64| Figures::floor_ms(clocks, 1);
+    by_class(cases, figures)
         .into_iter()
-        .map(|name| {
-            let mine: Vec<&Figures> = cases
-                .iter()
-                .zip(figures)
-                .filter(|(c, _)| c.class.name == name)
-                .map(|(_, f)| f)
-                .collect();
+        .map(|(name, mine)| {
             let med = |g: &dyn Fn(&Figures) -> f64| median(mine.iter().map(|f| g(f)).collect());
             let per_iteration = |f: &Figures| f.ms_per_detection / f64::from(d.max(1));
             crate::plot::LatencyBar {

@@ -622,30 +622,40 @@ fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
         "3",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
+    // the scene's first two detections per class on a small accelerator, the CSV to `csv`
+    let report_scene = |csv: &Path, sim: &str, extra: &[&str]| {
+        let mut args = vec![
+            "report",
+            "--scene",
+            scene.to_str().unwrap(),
+            "--per-class",
+            "2",
+            "--cores",
+            "2",
+            "--samples",
+            "6",
+            "--iterations",
+            "2",
+            "--detection-iterations",
+            "10",
+            "--size",
+            "48",
+            "--csv",
+            csv.to_str().unwrap(),
+        ];
+        let sim = work.join(sim);
+        let no_build = work.join("no-build");
+        args.extend_from_slice(&[
+            "--work",
+            sim.to_str().unwrap(),
+            "--build",
+            no_build.to_str().unwrap(),
+        ]);
+        args.extend_from_slice(extra);
+        grip(&args)
+    };
     let csv = work.join("latency.csv");
-    let o = grip(&[
-        "report",
-        "--scene",
-        scene.to_str().unwrap(),
-        "--per-class",
-        "2",
-        "--cores",
-        "2",
-        "--samples",
-        "6",
-        "--iterations",
-        "2",
-        "--detection-iterations",
-        "10",
-        "--size",
-        "48",
-        "--csv",
-        csv.to_str().unwrap(),
-        "--work",
-        work.join("sim").to_str().unwrap(),
-        "--build",
-        work.join("no-build").to_str().unwrap(),
-    ]);
+    let o = report_scene(&csv, "sim", &[]);
     let out = stdout(&o);
     assert!(o.status.success(), "{out}{}", stderr(&o));
     let dets: serde_json::Value =
@@ -721,33 +731,11 @@ fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
     // --plot draws figure 5 as a 1200 x 620 PNG
     let half_csv = work.join("half.csv");
     let png = work.join("fig5.png");
-    let o = grip(&[
-        "report",
-        "--scene",
-        scene.to_str().unwrap(),
-        "--per-class",
-        "2",
-        "--cores",
-        "2",
-        "--samples",
-        "6",
-        "--iterations",
-        "2",
-        "--detection-iterations",
-        "10",
-        "--size",
-        "48",
-        "--frame-scale",
-        "1",
-        "--csv",
-        half_csv.to_str().unwrap(),
-        "--plot",
-        png.to_str().unwrap(),
-        "--work",
-        work.join("sim-half").to_str().unwrap(),
-        "--build",
-        work.join("no-build").to_str().unwrap(),
-    ]);
+    let o = report_scene(
+        &half_csv,
+        "sim-half",
+        &["--frame-scale", "1", "--plot", png.to_str().unwrap()],
+    );
     assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
     let half = std::fs::read_to_string(&half_csv).unwrap();
     let half_rows: Vec<Vec<&str>> = half

@@ -37,15 +37,13 @@ fn one_line_error(o: &Output, needle: &str) {
     assert!(e.contains(needle), "'{e}' does not name {needle}");
 }
 
-#[test]
-fn scene_estimate_eval_round_trip() {
-    let d = tmp("round");
-    let scene = d.join("000007");
-    let s = scene.to_str().unwrap();
+/// Scene 7 in `dir`: two images of a tomato soup can and a foam brick.
+fn soup_scene(dir: &Path) -> PathBuf {
+    let scene = dir.join("000007");
     ok(&grip(&[
         "scene",
         "--out",
-        s,
+        scene.to_str().unwrap(),
         "--models",
         "tomato_soup_can,foam_brick",
         "--images",
@@ -53,6 +51,14 @@ fn scene_estimate_eval_round_trip() {
         "--seed",
         "4",
     ]));
+    scene
+}
+
+#[test]
+fn scene_estimate_eval_round_trip() {
+    let d = tmp("round");
+    let scene = soup_scene(&d);
+    let s = scene.to_str().unwrap();
     for f in [
         "scene_camera.json",
         "scene_gt.json",
@@ -188,19 +194,8 @@ fn scene_estimate_eval_round_trip() {
 #[test]
 fn estimate_at_half_resolution_still_finds_the_soup_can() {
     let d = tmp("half");
-    let scene = d.join("000007");
+    let scene = soup_scene(&d);
     let s = scene.to_str().unwrap();
-    ok(&grip(&[
-        "scene",
-        "--out",
-        s,
-        "--models",
-        "tomato_soup_can,foam_brick",
-        "--images",
-        "2",
-        "--seed",
-        "4",
-    ]));
     let out = d.join("half.csv");
     let text = ok(&grip(&[
         "estimate",

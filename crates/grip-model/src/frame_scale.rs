@@ -13,7 +13,7 @@
 
 use crate::camera::Camera;
 use crate::likelihood::Observation;
-use crate::sampling::Detection;
+use crate::sampling::{Detection, SamplerConfig};
 use crate::InputError;
 
 /// When a detection is scored at half resolution.
@@ -116,7 +116,7 @@ pub fn half_resolution(cam: &Camera, obs: &Observation) -> Result<(Camera, Obser
 }
 
 /// The inlier window's margin at `factor`: the same width in the full image, rounded up.
-pub fn margin_at(margin: Option<u32>, factor: u32) -> Option<u32> {
+fn margin_at(margin: Option<u32>, factor: u32) -> Option<u32> {
     margin.map(|m| m.div_ceil(factor))
 }
 
@@ -137,20 +137,51 @@ impl ImageViews {
     }
 
     /// The camera, observation and detection a detection is estimated on at `factor` (1 or 2).
+    /// What a detection is estimated from at the scale `cfg.frame_scale` gives it: the camera,
+    /// the observation, the box, and `cfg` with the inlier window's margin at that scale.
     pub fn for_detection(
         &mut self,
         det: &Detection,
-        factor: u32,
-    ) -> Result<(&Camera, &Observation, Detection), String> {
+        cfg: &SamplerConfig,
+    ) -> Result<ScaledDetection<'_>, String> {
+        let factor = cfg.frame_scale.factor(det, cfg.size);
+        let cfg = SamplerConfig {
+            window_margin: margin_at(cfg.window_margin, factor),
+            ..cfg.clone()
+        };
         if factor == 1 {
-            return Ok((&self.full.0, &self.full.1, *det));
+            let (cam, obs) = (&self.full.0, &self.full.1);
+            return Ok(ScaledDetection {
+                cam,
+                obs,
+                det: *det,
+                cfg,
+                factor,
+            });
         }
         if self.half.is_none() {
             self.half = Some(half_resolution(&self.full.0, &self.full.1)?);
         }
         let (cam, obs) = self.half.as_ref().expect("just made");
-        Ok((cam, obs, half_detection(det)))
+        Ok(ScaledDetection {
+            cam,
+            obs,
+            det: half_detection(det),
+            cfg,
+            factor,
+        })
     }
+}
+
+/// A detection at its scale ([`ImageViews::for_detection`]).
+pub struct ScaledDetection<'a> {
+    pub cam: &'a Camera,
+    pub obs: &'a Observation,
+    pub det: Detection,
+    /// The sampler configuration with the margin at this scale.
+    pub cfg: SamplerConfig,
+    /// 1, or 2 at half resolution.
+    pub factor: u32,
 }
 
 #[cfg(test)]
