@@ -6,11 +6,12 @@ use crate::common::say;
 use clap::Args;
 use grip_hw::accelerator::regmap;
 use grip_hw::accelerator::top::AcceleratorConfig;
-use grip_hw::cosim::accelerator::{verilog, CORE_MODULE, TOP};
+use grip_hw::accelerator::{verilog, CORE_MODULE, TOP};
+use grip_hw::blocks;
 use grip_hw::emit::verilog_named;
 use grip_hw::flow::reports::{self, Resources};
 use grip_hw::flow::{rtl, timing, vivado, PART, XDC};
-use grip_hw::raster_core::core::RasterCore;
+use grip_hw::raster_core::RasterCore;
 use grip_model::InputError;
 use rayon::prelude::*;
 use rust_hdl::prelude::*;
@@ -105,28 +106,28 @@ fn synth_blocks(hw: &AcceleratorConfig) -> Vec<(&'static str, String, String)> {
         ),
         (
             "weight unit",
-            "grip_weight_unit".into(),
-            grip_hw::cosim::weight::verilog(),
+            blocks::weight_unit::MODULE.into(),
+            blocks::weight_unit::verilog(),
         ),
         (
             "sorter",
-            "grip_sorter".into(),
-            grip_hw::cosim::sort::verilog(),
+            blocks::sorter::MODULE.into(),
+            blocks::sorter::verilog(),
         ),
         (
             "draw-weight unit",
-            grip_hw::cosim::draw::TOP.into(),
-            grip_hw::cosim::draw::verilog(),
+            blocks::draw_weight::MODULE.into(),
+            blocks::draw_weight::verilog(),
         ),
         (
             "resampler",
-            "grip_resampler".into(),
-            grip_hw::cosim::resample::verilog(),
+            blocks::resampler::MODULE.into(),
+            blocks::resampler::verilog(),
         ),
         (
             "diffuser",
-            "grip_diffuser".into(),
-            grip_hw::cosim::diffuse::verilog(),
+            blocks::diffuser::MODULE.into(),
+            blocks::diffuser::verilog(),
         ),
     ]
 }

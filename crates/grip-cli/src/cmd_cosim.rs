@@ -3,16 +3,19 @@
 
 use clap::Args;
 use grip_hw::accelerator::top::AcceleratorConfig;
-use grip_hw::cosim::{self, Block, Sim};
+use grip_hw::verify::{self, Block, Sim};
+use grip_hw::{accelerator, raster_core};
 use grip_model::InputError;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Args, Debug)]
 pub struct CosimArgs {
-    /// The block: accelerator (the whole estimator on chip; needs --mesh), raster (the whole
-    /// raster core; needs --mesh), its stages pose, vertex, setup, traverse and zbuffer, the
-    /// sampling circuits weight, sort, draw (the draw-weight unit), resample and diffuse.
+    /// The block: accelerator (the whole estimator on chip; needs --mesh), raster_core (needs
+    /// --mesh), its stages pose_unit, vertex_unit, triangle_setup, traversal and depth_buffer,
+    /// the sampling circuits weight_unit, sorter, draw_weight, resampler and diffuser. The
+    /// older names (raster, pose, vertex, setup, traverse, zbuffer, weight, sort, draw,
+    /// resample, diffuse) are still accepted.
     #[arg(value_name = "BLOCK", required_unless_present = "list")]
     pub block: Option<String>,
     /// Print the block names, one per line, and exit.
@@ -23,7 +26,7 @@ pub struct CosimArgs {
     /// `bit-exact: K/N` with K < N, and the exit status is non-zero.
     #[arg(long)]
     pub corrupt: bool,
-    /// Mesh (raster and accelerator only), Wavefront OBJ.
+    /// Mesh (raster_core and accelerator only), Wavefront OBJ.
     #[arg(long, value_name = "OBJ")]
     pub mesh: Option<PathBuf>,
     /// Units of the OBJ's numbers: m or mm.
@@ -70,15 +73,15 @@ enum Target {
 }
 
 fn parse_block(s: &str) -> Result<Target, InputError> {
-    if let Some(b) = Block::ALL.iter().find(|b| b.name() == s) {
-        return Ok(Target::Stage(*b));
+    if let Some(b) = Block::by_name(s) {
+        return Ok(Target::Stage(b));
     }
     match s {
-        "raster" => Ok(Target::Raster),
-        "accelerator" => Ok(Target::Accelerator),
+        verify::RASTER_CORE | verify::RASTER_CORE_ALIAS => Ok(Target::Raster),
+        verify::ACCELERATOR => Ok(Target::Accelerator),
         _ => Err(InputError::new(format!(
             "BLOCK {s}: expected one of {} (grip cosim --list)",
-            cosim::targets().join(", ")
+            verify::targets().join(", ")
         ))),
     }
 }
@@ -89,7 +92,7 @@ const MAX_CASES: usize = 1_000_000;
 pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     let Some(block) = a.block.as_deref() else {
         // clap requires BLOCK unless --list is given
-        for t in cosim::targets() {
+        for t in verify::targets() {
             println!("{t}");
         }
         return Ok(ExitCode::SUCCESS);
@@ -98,7 +101,7 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     let sim = Sim::parse(&a.sim).map_err(InputError::new)?;
     if a.corrupt && sim == Sim::RustHdl {
         // before any case is generated or built
-        return Err(InputError::new(cosim::CORRUPT_NEEDS_A_BENCH));
+        return Err(InputError::new(verify::CORRUPT_NEEDS_A_BENCH));
     }
     let cases = a.cases.unwrap_or(match target {
         Target::Accelerator => 2,
@@ -111,8 +114,8 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     }
     let name = match &target {
         Target::Stage(b) => b.name(),
-        Target::Raster => "raster",
-        Target::Accelerator => "accelerator",
+        Target::Raster => verify::RASTER_CORE,
+        Target::Accelerator => verify::ACCELERATOR,
     };
     // the raster core's run or the accelerator's jobs, built before anything is simulated
     let mut accelerator = None;
@@ -146,7 +149,7 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
             a.samples,
             a.iterations,
             a.seed,
-            jobs.iter().map(|j| cosim::accelerator::checks(&j.program())).sum::<usize>()
+            jobs.iter().map(|j| accelerator::cosim::checks(&j.program())).sum::<usize>()
         )),
         None => crate::common::say(&format!(
             "{name}: {cases} cases from seed {} in {sim}",
@@ -159,21 +162,21 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     let started = std::time::Instant::now();
     // a build configuration's accelerator runs as `grip build` ships it, in its wrapper
     let design = if a.config.is_some() {
-        cosim::accelerator::Design::BlockDesign
+        accelerator::cosim::Design::BlockDesign
     } else {
-        cosim::accelerator::Design::Accelerator
+        accelerator::cosim::Design::Accelerator
     };
     let result = if a.corrupt {
         let bench = match (&target, raster_run, &accelerator) {
-            (Target::Stage(b), _, _) => Ok(cosim::bench_of(*b, cases, a.seed)),
-            (Target::Raster, Some(run), _) => Ok(cosim::raster::bench(&[run])),
+            (Target::Stage(b), _, _) => Ok(b.bench(cases, a.seed)),
+            (Target::Raster, Some(run), _) => Ok(raster_core::cosim::bench(&[run])),
             (Target::Accelerator, _, Some((hw, jobs))) => {
-                cosim::accelerator::bench_of_jobs(hw, jobs, design)
+                accelerator::cosim::bench_of_jobs(hw, jobs, design)
             }
             _ => unreachable!("the raster run and the accelerator's jobs are built above"),
         };
         bench
-            .and_then(|b| cosim::run_corrupted(b, sim, &work))
+            .and_then(|b| verify::run_corrupted(b, sim, &work))
             .map(|(o, p)| {
                 crate::common::say(&format!(
                     "corrupted: bit {} of vector entry {} (an expected word of case {})",
@@ -183,15 +186,15 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
             })
     } else {
         match (&target, raster_run, &accelerator) {
-            (Target::Stage(b), _, _) => cosim::run(*b, cases, a.seed, sim, &work),
-            (Target::Raster, Some(run), _) => cosim::raster::run(&[run], sim, &work),
+            (Target::Stage(b), _, _) => b.run(cases, a.seed, sim, &work),
+            (Target::Raster, Some(run), _) => raster_core::cosim::run(&[run], sim, &work),
             (Target::Accelerator, _, Some((hw, jobs)))
-                if design == cosim::accelerator::Design::BlockDesign =>
+                if design == accelerator::cosim::Design::BlockDesign =>
             {
-                cosim::accelerator::run_through_block_design(hw, jobs, sim, &work, &mut |_| {})
+                accelerator::cosim::run_through_block_design(hw, jobs, sim, &work, &mut |_| {})
             }
             (Target::Accelerator, _, Some((hw, jobs))) => {
-                cosim::accelerator::run(hw, jobs, sim, &work)
+                accelerator::cosim::run(hw, jobs, sim, &work)
             }
             _ => unreachable!("the raster run and the accelerator's jobs are built above"),
         }
@@ -254,9 +257,9 @@ fn mesh_and_size<'a>(
     Ok((path, mesh, size))
 }
 
-fn raster_run(a: &CosimArgs, cases: usize) -> Result<cosim::raster::Run, InputError> {
-    let (path, mesh, size) = mesh_and_size(a, "raster")?;
-    cosim::raster::run_for_mesh(
+fn raster_run(a: &CosimArgs, cases: usize) -> Result<raster_core::cosim::Run, InputError> {
+    let (path, mesh, size) = mesh_and_size(a, a.block.as_deref().unwrap_or(verify::RASTER_CORE))?;
+    raster_core::cosim::run_for_mesh(
         &mesh,
         size,
         cases,
@@ -272,7 +275,7 @@ fn raster_run(a: &CosimArgs, cases: usize) -> Result<cosim::raster::Run, InputEr
 fn accelerator_jobs(
     a: &CosimArgs,
     cases: usize,
-) -> Result<(AcceleratorConfig, Vec<cosim::accelerator::Job>), InputError> {
+) -> Result<(AcceleratorConfig, Vec<accelerator::cosim::Job>), InputError> {
     let (path, mesh, size, hw) = match &a.config {
         Some(cfg) => {
             let hw = crate::cmd_build::load_config(Some(cfg))?;
@@ -294,7 +297,7 @@ fn accelerator_jobs(
     }
     let jobs = (0..cases)
         .map(|k| {
-            let job = cosim::accelerator::job_for_mesh(
+            let job = accelerator::cosim::job_for_mesh(
                 &mesh,
                 size,
                 a.samples,

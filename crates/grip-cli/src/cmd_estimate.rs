@@ -2,9 +2,9 @@
 
 use crate::common::{say, Engine, MeshOpts};
 use clap::Args;
+use grip_hw::accelerator::cosim::Job;
 use grip_hw::accelerator::top::AcceleratorConfig;
-use grip_hw::cosim::accelerator::Job;
-use grip_hw::cosim::Sim;
+use grip_hw::verify::Sim;
 use grip_model::frame_scale::{FrameScale, ImageViews, ScaledDetection};
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::sampling::{start, Detection, FixedEngine, FloatEngine, SamplerConfig};
@@ -299,7 +299,7 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         });
         let done = crate::common::progress(rtl_jobs.len() as u64, "detections in Verilator");
         done.enable_steady_tick(std::time::Duration::from_millis(500));
-        let results = grip_hw::cosim::accelerator::estimate_with_progress(
+        let results = grip_hw::accelerator::cosim::estimate_with_progress(
             &hw,
             &rtl_jobs,
             Sim::Verilator,

@@ -6,7 +6,6 @@
 
 use crate::common::say;
 use clap::Args;
-use grip_hw::cosim::accelerator as acc;
 use grip_hw::flow::formal::{self, bound, restart, Verdict};
 use grip_model::InputError;
 use std::path::{Path, PathBuf};
@@ -90,7 +89,7 @@ fn check(a: &FormalArgs, work: &Path) -> Result<Vec<(&'static str, Verdict)>, In
                 None => formal::small_config(),
             };
             let rtl = work.join("grip_accelerator.v");
-            std::fs::write(&rtl, acc::verilog(&hw))
+            std::fs::write(&rtl, grip_hw::accelerator::verilog(&hw))
                 .map_err(|e| InputError::new(format!("{}: {e}", rtl.display())))?;
             vec![rtl]
         }

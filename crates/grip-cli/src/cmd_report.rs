@@ -6,9 +6,9 @@
 
 use crate::common::say;
 use clap::Args;
-use grip_hw::cosim::accelerator::{estimate_with_progress, job_for_mesh, Job};
-use grip_hw::cosim::schedule::{detection_clocks, ClockFloor};
-use grip_hw::cosim::Sim;
+use grip_hw::accelerator::cosim::{estimate_with_progress, job_for_mesh, Job};
+use grip_hw::accelerator::schedule::{detection_clocks, ClockFloor};
+use grip_hw::verify::Sim;
 use grip_model::frame_scale::{FrameScale, ImageViews, ScaledDetection};
 use grip_model::image_io::write_all_or_nothing;
 use grip_model::sampling::{start, Detection, SamplerConfig};
@@ -534,7 +534,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// per-detection figures.
 fn csv(
     cases: &[Case],
-    results: &[grip_hw::cosim::accelerator::RtlResult],
+    results: &[grip_hw::accelerator::cosim::RtlResult],
     figures: &[Figures],
     a: &ReportArgs,
 ) -> String {

@@ -5,7 +5,7 @@
 
 use crate::common::say;
 use clap::Args;
-use grip_hw::cosim::accelerator::TOP;
+use grip_hw::accelerator::TOP;
 use grip_hw::flow::timing::{self, report};
 use grip_model::InputError;
 use std::path::{Path, PathBuf};

@@ -347,7 +347,7 @@ fn the_shipped_configuration_lints_clean() {
     let vlt = d.join("waivers.vlt");
     std::fs::write(
         &vlt,
-        grip_hw::testkit::accelerator_waivers("grip_raster_core.v"),
+        grip_hw::verify::testkit::accelerator_waivers("grip_raster_core.v"),
     )
     .unwrap();
     let lint = Command::new("verilator")
@@ -416,7 +416,7 @@ fn build_bad_inputs_give_one_line_errors_and_leave_the_output_alone() {
 mod full_tier {
     use super::*;
     use grip_hw::flow::reports::{DEVICE_BRAM36, DEVICE_DSP, DEVICE_FF, DEVICE_LUT};
-    use grip_hw::testkit::CellCounts;
+    use grip_hw::tools::CellCounts;
 
     /// The numbers of one row of `reports/resources.md`: LUT (all), SRL, LUT RAM, FF, DSP48E2,
     /// RAMB36E2, RAMB18E2, RAMB36 tiles.

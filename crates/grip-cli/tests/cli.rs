@@ -318,8 +318,20 @@ fn stdout(o: &Output) -> String {
 
 #[test]
 fn cosim_runs_every_sampling_block_and_ends_with_the_verdict() {
+    // the blocks' names, then two of the older names that scripts may still use
     for block in [
-        "weight", "sort", "resample", "diffuse", "pose", "vertex", "setup", "traverse", "zbuffer",
+        "pose_unit",
+        "vertex_unit",
+        "triangle_setup",
+        "traversal",
+        "depth_buffer",
+        "weight_unit",
+        "sorter",
+        "draw_weight",
+        "resampler",
+        "diffuser",
+        "weight",
+        "zbuffer",
     ] {
         let o = grip(&[
             "cosim", block, "--cases", "6", "--seed", "9", "--sim", "rust-hdl",
@@ -352,6 +364,19 @@ fn cosim_lists_its_blocks_and_a_corrupted_bench_fails() {
     assert_eq!(
         stdout(&o).lines().collect::<Vec<_>>(),
         [
+            "pose_unit",
+            "vertex_unit",
+            "triangle_setup",
+            "traversal",
+            "depth_buffer",
+            "weight_unit",
+            "sorter",
+            "draw_weight",
+            "resampler",
+            "diffuser",
+            "raster_core",
+            "accelerator",
+            // the older names, still accepted
             "pose",
             "vertex",
             "setup",
@@ -363,7 +388,6 @@ fn cosim_lists_its_blocks_and_a_corrupted_bench_fails() {
             "resample",
             "diffuse",
             "raster",
-            "accelerator"
         ]
     );
     for sim in ["verilator", "icarus"] {

@@ -399,7 +399,7 @@ fn without_time(csv: &str) -> Vec<String> {
 /// The full tier runs the paper's 620 samples on 10 cores instead of the small configuration.
 #[test]
 fn estimate_rtl_writes_the_fixed_engines_results() {
-    let (samples, iterations, cores) = if grip_hw::testkit::FULL_TIER {
+    let (samples, iterations, cores) = if grip_hw::verify::testkit::FULL_TIER {
         ("620", "3", "10")
     } else {
         ("12", "3", "3")

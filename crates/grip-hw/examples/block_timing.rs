@@ -4,8 +4,8 @@
 //!
 //! Run: `cargo run --release -p grip-hw --example block_timing [--report DIR] [--keep] [block ...]`.
 
-use grip_hw::cosim::timed_blocks;
 use grip_hw::flow::timing::{self, report};
+use grip_hw::verify::timed_blocks;
 use std::path::PathBuf;
 
 fn main() {

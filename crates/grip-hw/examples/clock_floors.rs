@@ -1,4 +1,4 @@
-//! The clock floors of `grip report` (`cosim::schedule`) over a whole detection: for each of the
+//! The clock floors of `grip report` (`accelerator::schedule`) over a whole detection: for each of the
 //! 15 YCB classes, the detection `grip report` simulates (`job_for_mesh`, 0.5-0.8 m, seed 1 + k,
 //! tau out of reach), run by the model for every iteration, and each iteration's floors on
 //! `cores` cores, with the samples launched in sample order (LAUNCH_ORDER 0). `grip report`
@@ -12,8 +12,10 @@
 //! Run: `cargo run --release -p grip-hw --example clock_floors [cores] [iterations] [classes]`
 //! (defaults 29, 30, all; classes as in `grip report --models`).
 
-use grip_hw::cosim::accelerator::job_for_mesh;
-use grip_hw::cosim::schedule::{launch_key, replay_draws, sample_work, ClockFloor, SampleWork};
+use grip_hw::accelerator::cosim::job_for_mesh;
+use grip_hw::accelerator::schedule::{
+    launch_key, replay_draws, sample_work, ClockFloor, SampleWork,
+};
 use grip_model::rng::HwRng;
 use grip_model::sampling::{diffuse_q, draw_noise, sigmas_at};
 use grip_model::ycb::{find, MODELS};

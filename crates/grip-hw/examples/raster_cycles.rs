@@ -4,9 +4,9 @@
 //!
 //! Run: `cargo run --release -p grip-hw --example raster_cycles [views per model]`.
 
-use grip_hw::cosim::bench::run_with_transcript;
-use grip_hw::cosim::raster;
-use grip_hw::cosim::Sim;
+use grip_hw::raster_core::cosim;
+use grip_hw::verify::bench::run_with_transcript;
+use grip_hw::verify::Sim;
 use grip_model::ycb::MODELS;
 
 fn main() {
@@ -14,9 +14,9 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(8);
-    let runs = raster::ycb_view_runs(views);
+    let runs = cosim::ycb_view_runs(views);
     let work = std::env::temp_dir().join("grip-raster-cycles");
-    let bench = raster::bench(&runs);
+    let bench = cosim::bench(&runs);
     let (out, text, seconds) = run_with_transcript(&bench, Sim::Verilator, &work).expect("run");
     assert!(out.bit_exact(), "{out:?}");
     let clocks: Vec<(u64, u64)> = text
@@ -36,7 +36,7 @@ fn main() {
     let (mut all_c, mut all_b, mut worst) = (0u64, 0u64, 0f64);
     for (k, m) in MODELS.iter().enumerate() {
         let typical: Vec<(u64, u64)> = (0..per)
-            .filter(|&s| raster::is_typical_view(s))
+            .filter(|&s| cosim::is_typical_view(s))
             .map(|s| clocks[k * per + s])
             .collect();
         let c: u64 = typical.iter().map(|x| x.0).sum();

@@ -6,8 +6,8 @@
 //!
 //! Run: `cargo run --release -p grip-hw --example sampling_cycles [seed]`.
 
-use grip_hw::sampling::resampler::{DRAW_OVERHEAD, STEP};
-use grip_hw::sampling::{diffuser, sorter, weight_unit};
+use grip_hw::blocks::resampler::{DRAW_OVERHEAD, STEP};
+use grip_hw::blocks::{diffuser, sorter, weight_unit};
 use grip_model::camera::Camera;
 use grip_model::rng::HwRng;
 use grip_model::sampling::{start, Detection, FixedEngine, Resampler, SamplerConfig};

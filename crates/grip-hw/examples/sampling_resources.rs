@@ -3,11 +3,11 @@
 //!
 //! Run: `cargo run --release -p grip-hw --example sampling_resources [work-dir]`.
 
-use grip_hw::cosim::{diffuse, resample, sort, weight};
+use grip_hw::blocks::gaussian_rng::GaussianRng;
+use grip_hw::blocks::{diffuser, resampler, sorter, weight_unit};
 use grip_hw::emit::verilog_named;
 use grip_hw::flow::reports::Resources;
-use grip_hw::sampling::gaussian::GaussianRng;
-use grip_hw::testkit::{work_dir, yosys_stat};
+use grip_hw::verify::testkit::{work_dir, yosys_stat};
 use rust_hdl::prelude::*;
 use std::path::PathBuf;
 
@@ -19,10 +19,10 @@ fn main() {
     let mut rng = GaussianRng::default();
     rng.connect_all();
     let blocks: Vec<(&str, String)> = vec![
-        ("grip_weight_unit", weight::verilog()),
-        ("grip_sorter", sort::verilog()),
-        ("grip_resampler", resample::verilog()),
-        ("grip_diffuser", diffuse::verilog()),
+        (weight_unit::MODULE, weight_unit::verilog()),
+        (sorter::MODULE, sorter::verilog()),
+        (resampler::MODULE, resampler::verilog()),
+        (diffuser::MODULE, diffuser::verilog()),
         (
             "grip_gaussian_rng",
             verilog_named(&rng, "grip_gaussian_rng"),

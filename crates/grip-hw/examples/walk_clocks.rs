@@ -4,7 +4,7 @@
 //!
 //! Run: `cargo run --release -p grip-hw --example walk_clocks [views per model]`.
 
-use grip_hw::cosim::raster::{is_typical_view, ycb_view_runs};
+use grip_hw::raster_core::cosim::{is_typical_view, ycb_view_runs};
 use grip_model::raster::{FixedRenderer, RasterConfig};
 use grip_model::ycb::MODELS;
 

@@ -3,11 +3,11 @@
 //! and weight. rust-hdl simulation and the emitted Verilog in Verilator and Icarus on small
 //! configurations; lint.
 
+use grip_hw::accelerator::cosim::{self as acc, Design, Job};
+use grip_hw::accelerator::schedule::{detection_clocks, launch_order, ClockFloor};
 use grip_hw::accelerator::top::AcceleratorConfig;
-use grip_hw::cosim::accelerator::{self as acc, Design, Job};
-use grip_hw::cosim::schedule::{detection_clocks, launch_order, ClockFloor};
-use grip_hw::cosim::Sim;
-use grip_hw::testkit::work_dir;
+use grip_hw::verify::testkit::work_dir;
+use grip_hw::verify::Sim;
 use grip_model::shapes::ellipsoid;
 use std::path::{Path, PathBuf};
 
@@ -275,7 +275,7 @@ fn a_run_cut_short_leaves_nothing_behind_in_rust_hdl() {
 #[test]
 fn emitted_accelerator_is_named_and_lint_clean() {
     let dir = tmp("acc_lint");
-    let v = acc::verilog(&small_hw(3));
+    let v = grip_hw::accelerator::verilog(&small_hw(3));
     let modules: Vec<&str> = v.lines().filter(|l| l.starts_with("module ")).collect();
     for m in &modules {
         assert!(!m.contains('$') && m.starts_with("module grip_"), "{m}");
@@ -288,16 +288,21 @@ fn emitted_accelerator_is_named_and_lint_clean() {
         1
     );
     assert_eq!(v.matches("grip_raster_core cores$").count(), 3);
-    let rtl = grip_hw::testkit::write_rtl(&dir, acc::TOP, &v);
+    let rtl = grip_hw::verify::testkit::write_rtl(&dir, grip_hw::accelerator::TOP, &v);
     let vlt = dir.join("waivers.vlt");
     std::fs::write(
         &vlt,
-        grip_hw::testkit::accelerator_waivers("grip_accelerator.v"),
+        grip_hw::verify::testkit::accelerator_waivers("grip_accelerator.v"),
     )
     .unwrap();
-    let out = grip_hw::testkit::run(
+    let out = grip_hw::verify::testkit::run(
         std::process::Command::new("verilator")
-            .args(["--lint-only", "-Wall", "--top-module", acc::TOP])
+            .args([
+                "--lint-only",
+                "-Wall",
+                "--top-module",
+                grip_hw::accelerator::TOP,
+            ])
             .arg(&vlt)
             .arg(&rtl),
     );

@@ -1,13 +1,17 @@
-//! Every co-simulation bench can fail: with one expected bit flipped in its vectors (what
+//! The raster core's and the accelerator's benches can fail (each block's own is a standard test
+//! of its contract, `grip_hw::cosim_tests!`): with one expected bit flipped in its vectors (what
 //! `grip cosim BLOCK --corrupt` does), the bench must report the first mismatch at that bit's
 //! case, print `bit-exact: K/N` with K < N and exit non-zero, in Verilator and in Icarus. The
 //! harness turns a disagreement between the verdict and the exit status, or a clean run that
 //! compared fewer cases or vector entries than it was given, into an error; that is checked here
 //! too, on a bench whose vectors lose their last entry.
 
+use grip_hw::accelerator::cosim as acc;
 use grip_hw::accelerator::top::AcceleratorConfig;
-use grip_hw::cosim::{self, accelerator as acc, bench, raster, Block, Outcome, Sim};
-use grip_hw::testkit::work_dir;
+use grip_hw::blocks::weight_unit::WeightUnit;
+use grip_hw::raster_core::cosim as raster;
+use grip_hw::verify::testkit::{assert_corruption_caught, work_dir};
+use grip_hw::verify::{self, bench, Cosim, Outcome, Sim};
 use grip_model::shapes::ellipsoid;
 use std::path::{Path, PathBuf};
 
@@ -17,35 +21,7 @@ fn tmp(name: &str) -> PathBuf {
 
 /// The corrupted run failed where the flipped bit is, and said so.
 fn assert_caught(what: &str, sim: Sim, out: &Outcome, probe: &bench::Probe) {
-    assert!(
-        !out.bit_exact(),
-        "{what} in {sim}: a corrupted bench passed: {out:?}"
-    );
-    assert_eq!(out.passed, probe.case, "{what} in {sim}: {out:?} {probe:?}");
-    assert!(out.passed < out.cases, "{what} in {sim}: {out:?}");
-    let m = out.mismatch.as_deref().unwrap_or("");
-    assert!(m.starts_with("mismatch:"), "{what} in {sim}: {out:?}");
-}
-
-/// Cases per block: enough that the probe sits past the edge cases, few enough for Icarus.
-fn cases(block: Block) -> usize {
-    match block {
-        Block::Traverse | Block::Zbuffer | Block::Diffuse => 4,
-        Block::Sort | Block::Resample => 5,
-        _ => 12,
-    }
-}
-
-#[test]
-fn every_blocks_bench_reports_a_corrupted_expectation_in_both_simulators() {
-    for block in Block::ALL {
-        for sim in [Sim::Verilator, Sim::Icarus] {
-            let b = cosim::bench_of(block, cases(block), 3);
-            let dir = tmp(&format!("corrupt_{}_{sim}", block.name()));
-            let (out, probe) = cosim::run_corrupted(b, sim, &dir).unwrap();
-            assert_caught(block.name(), sim, &out, &probe);
-        }
-    }
+    assert_corruption_caught(what, sim, out, probe);
 }
 
 #[test]
@@ -55,7 +31,7 @@ fn the_raster_cores_bench_reports_a_corrupted_expectation_in_both_simulators() {
     for sim in [Sim::Verilator, Sim::Icarus] {
         let b = raster::bench(std::slice::from_ref(&run));
         let (out, probe) =
-            cosim::run_corrupted(b, sim, &tmp(&format!("corrupt_raster_{sim}"))).unwrap();
+            verify::run_corrupted(b, sim, &tmp(&format!("corrupt_raster_{sim}"))).unwrap();
         assert_caught("raster", sim, &out, &probe);
     }
 }
@@ -74,7 +50,7 @@ fn the_accelerators_bench_reports_a_corrupted_expectation_in_both_simulators() {
         let b =
             acc::bench_of_jobs(&hw, std::slice::from_ref(&job), acc::Design::Accelerator).unwrap();
         let dir = tmp(&format!("corrupt_accelerator_{sim}"));
-        let (out, probe) = cosim::run_corrupted(b, sim, &dir).unwrap();
+        let (out, probe) = verify::run_corrupted(b, sim, &dir).unwrap();
         assert_caught("accelerator", sim, &out, &probe);
     }
 }
@@ -84,7 +60,7 @@ fn the_accelerators_bench_reports_a_corrupted_expectation_in_both_simulators() {
 /// the run: it walked through fewer entries than the vectors have.
 #[test]
 fn a_bench_that_skips_vectors_is_not_bit_exact() {
-    let mut b = cosim::bench_of(Block::Weight, 6, 8);
+    let mut b = WeightUnit::bench(&WeightUnit::cases(6, 8));
     b.cases = 5;
     for p in &mut b.params {
         if p.0 == "CASES" {

@@ -2,8 +2,8 @@
 //! 200 MHz clock with the 0.5 ns margin the design keeps for placement. One test per block, so
 //! that the Yosys runs spread over the cores.
 
-use grip_hw::cosim::timed_blocks;
 use grip_hw::flow::timing::{self, report};
+use grip_hw::verify::timed_blocks;
 use std::path::PathBuf;
 
 fn worst_slack(name: &str) -> f64 {
@@ -30,52 +30,52 @@ fn worst_slack(name: &str) -> f64 {
 
 #[test]
 fn vertex_unit_meets_200_mhz_with_margin() {
-    worst_slack("vertex");
+    worst_slack("vertex_unit");
 }
 
 #[test]
 fn depth_buffer_meets_200_mhz_with_margin() {
-    worst_slack("zbuffer");
+    worst_slack("depth_buffer");
 }
 
 #[test]
 fn weight_unit_meets_200_mhz_with_margin() {
-    worst_slack("weight");
+    worst_slack("weight_unit");
 }
 
 #[test]
 fn draw_weight_unit_meets_200_mhz_with_margin() {
-    worst_slack("draw");
+    worst_slack("draw_weight");
 }
 
 #[test]
 fn resampler_meets_200_mhz_with_margin() {
-    worst_slack("resample");
+    worst_slack("resampler");
 }
 
 #[test]
 fn diffuser_meets_200_mhz_with_margin() {
-    worst_slack("diffuse");
+    worst_slack("diffuser");
 }
 
 #[test]
 fn triangle_setup_meets_200_mhz_with_margin() {
-    worst_slack("setup");
+    worst_slack("triangle_setup");
 }
 
 #[test]
 fn traversal_meets_200_mhz_with_margin() {
-    worst_slack("traverse");
+    worst_slack("traversal");
 }
 
 #[test]
 fn raster_core_meets_200_mhz_with_margin() {
-    worst_slack("raster");
+    worst_slack("raster_core");
 }
 
 #[test]
 fn sorter_meets_200_mhz_with_margin() {
-    worst_slack("sort");
+    worst_slack("sorter");
 }
 
 /// Full tier (`scripts/test.sh --full`): the whole accelerator of `grip build`'s default
@@ -83,8 +83,8 @@ fn sorter_meets_200_mhz_with_margin() {
 #[cfg(feature = "full-tier")]
 #[test]
 fn the_shipped_accelerator_meets_200_mhz_with_margin() {
+    use grip_hw::accelerator as acc;
     use grip_hw::accelerator::top::AcceleratorConfig;
-    use grip_hw::cosim::accelerator as acc;
     let dir: PathBuf = std::env::temp_dir().join("grip-block-timing-test-shipped");
     std::fs::create_dir_all(&dir).unwrap();
     let rtl = dir.join("grip_accelerator.v");

@@ -1,11 +1,11 @@
 //! The vertex camera-point stage against `grip_model::raster::camera_point`, one vertex per clock:
 //! rust-hdl simulation and the emitted Verilog in Verilator and Icarus, and lint.
 
+use grip_hw::blocks::vertex_unit::camera_point::{CameraPoint, LATENCY};
 use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::{sext, wrap};
-use grip_hw::raster_core::camera_point::{CameraPoint, LATENCY};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{
+use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
 };
 use grip_model::pose::rotation_q16;

@@ -3,17 +3,12 @@
 //! the pass length, in rust-hdl and in the emitted Verilog under Verilator and Icarus (cases run
 //! back to back, so the pass's clearing is checked too); lint and a Yosys estimate.
 
-use grip_hw::cosim::{zbuffer, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
-use std::path::{Path, PathBuf};
-
-fn tmp(name: &str) -> PathBuf {
-    work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), name)
-}
+use grip_hw::blocks::depth_buffer::cosim;
+use grip_hw::blocks::depth_buffer::DepthBuffer;
 
 #[test]
 fn cases_exercise_the_z_test_the_contour_and_the_counts() {
-    let cases = zbuffer::cases(12, 1);
+    let cases = cosim::cases(12, 1);
     let all: Vec<_> = cases.iter().map(|k| k.expected()).collect();
     assert_eq!(
         all[0].counts.rendered, 0,
@@ -64,45 +59,15 @@ fn cases_exercise_the_z_test_the_contour_and_the_counts() {
     assert!(step_contour);
 }
 
-#[test]
-fn rust_hdl_simulation_matches_the_model() {
-    let cases = zbuffer::cases(12, 1);
-    let out = zbuffer::run(&cases, Sim::RustHdl, &tmp("zbuffer_rust_hdl")).unwrap();
-    assert!(out.bit_exact(), "{out:?}");
-}
-
-#[test]
-fn emitted_verilog_matches_the_model_in_verilator() {
-    let cases = zbuffer::cases(tier(150, 750), 2);
-    let out = zbuffer::run(&cases, Sim::Verilator, &tmp("zbuffer_verilator")).unwrap();
-    assert!(out.bit_exact(), "{out:?}");
-}
-
-#[test]
-fn emitted_verilog_matches_the_model_in_icarus() {
-    let cases = zbuffer::cases(5, 3);
-    let out = zbuffer::run(&cases, Sim::Icarus, &tmp("zbuffer_icarus")).unwrap();
-    assert!(out.bit_exact(), "{out:?}");
-}
-
-#[test]
-fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    assert_named_and_lint_clean(&tmp("zbuffer_lint"), zbuffer::TOP, &zbuffer::verilog());
-}
-
-/// Full tier (`scripts/test.sh --full`): the Yosys resource estimate.
-#[cfg(feature = "full-tier")]
-mod full_tier {
-    use super::*;
-    use grip_hw::testkit::{write_rtl, yosys_stat};
-
-    #[test]
-    fn emitted_verilog_synthesises_for_ultrascale_plus() {
-        let dir = tmp("zbuffer_yosys");
-        let rtl = write_rtl(&dir, zbuffer::TOP, &zbuffer::verilog());
-        let stat = yosys_stat(&dir, &rtl, zbuffer::TOP);
+grip_hw::cosim_tests!(
+    DepthBuffer,
+    rust_hdl: 12,
+    verilator: (150, 750),
+    icarus: 5,
+    corrupted: 4,
+    synth: |stat| {
         // the z-buffer is block RAM; one multiplier: the pass rectangle's first address j_lo size
         assert!(stat.count("RAMB") >= 1, "{}", stat.0);
         assert!(stat.count("DSP48E2") <= 1, "{}", stat.0);
-    }
-}
+    },
+);

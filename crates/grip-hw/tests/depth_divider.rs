@@ -2,10 +2,10 @@
 //! Icarus) against the model's depth, on the saturation boundary, the clamp to 1, the extreme
 //! operands and random ones in and out of the range a triangle produces.
 
+use grip_hw::blocks::depth_divider::{depth, DepthDivider, LATENCY, S_BITS};
 use grip_hw::emit::verilog_named;
-use grip_hw::raster_core::depth_divider::{depth, DepthDivider, LATENCY, S_BITS};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{
+use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
     yosys_stat, FULL_TIER,
 };

@@ -5,7 +5,7 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::{sext, wrap, DspMul27x18, A_BITS, B_BITS, P_BITS};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{
+use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
     yosys_stat, FULL_TIER,
 };

@@ -2,7 +2,7 @@
 //! accelerator of a small configuration, and each property shown able to fail: a top that breaks
 //! the behaviour it checks is reported failed by it.
 
-use grip_hw::cosim::accelerator as acc;
+use grip_hw::accelerator as acc;
 use grip_hw::flow::formal::{self, restart, Verdict, LABELS};
 use std::path::{Path, PathBuf};
 

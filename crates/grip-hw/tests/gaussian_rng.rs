@@ -1,10 +1,10 @@
 //! The sampler's random stream: rust-hdl simulation and the emitted Verilog (Verilator and Icarus)
 //! against `grip_model::rng::Xorshift32`, every bit of the state and of every deviate.
 
+use grip_hw::blocks::gaussian_rng::{sign_extend_20, GaussianRng, LATENCY};
 use grip_hw::emit::verilog_named;
-use grip_hw::sampling::gaussian::{sign_extend_20, GaussianRng, LATENCY};
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{
+use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
 };
 use grip_model::rng::Xorshift32;
@@ -170,7 +170,7 @@ fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
 #[cfg(feature = "full-tier")]
 mod full_tier {
     use super::*;
-    use grip_hw::testkit::yosys_stat;
+    use grip_hw::verify::testkit::yosys_stat;
 
     #[test]
     fn emitted_verilog_synthesises_for_ultrascale_plus() {

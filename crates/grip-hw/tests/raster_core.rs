@@ -5,8 +5,9 @@
 //! at the full 200 x 200 frame on the 15 YCB models, and in Icarus on a small case; lint and a
 //! Yosys estimate.
 
-use grip_hw::cosim::{raster, Sim};
-use grip_hw::testkit::{assert_named_and_lint_clean, tier, work_dir};
+use grip_hw::raster_core::{self, cosim};
+use grip_hw::verify::testkit::{assert_named_and_lint_clean, tier, work_dir};
+use grip_hw::verify::Sim;
 use grip_model::raster::Cull;
 use grip_model::shapes::ellipsoid;
 use std::path::{Path, PathBuf};
@@ -18,8 +19,8 @@ fn tmp(name: &str) -> PathBuf {
 #[test]
 fn rust_hdl_simulation_matches_the_model() {
     let mesh = ellipsoid([0.05, 0.03, 0.02], 20, 12);
-    let run = raster::run_for_mesh(&mesh, 24, 5, 7, Cull::Back, (1.8, 3.0)).unwrap();
-    let out = raster::run(&[run], Sim::RustHdl, &tmp("raster_rust_hdl")).unwrap();
+    let run = cosim::run_for_mesh(&mesh, 24, 5, 7, Cull::Back, (1.8, 3.0)).unwrap();
+    let out = cosim::run(&[run], Sim::RustHdl, &tmp("raster_rust_hdl")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 
@@ -52,14 +53,14 @@ fn soup(seed: u64, triangles: usize) -> grip_model::Mesh {
 
 #[test]
 fn rust_hdl_simulation_matches_the_model_on_random_soups_both_cull_modes() {
-    let runs: Vec<raster::Run> = [(1, Cull::Back), (2, Cull::None)]
+    let runs: Vec<cosim::Run> = [(1, Cull::Back), (2, Cull::None)]
         .into_iter()
         .map(|(seed, cull)| {
-            raster::run_for_mesh(&soup(seed, 60), 24, 3, seed, cull, (2.0, 3.0)).unwrap()
+            cosim::run_for_mesh(&soup(seed, 60), 24, 3, seed, cull, (2.0, 3.0)).unwrap()
         })
         .collect();
     assert!(runs.iter().all(|r| r.expected()[0].counts.rendered > 0));
-    let out = raster::run(&runs, Sim::RustHdl, &tmp("raster_soup")).unwrap();
+    let out = cosim::run(&runs, Sim::RustHdl, &tmp("raster_soup")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 
@@ -85,10 +86,10 @@ fn long_walk_then_small_triangles() -> grip_model::Mesh {
 
 #[test]
 fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
-    use grip_hw::raster_core::core::{RasterCore, FIFO_DEPTH};
+    use grip_hw::raster_core::{RasterCore, FIFO_DEPTH};
     use grip_model::raster::{FixedRenderer, RasterConfig};
     use rust_hdl::prelude::Block as _;
-    let run = raster::run_for_mesh(
+    let run = cosim::run_for_mesh(
         &long_walk_then_small_triangles(),
         24,
         6,
@@ -113,7 +114,7 @@ fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
         })
         .count();
     assert!(full >= 2, "only {full} views fill the queue");
-    let out = raster::run(
+    let out = cosim::run(
         std::slice::from_ref(&run),
         Sim::RustHdl,
         &tmp("raster_queue"),
@@ -121,7 +122,7 @@ fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
     .unwrap();
     assert!(out.bit_exact(), "{out:?}");
     // the limit is tight: 6 credits more overrun the queue in those views
-    let loose = raster::run_rust_hdl_on(std::slice::from_ref(&run), |r| {
+    let loose = cosim::run_rust_hdl_on(std::slice::from_ref(&run), |r| {
         let mut uut = RasterCore::new(
             r.size as usize,
             r.mesh.vertices.len(),
@@ -142,7 +143,7 @@ fn the_queue_fills_to_its_credit_limit_behind_a_long_walk() {
 #[test]
 fn samples_cover_full_empty_and_near_plane_renders() {
     let mesh = ellipsoid([0.05, 0.03, 0.02], 20, 12);
-    let run = raster::run_for_mesh(&mesh, 24, 5, 7, Cull::Back, (1.8, 3.0)).unwrap();
+    let run = cosim::run_for_mesh(&mesh, 24, 5, 7, Cull::Back, (1.8, 3.0)).unwrap();
     let e = run.expected();
     assert!(
         e[0].counts.rendered > 20 && e[0].counts.edges > 0,
@@ -173,13 +174,13 @@ fn samples_cover_full_empty_and_near_plane_renders() {
 
 /// The 15 YCB models, 200 x 200: the empty and near-plane views and random ones (two each in
 /// the default tier, ten in the full tier).
-fn ycb_runs() -> Vec<raster::Run> {
+fn ycb_runs() -> Vec<cosim::Run> {
     let views = tier(4, 12);
     grip_model::ycb::MODELS
         .iter()
         .enumerate()
         .map(|(k, m)| {
-            raster::run_for_mesh(
+            cosim::run_for_mesh(
                 &m.mesh(),
                 200,
                 views,
@@ -195,19 +196,23 @@ fn ycb_runs() -> Vec<raster::Run> {
 #[test]
 fn emitted_verilog_matches_the_model_in_verilator_on_the_15_models() {
     let runs = ycb_runs();
-    let out = raster::run(&runs, Sim::Verilator, &tmp("raster_verilator")).unwrap();
+    let out = cosim::run(&runs, Sim::Verilator, &tmp("raster_verilator")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 
 #[test]
 fn emitted_verilog_matches_the_model_in_icarus_on_a_small_case() {
     let mesh = ellipsoid([0.05, 0.03, 0.02], 10, 6);
-    let run = raster::run_for_mesh(&mesh, 16, 2, 9, Cull::Back, (1.8, 3.0)).unwrap();
-    let out = raster::run(&[run], Sim::Icarus, &tmp("raster_icarus")).unwrap();
+    let run = cosim::run_for_mesh(&mesh, 16, 2, 9, Cull::Back, (1.8, 3.0)).unwrap();
+    let out = cosim::run(&[run], Sim::Icarus, &tmp("raster_icarus")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 
 #[test]
 fn emitted_verilog_is_lint_clean_and_named_for_vivado() {
-    assert_named_and_lint_clean(&tmp("raster_lint"), raster::TOP, &raster::verilog(200));
+    assert_named_and_lint_clean(
+        &tmp("raster_lint"),
+        raster_core::MODULE,
+        &raster_core::verilog(200),
+    );
 }

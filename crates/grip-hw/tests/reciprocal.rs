@@ -2,9 +2,9 @@
 //! the emitted Verilog (Verilator, Icarus) against the steps on every kind of input, in range and
 //! outside it (where the vertex is culled but the two descriptions still agree bit for bit).
 
+use grip_hw::blocks::vertex_unit::reciprocal::{reciprocal_steps, Reciprocal, LATENCY};
 use grip_hw::emit::verilog_named;
-use grip_hw::raster_core::reciprocal::{reciprocal_steps, Reciprocal, LATENCY};
-use grip_hw::testkit::{
+use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
 };
 use grip_model::fixed::{Z_FAR_L, Z_NEAR_L};

@@ -8,7 +8,7 @@ use grip_hw::emit::verilog_named;
 use grip_hw::prim::shared_port_ram::SharedPortRam;
 use grip_hw::prim::sync_ram::SyncRam;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{lint, work_dir, write_rtl, yosys_stat, FULL_TIER};
+use grip_hw::verify::testkit::{lint, work_dir, write_rtl, yosys_stat, FULL_TIER};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};

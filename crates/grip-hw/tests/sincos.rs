@@ -1,11 +1,11 @@
 //! The sine/cosine unit against `grip_model::pose::{sin_q16, cos_q16}` for every one of the 65,536
 //! angles, in rust-hdl and in the emitted Verilog (Verilator exhaustive, Icarus a stride).
 
+use grip_hw::blocks::pose_unit::sincos::SinCos;
 use grip_hw::emit::verilog_named;
 use grip_hw::prim::dsp_mul::sext;
-use grip_hw::raster_core::sincos::SinCos;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{
+use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
 };
 use grip_model::pose::{cos_q16, sin_q16};

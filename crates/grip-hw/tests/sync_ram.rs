@@ -4,7 +4,7 @@
 use grip_hw::emit::verilog_named;
 use grip_hw::prim::sync_ram::SyncRam;
 use grip_hw::sim::cycle;
-use grip_hw::testkit::{
+use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, run, verilator_bench, work_dir,
     yosys_stat, FULL_TIER,
 };

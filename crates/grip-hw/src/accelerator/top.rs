@@ -28,24 +28,24 @@
 //!    is done), so weighing costs no render time.
 //! 3. After the last round: stop when `sum >= tau M` (converged) or at the iteration limit;
 //!    otherwise sort, load the resampler from the sorted order through the draw-weight unit (each
-//!    sample's draw against the best, `grip_model::sampling::draw_weight`), draw M parents straight into the
+//!    sample's draw against the best, `grip_model::blocks::draw_weight`), draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
 
 use super::box_union::{union_levels, BoxUnionNode, BOUND_BITS};
 use super::regmap;
 use super::regs::HostRegisters;
+use crate::accelerator::launch_key::LaunchKey;
+use crate::blocks::diffuser::Diffuser;
+use crate::blocks::draw_weight::DrawWeight;
+use crate::blocks::resampler::Resampler;
+use crate::blocks::sorter::Sorter;
+use crate::blocks::weight_unit::WeightUnit;
+use crate::blocks::weight_unit::COUNT_BITS;
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::kept_word::KeptWord;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sync_ram::SyncRam;
-use crate::raster_core::core::RasterCore;
-use crate::sampling::diffuser::Diffuser;
-use crate::sampling::draw_weight::DrawWeight;
-use crate::sampling::launch_key::LaunchKey;
-use crate::sampling::resampler::Resampler;
-use crate::sampling::sorter::Sorter;
-use crate::sampling::weight_unit::WeightUnit;
-use crate::sampling::weight_unit::COUNT_BITS;
+use crate::raster_core::RasterCore;
 use rust_hdl::prelude::*;
 
 /// Largest number of raster cores.
@@ -1424,8 +1424,8 @@ impl Logic for Accelerator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::raster_core::{core, triangle_setup, vertex_unit};
-    use crate::sampling::{diffuser, draw_weight, gaussian};
+    use crate::blocks::{diffuser, draw_weight, gaussian_rng, triangle_setup, vertex_unit};
+    use crate::raster_core;
 
     /// The hold outlasts every pipeline that has no reset of its own, even all of them in one
     /// chain: the vertex unit, the triangle fetch (3 clocks) and setup, the traversal's fragments
@@ -1436,9 +1436,9 @@ mod tests {
         let chain = vertex_unit::LATENCY as u64
             + 3
             + triangle_setup::LATENCY as u64
-            + core::DRAIN_CLOCKS
+            + raster_core::DRAIN_CLOCKS
             + u64::from(draw_weight::LATENCY)
-            + gaussian::LATENCY as u64
+            + gaussian_rng::LATENCY as u64
             + diffuser::LATENCY as u64;
         assert!(chain < RESET_HOLD_CLOCKS, "{chain} clocks of pipeline");
     }

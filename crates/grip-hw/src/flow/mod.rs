@@ -16,11 +16,13 @@ pub const XDC: &str = include_str!("../../../../constraints/zcu102.xdc");
 /// Runs Yosys quietly with `args` (`-p SCRIPT` or `-s FILE`); on failure the error names `what`
 /// and gives the last lines Yosys wrote.
 pub(crate) fn run_yosys<S: AsRef<std::ffi::OsStr>>(args: &[S], what: &str) -> Result<(), String> {
-    let out = std::process::Command::new("yosys")
+    let yosys = crate::tools::Tool::Yosys;
+    let out = yosys
+        .command()
         .arg("-q")
         .args(args)
         .output()
-        .map_err(|e| format!("cannot run yosys: {e} (install the Debian package `yosys`)"))?;
+        .map_err(|e| yosys.cannot_run(&e))?;
     if !out.status.success() {
         let err = String::from_utf8_lossy(&out.stderr);
         let tail: Vec<&str> = err.lines().rev().take(5).collect();

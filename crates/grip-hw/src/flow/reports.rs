@@ -8,9 +8,8 @@
 //! independent copy, and synthesising N of them at once would take N times as long for the same
 //! sum.
 
-use crate::testkit::CellCounts;
+use crate::tools::{CellCounts, Tool};
 use std::path::Path;
-use std::process::Command;
 
 /// Cells of one synthesis.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -108,7 +107,8 @@ pub fn synthesize(dir: &Path, top: &str, verilog: &str) -> Result<Resources, Str
     std::fs::write(&rtl, verilog).map_err(|e| format!("cannot write {}: {e}", rtl.display()))?;
     let stat = dir.join("stat.txt");
     let log = dir.join("yosys.log");
-    let out = Command::new("yosys")
+    let out = Tool::Yosys
+        .command()
         .arg("-q")
         .arg("-l")
         .arg(&log)

@@ -2,7 +2,7 @@
 //! a block-design wrapper whose attributes tell Vivado the AXI interfaces and the clock.
 
 use crate::accelerator::top::AcceleratorConfig;
-use crate::cosim::accelerator::{verilog, CORE_MODULE, TOP};
+use crate::accelerator::{verilog, CORE_MODULE, TOP};
 use crate::flow::vivado::CLOCK_HZ;
 
 /// Module of the block-design wrapper.

@@ -16,8 +16,8 @@ mod everted;
 pub mod restart;
 
 use crate::accelerator::top::AcceleratorConfig;
+use crate::tools::Tool;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// The property wrapper: module `grip_formal` around `grip_accelerator`.
 pub const PROPERTIES: &str = include_str!("host_interface.sv");
@@ -100,23 +100,11 @@ impl std::fmt::Display for Verdict {
     }
 }
 
-/// The tools a check runs, each with the Debian package that provides it.
-const TOOLS: [(&str, &str); 3] = [("yosys", "yosys"), ("yosys-smtbmc", "yosys"), ("z3", "z3")];
-
-/// Fails with the missing tool and its package unless every tool runs.
+/// Fails with the missing tool and its package unless every tool a check runs starts.
 pub fn check_tools() -> Result<(), String> {
-    for (tool, package) in TOOLS {
-        let found = Command::new(tool)
-            .arg(if tool == "z3" { "-version" } else { "-h" })
-            .output()
-            .is_ok();
-        if !found {
-            return Err(format!(
-                "cannot run {tool}: install the Debian package `{package}`"
-            ));
-        }
-    }
-    Ok(())
+    [Tool::Yosys, Tool::YosysSmtbmc, Tool::Z3]
+        .into_iter()
+        .try_for_each(Tool::check)
 }
 
 /// Runs the Yosys script `script`, kept as `work/NAME.ys`.
@@ -242,7 +230,7 @@ enum Mode {
 }
 
 fn smtbmc(smt: &Path, depth: u32, mode: Mode, vcd: &Path) -> Result<Run, String> {
-    let mut c = Command::new("yosys-smtbmc");
+    let mut c = Tool::YosysSmtbmc.command();
     // --unroll: z3 4.8 given the per-state functions of `write_smt2` did not finish the first
     // step in ten minutes; with the steps unrolled into plain terms a step takes about a second
     c.args(["-s", "z3", "--unroll", "--noprogress"]);

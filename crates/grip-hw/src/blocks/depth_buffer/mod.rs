@@ -1,0 +1,689 @@
+//! The depth buffer: the z-buffer's read-modify-write for the fragment stream, and the inlier
+//! pass that streams the finished frame past the observation, builds the rendered contour in a
+//! 3-row window and counts what the weight needs, clearing the buffer as it reads it.
+//!
+//! Fragments (one per clock): a pixel is written when it is empty or the fragment is strictly
+//! nearer (`old == 0 || z < old`, the model's `old.wrapping_sub(1) >= z`), ties keep the earlier
+//! fragment. Three stages, so that no path runs from the RAM's output through the compare into
+//! its write enable: the read is issued, its word is registered, the test decides and writes
+//! ([`FRAGMENT_CLOCKS`] clocks from a fragment to its write). The RAM returns the old word when
+//! one address is read and written in the same clock, and a fragment's read comes before the
+//! writes of the two fragments ahead of it, so their results are forwarded when they hit its pixel.
+//!
+//! Inlier pass (`pass_start` with a rectangle `[i_lo, i_hi] x [j_lo, j_hi]` that holds every
+//! covered pixel, the core's fragment box): `(w + 1)(h + 1)` steps for a `w x h` rectangle (none
+//! for an empty one). Pixels outside the rectangle are uncovered, so they add nothing to the
+//! counts and their depth is known to be 0: the pass never reads them. Step (ic, jc), ic in
+//! i_lo..=i_hi + 1, jc in j_lo..=j_hi + 1, reads z-buffer pixel (ic, jc) when it is inside the
+//! rectangle (then clears it) and both line buffers at column ic, and rotates them
+//! (`lb0[ic] <- lb1[ic]`, `lb1[ic] <- z(ic, jc)`; a value from outside the rectangle, including
+//! what a line buffer holds from an earlier pass, reads as 0), so that one clock later the window holds
+//! z(ic, jc - 1) (right neighbour of the centre (ic - 1, jc - 1)) and, through two delay
+//! registers, the centre, its left neighbour, the pixel above and the one below. The centre is a
+//! contour pixel when it is covered and a 4-neighbour inside the frame is uncovered or more than
+//! `depth_step` mm deeper (`grip_model::edges::is_contour`); the observation word of the centre
+//! (depth in mm, edge bit) comes [`OBS_LATENCY`] clocks after `obs_addr` (a block-RAM read and
+//! the register that copies it out to a group of cores), so the centre and its contour bit wait
+//! a clock for it in the count stage. Counts as `grip_model::likelihood::score_reference`. Every
+//! centre's depth and contour bit also leave on `px_*` (the edge map, for verification and
+//! pictures): the rectangle's pixels, row-major.
+//!
+//! The pass takes its rectangle with `pass_start` and spends two clocks aiming (the first row's
+//! address `j_lo size` is a registered product, then `+ i_lo`), so that nothing runs from
+//! `pass_start` or the rectangle's inputs through a multiplier; [`pass_clocks`] counts them.
+
+pub mod cosim;
+
+use crate::prim::sync_ram::SyncRam;
+use rust_hdl::prelude::*;
+
+/// Address bits of the z-buffer: frames up to 256 x 256.
+pub const ADDR_BITS: usize = 16;
+/// Largest frame side of the line buffers (the model allows 1024).
+pub const MAX_SIDE: usize = 1024;
+/// Width of the counts.
+pub const COUNT_BITS: usize = 21;
+/// Clocks from a fragment on `frag_*` to its z-buffer write (read, registered word, test).
+pub const FRAGMENT_CLOCKS: u64 = 3;
+/// Clocks from `obs_addr` to its word on `obs_depth`/`obs_edge`: the window's block-RAM read,
+/// then the register of the broadcast to the cores.
+pub const OBS_LATENCY: u64 = 2;
+
+/// Clocks of the inlier pass over the inclusive rectangle `(i_lo, i_hi, j_lo, j_hi)` (`None`:
+/// empty), from `pass_start` to `pass_done`: the steps, two clocks aiming, the last window,
+/// its count and the done clock (an empty pass: the latch, the count and the done clock).
+pub fn pass_clocks(rect: Option<(u32, u32, u32, u32)>) -> u64 {
+    match rect {
+        Some((i_lo, i_hi, j_lo, j_hi)) => {
+            u64::from(i_hi - i_lo + 2) * u64::from(j_hi - j_lo + 2) + PASS_FIXED_CLOCKS
+        }
+        None => 3,
+    }
+}
+
+/// The clocks of a non-empty pass besides its steps.
+pub const PASS_FIXED_CLOCKS: u64 = 5;
+
+/// The value of an empty rectangle's `lo` bounds (any `lo > hi` is empty).
+pub const EMPTY_LO: u64 = 0x7FF;
+
+#[derive(Copy, Clone, Debug, PartialEq, LogicState)]
+pub enum PassState {
+    Idle,
+    /// The rectangle is latched; the first row's product is formed.
+    Setup,
+    /// The first step's address and the row skip are formed.
+    Aim,
+    Stream,
+    /// The last step's window is formed.
+    Drain,
+    /// The last centre is counted.
+    Tally,
+    /// After a reset: every word of the z-buffer is written 0, one per clock, so that a render
+    /// cut short leaves nothing behind for the next pass.
+    Clear,
+}
+
+#[derive(LogicBlock)]
+pub struct DepthBuffer {
+    pub clock: Signal<In, Clock>,
+    /// Synchronous reset (active high): the fragment pipeline and the pass stop, and the z-buffer
+    /// is cleared (`clearing`, one clock per word) once the reset is released.
+    pub reset: Signal<In, Bit>,
+    /// Frame side (held), 1..=256 for this buffer's 16 address bits.
+    pub size: Signal<In, Bits<11>>,
+    /// Thresholds (held): inlier distance epsilon and contour depth step, mm.
+    pub epsilon: Signal<In, Bits<16>>,
+    pub depth_step: Signal<In, Bits<16>>,
+    /// A fragment: z-buffer address `j size + i` and depth in mm (1..=65535).
+    pub frag_valid: Signal<In, Bit>,
+    pub frag_addr: Signal<In, Bits<ADDR_BITS>>,
+    pub frag_depth: Signal<In, Bits<16>>,
+    /// Start the inlier pass (after the last fragment has left the pipeline).
+    pub pass_start: Signal<In, Bit>,
+    /// The pass's inclusive rectangle, taken with `pass_start`: it must hold every covered pixel;
+    /// `lo > hi` is an empty pass.
+    pub pass_i_lo: Signal<In, Bits<11>>,
+    pub pass_i_hi: Signal<In, Bits<11>>,
+    pub pass_j_lo: Signal<In, Bits<11>>,
+    pub pass_j_hi: Signal<In, Bits<11>>,
+    /// Observation read port: window pixel `obs_addr` (row-major) [`OBS_LATENCY`] clocks later.
+    pub obs_addr: Signal<Out, Bits<ADDR_BITS>>,
+    pub obs_depth: Signal<In, Bits<16>>,
+    pub obs_edge: Signal<In, Bit>,
+    /// A centre pixel of the pass (row-major): its rendered depth and contour bit.
+    pub px_valid: Signal<Out, Bit>,
+    pub px_depth: Signal<Out, Bits<16>>,
+    pub px_contour: Signal<Out, Bit>,
+    /// High for one clock at the end of the pass, with the counts.
+    pub pass_done: Signal<Out, Bit>,
+    pub busy: Signal<Out, Bit>,
+    /// The z-buffer is being cleared after a reset (`busy` too).
+    pub clearing: Signal<Out, Bit>,
+    pub rendered: Signal<Out, Bits<COUNT_BITS>>,
+    pub inliers: Signal<Out, Bits<COUNT_BITS>>,
+    pub edges: Signal<Out, Bits<COUNT_BITS>>,
+    pub edge_inliers: Signal<Out, Bits<COUNT_BITS>>,
+    zbuf: SyncRam<16, ADDR_BITS>,
+    /// The contour window's two line buffers, in LUT RAM (a frame row each: a block RAM would
+    /// hold 200 words of its 2,048).
+    lb0: SyncRam<16, 10>,
+    lb1: SyncRam<16, 10>,
+    // fragment read-modify-write: `f_` the fragment whose word the RAM returns this clock, `g_`
+    // the one tested and written, `p1_`, `p2_` the results of the one and two clocks before
+    f_valid: DFF<Bit>,
+    f_addr: DFF<Bits<ADDR_BITS>>,
+    f_depth: DFF<Bits<16>>,
+    g_valid: DFF<Bit>,
+    g_addr: DFF<Bits<ADDR_BITS>>,
+    g_depth: DFF<Bits<16>>,
+    /// The RAM's word for `g_`.
+    g_word: DFF<Bits<16>>,
+    /// `g_`'s pixel is the one of the result one (two) clocks before `g_`'s test.
+    g_hit1: DFF<Bit>,
+    g_hit2: DFF<Bit>,
+    p1_valid: DFF<Bit>,
+    p1_addr: DFF<Bits<ADDR_BITS>>,
+    p1_new: DFF<Bits<16>>,
+    p2_valid: DFF<Bit>,
+    p2_new: DFF<Bits<16>>,
+    f_old: Signal<Local, Bits<16>>,
+    f_take: Signal<Local, Bit>,
+    f_new: Signal<Local, Bits<16>>,
+    // the pass
+    state: DFF<PassState>,
+    /// `state` is `Stream` or `Clear` (`Clear`): the z-buffer port is the pass's, each the
+    /// state's next value registered.
+    port_pass: DFF<Bit>,
+    port_clear: DFF<Bit>,
+    ic: DFF<Bits<11>>,
+    jc: DFF<Bits<11>>,
+    /// `jc size + ic` of the step.
+    read_addr: DFF<Bits<ADDR_BITS>>,
+    r_i_lo: DFF<Bits<11>>,
+    r_i_hi: DFF<Bits<11>>,
+    r_j_lo: DFF<Bits<11>>,
+    r_j_hi: DFF<Bits<11>>,
+    /// `size - w`: from a row's last step to the next row's first.
+    r_skip: DFF<Bits<ADDR_BITS>>,
+    /// `j_lo size`, registered (the multiplier's output).
+    start_row: DFF<Bits<ADDR_BITS>>,
+    row_product: Signal<Local, Bits<32>>,
+    j_end: Signal<Local, Bits<11>>,
+    j_lo1: Signal<Local, Bits<11>>,
+    empty: Signal<Local, Bit>,
+    in_frame: Signal<Local, Bit>,
+    lb_ok: Signal<Local, Bit>,
+    right_ok: Signal<Local, Bit>,
+    above_ok: Signal<Local, Bit>,
+    centre_ok: Signal<Local, Bit>,
+    /// The next step is the last of its row, `ic = i_hi + 1` (`row_end`), and of the pass
+    /// (`last_step`); each formed a clock ahead, as the step's counters and the state's next
+    /// value hang on them.
+    row_next: Signal<Local, Bit>,
+    row_end: DFF<Bit>,
+    last_step: DFF<Bit>,
+    /// The step is in the row below the rectangle, `jc = j_hi + 1`, registered as `jc` changes:
+    /// with `row_end` it makes `in_frame`, which the z-buffer's 40 write enables hang on.
+    last_row: DFF<Bit>,
+    // one clock after the step: what the step read, and where its centre is
+    d_in_frame: DFF<Bit>,
+    d_lb_ok: DFF<Bit>,
+    d_right_ok: DFF<Bit>,
+    d_above_ok: DFF<Bit>,
+    d_centre_ok: DFF<Bit>,
+    d_ic: DFF<Bits<11>>,
+    d_jc: DFF<Bits<11>>,
+    d_last: DFF<Bit>,
+    z_in: Signal<Local, Bits<16>>,
+    right: Signal<Local, Bits<16>>,
+    above_next: Signal<Local, Bits<16>>,
+    centre: DFF<Bits<16>>,
+    left: DFF<Bits<16>>,
+    above: DFF<Bits<16>>,
+    below: DFF<Bits<16>>,
+    has_left: Signal<Local, Bit>,
+    has_right: Signal<Local, Bit>,
+    has_above: Signal<Local, Bit>,
+    has_below: Signal<Local, Bit>,
+    limit: Signal<Local, Bits<17>>,
+    far_left: Signal<Local, Bit>,
+    far_right: Signal<Local, Bit>,
+    far_above: Signal<Local, Bit>,
+    far_below: Signal<Local, Bit>,
+    covered: Signal<Local, Bit>,
+    contour: Signal<Local, Bit>,
+    // the count stage, a clock after the window: the centre waits for its observation word
+    k_ok: DFF<Bit>,
+    k_centre: DFF<Bits<16>>,
+    k_contour: DFF<Bit>,
+    diff: Signal<Local, Bits<17>>,
+    abs_diff: Signal<Local, Bits<17>>,
+    inlier: Signal<Local, Bit>,
+    n_rendered: DFF<Bits<COUNT_BITS>>,
+    n_inliers: DFF<Bits<COUNT_BITS>>,
+    n_edges: DFF<Bits<COUNT_BITS>>,
+    n_edge_inliers: DFF<Bits<COUNT_BITS>>,
+    done_reg: DFF<Bit>,
+    zero16: Constant<Bits<16>>,
+    zero17: Constant<Bits<17>>,
+    one11: Constant<Bits<11>>,
+    one_a: Constant<Bits<ADDR_BITS>>,
+    zero_a: Constant<Bits<ADDR_BITS>>,
+    /// The z-buffer's last address (`max_size^2 - 1`), where the clear ends.
+    last_a: Constant<Bits<ADDR_BITS>>,
+    one_c: Constant<Bits<COUNT_BITS>>,
+    zero_c: Constant<Bits<COUNT_BITS>>,
+}
+
+impl Default for DepthBuffer {
+    fn default() -> Self {
+        Self::new(256)
+    }
+}
+
+impl DepthBuffer {
+    /// A buffer for frames up to `max_size x max_size` (exact depth: `max_size^2` words).
+    pub fn new(max_size: usize) -> Self {
+        assert!((1..=256).contains(&max_size), "frame side {max_size}");
+        DepthBuffer {
+            clock: Default::default(),
+            reset: Default::default(),
+            clearing: Default::default(),
+            size: Default::default(),
+            epsilon: Default::default(),
+            depth_step: Default::default(),
+            frag_valid: Default::default(),
+            frag_addr: Default::default(),
+            frag_depth: Default::default(),
+            pass_start: Default::default(),
+            pass_i_lo: Default::default(),
+            pass_i_hi: Default::default(),
+            pass_j_lo: Default::default(),
+            pass_j_hi: Default::default(),
+            obs_addr: Default::default(),
+            obs_depth: Default::default(),
+            obs_edge: Default::default(),
+            px_valid: Default::default(),
+            px_depth: Default::default(),
+            px_contour: Default::default(),
+            pass_done: Default::default(),
+            busy: Default::default(),
+            rendered: Default::default(),
+            inliers: Default::default(),
+            edges: Default::default(),
+            edge_inliers: Default::default(),
+            zbuf: SyncRam::in_range_writes(max_size * max_size),
+            lb0: SyncRam::distributed(max_size),
+            lb1: SyncRam::distributed(max_size),
+            f_valid: Default::default(),
+            f_addr: Default::default(),
+            f_depth: Default::default(),
+            g_valid: Default::default(),
+            g_addr: Default::default(),
+            g_depth: Default::default(),
+            g_word: Default::default(),
+            g_hit1: Default::default(),
+            g_hit2: Default::default(),
+            p1_valid: Default::default(),
+            p1_addr: Default::default(),
+            p1_new: Default::default(),
+            p2_valid: Default::default(),
+            p2_new: Default::default(),
+            f_old: Default::default(),
+            f_take: Default::default(),
+            f_new: Default::default(),
+            state: Default::default(),
+            port_pass: Default::default(),
+            port_clear: Default::default(),
+            ic: Default::default(),
+            jc: Default::default(),
+            read_addr: Default::default(),
+            r_i_lo: Default::default(),
+            r_i_hi: Default::default(),
+            r_j_lo: Default::default(),
+            r_j_hi: Default::default(),
+            r_skip: Default::default(),
+            start_row: Default::default(),
+            row_product: Default::default(),
+            j_end: Default::default(),
+            j_lo1: Default::default(),
+            empty: Default::default(),
+            in_frame: Default::default(),
+            lb_ok: Default::default(),
+            right_ok: Default::default(),
+            above_ok: Default::default(),
+            centre_ok: Default::default(),
+            row_next: Default::default(),
+            row_end: Default::default(),
+            last_step: Default::default(),
+            last_row: Default::default(),
+            d_in_frame: Default::default(),
+            d_lb_ok: Default::default(),
+            d_right_ok: Default::default(),
+            d_above_ok: Default::default(),
+            d_centre_ok: Default::default(),
+            d_ic: Default::default(),
+            d_jc: Default::default(),
+            d_last: Default::default(),
+            z_in: Default::default(),
+            right: Default::default(),
+            above_next: Default::default(),
+            centre: Default::default(),
+            left: Default::default(),
+            above: Default::default(),
+            below: Default::default(),
+            has_left: Default::default(),
+            has_right: Default::default(),
+            has_above: Default::default(),
+            has_below: Default::default(),
+            limit: Default::default(),
+            far_left: Default::default(),
+            far_right: Default::default(),
+            far_above: Default::default(),
+            far_below: Default::default(),
+            covered: Default::default(),
+            contour: Default::default(),
+            k_ok: Default::default(),
+            k_centre: Default::default(),
+            k_contour: Default::default(),
+            diff: Default::default(),
+            abs_diff: Default::default(),
+            inlier: Default::default(),
+            n_rendered: Default::default(),
+            n_inliers: Default::default(),
+            n_edges: Default::default(),
+            n_edge_inliers: Default::default(),
+            done_reg: Default::default(),
+            zero16: Constant::new(0u64.to_bits()),
+            zero17: Constant::new(0u64.to_bits()),
+            one11: Constant::new(1u64.to_bits()),
+            one_a: Constant::new(1u64.to_bits()),
+            zero_a: Constant::new(0u64.to_bits()),
+            last_a: Constant::new(((max_size * max_size - 1) as u64).to_bits()),
+            one_c: Constant::new(1u64.to_bits()),
+            zero_c: Constant::new(0u64.to_bits()),
+        }
+    }
+}
+
+impl Logic for DepthBuffer {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self,
+            clock,
+            f_valid,
+            f_addr,
+            f_depth,
+            g_valid,
+            g_addr,
+            g_depth,
+            g_word,
+            g_hit1,
+            g_hit2,
+            p1_valid,
+            p1_addr,
+            p1_new,
+            p2_valid,
+            p2_new,
+            state,
+            port_pass,
+            port_clear,
+            ic,
+            jc,
+            read_addr,
+            r_i_lo,
+            r_i_hi,
+            r_j_lo,
+            r_j_hi,
+            r_skip,
+            start_row,
+            row_end,
+            last_step,
+            last_row,
+            k_ok,
+            k_centre,
+            k_contour,
+            d_in_frame,
+            d_lb_ok,
+            d_right_ok,
+            d_above_ok,
+            d_centre_ok,
+            d_ic,
+            d_jc,
+            d_last,
+            centre,
+            left,
+            above,
+            below,
+            n_rendered,
+            n_inliers,
+            n_edges,
+            n_edge_inliers,
+            done_reg
+        );
+        clock!(self, clock, zbuf, lb0, lb1);
+        self.busy.next = self.state.q.val() != PassState::Idle;
+        self.clearing.next = self.state.q.val() == PassState::Clear;
+        // fragments: read now, register the word next clock, decide and write the clock after
+        self.f_valid.d.next = self.frag_valid.val();
+        self.f_addr.d.next = self.frag_addr.val();
+        self.f_depth.d.next = self.frag_depth.val();
+        self.g_valid.d.next = self.f_valid.q.val();
+        self.g_addr.d.next = self.f_addr.q.val();
+        self.g_depth.d.next = self.f_depth.q.val();
+        self.g_word.d.next = self.zbuf.read_data.val();
+        // at `f_`'s test, the result one clock before is `g_`'s of now, two before `p1_`'s
+        self.g_hit1.d.next = self.g_valid.q.val() & (self.g_addr.q.val() == self.f_addr.q.val());
+        self.g_hit2.d.next = self.p1_valid.q.val() & (self.p1_addr.q.val() == self.f_addr.q.val());
+        if self.g_hit1.q.val() {
+            self.f_old.next = self.p1_new.q.val();
+        } else if self.g_hit2.q.val() {
+            self.f_old.next = self.p2_new.q.val();
+        } else {
+            self.f_old.next = self.g_word.q.val();
+        }
+        self.f_take.next =
+            (self.f_old.val() == self.zero16.val()) | (self.g_depth.q.val() < self.f_old.val());
+        if self.f_take.val() {
+            self.f_new.next = self.g_depth.q.val();
+        } else {
+            self.f_new.next = self.f_old.val();
+        }
+        self.p1_valid.d.next = self.g_valid.q.val();
+        self.p1_addr.d.next = self.g_addr.q.val();
+        self.p1_new.d.next = self.f_new.val();
+        self.p2_valid.d.next = self.p1_valid.q.val();
+        self.p2_new.d.next = self.p1_new.q.val();
+        // the pass's step: which reads are inside the rectangle
+        self.j_end.next = self.r_j_hi.q.val() + self.one11.val();
+        self.j_lo1.next = self.r_j_lo.q.val() + self.one11.val();
+        // while streaming, ic <= i_hi + 1 and jc <= j_hi + 1
+        self.in_frame.next = !self.row_end.q.val() & !self.last_row.q.val();
+        self.lb_ok.next = self.ic.q.val() <= self.r_i_hi.q.val();
+        self.right_ok.next = self.lb_ok.val() & (self.jc.q.val() > self.r_j_lo.q.val());
+        self.above_ok.next = self.lb_ok.val() & (self.jc.q.val() > self.j_lo1.val());
+        self.centre_ok.next =
+            (self.ic.q.val() > self.r_i_lo.q.val()) & (self.jc.q.val() > self.r_j_lo.q.val());
+        // from `ic = i_hi` the next step is the row's last; after a row's last, the first
+        self.row_next.next = (self.state.q.val() == PassState::Stream)
+            & !self.row_end.q.val()
+            & (self.ic.q.val() == self.r_i_hi.q.val());
+        self.row_end.d.next = self.row_next.val();
+        self.last_step.d.next = self.row_next.val() & (self.jc.q.val() == self.j_end.val());
+        self.row_product.next =
+            bit_cast::<16, 11>(self.r_j_lo.q.val()) * bit_cast::<16, 11>(self.size.val());
+        self.start_row.d.next = self.row_product.val().get_bits::<ADDR_BITS>(0);
+        self.empty.next = (self.r_i_lo.q.val() > self.r_i_hi.q.val())
+            | (self.r_j_lo.q.val() > self.r_j_hi.q.val());
+        // z-buffer port: the pass reads (and clears) while streaming, else the fragments use it;
+        // the select is a registered copy of the state (a few dozen block RAMs' address and
+        // write-enable decode hang on it)
+        if self.port_pass.q.val() {
+            self.zbuf.read_address.next = self.read_addr.q.val();
+            self.zbuf.write_address.next = self.read_addr.q.val();
+            self.zbuf.write_data.next = self.zero16.val();
+            self.zbuf.write_enable.next = self.in_frame.val() | self.port_clear.q.val();
+        } else {
+            self.zbuf.read_address.next = self.frag_addr.val();
+            self.zbuf.write_address.next = self.g_addr.q.val();
+            self.zbuf.write_data.next = self.g_depth.q.val();
+            self.zbuf.write_enable.next = self.g_valid.q.val() & self.f_take.val();
+        }
+        self.lb0.read_address.next = self.ic.q.val().get_bits::<10>(0);
+        self.lb1.read_address.next = self.ic.q.val().get_bits::<10>(0);
+        // the centre (ic - 1, jc - 1) of the step
+        self.obs_addr.next =
+            self.read_addr.q.val() - bit_cast::<ADDR_BITS, 11>(self.size.val()) - self.one_a.val();
+        // one clock after a step: the window
+        if self.d_in_frame.q.val() {
+            self.z_in.next = self.zbuf.read_data.val();
+        } else {
+            self.z_in.next = self.zero16.val();
+        }
+        if self.d_right_ok.q.val() {
+            self.right.next = self.lb1.read_data.val();
+        } else {
+            self.right.next = self.zero16.val();
+        }
+        if self.d_above_ok.q.val() {
+            self.above_next.next = self.lb0.read_data.val();
+        } else {
+            self.above_next.next = self.zero16.val();
+        }
+        // rotate the line buffers at the step's column
+        self.lb0.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
+        self.lb1.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
+        self.lb0.write_data.next = self.right.val();
+        self.lb1.write_data.next = self.z_in.val();
+        self.lb0.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
+        self.lb1.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
+        // the centre (ic - 1, jc - 1) of the step and its neighbours
+        self.has_left.next = self.d_ic.q.val() > self.one11.val();
+        self.has_right.next = self.d_ic.q.val() < self.size.val();
+        self.has_above.next = self.d_jc.q.val() > self.one11.val();
+        self.has_below.next = self.d_jc.q.val() < self.size.val();
+        self.limit.next =
+            bit_cast::<17, 16>(self.centre.q.val()) + bit_cast::<17, 16>(self.depth_step.val());
+        self.far_left.next = self.has_left.val()
+            & ((self.left.q.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.left.q.val()) > self.limit.val()));
+        self.far_right.next = self.has_right.val()
+            & ((self.right.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.right.val()) > self.limit.val()));
+        self.far_above.next = self.has_above.val()
+            & ((self.above.q.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.above.q.val()) > self.limit.val()));
+        self.far_below.next = self.has_below.val()
+            & ((self.below.q.val() == self.zero16.val())
+                | (bit_cast::<17, 16>(self.below.q.val()) > self.limit.val()));
+        self.covered.next = self.centre.q.val() != self.zero16.val();
+        self.contour.next = self.covered.val()
+            & (self.far_left.val()
+                | self.far_right.val()
+                | self.far_above.val()
+                | self.far_below.val());
+        // the count stage: the centre of a clock ago and its observation word
+        self.k_ok.d.next =
+            self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle) & self.covered.val();
+        self.k_centre.d.next = self.centre.q.val();
+        self.k_contour.d.next = self.contour.val();
+        self.diff.next =
+            bit_cast::<17, 16>(self.k_centre.q.val()) - bit_cast::<17, 16>(self.obs_depth.val());
+        if self.diff.val().get_bit(16) {
+            self.abs_diff.next = self.zero17.val() - self.diff.val();
+        } else {
+            self.abs_diff.next = self.diff.val();
+        }
+        self.inlier.next = (self.obs_depth.val() != self.zero16.val())
+            & (self.abs_diff.val() < bit_cast::<17, 16>(self.epsilon.val()));
+        self.px_valid.next = self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle);
+        self.px_depth.next = self.centre.q.val();
+        self.px_contour.next = self.contour.val();
+        if self.k_ok.q.val() {
+            self.n_rendered.d.next = self.n_rendered.q.val() + self.one_c.val();
+            if self.inlier.val() {
+                self.n_inliers.d.next = self.n_inliers.q.val() + self.one_c.val();
+            }
+            if self.k_contour.q.val() {
+                self.n_edges.d.next = self.n_edges.q.val() + self.one_c.val();
+                if self.inlier.val() & self.obs_edge.val() {
+                    self.n_edge_inliers.d.next = self.n_edge_inliers.q.val() + self.one_c.val();
+                }
+            }
+        }
+        // the window advances every clock of the pass: left <- centre <- right, above, below
+        self.left.d.next = self.centre.q.val();
+        self.centre.d.next = self.right.val();
+        self.above.d.next = self.above_next.val();
+        self.below.d.next = self.z_in.val();
+        self.d_in_frame.d.next = self.in_frame.val() & (self.state.q.val() == PassState::Stream);
+        self.d_lb_ok.d.next = self.lb_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_right_ok.d.next = self.right_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_above_ok.d.next = self.above_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_centre_ok.d.next = self.centre_ok.val() & (self.state.q.val() == PassState::Stream);
+        self.d_ic.d.next = self.ic.q.val();
+        self.d_jc.d.next = self.jc.q.val();
+        self.d_last.d.next = self.last_step.q.val() & (self.state.q.val() == PassState::Stream);
+        self.done_reg.d.next = false;
+        self.pass_done.next = self.done_reg.q.val();
+        self.rendered.next = self.n_rendered.q.val();
+        self.inliers.next = self.n_inliers.q.val();
+        self.edges.next = self.n_edges.q.val();
+        self.edge_inliers.next = self.n_edge_inliers.q.val();
+        match self.state.q.val() {
+            PassState::Idle => {
+                if self.pass_start.val() {
+                    self.r_i_lo.d.next = self.pass_i_lo.val();
+                    self.r_i_hi.d.next = self.pass_i_hi.val();
+                    self.r_j_lo.d.next = self.pass_j_lo.val();
+                    self.r_j_hi.d.next = self.pass_j_hi.val();
+                    self.n_rendered.d.next = self.zero_c.val();
+                    self.n_inliers.d.next = self.zero_c.val();
+                    self.n_edges.d.next = self.zero_c.val();
+                    self.n_edge_inliers.d.next = self.zero_c.val();
+                    self.state.d.next = PassState::Setup;
+                }
+            }
+            PassState::Setup => {
+                if self.empty.val() {
+                    self.state.d.next = PassState::Tally;
+                } else {
+                    self.state.d.next = PassState::Aim;
+                }
+            }
+            PassState::Aim => {
+                self.ic.d.next = self.r_i_lo.q.val();
+                self.jc.d.next = self.r_j_lo.q.val();
+                // a non-empty rectangle's first row is in it
+                self.last_row.d.next = false;
+                self.read_addr.d.next =
+                    self.start_row.q.val() + bit_cast::<ADDR_BITS, 11>(self.r_i_lo.q.val());
+                // size - (i_hi - i_lo + 1)
+                self.r_skip.d.next = bit_cast::<ADDR_BITS, 11>(self.size.val())
+                    + bit_cast::<ADDR_BITS, 11>(self.r_i_lo.q.val())
+                    - bit_cast::<ADDR_BITS, 11>(self.r_i_hi.q.val())
+                    - self.one_a.val();
+                self.state.d.next = PassState::Stream;
+            }
+            PassState::Stream => {
+                if self.row_end.q.val() {
+                    self.ic.d.next = self.r_i_lo.q.val();
+                    self.jc.d.next = self.jc.q.val() + self.one11.val();
+                    self.last_row.d.next = self.jc.q.val() == self.r_j_hi.q.val();
+                    self.read_addr.d.next = self.read_addr.q.val() + self.r_skip.q.val();
+                } else {
+                    self.ic.d.next = self.ic.q.val() + self.one11.val();
+                    self.read_addr.d.next = self.read_addr.q.val() + self.one_a.val();
+                }
+                if self.last_step.q.val() {
+                    self.state.d.next = PassState::Drain;
+                }
+            }
+            PassState::Drain => {
+                self.state.d.next = PassState::Tally;
+            }
+            PassState::Tally => {
+                // the last step's centre is counted this clock
+                self.done_reg.d.next = true;
+                self.state.d.next = PassState::Idle;
+            }
+            PassState::Clear => {
+                self.read_addr.d.next = self.read_addr.q.val() + self.one_a.val();
+                if self.read_addr.q.val() == self.last_a.val() {
+                    self.state.d.next = PassState::Idle;
+                }
+            }
+        }
+        if self.reset.val() {
+            self.f_valid.d.next = false;
+            self.g_valid.d.next = false;
+            self.p1_valid.d.next = false;
+            self.p2_valid.d.next = false;
+            self.d_in_frame.d.next = false;
+            self.d_lb_ok.d.next = false;
+            self.d_right_ok.d.next = false;
+            self.d_above_ok.d.next = false;
+            self.d_centre_ok.d.next = false;
+            self.d_last.d.next = false;
+            self.k_ok.d.next = false;
+            self.done_reg.d.next = false;
+            self.read_addr.d.next = self.zero_a.val();
+            self.state.d.next = PassState::Clear;
+        }
+        self.port_pass.d.next =
+            (self.state.d.val() == PassState::Stream) | (self.state.d.val() == PassState::Clear);
+        self.port_clear.d.next = self.state.d.val() == PassState::Clear;
+    }
+}
+
+/// The depth buffer's Verilog module.
+pub const MODULE: &str = "grip_depth_buffer";
+
+/// The depth buffer's Verilog (at the co-simulation's largest frame side, [`cosim::MAX_SIZE`]), top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = DepthBuffer::new(cosim::MAX_SIZE as usize);
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
+}
