@@ -1,5 +1,5 @@
 //! Render + inlier scoring of 620 samples (one iteration of the paper's sampler) in a 200 x 200
-//! frame, fixed-point engine, one core. Goal (issue 2): >= 20,000 samples/s for ~1,000 triangles.
+//! frame, fixed-point engine, one core. Aim: >= 20,000 samples/s for ~1,000 triangles.
 //! Run: `cargo bench -p grip-model --bench render_score`.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
