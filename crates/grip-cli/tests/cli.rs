@@ -316,23 +316,30 @@ fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
+/// The blocks' `grip cosim` names, in figure 2's order.
+const BLOCKS: [&str; 10] = [
+    "pose_unit",
+    "vertex_unit",
+    "triangle_setup",
+    "traversal",
+    "depth_buffer",
+    "weight_unit",
+    "sorter",
+    "draw_weight",
+    "resampler",
+    "diffuser",
+];
+
+/// The names `grip cosim` took before the blocks took their folders' names: still accepted.
+const OLDER_NAMES: [&str; 11] = [
+    "pose", "vertex", "setup", "traverse", "zbuffer", "weight", "sort", "draw", "resample",
+    "diffuse", "raster",
+];
+
 #[test]
 fn cosim_runs_every_sampling_block_and_ends_with_the_verdict() {
     // the blocks' names, then two of the older names that scripts may still use
-    for block in [
-        "pose_unit",
-        "vertex_unit",
-        "triangle_setup",
-        "traversal",
-        "depth_buffer",
-        "weight_unit",
-        "sorter",
-        "draw_weight",
-        "resampler",
-        "diffuser",
-        "weight",
-        "zbuffer",
-    ] {
+    for block in BLOCKS.into_iter().chain(["weight", "zbuffer"]) {
         let o = grip(&[
             "cosim", block, "--cases", "6", "--seed", "9", "--sim", "rust-hdl",
         ]);
@@ -361,35 +368,12 @@ fn cosim_runs_every_sampling_block_and_ends_with_the_verdict() {
 fn cosim_lists_its_blocks_and_a_corrupted_bench_fails() {
     let o = grip(&["cosim", "--list"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(
-        stdout(&o).lines().collect::<Vec<_>>(),
-        [
-            "pose_unit",
-            "vertex_unit",
-            "triangle_setup",
-            "traversal",
-            "depth_buffer",
-            "weight_unit",
-            "sorter",
-            "draw_weight",
-            "resampler",
-            "diffuser",
-            "raster_core",
-            "accelerator",
-            // the older names, still accepted
-            "pose",
-            "vertex",
-            "setup",
-            "traverse",
-            "zbuffer",
-            "weight",
-            "sort",
-            "draw",
-            "resample",
-            "diffuse",
-            "raster",
-        ]
-    );
+    let want: Vec<&str> = BLOCKS
+        .into_iter()
+        .chain(["raster_core", "accelerator"])
+        .chain(OLDER_NAMES)
+        .collect();
+    assert_eq!(stdout(&o).lines().collect::<Vec<_>>(), want);
     for sim in ["verilator", "icarus"] {
         let o = grip(&["cosim", "weight", "--cases", "8", "--corrupt", "--sim", sim]);
         let out = stdout(&o);
