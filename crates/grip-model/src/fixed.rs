@@ -31,7 +31,7 @@ pub type Intrinsic = I24F8;
 pub const INTRINSIC_FRAC: u32 = 8;
 
 /// Angles are 16-bit binary angles: 65536 units per turn, so wrap-around is free.
-pub const ANGLE_BITS: u32 = 16;
+pub const ANGLE_BITS: usize = 16;
 
 /// Projected vertex coordinates: window pixels with 4 sub-pixel fraction bits, signed 16 bits.
 pub const SUBPIXEL_FRAC: u32 = 4;
@@ -52,6 +52,33 @@ pub const DEPTH_SHIFT: u32 = RECIP_SHIFT - LENGTH_FRAC;
 
 /// Largest depth word; depths saturate here.
 pub const DEPTH_MAX: u16 = u16::MAX;
+
+// Total widths of the formats in hardware: the circuits' ports and registers use these names,
+// the benches receive them as Verilog parameters where they read a word of that format.
+
+/// A mesh vertex coordinate: [`Length`] bits, signed, 20 bits (+-2 m from the model origin).
+pub const VERTEX_BITS: usize = 20;
+/// A translation coordinate: [`Length`] bits, signed, 25 bits (+-60 m).
+pub const TRANSLATION_BITS: usize = 25;
+/// A rotation-matrix entry, sine or cosine: [`Trig`] Q2.16, signed, 18 bits (one DSP48E2 B
+/// port).
+pub const TRIG_BITS: usize = 2 + TRIG_FRAC as usize;
+/// A ratio, alpha, score or weight: [`Ratio`] Q1.16, unsigned, 17 bits.
+pub const RATIO_BITS: usize = 1 + RATIO_FRAC as usize;
+/// A depth word: unsigned millimetres, 16 bits (0 = no surface).
+pub const DEPTH_BITS: usize = 16;
+/// A projected window coordinate: pixels with [`SUBPIXEL_FRAC`] fraction bits, signed, 16 bits.
+pub const SUBPIXEL_BITS: usize = 16;
+
+// Limits of the hardware, each defined once.
+
+/// The accelerator's largest M: every sampling block holds this many samples.
+pub const HW_MAX_SAMPLES: usize = 1024;
+/// A sample index, 0..[`HW_MAX_SAMPLES`]: 10 bits.
+pub const SAMPLE_INDEX_BITS: usize = 10;
+/// A sample count, 0..=[`HW_MAX_SAMPLES`]: 11 bits.
+pub const SAMPLE_COUNT_BITS: usize = SAMPLE_INDEX_BITS + 1;
+const _: () = assert!(1 << SAMPLE_INDEX_BITS == HW_MAX_SAMPLES);
 
 /// `round(a * b / 2^16)` for Q.16 products, ties towards +infinity (add half, arithmetic shift).
 #[inline]

@@ -51,7 +51,7 @@ use rust_hdl::prelude::*;
 /// Largest number of raster cores.
 pub const MAX_CORES: usize = 32;
 /// Largest M (the sampling blocks' capacity).
-pub const MAX_SAMPLES: usize = 1024;
+pub const MAX_SAMPLES: usize = grip_model::fixed::HW_MAX_SAMPLES;
 /// Clocks a reset or an abort holds every unit idle: longer than the deepest pipeline, so that
 /// nothing started before it is still under way after it (see the test beside it).
 pub const RESET_HOLD_CLOCKS: u64 = 64;

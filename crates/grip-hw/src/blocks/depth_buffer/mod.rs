@@ -35,6 +35,7 @@
 pub mod cosim;
 
 use crate::prim::sync_ram::SyncRam;
+use grip_model::fixed::DEPTH_BITS;
 use rust_hdl::prelude::*;
 
 /// Address bits of the z-buffer: frames up to 256 x 256.
@@ -93,12 +94,12 @@ pub struct DepthBuffer {
     /// Frame side (held), 1..=256 for this buffer's 16 address bits.
     pub size: Signal<In, Bits<11>>,
     /// Thresholds (held): inlier distance epsilon and contour depth step, mm.
-    pub epsilon: Signal<In, Bits<16>>,
-    pub depth_step: Signal<In, Bits<16>>,
+    pub epsilon: Signal<In, Bits<DEPTH_BITS>>,
+    pub depth_step: Signal<In, Bits<DEPTH_BITS>>,
     /// A fragment: z-buffer address `j size + i` and depth in mm (1..=65535).
     pub frag_valid: Signal<In, Bit>,
     pub frag_addr: Signal<In, Bits<ADDR_BITS>>,
-    pub frag_depth: Signal<In, Bits<16>>,
+    pub frag_depth: Signal<In, Bits<DEPTH_BITS>>,
     /// Start the inlier pass (after the last fragment has left the pipeline).
     pub pass_start: Signal<In, Bit>,
     /// The pass's inclusive rectangle, taken with `pass_start`: it must hold every covered pixel;
@@ -109,11 +110,11 @@ pub struct DepthBuffer {
     pub pass_j_hi: Signal<In, Bits<11>>,
     /// Observation read port: window pixel `obs_addr` (row-major) [`OBS_LATENCY`] clocks later.
     pub obs_addr: Signal<Out, Bits<ADDR_BITS>>,
-    pub obs_depth: Signal<In, Bits<16>>,
+    pub obs_depth: Signal<In, Bits<DEPTH_BITS>>,
     pub obs_edge: Signal<In, Bit>,
     /// A centre pixel of the pass (row-major): its rendered depth and contour bit.
     pub px_valid: Signal<Out, Bit>,
-    pub px_depth: Signal<Out, Bits<16>>,
+    pub px_depth: Signal<Out, Bits<DEPTH_BITS>>,
     pub px_contour: Signal<Out, Bit>,
     /// High for one clock at the end of the pass, with the counts.
     pub pass_done: Signal<Out, Bit>,
@@ -133,23 +134,23 @@ pub struct DepthBuffer {
     // the one tested and written, `p1_`, `p2_` the results of the one and two clocks before
     f_valid: DFF<Bit>,
     f_addr: DFF<Bits<ADDR_BITS>>,
-    f_depth: DFF<Bits<16>>,
+    f_depth: DFF<Bits<DEPTH_BITS>>,
     g_valid: DFF<Bit>,
     g_addr: DFF<Bits<ADDR_BITS>>,
-    g_depth: DFF<Bits<16>>,
+    g_depth: DFF<Bits<DEPTH_BITS>>,
     /// The RAM's word for `g_`.
-    g_word: DFF<Bits<16>>,
+    g_word: DFF<Bits<DEPTH_BITS>>,
     /// `g_`'s pixel is the one of the result one (two) clocks before `g_`'s test.
     g_hit1: DFF<Bit>,
     g_hit2: DFF<Bit>,
     p1_valid: DFF<Bit>,
     p1_addr: DFF<Bits<ADDR_BITS>>,
-    p1_new: DFF<Bits<16>>,
+    p1_new: DFF<Bits<DEPTH_BITS>>,
     p2_valid: DFF<Bit>,
-    p2_new: DFF<Bits<16>>,
-    f_old: Signal<Local, Bits<16>>,
+    p2_new: DFF<Bits<DEPTH_BITS>>,
+    f_old: Signal<Local, Bits<DEPTH_BITS>>,
     f_take: Signal<Local, Bit>,
-    f_new: Signal<Local, Bits<16>>,
+    f_new: Signal<Local, Bits<DEPTH_BITS>>,
     // the pass
     state: DFF<PassState>,
     /// `state` is `Stream` or `Clear` (`Clear`): the z-buffer port is the pass's, each the
@@ -195,13 +196,13 @@ pub struct DepthBuffer {
     d_ic: DFF<Bits<11>>,
     d_jc: DFF<Bits<11>>,
     d_last: DFF<Bit>,
-    z_in: Signal<Local, Bits<16>>,
-    right: Signal<Local, Bits<16>>,
-    above_next: Signal<Local, Bits<16>>,
-    centre: DFF<Bits<16>>,
-    left: DFF<Bits<16>>,
-    above: DFF<Bits<16>>,
-    below: DFF<Bits<16>>,
+    z_in: Signal<Local, Bits<DEPTH_BITS>>,
+    right: Signal<Local, Bits<DEPTH_BITS>>,
+    above_next: Signal<Local, Bits<DEPTH_BITS>>,
+    centre: DFF<Bits<DEPTH_BITS>>,
+    left: DFF<Bits<DEPTH_BITS>>,
+    above: DFF<Bits<DEPTH_BITS>>,
+    below: DFF<Bits<DEPTH_BITS>>,
     has_left: Signal<Local, Bit>,
     has_right: Signal<Local, Bit>,
     has_above: Signal<Local, Bit>,
@@ -215,7 +216,7 @@ pub struct DepthBuffer {
     contour: Signal<Local, Bit>,
     // the count stage, a clock after the window: the centre waits for its observation word
     k_ok: DFF<Bit>,
-    k_centre: DFF<Bits<16>>,
+    k_centre: DFF<Bits<DEPTH_BITS>>,
     k_contour: DFF<Bit>,
     diff: Signal<Local, Bits<17>>,
     abs_diff: Signal<Local, Bits<17>>,
@@ -225,7 +226,7 @@ pub struct DepthBuffer {
     n_edges: DFF<Bits<COUNT_BITS>>,
     n_edge_inliers: DFF<Bits<COUNT_BITS>>,
     done_reg: DFF<Bit>,
-    zero16: Constant<Bits<16>>,
+    zero16: Constant<Bits<DEPTH_BITS>>,
     zero17: Constant<Bits<17>>,
     one11: Constant<Bits<11>>,
     one_a: Constant<Bits<ADDR_BITS>>,

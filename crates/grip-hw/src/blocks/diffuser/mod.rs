@@ -23,7 +23,7 @@ use crate::prim::sync_ram::SyncRam;
 use rust_hdl::prelude::*;
 
 /// Poses per bank.
-pub const CAPACITY: usize = 1024;
+pub const CAPACITY: usize = grip_model::fixed::HW_MAX_SAMPLES;
 /// Clocks from a parent on `parent_valid` to its child's write into the other bank.
 pub const LATENCY: usize = 6;
 // the parent read and the write stage test bits 1 and 5 of the valid pipeline by literals

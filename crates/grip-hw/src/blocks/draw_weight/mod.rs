@@ -16,6 +16,7 @@
 pub mod cosim;
 
 use crate::prim::mul_wide::MulWide;
+use grip_model::fixed::{RATIO_BITS, SAMPLE_INDEX_BITS};
 use rust_hdl::prelude::*;
 
 /// Clocks from a push to its draw weight on the outputs.
@@ -30,37 +31,37 @@ pub struct DrawWeight {
     pub clear: Signal<In, Bit>,
     /// One sorted entry: the sample index and its weight (Q1.16, any 17-bit value).
     pub push: Signal<In, Bit>,
-    pub push_index: Signal<In, Bits<10>>,
-    pub push_weight: Signal<In, Bits<17>>,
+    pub push_index: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
+    pub push_weight: Signal<In, Bits<RATIO_BITS>>,
     /// The push of [`LATENCY`] clocks earlier, its index and its draw weight (Q1.16).
     pub out_valid: Signal<Out, Bit>,
-    pub out_index: Signal<Out, Bits<10>>,
-    pub out_weight: Signal<Out, Bits<17>>,
+    pub out_index: Signal<Out, Bits<SAMPLE_INDEX_BITS>>,
+    pub out_weight: Signal<Out, Bits<RATIO_BITS>>,
     /// A push is still in the pipeline (the outputs of a load are not all out).
     pub busy: Signal<Out, Bit>,
     // (best - w) x beta, 18 x 9 bits signed (both operands non-negative), product < 2^25
     mul: MulWide<18, 9, 25>,
-    best: DFF<Bits<17>>,
+    best: DFF<Bits<RATIO_BITS>>,
     have_best: DFF<Bit>,
     v1: DFF<Bit>,
     v2: DFF<Bit>,
     v3: DFF<Bit>,
-    i1: DFF<Bits<10>>,
-    i2: DFF<Bits<10>>,
-    i3: DFF<Bits<10>>,
-    w1: DFF<Bits<17>>,
-    w2: DFF<Bits<17>>,
+    i1: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    i2: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    i3: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    w1: DFF<Bits<RATIO_BITS>>,
+    w2: DFF<Bits<RATIO_BITS>>,
     // the push's sharpness was 0: pass its weight through
     pass1: DFF<Bit>,
     pass2: DFF<Bit>,
-    draw: DFF<Bits<17>>,
-    gap: Signal<Local, Bits<17>>,
+    draw: DFF<Bits<RATIO_BITS>>,
+    gap: Signal<Local, Bits<RATIO_BITS>>,
     halvings: Signal<Local, Bits<9>>,
     /// e & 255, the fraction of a halving.
     part: Signal<Local, Bits<8>>,
     fraction: Signal<Local, Bits<10>>,
-    mantissa: Signal<Local, Bits<17>>,
-    zero17: Constant<Bits<17>>,
+    mantissa: Signal<Local, Bits<RATIO_BITS>>,
+    zero17: Constant<Bits<RATIO_BITS>>,
     zero8: Constant<Bits<8>>,
     c512: Constant<Bits<10>>,
     c17: Constant<Bits<9>>,

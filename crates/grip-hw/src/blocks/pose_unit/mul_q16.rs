@@ -3,17 +3,18 @@
 //! on the product register.
 
 use crate::prim::dsp_mul::DspMul27x18;
+use grip_model::fixed::TRIG_BITS;
 use rust_hdl::prelude::*;
 
 #[derive(LogicBlock)]
 pub struct MulQ16 {
     pub clock: Signal<In, Clock>,
     /// Q2.16 operands, 18-bit two's complement.
-    pub a: Signal<In, Bits<18>>,
-    pub b: Signal<In, Bits<18>>,
+    pub a: Signal<In, Bits<TRIG_BITS>>,
+    pub b: Signal<In, Bits<TRIG_BITS>>,
     /// Rounded product of the operands of two clocks earlier, Q2.16 (|a b| <= 2 assumed: the
     /// rotation's operands are sines and cosines).
-    pub p: Signal<Out, Bits<18>>,
+    pub p: Signal<Out, Bits<TRIG_BITS>>,
     dsp: DspMul27x18,
     a_ext: Signal<Local, Bits<27>>,
     rounded: Signal<Local, Bits<45>>,

@@ -10,6 +10,7 @@
 //! Latency: 2 clocks (table read, sign). Outputs are Q2.16 two's complement, 18 bits.
 
 use crate::prim::shared_port_ram::SharedPortRam;
+use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use grip_model::pose::{sine_table, SINE_TABLE_LEN};
 use rust_hdl::prelude::*;
 
@@ -17,11 +18,11 @@ use rust_hdl::prelude::*;
 pub struct SinCos {
     pub clock: Signal<In, Clock>,
     /// Binary angle, 65536 per turn.
-    pub angle: Signal<In, Bits<16>>,
+    pub angle: Signal<In, Bits<ANGLE_BITS>>,
     /// sin(angle) of two clocks earlier, Q2.16.
-    pub sin: Signal<Out, Bits<18>>,
+    pub sin: Signal<Out, Bits<TRIG_BITS>>,
     /// cos(angle) of two clocks earlier, Q2.16.
-    pub cos: Signal<Out, Bits<18>>,
+    pub cos: Signal<Out, Bits<TRIG_BITS>>,
     /// T[0..4096]; port A reads for sin, port B for cos.
     rom: SharedPortRam<18, 12>,
     neg_sin: DFF<Bit>,
@@ -29,20 +30,20 @@ pub struct SinCos {
     /// The read was of index 4096 (T[4096] = 2^16, not stored).
     one_sin: DFF<Bit>,
     one_cos: DFF<Bit>,
-    out_sin: DFF<Bits<18>>,
-    out_cos: DFF<Bits<18>>,
-    k: Signal<Local, Bits<16>>,
+    out_sin: DFF<Bits<TRIG_BITS>>,
+    out_cos: DFF<Bits<TRIG_BITS>>,
+    k: Signal<Local, Bits<ANGLE_BITS>>,
     idx: Signal<Local, Bits<13>>,
     mirrored: Signal<Local, Bits<13>>,
     sin_index: Signal<Local, Bits<13>>,
     cos_index: Signal<Local, Bits<13>>,
-    sin_word: Signal<Local, Bits<18>>,
-    cos_word: Signal<Local, Bits<18>>,
-    two: Constant<Bits<16>>,
+    sin_word: Signal<Local, Bits<TRIG_BITS>>,
+    cos_word: Signal<Local, Bits<TRIG_BITS>>,
+    two: Constant<Bits<ANGLE_BITS>>,
     low12: Constant<Bits<13>>,
     quarter: Constant<Bits<13>>,
-    unit: Constant<Bits<18>>,
-    zero: Constant<Bits<18>>,
+    unit: Constant<Bits<TRIG_BITS>>,
+    zero: Constant<Bits<TRIG_BITS>>,
 }
 
 impl Default for SinCos {

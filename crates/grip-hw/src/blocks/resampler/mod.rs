@@ -24,10 +24,11 @@ pub mod cosim;
 
 use crate::prim::mul_hi::MulHi32x28;
 use crate::prim::sync_ram::SyncRam;
+use grip_model::fixed::{RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS};
 use rust_hdl::prelude::*;
 
 /// Largest M.
-pub const CAPACITY: usize = 1024;
+pub const CAPACITY: usize = grip_model::fixed::HW_MAX_SAMPLES;
 /// Samples per step of the coarse threshold table (the model's default `coarse_step`).
 pub const STEP: usize = 32;
 /// Clocks a draw spends beyond the model's read count.
@@ -58,13 +59,13 @@ pub struct Resampler {
     /// Synchronous reset (active high): back to idle (the next load begins with `clear`).
     pub reset: Signal<In, Bit>,
     /// M, 1..=1024 (held while loading and drawing).
-    pub samples: Signal<In, Bits<11>>,
+    pub samples: Signal<In, Bits<SAMPLE_COUNT_BITS>>,
     /// Begin a new load (the next push is rank 0).
     pub clear: Signal<In, Bit>,
     /// One sorted entry: the sample index and its weight (any 17-bit value).
     pub push: Signal<In, Bit>,
-    pub push_index: Signal<In, Bits<10>>,
-    pub push_weight: Signal<In, Bits<17>>,
+    pub push_index: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
+    pub push_weight: Signal<In, Bits<RATIO_BITS>>,
     /// Load the resampling stream's state.
     pub seed_load: Signal<In, Bit>,
     pub seed: Signal<In, Bits<32>>,
@@ -73,7 +74,7 @@ pub struct Resampler {
     pub busy: Signal<Out, Bit>,
     /// One parent per pulse, slots in order.
     pub parent_valid: Signal<Out, Bit>,
-    pub parent: Signal<Out, Bits<10>>,
+    pub parent: Signal<Out, Bits<SAMPLE_INDEX_BITS>>,
     /// The CDF total of the load (M when every weight was zero).
     pub total: Signal<Out, Bits<28>>,
     /// The stream's state.
@@ -86,23 +87,23 @@ pub struct Resampler {
     rng: DFF<Bits<32>>,
     acc: DFF<Bits<28>>,
     nonzero: DFF<Bit>,
-    k_load: DFF<Bits<10>>,
+    k_load: DFF<Bits<SAMPLE_INDEX_BITS>>,
     t: DFF<Bits<5>>,
-    k: DFF<Bits<10>>,
-    slot: DFF<Bits<10>>,
+    k: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    slot: DFF<Bits<SAMPLE_INDEX_BITS>>,
     x1: Signal<Local, Bits<32>>,
     x2: Signal<Local, Bits<32>>,
     x3: Signal<Local, Bits<32>>,
     sum: Signal<Local, Bits<28>>,
-    last: Signal<Local, Bits<11>>,
+    last: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
     total_local: Signal<Local, Bits<28>>,
     /// The total, registered for the multiplier (steady from the last push on).
     total_q: DFF<Bits<28>>,
     t_next: Signal<Local, Bits<5>>,
-    k_next: Signal<Local, Bits<10>>,
+    k_next: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
     t_plus_one: Signal<Local, Bits<6>>,
-    k_plus_one: Signal<Local, Bits<11>>,
-    uniform_threshold: Signal<Local, Bits<11>>,
+    k_plus_one: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
+    uniform_threshold: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
     threshold: Signal<Local, Bits<28>>,
     cumulative: Signal<Local, Bits<28>>,
     /// This step's threshold, this sample's cumulative weight, is at most the draw.
@@ -110,25 +111,25 @@ pub struct Resampler {
     below_cumulative: Signal<Local, Bit>,
     /// The same for sample `k + 1`, whose word is on the CDF port while the scan is at `k`.
     below_next: Signal<Local, Bit>,
-    k_next2: Signal<Local, Bits<10>>,
-    k_plus_two: Signal<Local, Bits<11>>,
+    k_next2: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
+    k_plus_two: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
     cumulative_next: Signal<Local, Bits<28>>,
     /// `cdf[k] <= r` (or its uniform value), registered a clock before the scan decides on it.
     le: DFF<Bit>,
-    step_start: Signal<Local, Bits<10>>,
+    step_start: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
     k_is_last: Signal<Local, Bit>,
     t_is_last: Signal<Local, Bit>,
     slot_is_last: Signal<Local, Bit>,
-    step_mask: Constant<Bits<10>>,
-    zero_w: Constant<Bits<17>>,
+    step_mask: Constant<Bits<SAMPLE_INDEX_BITS>>,
+    zero_w: Constant<Bits<RATIO_BITS>>,
     zero28: Constant<Bits<28>>,
-    zero10: Constant<Bits<10>>,
+    zero10: Constant<Bits<SAMPLE_INDEX_BITS>>,
     zero5: Constant<Bits<5>>,
-    one10: Constant<Bits<10>>,
-    one11: Constant<Bits<11>>,
+    one10: Constant<Bits<SAMPLE_INDEX_BITS>>,
+    one11: Constant<Bits<SAMPLE_COUNT_BITS>>,
     one5: Constant<Bits<5>>,
     one6: Constant<Bits<6>>,
-    last_word: Constant<Bits<10>>,
+    last_word: Constant<Bits<SAMPLE_INDEX_BITS>>,
 }
 
 impl Default for Resampler {

@@ -21,10 +21,11 @@
 pub mod cosim;
 
 use crate::prim::sync_ram::SyncRam;
+use grip_model::fixed::{RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS};
 use rust_hdl::prelude::*;
 
 /// Largest M.
-pub const CAPACITY: usize = 1024;
+pub const CAPACITY: usize = grip_model::fixed::HW_MAX_SAMPLES;
 
 /// Clocks from the `start` clock to the clock in which `done` is high, for M samples.
 pub fn sort_cycles(m: usize) -> u64 {
@@ -61,20 +62,20 @@ pub struct Sorter {
     /// Synchronous reset (active high): back to idle (the next start sorts afresh).
     pub reset: Signal<In, Bit>,
     /// M, 1..=1024 (held while sorting).
-    pub samples: Signal<In, Bits<11>>,
+    pub samples: Signal<In, Bits<SAMPLE_COUNT_BITS>>,
     /// Weight write port: weight of sample `w_addr`, Q1.16 (any 17-bit value sorts).
     pub w_we: Signal<In, Bit>,
-    pub w_addr: Signal<In, Bits<10>>,
-    pub w_data: Signal<In, Bits<17>>,
+    pub w_addr: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
+    pub w_data: Signal<In, Bits<RATIO_BITS>>,
     /// Sort the first `samples` weights (ignored while busy).
     pub start: Signal<In, Bit>,
     pub busy: Signal<Out, Bit>,
     /// High for one clock when the order is ready.
     pub done: Signal<Out, Bit>,
     /// Result read port: the entry of rank `rank` one clock later.
-    pub rank: Signal<In, Bits<10>>,
-    pub index: Signal<Out, Bits<10>>,
-    pub weight: Signal<Out, Bits<17>>,
+    pub rank: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
+    pub index: Signal<Out, Bits<SAMPLE_INDEX_BITS>>,
+    pub weight: Signal<Out, Bits<RATIO_BITS>>,
     wram: SyncRam<17, 10>,
     buf_a: SyncRam<27, 10>,
     buf_b: SyncRam<27, 10>,
@@ -83,33 +84,33 @@ pub struct Sorter {
     state: DFF<SortState>,
     /// Second clock of an entry (the histogram read-modify-write).
     phase: DFF<Bit>,
-    i: DFF<Bits<10>>,
-    j: DFF<Bits<10>>,
-    key_reg: DFF<Bits<17>>,
+    i: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    j: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    key_reg: DFF<Bits<RATIO_BITS>>,
     entry_reg: DFF<Bits<27>>,
     /// The high-digit pass's next entry of buffer A, read a clock ahead.
     ahead: DFF<Bits<27>>,
     /// The count's and the low-digit pass's next key, read a clock ahead.
-    key_ahead: DFF<Bits<17>>,
-    acc_lo: DFF<Bits<11>>,
-    acc_hi: DFF<Bits<11>>,
+    key_ahead: DFF<Bits<RATIO_BITS>>,
+    acc_lo: DFF<Bits<SAMPLE_COUNT_BITS>>,
+    acc_hi: DFF<Bits<SAMPLE_COUNT_BITS>>,
     done_reg: DFF<Bit>,
     /// `samples - 1`, registered (`samples` is held while sorting, and the first test of an
     /// entry comes after the 512 clearing clocks).
-    last: DFF<Bits<11>>,
+    last: DFF<Bits<SAMPLE_COUNT_BITS>>,
     is_last: Signal<Local, Bit>,
-    next_i: Signal<Local, Bits<10>>,
-    key: Signal<Local, Bits<17>>,
-    j_prev: Signal<Local, Bits<10>>,
-    key_mask: Constant<Bits<17>>,
-    one10: Constant<Bits<10>>,
-    one11: Constant<Bits<11>>,
-    zero10: Constant<Bits<10>>,
-    zero11: Constant<Bits<11>>,
-    j_clear_end: Constant<Bits<10>>,
-    j_prefix_end: Constant<Bits<10>>,
-    hi_buckets: Constant<Bits<10>>,
-    last_word: Constant<Bits<10>>,
+    next_i: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
+    key: Signal<Local, Bits<RATIO_BITS>>,
+    j_prev: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
+    key_mask: Constant<Bits<RATIO_BITS>>,
+    one10: Constant<Bits<SAMPLE_INDEX_BITS>>,
+    one11: Constant<Bits<SAMPLE_COUNT_BITS>>,
+    zero10: Constant<Bits<SAMPLE_INDEX_BITS>>,
+    zero11: Constant<Bits<SAMPLE_COUNT_BITS>>,
+    j_clear_end: Constant<Bits<SAMPLE_INDEX_BITS>>,
+    j_prefix_end: Constant<Bits<SAMPLE_INDEX_BITS>>,
+    hi_buckets: Constant<Bits<SAMPLE_INDEX_BITS>>,
+    last_word: Constant<Bits<SAMPLE_INDEX_BITS>>,
 }
 
 impl Default for Sorter {

@@ -5,6 +5,7 @@
 //! complement (|R v| < 2^21 and |t| < 2^24 keep |P| < 2^25).
 
 use crate::prim::dsp_mul::DspMul27x18;
+use grip_model::fixed::{TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
 use rust_hdl::prelude::*;
 
 /// Clocks from a vertex to its camera point.
@@ -14,23 +15,23 @@ pub const LATENCY: usize = 3;
 pub struct CameraPoint {
     pub clock: Signal<In, Clock>,
     /// Model vertex, 1/256 mm, 20-bit two's complement.
-    pub vx: Signal<In, Bits<20>>,
-    pub vy: Signal<In, Bits<20>>,
-    pub vz: Signal<In, Bits<20>>,
+    pub vx: Signal<In, Bits<VERTEX_BITS>>,
+    pub vy: Signal<In, Bits<VERTEX_BITS>>,
+    pub vz: Signal<In, Bits<VERTEX_BITS>>,
     /// Rotation entries, row-major, Q2.16 18-bit two's complement (held for a whole mesh).
-    pub r00: Signal<In, Bits<18>>,
-    pub r01: Signal<In, Bits<18>>,
-    pub r02: Signal<In, Bits<18>>,
-    pub r10: Signal<In, Bits<18>>,
-    pub r11: Signal<In, Bits<18>>,
-    pub r12: Signal<In, Bits<18>>,
-    pub r20: Signal<In, Bits<18>>,
-    pub r21: Signal<In, Bits<18>>,
-    pub r22: Signal<In, Bits<18>>,
+    pub r00: Signal<In, Bits<TRIG_BITS>>,
+    pub r01: Signal<In, Bits<TRIG_BITS>>,
+    pub r02: Signal<In, Bits<TRIG_BITS>>,
+    pub r10: Signal<In, Bits<TRIG_BITS>>,
+    pub r11: Signal<In, Bits<TRIG_BITS>>,
+    pub r12: Signal<In, Bits<TRIG_BITS>>,
+    pub r20: Signal<In, Bits<TRIG_BITS>>,
+    pub r21: Signal<In, Bits<TRIG_BITS>>,
+    pub r22: Signal<In, Bits<TRIG_BITS>>,
     /// Translation, 1/256 mm, 25-bit two's complement.
-    pub tx: Signal<In, Bits<25>>,
-    pub ty: Signal<In, Bits<25>>,
-    pub tz: Signal<In, Bits<25>>,
+    pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub tz: Signal<In, Bits<TRANSLATION_BITS>>,
     /// Camera point of the vertex of `LATENCY` clocks earlier, 26-bit two's complement.
     pub px: Signal<Out, Bits<26>>,
     pub py: Signal<Out, Bits<26>>,
@@ -47,12 +48,12 @@ pub struct CameraPoint {
     vx_ext: Signal<Local, Bits<27>>,
     vy_ext: Signal<Local, Bits<27>>,
     vz_ext: Signal<Local, Bits<27>>,
-    tx_d1: DFF<Bits<25>>,
-    tx_d2: DFF<Bits<25>>,
-    ty_d1: DFF<Bits<25>>,
-    ty_d2: DFF<Bits<25>>,
-    tz_d1: DFF<Bits<25>>,
-    tz_d2: DFF<Bits<25>>,
+    tx_d1: DFF<Bits<TRANSLATION_BITS>>,
+    tx_d2: DFF<Bits<TRANSLATION_BITS>>,
+    ty_d1: DFF<Bits<TRANSLATION_BITS>>,
+    ty_d2: DFF<Bits<TRANSLATION_BITS>>,
+    tz_d1: DFF<Bits<TRANSLATION_BITS>>,
+    tz_d2: DFF<Bits<TRANSLATION_BITS>>,
     accx: Signal<Local, Bits<45>>,
     tx_ext: Signal<Local, Bits<26>>,
     outx: DFF<Bits<26>>,

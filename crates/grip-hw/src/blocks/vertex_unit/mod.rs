@@ -25,6 +25,7 @@ use self::camera_point::{CameraPoint, LATENCY as CAMERA_LATENCY};
 use self::reciprocal::{Reciprocal, LATENCY as RECIP_LATENCY};
 use crate::prim::delay_line::{DelayBit, DelayLine};
 use crate::prim::mul_wide::MulWide;
+use grip_model::fixed::{SUBPIXEL_BITS, TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
 use rust_hdl::prelude::*;
 
 /// Clocks from a vertex on the inputs to its screen vertex on the outputs.
@@ -38,23 +39,23 @@ pub struct VertexUnit {
     /// A vertex this clock.
     pub in_valid: Signal<In, Bit>,
     /// Model vertex, 1/256 mm, 20-bit two's complement.
-    pub vx: Signal<In, Bits<20>>,
-    pub vy: Signal<In, Bits<20>>,
-    pub vz: Signal<In, Bits<20>>,
+    pub vx: Signal<In, Bits<VERTEX_BITS>>,
+    pub vy: Signal<In, Bits<VERTEX_BITS>>,
+    pub vz: Signal<In, Bits<VERTEX_BITS>>,
     /// Rotation entries, row-major, Q2.16 18-bit two's complement (from the pose unit).
-    pub r00: Signal<In, Bits<18>>,
-    pub r01: Signal<In, Bits<18>>,
-    pub r02: Signal<In, Bits<18>>,
-    pub r10: Signal<In, Bits<18>>,
-    pub r11: Signal<In, Bits<18>>,
-    pub r12: Signal<In, Bits<18>>,
-    pub r20: Signal<In, Bits<18>>,
-    pub r21: Signal<In, Bits<18>>,
-    pub r22: Signal<In, Bits<18>>,
+    pub r00: Signal<In, Bits<TRIG_BITS>>,
+    pub r01: Signal<In, Bits<TRIG_BITS>>,
+    pub r02: Signal<In, Bits<TRIG_BITS>>,
+    pub r10: Signal<In, Bits<TRIG_BITS>>,
+    pub r11: Signal<In, Bits<TRIG_BITS>>,
+    pub r12: Signal<In, Bits<TRIG_BITS>>,
+    pub r20: Signal<In, Bits<TRIG_BITS>>,
+    pub r21: Signal<In, Bits<TRIG_BITS>>,
+    pub r22: Signal<In, Bits<TRIG_BITS>>,
     /// Translation, 1/256 mm, 25-bit two's complement.
-    pub tx: Signal<In, Bits<25>>,
-    pub ty: Signal<In, Bits<25>>,
-    pub tz: Signal<In, Bits<25>>,
+    pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub tz: Signal<In, Bits<TRANSLATION_BITS>>,
     /// Focal lengths, Q.8 pixels (16 <= f < 4096).
     pub fx: Signal<In, Bits<21>>,
     pub fy: Signal<In, Bits<21>>,
@@ -67,8 +68,8 @@ pub struct VertexUnit {
     /// The screen vertex of the vertex of `LATENCY` clocks earlier.
     pub out_valid: Signal<Out, Bit>,
     /// Window coordinates in 1/16 pixel, 16-bit two's complement.
-    pub x: Signal<Out, Bits<16>>,
-    pub y: Signal<Out, Bits<16>>,
+    pub x: Signal<Out, Bits<SUBPIXEL_BITS>>,
+    pub y: Signal<Out, Bits<SUBPIXEL_BITS>>,
     /// floor(2^38 / Z) (0 when the near/far test failed).
     pub w: Signal<Out, Bits<25>>,
     /// Camera Z, 1/256 mm, 26-bit two's complement.
@@ -99,10 +100,10 @@ pub struct VertexUnit {
     y_round: Signal<Local, Bits<59>>,
     x_wide: Signal<Local, Bits<17>>,
     y_wide: Signal<Local, Bits<17>>,
-    x_clamped: Signal<Local, Bits<16>>,
-    y_clamped: Signal<Local, Bits<16>>,
-    x_reg: DFF<Bits<16>>,
-    y_reg: DFF<Bits<16>>,
+    x_clamped: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    y_clamped: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    x_reg: DFF<Bits<SUBPIXEL_BITS>>,
+    y_reg: DFF<Bits<SUBPIXEL_BITS>>,
     w_reg: DFF<Bits<25>>,
     z_reg: DFF<Bits<26>>,
     visible_reg: DFF<Bit>,
@@ -124,8 +125,8 @@ pub struct VertexUnit {
     sign17: Constant<Bits<17>>,
     x_max_biased: Constant<Bits<17>>,
     x_min_biased: Constant<Bits<17>>,
-    x_max: Constant<Bits<16>>,
-    x_min: Constant<Bits<16>>,
+    x_max: Constant<Bits<SUBPIXEL_BITS>>,
+    x_min: Constant<Bits<SUBPIXEL_BITS>>,
     zero16: Constant<Bits<16>>,
     zero25: Constant<Bits<25>>,
 }

@@ -16,6 +16,7 @@
 pub mod cosim;
 
 use crate::prim::dsp_mul::DspMul27x18;
+use grip_model::fixed::RATIO_BITS;
 use rust_hdl::prelude::*;
 
 /// Width of the four counts: the raster core's counters, whose outputs they are.
@@ -51,17 +52,17 @@ pub struct WeightUnit {
     /// Contour pixels that are depth inliers on an observed edge.
     pub edge_inliers: Signal<In, Bits<COUNT_BITS>>,
     /// Detection score c, Q1.16.
-    pub score: Signal<In, Bits<17>>,
+    pub score: Signal<In, Bits<RATIO_BITS>>,
     /// Weights of eq. 7, Q1.16 (configuration: held while the unit runs).
-    pub alpha_box: Signal<In, Bits<17>>,
-    pub alpha_raw: Signal<In, Bits<17>>,
-    pub alpha_edge: Signal<In, Bits<17>>,
+    pub alpha_box: Signal<In, Bits<RATIO_BITS>>,
+    pub alpha_raw: Signal<In, Bits<RATIO_BITS>>,
+    pub alpha_edge: Signal<In, Bits<RATIO_BITS>>,
     /// A sample is in flight.
     pub busy: Signal<Out, Bit>,
     /// High for one clock when `weight` holds the result of the last sample.
     pub done: Signal<Out, Bit>,
     /// The sample's weight, Q1.16 (held until the next result).
-    pub weight: Signal<Out, Bits<17>>,
+    pub weight: Signal<Out, Bits<RATIO_BITS>>,
     state: DFF<WeightState>,
     count: DFF<Bits<5>>,
     // divider lane r: inliers / rendered
@@ -80,16 +81,16 @@ pub struct WeightUnit {
     full_e: DFF<Bit>,
     twice_e: Signal<Local, Bits<22>>,
     diff_e: Signal<Local, Bits<22>>,
-    score_reg: DFF<Bits<17>>,
+    score_reg: DFF<Bits<RATIO_BITS>>,
     ratio_r: Signal<Local, Bits<27>>,
     ratio_e: Signal<Local, Bits<27>>,
     mul_box: DspMul27x18,
     mul_raw: DspMul27x18,
     mul_edge: DspMul27x18,
     acc: Signal<Local, Bits<36>>,
-    weight_reg: DFF<Bits<17>>,
+    weight_reg: DFF<Bits<RATIO_BITS>>,
     done_reg: DFF<Bit>,
-    one: Constant<Bits<17>>,
+    one: Constant<Bits<RATIO_BITS>>,
     half: Constant<Bits<36>>,
     last_bit: Constant<Bits<5>>,
     last_fill: Constant<Bits<5>>,
