@@ -29,7 +29,7 @@ pub struct Register {
 }
 
 macro_rules! registers {
-    ($( $konst:ident = $off:expr, $acc:ident, $bits:expr, $doc:expr; )*) => {
+    ($( $konst:ident = $off:expr, $acc:ident, $bits:literal, $doc:expr; )*) => {
         $( #[doc = $doc] pub const $konst: u32 = $off; )*
         /// Every register, in offset order.
         pub const REGISTERS: &[Register] = &[
@@ -38,88 +38,98 @@ macro_rules! registers {
     };
 }
 
-registers! {
-    CONTROL = 0x00, WriteOnly, 3,
-        "bit 0: start a run (ignored while busy); bit 1: emit the trace stream during this run; bit 2: abort the run (every unit back to idle, the depth buffers cleared; load the start poses again before the next start).";
-    STATUS = 0x04, ReadOnly, 3,
-        "bit 0: busy (a run, or the clean-up after an abort or a reset; a start is ignored while busy); bit 1: done (the last run finished; cleared by a start and by an abort); bit 2: converged (the mean weight reached TAU).";
-    INFO = 0x08, ReadOnly, 32,
-        "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort).";
-    SAMPLES = 0x0C, ReadWrite, 11,
-        "M, samples per iteration, 1..=1024 (taken when a run starts: a write during a run counts for the next).";
-    MAX_ITERATIONS = 0x10, ReadWrite, 16,
-        "Iteration limit, 1..=65535 (taken when a run starts, as SAMPLES).";
-    ITERATIONS = 0x14, ReadOnly, 16,
-        "Iterations the last run made.";
-    CYCLES = 0x18, ReadOnly, 32,
-        "Clocks from the start of the last run to done (saturates at 2^32 - 1).";
-    VERTICES = 0x1C, ReadWrite, 13,
-        "Vertices of the loaded mesh (at most the core's capacity).";
-    TRIANGLES = 0x20, ReadWrite, 13,
-        "Triangles of the loaded mesh (at most the core's capacity).";
-    FX = 0x24, ReadWrite, 21,
-        "Camera focal length x, pixels in Q.8 (unsigned).";
-    FY = 0x28, ReadWrite, 21,
-        "Camera focal length y, pixels in Q.8 (unsigned).";
-    CX = 0x2C, ReadWrite, 22,
-        "Camera principal point x, pixels in Q.8 (two's complement).";
-    CY = 0x30, ReadWrite, 22,
-        "Camera principal point y, pixels in Q.8 (two's complement).";
-    U0 = 0x34, ReadWrite, 13,
-        "Frame (ROI) left column in the full image.";
-    V0 = 0x38, ReadWrite, 13,
-        "Frame (ROI) top row in the full image.";
-    SIZE = 0x3C, ReadWrite, 11,
-        "Frame side, pixels (at most the largest frame side in INFO).";
-    CULL = 0x40, ReadWrite, 1,
-        "1: cull back faces; 0: draw both sides.";
-    EPSILON = 0x44, ReadWrite, 16,
-        "Inlier distance epsilon, mm (eq. 4, strict).";
-    DEPTH_STEP = 0x48, ReadWrite, 16,
-        "Rendered-contour depth step, mm.";
-    SCORE = 0x4C, ReadWrite, 17,
-        "Detection score c, Q1.16 (values above 1.0 count as 1.0).";
-    ALPHA_BOX = 0x50, ReadWrite, 17,
-        "alpha_box of eq. 7, Q1.16.";
-    ALPHA_RAW = 0x54, ReadWrite, 17,
-        "alpha_r of eq. 7, Q1.16.";
-    ALPHA_EDGE = 0x58, ReadWrite, 17,
-        "alpha_e of eq. 7, Q1.16 (the three alphas sum to 1.0).";
-    TAU = 0x5C, ReadWrite, 17,
-        "Convergence threshold on the mean weight, Q1.16.";
-    DECAY = 0x60, ReadWrite, 17,
-        "Sigma annealing factor per iteration, Q.16, at most 1.0 (0x10000).";
-    SIGMA0_X = 0x64, ReadWrite, 17, "Initial sigma of x, 1/256 mm.";
-    SIGMA0_Y = 0x68, ReadWrite, 17, "Initial sigma of y, 1/256 mm.";
-    SIGMA0_Z = 0x6C, ReadWrite, 17, "Initial sigma of z, 1/256 mm.";
-    SIGMA0_ROLL = 0x70, ReadWrite, 17, "Initial sigma of roll, binary angle (65536 per turn).";
-    SIGMA0_PITCH = 0x74, ReadWrite, 17, "Initial sigma of pitch, binary angle.";
-    SIGMA0_YAW = 0x78, ReadWrite, 17, "Initial sigma of yaw, binary angle.";
-    SIGMA_MIN_X = 0x7C, ReadWrite, 17, "Floor of the annealed sigma of x.";
-    SIGMA_MIN_Y = 0x80, ReadWrite, 17, "Floor of the annealed sigma of y.";
-    SIGMA_MIN_Z = 0x84, ReadWrite, 17, "Floor of the annealed sigma of z.";
-    SIGMA_MIN_ROLL = 0x88, ReadWrite, 17, "Floor of the annealed sigma of roll.";
-    SIGMA_MIN_PITCH = 0x8C, ReadWrite, 17, "Floor of the annealed sigma of pitch.";
-    SIGMA_MIN_YAW = 0x90, ReadWrite, 17, "Floor of the annealed sigma of yaw.";
-    SEED_X = 0x94, ReadWrite, 32, "Start state of the x diffusion stream (xorshift32, non-zero).";
-    SEED_Y = 0x98, ReadWrite, 32, "Start state of the y diffusion stream.";
-    SEED_Z = 0x9C, ReadWrite, 32, "Start state of the z diffusion stream.";
-    SEED_ROLL = 0xA0, ReadWrite, 32, "Start state of the roll diffusion stream.";
-    SEED_PITCH = 0xA4, ReadWrite, 32, "Start state of the pitch diffusion stream.";
-    SEED_YAW = 0xA8, ReadWrite, 32, "Start state of the yaw diffusion stream.";
-    SEED_RESAMPLE = 0xAC, ReadWrite, 32, "Start state of the resampling stream.";
-    BEST_TX = 0xB0, ReadOnly, 25, "Best pose x, 1/256 mm (25-bit two's complement).";
-    BEST_TY = 0xB4, ReadOnly, 25, "Best pose y, 1/256 mm.";
-    BEST_TZ = 0xB8, ReadOnly, 25, "Best pose z, 1/256 mm.";
-    BEST_ROLL = 0xBC, ReadOnly, 16, "Best pose roll, binary angle.";
-    BEST_PITCH = 0xC0, ReadOnly, 16, "Best pose pitch, binary angle.";
-    BEST_YAW = 0xC4, ReadOnly, 16, "Best pose yaw, binary angle.";
-    BEST_WEIGHT = 0xC8, ReadOnly, 17, "Weight of the best pose, Q1.16.";
-    SHARPNESS = 0xCC, ReadWrite, 8,
-        "Resampling sharpness beta: a sample is drawn in proportion to 2^(-beta (best weight - its weight)), linear between powers of two; 0 draws in proportion to the weight.";
-    LAUNCH_ORDER = 0xD0, ReadWrite, 1,
-        "1: launch each iteration's samples in the order of their launch keys (Morton code of x and y in 2 mm cells), so that a round's samples overlap and its inlier pass is short; 0: in sample order. The results do not depend on it; the trace comes in launch order.";
+/// The register table, handed to the macro `$m`: this module's constants and [`REGISTERS`] come
+/// from it, and so does the AXI4-Lite slave (`regs.rs`, `host_registers!`), so an offset or a
+/// width is written here only.
+macro_rules! register_table {
+    ($m:ident) => {
+        $m! {
+            CONTROL = 0x00, WriteOnly, 3,
+                "bit 0: start a run (ignored while busy); bit 1: emit the trace stream during this run; bit 2: abort the run (every unit back to idle, the depth buffers cleared; load the start poses again before the next start).";
+            STATUS = 0x04, ReadOnly, 3,
+                "bit 0: busy (a run, or the clean-up after an abort or a reset; a start is ignored while busy); bit 1: done (the last run finished; cleared by a start and by an abort); bit 2: converged (the mean weight reached TAU).";
+            INFO = 0x08, ReadOnly, 32,
+                "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort).";
+            SAMPLES = 0x0C, ReadWrite, 11,
+                "M, samples per iteration, 1..=1024 (taken when a run starts: a write during a run counts for the next).";
+            MAX_ITERATIONS = 0x10, ReadWrite, 16,
+                "Iteration limit, 1..=65535 (taken when a run starts, as SAMPLES).";
+            ITERATIONS = 0x14, ReadOnly, 16,
+                "Iterations the last run made.";
+            CYCLES = 0x18, ReadOnly, 32,
+                "Clocks from the start of the last run to done (saturates at 2^32 - 1).";
+            VERTICES = 0x1C, ReadWrite, 13,
+                "Vertices of the loaded mesh (at most the core's capacity).";
+            TRIANGLES = 0x20, ReadWrite, 13,
+                "Triangles of the loaded mesh (at most the core's capacity).";
+            FX = 0x24, ReadWrite, 21,
+                "Camera focal length x, pixels in Q.8 (unsigned).";
+            FY = 0x28, ReadWrite, 21,
+                "Camera focal length y, pixels in Q.8 (unsigned).";
+            CX = 0x2C, ReadWrite, 22,
+                "Camera principal point x, pixels in Q.8 (two's complement).";
+            CY = 0x30, ReadWrite, 22,
+                "Camera principal point y, pixels in Q.8 (two's complement).";
+            U0 = 0x34, ReadWrite, 13,
+                "Frame (ROI) left column in the full image.";
+            V0 = 0x38, ReadWrite, 13,
+                "Frame (ROI) top row in the full image.";
+            SIZE = 0x3C, ReadWrite, 11,
+                "Frame side, pixels (at most the largest frame side in INFO).";
+            CULL = 0x40, ReadWrite, 1,
+                "1: cull back faces; 0: draw both sides.";
+            EPSILON = 0x44, ReadWrite, 16,
+                "Inlier distance epsilon, mm (eq. 4, strict).";
+            DEPTH_STEP = 0x48, ReadWrite, 16,
+                "Rendered-contour depth step, mm.";
+            SCORE = 0x4C, ReadWrite, 17,
+                "Detection score c, Q1.16 (values above 1.0 count as 1.0).";
+            ALPHA_BOX = 0x50, ReadWrite, 17,
+                "alpha_box of eq. 7, Q1.16.";
+            ALPHA_RAW = 0x54, ReadWrite, 17,
+                "alpha_r of eq. 7, Q1.16.";
+            ALPHA_EDGE = 0x58, ReadWrite, 17,
+                "alpha_e of eq. 7, Q1.16 (the three alphas sum to 1.0).";
+            TAU = 0x5C, ReadWrite, 17,
+                "Convergence threshold on the mean weight, Q1.16.";
+            DECAY = 0x60, ReadWrite, 17,
+                "Sigma annealing factor per iteration, Q.16, at most 1.0 (0x10000).";
+            SIGMA0_X = 0x64, ReadWrite, 17, "Initial sigma of x, 1/256 mm.";
+            SIGMA0_Y = 0x68, ReadWrite, 17, "Initial sigma of y, 1/256 mm.";
+            SIGMA0_Z = 0x6C, ReadWrite, 17, "Initial sigma of z, 1/256 mm.";
+            SIGMA0_ROLL = 0x70, ReadWrite, 17, "Initial sigma of roll, binary angle (65536 per turn).";
+            SIGMA0_PITCH = 0x74, ReadWrite, 17, "Initial sigma of pitch, binary angle.";
+            SIGMA0_YAW = 0x78, ReadWrite, 17, "Initial sigma of yaw, binary angle.";
+            SIGMA_MIN_X = 0x7C, ReadWrite, 17, "Floor of the annealed sigma of x.";
+            SIGMA_MIN_Y = 0x80, ReadWrite, 17, "Floor of the annealed sigma of y.";
+            SIGMA_MIN_Z = 0x84, ReadWrite, 17, "Floor of the annealed sigma of z.";
+            SIGMA_MIN_ROLL = 0x88, ReadWrite, 17, "Floor of the annealed sigma of roll.";
+            SIGMA_MIN_PITCH = 0x8C, ReadWrite, 17, "Floor of the annealed sigma of pitch.";
+            SIGMA_MIN_YAW = 0x90, ReadWrite, 17, "Floor of the annealed sigma of yaw.";
+            SEED_X = 0x94, ReadWrite, 32, "Start state of the x diffusion stream (xorshift32, non-zero).";
+            SEED_Y = 0x98, ReadWrite, 32, "Start state of the y diffusion stream.";
+            SEED_Z = 0x9C, ReadWrite, 32, "Start state of the z diffusion stream.";
+            SEED_ROLL = 0xA0, ReadWrite, 32, "Start state of the roll diffusion stream.";
+            SEED_PITCH = 0xA4, ReadWrite, 32, "Start state of the pitch diffusion stream.";
+            SEED_YAW = 0xA8, ReadWrite, 32, "Start state of the yaw diffusion stream.";
+            SEED_RESAMPLE = 0xAC, ReadWrite, 32, "Start state of the resampling stream.";
+            BEST_TX = 0xB0, ReadOnly, 25, "Best pose x, 1/256 mm (25-bit two's complement).";
+            BEST_TY = 0xB4, ReadOnly, 25, "Best pose y, 1/256 mm.";
+            BEST_TZ = 0xB8, ReadOnly, 25, "Best pose z, 1/256 mm.";
+            BEST_ROLL = 0xBC, ReadOnly, 16, "Best pose roll, binary angle.";
+            BEST_PITCH = 0xC0, ReadOnly, 16, "Best pose pitch, binary angle.";
+            BEST_YAW = 0xC4, ReadOnly, 16, "Best pose yaw, binary angle.";
+            BEST_WEIGHT = 0xC8, ReadOnly, 17, "Weight of the best pose, Q1.16.";
+            SHARPNESS = 0xCC, ReadWrite, 8,
+                "Resampling sharpness beta: a sample is drawn in proportion to 2^(-beta (best weight - its weight)), linear between powers of two; 0 draws in proportion to the weight.";
+            LAUNCH_ORDER = 0xD0, ReadWrite, 1,
+                "1: launch each iteration's samples in the order of their launch keys (Morton code of x and y in 2 mm cells), so that a round's samples overlap and its inlier pass is short; 0: in sample order. The results do not depend on it; the trace comes in launch order.";
+        }
+    };
 }
+pub(crate) use register_table;
+
+register_table!(registers);
 
 /// Version number in INFO (2: the SHARPNESS register and the draw-weight unit; 3: the
 /// LAUNCH_ORDER register and launches in key order; 4: the `aresetn` port and CONTROL's abort).
