@@ -6,6 +6,7 @@ use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
+use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use grip_model::pose::rotation_q16;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -39,7 +40,7 @@ pub fn circuit() -> PoseRotationSeq {
 }
 
 fn read(uut: &PoseRotationSeq) -> [[i64; 3]; 3] {
-    let e = |s: &Signal<Out, Bits<18>>| sext(s.val().to_u64(), 18);
+    let e = |s: &Signal<Out, Bits<TRIG_BITS>>| sext(s.val().to_u64(), TRIG_BITS);
     [
         [e(&uut.r00), e(&uut.r01), e(&uut.r02)],
         [e(&uut.r10), e(&uut.r11), e(&uut.r12)],
@@ -74,13 +75,18 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
 }
 
 /// The test bench run: 384-bit words (12 slots): roll, pitch, yaw, then the nine expected
-/// entries (18-bit two's complement), row-major.
+/// entries ([`TRIG_BITS`]-bit two's complement), row-major.
 pub fn bench(cases: &[Case]) -> Bench {
     let vectors = cases
         .iter()
         .map(|k| {
             let mut s: Vec<u64> = k.iter().map(|&a| u64::from(a)).collect();
-            s.extend(rotation_q16(*k).iter().flatten().map(|&e| wrap(e, 18)));
+            s.extend(
+                rotation_q16(*k)
+                    .iter()
+                    .flatten()
+                    .map(|&e| wrap(e, TRIG_BITS)),
+            );
             hex_slots(&s)
         })
         .collect();
@@ -90,7 +96,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_pose_unit",
         tb_text: include_str!("tb_pose_unit.v"),
         vectors,
-        params: vec![("LATENCY", CYCLES.to_string())],
+        params: vec![
+            ("LATENCY", CYCLES.to_string()),
+            ("ANGLE_BITS", ANGLE_BITS.to_string()),
+            ("TRIG_BITS", TRIG_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

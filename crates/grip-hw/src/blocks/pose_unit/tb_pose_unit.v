@@ -1,12 +1,15 @@
 // Test bench of the sequential pose-to-rotation unit (grip_pose_unit, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 384-bit words of 32-bit slots, slot 0 least significant): roll,
-// pitch, yaw, then the nine expected entries of R row-major (18-bit two's complement). Per case
+// pitch, yaw, then the nine expected entries of R row-major (TRIG_BITS-bit two's complement). Per case
 // one `start` clock, then `busy` must fall exactly LATENCY clocks after the start clock with R on
 // the outputs. Stops at the first mismatch with $fatal; prints "cycles: C" and "compared: C cases, W words"
 // (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_pose_unit;
     parameter LATENCY = 23;
+    // the formats' widths (grip_model::fixed, passed by the harness): angles, Q2.16 entries
+    parameter ANGLE_BITS = 16;
+    parameter TRIG_BITS = 18;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
@@ -17,9 +20,9 @@ module tb_pose_unit;
 
     reg clock = 0;
     reg start = 0;
-    reg [15:0] roll = 0, pitch = 0, yaw = 0;
+    reg [ANGLE_BITS-1:0] roll = 0, pitch = 0, yaw = 0;
     wire busy;
-    wire [17:0] r00, r01, r02, r10, r11, r12, r20, r21, r22;
+    wire [TRIG_BITS-1:0] r00, r01, r02, r10, r11, r12, r20, r21, r22;
 
     grip_pose_unit dut (
         .clock(clock), .reset(1'b0), .start(start), .roll(roll), .pitch(pitch), .yaw(yaw), .busy(busy),
@@ -51,7 +54,7 @@ module tb_pose_unit;
         tick();
         for (c = 0; c < CASES; c = c + 1) begin
             v = mem[c];
-            roll = v[15:0]; pitch = v[47:32]; yaw = v[79:64];
+            roll = v[0 +: ANGLE_BITS]; pitch = v[32 +: ANGLE_BITS]; yaw = v[64 +: ANGLE_BITS];
             start = 1;
             tick();
             start = 0;
@@ -61,9 +64,9 @@ module tb_pose_unit;
                 lat = lat + 1;
             end
             cycles = cycles + lat;
-            if (lat != LATENCY || r00 !== v[96 +: 18] || r01 !== v[128 +: 18] || r02 !== v[160 +: 18]
-                || r10 !== v[192 +: 18] || r11 !== v[224 +: 18] || r12 !== v[256 +: 18]
-                || r20 !== v[288 +: 18] || r21 !== v[320 +: 18] || r22 !== v[352 +: 18]) begin
+            if (lat != LATENCY || r00 !== v[96 +: TRIG_BITS] || r01 !== v[128 +: TRIG_BITS] || r02 !== v[160 +: TRIG_BITS]
+                || r10 !== v[192 +: TRIG_BITS] || r11 !== v[224 +: TRIG_BITS] || r12 !== v[256 +: TRIG_BITS]
+                || r20 !== v[288 +: TRIG_BITS] || r21 !== v[320 +: TRIG_BITS] || r22 !== v[352 +: TRIG_BITS]) begin
                 $display("mismatch: case %0d (%0d, %0d, %0d): R after %0d clocks: %h %h %h / %h %h %h / %h %h %h",
                          c, roll, pitch, yaw, lat, r00, r01, r02, r10, r11, r12, r20, r21, r22);
                 $display("bit-exact: %0d/%0d", c, CASES);

@@ -7,6 +7,7 @@ use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
 use grip_model::camera::{CameraQ, Frame};
+use grip_model::fixed::{SUBPIXEL_BITS, TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
 use grip_model::pose::rotation_q16;
 use grip_model::raster::{transform_vertex, ScreenVertex};
 use grip_model::stimulus::SplitMix64;
@@ -309,7 +310,13 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_vertex_unit",
         tb_text: include_str!("tb_vertex_unit.v"),
         vectors,
-        params: vec![("LATENCY", LATENCY.to_string())],
+        params: vec![
+            ("LATENCY", LATENCY.to_string()),
+            ("VERTEX_BITS", VERTEX_BITS.to_string()),
+            ("TRIG_BITS", TRIG_BITS.to_string()),
+            ("TRANSLATION_BITS", TRANSLATION_BITS.to_string()),
+            ("SUBPIXEL_BITS", SUBPIXEL_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

@@ -1,7 +1,7 @@
 // Test bench of the vertex unit (grip_vertex_unit, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 384-bit words of twelve 32-bit slots, slot 0 least significant): per
-// case a camera word {fx, fy, cx, cy, u0, v0, N}, a pose word {r00..r22 (18-bit), tx, ty, tz
-// (25-bit)}, then N vertex words {vx, vy, vz (20-bit), x, y (16-bit), w (25-bit), z (26-bit),
+// case a camera word {fx, fy, cx, cy, u0, v0, N}, a pose word {r00..r22 (TRIG_BITS), tx, ty, tz
+// (TRANSLATION_BITS)}, then N vertex words {vx, vy, vz (VERTEX_BITS), x, y (SUBPIXEL_BITS), w (25-bit), z (26-bit),
 // visible}. Per case the vertices stream in one per clock; the k-th output must appear exactly
 // LATENCY clocks after the k-th input and equal the expected screen vertex in every field. Stops at
 // the first mismatch with $fatal; prints "cycles: C" (N + LATENCY per case, summed) and
@@ -10,6 +10,12 @@
 `timescale 1ns/1ps
 module tb_vertex_unit;
     parameter LATENCY = 19;
+    // the formats' widths (grip_model::fixed, passed by the harness): vertex coordinates, Q2.16
+    // entries, translations, window coordinates
+    parameter VERTEX_BITS = 20;
+    parameter TRIG_BITS = 18;
+    parameter TRANSLATION_BITS = 25;
+    parameter SUBPIXEL_BITS = 16;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
@@ -20,14 +26,14 @@ module tb_vertex_unit;
 
     reg clock = 0;
     reg in_valid = 0;
-    reg [19:0] vx = 0, vy = 0, vz = 0;
-    reg [17:0] r00 = 0, r01 = 0, r02 = 0, r10 = 0, r11 = 0, r12 = 0, r20 = 0, r21 = 0, r22 = 0;
-    reg [24:0] tx = 0, ty = 0, tz = 0;
+    reg [VERTEX_BITS-1:0] vx = 0, vy = 0, vz = 0;
+    reg [TRIG_BITS-1:0] r00 = 0, r01 = 0, r02 = 0, r10 = 0, r11 = 0, r12 = 0, r20 = 0, r21 = 0, r22 = 0;
+    reg [TRANSLATION_BITS-1:0] tx = 0, ty = 0, tz = 0;
     reg [20:0] fx = 0, fy = 0;
     reg [21:0] cx = 0, cy = 0;
     reg [12:0] u0 = 0, v0 = 0;
     wire out_valid, visible;
-    wire [15:0] x, y;
+    wire [SUBPIXEL_BITS-1:0] x, y;
     wire [24:0] w;
     wire [25:0] z;
 
@@ -73,15 +79,16 @@ module tb_vertex_unit;
             u0 = h[140:128]; v0 = h[172:160];
             n = h[223:192];
             h = mem[base + 1];
-            r00 = h[17:0]; r01 = h[49:32]; r02 = h[81:64];
-            r10 = h[113:96]; r11 = h[145:128]; r12 = h[177:160];
-            r20 = h[209:192]; r21 = h[241:224]; r22 = h[273:256];
-            tx = h[312:288]; ty = h[344:320]; tz = h[376:352];
+            r00 = h[0 +: TRIG_BITS]; r01 = h[32 +: TRIG_BITS]; r02 = h[64 +: TRIG_BITS];
+            r10 = h[96 +: TRIG_BITS]; r11 = h[128 +: TRIG_BITS]; r12 = h[160 +: TRIG_BITS];
+            r20 = h[192 +: TRIG_BITS]; r21 = h[224 +: TRIG_BITS]; r22 = h[256 +: TRIG_BITS];
+            tx = h[288 +: TRANSLATION_BITS]; ty = h[320 +: TRANSLATION_BITS];
+            tz = h[352 +: TRANSLATION_BITS];
             got = 0;
             for (clk = 0; clk < n + LATENCY + 2; clk = clk + 1) begin
                 if (clk < n) begin
                     e = mem[base + 2 + clk];
-                    vx = e[19:0]; vy = e[51:32]; vz = e[83:64];
+                    vx = e[0 +: VERTEX_BITS]; vy = e[32 +: VERTEX_BITS]; vz = e[64 +: VERTEX_BITS];
                     in_valid = 1;
                 end else begin
                     in_valid = 0;
@@ -89,11 +96,11 @@ module tb_vertex_unit;
                 tick();
                 if (out_valid === 1'b1) begin
                     e = mem[base + 2 + got];
-                    if (got >= n || clk + 1 != got + LATENCY || x !== e[111:96] || y !== e[143:128]
+                    if (got >= n || clk + 1 != got + LATENCY || x !== e[96 +: SUBPIXEL_BITS] || y !== e[128 +: SUBPIXEL_BITS]
                         || w !== e[184:160] || z !== e[217:192] || visible !== e[224]) begin
                         $display("mismatch: case %0d vertex %0d at clock %0d: x %h y %h w %h z %h visible %b, expected %h %h %h %h %b",
                                  c, got, clk + 1, x, y, w, z, visible,
-                                 e[111:96], e[143:128], e[184:160], e[217:192], e[224]);
+                                 e[96 +: SUBPIXEL_BITS], e[128 +: SUBPIXEL_BITS], e[184:160], e[217:192], e[224]);
                         fail();
                     end
                     got = got + 1;
