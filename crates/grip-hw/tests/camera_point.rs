@@ -8,6 +8,7 @@ use grip_hw::sim::cycle;
 use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
 };
+use grip_model::fixed::{TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
 use grip_model::pose::rotation_q16;
 use grip_model::raster::camera_point;
 use grip_model::stimulus::SplitMix64;
@@ -111,11 +112,14 @@ fn emit(dir: &Path, n: usize) -> (PathBuf, PathBuf) {
 }
 
 /// The bench's parameters for `n` vectors in `vec`.
-fn params(n: usize, vec: &Path) -> [(&'static str, String); 3] {
+fn params(n: usize, vec: &Path) -> [(&'static str, String); 6] {
     [
         ("N", n.to_string()),
         ("LATENCY", LATENCY.to_string()),
         ("VECTORS", quoted(vec)),
+        ("VERTEX_BITS", VERTEX_BITS.to_string()),
+        ("TRIG_BITS", TRIG_BITS.to_string()),
+        ("TRANSLATION_BITS", TRANSLATION_BITS.to_string()),
     ]
 }
 

@@ -8,6 +8,7 @@ use grip_hw::sim::cycle;
 use grip_hw::verify::testkit::{
     assert_bench_catches_a_flipped_bit, icarus_bench, lint, quoted, verilator_bench, work_dir,
 };
+use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use grip_model::pose::{cos_q16, sin_q16};
 use rust_hdl::prelude::*;
 use std::path::{Path, PathBuf};
@@ -45,20 +46,34 @@ fn emit(dir: &Path, angles: &[u16]) -> (PathBuf, PathBuf) {
     (rtl, vec)
 }
 
+/// The bench's width parameters, from the model's formats.
+fn widths() -> [(&'static str, String); 2] {
+    [
+        ("ANGLE_BITS", ANGLE_BITS.to_string()),
+        ("TRIG_BITS", TRIG_BITS.to_string()),
+    ]
+}
+
 #[test]
 fn emitted_verilog_matches_for_every_angle_in_verilator_and_a_stride_in_icarus() {
     let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let all: Vec<u16> = (0..=u16::MAX).collect();
     let dir = work_dir(tmp, "sincos_verilator");
     let (rtl, vec) = emit(&dir, &all);
-    let params = [("N", all.len().to_string()), ("VECTORS", quoted(&vec))];
+    let params = [("N", all.len().to_string()), ("VECTORS", quoted(&vec))]
+        .into_iter()
+        .chain(widths())
+        .collect::<Vec<_>>();
     let out = verilator_bench(&dir, "tb_sincos", &rtl, &params);
     assert!(out.contains("bit-exact: 65536/65536"), "{out}");
 
     let some: Vec<u16> = (0..=u16::MAX).step_by(37).chain([65_534, 65_535]).collect();
     let dir = work_dir(tmp, "sincos_icarus");
     let (rtl, vec) = emit(&dir, &some);
-    let params = [("N", some.len().to_string()), ("VECTORS", quoted(&vec))];
+    let params = [("N", some.len().to_string()), ("VECTORS", quoted(&vec))]
+        .into_iter()
+        .chain(widths())
+        .collect::<Vec<_>>();
     let out = icarus_bench(&dir, "tb_sincos", &rtl, &params);
     assert!(
         out.contains(&format!("bit-exact: {0}/{0}", some.len())),
@@ -81,7 +96,10 @@ fn the_bench_reports_a_flipped_expected_bit() {
     let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "sincos_corrupt");
     let angles: Vec<u16> = (0..20).map(|k| k * 3_001).collect();
     let (rtl, vec) = emit(&dir, &angles);
-    let params = [("N", "20".to_string()), ("VECTORS", quoted(&vec))];
+    let params = [("N", "20".to_string()), ("VECTORS", quoted(&vec))]
+        .into_iter()
+        .chain(widths())
+        .collect::<Vec<_>>();
     // the expected words follow the 20 angles
     assert_bench_catches_a_flipped_bit(&dir, "tb_sincos", &rtl, &params, (20 + 10, 0), 10);
 }

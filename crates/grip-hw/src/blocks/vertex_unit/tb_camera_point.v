@@ -1,5 +1,5 @@
 // Test bench of the vertex camera-point stage (grip_camera_point, emitted by grip-hw). VECTORS
-// holds N records of 18 64-bit words: vx, vy, vz (20-bit), r00..r22 (18-bit), tx, ty, tz (25-bit),
+// holds N records of 18 64-bit words: vx, vy, vz (VERTEX_BITS), r00..r22 (TRIG_BITS), tx, ty, tz (TRANSLATION_BITS),
 // and the expected px, py, pz (26-bit), all two's complement. One vertex enters per clock; its
 // camera point is checked LATENCY clocks later. Stops at the first mismatch with $fatal; prints
 // "bit-exact: K/N".
@@ -7,12 +7,17 @@
 module tb_camera_point;
     parameter N = 1;
     parameter LATENCY = 3;
+    // the formats' widths (grip_model::fixed, passed by the test): vertex coordinates, Q2.16
+    // entries, translations
+    parameter VERTEX_BITS = 20;
+    parameter TRIG_BITS = 18;
+    parameter TRANSLATION_BITS = 25;
     parameter VECTORS = "vectors.hex";
 
     reg clock = 0;
-    reg [19:0] vx = 0, vy = 0, vz = 0;
-    reg [17:0] r00 = 0, r01 = 0, r02 = 0, r10 = 0, r11 = 0, r12 = 0, r20 = 0, r21 = 0, r22 = 0;
-    reg [24:0] tx = 0, ty = 0, tz = 0;
+    reg [VERTEX_BITS-1:0] vx = 0, vy = 0, vz = 0;
+    reg [TRIG_BITS-1:0] r00 = 0, r01 = 0, r02 = 0, r10 = 0, r11 = 0, r12 = 0, r20 = 0, r21 = 0, r22 = 0;
+    reg [TRANSLATION_BITS-1:0] tx = 0, ty = 0, tz = 0;
     wire [25:0] px, py, pz;
 
     grip_camera_point dut (
@@ -29,11 +34,11 @@ module tb_camera_point;
         for (k = 0; k < N + LATENCY; k = k + 1) begin
             if (k < N) begin
                 b = 18 * k;
-                vx = mem[b][19:0]; vy = mem[b + 1][19:0]; vz = mem[b + 2][19:0];
-                r00 = mem[b + 3][17:0]; r01 = mem[b + 4][17:0]; r02 = mem[b + 5][17:0];
-                r10 = mem[b + 6][17:0]; r11 = mem[b + 7][17:0]; r12 = mem[b + 8][17:0];
-                r20 = mem[b + 9][17:0]; r21 = mem[b + 10][17:0]; r22 = mem[b + 11][17:0];
-                tx = mem[b + 12][24:0]; ty = mem[b + 13][24:0]; tz = mem[b + 14][24:0];
+                vx = mem[b][VERTEX_BITS-1:0]; vy = mem[b + 1][VERTEX_BITS-1:0]; vz = mem[b + 2][VERTEX_BITS-1:0];
+                r00 = mem[b + 3][TRIG_BITS-1:0]; r01 = mem[b + 4][TRIG_BITS-1:0]; r02 = mem[b + 5][TRIG_BITS-1:0];
+                r10 = mem[b + 6][TRIG_BITS-1:0]; r11 = mem[b + 7][TRIG_BITS-1:0]; r12 = mem[b + 8][TRIG_BITS-1:0];
+                r20 = mem[b + 9][TRIG_BITS-1:0]; r21 = mem[b + 10][TRIG_BITS-1:0]; r22 = mem[b + 11][TRIG_BITS-1:0];
+                tx = mem[b + 12][TRANSLATION_BITS-1:0]; ty = mem[b + 13][TRANSLATION_BITS-1:0]; tz = mem[b + 14][TRANSLATION_BITS-1:0];
             end
             #1 clock = 1;
             #1 clock = 0;
