@@ -40,8 +40,8 @@ use rust_hdl::prelude::*;
 
 /// Address bits of the z-buffer: frames up to 256 x 256.
 pub const ADDR_BITS: usize = 16;
-/// Largest frame side of the line buffers (the model allows 1024).
-pub const MAX_SIDE: usize = 1024;
+/// Largest frame side of the line buffers: the model's largest frame.
+pub const MAX_SIDE: usize = grip_model::camera::MAX_FRAME_SIZE as usize;
 /// Width of the counts.
 pub const COUNT_BITS: usize = 21;
 /// Clocks from a fragment on `frag_*` to its z-buffer write (read, registered word, test).

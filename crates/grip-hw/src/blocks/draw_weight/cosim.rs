@@ -10,6 +10,7 @@ use crate::blocks::draw_weight::{DrawWeight, LATENCY};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
+use grip_model::fixed::{RATIO_BITS, SAMPLE_INDEX_BITS};
 use grip_model::sampling::{draw_weight, MAX_SHARPNESS};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -37,7 +38,7 @@ pub struct Step {
     pub out_weight: u32,
 }
 
-const W_MAX: u32 = (1 << 17) - 1;
+const W_MAX: u32 = (1 << RATIO_BITS) - 1;
 
 /// Edge cases first (sharpness 0 passes through, 1 and 255, a load of one, weights at 0, 1.0 and
 /// the 17-bit maximum, a later weight above the first, gaps reaching 17 halvings and beyond),
@@ -200,7 +201,10 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_draw_weight",
         tb_text: include_str!("tb_draw_weight.v"),
         vectors,
-        params: Vec::new(),
+        params: vec![
+            ("RATIO_BITS", RATIO_BITS.to_string()),
+            ("SAMPLE_INDEX_BITS", SAMPLE_INDEX_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

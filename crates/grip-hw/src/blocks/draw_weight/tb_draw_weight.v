@@ -8,6 +8,9 @@
 // (counted) and "bit-exact: K/N" (K loads before the mismatch).
 `timescale 1ns/1ps
 module tb_draw_weight;
+    // the formats' widths (grip_model::fixed, passed by the harness)
+    parameter RATIO_BITS = 17;
+    parameter SAMPLE_INDEX_BITS = 10;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
@@ -18,12 +21,12 @@ module tb_draw_weight;
 
     reg clock = 0;
     reg clear = 0, push = 0;
-    reg [9:0] push_index = 0;
-    reg [16:0] push_weight = 0;
+    reg [SAMPLE_INDEX_BITS-1:0] push_index = 0;
+    reg [RATIO_BITS-1:0] push_weight = 0;
     reg [7:0] sharpness = 0;
     wire out_valid, busy;
-    wire [9:0] out_index;
-    wire [16:0] out_weight;
+    wire [SAMPLE_INDEX_BITS-1:0] out_index;
+    wire [RATIO_BITS-1:0] out_weight;
 
     grip_draw_weight dut (
         .clock(clock), .sharpness(sharpness), .clear(clear), .push(push),
@@ -50,16 +53,16 @@ module tb_draw_weight;
             if (v[31:8] + 1 > loads) loads = v[31:8] + 1;
             clear = v[0];
             push = v[1];
-            push_index = v[41:32];
-            push_weight = v[80:64];
+            push_index = v[32 +: SAMPLE_INDEX_BITS];
+            push_weight = v[64 +: RATIO_BITS];
             sharpness = v[103:96];
             #1 clock = 1;
             #1 clock = 0;
             if (busy !== v[128] || out_valid !== v[129]
-                || (v[129] && (out_index !== v[169:160] || out_weight !== v[208:192]))) begin
+                || (v[129] && (out_index !== v[160 +: SAMPLE_INDEX_BITS] || out_weight !== v[192 +: RATIO_BITS]))) begin
                 $display("mismatch: case %0d clock %0d: busy %b valid %b index %0d weight %h, expected busy %b valid %b index %0d weight %h",
                          v[31:8], t, busy, out_valid, out_index, out_weight, v[128], v[129],
-                         v[169:160], v[208:192]);
+                         v[160 +: SAMPLE_INDEX_BITS], v[192 +: RATIO_BITS]);
                 $display("bit-exact: %0d/%0d", v[31:8], CASES);
                 $fatal(1);
             end

@@ -6,6 +6,7 @@ use crate::blocks::resampler::{Resampler, CAPACITY, DRAW_OVERHEAD, STEP};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
+use grip_model::fixed::{RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS};
 use grip_model::rng::Xorshift32;
 use grip_model::sampling::Resampler as Model;
 use grip_model::stimulus::SplitMix64;
@@ -168,7 +169,7 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
 }
 
 /// The test bench run: 32-bit words, per case M, the seed, the expected busy clocks, the M
-/// sorted entries `{index, weight}` (index in bits 26..17), then the M expected parents.
+/// sorted entries `{index, weight}` (the weight in the low [`RATIO_BITS`]), then the M expected parents.
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
@@ -187,7 +188,7 @@ pub fn bench(cases: &[Case]) -> Bench {
         vectors += &hex_slots(&[u64::from(k.seed)]);
         vectors += &hex_slots(&[want.cycles]);
         for (i, w) in &want.pushes {
-            vectors += &hex_slots(&[(u64::from(*i) << 17) | u64::from(*w)]);
+            vectors += &hex_slots(&[(u64::from(*i) << RATIO_BITS) | u64::from(*w)]);
         }
         for p in &want.parents {
             vectors += &hex_slots(&[u64::from(*p)]);
@@ -200,7 +201,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_resampler",
         tb_text: include_str!("tb_resampler.v"),
         vectors,
-        params: Vec::new(),
+        params: vec![
+            ("RATIO_BITS", RATIO_BITS.to_string()),
+            ("SAMPLE_INDEX_BITS", SAMPLE_INDEX_BITS.to_string()),
+            ("SAMPLE_COUNT_BITS", SAMPLE_COUNT_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

@@ -1,6 +1,6 @@
 // Test bench of the resampler (grip_resampler, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 32-bit words): per case M, the stream seed, the expected busy
-// clocks, the M sorted entries {index[9:0], weight[16:0]} in rank order, then the M expected
+// clocks, the M sorted entries {index, weight} (the weight in the low RATIO_BITS) in rank order, then the M expected
 // parents. Per case: seed loaded and the load cleared in one clock, the entries pushed one per
 // clock, one `start` clock, then every parent_valid pulse must carry the next expected parent,
 // and busy must stay high for exactly the expected number of clocks. Stops at the first mismatch
@@ -8,6 +8,10 @@
 // (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_resampler;
+    // the formats' widths (grip_model::fixed, passed by the harness)
+    parameter RATIO_BITS = 17;
+    parameter SAMPLE_INDEX_BITS = 10;
+    parameter SAMPLE_COUNT_BITS = 11;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
@@ -17,16 +21,16 @@ module tb_resampler;
     reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
-    reg [10:0] samples = 0;
+    reg [SAMPLE_COUNT_BITS-1:0] samples = 0;
     reg clear = 0;
     reg push = 0;
-    reg [9:0] push_index = 0;
-    reg [16:0] push_weight = 0;
+    reg [SAMPLE_INDEX_BITS-1:0] push_index = 0;
+    reg [RATIO_BITS-1:0] push_weight = 0;
     reg seed_load = 0;
     reg [31:0] seed = 0;
     reg start = 0;
     wire busy, parent_valid;
-    wire [9:0] parent;
+    wire [SAMPLE_INDEX_BITS-1:0] parent;
     wire [27:0] total;
     wire [31:0] state_word;
 
@@ -68,7 +72,7 @@ module tb_resampler;
         for (c = 0; c < CASES; c = c + 1) begin
             m = mem[base];
             want_lat = mem[base + 2];
-            samples = m[10:0];
+            samples = m[SAMPLE_COUNT_BITS-1:0];
             seed_load = 1;
             seed = mem[base + 1];
             clear = 1;
@@ -78,8 +82,8 @@ module tb_resampler;
             for (i = 0; i < m; i = i + 1) begin
                 v = mem[base + 3 + i];
                 push = 1;
-                push_index = v[26:17];
-                push_weight = v[16:0];
+                push_index = v[RATIO_BITS +: SAMPLE_INDEX_BITS];
+                push_weight = v[RATIO_BITS-1:0];
                 tick();
             end
             push = 0;
@@ -90,9 +94,9 @@ module tb_resampler;
             got = 0;
             while (busy === 1'b1 && lat <= want_lat) begin
                 if (parent_valid === 1'b1) begin
-                    if (got >= m || parent !== mem[base + 3 + m + got][9:0]) begin
+                    if (got >= m || parent !== mem[base + 3 + m + got][SAMPLE_INDEX_BITS-1:0]) begin
                         $display("mismatch: case %0d slot %0d: parent %0d, expected %0d", c, got,
-                                 parent, mem[base + 3 + m + got][9:0]);
+                                 parent, mem[base + 3 + m + got][SAMPLE_INDEX_BITS-1:0]);
                         fail();
                     end
                     got = got + 1;

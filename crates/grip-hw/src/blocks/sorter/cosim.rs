@@ -5,6 +5,7 @@ use crate::blocks::sorter::{sort_cycles, Sorter, CAPACITY};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
+use grip_model::fixed::{RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS};
 use grip_model::sampling::sort_order;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -130,7 +131,7 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
 }
 
 /// The test bench run: 32-bit words, per case M, the M weights, then the M expected entries
-/// `{index, weight}` (index in bits 26..17).
+/// `{index, weight}` (the weight in the low [`RATIO_BITS`]).
 pub fn bench(cases: &[Case]) -> Bench {
     let mut vectors = String::new();
     let mut words = 0;
@@ -149,7 +150,7 @@ pub fn bench(cases: &[Case]) -> Bench {
             vectors += &hex_slots(&[u64::from(w)]);
         }
         for (i, w) in k.expected() {
-            vectors += &hex_slots(&[(u64::from(i) << 17) | u64::from(w)]);
+            vectors += &hex_slots(&[(u64::from(i) << RATIO_BITS) | u64::from(w)]);
         }
         words += 1 + 2 * k.weights.len();
     }
@@ -159,7 +160,11 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_sorter",
         tb_text: include_str!("tb_sorter.v"),
         vectors,
-        params: Vec::new(),
+        params: vec![
+            ("RATIO_BITS", RATIO_BITS.to_string()),
+            ("SAMPLE_INDEX_BITS", SAMPLE_INDEX_BITS.to_string()),
+            ("SAMPLE_COUNT_BITS", SAMPLE_COUNT_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

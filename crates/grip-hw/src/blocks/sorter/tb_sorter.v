@@ -1,12 +1,16 @@
 // Test bench of the sorter (grip_sorter, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 32-bit words): per case M, the M weights, then the M expected
-// entries {index[9:0], weight[16:0]} by rank. Per case: weights written, one `start` clock,
+// entries {index, weight} (the weight in the low RATIO_BITS) by rank. Per case: weights written, one `start` clock,
 // `done` must come exactly 6 M + 1031 clocks after the start clock, then every rank is read back
 // and compared. Stops at the first mismatch with $fatal; prints "cycles: C" (start-to-done clocks,
 // summed) and "compared: C cases, W words"
 // (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_sorter;
+    // the formats' widths (grip_model::fixed, passed by the harness)
+    parameter RATIO_BITS = 17;
+    parameter SAMPLE_INDEX_BITS = 10;
+    parameter SAMPLE_COUNT_BITS = 11;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
@@ -16,15 +20,15 @@ module tb_sorter;
     reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
-    reg [10:0] samples = 0;
+    reg [SAMPLE_COUNT_BITS-1:0] samples = 0;
     reg w_we = 0;
-    reg [9:0] w_addr = 0;
-    reg [16:0] w_data = 0;
+    reg [SAMPLE_INDEX_BITS-1:0] w_addr = 0;
+    reg [RATIO_BITS-1:0] w_data = 0;
     reg start = 0;
-    reg [9:0] rank = 0;
+    reg [SAMPLE_INDEX_BITS-1:0] rank = 0;
     wire busy, done;
-    wire [9:0] index;
-    wire [16:0] weight;
+    wire [SAMPLE_INDEX_BITS-1:0] index;
+    wire [RATIO_BITS-1:0] weight;
 
     grip_sorter dut (
         .clock(clock), .reset(1'b0), .samples(samples), .w_we(w_we), .w_addr(w_addr), .w_data(w_data),
@@ -63,12 +67,12 @@ module tb_sorter;
             m = mem[base];
             for (i = 0; i < m; i = i + 1) begin
                 w_we = 1;
-                w_addr = i[9:0];
-                w_data = mem[base + 1 + i][16:0];
+                w_addr = i[SAMPLE_INDEX_BITS-1:0];
+                w_data = mem[base + 1 + i][RATIO_BITS-1:0];
                 tick();
             end
             w_we = 0;
-            samples = m[10:0];
+            samples = m[SAMPLE_COUNT_BITS-1:0];
             start = 1;
             tick();
             start = 0;
@@ -84,12 +88,12 @@ module tb_sorter;
                 fail();
             end
             for (i = 0; i < m; i = i + 1) begin
-                rank = i[9:0];
+                rank = i[SAMPLE_INDEX_BITS-1:0];
                 tick();
                 want = mem[base + 1 + m + i];
-                if (index !== want[26:17] || weight !== want[16:0]) begin
+                if (index !== want[RATIO_BITS +: SAMPLE_INDEX_BITS] || weight !== want[RATIO_BITS-1:0]) begin
                     $display("mismatch: case %0d rank %0d: index %0d weight %h, expected %0d %h",
-                             c, i, index, weight, want[26:17], want[16:0]);
+                             c, i, index, weight, want[RATIO_BITS +: SAMPLE_INDEX_BITS], want[RATIO_BITS-1:0]);
                     fail();
                 end
             end

@@ -5,6 +5,7 @@ use crate::blocks::weight_unit::{WeightUnit, COUNT_BITS, CYCLES};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
+use grip_model::fixed::RATIO_BITS;
 use grip_model::likelihood::{weight_q16, Alphas, Counts};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -25,7 +26,7 @@ impl Case {
 }
 
 const COUNT_MAX: u32 = (1 << COUNT_BITS) - 1;
-const Q17_MAX: u32 = (1 << 17) - 1;
+const Q17_MAX: u32 = (1 << RATIO_BITS) - 1;
 
 /// The edge cases first (empty frame, every count at its maximum, num > den, a score above 1.0,
 /// alphas at the corners and summing to more than 1.0), then random frames of every size with
@@ -204,7 +205,10 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_weight_unit",
         tb_text: include_str!("tb_weight_unit.v"),
         vectors,
-        params: vec![("LATENCY", CYCLES.to_string())],
+        params: vec![
+            ("LATENCY", CYCLES.to_string()),
+            ("RATIO_BITS", RATIO_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

@@ -7,6 +7,8 @@
 // (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_weight_unit;
+    // the formats' widths (grip_model::fixed, passed by the harness)
+    parameter RATIO_BITS = 17;
     parameter LATENCY = 20;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
@@ -19,9 +21,9 @@ module tb_weight_unit;
     reg clock = 0;
     reg start = 0;
     reg [20:0] rendered = 0, inliers = 0, edges = 0, edge_inliers = 0;
-    reg [16:0] score = 0, alpha_box = 0, alpha_raw = 0, alpha_edge = 0;
+    reg [RATIO_BITS-1:0] score = 0, alpha_box = 0, alpha_raw = 0, alpha_edge = 0;
     wire busy, done;
-    wire [16:0] weight;
+    wire [RATIO_BITS-1:0] weight;
 
     grip_weight_unit dut (
         .clock(clock), .reset(1'b0), .start(start), .rendered(rendered), .inliers(inliers), .edges(edges),
@@ -62,10 +64,10 @@ module tb_weight_unit;
             inliers = v[52:32];
             edges = v[84:64];
             edge_inliers = v[116:96];
-            score = v[144:128];
-            alpha_box = v[176:160];
-            alpha_raw = v[208:192];
-            alpha_edge = v[240:224];
+            score = v[128 +: RATIO_BITS];
+            alpha_box = v[160 +: RATIO_BITS];
+            alpha_raw = v[192 +: RATIO_BITS];
+            alpha_edge = v[224 +: RATIO_BITS];
             start = 1;
             tick();
             start = 0;
@@ -79,9 +81,9 @@ module tb_weight_unit;
                 lat = lat + 1;
             end
             cycles = cycles + lat;
-            if (done !== 1'b1 || lat != LATENCY || weight !== v[272:256]) begin
+            if (done !== 1'b1 || lat != LATENCY || weight !== v[256 +: RATIO_BITS]) begin
                 $display("mismatch: case %0d: weight %h after %0d clocks, expected %h after %0d",
-                         c, weight, lat, v[272:256], LATENCY);
+                         c, weight, lat, v[256 +: RATIO_BITS], LATENCY);
                 fail();
             end
         end
