@@ -317,7 +317,7 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 10] = [
+const BLOCKS: [&str; 11] = [
     "pose_unit",
     "vertex_unit",
     "triangle_setup",
@@ -328,6 +328,7 @@ const BLOCKS: [&str; 10] = [
     "draw_weight",
     "resampler",
     "diffuser",
+    "annealer",
 ];
 
 /// The names `grip cosim` took before the blocks took their folders' names: still accepted.

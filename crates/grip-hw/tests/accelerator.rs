@@ -278,7 +278,12 @@ fn emitted_accelerator_is_named_and_lint_clean() {
     let v = grip_hw::accelerator::verilog(&small_hw(3));
     let modules: Vec<&str> = v.lines().filter(|l| l.starts_with("module ")).collect();
     for m in &modules {
-        assert!(!m.contains('$') && m.starts_with("module grip_"), "{m}");
+        // the module's name, before its ports (a `Vec` of ports is emitted as `name$0`, ...)
+        let name = m.split('(').next().unwrap_or(m);
+        assert!(
+            !name.contains('$') && name.starts_with("module grip_"),
+            "{m}"
+        );
     }
     assert_eq!(
         modules

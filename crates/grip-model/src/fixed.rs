@@ -69,6 +69,9 @@ pub const RATIO_BITS: usize = 1 + RATIO_FRAC as usize;
 pub const DEPTH_BITS: usize = 16;
 /// A projected window coordinate: pixels with [`SUBPIXEL_FRAC`] fraction bits, signed, 16 bits.
 pub const SUBPIXEL_BITS: usize = 16;
+/// A diffusion sigma: unsigned, in [`Length`] units (translations) or binary-angle units
+/// (rotations), 17 bits.
+pub const SIGMA_BITS: usize = 17;
 
 // Limits of the hardware, each defined once.
 

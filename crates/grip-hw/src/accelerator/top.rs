@@ -35,6 +35,7 @@ use super::box_union::{union_levels, BoxUnionNode, BOUND_BITS};
 use super::regmap;
 use super::regs::HostRegisters;
 use crate::accelerator::launch_key::LaunchKey;
+use crate::blocks::annealer::Annealer;
 use crate::blocks::diffuser::Diffuser;
 use crate::blocks::draw_weight::DrawWeight;
 use crate::blocks::resampler::Resampler;
@@ -298,7 +299,8 @@ pub struct Accelerator {
     best_roll: DFF<Bits<16>>,
     best_pitch: DFF<Bits<16>>,
     best_yaw: DFF<Bits<16>>,
-    sigma: Vec<DFF<Bits<17>>>,
+    /// The diffusion sigmas: loaded at the start, annealed after each iteration.
+    anneal: Annealer,
     trace_on: DFF<Bit>,
     t_valid: DFF<Bit>,
     t_last: DFF<Bit>,
@@ -354,12 +356,8 @@ pub struct Accelerator {
     /// the slot is read).
     slot_q: DFF<Bits<10>>,
     sum_next: Signal<Local, Bits<27>>,
-    /// `sigma decay` per DoF and `tau M` (static operands; latency 2 is long past when read).
-    anneal_mul: Vec<MulWide<18, 18, 34>>,
+    /// `tau M` (static operands; latency 2 is long past when read).
     tau_mul: MulWide<18, 12, 28>,
-    annealed: Vec<Signal<Local, Bits<18>>>,
-    sigma_min: Vec<Signal<Local, Bits<17>>>,
-    sigma0: Vec<Signal<Local, Bits<17>>>,
     trace_word: Signal<Local, Bits<256>>,
     info: Constant<Bits<32>>,
     one3: Constant<Bits<3>>,
@@ -373,7 +371,6 @@ pub struct Accelerator {
     one17: Constant<Bits<17>>,
     zero17: Constant<Bits<17>>,
     all17: Constant<Bits<17>>,
-    sigma_max: Constant<Bits<18>>,
     zero27: Constant<Bits<27>>,
     one32: Constant<Bits<32>>,
     zero32: Constant<Bits<32>>,
@@ -503,7 +500,7 @@ impl Accelerator {
             best_roll: Default::default(),
             best_pitch: Default::default(),
             best_yaw: Default::default(),
-            sigma: (0..6).map(|_| Default::default()).collect(),
+            anneal: Default::default(),
             trace_on: Default::default(),
             t_valid: Default::default(),
             t_last: Default::default(),
@@ -538,11 +535,7 @@ impl Accelerator {
             weigh_go: Default::default(),
             slot_q: Default::default(),
             sum_next: Default::default(),
-            anneal_mul: (0..6).map(|_| Default::default()).collect(),
             tau_mul: Default::default(),
-            annealed: (0..6).map(|_| Default::default()).collect(),
-            sigma_min: (0..6).map(|_| Default::default()).collect(),
-            sigma0: (0..6).map(|_| Default::default()).collect(),
             trace_word: Default::default(),
             info: k(u64::from(cfg.info())),
             one3: k(1),
@@ -556,7 +549,6 @@ impl Accelerator {
             one17: k(1),
             zero17: k(0),
             all17: k(0x1FFFF),
-            sigma_max: k(0x1FFFF),
             zero27: k(0),
             one32: k(1),
             zero32: k(0),
@@ -645,6 +637,7 @@ impl Logic for Accelerator {
             diffuser,
             key_unit,
             tau_mul,
+            anneal,
             sampling_reset
         );
         for l in 0..3 {
@@ -670,11 +663,6 @@ impl Logic for Accelerator {
         }
         for l in 0..self.render_seen.len() {
             self.render_seen[l].clock.next = self.clock.val();
-        }
-        for i in 0..6 {
-            self.anneal_mul[i].clock.next = self.clock.val();
-            self.sigma[i].clock.next = self.clock.val();
-            self.sigma[i].d.next = self.sigma[i].q.val();
         }
         // reset and abort: the hold starts the clock after the request, every unit's reset the
         // clock after that
@@ -752,18 +740,23 @@ impl Logic for Accelerator {
         self.regs.best_pitch.next = self.best_pitch.q.val();
         self.regs.best_yaw.next = self.best_yaw.q.val();
         self.regs.best_weight.next = self.best_w.q.val();
-        self.sigma0[0].next = self.regs.sigma0_x.val();
-        self.sigma0[1].next = self.regs.sigma0_y.val();
-        self.sigma0[2].next = self.regs.sigma0_z.val();
-        self.sigma0[3].next = self.regs.sigma0_roll.val();
-        self.sigma0[4].next = self.regs.sigma0_pitch.val();
-        self.sigma0[5].next = self.regs.sigma0_yaw.val();
-        self.sigma_min[0].next = self.regs.sigma_min_x.val();
-        self.sigma_min[1].next = self.regs.sigma_min_y.val();
-        self.sigma_min[2].next = self.regs.sigma_min_z.val();
-        self.sigma_min[3].next = self.regs.sigma_min_roll.val();
-        self.sigma_min[4].next = self.regs.sigma_min_pitch.val();
-        self.sigma_min[5].next = self.regs.sigma_min_yaw.val();
+        // the annealer: the sigmas load from registered flags, not from a decode of the state: at
+        // the start, and the clock after `Anneal` (the diffuser reads them only when drawing)
+        self.anneal.sigma0[0].next = bit_cast::<18, 17>(self.regs.sigma0_x.val());
+        self.anneal.sigma0[1].next = bit_cast::<18, 17>(self.regs.sigma0_y.val());
+        self.anneal.sigma0[2].next = bit_cast::<18, 17>(self.regs.sigma0_z.val());
+        self.anneal.sigma0[3].next = bit_cast::<18, 17>(self.regs.sigma0_roll.val());
+        self.anneal.sigma0[4].next = bit_cast::<18, 17>(self.regs.sigma0_pitch.val());
+        self.anneal.sigma0[5].next = bit_cast::<18, 17>(self.regs.sigma0_yaw.val());
+        self.anneal.sigma_min[0].next = bit_cast::<18, 17>(self.regs.sigma_min_x.val());
+        self.anneal.sigma_min[1].next = bit_cast::<18, 17>(self.regs.sigma_min_y.val());
+        self.anneal.sigma_min[2].next = bit_cast::<18, 17>(self.regs.sigma_min_z.val());
+        self.anneal.sigma_min[3].next = bit_cast::<18, 17>(self.regs.sigma_min_roll.val());
+        self.anneal.sigma_min[4].next = bit_cast::<18, 17>(self.regs.sigma_min_pitch.val());
+        self.anneal.sigma_min[5].next = bit_cast::<18, 17>(self.regs.sigma_min_yaw.val());
+        self.anneal.decay.next = self.regs.decay.val();
+        self.anneal.load.next = self.start_go.q.val();
+        self.anneal.step.next = self.annealing.q.val();
         // M and the iteration limit as run, taken while idle: 0 samples count as 1, more than
         // the capacity as the capacity
         self.m_eff.d.next = self.m_eff.q.val();
@@ -1097,81 +1090,16 @@ impl Logic for Accelerator {
         if self.seed_step.q.val() == self.five3.val() {
             self.diffuser.seed.next = self.regs.seed_yaw.val();
         }
-        self.diffuser.sigma_x.next = self.sigma[0].q.val();
-        self.diffuser.sigma_y.next = self.sigma[1].q.val();
-        self.diffuser.sigma_z.next = self.sigma[2].q.val();
-        self.diffuser.sigma_roll.next = self.sigma[3].q.val();
-        self.diffuser.sigma_pitch.next = self.sigma[4].q.val();
-        self.diffuser.sigma_yaw.next = self.sigma[5].q.val();
+        self.diffuser.sigma_x.next = self.anneal.sigma[0].val();
+        self.diffuser.sigma_y.next = self.anneal.sigma[1].val();
+        self.diffuser.sigma_z.next = self.anneal.sigma[2].val();
+        self.diffuser.sigma_roll.next = self.anneal.sigma[3].val();
+        self.diffuser.sigma_pitch.next = self.anneal.sigma[4].val();
+        self.diffuser.sigma_yaw.next = self.anneal.sigma[5].val();
         self.diffuser.bank.next = self.bank.q.val();
         self.diffuser.start.next = self.state.q.val() == RunState::Draw;
         self.diffuser.parent_valid.next = self.resampler.parent_valid.val();
         self.diffuser.parent.next = self.resampler.parent.val();
-        // annealing: sigma <- max(min((sigma decay) >> 16, 2^17 - 1), sigma_min)
-        self.anneal_mul[0].a.next = bit_cast::<18, 17>(self.sigma[0].q.val());
-        self.anneal_mul[0].b.next = bit_cast::<18, 17>(self.regs.decay.val());
-        self.annealed[0].next = self.anneal_mul[0].p.val().get_bits::<18>(16);
-        if self.anneal_mul[0].p.val().get_bits::<18>(16) > self.sigma_max.val() {
-            self.annealed[0].next = self.sigma_max.val();
-        }
-        if self.annealed[0].val() < bit_cast::<18, 17>(self.sigma_min[0].val()) {
-            self.annealed[0].next = bit_cast::<18, 17>(self.sigma_min[0].val());
-        }
-        self.anneal_mul[1].a.next = bit_cast::<18, 17>(self.sigma[1].q.val());
-        self.anneal_mul[1].b.next = bit_cast::<18, 17>(self.regs.decay.val());
-        self.annealed[1].next = self.anneal_mul[1].p.val().get_bits::<18>(16);
-        if self.anneal_mul[1].p.val().get_bits::<18>(16) > self.sigma_max.val() {
-            self.annealed[1].next = self.sigma_max.val();
-        }
-        if self.annealed[1].val() < bit_cast::<18, 17>(self.sigma_min[1].val()) {
-            self.annealed[1].next = bit_cast::<18, 17>(self.sigma_min[1].val());
-        }
-        self.anneal_mul[2].a.next = bit_cast::<18, 17>(self.sigma[2].q.val());
-        self.anneal_mul[2].b.next = bit_cast::<18, 17>(self.regs.decay.val());
-        self.annealed[2].next = self.anneal_mul[2].p.val().get_bits::<18>(16);
-        if self.anneal_mul[2].p.val().get_bits::<18>(16) > self.sigma_max.val() {
-            self.annealed[2].next = self.sigma_max.val();
-        }
-        if self.annealed[2].val() < bit_cast::<18, 17>(self.sigma_min[2].val()) {
-            self.annealed[2].next = bit_cast::<18, 17>(self.sigma_min[2].val());
-        }
-        self.anneal_mul[3].a.next = bit_cast::<18, 17>(self.sigma[3].q.val());
-        self.anneal_mul[3].b.next = bit_cast::<18, 17>(self.regs.decay.val());
-        self.annealed[3].next = self.anneal_mul[3].p.val().get_bits::<18>(16);
-        if self.anneal_mul[3].p.val().get_bits::<18>(16) > self.sigma_max.val() {
-            self.annealed[3].next = self.sigma_max.val();
-        }
-        if self.annealed[3].val() < bit_cast::<18, 17>(self.sigma_min[3].val()) {
-            self.annealed[3].next = bit_cast::<18, 17>(self.sigma_min[3].val());
-        }
-        self.anneal_mul[4].a.next = bit_cast::<18, 17>(self.sigma[4].q.val());
-        self.anneal_mul[4].b.next = bit_cast::<18, 17>(self.regs.decay.val());
-        self.annealed[4].next = self.anneal_mul[4].p.val().get_bits::<18>(16);
-        if self.anneal_mul[4].p.val().get_bits::<18>(16) > self.sigma_max.val() {
-            self.annealed[4].next = self.sigma_max.val();
-        }
-        if self.annealed[4].val() < bit_cast::<18, 17>(self.sigma_min[4].val()) {
-            self.annealed[4].next = bit_cast::<18, 17>(self.sigma_min[4].val());
-        }
-        self.anneal_mul[5].a.next = bit_cast::<18, 17>(self.sigma[5].q.val());
-        self.anneal_mul[5].b.next = bit_cast::<18, 17>(self.regs.decay.val());
-        self.annealed[5].next = self.anneal_mul[5].p.val().get_bits::<18>(16);
-        if self.anneal_mul[5].p.val().get_bits::<18>(16) > self.sigma_max.val() {
-            self.annealed[5].next = self.sigma_max.val();
-        }
-        if self.annealed[5].val() < bit_cast::<18, 17>(self.sigma_min[5].val()) {
-            self.annealed[5].next = bit_cast::<18, 17>(self.sigma_min[5].val());
-        }
-        // the sigmas load from registered flags, not from a decode of the state: at the start,
-        // and the clock after `Anneal` (the diffuser reads them only when drawing)
-        for i in 0..6 {
-            if self.start_go.q.val() {
-                self.sigma[i].d.next = self.sigma0[i].val();
-            }
-            if self.annealing.q.val() {
-                self.sigma[i].d.next = self.annealed[i].val().get_bits::<17>(0);
-            }
-        }
         // trace word of the sample being weighed (its pose is on the buffer's read port)
         self.trace_word.next = bit_cast::<256, 25>(self.diffuser.r_tx.val())
             | (bit_cast::<256, 25>(self.diffuser.r_ty.val()) << 32)

@@ -12,6 +12,7 @@ pub mod traversal;
 pub mod triangle_setup;
 pub mod vertex_unit;
 // the sampling blocks (paper section 4.2)
+pub mod annealer;
 pub mod diffuser;
 pub mod draw_weight;
 pub mod gaussian_rng;

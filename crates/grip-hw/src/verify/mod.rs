@@ -144,8 +144,8 @@ impl Block {
 }
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
-/// pipeline order, then the sampling circuits.
-pub const BLOCKS: [Block; 10] = [
+/// pipeline order, then the sampling circuits and the controller's sub-blocks.
+pub const BLOCKS: [Block; 11] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
     Block::of::<blocks::triangle_setup::TriangleSetupUnit>(),
@@ -156,6 +156,7 @@ pub const BLOCKS: [Block; 10] = [
     Block::of::<blocks::draw_weight::DrawWeight>(),
     Block::of::<blocks::resampler::Resampler>(),
     Block::of::<blocks::diffuser::Diffuser>(),
+    Block::of::<blocks::annealer::Annealer>(),
 ];
 
 /// What a co-simulation found.

@@ -174,7 +174,10 @@ pub fn assert_named_and_lint_clean(dir: &Path, top: &str, verilog: &str) {
         .lines()
         .filter(|l| l.trim_start().starts_with("module "))
     {
-        assert!(!line.contains('$') && line.contains(top), "{line}");
+        // the module's name, before its port list (ports may carry rust-hdl's `$`: a `Vec` of
+        // ports is emitted as `name$0`, `name$1`, legal Verilog identifiers)
+        let name = line.split('(').next().unwrap_or(line);
+        assert!(!name.contains('$') && name.contains(top), "{line}");
     }
     let out = lint(
         &write_rtl(dir, top, verilog),
@@ -197,6 +200,7 @@ pub fn accelerator_waivers(core_file: &str) -> String {
         ("grip_sorter", "grip_accelerator.v"),
         ("grip_resampler", "grip_accelerator.v"),
         ("grip_diffuser", "grip_accelerator.v"),
+        ("grip_annealer", "grip_accelerator.v"),
         ("grip_accelerator", "grip_accelerator.v"),
     ] {
         let path = bench_file(&format!("{block}.vlt"));

@@ -41,7 +41,7 @@ pub const LABELS: [&str; 13] = [
 
 /// The blocks whose outputs are cut (module names of the emitted accelerator, Yosys patterns):
 /// the raster cores, the weight unit, the sorter, the draw and resampler, the diffuser, the
-/// launch-key unit, the observation window and the vertex memories, and the annealing products.
+/// launch-key unit, the observation window and the vertex memories, and the annealer.
 /// Each pattern must match a cell, so that a renamed block fails loudly instead of slowing the
 /// check down.
 pub const CUT: [&str; 11] = [
@@ -55,7 +55,7 @@ pub const CUT: [&str; 11] = [
     "grip_accelerator__obs",
     "grip_accelerator__vram_*",
     "grip_accelerator__tau_mul",
-    "grip_accelerator__anneal_mul__*",
+    "grip_accelerator__anneal",
 ];
 
 /// Default depth of the bounded checks, clocks: a register write and a read take three each, and
