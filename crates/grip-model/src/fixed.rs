@@ -69,6 +69,18 @@ pub const RATIO_BITS: usize = 1 + RATIO_FRAC as usize;
 pub const DEPTH_BITS: usize = 16;
 /// A projected window coordinate: pixels with [`SUBPIXEL_FRAC`] fraction bits, signed, 16 bits.
 pub const SUBPIXEL_BITS: usize = 16;
+/// An edge function's delta `xb - xa` or `yb - ya`: a [`SUBPIXEL_BITS`] difference, 17 bits.
+pub const EDGE_DELTA_BITS: usize = SUBPIXEL_BITS + 1;
+/// Twice a triangle's area in 1/256 px^2 (`D`, > 0 after setup): the difference of two
+/// [`EDGE_DELTA_BITS`] x [`EDGE_DELTA_BITS`] products, unsigned, 34 bits.
+pub const AREA_BITS: usize = 2 * EDGE_DELTA_BITS;
+/// A vertex reciprocal `w = floor(2^RECIP_SHIFT / Z)` in (2^14, 2^24]: unsigned, 25 bits.
+pub const RECIP_BITS: usize = 25;
+/// A pixel row or column, 0..`camera::MAX_FRAME_SIZE`: 10 bits.
+pub const PIXEL_BITS: usize = 10;
+/// A frame side, 1..=`camera::MAX_FRAME_SIZE`: 11 bits.
+pub const FRAME_SIDE_BITS: usize = PIXEL_BITS + 1;
+const _: () = assert!(1 << PIXEL_BITS == crate::camera::MAX_FRAME_SIZE as usize);
 /// A diffusion sigma: unsigned, in [`Length`] units (translations) or binary-angle units
 /// (rotations), 17 bits.
 pub const SIGMA_BITS: usize = 17;

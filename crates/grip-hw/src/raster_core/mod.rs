@@ -30,6 +30,7 @@ use crate::blocks::depth_buffer::{DepthBuffer, FRAGMENT_CLOCKS};
 use crate::blocks::depth_divider;
 use crate::blocks::pose_unit::PoseRotationSeq;
 use crate::blocks::traversal::Traversal;
+use crate::blocks::triangle_setup::bus::PACKED_BITS;
 use crate::blocks::triangle_setup::{status, TriangleSetupUnit};
 use crate::blocks::vertex_unit::VertexUnit;
 use crate::prim::kept_word::KeptWord;
@@ -183,7 +184,7 @@ pub struct RasterCore {
     c_index: DFF<Bits<12>>,
     /// The triangle last issued (its memory word is read again while no other is issued).
     t_cur: DFF<Bits<12>>,
-    fifo: SyncRam<350, 5>,
+    fifo: SyncRam<PACKED_BITS, 5>,
     /// Reads the shared vertex stream instead of `vram_*` (then one word each).
     shared_vertices: Constant<Bit>,
     vx_hop1: DFF<Bits<20>>,
@@ -235,10 +236,10 @@ pub struct RasterCore {
     zero11: Constant<Bits<11>>,
     sv_word: Signal<Local, Bits<58>>,
     ok_bit: Signal<Local, Bits<58>>,
-    entry: Signal<Local, Bits<350>>,
-    b0: Signal<Local, Bits<350>>,
-    b1: Signal<Local, Bits<350>>,
-    b2: Signal<Local, Bits<350>>,
+    entry: Signal<Local, Bits<PACKED_BITS>>,
+    b0: Signal<Local, Bits<PACKED_BITS>>,
+    b1: Signal<Local, Bits<PACKED_BITS>>,
+    b2: Signal<Local, Bits<PACKED_BITS>>,
     row_base: Signal<Local, Bits<32>>,
     issue: Signal<Local, Bit>,
     push: Signal<Local, Bit>,
@@ -257,9 +258,9 @@ pub struct RasterCore {
     fifo_depth: Constant<Bits<7>>,
     zero58: Constant<Bits<58>>,
     ok58: Constant<Bits<58>>,
-    zero350: Constant<Bits<350>>,
+    zero_packed: Constant<Bits<PACKED_BITS>>,
     draw: Constant<Bits<3>>,
-    bias_bit: Constant<Bits<350>>,
+    bias_bit: Constant<Bits<PACKED_BITS>>,
 }
 
 impl RasterCore {
@@ -441,9 +442,9 @@ impl RasterCore {
             fifo_depth: Constant::new((FIFO_DEPTH as u64).to_bits()),
             zero58: Constant::new(0u64.to_bits()),
             ok58: Constant::new((1u64 << 57).to_bits()),
-            zero350: Constant::new(0u64.to_bits()),
+            zero_packed: Constant::new(0u64.to_bits()),
             draw: Constant::new(status::DRAW.to_bits()),
-            bias_bit: Constant::new(bits_one::<350>()),
+            bias_bit: Constant::new(bits_one::<PACKED_BITS>()),
         }
     }
 }
@@ -652,41 +653,41 @@ impl Logic for RasterCore {
         self.setup.y2.next = self.s_corner2.q.val().get_bits::<16>(16);
         self.setup.w2.next = self.s_corner2.q.val().get_bits::<25>(32);
         self.setup.ok2.next = self.s_corner2.q.val().get_bit(57);
-        if self.setup.e0_bias.val() {
+        if self.setup.setup.e0.bias.val() {
             self.b0.next = self.bias_bit.val() << 100;
         } else {
-            self.b0.next = self.zero350.val();
+            self.b0.next = self.zero_packed.val();
         }
-        if self.setup.e1_bias.val() {
+        if self.setup.setup.e1.bias.val() {
             self.b1.next = self.bias_bit.val() << 167;
         } else {
-            self.b1.next = self.zero350.val();
+            self.b1.next = self.zero_packed.val();
         }
-        if self.setup.e2_bias.val() {
+        if self.setup.setup.e2.bias.val() {
             self.b2.next = self.bias_bit.val() << 234;
         } else {
-            self.b2.next = self.zero350.val();
+            self.b2.next = self.zero_packed.val();
         }
-        self.entry.next = bit_cast::<350, 34>(self.setup.d.val())
-            | (bit_cast::<350, 16>(self.setup.e0_xa.val()) << 34)
-            | (bit_cast::<350, 16>(self.setup.e0_ya.val()) << 50)
-            | (bit_cast::<350, 17>(self.setup.e0_dx.val()) << 66)
-            | (bit_cast::<350, 17>(self.setup.e0_dy.val()) << 83)
-            | (bit_cast::<350, 16>(self.setup.e1_xa.val()) << 101)
-            | (bit_cast::<350, 16>(self.setup.e1_ya.val()) << 117)
-            | (bit_cast::<350, 17>(self.setup.e1_dx.val()) << 133)
-            | (bit_cast::<350, 17>(self.setup.e1_dy.val()) << 150)
-            | (bit_cast::<350, 16>(self.setup.e2_xa.val()) << 168)
-            | (bit_cast::<350, 16>(self.setup.e2_ya.val()) << 184)
-            | (bit_cast::<350, 17>(self.setup.e2_dx.val()) << 200)
-            | (bit_cast::<350, 17>(self.setup.e2_dy.val()) << 217)
-            | (bit_cast::<350, 25>(self.setup.wa.val()) << 235)
-            | (bit_cast::<350, 25>(self.setup.wb.val()) << 260)
-            | (bit_cast::<350, 25>(self.setup.wc.val()) << 285)
-            | (bit_cast::<350, 10>(self.setup.i_lo.val()) << 310)
-            | (bit_cast::<350, 10>(self.setup.i_hi.val()) << 320)
-            | (bit_cast::<350, 10>(self.setup.j_lo.val()) << 330)
-            | (bit_cast::<350, 10>(self.setup.j_hi.val()) << 340)
+        self.entry.next = bit_cast::<PACKED_BITS, 34>(self.setup.setup.d.val())
+            | (bit_cast::<PACKED_BITS, 16>(self.setup.setup.e0.xa.val()) << 34)
+            | (bit_cast::<PACKED_BITS, 16>(self.setup.setup.e0.ya.val()) << 50)
+            | (bit_cast::<PACKED_BITS, 17>(self.setup.setup.e0.dx.val()) << 66)
+            | (bit_cast::<PACKED_BITS, 17>(self.setup.setup.e0.dy.val()) << 83)
+            | (bit_cast::<PACKED_BITS, 16>(self.setup.setup.e1.xa.val()) << 101)
+            | (bit_cast::<PACKED_BITS, 16>(self.setup.setup.e1.ya.val()) << 117)
+            | (bit_cast::<PACKED_BITS, 17>(self.setup.setup.e1.dx.val()) << 133)
+            | (bit_cast::<PACKED_BITS, 17>(self.setup.setup.e1.dy.val()) << 150)
+            | (bit_cast::<PACKED_BITS, 16>(self.setup.setup.e2.xa.val()) << 168)
+            | (bit_cast::<PACKED_BITS, 16>(self.setup.setup.e2.ya.val()) << 184)
+            | (bit_cast::<PACKED_BITS, 17>(self.setup.setup.e2.dx.val()) << 200)
+            | (bit_cast::<PACKED_BITS, 17>(self.setup.setup.e2.dy.val()) << 217)
+            | (bit_cast::<PACKED_BITS, 25>(self.setup.setup.wa.val()) << 235)
+            | (bit_cast::<PACKED_BITS, 25>(self.setup.setup.wb.val()) << 260)
+            | (bit_cast::<PACKED_BITS, 25>(self.setup.setup.wc.val()) << 285)
+            | (bit_cast::<PACKED_BITS, 10>(self.setup.setup.i_lo.val()) << 310)
+            | (bit_cast::<PACKED_BITS, 10>(self.setup.setup.i_hi.val()) << 320)
+            | (bit_cast::<PACKED_BITS, 10>(self.setup.setup.j_lo.val()) << 330)
+            | (bit_cast::<PACKED_BITS, 10>(self.setup.setup.j_hi.val()) << 340)
             | self.b0.val()
             | self.b1.val()
             | self.b2.val();
@@ -697,29 +698,29 @@ impl Logic for RasterCore {
         self.fifo.read_address.next = self.head.q.val();
         // the traversal takes the queue's head (its word is valid once it was written before
         // the last clock)
-        self.walk.d.next = self.fifo.read_data.val().get_bits::<34>(0);
-        self.walk.e0_xa.next = self.fifo.read_data.val().get_bits::<16>(34);
-        self.walk.e0_ya.next = self.fifo.read_data.val().get_bits::<16>(50);
-        self.walk.e0_dx.next = self.fifo.read_data.val().get_bits::<17>(66);
-        self.walk.e0_dy.next = self.fifo.read_data.val().get_bits::<17>(83);
-        self.walk.e0_bias.next = self.fifo.read_data.val().get_bit(100);
-        self.walk.e1_xa.next = self.fifo.read_data.val().get_bits::<16>(101);
-        self.walk.e1_ya.next = self.fifo.read_data.val().get_bits::<16>(117);
-        self.walk.e1_dx.next = self.fifo.read_data.val().get_bits::<17>(133);
-        self.walk.e1_dy.next = self.fifo.read_data.val().get_bits::<17>(150);
-        self.walk.e1_bias.next = self.fifo.read_data.val().get_bit(167);
-        self.walk.e2_xa.next = self.fifo.read_data.val().get_bits::<16>(168);
-        self.walk.e2_ya.next = self.fifo.read_data.val().get_bits::<16>(184);
-        self.walk.e2_dx.next = self.fifo.read_data.val().get_bits::<17>(200);
-        self.walk.e2_dy.next = self.fifo.read_data.val().get_bits::<17>(217);
-        self.walk.e2_bias.next = self.fifo.read_data.val().get_bit(234);
-        self.walk.wa.next = self.fifo.read_data.val().get_bits::<25>(235);
-        self.walk.wb.next = self.fifo.read_data.val().get_bits::<25>(260);
-        self.walk.wc.next = self.fifo.read_data.val().get_bits::<25>(285);
-        self.walk.i_lo.next = self.fifo.read_data.val().get_bits::<10>(310);
-        self.walk.i_hi.next = self.fifo.read_data.val().get_bits::<10>(320);
-        self.walk.j_lo.next = self.fifo.read_data.val().get_bits::<10>(330);
-        self.walk.j_hi.next = self.fifo.read_data.val().get_bits::<10>(340);
+        self.walk.setup.d.next = self.fifo.read_data.val().get_bits::<34>(0);
+        self.walk.setup.e0.xa.next = self.fifo.read_data.val().get_bits::<16>(34);
+        self.walk.setup.e0.ya.next = self.fifo.read_data.val().get_bits::<16>(50);
+        self.walk.setup.e0.dx.next = self.fifo.read_data.val().get_bits::<17>(66);
+        self.walk.setup.e0.dy.next = self.fifo.read_data.val().get_bits::<17>(83);
+        self.walk.setup.e0.bias.next = self.fifo.read_data.val().get_bit(100);
+        self.walk.setup.e1.xa.next = self.fifo.read_data.val().get_bits::<16>(101);
+        self.walk.setup.e1.ya.next = self.fifo.read_data.val().get_bits::<16>(117);
+        self.walk.setup.e1.dx.next = self.fifo.read_data.val().get_bits::<17>(133);
+        self.walk.setup.e1.dy.next = self.fifo.read_data.val().get_bits::<17>(150);
+        self.walk.setup.e1.bias.next = self.fifo.read_data.val().get_bit(167);
+        self.walk.setup.e2.xa.next = self.fifo.read_data.val().get_bits::<16>(168);
+        self.walk.setup.e2.ya.next = self.fifo.read_data.val().get_bits::<16>(184);
+        self.walk.setup.e2.dx.next = self.fifo.read_data.val().get_bits::<17>(200);
+        self.walk.setup.e2.dy.next = self.fifo.read_data.val().get_bits::<17>(217);
+        self.walk.setup.e2.bias.next = self.fifo.read_data.val().get_bit(234);
+        self.walk.setup.wa.next = self.fifo.read_data.val().get_bits::<25>(235);
+        self.walk.setup.wb.next = self.fifo.read_data.val().get_bits::<25>(260);
+        self.walk.setup.wc.next = self.fifo.read_data.val().get_bits::<25>(285);
+        self.walk.setup.i_lo.next = self.fifo.read_data.val().get_bits::<10>(310);
+        self.walk.setup.i_hi.next = self.fifo.read_data.val().get_bits::<10>(320);
+        self.walk.setup.j_lo.next = self.fifo.read_data.val().get_bits::<10>(330);
+        self.walk.setup.j_hi.next = self.fifo.read_data.val().get_bits::<10>(340);
         self.pop.next = (self.state.q.val() == CoreState::Triangles)
             & self.walk.ready.val()
             & ((self.queued.q.val() > self.one_n.val())

@@ -145,31 +145,7 @@ pub fn circuit() -> Traversal {
 }
 
 fn apply(uut: &mut Traversal, t: &TriangleSetup) {
-    uut.d.next = (t.d as u64).to_bits();
-    let e = |x: i64, n: usize| wrap(x, n);
-    let [a, b, c] = &t.edges;
-    uut.e0_xa.next = e(a.xa, 16).to_bits();
-    uut.e0_ya.next = e(a.ya, 16).to_bits();
-    uut.e0_dx.next = e(a.dx, 17).to_bits();
-    uut.e0_dy.next = e(a.dy, 17).to_bits();
-    uut.e0_bias.next = a.bias != 0;
-    uut.e1_xa.next = e(b.xa, 16).to_bits();
-    uut.e1_ya.next = e(b.ya, 16).to_bits();
-    uut.e1_dx.next = e(b.dx, 17).to_bits();
-    uut.e1_dy.next = e(b.dy, 17).to_bits();
-    uut.e1_bias.next = b.bias != 0;
-    uut.e2_xa.next = e(c.xa, 16).to_bits();
-    uut.e2_ya.next = e(c.ya, 16).to_bits();
-    uut.e2_dx.next = e(c.dx, 17).to_bits();
-    uut.e2_dy.next = e(c.dy, 17).to_bits();
-    uut.e2_bias.next = c.bias != 0;
-    uut.wa.next = (t.w[0] as u64).to_bits();
-    uut.wb.next = (t.w[1] as u64).to_bits();
-    uut.wc.next = (t.w[2] as u64).to_bits();
-    uut.i_lo.next = u64::from(t.i_lo).to_bits();
-    uut.i_hi.next = u64::from(t.i_hi).to_bits();
-    uut.j_lo.next = u64::from(t.j_lo).to_bits();
-    uut.j_hi.next = u64::from(t.j_hi).to_bits();
+    uut.setup.drive(t);
 }
 
 /// Run one case: the fragments and the busy clocks.

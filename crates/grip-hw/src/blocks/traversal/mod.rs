@@ -31,6 +31,7 @@ use self::precompute_slot::PrecomputeSlot;
 pub use self::precompute_slot::{PRE_CLOCKS, START_GAP};
 use self::walker::Walker;
 use crate::blocks::depth_divider::DepthDivider;
+use crate::blocks::triangle_setup::bus::SetupIn;
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sext::Sext;
@@ -77,30 +78,8 @@ pub struct Traversal {
     pub reset: Signal<In, Bit>,
     /// Take the setup on the inputs (when `ready`).
     pub start: Signal<In, Bit>,
-    /// The setup of one drawn triangle (`TriangleSetupUnit`'s outputs).
-    pub d: Signal<In, Bits<34>>,
-    pub e0_xa: Signal<In, Bits<16>>,
-    pub e0_ya: Signal<In, Bits<16>>,
-    pub e0_dx: Signal<In, Bits<17>>,
-    pub e0_dy: Signal<In, Bits<17>>,
-    pub e0_bias: Signal<In, Bit>,
-    pub e1_xa: Signal<In, Bits<16>>,
-    pub e1_ya: Signal<In, Bits<16>>,
-    pub e1_dx: Signal<In, Bits<17>>,
-    pub e1_dy: Signal<In, Bits<17>>,
-    pub e1_bias: Signal<In, Bit>,
-    pub e2_xa: Signal<In, Bits<16>>,
-    pub e2_ya: Signal<In, Bits<16>>,
-    pub e2_dx: Signal<In, Bits<17>>,
-    pub e2_dy: Signal<In, Bits<17>>,
-    pub e2_bias: Signal<In, Bit>,
-    pub wa: Signal<In, Bits<25>>,
-    pub wb: Signal<In, Bits<25>>,
-    pub wc: Signal<In, Bits<25>>,
-    pub i_lo: Signal<In, Bits<10>>,
-    pub i_hi: Signal<In, Bits<10>>,
-    pub j_lo: Signal<In, Bits<10>>,
-    pub j_hi: Signal<In, Bits<10>>,
+    /// The setup of one drawn triangle.
+    pub setup: SetupIn,
     /// The next slot is free and the last load is `START_GAP` clocks back: a triangle may start.
     pub ready: Signal<Out, Bit>,
     /// Nothing in the unit (the divider may still hold fragments for `depth_divider::LATENCY` clocks).
@@ -199,29 +178,7 @@ impl Default for Traversal {
             clock: Default::default(),
             reset: Default::default(),
             start: Default::default(),
-            d: Default::default(),
-            e0_xa: Default::default(),
-            e0_ya: Default::default(),
-            e0_dx: Default::default(),
-            e0_dy: Default::default(),
-            e0_bias: Default::default(),
-            e1_xa: Default::default(),
-            e1_ya: Default::default(),
-            e1_dx: Default::default(),
-            e1_dy: Default::default(),
-            e1_bias: Default::default(),
-            e2_xa: Default::default(),
-            e2_ya: Default::default(),
-            e2_dx: Default::default(),
-            e2_dy: Default::default(),
-            e2_bias: Default::default(),
-            wa: Default::default(),
-            wb: Default::default(),
-            wc: Default::default(),
-            i_lo: Default::default(),
-            i_hi: Default::default(),
-            j_lo: Default::default(),
-            j_hi: Default::default(),
+            setup: Default::default(),
             ready: Default::default(),
             idle: Default::default(),
             frag_valid: Default::default(),
@@ -328,29 +285,7 @@ impl Logic for Traversal {
         }
         self.acc.d.next = self.s_sum.val();
         // the slots: every one sees the setup inputs and the shared products; `start` loads one
-        self.slot0.d.next = self.d.val();
-        self.slot0.e0_xa.next = self.e0_xa.val();
-        self.slot0.e0_ya.next = self.e0_ya.val();
-        self.slot0.e0_dx.next = self.e0_dx.val();
-        self.slot0.e0_dy.next = self.e0_dy.val();
-        self.slot0.e1_xa.next = self.e1_xa.val();
-        self.slot0.e1_ya.next = self.e1_ya.val();
-        self.slot0.e1_dx.next = self.e1_dx.val();
-        self.slot0.e1_dy.next = self.e1_dy.val();
-        self.slot0.e2_xa.next = self.e2_xa.val();
-        self.slot0.e2_ya.next = self.e2_ya.val();
-        self.slot0.e2_dx.next = self.e2_dx.val();
-        self.slot0.e2_dy.next = self.e2_dy.val();
-        self.slot0.w0.next = self.wa.val();
-        self.slot0.w1.next = self.wb.val();
-        self.slot0.w2.next = self.wc.val();
-        self.slot0.i_lo.next = self.i_lo.val();
-        self.slot0.i_hi.next = self.i_hi.val();
-        self.slot0.j_lo.next = self.j_lo.val();
-        self.slot0.j_hi.next = self.j_hi.val();
-        self.slot0.e0_bias.next = self.e0_bias.val();
-        self.slot0.e1_bias.next = self.e1_bias.val();
-        self.slot0.e2_bias.next = self.e2_bias.val();
+        SetupIn::link(&mut self.setup, &mut self.slot0.setup);
         self.slot0.e0.next = self.e_val0.val();
         self.slot0.e1.next = self.e_val1.val();
         self.slot0.e2.next = self.e_val2.val();
@@ -361,29 +296,7 @@ impl Logic for Traversal {
         self.slot1.reset.next = self.reset.val();
         self.slot2.reset.next = self.reset.val();
         self.slot0.load.next = self.start.val() & (self.fill.q.val() == self.zero2.val());
-        self.slot1.d.next = self.d.val();
-        self.slot1.e0_xa.next = self.e0_xa.val();
-        self.slot1.e0_ya.next = self.e0_ya.val();
-        self.slot1.e0_dx.next = self.e0_dx.val();
-        self.slot1.e0_dy.next = self.e0_dy.val();
-        self.slot1.e1_xa.next = self.e1_xa.val();
-        self.slot1.e1_ya.next = self.e1_ya.val();
-        self.slot1.e1_dx.next = self.e1_dx.val();
-        self.slot1.e1_dy.next = self.e1_dy.val();
-        self.slot1.e2_xa.next = self.e2_xa.val();
-        self.slot1.e2_ya.next = self.e2_ya.val();
-        self.slot1.e2_dx.next = self.e2_dx.val();
-        self.slot1.e2_dy.next = self.e2_dy.val();
-        self.slot1.w0.next = self.wa.val();
-        self.slot1.w1.next = self.wb.val();
-        self.slot1.w2.next = self.wc.val();
-        self.slot1.i_lo.next = self.i_lo.val();
-        self.slot1.i_hi.next = self.i_hi.val();
-        self.slot1.j_lo.next = self.j_lo.val();
-        self.slot1.j_hi.next = self.j_hi.val();
-        self.slot1.e0_bias.next = self.e0_bias.val();
-        self.slot1.e1_bias.next = self.e1_bias.val();
-        self.slot1.e2_bias.next = self.e2_bias.val();
+        SetupIn::link(&mut self.setup, &mut self.slot1.setup);
         self.slot1.e0.next = self.e_val0.val();
         self.slot1.e1.next = self.e_val1.val();
         self.slot1.e2.next = self.e_val2.val();
@@ -391,29 +304,7 @@ impl Logic for Traversal {
         self.slot1.dsy_in.next = self.dsy_sum.val();
         self.slot1.s_sum.next = self.s_sum.val();
         self.slot1.load.next = self.start.val() & (self.fill.q.val() == self.one2.val());
-        self.slot2.d.next = self.d.val();
-        self.slot2.e0_xa.next = self.e0_xa.val();
-        self.slot2.e0_ya.next = self.e0_ya.val();
-        self.slot2.e0_dx.next = self.e0_dx.val();
-        self.slot2.e0_dy.next = self.e0_dy.val();
-        self.slot2.e1_xa.next = self.e1_xa.val();
-        self.slot2.e1_ya.next = self.e1_ya.val();
-        self.slot2.e1_dx.next = self.e1_dx.val();
-        self.slot2.e1_dy.next = self.e1_dy.val();
-        self.slot2.e2_xa.next = self.e2_xa.val();
-        self.slot2.e2_ya.next = self.e2_ya.val();
-        self.slot2.e2_dx.next = self.e2_dx.val();
-        self.slot2.e2_dy.next = self.e2_dy.val();
-        self.slot2.w0.next = self.wa.val();
-        self.slot2.w1.next = self.wb.val();
-        self.slot2.w2.next = self.wc.val();
-        self.slot2.i_lo.next = self.i_lo.val();
-        self.slot2.i_hi.next = self.i_hi.val();
-        self.slot2.j_lo.next = self.j_lo.val();
-        self.slot2.j_hi.next = self.j_hi.val();
-        self.slot2.e0_bias.next = self.e0_bias.val();
-        self.slot2.e1_bias.next = self.e1_bias.val();
-        self.slot2.e2_bias.next = self.e2_bias.val();
+        SetupIn::link(&mut self.setup, &mut self.slot2.setup);
         self.slot2.e0.next = self.e_val0.val();
         self.slot2.e1.next = self.e_val1.val();
         self.slot2.e2.next = self.e_val2.val();

@@ -16,8 +16,10 @@
 //! The sums and differences of the shared products are formed once in the traversal, not per
 //! slot: a slot only captures them at its clocks.
 
+use crate::blocks::triangle_setup::bus::SetupIn;
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::sext::Sext;
+use grip_model::fixed::{AREA_BITS, EDGE_DELTA_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS};
 use rust_hdl::prelude::*;
 
 /// Clocks from a slot's `load` to its first `done` clock.
@@ -42,30 +44,8 @@ pub struct PrecomputeSlot {
     pub reset: Signal<In, Bit>,
     /// Take the setup on the inputs (when `idle`).
     pub load: Signal<In, Bit>,
-    /// The setup of one drawn triangle (`TriangleSetupUnit`'s outputs).
-    pub d: Signal<In, Bits<34>>,
-    pub e0_xa: Signal<In, Bits<16>>,
-    pub e0_ya: Signal<In, Bits<16>>,
-    pub e0_dx: Signal<In, Bits<17>>,
-    pub e0_dy: Signal<In, Bits<17>>,
-    pub e1_xa: Signal<In, Bits<16>>,
-    pub e1_ya: Signal<In, Bits<16>>,
-    pub e1_dx: Signal<In, Bits<17>>,
-    pub e1_dy: Signal<In, Bits<17>>,
-    pub e2_xa: Signal<In, Bits<16>>,
-    pub e2_ya: Signal<In, Bits<16>>,
-    pub e2_dx: Signal<In, Bits<17>>,
-    pub e2_dy: Signal<In, Bits<17>>,
-    pub w0: Signal<In, Bits<25>>,
-    pub w1: Signal<In, Bits<25>>,
-    pub w2: Signal<In, Bits<25>>,
-    pub i_lo: Signal<In, Bits<10>>,
-    pub i_hi: Signal<In, Bits<10>>,
-    pub j_lo: Signal<In, Bits<10>>,
-    pub j_hi: Signal<In, Bits<10>>,
-    pub e0_bias: Signal<In, Bit>,
-    pub e1_bias: Signal<In, Bit>,
-    pub e2_bias: Signal<In, Bit>,
+    /// The setup of one drawn triangle.
+    pub setup: SetupIn,
     /// What the traversal forms once from the shared products, read at this slot's own clocks:
     /// the edge values `(16 i - xa) dy - (16 j - ya) dx` of the products issued two clocks
     /// earlier, S's steps, and the running sum of the wide products.
@@ -95,26 +75,26 @@ pub struct PrecomputeSlot {
     pub sw_b: Signal<Out, Bits<25>>,
     /// The held setup and the precomputed start values (edge values at the box's first pixel and
     /// its last column, S at the first pixel and per pixel and row).
-    pub r_d: Signal<Out, Bits<34>>,
-    pub r_dx0: Signal<Out, Bits<17>>,
-    pub r_dy0: Signal<Out, Bits<17>>,
-    pub r_w0: Signal<Out, Bits<25>>,
+    pub r_d: Signal<Out, Bits<AREA_BITS>>,
+    pub r_dx0: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub r_dy0: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub r_w0: Signal<Out, Bits<RECIP_BITS>>,
     pub r_a0: Signal<Out, Bits<36>>,
     pub r_end0: Signal<Out, Bits<36>>,
-    pub r_dx1: Signal<Out, Bits<17>>,
-    pub r_dy1: Signal<Out, Bits<17>>,
-    pub r_w1: Signal<Out, Bits<25>>,
+    pub r_dx1: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub r_dy1: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub r_w1: Signal<Out, Bits<RECIP_BITS>>,
     pub r_a1: Signal<Out, Bits<36>>,
     pub r_end1: Signal<Out, Bits<36>>,
-    pub r_dx2: Signal<Out, Bits<17>>,
-    pub r_dy2: Signal<Out, Bits<17>>,
-    pub r_w2: Signal<Out, Bits<25>>,
+    pub r_dx2: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub r_dy2: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub r_w2: Signal<Out, Bits<RECIP_BITS>>,
     pub r_a2: Signal<Out, Bits<36>>,
     pub r_end2: Signal<Out, Bits<36>>,
-    pub r_ilo: Signal<Out, Bits<10>>,
-    pub r_ihi: Signal<Out, Bits<10>>,
-    pub r_jlo: Signal<Out, Bits<10>>,
-    pub r_jhi: Signal<Out, Bits<10>>,
+    pub r_ilo: Signal<Out, Bits<PIXEL_BITS>>,
+    pub r_ihi: Signal<Out, Bits<PIXEL_BITS>>,
+    pub r_jlo: Signal<Out, Bits<PIXEL_BITS>>,
+    pub r_jhi: Signal<Out, Bits<PIXEL_BITS>>,
     pub r_ds: Signal<Out, Bits<64>>,
     pub r_dsy: Signal<Out, Bits<64>>,
     pub r_s00: Signal<Out, Bits<64>>,
@@ -133,26 +113,26 @@ pub struct PrecomputeSlot {
     /// `sw_turn` next clock (pre 3 to 5 follow pre 2 to 4), for the same reason.
     sw_turn_q: DFF<Bit>,
     pre: DFF<Bits<4>>,
-    l_d: DFF<Bits<34>>,
-    l_e0_xa: DFF<Bits<16>>,
-    l_e0_ya: DFF<Bits<16>>,
-    l_e0_dx: DFF<Bits<17>>,
-    l_e0_dy: DFF<Bits<17>>,
-    l_e1_xa: DFF<Bits<16>>,
-    l_e1_ya: DFF<Bits<16>>,
-    l_e1_dx: DFF<Bits<17>>,
-    l_e1_dy: DFF<Bits<17>>,
-    l_e2_xa: DFF<Bits<16>>,
-    l_e2_ya: DFF<Bits<16>>,
-    l_e2_dx: DFF<Bits<17>>,
-    l_e2_dy: DFF<Bits<17>>,
-    l_w0: DFF<Bits<25>>,
-    l_w1: DFF<Bits<25>>,
-    l_w2: DFF<Bits<25>>,
-    l_i_lo: DFF<Bits<10>>,
-    l_i_hi: DFF<Bits<10>>,
-    l_j_lo: DFF<Bits<10>>,
-    l_j_hi: DFF<Bits<10>>,
+    l_d: DFF<Bits<AREA_BITS>>,
+    l_e0_xa: DFF<Bits<SUBPIXEL_BITS>>,
+    l_e0_ya: DFF<Bits<SUBPIXEL_BITS>>,
+    l_e0_dx: DFF<Bits<EDGE_DELTA_BITS>>,
+    l_e0_dy: DFF<Bits<EDGE_DELTA_BITS>>,
+    l_e1_xa: DFF<Bits<SUBPIXEL_BITS>>,
+    l_e1_ya: DFF<Bits<SUBPIXEL_BITS>>,
+    l_e1_dx: DFF<Bits<EDGE_DELTA_BITS>>,
+    l_e1_dy: DFF<Bits<EDGE_DELTA_BITS>>,
+    l_e2_xa: DFF<Bits<SUBPIXEL_BITS>>,
+    l_e2_ya: DFF<Bits<SUBPIXEL_BITS>>,
+    l_e2_dx: DFF<Bits<EDGE_DELTA_BITS>>,
+    l_e2_dy: DFF<Bits<EDGE_DELTA_BITS>>,
+    l_w0: DFF<Bits<RECIP_BITS>>,
+    l_w1: DFF<Bits<RECIP_BITS>>,
+    l_w2: DFF<Bits<RECIP_BITS>>,
+    l_i_lo: DFF<Bits<PIXEL_BITS>>,
+    l_i_hi: DFF<Bits<PIXEL_BITS>>,
+    l_j_lo: DFF<Bits<PIXEL_BITS>>,
+    l_j_hi: DFF<Bits<PIXEL_BITS>>,
     l_e0_bias: DFF<Bit>,
     l_e1_bias: DFF<Bit>,
     l_e2_bias: DFF<Bit>,
@@ -188,29 +168,7 @@ impl Default for PrecomputeSlot {
             clock: Default::default(),
             reset: Default::default(),
             load: Default::default(),
-            d: Default::default(),
-            e0_xa: Default::default(),
-            e0_ya: Default::default(),
-            e0_dx: Default::default(),
-            e0_dy: Default::default(),
-            e1_xa: Default::default(),
-            e1_ya: Default::default(),
-            e1_dx: Default::default(),
-            e1_dy: Default::default(),
-            e2_xa: Default::default(),
-            e2_ya: Default::default(),
-            e2_dx: Default::default(),
-            e2_dy: Default::default(),
-            w0: Default::default(),
-            w1: Default::default(),
-            w2: Default::default(),
-            i_lo: Default::default(),
-            i_hi: Default::default(),
-            j_lo: Default::default(),
-            j_hi: Default::default(),
-            e0_bias: Default::default(),
-            e1_bias: Default::default(),
-            e2_bias: Default::default(),
+            setup: Default::default(),
             e0: Default::default(),
             e1: Default::default(),
             e2: Default::default(),
@@ -331,35 +289,35 @@ impl Logic for PrecomputeSlot {
         // an idle slot's latches follow the inputs (nothing reads them), so that their enable
         // is the state (its kept copies), not the queue's pop behind `load`
         if !self.held.q.val().get_bit(0) {
-            self.l_d.d.next = self.d.val();
-            self.l_e0_xa.d.next = self.e0_xa.val();
-            self.l_e0_ya.d.next = self.e0_ya.val();
-            self.l_e0_dx.d.next = self.e0_dx.val();
-            self.l_e0_dy.d.next = self.e0_dy.val();
+            self.l_d.d.next = self.setup.d.val();
+            self.l_e0_xa.d.next = self.setup.e0.xa.val();
+            self.l_e0_ya.d.next = self.setup.e0.ya.val();
+            self.l_e0_dx.d.next = self.setup.e0.dx.val();
+            self.l_e0_dy.d.next = self.setup.e0.dy.val();
         }
         if !self.held.q.val().get_bit(1) {
-            self.l_e1_xa.d.next = self.e1_xa.val();
-            self.l_e1_ya.d.next = self.e1_ya.val();
-            self.l_e1_dx.d.next = self.e1_dx.val();
-            self.l_e1_dy.d.next = self.e1_dy.val();
-            self.l_w0.d.next = self.w0.val();
+            self.l_e1_xa.d.next = self.setup.e1.xa.val();
+            self.l_e1_ya.d.next = self.setup.e1.ya.val();
+            self.l_e1_dx.d.next = self.setup.e1.dx.val();
+            self.l_e1_dy.d.next = self.setup.e1.dy.val();
+            self.l_w0.d.next = self.setup.wa.val();
         }
         if !self.held.q.val().get_bit(2) {
-            self.l_e2_xa.d.next = self.e2_xa.val();
-            self.l_e2_ya.d.next = self.e2_ya.val();
-            self.l_e2_dx.d.next = self.e2_dx.val();
-            self.l_e2_dy.d.next = self.e2_dy.val();
-            self.l_w1.d.next = self.w1.val();
+            self.l_e2_xa.d.next = self.setup.e2.xa.val();
+            self.l_e2_ya.d.next = self.setup.e2.ya.val();
+            self.l_e2_dx.d.next = self.setup.e2.dx.val();
+            self.l_e2_dy.d.next = self.setup.e2.dy.val();
+            self.l_w1.d.next = self.setup.wb.val();
         }
         if !self.held.q.val().get_bit(3) {
-            self.l_w2.d.next = self.w2.val();
-            self.l_i_lo.d.next = self.i_lo.val();
-            self.l_i_hi.d.next = self.i_hi.val();
-            self.l_j_lo.d.next = self.j_lo.val();
-            self.l_j_hi.d.next = self.j_hi.val();
-            self.l_e0_bias.d.next = self.e0_bias.val();
-            self.l_e1_bias.d.next = self.e1_bias.val();
-            self.l_e2_bias.d.next = self.e2_bias.val();
+            self.l_w2.d.next = self.setup.wc.val();
+            self.l_i_lo.d.next = self.setup.i_lo.val();
+            self.l_i_hi.d.next = self.setup.i_hi.val();
+            self.l_j_lo.d.next = self.setup.j_lo.val();
+            self.l_j_hi.d.next = self.setup.j_hi.val();
+            self.l_e0_bias.d.next = self.setup.e0.bias.val();
+            self.l_e1_bias.d.next = self.setup.e1.bias.val();
+            self.l_e2_bias.d.next = self.setup.e2.bias.val();
         }
         self.idle.next = self.state.q.val() == SlotState::Idle;
         self.done.next = self.state.q.val() == SlotState::Done;

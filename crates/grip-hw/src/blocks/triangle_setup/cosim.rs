@@ -6,6 +6,7 @@ use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
+use grip_model::fixed::{EDGE_DELTA_BITS, SUBPIXEL_BITS};
 use grip_model::raster::{Cull, ScreenVertex, Skip, TriangleSetup};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -195,38 +196,24 @@ fn read(uut: &TriangleSetupUnit) -> Setup {
     if st != status::DRAW {
         return (st, vec![]);
     }
-    let s16 = |b: &Signal<Out, Bits<16>>| sext(b.val().to_u64(), 16);
-    let s17 = |b: &Signal<Out, Bits<17>>| sext(b.val().to_u64(), 17);
-    let u = |b: u64| b as i64;
+    let s16 = |b: &Signal<Out, Bits<SUBPIXEL_BITS>>| sext(b.val().to_u64(), SUBPIXEL_BITS);
+    let s17 = |b: &Signal<Out, Bits<EDGE_DELTA_BITS>>| sext(b.val().to_u64(), EDGE_DELTA_BITS);
     let bit = |b: &Signal<Out, Bit>| i64::from(b.val());
-    (
-        st,
-        vec![
-            u(uut.d.val().to_u64()),
-            s16(&uut.e0_xa),
-            s16(&uut.e0_ya),
-            s17(&uut.e0_dx),
-            s17(&uut.e0_dy),
-            bit(&uut.e0_bias),
-            s16(&uut.e1_xa),
-            s16(&uut.e1_ya),
-            s17(&uut.e1_dx),
-            s17(&uut.e1_dy),
-            bit(&uut.e1_bias),
-            s16(&uut.e2_xa),
-            s16(&uut.e2_ya),
-            s17(&uut.e2_dx),
-            s17(&uut.e2_dy),
-            bit(&uut.e2_bias),
-            u(uut.wa.val().to_u64()),
-            u(uut.wb.val().to_u64()),
-            u(uut.wc.val().to_u64()),
-            u(uut.i_lo.val().to_u64()),
-            u(uut.i_hi.val().to_u64()),
-            u(uut.j_lo.val().to_u64()),
-            u(uut.j_hi.val().to_u64()),
-        ],
-    )
+    let s = &uut.setup;
+    let mut words = vec![s.d.val().to_u64() as i64];
+    for e in [&s.e0, &s.e1, &s.e2] {
+        words.extend([s16(&e.xa), s16(&e.ya), s17(&e.dx), s17(&e.dy), bit(&e.bias)]);
+    }
+    words.extend(
+        [
+            s.wa.val().to_u64(),
+            s.wb.val().to_u64(),
+            s.wc.val().to_u64(),
+        ]
+        .map(|w| w as i64),
+    );
+    words.extend([&s.i_lo, &s.i_hi, &s.j_lo, &s.j_hi].map(|p| p.val().to_u64() as i64));
+    (st, words)
 }
 
 /// Stream one case's triangles, one per clock; the outputs with the clock of each.

@@ -10,10 +10,15 @@
 //!   frame; the three edge functions (start vertex, deltas, top-left bias); the status.
 //! - 4: outputs.
 
+pub mod bus;
 pub mod cosim;
 
 use crate::prim::delay_line::{DelayBit, DelayLine};
 use crate::prim::dsp_mul::DspMul27x18;
+use bus::SetupOut;
+use grip_model::fixed::{
+    AREA_BITS, EDGE_DELTA_BITS, FRAME_SIDE_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// Clocks from three screen vertices to their setup.
@@ -32,24 +37,24 @@ pub mod status {
 /// `x1 - x0`, `x2 - x0` (17-bit two's complement): one axis of the setup's first stage.
 #[derive(LogicBlock)]
 pub struct AxisStage {
-    pub p0: Signal<In, Bits<16>>,
-    pub p1: Signal<In, Bits<16>>,
-    pub p2: Signal<In, Bits<16>>,
-    pub d1: Signal<Out, Bits<17>>,
-    pub d2: Signal<Out, Bits<17>>,
+    pub p0: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub p1: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub p2: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub d1: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub d2: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     /// Minimum and maximum, still two's complement.
-    pub lo: Signal<Out, Bits<16>>,
-    pub hi: Signal<Out, Bits<16>>,
-    e0: Signal<Local, Bits<17>>,
-    e1: Signal<Local, Bits<17>>,
-    e2: Signal<Local, Bits<17>>,
-    b0: Signal<Local, Bits<16>>,
-    b1: Signal<Local, Bits<16>>,
-    b2: Signal<Local, Bits<16>>,
-    lo01: Signal<Local, Bits<16>>,
-    hi01: Signal<Local, Bits<16>>,
-    fill: Constant<Bits<17>>,
-    sign: Constant<Bits<16>>,
+    pub lo: Signal<Out, Bits<SUBPIXEL_BITS>>,
+    pub hi: Signal<Out, Bits<SUBPIXEL_BITS>>,
+    e0: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    e1: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    e2: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    b0: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    b1: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    b2: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    lo01: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    hi01: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    fill: Constant<Bits<EDGE_DELTA_BITS>>,
+    sign: Constant<Bits<SUBPIXEL_BITS>>,
 }
 
 impl Default for AxisStage {
@@ -126,10 +131,10 @@ impl Logic for AxisStage {
 #[derive(LogicBlock)]
 pub struct BoxAxis {
     /// Minimum and maximum sub-pixel coordinate, 16-bit two's complement.
-    pub min: Signal<In, Bits<16>>,
-    pub max: Signal<In, Bits<16>>,
+    pub min: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub max: Signal<In, Bits<SUBPIXEL_BITS>>,
     /// The frame side.
-    pub size: Signal<In, Bits<11>>,
+    pub size: Signal<In, Bits<FRAME_SIDE_BITS>>,
     pub lo: Signal<Out, Bits<14>>,
     pub hi: Signal<Out, Bits<14>>,
     pub empty: Signal<Out, Bit>,
@@ -215,21 +220,21 @@ impl Logic for BoxAxis {
 /// edge owns pixels exactly on it: `dy > 0`, or `dy = 0` and `dx < 0`).
 #[derive(LogicBlock)]
 pub struct EdgeSetup {
-    pub ax: Signal<In, Bits<16>>,
-    pub ay: Signal<In, Bits<16>>,
-    pub bx: Signal<In, Bits<16>>,
-    pub by: Signal<In, Bits<16>>,
-    pub dx: Signal<Out, Bits<17>>,
-    pub dy: Signal<Out, Bits<17>>,
+    pub ax: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub ay: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub bx: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub by: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub dx: Signal<Out, Bits<EDGE_DELTA_BITS>>,
+    pub dy: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     pub bias: Signal<Out, Bit>,
-    ax_e: Signal<Local, Bits<17>>,
-    ay_e: Signal<Local, Bits<17>>,
-    bx_e: Signal<Local, Bits<17>>,
-    by_e: Signal<Local, Bits<17>>,
-    dxl: Signal<Local, Bits<17>>,
-    dyl: Signal<Local, Bits<17>>,
-    fill: Constant<Bits<17>>,
-    zero17: Constant<Bits<17>>,
+    ax_e: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    ay_e: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    bx_e: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    by_e: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    dxl: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    dyl: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    fill: Constant<Bits<EDGE_DELTA_BITS>>,
+    zero17: Constant<Bits<EDGE_DELTA_BITS>>,
 }
 
 impl Default for EdgeSetup {
@@ -293,63 +298,38 @@ pub struct TriangleSetupUnit {
     /// A triangle this clock: its three screen vertices (window coordinates in 1/16 px,
     /// reciprocals, visibility) in mesh order.
     pub in_valid: Signal<In, Bit>,
-    pub x0: Signal<In, Bits<16>>,
-    pub y0: Signal<In, Bits<16>>,
-    pub w0: Signal<In, Bits<25>>,
+    pub x0: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub y0: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub w0: Signal<In, Bits<RECIP_BITS>>,
     pub ok0: Signal<In, Bit>,
-    pub x1: Signal<In, Bits<16>>,
-    pub y1: Signal<In, Bits<16>>,
-    pub w1: Signal<In, Bits<25>>,
+    pub x1: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub y1: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub w1: Signal<In, Bits<RECIP_BITS>>,
     pub ok1: Signal<In, Bit>,
-    pub x2: Signal<In, Bits<16>>,
-    pub y2: Signal<In, Bits<16>>,
-    pub w2: Signal<In, Bits<25>>,
+    pub x2: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub y2: Signal<In, Bits<SUBPIXEL_BITS>>,
+    pub w2: Signal<In, Bits<RECIP_BITS>>,
     pub ok2: Signal<In, Bit>,
     /// Cull back faces (else flip them); the frame side (held).
     pub cull: Signal<In, Bit>,
-    pub size: Signal<In, Bits<11>>,
+    pub size: Signal<In, Bits<FRAME_SIDE_BITS>>,
     /// The setup of the triangle of `LATENCY` clocks earlier.
     pub out_valid: Signal<Out, Bit>,
     /// [`status`]: draw, or why not.
     pub status: Signal<Out, Bits<3>>,
-    /// Twice the area, > 0 (1/256 px^2).
-    pub d: Signal<Out, Bits<34>>,
-    /// Edge k (opposite the reordered vertex k): start vertex, deltas, bias.
-    pub e0_xa: Signal<Out, Bits<16>>,
-    pub e0_ya: Signal<Out, Bits<16>>,
-    pub e0_dx: Signal<Out, Bits<17>>,
-    pub e0_dy: Signal<Out, Bits<17>>,
-    pub e0_bias: Signal<Out, Bit>,
-    pub e1_xa: Signal<Out, Bits<16>>,
-    pub e1_ya: Signal<Out, Bits<16>>,
-    pub e1_dx: Signal<Out, Bits<17>>,
-    pub e1_dy: Signal<Out, Bits<17>>,
-    pub e1_bias: Signal<Out, Bit>,
-    pub e2_xa: Signal<Out, Bits<16>>,
-    pub e2_ya: Signal<Out, Bits<16>>,
-    pub e2_dx: Signal<Out, Bits<17>>,
-    pub e2_dy: Signal<Out, Bits<17>>,
-    pub e2_bias: Signal<Out, Bit>,
-    /// Reciprocals of the reordered vertices.
-    pub wa: Signal<Out, Bits<25>>,
-    pub wb: Signal<Out, Bits<25>>,
-    pub wc: Signal<Out, Bits<25>>,
-    /// Inclusive pixel box, clipped to the frame.
-    pub i_lo: Signal<Out, Bits<10>>,
-    pub i_hi: Signal<Out, Bits<10>>,
-    pub j_lo: Signal<Out, Bits<10>>,
-    pub j_hi: Signal<Out, Bits<10>>,
+    /// The setup itself (valid with `out_valid` and `status` = draw).
+    pub setup: SetupOut,
     axis_x: AxisStage,
     axis_y: AxisStage,
     // stage 1 registers
-    s1_dx1: DFF<Bits<17>>,
-    s1_dy1: DFF<Bits<17>>,
-    s1_dx2: DFF<Bits<17>>,
-    s1_dy2: DFF<Bits<17>>,
-    s1_xmin: DFF<Bits<16>>,
-    s1_xmax: DFF<Bits<16>>,
-    s1_ymin: DFF<Bits<16>>,
-    s1_ymax: DFF<Bits<16>>,
+    s1_dx1: DFF<Bits<EDGE_DELTA_BITS>>,
+    s1_dy1: DFF<Bits<EDGE_DELTA_BITS>>,
+    s1_dx2: DFF<Bits<EDGE_DELTA_BITS>>,
+    s1_dy2: DFF<Bits<EDGE_DELTA_BITS>>,
+    s1_xmin: DFF<Bits<SUBPIXEL_BITS>>,
+    s1_xmax: DFF<Bits<SUBPIXEL_BITS>>,
+    s1_ymin: DFF<Bits<SUBPIXEL_BITS>>,
+    s1_ymax: DFF<Bits<SUBPIXEL_BITS>>,
     mul_a: DspMul27x18,
     mul_b: DspMul27x18,
     // the vertices and the box travel beside the DSPs to clock 3
@@ -365,12 +345,12 @@ pub struct TriangleSetupUnit {
     d_signed: Signal<Local, Bits<35>>,
     d_abs: Signal<Local, Bits<35>>,
     // the reordered vertices a, b, c
-    ax: Signal<Local, Bits<16>>,
-    ay: Signal<Local, Bits<16>>,
-    bx: Signal<Local, Bits<16>>,
-    by: Signal<Local, Bits<16>>,
-    cx: Signal<Local, Bits<16>>,
-    cy: Signal<Local, Bits<16>>,
+    ax: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    ay: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    bx: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    by: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    cx: Signal<Local, Bits<SUBPIXEL_BITS>>,
+    cy: Signal<Local, Bits<SUBPIXEL_BITS>>,
     edge0: EdgeSetup,
     edge1: EdgeSetup,
     edge2: EdgeSetup,
@@ -386,29 +366,29 @@ pub struct TriangleSetupUnit {
     may_cull: Signal<Local, Bit>,
     r_valid: DFF<Bit>,
     r_status: DFF<Bits<3>>,
-    r_d: DFF<Bits<34>>,
-    r_e0_xa: DFF<Bits<16>>,
-    r_e0_ya: DFF<Bits<16>>,
-    r_e0_dx: DFF<Bits<17>>,
-    r_e0_dy: DFF<Bits<17>>,
+    r_d: DFF<Bits<AREA_BITS>>,
+    r_e0_xa: DFF<Bits<SUBPIXEL_BITS>>,
+    r_e0_ya: DFF<Bits<SUBPIXEL_BITS>>,
+    r_e0_dx: DFF<Bits<EDGE_DELTA_BITS>>,
+    r_e0_dy: DFF<Bits<EDGE_DELTA_BITS>>,
     r_e0_bias: DFF<Bit>,
-    r_e1_xa: DFF<Bits<16>>,
-    r_e1_ya: DFF<Bits<16>>,
-    r_e1_dx: DFF<Bits<17>>,
-    r_e1_dy: DFF<Bits<17>>,
+    r_e1_xa: DFF<Bits<SUBPIXEL_BITS>>,
+    r_e1_ya: DFF<Bits<SUBPIXEL_BITS>>,
+    r_e1_dx: DFF<Bits<EDGE_DELTA_BITS>>,
+    r_e1_dy: DFF<Bits<EDGE_DELTA_BITS>>,
     r_e1_bias: DFF<Bit>,
-    r_e2_xa: DFF<Bits<16>>,
-    r_e2_ya: DFF<Bits<16>>,
-    r_e2_dx: DFF<Bits<17>>,
-    r_e2_dy: DFF<Bits<17>>,
+    r_e2_xa: DFF<Bits<SUBPIXEL_BITS>>,
+    r_e2_ya: DFF<Bits<SUBPIXEL_BITS>>,
+    r_e2_dx: DFF<Bits<EDGE_DELTA_BITS>>,
+    r_e2_dy: DFF<Bits<EDGE_DELTA_BITS>>,
     r_e2_bias: DFF<Bit>,
-    r_wa: DFF<Bits<25>>,
-    r_wb: DFF<Bits<25>>,
-    r_wc: DFF<Bits<25>>,
-    r_i_lo: DFF<Bits<10>>,
-    r_i_hi: DFF<Bits<10>>,
-    r_j_lo: DFF<Bits<10>>,
-    r_j_hi: DFF<Bits<10>>,
+    r_wa: DFF<Bits<RECIP_BITS>>,
+    r_wb: DFF<Bits<RECIP_BITS>>,
+    r_wc: DFF<Bits<RECIP_BITS>>,
+    r_i_lo: DFF<Bits<PIXEL_BITS>>,
+    r_i_hi: DFF<Bits<PIXEL_BITS>>,
+    r_j_lo: DFF<Bits<PIXEL_BITS>>,
+    r_j_hi: DFF<Bits<PIXEL_BITS>>,
     st_draw: Constant<Bits<3>>,
     st_clipped: Constant<Bits<3>>,
     st_degenerate: Constant<Bits<3>>,
@@ -440,29 +420,7 @@ impl Default for TriangleSetupUnit {
             size: Default::default(),
             out_valid: Default::default(),
             status: Default::default(),
-            d: Default::default(),
-            e0_xa: Default::default(),
-            e0_ya: Default::default(),
-            e0_dx: Default::default(),
-            e0_dy: Default::default(),
-            e0_bias: Default::default(),
-            e1_xa: Default::default(),
-            e1_ya: Default::default(),
-            e1_dx: Default::default(),
-            e1_dy: Default::default(),
-            e1_bias: Default::default(),
-            e2_xa: Default::default(),
-            e2_ya: Default::default(),
-            e2_dx: Default::default(),
-            e2_dy: Default::default(),
-            e2_bias: Default::default(),
-            wa: Default::default(),
-            wb: Default::default(),
-            wc: Default::default(),
-            i_lo: Default::default(),
-            i_hi: Default::default(),
-            j_lo: Default::default(),
-            j_hi: Default::default(),
+            setup: Default::default(),
             axis_x: Default::default(),
             axis_y: Default::default(),
             s1_dx1: Default::default(),
@@ -718,29 +676,29 @@ impl Logic for TriangleSetupUnit {
         // clock 4: outputs
         self.out_valid.next = self.r_valid.q.val();
         self.status.next = self.r_status.q.val();
-        self.d.next = self.r_d.q.val();
-        self.e0_xa.next = self.r_e0_xa.q.val();
-        self.e0_ya.next = self.r_e0_ya.q.val();
-        self.e0_dx.next = self.r_e0_dx.q.val();
-        self.e0_dy.next = self.r_e0_dy.q.val();
-        self.e0_bias.next = self.r_e0_bias.q.val();
-        self.e1_xa.next = self.r_e1_xa.q.val();
-        self.e1_ya.next = self.r_e1_ya.q.val();
-        self.e1_dx.next = self.r_e1_dx.q.val();
-        self.e1_dy.next = self.r_e1_dy.q.val();
-        self.e1_bias.next = self.r_e1_bias.q.val();
-        self.e2_xa.next = self.r_e2_xa.q.val();
-        self.e2_ya.next = self.r_e2_ya.q.val();
-        self.e2_dx.next = self.r_e2_dx.q.val();
-        self.e2_dy.next = self.r_e2_dy.q.val();
-        self.e2_bias.next = self.r_e2_bias.q.val();
-        self.wa.next = self.r_wa.q.val();
-        self.wb.next = self.r_wb.q.val();
-        self.wc.next = self.r_wc.q.val();
-        self.i_lo.next = self.r_i_lo.q.val();
-        self.i_hi.next = self.r_i_hi.q.val();
-        self.j_lo.next = self.r_j_lo.q.val();
-        self.j_hi.next = self.r_j_hi.q.val();
+        self.setup.d.next = self.r_d.q.val();
+        self.setup.e0.xa.next = self.r_e0_xa.q.val();
+        self.setup.e0.ya.next = self.r_e0_ya.q.val();
+        self.setup.e0.dx.next = self.r_e0_dx.q.val();
+        self.setup.e0.dy.next = self.r_e0_dy.q.val();
+        self.setup.e0.bias.next = self.r_e0_bias.q.val();
+        self.setup.e1.xa.next = self.r_e1_xa.q.val();
+        self.setup.e1.ya.next = self.r_e1_ya.q.val();
+        self.setup.e1.dx.next = self.r_e1_dx.q.val();
+        self.setup.e1.dy.next = self.r_e1_dy.q.val();
+        self.setup.e1.bias.next = self.r_e1_bias.q.val();
+        self.setup.e2.xa.next = self.r_e2_xa.q.val();
+        self.setup.e2.ya.next = self.r_e2_ya.q.val();
+        self.setup.e2.dx.next = self.r_e2_dx.q.val();
+        self.setup.e2.dy.next = self.r_e2_dy.q.val();
+        self.setup.e2.bias.next = self.r_e2_bias.q.val();
+        self.setup.wa.next = self.r_wa.q.val();
+        self.setup.wb.next = self.r_wb.q.val();
+        self.setup.wc.next = self.r_wc.q.val();
+        self.setup.i_lo.next = self.r_i_lo.q.val();
+        self.setup.i_hi.next = self.r_i_hi.q.val();
+        self.setup.j_lo.next = self.r_j_lo.q.val();
+        self.setup.j_hi.next = self.r_j_hi.q.val();
     }
 }
 

@@ -38,11 +38,17 @@ module tb_triangle_setup;
         .clock(clock), .in_valid(in_valid),
         .x0(x0), .y0(y0), .w0(w0), .ok0(ok0), .x1(x1), .y1(y1), .w1(w1), .ok1(ok1),
         .x2(x2), .y2(y2), .w2(w2), .ok2(ok2), .cull(cull), .size(size),
-        .out_valid(out_valid), .status(status), .d(d),
-        .e0_xa(e0_xa), .e0_ya(e0_ya), .e0_dx(e0_dx), .e0_dy(e0_dy), .e0_bias(e0_bias),
-        .e1_xa(e1_xa), .e1_ya(e1_ya), .e1_dx(e1_dx), .e1_dy(e1_dy), .e1_bias(e1_bias),
-        .e2_xa(e2_xa), .e2_ya(e2_ya), .e2_dx(e2_dx), .e2_dy(e2_dy), .e2_bias(e2_bias),
-        .wa(wa), .wb(wb), .wc(wc), .i_lo(i_lo), .i_hi(i_hi), .j_lo(j_lo), .j_hi(j_hi)
+        .out_valid(out_valid), .status(status), .setup$d(d),
+        // the setup bus (blocks/triangle_setup/bus.rs): a port per signal, named by its path
+        .setup$e0$xa(e0_xa), .setup$e0$ya(e0_ya), .setup$e0$dx(e0_dx),
+        .setup$e0$dy(e0_dy), .setup$e0$bias(e0_bias),
+        .setup$e1$xa(e1_xa), .setup$e1$ya(e1_ya), .setup$e1$dx(e1_dx),
+        .setup$e1$dy(e1_dy), .setup$e1$bias(e1_bias),
+        .setup$e2$xa(e2_xa), .setup$e2$ya(e2_ya), .setup$e2$dx(e2_dx),
+        .setup$e2$dy(e2_dy), .setup$e2$bias(e2_bias),
+        .setup$wa(wa), .setup$wb(wb), .setup$wc(wc),
+        .setup$i_lo(i_lo), .setup$i_hi(i_hi), .setup$j_lo(j_lo),
+        .setup$j_hi(j_hi)
     );
 
     reg [1023:0] mem [0:DEPTH - 1];
