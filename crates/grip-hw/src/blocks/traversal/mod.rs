@@ -45,6 +45,9 @@ const TAKE_COPIES: usize = 8;
 /// Precompute slots: with loads [`START_GAP`] apart and [`PRE_CLOCKS`] each, three keep the
 /// walker fed while its walks are short.
 pub const SLOTS: usize = 3;
+// the loads' `fill` counter and the walker's select by the two copies of `take` are written out
+// for three slots
+const _: () = assert!(SLOTS == 3);
 
 /// Clocks from the first `start` until the unit is idle again, for triangles with these walk
 /// clocks (`TriangleSetup::walk_clocks`) started as soon as `ready` allows: triangle n loads
@@ -90,9 +93,7 @@ pub struct Traversal {
     pub frag_j: Signal<Out, Bits<10>>,
     pub frag_depth: Signal<Out, Bits<16>>,
     // the precompute slots, the next to load and the next for the walker, the last loads
-    slot0: PrecomputeSlot,
-    slot1: PrecomputeSlot,
-    slot2: PrecomputeSlot,
+    slots: Vec<PrecomputeSlot>,
     fill: DFF<Bits<2>>,
     take: DFF<Bits<2>>,
     loaded1: DFF<Bit>,
@@ -185,9 +186,7 @@ impl Default for Traversal {
             frag_i: Default::default(),
             frag_j: Default::default(),
             frag_depth: Default::default(),
-            slot0: Default::default(),
-            slot1: Default::default(),
-            slot2: Default::default(),
+            slots: (0..SLOTS).map(|_| Default::default()).collect(),
             fill: Default::default(),
             take: Default::default(),
             loaded1: Default::default(),
@@ -267,8 +266,8 @@ impl Logic for Traversal {
     fn update(&mut self) {
         dff_setup!(self, clock, acc, fill, take, loaded1, loaded2, sw_a_q, sw_b_q);
         clock!(
-            self, clock, slot0, slot1, slot2, mx0, my0, mwdy0, mwdx0, mx1, my1, mwdy1, mwdx1, mx2,
-            my2, mwdy2, mwdx2, sw, div, walk, take_lo, take_hi
+            self, clock, mx0, my0, mwdy0, mwdx0, mx1, my1, mwdy1, mwdx1, mx2, my2, mwdy2, mwdx2,
+            sw, div, walk, take_lo, take_hi
         );
         self.e_val0.next = self.mx36_0.y.val() - self.my36_0.y.val();
         self.e_val1.next = self.mx36_1.y.val() - self.my36_1.y.val();
@@ -278,51 +277,44 @@ impl Logic for Traversal {
         self.dsy_sum.next = self.zero64.val()
             - ((self.wdx64_0.y.val() + self.wdx64_1.y.val() + self.wdx64_2.y.val()) << 4);
         // the running sum restarts with a slot's first wide product (slots' sums never overlap)
-        if self.slot0.sum_first.val() | self.slot1.sum_first.val() | self.slot2.sum_first.val() {
+        if self.slots[0].sum_first.val()
+            | self.slots[1].sum_first.val()
+            | self.slots[2].sum_first.val()
+        {
             self.s_sum.next = self.sw64.y.val();
         } else {
             self.s_sum.next = self.acc.q.val() + self.sw64.y.val();
         }
         self.acc.d.next = self.s_sum.val();
-        // the slots: every one sees the setup inputs and the shared products; `start` loads one
-        SetupIn::link(&mut self.setup, &mut self.slot0.setup);
-        self.slot0.e0.next = self.e_val0.val();
-        self.slot0.e1.next = self.e_val1.val();
-        self.slot0.e2.next = self.e_val2.val();
-        self.slot0.ds_in.next = self.ds_sum.val();
-        self.slot0.dsy_in.next = self.dsy_sum.val();
-        self.slot0.s_sum.next = self.s_sum.val();
-        self.slot0.reset.next = self.reset.val();
-        self.slot1.reset.next = self.reset.val();
-        self.slot2.reset.next = self.reset.val();
-        self.slot0.load.next = self.start.val() & (self.fill.q.val() == self.zero2.val());
-        SetupIn::link(&mut self.setup, &mut self.slot1.setup);
-        self.slot1.e0.next = self.e_val0.val();
-        self.slot1.e1.next = self.e_val1.val();
-        self.slot1.e2.next = self.e_val2.val();
-        self.slot1.ds_in.next = self.ds_sum.val();
-        self.slot1.dsy_in.next = self.dsy_sum.val();
-        self.slot1.s_sum.next = self.s_sum.val();
-        self.slot1.load.next = self.start.val() & (self.fill.q.val() == self.one2.val());
-        SetupIn::link(&mut self.setup, &mut self.slot2.setup);
-        self.slot2.e0.next = self.e_val0.val();
-        self.slot2.e1.next = self.e_val1.val();
-        self.slot2.e2.next = self.e_val2.val();
-        self.slot2.ds_in.next = self.ds_sum.val();
-        self.slot2.dsy_in.next = self.dsy_sum.val();
-        self.slot2.s_sum.next = self.s_sum.val();
-        self.slot2.load.next = self.start.val() & (self.fill.q.val() == self.two2.val());
+        // the slots: every one sees the setup inputs and the shared products; `start` loads the
+        // one `fill` names
+        SetupIn::link(&mut self.setup, &mut self.slots[0].setup);
+        SetupIn::link(&mut self.setup, &mut self.slots[1].setup);
+        SetupIn::link(&mut self.setup, &mut self.slots[2].setup);
+        for i in 0..SLOTS {
+            self.slots[i].clock.next = self.clock.val();
+            self.slots[i].reset.next = self.reset.val();
+            self.slots[i].e0.next = self.e_val0.val();
+            self.slots[i].e1.next = self.e_val1.val();
+            self.slots[i].e2.next = self.e_val2.val();
+            self.slots[i].ds_in.next = self.ds_sum.val();
+            self.slots[i].dsy_in.next = self.dsy_sum.val();
+            self.slots[i].s_sum.next = self.s_sum.val();
+        }
+        self.slots[0].load.next = self.start.val() & (self.fill.q.val() == self.zero2.val());
+        self.slots[1].load.next = self.start.val() & (self.fill.q.val() == self.one2.val());
+        self.slots[2].load.next = self.start.val() & (self.fill.q.val() == self.two2.val());
         if self.fill.q.val() == self.zero2.val() {
-            self.fill_idle.next = self.slot0.idle.val();
+            self.fill_idle.next = self.slots[0].idle.val();
         } else if self.fill.q.val() == self.one2.val() {
-            self.fill_idle.next = self.slot1.idle.val();
+            self.fill_idle.next = self.slots[1].idle.val();
         } else {
-            self.fill_idle.next = self.slot2.idle.val();
+            self.fill_idle.next = self.slots[2].idle.val();
         }
         self.ready.next = self.fill_idle.val() & !self.loaded1.q.val() & !self.loaded2.q.val();
-        self.idle.next = self.slot0.idle.val()
-            & self.slot1.idle.val()
-            & self.slot2.idle.val()
+        self.idle.next = self.slots[0].idle.val()
+            & self.slots[1].idle.val()
+            & self.slots[2].idle.val()
             & self.walk.idle.val();
         self.loaded1.d.next = self.start.val();
         self.loaded2.d.next = self.loaded1.q.val();
@@ -350,237 +342,205 @@ impl Logic for Traversal {
         self.f_dx2.next = self.zero17.val();
         self.f_dy2.next = self.zero17.val();
         self.f_w2.next = self.zero25.val();
-        if self.slot0.front.val() {
-            self.f_ox0.next = self.slot0.ox0.val();
-            self.f_oy0.next = self.slot0.oy0.val();
-            self.f_dx0.next = self.slot0.r_dx0.val();
-            self.f_dy0.next = self.slot0.r_dy0.val();
-            self.f_w0.next = self.slot0.r_w0.val();
-            self.f_ox1.next = self.slot0.ox1.val();
-            self.f_oy1.next = self.slot0.oy1.val();
-            self.f_dx1.next = self.slot0.r_dx1.val();
-            self.f_dy1.next = self.slot0.r_dy1.val();
-            self.f_w1.next = self.slot0.r_w1.val();
-            self.f_ox2.next = self.slot0.ox2.val();
-            self.f_oy2.next = self.slot0.oy2.val();
-            self.f_dx2.next = self.slot0.r_dx2.val();
-            self.f_dy2.next = self.slot0.r_dy2.val();
-            self.f_w2.next = self.slot0.r_w2.val();
-        } else if self.slot1.front.val() {
-            self.f_ox0.next = self.slot1.ox0.val();
-            self.f_oy0.next = self.slot1.oy0.val();
-            self.f_dx0.next = self.slot1.r_dx0.val();
-            self.f_dy0.next = self.slot1.r_dy0.val();
-            self.f_w0.next = self.slot1.r_w0.val();
-            self.f_ox1.next = self.slot1.ox1.val();
-            self.f_oy1.next = self.slot1.oy1.val();
-            self.f_dx1.next = self.slot1.r_dx1.val();
-            self.f_dy1.next = self.slot1.r_dy1.val();
-            self.f_w1.next = self.slot1.r_w1.val();
-            self.f_ox2.next = self.slot1.ox2.val();
-            self.f_oy2.next = self.slot1.oy2.val();
-            self.f_dx2.next = self.slot1.r_dx2.val();
-            self.f_dy2.next = self.slot1.r_dy2.val();
-            self.f_w2.next = self.slot1.r_w2.val();
-        } else if self.slot2.front.val() {
-            self.f_ox0.next = self.slot2.ox0.val();
-            self.f_oy0.next = self.slot2.oy0.val();
-            self.f_dx0.next = self.slot2.r_dx0.val();
-            self.f_dy0.next = self.slot2.r_dy0.val();
-            self.f_w0.next = self.slot2.r_w0.val();
-            self.f_ox1.next = self.slot2.ox1.val();
-            self.f_oy1.next = self.slot2.oy1.val();
-            self.f_dx1.next = self.slot2.r_dx1.val();
-            self.f_dy1.next = self.slot2.r_dy1.val();
-            self.f_w1.next = self.slot2.r_w1.val();
-            self.f_ox2.next = self.slot2.ox2.val();
-            self.f_oy2.next = self.slot2.oy2.val();
-            self.f_dx2.next = self.slot2.r_dx2.val();
-            self.f_dy2.next = self.slot2.r_dy2.val();
-            self.f_w2.next = self.slot2.r_w2.val();
+        // (at most one slot is `front` in a clock)
+        for i in 0..SLOTS {
+            if self.slots[i].front.val() {
+                self.f_ox0.next = self.slots[i].ox0.val();
+                self.f_oy0.next = self.slots[i].oy0.val();
+                self.f_dx0.next = self.slots[i].r_dx0.val();
+                self.f_dy0.next = self.slots[i].r_dy0.val();
+                self.f_w0.next = self.slots[i].r_w0.val();
+                self.f_ox1.next = self.slots[i].ox1.val();
+                self.f_oy1.next = self.slots[i].oy1.val();
+                self.f_dx1.next = self.slots[i].r_dx1.val();
+                self.f_dy1.next = self.slots[i].r_dy1.val();
+                self.f_w1.next = self.slots[i].r_w1.val();
+                self.f_ox2.next = self.slots[i].ox2.val();
+                self.f_oy2.next = self.slots[i].oy2.val();
+                self.f_dx2.next = self.slots[i].r_dx2.val();
+                self.f_dy2.next = self.slots[i].r_dy2.val();
+                self.f_w2.next = self.slots[i].r_w2.val();
+            }
         }
         // the wide multiplier's from the slot at its pre 3, 4 or 5
         self.sw_a.next = self.zero36.val();
         self.sw_b.next = self.zero25.val();
-        if self.slot0.sw_turn.val() {
-            self.sw_a.next = self.slot0.sw_a.val();
-            self.sw_b.next = self.slot0.sw_b.val();
-        } else if self.slot1.sw_turn.val() {
-            self.sw_a.next = self.slot1.sw_a.val();
-            self.sw_b.next = self.slot1.sw_b.val();
-        } else if self.slot2.sw_turn.val() {
-            self.sw_a.next = self.slot2.sw_a.val();
-            self.sw_b.next = self.slot2.sw_b.val();
+        // (at most one slot has its `sw_turn` in a clock)
+        for i in 0..SLOTS {
+            if self.slots[i].sw_turn.val() {
+                self.sw_a.next = self.slots[i].sw_a.val();
+                self.sw_b.next = self.slots[i].sw_b.val();
+            }
         }
         // the walker's next triangle: the result of the `take` slot, each group of values
         // selected by its own copy of `take`
         if !self.take_hi.q.val().get_bit(7) & !self.take_lo.q.val().get_bit(7) {
-            self.walk.next_done.next = self.slot0.done.val();
+            self.walk.next_done.next = self.slots[0].done.val();
         } else if !self.take_hi.q.val().get_bit(7) {
-            self.walk.next_done.next = self.slot1.done.val();
+            self.walk.next_done.next = self.slots[1].done.val();
         } else {
-            self.walk.next_done.next = self.slot2.done.val();
+            self.walk.next_done.next = self.slots[2].done.val();
         }
         if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
-            self.walk.next_d.next = self.slot0.r_d.val();
+            self.walk.next_d.next = self.slots[0].r_d.val();
         } else if !self.take_hi.q.val().get_bit(6) {
-            self.walk.next_d.next = self.slot1.r_d.val();
+            self.walk.next_d.next = self.slots[1].r_d.val();
         } else {
-            self.walk.next_d.next = self.slot2.r_d.val();
+            self.walk.next_d.next = self.slots[2].r_d.val();
         }
         if !self.take_hi.q.val().get_bit(3) & !self.take_lo.q.val().get_bit(3) {
-            self.walk.next_ds.next = self.slot0.r_ds.val();
+            self.walk.next_ds.next = self.slots[0].r_ds.val();
         } else if !self.take_hi.q.val().get_bit(3) {
-            self.walk.next_ds.next = self.slot1.r_ds.val();
+            self.walk.next_ds.next = self.slots[1].r_ds.val();
         } else {
-            self.walk.next_ds.next = self.slot2.r_ds.val();
+            self.walk.next_ds.next = self.slots[2].r_ds.val();
         }
         if !self.take_hi.q.val().get_bit(4) & !self.take_lo.q.val().get_bit(4) {
-            self.walk.next_dsy.next = self.slot0.r_dsy.val();
+            self.walk.next_dsy.next = self.slots[0].r_dsy.val();
         } else if !self.take_hi.q.val().get_bit(4) {
-            self.walk.next_dsy.next = self.slot1.r_dsy.val();
+            self.walk.next_dsy.next = self.slots[1].r_dsy.val();
         } else {
-            self.walk.next_dsy.next = self.slot2.r_dsy.val();
+            self.walk.next_dsy.next = self.slots[2].r_dsy.val();
         }
         if !self.take_hi.q.val().get_bit(5) & !self.take_lo.q.val().get_bit(5) {
-            self.walk.next_s00.next = self.slot0.r_s00.val();
+            self.walk.next_s00.next = self.slots[0].r_s00.val();
         } else if !self.take_hi.q.val().get_bit(5) {
-            self.walk.next_s00.next = self.slot1.r_s00.val();
+            self.walk.next_s00.next = self.slots[1].r_s00.val();
         } else {
-            self.walk.next_s00.next = self.slot2.r_s00.val();
+            self.walk.next_s00.next = self.slots[2].r_s00.val();
         }
         if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
-            self.walk.next_ilo.next = self.slot0.r_ilo.val();
+            self.walk.next_ilo.next = self.slots[0].r_ilo.val();
         } else if !self.take_hi.q.val().get_bit(6) {
-            self.walk.next_ilo.next = self.slot1.r_ilo.val();
+            self.walk.next_ilo.next = self.slots[1].r_ilo.val();
         } else {
-            self.walk.next_ilo.next = self.slot2.r_ilo.val();
+            self.walk.next_ilo.next = self.slots[2].r_ilo.val();
         }
         if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
-            self.walk.next_ihi.next = self.slot0.r_ihi.val();
+            self.walk.next_ihi.next = self.slots[0].r_ihi.val();
         } else if !self.take_hi.q.val().get_bit(6) {
-            self.walk.next_ihi.next = self.slot1.r_ihi.val();
+            self.walk.next_ihi.next = self.slots[1].r_ihi.val();
         } else {
-            self.walk.next_ihi.next = self.slot2.r_ihi.val();
+            self.walk.next_ihi.next = self.slots[2].r_ihi.val();
         }
         if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
-            self.walk.next_jlo.next = self.slot0.r_jlo.val();
+            self.walk.next_jlo.next = self.slots[0].r_jlo.val();
         } else if !self.take_hi.q.val().get_bit(6) {
-            self.walk.next_jlo.next = self.slot1.r_jlo.val();
+            self.walk.next_jlo.next = self.slots[1].r_jlo.val();
         } else {
-            self.walk.next_jlo.next = self.slot2.r_jlo.val();
+            self.walk.next_jlo.next = self.slots[2].r_jlo.val();
         }
         if !self.take_hi.q.val().get_bit(6) & !self.take_lo.q.val().get_bit(6) {
-            self.walk.next_jhi.next = self.slot0.r_jhi.val();
+            self.walk.next_jhi.next = self.slots[0].r_jhi.val();
         } else if !self.take_hi.q.val().get_bit(6) {
-            self.walk.next_jhi.next = self.slot1.r_jhi.val();
+            self.walk.next_jhi.next = self.slots[1].r_jhi.val();
         } else {
-            self.walk.next_jhi.next = self.slot2.r_jhi.val();
+            self.walk.next_jhi.next = self.slots[2].r_jhi.val();
         }
         if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
-            self.walk.next_a0.next = self.slot0.r_a0.val();
+            self.walk.next_a0.next = self.slots[0].r_a0.val();
         } else if !self.take_hi.q.val().get_bit(0) {
-            self.walk.next_a0.next = self.slot1.r_a0.val();
+            self.walk.next_a0.next = self.slots[1].r_a0.val();
         } else {
-            self.walk.next_a0.next = self.slot2.r_a0.val();
+            self.walk.next_a0.next = self.slots[2].r_a0.val();
         }
         if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
-            self.walk.next_end0.next = self.slot0.r_end0.val();
+            self.walk.next_end0.next = self.slots[0].r_end0.val();
         } else if !self.take_hi.q.val().get_bit(0) {
-            self.walk.next_end0.next = self.slot1.r_end0.val();
+            self.walk.next_end0.next = self.slots[1].r_end0.val();
         } else {
-            self.walk.next_end0.next = self.slot2.r_end0.val();
+            self.walk.next_end0.next = self.slots[2].r_end0.val();
         }
         if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
-            self.walk.next_dx0.next = self.slot0.r_dx0.val();
+            self.walk.next_dx0.next = self.slots[0].r_dx0.val();
         } else if !self.take_hi.q.val().get_bit(0) {
-            self.walk.next_dx0.next = self.slot1.r_dx0.val();
+            self.walk.next_dx0.next = self.slots[1].r_dx0.val();
         } else {
-            self.walk.next_dx0.next = self.slot2.r_dx0.val();
+            self.walk.next_dx0.next = self.slots[2].r_dx0.val();
         }
         if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
-            self.walk.next_dy0.next = self.slot0.r_dy0.val();
+            self.walk.next_dy0.next = self.slots[0].r_dy0.val();
         } else if !self.take_hi.q.val().get_bit(0) {
-            self.walk.next_dy0.next = self.slot1.r_dy0.val();
+            self.walk.next_dy0.next = self.slots[1].r_dy0.val();
         } else {
-            self.walk.next_dy0.next = self.slot2.r_dy0.val();
+            self.walk.next_dy0.next = self.slots[2].r_dy0.val();
         }
         if !self.take_hi.q.val().get_bit(0) & !self.take_lo.q.val().get_bit(0) {
-            self.walk.next_bias0.next = self.slot0.r_bias0.val();
+            self.walk.next_bias0.next = self.slots[0].r_bias0.val();
         } else if !self.take_hi.q.val().get_bit(0) {
-            self.walk.next_bias0.next = self.slot1.r_bias0.val();
+            self.walk.next_bias0.next = self.slots[1].r_bias0.val();
         } else {
-            self.walk.next_bias0.next = self.slot2.r_bias0.val();
+            self.walk.next_bias0.next = self.slots[2].r_bias0.val();
         }
         if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
-            self.walk.next_a1.next = self.slot0.r_a1.val();
+            self.walk.next_a1.next = self.slots[0].r_a1.val();
         } else if !self.take_hi.q.val().get_bit(1) {
-            self.walk.next_a1.next = self.slot1.r_a1.val();
+            self.walk.next_a1.next = self.slots[1].r_a1.val();
         } else {
-            self.walk.next_a1.next = self.slot2.r_a1.val();
+            self.walk.next_a1.next = self.slots[2].r_a1.val();
         }
         if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
-            self.walk.next_end1.next = self.slot0.r_end1.val();
+            self.walk.next_end1.next = self.slots[0].r_end1.val();
         } else if !self.take_hi.q.val().get_bit(1) {
-            self.walk.next_end1.next = self.slot1.r_end1.val();
+            self.walk.next_end1.next = self.slots[1].r_end1.val();
         } else {
-            self.walk.next_end1.next = self.slot2.r_end1.val();
+            self.walk.next_end1.next = self.slots[2].r_end1.val();
         }
         if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
-            self.walk.next_dx1.next = self.slot0.r_dx1.val();
+            self.walk.next_dx1.next = self.slots[0].r_dx1.val();
         } else if !self.take_hi.q.val().get_bit(1) {
-            self.walk.next_dx1.next = self.slot1.r_dx1.val();
+            self.walk.next_dx1.next = self.slots[1].r_dx1.val();
         } else {
-            self.walk.next_dx1.next = self.slot2.r_dx1.val();
+            self.walk.next_dx1.next = self.slots[2].r_dx1.val();
         }
         if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
-            self.walk.next_dy1.next = self.slot0.r_dy1.val();
+            self.walk.next_dy1.next = self.slots[0].r_dy1.val();
         } else if !self.take_hi.q.val().get_bit(1) {
-            self.walk.next_dy1.next = self.slot1.r_dy1.val();
+            self.walk.next_dy1.next = self.slots[1].r_dy1.val();
         } else {
-            self.walk.next_dy1.next = self.slot2.r_dy1.val();
+            self.walk.next_dy1.next = self.slots[2].r_dy1.val();
         }
         if !self.take_hi.q.val().get_bit(1) & !self.take_lo.q.val().get_bit(1) {
-            self.walk.next_bias1.next = self.slot0.r_bias1.val();
+            self.walk.next_bias1.next = self.slots[0].r_bias1.val();
         } else if !self.take_hi.q.val().get_bit(1) {
-            self.walk.next_bias1.next = self.slot1.r_bias1.val();
+            self.walk.next_bias1.next = self.slots[1].r_bias1.val();
         } else {
-            self.walk.next_bias1.next = self.slot2.r_bias1.val();
+            self.walk.next_bias1.next = self.slots[2].r_bias1.val();
         }
         if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
-            self.walk.next_a2.next = self.slot0.r_a2.val();
+            self.walk.next_a2.next = self.slots[0].r_a2.val();
         } else if !self.take_hi.q.val().get_bit(2) {
-            self.walk.next_a2.next = self.slot1.r_a2.val();
+            self.walk.next_a2.next = self.slots[1].r_a2.val();
         } else {
-            self.walk.next_a2.next = self.slot2.r_a2.val();
+            self.walk.next_a2.next = self.slots[2].r_a2.val();
         }
         if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
-            self.walk.next_end2.next = self.slot0.r_end2.val();
+            self.walk.next_end2.next = self.slots[0].r_end2.val();
         } else if !self.take_hi.q.val().get_bit(2) {
-            self.walk.next_end2.next = self.slot1.r_end2.val();
+            self.walk.next_end2.next = self.slots[1].r_end2.val();
         } else {
-            self.walk.next_end2.next = self.slot2.r_end2.val();
+            self.walk.next_end2.next = self.slots[2].r_end2.val();
         }
         if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
-            self.walk.next_dx2.next = self.slot0.r_dx2.val();
+            self.walk.next_dx2.next = self.slots[0].r_dx2.val();
         } else if !self.take_hi.q.val().get_bit(2) {
-            self.walk.next_dx2.next = self.slot1.r_dx2.val();
+            self.walk.next_dx2.next = self.slots[1].r_dx2.val();
         } else {
-            self.walk.next_dx2.next = self.slot2.r_dx2.val();
+            self.walk.next_dx2.next = self.slots[2].r_dx2.val();
         }
         if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
-            self.walk.next_dy2.next = self.slot0.r_dy2.val();
+            self.walk.next_dy2.next = self.slots[0].r_dy2.val();
         } else if !self.take_hi.q.val().get_bit(2) {
-            self.walk.next_dy2.next = self.slot1.r_dy2.val();
+            self.walk.next_dy2.next = self.slots[1].r_dy2.val();
         } else {
-            self.walk.next_dy2.next = self.slot2.r_dy2.val();
+            self.walk.next_dy2.next = self.slots[2].r_dy2.val();
         }
         if !self.take_hi.q.val().get_bit(2) & !self.take_lo.q.val().get_bit(2) {
-            self.walk.next_bias2.next = self.slot0.r_bias2.val();
+            self.walk.next_bias2.next = self.slots[0].r_bias2.val();
         } else if !self.take_hi.q.val().get_bit(2) {
-            self.walk.next_bias2.next = self.slot1.r_bias2.val();
+            self.walk.next_bias2.next = self.slots[1].r_bias2.val();
         } else {
-            self.walk.next_bias2.next = self.slot2.r_bias2.val();
+            self.walk.next_bias2.next = self.slots[2].r_bias2.val();
         }
         self.mx0.a.next = self.f_ox0.val();
         self.mx0.b.next = self.f_dy0.val();
@@ -625,9 +585,9 @@ impl Logic for Traversal {
         self.sw64.a.next = self.sw.p.val();
         // the walker takes the `take` slot's triangle into its stage; the slot is free after
         self.walk.reset.next = self.reset.val();
-        self.slot0.take.next = self.walk.take.val() & (self.take.q.val() == self.zero2.val());
-        self.slot1.take.next = self.walk.take.val() & (self.take.q.val() == self.one2.val());
-        self.slot2.take.next = self.walk.take.val() & (self.take.q.val() == self.two2.val());
+        self.slots[0].take.next = self.walk.take.val() & (self.take.q.val() == self.zero2.val());
+        self.slots[1].take.next = self.walk.take.val() & (self.take.q.val() == self.one2.val());
+        self.slots[2].take.next = self.walk.take.val() & (self.take.q.val() == self.two2.val());
         self.take_next.next = self.take.q.val();
         if self.walk.take.val() {
             if self.take.q.val() == self.two2.val() {
