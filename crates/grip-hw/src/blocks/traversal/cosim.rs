@@ -8,6 +8,9 @@ use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
+use grip_model::fixed::{
+    AREA_BITS, DEPTH_BITS, EDGE_DELTA_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS,
+};
 use grip_model::raster::{Cull, ScreenVertex, TriangleSetup};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -265,7 +268,15 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_traversal",
         tb_text: include_str!("tb_traversal.v"),
         vectors,
-        params: vec![("DRAIN", (DIVIDER_LATENCY + 1).to_string())],
+        params: vec![
+            ("DRAIN", (DIVIDER_LATENCY + 1).to_string()),
+            ("SUBPIXEL_BITS", SUBPIXEL_BITS.to_string()),
+            ("EDGE_DELTA_BITS", EDGE_DELTA_BITS.to_string()),
+            ("AREA_BITS", AREA_BITS.to_string()),
+            ("RECIP_BITS", RECIP_BITS.to_string()),
+            ("PIXEL_BITS", PIXEL_BITS.to_string()),
+            ("DEPTH_BITS", DEPTH_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

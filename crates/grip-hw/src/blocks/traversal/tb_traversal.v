@@ -9,6 +9,13 @@
 // (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_traversal;
+    // the formats' widths (grip_model::fixed, passed by the harness)
+    parameter SUBPIXEL_BITS = 16;
+    parameter EDGE_DELTA_BITS = 17;
+    parameter AREA_BITS = 34;
+    parameter RECIP_BITS = 25;
+    parameter PIXEL_BITS = 10;
+    parameter DEPTH_BITS = 16;
     parameter DRAIN = 10;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
@@ -20,15 +27,15 @@ module tb_traversal;
 
     reg clock = 0;
     reg start = 0;
-    reg [33:0] d = 0;
-    reg [15:0] e0_xa = 0, e0_ya = 0, e1_xa = 0, e1_ya = 0, e2_xa = 0, e2_ya = 0;
-    reg [16:0] e0_dx = 0, e0_dy = 0, e1_dx = 0, e1_dy = 0, e2_dx = 0, e2_dy = 0;
+    reg [AREA_BITS-1:0] d = 0;
+    reg [SUBPIXEL_BITS-1:0] e0_xa = 0, e0_ya = 0, e1_xa = 0, e1_ya = 0, e2_xa = 0, e2_ya = 0;
+    reg [EDGE_DELTA_BITS-1:0] e0_dx = 0, e0_dy = 0, e1_dx = 0, e1_dy = 0, e2_dx = 0, e2_dy = 0;
     reg e0_bias = 0, e1_bias = 0, e2_bias = 0;
-    reg [24:0] wa = 0, wb = 0, wc = 0;
-    reg [9:0] i_lo = 0, i_hi = 0, j_lo = 0, j_hi = 0;
+    reg [RECIP_BITS-1:0] wa = 0, wb = 0, wc = 0;
+    reg [PIXEL_BITS-1:0] i_lo = 0, i_hi = 0, j_lo = 0, j_hi = 0;
     wire ready, idle, frag_valid;
-    wire [9:0] frag_i, frag_j;
-    wire [15:0] frag_depth;
+    wire [PIXEL_BITS-1:0] frag_i, frag_j;
+    wire [DEPTH_BITS-1:0] frag_depth;
 
     grip_traversal dut (
         .clock(clock), .reset(1'b0), .start(start), .setup$d(d),
@@ -65,9 +72,11 @@ module tb_traversal;
             #1 clock = 0;
             if (frag_valid === 1'b1) begin
                 e = mem[base + 1 + nt + got];
-                if (got >= nf || frag_i !== e[9:0] || frag_j !== e[41:32] || frag_depth !== e[79:64]) begin
+                if (got >= nf || frag_i !== e[0 +: PIXEL_BITS] || frag_j !== e[32 +: PIXEL_BITS]
+                    || frag_depth !== e[64 +: DEPTH_BITS]) begin
                     $display("mismatch: case %0d fragment %0d: (%0d, %0d) depth %0d, expected (%0d, %0d) %0d",
-                             c, got, frag_i, frag_j, frag_depth, e[9:0], e[41:32], e[79:64]);
+                             c, got, frag_i, frag_j, frag_depth, e[0 +: PIXEL_BITS], e[32 +: PIXEL_BITS],
+                             e[64 +: DEPTH_BITS]);
                     fail();
                 end
                 got = got + 1;
@@ -97,15 +106,19 @@ module tb_traversal;
             busy = 0;
             for (t = 0; t < nt; t = t + 1) begin
                 h = mem[base + 1 + t];
-                d = {h[33:32], h[31:0]};
-                e0_xa = h[64 +: 16]; e0_ya = h[96 +: 16]; e0_dx = h[128 +: 17];
-                e0_dy = h[160 +: 17]; e0_bias = h[192];
-                e1_xa = h[224 +: 16]; e1_ya = h[256 +: 16]; e1_dx = h[288 +: 17];
-                e1_dy = h[320 +: 17]; e1_bias = h[352];
-                e2_xa = h[384 +: 16]; e2_ya = h[416 +: 16]; e2_dx = h[448 +: 17];
-                e2_dy = h[480 +: 17]; e2_bias = h[512];
-                wa = h[544 +: 25]; wb = h[576 +: 25]; wc = h[608 +: 25];
-                i_lo = h[640 +: 10]; i_hi = h[672 +: 10]; j_lo = h[704 +: 10]; j_hi = h[736 +: 10];
+                d = h[0 +: AREA_BITS];
+                e0_xa = h[64 +: SUBPIXEL_BITS]; e0_ya = h[96 +: SUBPIXEL_BITS];
+                e0_dx = h[128 +: EDGE_DELTA_BITS]; e0_dy = h[160 +: EDGE_DELTA_BITS];
+                e0_bias = h[192];
+                e1_xa = h[224 +: SUBPIXEL_BITS]; e1_ya = h[256 +: SUBPIXEL_BITS];
+                e1_dx = h[288 +: EDGE_DELTA_BITS]; e1_dy = h[320 +: EDGE_DELTA_BITS];
+                e1_bias = h[352];
+                e2_xa = h[384 +: SUBPIXEL_BITS]; e2_ya = h[416 +: SUBPIXEL_BITS];
+                e2_dx = h[448 +: EDGE_DELTA_BITS]; e2_dy = h[480 +: EDGE_DELTA_BITS];
+                e2_bias = h[512];
+                wa = h[544 +: RECIP_BITS]; wb = h[576 +: RECIP_BITS]; wc = h[608 +: RECIP_BITS];
+                i_lo = h[640 +: PIXEL_BITS]; i_hi = h[672 +: PIXEL_BITS];
+                j_lo = h[704 +: PIXEL_BITS]; j_hi = h[736 +: PIXEL_BITS];
                 limit = 2 * want_busy + 100;
                 while (ready !== 1'b1 && busy < limit) begin
                     tick();

@@ -6,7 +6,9 @@ use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
-use grip_model::fixed::{EDGE_DELTA_BITS, SUBPIXEL_BITS};
+use grip_model::fixed::{
+    AREA_BITS, EDGE_DELTA_BITS, FRAME_SIDE_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS,
+};
 use grip_model::raster::{Cull, ScreenVertex, Skip, TriangleSetup};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -326,7 +328,15 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_triangle_setup",
         tb_text: include_str!("tb_triangle_setup.v"),
         vectors,
-        params: vec![("LATENCY", LATENCY.to_string())],
+        params: vec![
+            ("LATENCY", LATENCY.to_string()),
+            ("SUBPIXEL_BITS", SUBPIXEL_BITS.to_string()),
+            ("EDGE_DELTA_BITS", EDGE_DELTA_BITS.to_string()),
+            ("AREA_BITS", AREA_BITS.to_string()),
+            ("RECIP_BITS", RECIP_BITS.to_string()),
+            ("PIXEL_BITS", PIXEL_BITS.to_string()),
+            ("FRAME_SIDE_BITS", FRAME_SIDE_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

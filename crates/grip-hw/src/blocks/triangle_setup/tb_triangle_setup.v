@@ -9,6 +9,13 @@
 // (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_triangle_setup;
+    // the formats' widths (grip_model::fixed, passed by the harness)
+    parameter SUBPIXEL_BITS = 16;
+    parameter EDGE_DELTA_BITS = 17;
+    parameter AREA_BITS = 34;
+    parameter RECIP_BITS = 25;
+    parameter PIXEL_BITS = 10;
+    parameter FRAME_SIDE_BITS = 11;
     parameter LATENCY = 4;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
@@ -20,19 +27,19 @@ module tb_triangle_setup;
 
     reg clock = 0;
     reg in_valid = 0;
-    reg [15:0] x0 = 0, y0 = 0, x1 = 0, y1 = 0, x2 = 0, y2 = 0;
-    reg [24:0] w0 = 0, w1 = 0, w2 = 0;
+    reg [SUBPIXEL_BITS-1:0] x0 = 0, y0 = 0, x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+    reg [RECIP_BITS-1:0] w0 = 0, w1 = 0, w2 = 0;
     reg ok0 = 0, ok1 = 0, ok2 = 0;
     reg cull = 0;
-    reg [10:0] size = 0;
+    reg [FRAME_SIDE_BITS-1:0] size = 0;
     wire out_valid;
     wire [2:0] status;
-    wire [33:0] d;
-    wire [15:0] e0_xa, e0_ya, e1_xa, e1_ya, e2_xa, e2_ya;
-    wire [16:0] e0_dx, e0_dy, e1_dx, e1_dy, e2_dx, e2_dy;
+    wire [AREA_BITS-1:0] d;
+    wire [SUBPIXEL_BITS-1:0] e0_xa, e0_ya, e1_xa, e1_ya, e2_xa, e2_ya;
+    wire [EDGE_DELTA_BITS-1:0] e0_dx, e0_dy, e1_dx, e1_dy, e2_dx, e2_dy;
     wire e0_bias, e1_bias, e2_bias;
-    wire [24:0] wa, wb, wc;
-    wire [9:0] i_lo, i_hi, j_lo, j_hi;
+    wire [RECIP_BITS-1:0] wa, wb, wc;
+    wire [PIXEL_BITS-1:0] i_lo, i_hi, j_lo, j_hi;
 
     grip_triangle_setup dut (
         .clock(clock), .in_valid(in_valid),
@@ -83,15 +90,18 @@ module tb_triangle_setup;
         for (c = 0; c < CASES; c = c + 1) begin
             h = mem[base];
             n = h[31:0];
-            size = h[42:32];
+            size = h[32 +: FRAME_SIDE_BITS];
             cull = h[64];
             got = 0;
             for (clk = 0; clk < n + LATENCY + 2; clk = clk + 1) begin
                 if (clk < n) begin
                     e = mem[base + 1 + 2 * clk];
-                    x0 = e[15:0]; y0 = e[47:32]; w0 = e[88:64]; ok0 = e[96];
-                    x1 = e[143:128]; y1 = e[175:160]; w1 = e[216:192]; ok1 = e[224];
-                    x2 = e[271:256]; y2 = e[303:288]; w2 = e[344:320]; ok2 = e[352];
+                    x0 = e[0 +: SUBPIXEL_BITS]; y0 = e[32 +: SUBPIXEL_BITS];
+                    w0 = e[64 +: RECIP_BITS]; ok0 = e[96];
+                    x1 = e[128 +: SUBPIXEL_BITS]; y1 = e[160 +: SUBPIXEL_BITS];
+                    w1 = e[192 +: RECIP_BITS]; ok1 = e[224];
+                    x2 = e[256 +: SUBPIXEL_BITS]; y2 = e[288 +: SUBPIXEL_BITS];
+                    w2 = e[320 +: RECIP_BITS]; ok2 = e[352];
                     in_valid = 1;
                 end else begin
                     in_valid = 0;
@@ -101,22 +111,26 @@ module tb_triangle_setup;
                     e = mem[base + 2 + 2 * got];
                     bad = got >= n || clk + 1 != got + LATENCY || status !== e[2:0];
                     if (!bad && status == 3'd0) begin
-                        bad = d !== {e[65:64], e[63:32]}
-                            || e0_xa !== e[96 +: 16] || e0_ya !== e[128 +: 16]
-                            || e0_dx !== e[160 +: 17] || e0_dy !== e[192 +: 17] || e0_bias !== e[224]
-                            || e1_xa !== e[256 +: 16] || e1_ya !== e[288 +: 16]
-                            || e1_dx !== e[320 +: 17] || e1_dy !== e[352 +: 17] || e1_bias !== e[384]
-                            || e2_xa !== e[416 +: 16] || e2_ya !== e[448 +: 16]
-                            || e2_dx !== e[480 +: 17] || e2_dy !== e[512 +: 17] || e2_bias !== e[544]
-                            || wa !== e[576 +: 25] || wb !== e[608 +: 25] || wc !== e[640 +: 25]
-                            || i_lo !== e[672 +: 10] || i_hi !== e[704 +: 10]
-                            || j_lo !== e[736 +: 10] || j_hi !== e[768 +: 10];
+                        bad = d !== e[32 +: AREA_BITS]
+                            || e0_xa !== e[96 +: SUBPIXEL_BITS] || e0_ya !== e[128 +: SUBPIXEL_BITS]
+                            || e0_dx !== e[160 +: EDGE_DELTA_BITS]
+                            || e0_dy !== e[192 +: EDGE_DELTA_BITS] || e0_bias !== e[224]
+                            || e1_xa !== e[256 +: SUBPIXEL_BITS] || e1_ya !== e[288 +: SUBPIXEL_BITS]
+                            || e1_dx !== e[320 +: EDGE_DELTA_BITS]
+                            || e1_dy !== e[352 +: EDGE_DELTA_BITS] || e1_bias !== e[384]
+                            || e2_xa !== e[416 +: SUBPIXEL_BITS] || e2_ya !== e[448 +: SUBPIXEL_BITS]
+                            || e2_dx !== e[480 +: EDGE_DELTA_BITS]
+                            || e2_dy !== e[512 +: EDGE_DELTA_BITS] || e2_bias !== e[544]
+                            || wa !== e[576 +: RECIP_BITS] || wb !== e[608 +: RECIP_BITS]
+                            || wc !== e[640 +: RECIP_BITS]
+                            || i_lo !== e[672 +: PIXEL_BITS] || i_hi !== e[704 +: PIXEL_BITS]
+                            || j_lo !== e[736 +: PIXEL_BITS] || j_hi !== e[768 +: PIXEL_BITS];
                     end
                     if (bad) begin
                         $display("mismatch: case %0d triangle %0d at clock %0d: status %0d d %h box %0d..%0d x %0d..%0d, expected status %0d d %h box %0d..%0d x %0d..%0d",
                                  c, got, clk + 1, status, d, i_lo, i_hi, j_lo, j_hi,
-                                 e[2:0], {e[65:64], e[63:32]}, e[672 +: 10], e[704 +: 10],
-                                 e[736 +: 10], e[768 +: 10]);
+                                 e[2:0], e[32 +: AREA_BITS], e[672 +: PIXEL_BITS], e[704 +: PIXEL_BITS],
+                                 e[736 +: PIXEL_BITS], e[768 +: PIXEL_BITS]);
                         fail();
                     end
                     got = got + 1;
