@@ -40,36 +40,36 @@ fn the_host_interface_follows_the_axi_protocols() {
 /// (`assign PORT = EXPR;` lines replacing the plain ones); `flip` toggles every clock.
 fn altered_top(altered: &[(&str, &str)]) -> String {
     const OUTPUTS: [(&str, u32); 13] = [
-        ("s_axil_awready", 1),
-        ("s_axil_wready", 1),
-        ("s_axil_bresp", 2),
-        ("s_axil_bvalid", 1),
-        ("s_axil_arready", 1),
-        ("s_axil_rdata", 32),
-        ("s_axil_rresp", 2),
-        ("s_axil_rvalid", 1),
-        ("s_axis_tready", 1),
-        ("m_axis_tdata", 256),
-        ("m_axis_tvalid", 1),
-        ("m_axis_tlast", 1),
+        ("s_axil$awready", 1),
+        ("s_axil$wready", 1),
+        ("s_axil$bresp", 2),
+        ("s_axil$bvalid", 1),
+        ("s_axil$arready", 1),
+        ("s_axil$rdata", 32),
+        ("s_axil$rresp", 2),
+        ("s_axil$rvalid", 1),
+        ("s_axis$tready", 1),
+        ("m_axis$tdata", 256),
+        ("m_axis$tvalid", 1),
+        ("m_axis$tlast", 1),
         ("busy", 1),
     ];
     const INPUTS: [(&str, u32); 15] = [
         ("clock", 1),
         ("aresetn", 1),
-        ("s_axil_awaddr", 8),
-        ("s_axil_awvalid", 1),
-        ("s_axil_wdata", 32),
-        ("s_axil_wstrb", 4),
-        ("s_axil_wvalid", 1),
-        ("s_axil_bready", 1),
-        ("s_axil_araddr", 8),
-        ("s_axil_arvalid", 1),
-        ("s_axil_rready", 1),
-        ("s_axis_tdata", 256),
-        ("s_axis_tvalid", 1),
-        ("s_axis_tlast", 1),
-        ("m_axis_tready", 1),
+        ("s_axil$awaddr", 8),
+        ("s_axil$awvalid", 1),
+        ("s_axil$wdata", 32),
+        ("s_axil$wstrb", 4),
+        ("s_axil$wvalid", 1),
+        ("s_axil$bready", 1),
+        ("s_axil$araddr", 8),
+        ("s_axil$arvalid", 1),
+        ("s_axil$rready", 1),
+        ("s_axis$tdata", 256),
+        ("s_axis$tvalid", 1),
+        ("s_axis$tlast", 1),
+        ("m_axis$tready", 1),
     ];
     let width = |w: u32| {
         if w == 1 {
@@ -93,7 +93,7 @@ fn altered_top(altered: &[(&str, &str)]) -> String {
         );
     }
     v += "    reg flip = 1'b0;\n    always @(posedge clock) flip <= !flip;\n";
-    v += "    reg e_bvalid_q = 1'b0;\n    always @(posedge clock) e_bvalid_q <= e_s_axil_bvalid;\n";
+    v += "    reg e_bvalid_q = 1'b0;\n    always @(posedge clock) e_bvalid_q <= e_s_axil$bvalid;\n";
     let conns: Vec<String> = INPUTS
         .iter()
         .map(|(n, _)| format!(".{n}({n})"))
@@ -121,71 +121,71 @@ fn each_property_reports_the_behaviour_it_forbids() {
     let breaks: [(&str, &[(&str, &str)]); 13] = [
         (
             "axil_idle_in_reset",
-            &[("s_axil_arready", "e_s_axil_arready | !aresetn")],
+            &[("s_axil$arready", "e_s_axil$arready | !aresetn")],
         ),
         // BVALID dropped before BREADY
         (
             "axil_b_held",
-            &[("s_axil_bvalid", "e_s_axil_bvalid & flip")],
+            &[("s_axil$bvalid", "e_s_axil$bvalid & flip")],
         ),
         (
             "axil_r_held",
-            &[("s_axil_rdata", "e_s_axil_rdata ^ {31'b0, flip}")],
+            &[("s_axil$rdata", "e_s_axil$rdata ^ {31'b0, flip}")],
         ),
         // a response nobody asked for
         (
             "axil_b_requested",
-            &[("s_axil_bvalid", "e_s_axil_bvalid | (aresetn & flip)")],
+            &[("s_axil$bvalid", "e_s_axil$bvalid | (aresetn & flip)")],
         ),
         (
             "axil_r_requested",
-            &[("s_axil_rvalid", "e_s_axil_rvalid | (aresetn & flip)")],
+            &[("s_axil$rvalid", "e_s_axil$rvalid | (aresetn & flip)")],
         ),
         // a second write taken while the first one's response waits
         (
             "axil_one_in_flight",
             &[
                 (
-                    "s_axil_awready",
-                    "e_s_axil_awready | (e_s_axil_bvalid & s_axil_awvalid & s_axil_wvalid)",
+                    "s_axil$awready",
+                    "e_s_axil$awready | (e_s_axil$bvalid & s_axil$awvalid & s_axil$wvalid)",
                 ),
                 (
-                    "s_axil_wready",
-                    "e_s_axil_wready | (e_s_axil_bvalid & s_axil_awvalid & s_axil_wvalid)",
+                    "s_axil$wready",
+                    "e_s_axil$wready | (e_s_axil$bvalid & s_axil$awvalid & s_axil$wvalid)",
                 ),
             ],
         ),
         // the write response a clock late
         (
             "axil_b_answered",
-            &[("s_axil_bvalid", "e_bvalid_q & e_s_axil_bvalid")],
+            &[("s_axil$bvalid", "e_bvalid_q & e_s_axil$bvalid")],
         ),
         (
             "axil_r_answered",
-            &[("s_axil_rvalid", "e_s_axil_rvalid & flip")],
+            &[("s_axil$rvalid", "e_s_axil$rvalid & flip")],
         ),
         // data taken without its address
         (
             "axil_write_whole",
-            &[("s_axil_wready", "e_s_axil_wready ^ (aresetn & flip)")],
+            &[("s_axil$wready", "e_s_axil$wready ^ (aresetn & flip)")],
         ),
         (
             "axis_trace_idle_in_reset",
-            &[("m_axis_tvalid", "e_m_axis_tvalid | !aresetn")],
+            &[("m_axis$tvalid", "e_m_axis$tvalid | !aresetn")],
         ),
         // TVALID lowered before TREADY
         (
             "axis_trace_held",
-            &[("m_axis_tvalid", "e_m_axis_tvalid & flip")],
+            &[("m_axis$tvalid", "e_m_axis$tvalid & flip")],
         ),
         (
             "axis_load_idle_in_reset",
-            &[("s_axis_tready", "e_s_axis_tready | !aresetn")],
+            &[("s_axis$tready", "e_s_axis$tready | !aresetn")],
         ),
         // the load port ready while a run is under way
         (
             "axis_load_not_busy",
-            &[("s_axis_tready", "e_s_axis_tready | busy")],
+            &[("s_axis$tready", "e_s_axis$tready | busy")],
         ),
     ];
     let listed: Vec<&str> = breaks.iter().map(|(l, _)| *l).collect();

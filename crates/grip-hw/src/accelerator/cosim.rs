@@ -4,6 +4,7 @@
 //! convergence flag and the best pose and weight must equal `FixedEngine::run` with its trace.
 
 use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
+use crate::accelerator::axi::STREAM_BITS;
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
 use crate::prim::dsp_mul::wrap;
@@ -447,7 +448,7 @@ fn tick(u: &mut Accelerator) {
     cycle(u, |u| &mut u.clock);
 }
 
-fn word_bits(w: &Word) -> Bits<256> {
+fn word_bits(w: &Word) -> Bits<STREAM_BITS> {
     let mut b = Bits::<256>::default();
     for (k, &l) in w.iter().enumerate() {
         b.set_bits::<32>(32 * k, u64::from(l).to_bits());
@@ -455,7 +456,7 @@ fn word_bits(w: &Word) -> Bits<256> {
     b
 }
 
-fn bits_word(b: Bits<256>) -> Word {
+fn bits_word(b: Bits<STREAM_BITS>) -> Word {
     std::array::from_fn(|k| b.get_bits::<32>(32 * k).to_u64() as u32)
 }
 
@@ -473,39 +474,40 @@ fn clock_until<T>(u: &mut Accelerator, sample: impl Fn(&Accelerator) -> Option<T
 }
 
 fn axi_write(u: &mut Accelerator, addr: u32, data: u32) {
-    u.s_axil_awaddr.next = u64::from(addr).to_bits();
-    u.s_axil_wdata.next = u64::from(data).to_bits();
-    u.s_axil_wstrb.next = 0xFu64.to_bits();
-    u.s_axil_awvalid.next = true;
-    u.s_axil_wvalid.next = true;
-    clock_until(u, |u| u.s_axil_awready.val().then_some(()));
-    u.s_axil_awvalid.next = false;
-    u.s_axil_wvalid.next = false;
-    u.s_axil_bready.next = true;
-    clock_until(u, |u| u.s_axil_bvalid.val().then_some(()));
-    u.s_axil_bready.next = false;
+    u.s_axil.awaddr.next = u64::from(addr).to_bits();
+    u.s_axil.wdata.next = u64::from(data).to_bits();
+    u.s_axil.wstrb.next = 0xFu64.to_bits();
+    u.s_axil.awvalid.next = true;
+    u.s_axil.wvalid.next = true;
+    clock_until(u, |u| u.s_axil.awready.val().then_some(()));
+    u.s_axil.awvalid.next = false;
+    u.s_axil.wvalid.next = false;
+    u.s_axil.bready.next = true;
+    clock_until(u, |u| u.s_axil.bvalid.val().then_some(()));
+    u.s_axil.bready.next = false;
 }
 
 fn axi_read(u: &mut Accelerator, addr: u32) -> u32 {
-    u.s_axil_araddr.next = u64::from(addr).to_bits();
-    u.s_axil_arvalid.next = true;
-    clock_until(u, |u| u.s_axil_arready.val().then_some(()));
-    u.s_axil_arvalid.next = false;
-    u.s_axil_rready.next = true;
+    u.s_axil.araddr.next = u64::from(addr).to_bits();
+    u.s_axil.arvalid.next = true;
+    clock_until(u, |u| u.s_axil.arready.val().then_some(()));
+    u.s_axil.arvalid.next = false;
+    u.s_axil.rready.next = true;
     let d = clock_until(u, |u| {
-        u.s_axil_rvalid
+        u.s_axil
+            .rvalid
             .val()
-            .then(|| u.s_axil_rdata.val().to_u64() as u32)
+            .then(|| u.s_axil.rdata.val().to_u64() as u32)
     });
-    u.s_axil_rready.next = false;
+    u.s_axil.rready.next = false;
     d
 }
 
 fn stream(u: &mut Accelerator, w: &Word) {
-    u.s_axis_tdata.next = word_bits(w);
-    u.s_axis_tvalid.next = true;
-    clock_until(u, |u| u.s_axis_tready.val().then_some(()));
-    u.s_axis_tvalid.next = false;
+    u.s_axis.tdata.next = word_bits(w);
+    u.s_axis.tvalid.next = true;
+    clock_until(u, |u| u.s_axis.tready.val().then_some(()));
+    u.s_axis.tvalid.next = false;
 }
 
 /// The number of checks in a program (trace words and register reads).
@@ -545,11 +547,11 @@ fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, 
                 let mut clocks = 0u64;
                 while let Some(Op::Trace(want, last)) = ops.get(k + 1) {
                     lfsr = (lfsr >> 1) ^ (0u16.wrapping_sub(lfsr & 1) & 0xB400);
-                    u.m_axis_tready.next = lfsr & 3 != 0;
+                    u.m_axis.tready.next = lfsr & 3 != 0;
                     settle(&mut u);
-                    if u.m_axis_tvalid.val() && u.m_axis_tready.val() {
-                        let got = bits_word(u.m_axis_tdata.val());
-                        let got_last = u.m_axis_tlast.val();
+                    if u.m_axis.tvalid.val() && u.m_axis.tready.val() {
+                        let got = bits_word(u.m_axis.tdata.val());
+                        let got_last = u.m_axis.tlast.val();
                         if got != *want || got_last != *last {
                             return Outcome::failed(
                                 passed,
@@ -577,10 +579,10 @@ fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, 
             }
             Op::Trace(..) => unreachable!("trace words follow a run"),
             Op::WaitDone => {
-                u.m_axis_tready.next = true;
+                u.m_axis.tready.next = true;
                 loop {
                     settle(&mut u);
-                    if u.m_axis_tvalid.val() {
+                    if u.m_axis.tvalid.val() {
                         return Outcome::failed(
                             passed,
                             cases,
@@ -601,32 +603,32 @@ fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, 
             Op::Clocks(n) => {
                 for _ in 0..*n {
                     lfsr = (lfsr >> 1) ^ (0u16.wrapping_sub(lfsr & 1) & 0xB400);
-                    u.m_axis_tready.next = lfsr & 3 != 0;
+                    u.m_axis.tready.next = lfsr & 3 != 0;
                     tick(&mut u);
                 }
-                u.m_axis_tready.next = false;
+                u.m_axis.tready.next = false;
             }
             Op::Abort => {
-                u.m_axis_tready.next = true;
+                u.m_axis.tready.next = true;
                 axi_write(&mut u, regmap::CONTROL, regmap::CONTROL_ABORT);
                 while axi_read(&mut u, regmap::STATUS) & regmap::STATUS_BUSY != 0 {}
-                u.m_axis_tready.next = false;
+                u.m_axis.tready.next = false;
             }
             Op::Reset(n) => {
-                u.m_axis_tready.next = true;
+                u.m_axis.tready.next = true;
                 u.aresetn.next = false;
                 for k in 0..=*n {
                     // the clock after the reset too (the registered reset still holds)
                     u.aresetn.next = k == *n;
                     settle(&mut u);
                     let live = [
-                        u.s_axil_awready.val(),
-                        u.s_axil_wready.val(),
-                        u.s_axil_bvalid.val(),
-                        u.s_axil_arready.val(),
-                        u.s_axil_rvalid.val(),
-                        u.s_axis_tready.val(),
-                        u.m_axis_tvalid.val(),
+                        u.s_axil.awready.val(),
+                        u.s_axil.wready.val(),
+                        u.s_axil.bvalid.val(),
+                        u.s_axil.arready.val(),
+                        u.s_axil.rvalid.val(),
+                        u.s_axis.tready.val(),
+                        u.m_axis.tvalid.val(),
                     ];
                     if live.iter().any(|&b| b) {
                         return Outcome::failed(
@@ -639,7 +641,7 @@ fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, 
                     tick(&mut u);
                 }
                 while axi_read(&mut u, regmap::STATUS) & regmap::STATUS_BUSY != 0 {}
-                u.m_axis_tready.next = false;
+                u.m_axis.tready.next = false;
             }
             Op::Expect(a, v) => {
                 let got = axi_read(&mut u, *a);

@@ -9,6 +9,7 @@
 //! of the same name. CONTROL bit 0 pulses `start` for one clock; bit 1 is `trace` of that write; bit 2 pulses
 //! `abort`. `reset` (the AXI ARESETn, inverted) drops the responses in flight.
 
+use super::axi::{AxiLiteSlave, AXIL_DATA_BITS};
 use super::regmap::{self, register_table};
 use rust_hdl::prelude::*;
 
@@ -75,25 +76,8 @@ macro_rules! host_registers {
                 /// The AXI ARESETn itself: while it (or `reset`) is low, no channel is valid or
                 /// ready.
                 pub aresetn: Signal<In, Bit>,
-                /// AXI4-Lite write address, data and response channels.
-                pub awaddr: Signal<In, Bits<{ regmap::ADDR_BITS }>>,
-                pub awvalid: Signal<In, Bit>,
-                pub awready: Signal<Out, Bit>,
-                pub wdata: Signal<In, Bits<32>>,
-                pub wstrb: Signal<In, Bits<4>>,
-                pub wvalid: Signal<In, Bit>,
-                pub wready: Signal<Out, Bit>,
-                pub bresp: Signal<Out, Bits<2>>,
-                pub bvalid: Signal<Out, Bit>,
-                pub bready: Signal<In, Bit>,
-                /// AXI4-Lite read address and data channels.
-                pub araddr: Signal<In, Bits<{ regmap::ADDR_BITS }>>,
-                pub arvalid: Signal<In, Bit>,
-                pub arready: Signal<Out, Bit>,
-                pub rdata: Signal<Out, Bits<32>>,
-                pub rresp: Signal<Out, Bits<2>>,
-                pub rvalid: Signal<Out, Bit>,
-                pub rready: Signal<In, Bit>,
+                /// The AXI4-Lite slave.
+                pub axil: AxiLiteSlave,
                 /// CONTROL written with bit 0 set: one clock.
                 pub start: Signal<Out, Bit>,
                 /// CONTROL bit 1 of that write (valid with `start`).
@@ -114,15 +98,15 @@ macro_rules! host_registers {
                 abort_reg: DFF<Bit>,
                 bvalid_reg: DFF<Bit>,
                 rvalid_reg: DFF<Bit>,
-                rdata_reg: DFF<Bits<32>>,
+                rdata_reg: DFF<Bits<AXIL_DATA_BITS>>,
                 /// Neither reset is active.
                 live: Signal<Local, Bit>,
                 take_write: Signal<Local, Bit>,
                 take_read: Signal<Local, Bit>,
-                read_word: Signal<Local, Bits<32>>,
-                status_word: Signal<Local, Bits<32>>,
+                read_word: Signal<Local, Bits<AXIL_DATA_BITS>>,
+                status_word: Signal<Local, Bits<AXIL_DATA_BITS>>,
                 zero2: Constant<Bits<2>>,
-                zero32: Constant<Bits<32>>,
+                zero32: Constant<Bits<AXIL_DATA_BITS>>,
                 /// Every register's address.
                 $( [<a_ $all:lower>]: Constant<Bits<{ regmap::ADDR_BITS }>>, )*
             }
@@ -133,23 +117,7 @@ macro_rules! host_registers {
                         clock: Default::default(),
                         reset: Default::default(),
                         aresetn: Default::default(),
-                        awaddr: Default::default(),
-                        awvalid: Default::default(),
-                        awready: Default::default(),
-                        wdata: Default::default(),
-                        wstrb: Default::default(),
-                        wvalid: Default::default(),
-                        wready: Default::default(),
-                        bresp: Default::default(),
-                        bvalid: Default::default(),
-                        bready: Default::default(),
-                        araddr: Default::default(),
-                        arvalid: Default::default(),
-                        arready: Default::default(),
-                        rdata: Default::default(),
-                        rresp: Default::default(),
-                        rvalid: Default::default(),
-                        rready: Default::default(),
+                        axil: Default::default(),
                         start: Default::default(),
                         trace: Default::default(),
                         abort: Default::default(),
@@ -193,31 +161,31 @@ macro_rules! host_registers {
                     );
                     // write channel: address and data together, one response at a time
                     self.live.next = self.aresetn.val() & !self.reset.val();
-                    self.take_write.next = self.awvalid.val()
-                        & self.wvalid.val()
+                    self.take_write.next = self.axil.awvalid.val()
+                        & self.axil.wvalid.val()
                         & !self.bvalid_reg.q.val()
                         & self.live.val();
-                    self.awready.next = self.take_write.val();
-                    self.wready.next = self.take_write.val();
-                    self.bresp.next = self.zero2.val();
-                    self.bvalid.next = self.bvalid_reg.q.val() & self.live.val();
+                    self.axil.awready.next = self.take_write.val();
+                    self.axil.wready.next = self.take_write.val();
+                    self.axil.bresp.next = self.zero2.val();
+                    self.axil.bvalid.next = self.bvalid_reg.q.val() & self.live.val();
                     if self.take_write.val() {
                         self.bvalid_reg.d.next = true;
-                    } else if self.bready.val() {
+                    } else if self.axil.bready.val() {
                         self.bvalid_reg.d.next = false;
                     }
                     self.start_reg.d.next = false;
                     self.abort_reg.d.next = false;
                     if self.take_write.val() {
-                        if self.awaddr.val() == self.a_control.val() {
-                            self.start_reg.d.next = self.wdata.val().get_bit(0);
-                            self.trace_reg.d.next = self.wdata.val().get_bit(1);
-                            self.abort_reg.d.next = self.wdata.val().get_bit(2);
+                        if self.axil.awaddr.val() == self.a_control.val() {
+                            self.start_reg.d.next = self.axil.wdata.val().get_bit(0);
+                            self.trace_reg.d.next = self.axil.wdata.val().get_bit(1);
+                            self.abort_reg.d.next = self.axil.wdata.val().get_bit(2);
                         }
                         $(
-                            if self.awaddr.val() == self.[<a_ $rw:lower>].val() {
+                            if self.axil.awaddr.val() == self.[<a_ $rw:lower>].val() {
                                 self.[<r_ $rw:lower>].d.next =
-                                    self.wdata.val().get_bits::<$rw_bits>(0);
+                                    self.axil.wdata.val().get_bits::<$rw_bits>(0);
                             }
                         )*
                     }
@@ -229,30 +197,30 @@ macro_rules! host_registers {
                         | (bit_cast::<32, 1>(self.done.val().into()) << 1)
                         | (bit_cast::<32, 1>(self.converged.val().into()) << 2);
                     self.read_word.next = self.zero32.val();
-                    if self.araddr.val() == self.a_status.val() {
+                    if self.axil.araddr.val() == self.a_status.val() {
                         self.read_word.next = self.status_word.val();
                     }
                     $(
-                        if self.araddr.val() == self.[<a_ $rw_read:lower>].val() {
+                        if self.axil.araddr.val() == self.[<a_ $rw_read:lower>].val() {
                             self.read_word.next = $($rw_cast)*(self.[<r_ $rw_read:lower>].q.val());
                         }
                     )*
                     $(
-                        if self.araddr.val() == self.[<a_ $ro_read:lower>].val() {
+                        if self.axil.araddr.val() == self.[<a_ $ro_read:lower>].val() {
                             self.read_word.next = $($ro_cast)*(self.[<$ro_read:lower>].val());
                         }
                     )*
                     // read channel: the word is registered, answered the clock after the address
                     self.take_read.next =
-                        self.arvalid.val() & !self.rvalid_reg.q.val() & self.live.val();
-                    self.arready.next = !self.rvalid_reg.q.val() & self.live.val();
-                    self.rresp.next = self.zero2.val();
-                    self.rvalid.next = self.rvalid_reg.q.val() & self.live.val();
-                    self.rdata.next = self.rdata_reg.q.val();
+                        self.axil.arvalid.val() & !self.rvalid_reg.q.val() & self.live.val();
+                    self.axil.arready.next = !self.rvalid_reg.q.val() & self.live.val();
+                    self.axil.rresp.next = self.zero2.val();
+                    self.axil.rvalid.next = self.rvalid_reg.q.val() & self.live.val();
+                    self.axil.rdata.next = self.rdata_reg.q.val();
                     if self.take_read.val() {
                         self.rvalid_reg.d.next = true;
                         self.rdata_reg.d.next = self.read_word.val();
-                    } else if self.rready.val() {
+                    } else if self.axil.rready.val() {
                         self.rvalid_reg.d.next = false;
                     }
                     // a reset drops the responses in flight and any pending command; the

@@ -56,14 +56,10 @@ module tb_accelerator;
     wire [255:0] m_tdata;
 
 `ifdef BLOCK_DESIGN
-    // through the block-design wrapper (`grip build`'s grip_accelerator_bd: the same ports, the
-    // clock named aclk)
+    // through the block-design wrapper (`grip build`'s grip_accelerator_bd: the AXI ports by
+    // their AXI names, the clock named aclk)
     grip_accelerator_bd dut (
         .aclk(clock), .aresetn(aresetn),
-`else
-    grip_accelerator dut (
-        .clock(clock), .aresetn(aresetn),
-`endif
         .s_axil_awaddr(awaddr), .s_axil_awvalid(awvalid), .s_axil_awready(awready),
         .s_axil_wdata(wdata), .s_axil_wstrb(4'hf), .s_axil_wvalid(wvalid), .s_axil_wready(wready),
         .s_axil_bresp(bresp), .s_axil_bvalid(bvalid), .s_axil_bready(bready),
@@ -74,6 +70,21 @@ module tb_accelerator;
         .m_axis_tdata(m_tdata), .m_axis_tvalid(m_tvalid), .m_axis_tready(m_tready),
         .m_axis_tlast(m_tlast), .busy(busy)
     );
+`else
+    // the accelerator itself: its AXI interfaces are a port per signal, named by path
+    grip_accelerator dut (
+        .clock(clock), .aresetn(aresetn),
+        .s_axil$awaddr(awaddr), .s_axil$awvalid(awvalid), .s_axil$awready(awready),
+        .s_axil$wdata(wdata), .s_axil$wstrb(4'hf), .s_axil$wvalid(wvalid), .s_axil$wready(wready),
+        .s_axil$bresp(bresp), .s_axil$bvalid(bvalid), .s_axil$bready(bready),
+        .s_axil$araddr(araddr), .s_axil$arvalid(arvalid), .s_axil$arready(arready),
+        .s_axil$rdata(rdata), .s_axil$rresp(rresp), .s_axil$rvalid(rvalid), .s_axil$rready(rready),
+        .s_axis$tdata(s_tdata), .s_axis$tvalid(s_tvalid), .s_axis$tready(s_tready),
+        .s_axis$tlast(1'b0),
+        .m_axis$tdata(m_tdata), .m_axis$tvalid(m_tvalid), .m_axis$tready(m_tready),
+        .m_axis$tlast(m_tlast), .busy(busy)
+    );
+`endif
 
     reg [319:0] mem [0:DEPTH - 1];
     reg [319:0] e;

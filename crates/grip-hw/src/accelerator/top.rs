@@ -31,6 +31,7 @@
 //!    sample's draw against the best, `grip_model::blocks::draw_weight`), draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
 
+use super::axi::{AxiLiteSlave, AxisMaster, AxisSlave, STREAM_BITS};
 use super::box_union::{union_levels, BoxUnionNode, BOUND_BITS};
 use super::regmap;
 use super::regs::HostRegisters;
@@ -140,7 +141,7 @@ pub enum RunState {
     WeighWait,
     /// The weighed sample's trace word, and its pose if it is the new best.
     Record,
-    /// The trace word of sample `idx` waits for `m_axis_tready`.
+    /// The trace word of sample `idx` waits for `m_axis.tready`.
     Trace,
     /// Convergence and iteration limit.
     Check,
@@ -161,33 +162,11 @@ pub struct Accelerator {
     /// reset). While low, and for one clock after, no AXI channel is valid or ready.
     pub aresetn: Signal<In, Bit>,
     /// AXI4-Lite control and status (see the register map).
-    pub s_axil_awaddr: Signal<In, Bits<8>>,
-    pub s_axil_awvalid: Signal<In, Bit>,
-    pub s_axil_awready: Signal<Out, Bit>,
-    pub s_axil_wdata: Signal<In, Bits<32>>,
-    pub s_axil_wstrb: Signal<In, Bits<4>>,
-    pub s_axil_wvalid: Signal<In, Bit>,
-    pub s_axil_wready: Signal<Out, Bit>,
-    pub s_axil_bresp: Signal<Out, Bits<2>>,
-    pub s_axil_bvalid: Signal<Out, Bit>,
-    pub s_axil_bready: Signal<In, Bit>,
-    pub s_axil_araddr: Signal<In, Bits<8>>,
-    pub s_axil_arvalid: Signal<In, Bit>,
-    pub s_axil_arready: Signal<Out, Bit>,
-    pub s_axil_rdata: Signal<Out, Bits<32>>,
-    pub s_axil_rresp: Signal<Out, Bits<2>>,
-    pub s_axil_rvalid: Signal<Out, Bit>,
-    pub s_axil_rready: Signal<In, Bit>,
+    pub s_axil: AxiLiteSlave,
     /// AXI4-Stream load port: header words and payloads (ready only while `busy` is low).
-    pub s_axis_tdata: Signal<In, Bits<256>>,
-    pub s_axis_tvalid: Signal<In, Bit>,
-    pub s_axis_tready: Signal<Out, Bit>,
-    pub s_axis_tlast: Signal<In, Bit>,
+    pub s_axis: AxisSlave,
     /// AXI4-Stream trace port: one word per scored sample.
-    pub m_axis_tdata: Signal<Out, Bits<256>>,
-    pub m_axis_tvalid: Signal<Out, Bit>,
-    pub m_axis_tready: Signal<In, Bit>,
-    pub m_axis_tlast: Signal<Out, Bit>,
+    pub m_axis: AxisMaster,
     /// High from a start until the run's result is in the registers.
     pub busy: Signal<Out, Bit>,
     regs: HostRegisters,
@@ -304,7 +283,7 @@ pub struct Accelerator {
     trace_on: DFF<Bit>,
     t_valid: DFF<Bit>,
     t_last: DFF<Bit>,
-    t_data: DFF<Bits<256>>,
+    t_data: DFF<Bits<STREAM_BITS>>,
     done_flag: DFF<Bit>,
     converged: DFF<Bit>,
     cycles: DFF<Bits<32>>,
@@ -358,7 +337,7 @@ pub struct Accelerator {
     sum_next: Signal<Local, Bits<27>>,
     /// `tau M` (static operands; latency 2 is long past when read).
     tau_mul: MulWide<18, 12, 28>,
-    trace_word: Signal<Local, Bits<256>>,
+    trace_word: Signal<Local, Bits<STREAM_BITS>>,
     info: Constant<Bits<32>>,
     one3: Constant<Bits<3>>,
     five3: Constant<Bits<3>>,
@@ -406,31 +385,9 @@ impl Accelerator {
             hold_clocks: k(RESET_HOLD_CLOCKS),
             zero7: k(0),
             one7: k(1),
-            s_axil_awaddr: Default::default(),
-            s_axil_awvalid: Default::default(),
-            s_axil_awready: Default::default(),
-            s_axil_wdata: Default::default(),
-            s_axil_wstrb: Default::default(),
-            s_axil_wvalid: Default::default(),
-            s_axil_wready: Default::default(),
-            s_axil_bresp: Default::default(),
-            s_axil_bvalid: Default::default(),
-            s_axil_bready: Default::default(),
-            s_axil_araddr: Default::default(),
-            s_axil_arvalid: Default::default(),
-            s_axil_arready: Default::default(),
-            s_axil_rdata: Default::default(),
-            s_axil_rresp: Default::default(),
-            s_axil_rvalid: Default::default(),
-            s_axil_rready: Default::default(),
-            s_axis_tdata: Default::default(),
-            s_axis_tvalid: Default::default(),
-            s_axis_tready: Default::default(),
-            s_axis_tlast: Default::default(),
-            m_axis_tdata: Default::default(),
-            m_axis_tvalid: Default::default(),
-            m_axis_tready: Default::default(),
-            m_axis_tlast: Default::default(),
+            s_axil: Default::default(),
+            s_axis: Default::default(),
+            m_axis: Default::default(),
             busy: Default::default(),
             regs: Default::default(),
             cores: (0..cfg.cores)
@@ -694,23 +651,7 @@ impl Logic for Accelerator {
             | self.any_clearing.val()
             | self.t_valid.q.val();
         // host registers (they keep their channels idle in reset)
-        self.regs.awaddr.next = self.s_axil_awaddr.val();
-        self.regs.awvalid.next = self.s_axil_awvalid.val();
-        self.s_axil_awready.next = self.regs.awready.val();
-        self.regs.wdata.next = self.s_axil_wdata.val();
-        self.regs.wstrb.next = self.s_axil_wstrb.val();
-        self.regs.wvalid.next = self.s_axil_wvalid.val();
-        self.s_axil_wready.next = self.regs.wready.val();
-        self.s_axil_bresp.next = self.regs.bresp.val();
-        self.s_axil_bvalid.next = self.regs.bvalid.val();
-        self.regs.bready.next = self.s_axil_bready.val();
-        self.regs.araddr.next = self.s_axil_araddr.val();
-        self.regs.arvalid.next = self.s_axil_arvalid.val();
-        self.s_axil_arready.next = self.regs.arready.val();
-        self.s_axil_rdata.next = self.regs.rdata.val();
-        self.s_axil_rresp.next = self.regs.rresp.val();
-        self.s_axil_rvalid.next = self.regs.rvalid.val();
-        self.regs.rready.next = self.s_axil_rready.val();
+        AxiLiteSlave::link(&mut self.s_axil, &mut self.regs.axil);
         self.busy_now.next =
             (self.state.q.val() != RunState::Idle) | self.settling.val() | self.start_go.q.val();
         self.regs.busy.next = self.busy_now.val();
@@ -876,15 +817,15 @@ impl Logic for Accelerator {
         // load stream: a header (lane 0 kind, lane 1 count), then count payload words
         // ready only while not busy: not in a reset's or an abort's hold (the first clock of
         // which the unit reset does not show yet), nor while the depth buffers clear
-        self.s_axis_tready.next = !self.busy_now.val() & self.axi_live.val();
-        self.ld_take.next = self.s_axis_tvalid.val() & self.s_axis_tready.val();
+        self.s_axis.tready.next = !self.busy_now.val() & self.axi_live.val();
+        self.ld_take.next = self.s_axis.tvalid.val() & self.s_axis.tready.val();
         self.ld_took.d.next = self.ld_take.val();
-        self.ld_lane[0].d.next = self.s_axis_tdata.val().get_bits::<25>(0);
-        self.ld_lane[1].d.next = self.s_axis_tdata.val().get_bits::<25>(32);
-        self.ld_lane[2].d.next = self.s_axis_tdata.val().get_bits::<25>(64);
-        self.ld_lane16[0].d.next = self.s_axis_tdata.val().get_bits::<16>(96);
-        self.ld_lane16[1].d.next = self.s_axis_tdata.val().get_bits::<16>(128);
-        self.ld_lane16[2].d.next = self.s_axis_tdata.val().get_bits::<16>(160);
+        self.ld_lane[0].d.next = self.s_axis.tdata.val().get_bits::<25>(0);
+        self.ld_lane[1].d.next = self.s_axis.tdata.val().get_bits::<25>(32);
+        self.ld_lane[2].d.next = self.s_axis.tdata.val().get_bits::<25>(64);
+        self.ld_lane16[0].d.next = self.s_axis.tdata.val().get_bits::<16>(96);
+        self.ld_lane16[1].d.next = self.s_axis.tdata.val().get_bits::<16>(128);
+        self.ld_lane16[2].d.next = self.s_axis.tdata.val().get_bits::<16>(160);
         self.ld_payload.next = self.ld_took.q.val() & self.ld_active.q.val();
         if self.ld_took.q.val() {
             if self.ld_active.q.val() {
@@ -1110,9 +1051,9 @@ impl Logic for Accelerator {
             | (bit_cast::<256, 17>(self.weigh.weight.val()) << 192)
             | (bit_cast::<256, 10>(self.slot.val()) << 224)
             | (bit_cast::<256, 16>(self.it.q.val()) << 240);
-        self.m_axis_tdata.next = self.t_data.q.val();
-        self.m_axis_tvalid.next = self.t_valid.q.val() & self.axi_live.val();
-        self.m_axis_tlast.next = self.t_last.q.val();
+        self.m_axis.tdata.next = self.t_data.q.val();
+        self.m_axis.tvalid.next = self.t_valid.q.val() & self.axi_live.val();
+        self.m_axis.tlast.next = self.t_last.q.val();
         // run clock count (saturating)
         if (self.state.q.val() != RunState::Idle) & (self.cycles.q.val() != self.all32.val()) {
             self.cycles.d.next = self.cycles.q.val() + self.one32.val();
@@ -1121,7 +1062,7 @@ impl Logic for Accelerator {
         match self.state.q.val() {
             RunState::Idle => {
                 // a trace word an abort left offered
-                if self.m_axis_tready.val() {
+                if self.m_axis.tready.val() {
                     self.t_valid.d.next = false;
                 }
                 if self.start_go.q.val() {
@@ -1255,7 +1196,7 @@ impl Logic for Accelerator {
                 self.state.d.next = RunState::Trace;
             }
             RunState::Trace => {
-                if !self.t_valid.q.val() | self.m_axis_tready.val() {
+                if !self.t_valid.q.val() | self.m_axis.tready.val() {
                     self.t_valid.d.next = false;
                     self.idx.d.next = self.idx_next.val();
                     self.sel[0].d.next = false;

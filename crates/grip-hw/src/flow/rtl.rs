@@ -1,6 +1,10 @@
 //! The accelerator's Verilog as files: the shared raster core, the rest of the accelerator, and
 //! a block-design wrapper whose attributes tell Vivado the AXI interfaces and the clock.
 
+use crate::accelerator::axi::{
+    PortRow, AXIL_DATA_BITS, AXIS_MASTER_ROWS, AXIS_SLAVE_ROWS, AXI_LITE_ROWS, STREAM_BITS,
+};
+use crate::accelerator::regmap::ADDR_BITS;
 use crate::accelerator::top::AcceleratorConfig;
 use crate::accelerator::{verilog, CORE_MODULE, TOP};
 use crate::flow::vivado::CLOCK_HZ;
@@ -52,37 +56,6 @@ pub fn split_modules(verilog: &str, prefix: &str) -> (String, String) {
 /// slave `s_axil`, AXI4-Stream slave `s_axis` and master `m_axis`, all on clock `aclk` with the
 /// active-low reset `aresetn`).
 pub fn wrapper(hw: &AcceleratorConfig) -> String {
-    let lite = [
-        ("awaddr", "input", 8, "AWADDR"),
-        ("awvalid", "input", 1, "AWVALID"),
-        ("awready", "output", 1, "AWREADY"),
-        ("wdata", "input", 32, "WDATA"),
-        ("wstrb", "input", 4, "WSTRB"),
-        ("wvalid", "input", 1, "WVALID"),
-        ("wready", "output", 1, "WREADY"),
-        ("bresp", "output", 2, "BRESP"),
-        ("bvalid", "output", 1, "BVALID"),
-        ("bready", "input", 1, "BREADY"),
-        ("araddr", "input", 8, "ARADDR"),
-        ("arvalid", "input", 1, "ARVALID"),
-        ("arready", "output", 1, "ARREADY"),
-        ("rdata", "output", 32, "RDATA"),
-        ("rresp", "output", 2, "RRESP"),
-        ("rvalid", "output", 1, "RVALID"),
-        ("rready", "input", 1, "RREADY"),
-    ];
-    let stream_in = [
-        ("tdata", "input", 256, "TDATA"),
-        ("tvalid", "input", 1, "TVALID"),
-        ("tready", "output", 1, "TREADY"),
-        ("tlast", "input", 1, "TLAST"),
-    ];
-    let stream_out = [
-        ("tdata", "output", 256, "TDATA"),
-        ("tvalid", "output", 1, "TVALID"),
-        ("tready", "input", 1, "TREADY"),
-        ("tlast", "output", 1, "TLAST"),
-    ];
     let mut ports = vec![
         format!("    (* X_INTERFACE_INFO = \"xilinx.com:signal:clock:1.0 aclk CLK\" *)\n    (* X_INTERFACE_PARAMETER = \"ASSOCIATED_BUSIF s_axil:s_axis:m_axis, ASSOCIATED_RESET aresetn, FREQ_HZ {CLOCK_HZ}\" *)\n    input wire aclk"),
         "    (* X_INTERFACE_INFO = \"xilinx.com:signal:reset:1.0 aresetn RST\" *)\n    (* X_INTERFACE_PARAMETER = \"POLARITY ACTIVE_LOW\" *)\n    input wire aresetn".to_string(),
@@ -91,11 +64,12 @@ pub fn wrapper(hw: &AcceleratorConfig) -> String {
         "        .clock(aclk)".to_string(),
         "        .aresetn(aresetn)".to_string(),
     ];
-    let mut group = |bus: &str,
-                     kind: &str,
-                     sigs: &[(&str, &str, usize, &str)],
-                     first_param: Option<&str>| {
-        for (k, (s, dir, w, logical)) in sigs.iter().enumerate() {
+    // the accelerator's interface ports are named by path (`s_axil$awaddr`), the wrapper's by
+    // the AXI convention (`s_axil_awaddr`)
+    let stream_param = format!("TDATA_NUM_BYTES {}, HAS_TLAST 1", STREAM_BITS / 8);
+    let mut group = |bus: &str, kind: &str, rows: &[PortRow], first_param: Option<&str>| {
+        for (k, (s, input, w, logical)) in rows.iter().enumerate() {
+            let dir = if *input { "input" } else { "output" };
             let range = if *w > 1 {
                 format!("[{}:0] ", w - 1)
             } else {
@@ -108,27 +82,19 @@ pub fn wrapper(hw: &AcceleratorConfig) -> String {
             ports.push(format!(
                 "    (* X_INTERFACE_INFO = \"xilinx.com:interface:{kind}:1.0 {bus} {logical}\" *){param}\n    {dir} wire {range}{bus}_{s}"
             ));
-            conns.push(format!("        .{bus}_{s}({bus}_{s})"));
+            conns.push(format!("        .{bus}${s}({bus}_{s})"));
         }
     };
     group(
         "s_axil",
         "aximm",
-        &lite,
-        Some("PROTOCOL AXI4LITE, DATA_WIDTH 32, ADDR_WIDTH 8"),
+        &AXI_LITE_ROWS,
+        Some(&format!(
+            "PROTOCOL AXI4LITE, DATA_WIDTH {AXIL_DATA_BITS}, ADDR_WIDTH {ADDR_BITS}"
+        )),
     );
-    group(
-        "s_axis",
-        "axis",
-        &stream_in,
-        Some("TDATA_NUM_BYTES 32, HAS_TLAST 1"),
-    );
-    group(
-        "m_axis",
-        "axis",
-        &stream_out,
-        Some("TDATA_NUM_BYTES 32, HAS_TLAST 1"),
-    );
+    group("s_axis", "axis", &AXIS_SLAVE_ROWS, Some(&stream_param));
+    group("m_axis", "axis", &AXIS_MASTER_ROWS, Some(&stream_param));
     ports.push("    output wire busy".into());
     conns.push("        .busy(busy)".into());
     format!(

@@ -35,19 +35,19 @@ module grip_formal (
 
     grip_accelerator dut (
         .clock(clock), .aresetn(aresetn),
-        .s_axil_awaddr(s_axil_awaddr), .s_axil_awvalid(s_axil_awvalid),
-        .s_axil_awready(s_axil_awready),
-        .s_axil_wdata(s_axil_wdata), .s_axil_wstrb(s_axil_wstrb), .s_axil_wvalid(s_axil_wvalid),
-        .s_axil_wready(s_axil_wready),
-        .s_axil_bresp(s_axil_bresp), .s_axil_bvalid(s_axil_bvalid), .s_axil_bready(s_axil_bready),
-        .s_axil_araddr(s_axil_araddr), .s_axil_arvalid(s_axil_arvalid),
-        .s_axil_arready(s_axil_arready),
-        .s_axil_rdata(s_axil_rdata), .s_axil_rresp(s_axil_rresp), .s_axil_rvalid(s_axil_rvalid),
-        .s_axil_rready(s_axil_rready),
-        .s_axis_tdata(s_axis_tdata), .s_axis_tvalid(s_axis_tvalid),
-        .s_axis_tready(s_axis_tready), .s_axis_tlast(s_axis_tlast),
-        .m_axis_tdata(m_axis_tdata), .m_axis_tvalid(m_axis_tvalid),
-        .m_axis_tready(m_axis_tready), .m_axis_tlast(m_axis_tlast),
+        .s_axil$awaddr(s_axil_awaddr), .s_axil$awvalid(s_axil_awvalid),
+        .s_axil$awready(s_axil_awready),
+        .s_axil$wdata(s_axil_wdata), .s_axil$wstrb(s_axil_wstrb), .s_axil$wvalid(s_axil_wvalid),
+        .s_axil$wready(s_axil_wready),
+        .s_axil$bresp(s_axil_bresp), .s_axil$bvalid(s_axil_bvalid), .s_axil$bready(s_axil_bready),
+        .s_axil$araddr(s_axil_araddr), .s_axil$arvalid(s_axil_arvalid),
+        .s_axil$arready(s_axil_arready),
+        .s_axil$rdata(s_axil_rdata), .s_axil$rresp(s_axil_rresp), .s_axil$rvalid(s_axil_rvalid),
+        .s_axil$rready(s_axil_rready),
+        .s_axis$tdata(s_axis_tdata), .s_axis$tvalid(s_axis_tvalid),
+        .s_axis$tready(s_axis_tready), .s_axis$tlast(s_axis_tlast),
+        .m_axis$tdata(m_axis_tdata), .m_axis$tvalid(m_axis_tvalid),
+        .m_axis$tready(m_axis_tready), .m_axis$tlast(m_axis_tlast),
         .busy(busy)
     );
 

@@ -43,9 +43,9 @@ fn miter_verilog(ports: &[Port]) -> Result<String, String> {
         v += &format!("    wire {}a{i}, b{i}; // {}\n", range(p.width), p.name);
     }
     let index = |name: &str| port(ports, name);
-    let (wdata, awaddr) = (index("s_axil_wdata")?, index("s_axil_awaddr")?);
-    let (awvalid, wvalid) = (index("s_axil_awvalid")?, index("s_axil_wvalid")?);
-    let (awready, wready) = (index("s_axil_awready")?, index("s_axil_wready")?);
+    let (wdata, awaddr) = (index("s_axil$wdata")?, index("s_axil$awaddr")?);
+    let (awvalid, wvalid) = (index("s_axil$awvalid")?, index("s_axil$wvalid")?);
+    let (awready, wready) = (index("s_axil$awready")?, index("s_axil$wready")?);
     let (busy, pulse) = (index("busy")?, index(START_PULSE)?);
     v += &format!(
         "    // copy a does not see the start bit of the writes f_drop marks\n    \
