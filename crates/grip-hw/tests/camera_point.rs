@@ -55,16 +55,7 @@ fn apply(uut: &mut CameraPoint, c: &Case) {
     uut.vx.next = vx;
     uut.vy.next = vy;
     uut.vz.next = vz;
-    let r = c.r.map(|row| row.map(|e| wrap(e, 18).to_bits::<18>()));
-    uut.r00.next = r[0][0];
-    uut.r01.next = r[0][1];
-    uut.r02.next = r[0][2];
-    uut.r10.next = r[1][0];
-    uut.r11.next = r[1][1];
-    uut.r12.next = r[1][2];
-    uut.r20.next = r[2][0];
-    uut.r21.next = r[2][1];
-    uut.r22.next = r[2][2];
+    uut.rotation.drive(&c.r);
     let [tx, ty, tz] = c.t.map(|x| wrap(i64::from(x), 25).to_bits());
     uut.tx.next = tx;
     uut.ty.next = ty;

@@ -28,6 +28,7 @@ pub mod cosim;
 
 use crate::blocks::depth_buffer::{DepthBuffer, FRAGMENT_CLOCKS};
 use crate::blocks::depth_divider;
+use crate::blocks::pose_unit::bus::RotationOut;
 use crate::blocks::pose_unit::PoseRotationSeq;
 use crate::blocks::traversal::Traversal;
 use crate::blocks::triangle_setup::bus::PACKED_BITS;
@@ -563,15 +564,7 @@ impl Logic for RasterCore {
             self.vout_y.next = self.zero20.val();
             self.vout_z.next = self.zero20.val();
         }
-        self.vunit.r00.next = self.rot.r00.val();
-        self.vunit.r01.next = self.rot.r01.val();
-        self.vunit.r02.next = self.rot.r02.val();
-        self.vunit.r10.next = self.rot.r10.val();
-        self.vunit.r11.next = self.rot.r11.val();
-        self.vunit.r12.next = self.rot.r12.val();
-        self.vunit.r20.next = self.rot.r20.val();
-        self.vunit.r21.next = self.rot.r21.val();
-        self.vunit.r22.next = self.rot.r22.val();
+        RotationOut::join(&mut self.rot.rotation, &mut self.vunit.rotation);
         self.vunit.tx.next = self.l_tx.q.val();
         self.vunit.ty.next = self.l_ty.q.val();
         self.vunit.tz.next = self.l_tz.q.val();

@@ -2,7 +2,7 @@
 
 use super::{verilog, MODULE};
 use crate::blocks::pose_unit::{PoseRotationSeq, CYCLES};
-use crate::prim::dsp_mul::{sext, wrap};
+use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::{Cosim, Outcome};
@@ -40,12 +40,7 @@ pub fn circuit() -> PoseRotationSeq {
 }
 
 fn read(uut: &PoseRotationSeq) -> [[i64; 3]; 3] {
-    let e = |s: &Signal<Out, Bits<TRIG_BITS>>| sext(s.val().to_u64(), TRIG_BITS);
-    [
-        [e(&uut.r00), e(&uut.r01), e(&uut.r02)],
-        [e(&uut.r10), e(&uut.r11), e(&uut.r12)],
-        [e(&uut.r20), e(&uut.r21), e(&uut.r22)],
-    ]
+    uut.rotation.read()
 }
 
 pub fn run_rust_hdl(cases: &[Case]) -> Outcome {

@@ -8,12 +8,14 @@
 //! products `(cy sp) sr`, ... can follow at 8); the sums at [`LAST_STEP`]; R on the outputs and
 //! `busy` low [`CYCLES`] clocks after the start clock.
 
+pub mod bus;
 pub mod cosim;
 pub mod mul_q16;
 pub mod sincos;
 
 use self::mul_q16::MulQ16;
 use self::sincos::SinCos;
+use bus::RotationOut;
 use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use rust_hdl::prelude::*;
 
@@ -35,16 +37,8 @@ pub struct PoseRotationSeq {
     pub yaw: Signal<In, Bits<ANGLE_BITS>>,
     /// High from the clock after `start` until R is on the outputs.
     pub busy: Signal<Out, Bit>,
-    /// R row-major, Q2.16 18-bit two's complement, held until the next result.
-    pub r00: Signal<Out, Bits<TRIG_BITS>>,
-    pub r01: Signal<Out, Bits<TRIG_BITS>>,
-    pub r02: Signal<Out, Bits<TRIG_BITS>>,
-    pub r10: Signal<Out, Bits<TRIG_BITS>>,
-    pub r11: Signal<Out, Bits<TRIG_BITS>>,
-    pub r12: Signal<Out, Bits<TRIG_BITS>>,
-    pub r20: Signal<Out, Bits<TRIG_BITS>>,
-    pub r21: Signal<Out, Bits<TRIG_BITS>>,
-    pub r22: Signal<Out, Bits<TRIG_BITS>>,
+    /// R row-major, Q2.16, held until the next result.
+    pub rotation: RotationOut,
     sincos: SinCos,
     mul: MulQ16,
     active: DFF<Bit>,
@@ -118,15 +112,7 @@ impl Default for PoseRotationSeq {
             pitch: Default::default(),
             yaw: Default::default(),
             busy: Default::default(),
-            r00: Default::default(),
-            r01: Default::default(),
-            r02: Default::default(),
-            r10: Default::default(),
-            r11: Default::default(),
-            r12: Default::default(),
-            r20: Default::default(),
-            r21: Default::default(),
-            r22: Default::default(),
+            rotation: Default::default(),
             sincos: Default::default(),
             mul: Default::default(),
             active: Default::default(),
@@ -335,15 +321,15 @@ impl Logic for PoseRotationSeq {
             self.o_r21.d.next = self.p21.q.val();
             self.o_r22.d.next = self.p22.q.val();
         }
-        self.r00.next = self.o_r00.q.val();
-        self.r01.next = self.o_r01.q.val();
-        self.r02.next = self.o_r02.q.val();
-        self.r10.next = self.o_r10.q.val();
-        self.r11.next = self.o_r11.q.val();
-        self.r12.next = self.o_r12.q.val();
-        self.r20.next = self.o_r20.q.val();
-        self.r21.next = self.o_r21.q.val();
-        self.r22.next = self.o_r22.q.val();
+        self.rotation.r00.next = self.o_r00.q.val();
+        self.rotation.r01.next = self.o_r01.q.val();
+        self.rotation.r02.next = self.o_r02.q.val();
+        self.rotation.r10.next = self.o_r10.q.val();
+        self.rotation.r11.next = self.o_r11.q.val();
+        self.rotation.r12.next = self.o_r12.q.val();
+        self.rotation.r20.next = self.o_r20.q.val();
+        self.rotation.r21.next = self.o_r21.q.val();
+        self.rotation.r22.next = self.o_r22.q.val();
         if self.reset.val() {
             self.active.d.next = false;
         }

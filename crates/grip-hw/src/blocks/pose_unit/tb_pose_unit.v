@@ -26,8 +26,10 @@ module tb_pose_unit;
 
     grip_pose_unit dut (
         .clock(clock), .reset(1'b0), .start(start), .roll(roll), .pitch(pitch), .yaw(yaw), .busy(busy),
-        .r00(r00), .r01(r01), .r02(r02), .r10(r10), .r11(r11), .r12(r12),
-        .r20(r20), .r21(r21), .r22(r22)
+        // the rotation bus (blocks/pose_unit/bus.rs): a port per entry, named by its path
+        .rotation$r00(r00), .rotation$r01(r01), .rotation$r02(r02),
+        .rotation$r10(r10), .rotation$r11(r11), .rotation$r12(r12),
+        .rotation$r20(r20), .rotation$r21(r21), .rotation$r22(r22)
     );
 
     reg [383:0] mem [0:DEPTH - 1];

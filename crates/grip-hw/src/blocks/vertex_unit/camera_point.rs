@@ -4,8 +4,9 @@
 //! and the translation: one vertex per clock, latency 3 clocks. Outputs are 26-bit two's
 //! complement (|R v| < 2^21 and |t| < 2^24 keep |P| < 2^25).
 
+use crate::blocks::pose_unit::bus::RotationIn;
 use crate::prim::dsp_mul::DspMul27x18;
-use grip_model::fixed::{TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
+use grip_model::fixed::{TRANSLATION_BITS, VERTEX_BITS};
 use rust_hdl::prelude::*;
 
 /// Clocks from a vertex to its camera point.
@@ -18,16 +19,8 @@ pub struct CameraPoint {
     pub vx: Signal<In, Bits<VERTEX_BITS>>,
     pub vy: Signal<In, Bits<VERTEX_BITS>>,
     pub vz: Signal<In, Bits<VERTEX_BITS>>,
-    /// Rotation entries, row-major, Q2.16 18-bit two's complement (held for a whole mesh).
-    pub r00: Signal<In, Bits<TRIG_BITS>>,
-    pub r01: Signal<In, Bits<TRIG_BITS>>,
-    pub r02: Signal<In, Bits<TRIG_BITS>>,
-    pub r10: Signal<In, Bits<TRIG_BITS>>,
-    pub r11: Signal<In, Bits<TRIG_BITS>>,
-    pub r12: Signal<In, Bits<TRIG_BITS>>,
-    pub r20: Signal<In, Bits<TRIG_BITS>>,
-    pub r21: Signal<In, Bits<TRIG_BITS>>,
-    pub r22: Signal<In, Bits<TRIG_BITS>>,
+    /// Rotation entries, row-major, Q2.16 (held for a whole mesh).
+    pub rotation: RotationIn,
     /// Translation, 1/256 mm, 25-bit two's complement.
     pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
     pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
@@ -75,15 +68,7 @@ impl Default for CameraPoint {
             vx: Default::default(),
             vy: Default::default(),
             vz: Default::default(),
-            r00: Default::default(),
-            r01: Default::default(),
-            r02: Default::default(),
-            r10: Default::default(),
-            r11: Default::default(),
-            r12: Default::default(),
-            r20: Default::default(),
-            r21: Default::default(),
-            r22: Default::default(),
+            rotation: Default::default(),
             tx: Default::default(),
             ty: Default::default(),
             tz: Default::default(),
@@ -146,31 +131,31 @@ impl Logic for CameraPoint {
         }
         self.m00.clock.next = self.clock.val();
         self.m00.a.next = self.vx_ext.val();
-        self.m00.b.next = self.r00.val();
+        self.m00.b.next = self.rotation.r00.val();
         self.m01.clock.next = self.clock.val();
         self.m01.a.next = self.vy_ext.val();
-        self.m01.b.next = self.r01.val();
+        self.m01.b.next = self.rotation.r01.val();
         self.m02.clock.next = self.clock.val();
         self.m02.a.next = self.vz_ext.val();
-        self.m02.b.next = self.r02.val();
+        self.m02.b.next = self.rotation.r02.val();
         self.m10.clock.next = self.clock.val();
         self.m10.a.next = self.vx_ext.val();
-        self.m10.b.next = self.r10.val();
+        self.m10.b.next = self.rotation.r10.val();
         self.m11.clock.next = self.clock.val();
         self.m11.a.next = self.vy_ext.val();
-        self.m11.b.next = self.r11.val();
+        self.m11.b.next = self.rotation.r11.val();
         self.m12.clock.next = self.clock.val();
         self.m12.a.next = self.vz_ext.val();
-        self.m12.b.next = self.r12.val();
+        self.m12.b.next = self.rotation.r12.val();
         self.m20.clock.next = self.clock.val();
         self.m20.a.next = self.vx_ext.val();
-        self.m20.b.next = self.r20.val();
+        self.m20.b.next = self.rotation.r20.val();
         self.m21.clock.next = self.clock.val();
         self.m21.a.next = self.vy_ext.val();
-        self.m21.b.next = self.r21.val();
+        self.m21.b.next = self.rotation.r21.val();
         self.m22.clock.next = self.clock.val();
         self.m22.a.next = self.vz_ext.val();
-        self.m22.b.next = self.r22.val();
+        self.m22.b.next = self.rotation.r22.val();
         // the translation travels with its vertex through the two DSP stages
         self.tx_d1.d.next = self.tx.val();
         self.tx_d2.d.next = self.tx_d1.q.val();

@@ -169,16 +169,7 @@ pub fn circuit() -> VertexUnit {
 }
 
 fn apply_config(uut: &mut VertexUnit, k: &Case) {
-    let r = rotation_q16(k.rpy).map(|row| row.map(|e| wrap(e, 18).to_bits::<18>()));
-    uut.r00.next = r[0][0];
-    uut.r01.next = r[0][1];
-    uut.r02.next = r[0][2];
-    uut.r10.next = r[1][0];
-    uut.r11.next = r[1][1];
-    uut.r12.next = r[1][2];
-    uut.r20.next = r[2][0];
-    uut.r21.next = r[2][1];
-    uut.r22.next = r[2][2];
+    uut.rotation.drive(&rotation_q16(k.rpy));
     let [tx, ty, tz] = k.t.map(|x| wrap(i64::from(x), 25).to_bits::<25>());
     uut.tx.next = tx;
     uut.ty.next = ty;

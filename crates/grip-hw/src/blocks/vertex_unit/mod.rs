@@ -23,9 +23,10 @@ pub mod reciprocal;
 
 use self::camera_point::{CameraPoint, LATENCY as CAMERA_LATENCY};
 use self::reciprocal::{Reciprocal, LATENCY as RECIP_LATENCY};
+use crate::blocks::pose_unit::bus::RotationIn;
 use crate::prim::delay_line::{DelayBit, DelayLine};
 use crate::prim::mul_wide::MulWide;
-use grip_model::fixed::{SUBPIXEL_BITS, TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
+use grip_model::fixed::{SUBPIXEL_BITS, TRANSLATION_BITS, VERTEX_BITS};
 use rust_hdl::prelude::*;
 
 /// Clocks from a vertex on the inputs to its screen vertex on the outputs.
@@ -42,16 +43,8 @@ pub struct VertexUnit {
     pub vx: Signal<In, Bits<VERTEX_BITS>>,
     pub vy: Signal<In, Bits<VERTEX_BITS>>,
     pub vz: Signal<In, Bits<VERTEX_BITS>>,
-    /// Rotation entries, row-major, Q2.16 18-bit two's complement (from the pose unit).
-    pub r00: Signal<In, Bits<TRIG_BITS>>,
-    pub r01: Signal<In, Bits<TRIG_BITS>>,
-    pub r02: Signal<In, Bits<TRIG_BITS>>,
-    pub r10: Signal<In, Bits<TRIG_BITS>>,
-    pub r11: Signal<In, Bits<TRIG_BITS>>,
-    pub r12: Signal<In, Bits<TRIG_BITS>>,
-    pub r20: Signal<In, Bits<TRIG_BITS>>,
-    pub r21: Signal<In, Bits<TRIG_BITS>>,
-    pub r22: Signal<In, Bits<TRIG_BITS>>,
+    /// Rotation entries, row-major, Q2.16 (from the pose unit).
+    pub rotation: RotationIn,
     /// Translation, 1/256 mm, 25-bit two's complement.
     pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
     pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
@@ -139,15 +132,7 @@ impl Default for VertexUnit {
             vx: Default::default(),
             vy: Default::default(),
             vz: Default::default(),
-            r00: Default::default(),
-            r01: Default::default(),
-            r02: Default::default(),
-            r10: Default::default(),
-            r11: Default::default(),
-            r12: Default::default(),
-            r20: Default::default(),
-            r21: Default::default(),
-            r22: Default::default(),
+            rotation: Default::default(),
             tx: Default::default(),
             ty: Default::default(),
             tz: Default::default(),
@@ -259,15 +244,7 @@ impl Logic for VertexUnit {
         self.camera.vx.next = self.vx.val();
         self.camera.vy.next = self.vy.val();
         self.camera.vz.next = self.vz.val();
-        self.camera.r00.next = self.r00.val();
-        self.camera.r01.next = self.r01.val();
-        self.camera.r02.next = self.r02.val();
-        self.camera.r10.next = self.r10.val();
-        self.camera.r11.next = self.r11.val();
-        self.camera.r12.next = self.r12.val();
-        self.camera.r20.next = self.r20.val();
-        self.camera.r21.next = self.r21.val();
-        self.camera.r22.next = self.r22.val();
+        RotationIn::link(&mut self.rotation, &mut self.camera.rotation);
         self.camera.tx.next = self.tx.val();
         self.camera.ty.next = self.ty.val();
         self.camera.tz.next = self.tz.val();

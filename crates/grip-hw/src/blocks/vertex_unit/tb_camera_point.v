@@ -22,7 +22,10 @@ module tb_camera_point;
 
     grip_camera_point dut (
         .clock(clock), .vx(vx), .vy(vy), .vz(vz),
-        .r00(r00), .r01(r01), .r02(r02), .r10(r10), .r11(r11), .r12(r12), .r20(r20), .r21(r21), .r22(r22),
+        // the rotation bus (blocks/pose_unit/bus.rs): a port per entry, named by its path
+        .rotation$r00(r00), .rotation$r01(r01), .rotation$r02(r02),
+        .rotation$r10(r10), .rotation$r11(r11), .rotation$r12(r12),
+        .rotation$r20(r20), .rotation$r21(r21), .rotation$r22(r22),
         .tx(tx), .ty(ty), .tz(tz), .px(px), .py(py), .pz(pz)
     );
 
