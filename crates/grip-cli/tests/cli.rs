@@ -317,11 +317,12 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 11] = [
+const BLOCKS: [&str; 12] = [
     "pose_unit",
     "vertex_unit",
     "triangle_setup",
     "traversal",
+    "depth_divider",
     "depth_buffer",
     "weight_unit",
     "sorter",

@@ -145,11 +145,12 @@ impl Block {
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
 /// pipeline order, then the sampling circuits and the controller's sub-blocks.
-pub const BLOCKS: [Block; 11] = [
+pub const BLOCKS: [Block; 12] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
     Block::of::<blocks::triangle_setup::TriangleSetupUnit>(),
     Block::of::<blocks::traversal::Traversal>(),
+    Block::of::<blocks::depth_divider::DepthDivider>(),
     Block::of::<blocks::depth_buffer::DepthBuffer>(),
     Block::of::<blocks::weight_unit::WeightUnit>(),
     Block::of::<blocks::sorter::Sorter>(),
@@ -250,7 +251,8 @@ pub const TIMED_RASTER_SIZE: u32 = 24;
 pub fn timed_blocks() -> Vec<TimedBlock> {
     let mut timed: Vec<TimedBlock> = BLOCKS
         .iter()
-        .filter(|b| b.name != "pose_unit")
+        // the depth divider is timed inside the traversal, which holds it
+        .filter(|b| b.name != "pose_unit" && b.name != "depth_divider")
         .map(|b| TimedBlock {
             name: b.name,
             top: b.module,

@@ -16,6 +16,9 @@
 //! they compute, by one wide division, for every 34-bit D and 58-bit S (for S = 0, which never
 //! reaches the divider inside a triangle, both give 65535).
 
+pub mod cosim;
+
+use grip_model::fixed::{AREA_BITS, DEPTH_BITS, PIXEL_BITS};
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
 
@@ -27,6 +30,8 @@ const _: () = assert!(BITS_PER_STAGE >= 2 && 16 % BITS_PER_STAGE == 0);
 pub const LATENCY: usize = 1 + 16 / BITS_PER_STAGE;
 /// Width of S at the divider (inside a triangle S < 2^57).
 pub const S_BITS: usize = 58;
+/// Width of the tag carried beside a fragment: its pixel (i, j).
+pub const TAG_BITS: usize = 2 * PIXEL_BITS;
 /// Width of a partial remainder p (-S <= p < S) and of the steps' sums.
 const P_BITS: usize = S_BITS + 1;
 
@@ -66,15 +71,15 @@ pub struct DepthDivider {
     pub clock: Signal<In, Clock>,
     pub in_valid: Signal<In, Bit>,
     /// Twice the triangle's area, 1/256 px^2 (34 bits).
-    pub d: Signal<In, Bits<34>>,
+    pub d: Signal<In, Bits<AREA_BITS>>,
     /// The fragment's interpolated reciprocal sum.
     pub s: Signal<In, Bits<S_BITS>>,
     /// Carried along (the pixel); `out_tag` holds the last valid output's.
-    pub tag: Signal<In, Bits<20>>,
+    pub tag: Signal<In, Bits<TAG_BITS>>,
     pub out_valid: Signal<Out, Bit>,
     /// Depth in mm, 1..=65535.
-    pub depth: Signal<Out, Bits<16>>,
-    pub out_tag: Signal<Out, Bits<20>>,
+    pub depth: Signal<Out, Bits<DEPTH_BITS>>,
+    pub out_tag: Signal<Out, Bits<TAG_BITS>>,
     _pipe: VecDeque<(bool, u64, u64)>,
 }
 
@@ -230,6 +235,16 @@ impl Logic for DepthDivider {
             outputs: vec!["out_valid".into(), "depth".into(), "out_tag".into()],
         }]
     }
+}
+
+/// The depth divider's Verilog module.
+pub const MODULE: &str = "grip_depth_divider";
+
+/// The depth divider's Verilog, top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = DepthDivider::default();
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
 }
 
 #[cfg(test)]
