@@ -317,7 +317,7 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 12] = [
+const BLOCKS: [&str; 13] = [
     "pose_unit",
     "vertex_unit",
     "triangle_setup",
@@ -329,6 +329,7 @@ const BLOCKS: [&str; 12] = [
     "draw_weight",
     "resampler",
     "diffuser",
+    "gaussian_rng",
     "annealer",
 ];
 

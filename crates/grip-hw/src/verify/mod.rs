@@ -145,7 +145,7 @@ impl Block {
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
 /// pipeline order, then the sampling circuits and the controller's sub-blocks.
-pub const BLOCKS: [Block; 12] = [
+pub const BLOCKS: [Block; 13] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
     Block::of::<blocks::triangle_setup::TriangleSetupUnit>(),
@@ -157,6 +157,7 @@ pub const BLOCKS: [Block; 12] = [
     Block::of::<blocks::draw_weight::DrawWeight>(),
     Block::of::<blocks::resampler::Resampler>(),
     Block::of::<blocks::diffuser::Diffuser>(),
+    Block::of::<blocks::gaussian_rng::GaussianRng>(),
     Block::of::<blocks::annealer::Annealer>(),
 ];
 
@@ -251,8 +252,9 @@ pub const TIMED_RASTER_SIZE: u32 = 24;
 pub fn timed_blocks() -> Vec<TimedBlock> {
     let mut timed: Vec<TimedBlock> = BLOCKS
         .iter()
-        // the depth divider is timed inside the traversal, which holds it
-        .filter(|b| b.name != "pose_unit" && b.name != "depth_divider")
+        // the depth divider and the random stream are timed inside the traversal and the
+        // diffuser, which hold them
+        .filter(|b| !["pose_unit", "depth_divider", "gaussian_rng"].contains(&b.name))
         .map(|b| TimedBlock {
             name: b.name,
             top: b.module,

@@ -10,9 +10,14 @@
 //! clock; without steps the last deviate stays). The state output follows the model's state at
 //! once.
 
+pub mod cosim;
+
 use crate::prim::dsp_mul::DspMul27x18;
 use grip_model::rng::SQRT3_Q16;
 use rust_hdl::prelude::*;
+
+/// Width of a deviate: Q.16 two's complement, +-3.46 sigma.
+pub const GAUSS_BITS: usize = 20;
 
 /// Clocks from a `step` to its deviate on `gauss` (the centred sum register, then the DSP's
 /// operand and product registers).
@@ -34,7 +39,7 @@ pub struct GaussianRng {
     pub state: Signal<Out, Bits<32>>,
     /// The deviate of the step [`LATENCY`] clocks earlier (or of the last step before), Q.16
     /// two's complement (range +-3.46 sigma fits 20 bits).
-    pub gauss: Signal<Out, Bits<20>>,
+    pub gauss: Signal<Out, Bits<GAUSS_BITS>>,
     state_reg: DFF<Bits<32>>,
     /// The centred sum `s` of the last step.
     centred: DFF<Bits<19>>,
@@ -111,11 +116,21 @@ impl Logic for GaussianRng {
         self.mul.b.next = self.scale.val();
         self.state.next = self.state_reg.q.val();
         // an arithmetic shift by 16 of a two's-complement word is a bit selection
-        self.gauss.next = self.mul.p.val().get_bits::<20>(16);
+        self.gauss.next = self.mul.p.val().get_bits::<GAUSS_BITS>(16);
     }
 }
 
 /// A 20-bit two's-complement word as i32.
 pub fn sign_extend_20(x: u64) -> i32 {
     ((x as i32) << 12) >> 12
+}
+
+/// The random stream's Verilog module.
+pub const MODULE: &str = "grip_gaussian_rng";
+
+/// The random stream's Verilog, top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = GaussianRng::default();
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
 }
