@@ -317,9 +317,10 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 13] = [
+const BLOCKS: [&str; 14] = [
     "pose_unit",
     "vertex_unit",
+    "camera_point",
     "triangle_setup",
     "traversal",
     "depth_divider",

@@ -145,9 +145,10 @@ impl Block {
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
 /// pipeline order, then the sampling circuits and the controller's sub-blocks.
-pub const BLOCKS: [Block; 13] = [
+pub const BLOCKS: [Block; 14] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
+    Block::of::<blocks::vertex_unit::camera_point::CameraPoint>(),
     Block::of::<blocks::triangle_setup::TriangleSetupUnit>(),
     Block::of::<blocks::traversal::Traversal>(),
     Block::of::<blocks::depth_divider::DepthDivider>(),
@@ -252,9 +253,11 @@ pub const TIMED_RASTER_SIZE: u32 = 24;
 pub fn timed_blocks() -> Vec<TimedBlock> {
     let mut timed: Vec<TimedBlock> = BLOCKS
         .iter()
-        // the depth divider and the random stream are timed inside the traversal and the
-        // diffuser, which hold them
-        .filter(|b| !["pose_unit", "depth_divider", "gaussian_rng"].contains(&b.name))
+        // the camera point, the depth divider and the random stream are timed inside the vertex
+        // unit, the traversal and the diffuser, which hold them
+        .filter(|b| {
+            !["pose_unit", "camera_point", "depth_divider", "gaussian_rng"].contains(&b.name)
+        })
         .map(|b| TimedBlock {
             name: b.name,
             top: b.module,

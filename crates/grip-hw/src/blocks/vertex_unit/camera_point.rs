@@ -4,6 +4,8 @@
 //! and the translation: one vertex per clock, latency 3 clocks. Outputs are 26-bit two's
 //! complement (|R v| < 2^21 and |t| < 2^24 keep |P| < 2^25).
 
+pub mod cosim;
+
 use crate::blocks::pose_unit::bus::RotationIn;
 use crate::prim::dsp_mul::DspMul27x18;
 use grip_model::fixed::{TRANSLATION_BITS, VERTEX_BITS};
@@ -11,6 +13,8 @@ use rust_hdl::prelude::*;
 
 /// Clocks from a vertex to its camera point.
 pub const LATENCY: usize = 3;
+/// Width of a camera point coordinate: two's complement in 1/256 mm (|P| < 2^25).
+pub const POINT_BITS: usize = 26;
 
 #[derive(LogicBlock)]
 pub struct CameraPoint {
@@ -26,9 +30,9 @@ pub struct CameraPoint {
     pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
     pub tz: Signal<In, Bits<TRANSLATION_BITS>>,
     /// Camera point of the vertex of `LATENCY` clocks earlier, 26-bit two's complement.
-    pub px: Signal<Out, Bits<26>>,
-    pub py: Signal<Out, Bits<26>>,
-    pub pz: Signal<Out, Bits<26>>,
+    pub px: Signal<Out, Bits<POINT_BITS>>,
+    pub py: Signal<Out, Bits<POINT_BITS>>,
+    pub pz: Signal<Out, Bits<POINT_BITS>>,
     m00: DspMul27x18,
     m01: DspMul27x18,
     m02: DspMul27x18,
@@ -189,4 +193,14 @@ impl Logic for CameraPoint {
         self.outz.d.next = self.accz.val().get_bits::<26>(16) + self.tz_ext.val();
         self.pz.next = self.outz.q.val();
     }
+}
+
+/// The camera point's Verilog module (it is a stage of the vertex unit, benched on its own).
+pub const MODULE: &str = "grip_camera_point";
+
+/// The camera point's Verilog, top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = CameraPoint::default();
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
 }

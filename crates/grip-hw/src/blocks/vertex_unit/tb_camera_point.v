@@ -1,24 +1,32 @@
-// Test bench of the vertex camera-point stage (grip_camera_point, emitted by grip-hw). VECTORS
-// holds N records of 18 64-bit words: vx, vy, vz (VERTEX_BITS), r00..r22 (TRIG_BITS), tx, ty, tz (TRANSLATION_BITS),
-// and the expected px, py, pz (26-bit), all two's complement. One vertex enters per clock; its
-// camera point is checked LATENCY clocks later. Stops at the first mismatch with $fatal; prints
-// "bit-exact: K/N".
+// Test bench of the vertex camera-point stage (grip_camera_point, emitted by grip-hw).
+// Reads VECTORS ($readmemh, one 576-bit word per vertex, eighteen 32-bit slots from the least
+// significant, two's complement: vx, vy, vz (VERTEX_BITS), r00..r22 (TRIG_BITS), tx, ty, tz
+// (TRANSLATION_BITS) and the expected px, py, pz (POINT_BITS)). One vertex enters per clock;
+// its camera point is checked LATENCY clocks later. Stops at the first mismatch with $fatal;
+// prints "cycles: C" (clocks from the first vertex to the last point) and
+// "compared: C cases, W words" (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_camera_point;
-    parameter N = 1;
-    parameter LATENCY = 3;
-    // the formats' widths (grip_model::fixed, passed by the test): vertex coordinates, Q2.16
-    // entries, translations
+    // the formats' widths (grip_model::fixed and the stage's, passed by the harness): vertex
+    // coordinates, Q2.16 entries, translations, camera points
     parameter VERTEX_BITS = 20;
     parameter TRIG_BITS = 18;
     parameter TRANSLATION_BITS = 25;
-    parameter VECTORS = "vectors.hex";
+    parameter POINT_BITS = 26;
+    parameter LATENCY = 3;
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg [VERTEX_BITS-1:0] vx = 0, vy = 0, vz = 0;
     reg [TRIG_BITS-1:0] r00 = 0, r01 = 0, r02 = 0, r10 = 0, r11 = 0, r12 = 0, r20 = 0, r21 = 0, r22 = 0;
     reg [TRANSLATION_BITS-1:0] tx = 0, ty = 0, tz = 0;
-    wire [25:0] px, py, pz;
+    wire [POINT_BITS-1:0] px, py, pz;
 
     grip_camera_point dut (
         .clock(clock), .vx(vx), .vy(vy), .vz(vz),
@@ -29,35 +37,47 @@ module tb_camera_point;
         .tx(tx), .ty(ty), .tz(tz), .px(px), .py(py), .pz(pz)
     );
 
-    reg [63:0] mem [0:18 * N - 1];
-    integer k, v, b;
+    reg [575:0] mem [0:DEPTH - 1];
+    reg [575:0] w, e;
+    integer k, c;
 
     initial begin
-        $readmemh(VECTORS, mem);
-        for (k = 0; k < N + LATENCY; k = k + 1) begin
-            if (k < N) begin
-                b = 18 * k;
-                vx = mem[b][VERTEX_BITS-1:0]; vy = mem[b + 1][VERTEX_BITS-1:0]; vz = mem[b + 2][VERTEX_BITS-1:0];
-                r00 = mem[b + 3][TRIG_BITS-1:0]; r01 = mem[b + 4][TRIG_BITS-1:0]; r02 = mem[b + 5][TRIG_BITS-1:0];
-                r10 = mem[b + 6][TRIG_BITS-1:0]; r11 = mem[b + 7][TRIG_BITS-1:0]; r12 = mem[b + 8][TRIG_BITS-1:0];
-                r20 = mem[b + 9][TRIG_BITS-1:0]; r21 = mem[b + 10][TRIG_BITS-1:0]; r22 = mem[b + 11][TRIG_BITS-1:0];
-                tx = mem[b + 12][TRANSLATION_BITS-1:0]; ty = mem[b + 13][TRANSLATION_BITS-1:0]; tz = mem[b + 14][TRANSLATION_BITS-1:0];
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
+        c = 0;
+        for (k = 0; k < CASES + LATENCY - 1; k = k + 1) begin
+            if (k < CASES) begin
+                w = mem[k];
+                vx = w[0 +: VERTEX_BITS]; vy = w[32 +: VERTEX_BITS]; vz = w[64 +: VERTEX_BITS];
+                r00 = w[96 +: TRIG_BITS]; r01 = w[128 +: TRIG_BITS]; r02 = w[160 +: TRIG_BITS];
+                r10 = w[192 +: TRIG_BITS]; r11 = w[224 +: TRIG_BITS]; r12 = w[256 +: TRIG_BITS];
+                r20 = w[288 +: TRIG_BITS]; r21 = w[320 +: TRIG_BITS]; r22 = w[352 +: TRIG_BITS];
+                tx = w[384 +: TRANSLATION_BITS]; ty = w[416 +: TRANSLATION_BITS];
+                tz = w[448 +: TRANSLATION_BITS];
             end
             #1 clock = 1;
             #1 clock = 0;
-            // vertex k is sampled at edge k and its point registered at edge k + LATENCY - 1
-            v = k - (LATENCY - 1);
-            if (v >= 0 && v < N) begin
-                b = 18 * v;
-                if (px !== mem[b + 15][25:0] || py !== mem[b + 16][25:0] || pz !== mem[b + 17][25:0]) begin
-                    $display("mismatch: vertex %0d: %h %h %h, expected %h %h %h", v, px, py, pz,
-                             mem[b + 15][25:0], mem[b + 16][25:0], mem[b + 17][25:0]);
-                    $display("bit-exact: %0d/%0d", v, N);
+            // vertex c is sampled at edge c and its point registered at edge c + LATENCY - 1
+            if (k >= LATENCY - 1) begin
+                e = mem[c];
+                if (px !== e[480 +: POINT_BITS] || py !== e[512 +: POINT_BITS]
+                    || pz !== e[544 +: POINT_BITS]) begin
+                    $display("mismatch: vertex %0d: %h %h %h, expected %h %h %h", c, px, py, pz,
+                             e[480 +: POINT_BITS], e[512 +: POINT_BITS], e[544 +: POINT_BITS]);
+                    $display("bit-exact: %0d/%0d", c, CASES);
                     $fatal(1);
                 end
+                c = c + 1;
             end
         end
-        $display("bit-exact: %0d/%0d", N, N);
+        $display("cycles: %0d", CASES + LATENCY - 1);
+        $display("compared: %0d cases, %0d words", c, c);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule
