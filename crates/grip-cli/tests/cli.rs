@@ -317,10 +317,11 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 14] = [
+const BLOCKS: [&str; 15] = [
     "pose_unit",
     "vertex_unit",
     "camera_point",
+    "reciprocal",
     "triangle_setup",
     "traversal",
     "depth_divider",

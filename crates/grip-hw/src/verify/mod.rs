@@ -145,10 +145,11 @@ impl Block {
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
 /// pipeline order, then the sampling circuits and the controller's sub-blocks.
-pub const BLOCKS: [Block; 14] = [
+pub const BLOCKS: [Block; 15] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
     Block::of::<blocks::vertex_unit::camera_point::CameraPoint>(),
+    Block::of::<blocks::vertex_unit::reciprocal::Reciprocal>(),
     Block::of::<blocks::triangle_setup::TriangleSetupUnit>(),
     Block::of::<blocks::traversal::Traversal>(),
     Block::of::<blocks::depth_divider::DepthDivider>(),
@@ -160,6 +161,16 @@ pub const BLOCKS: [Block; 14] = [
     Block::of::<blocks::diffuser::Diffuser>(),
     Block::of::<blocks::gaussian_rng::GaussianRng>(),
     Block::of::<blocks::annealer::Annealer>(),
+];
+
+/// The blocks of [`BLOCKS`] that are stages of another block (and the pose unit, which the
+/// timing estimate leaves out).
+const SUB_BLOCKS: [&str; 5] = [
+    "pose_unit",
+    "camera_point",
+    "reciprocal",
+    "depth_divider",
+    "gaussian_rng",
 ];
 
 /// What a co-simulation found.
@@ -253,11 +264,9 @@ pub const TIMED_RASTER_SIZE: u32 = 24;
 pub fn timed_blocks() -> Vec<TimedBlock> {
     let mut timed: Vec<TimedBlock> = BLOCKS
         .iter()
-        // the camera point, the depth divider and the random stream are timed inside the vertex
-        // unit, the traversal and the diffuser, which hold them
-        .filter(|b| {
-            !["pose_unit", "camera_point", "depth_divider", "gaussian_rng"].contains(&b.name)
-        })
+        // the vertex unit's stages, the depth divider and the random stream are timed inside
+        // the vertex unit, the traversal and the diffuser, which hold them
+        .filter(|b| !SUB_BLOCKS.contains(&b.name))
         .map(|b| TimedBlock {
             name: b.name,
             top: b.module,

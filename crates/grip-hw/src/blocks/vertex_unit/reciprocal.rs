@@ -11,12 +11,16 @@
 //! meaningless and the vertex is culled anyway), so the leaf's two descriptions agree on every
 //! input.
 
+pub mod cosim;
+
 use rust_hdl::prelude::*;
 use std::collections::VecDeque;
 
 /// Quotient bits, and quotient bits per pipeline stage.
 pub const QUOTIENT_BITS: usize = 25;
 pub const BITS_PER_STAGE: usize = 2;
+/// Width of Z at the leaf: the camera depth in 1/256 mm, any 25-bit word.
+pub const Z_BITS: usize = 25;
 /// Clocks from `z` to its `w`.
 pub const LATENCY: usize = QUOTIENT_BITS.div_ceil(BITS_PER_STAGE);
 
@@ -42,9 +46,9 @@ pub fn reciprocal_steps(z: u64) -> u64 {
 pub struct Reciprocal {
     pub clock: Signal<In, Clock>,
     /// Camera depth Z in 1/256 mm (the circuit's range [2^14, 2^24)).
-    pub z: Signal<In, Bits<25>>,
+    pub z: Signal<In, Bits<Z_BITS>>,
     /// `floor(2^38 / Z)` of the `z` of [`LATENCY`] clocks earlier.
-    pub w: Signal<Out, Bits<25>>,
+    pub w: Signal<Out, Bits<QUOTIENT_BITS>>,
     _pipe: VecDeque<u64>,
 }
 
@@ -167,4 +171,14 @@ mod tests {
             assert_eq!(reciprocal_steps(z), (1u64 << 38) / z, "z = {z}");
         }
     }
+}
+
+/// The reciprocal's Verilog module (a stage of the vertex unit, benched on its own).
+pub const MODULE: &str = "grip_reciprocal";
+
+/// The reciprocal's Verilog, top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = Reciprocal::default();
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
 }
