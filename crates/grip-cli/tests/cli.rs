@@ -317,8 +317,9 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 15] = [
+const BLOCKS: [&str; 16] = [
     "pose_unit",
+    "sincos",
     "vertex_unit",
     "camera_point",
     "reciprocal",

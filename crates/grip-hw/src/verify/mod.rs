@@ -145,8 +145,9 @@ impl Block {
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
 /// pipeline order, then the sampling circuits and the controller's sub-blocks.
-pub const BLOCKS: [Block; 15] = [
+pub const BLOCKS: [Block; 16] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
+    Block::of::<blocks::pose_unit::sincos::SinCos>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
     Block::of::<blocks::vertex_unit::camera_point::CameraPoint>(),
     Block::of::<blocks::vertex_unit::reciprocal::Reciprocal>(),
@@ -165,8 +166,9 @@ pub const BLOCKS: [Block; 15] = [
 
 /// The blocks of [`BLOCKS`] that are stages of another block (and the pose unit, which the
 /// timing estimate leaves out).
-const SUB_BLOCKS: [&str; 5] = [
+const SUB_BLOCKS: [&str; 6] = [
     "pose_unit",
+    "sincos",
     "camera_point",
     "reciprocal",
     "depth_divider",

@@ -9,10 +9,15 @@
 //! 4,096-word memory (2 RAMB36 in Yosys) serves instead of two 4,097-word copies (10 RAMB18).
 //! Latency: 2 clocks (table read, sign). Outputs are Q2.16 two's complement, 18 bits.
 
+pub mod cosim;
+
 use crate::prim::shared_port_ram::SharedPortRam;
 use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use grip_model::pose::{sine_table, SINE_TABLE_LEN};
 use rust_hdl::prelude::*;
+
+/// Clocks from an angle to its sine and cosine (the table read, the sign).
+pub const LATENCY: usize = 2;
 
 #[derive(LogicBlock)]
 pub struct SinCos {
@@ -125,4 +130,14 @@ impl Logic for SinCos {
         self.sin.next = self.out_sin.q.val();
         self.cos.next = self.out_cos.q.val();
     }
+}
+
+/// The sine/cosine unit's Verilog module (a stage of the pose unit, benched on its own).
+pub const MODULE: &str = "grip_sincos";
+
+/// The sine/cosine unit's Verilog, top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = SinCos::default();
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
 }

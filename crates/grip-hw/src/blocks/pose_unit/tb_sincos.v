@@ -1,14 +1,22 @@
-// Test bench of the sine/cosine unit (grip_sincos, emitted by grip-hw). VECTORS holds N angle
-// words, then N words {sin, cos} (32-bit slots, TRIG_BITS each) expected. One angle enters per clock;
-// its results are checked two clocks later. Stops at the first mismatch with $fatal; prints
-// "bit-exact: K/N".
+// Test bench of the sine/cosine unit (grip_sincos, emitted by grip-hw).
+// Reads VECTORS ($readmemh, one 96-bit word per angle, three 32-bit slots from the least
+// significant: the angle, the expected sin and cos, TRIG_BITS two's complement). One angle
+// enters per clock; its results are checked LATENCY clocks later, every bit. Stops at the first
+// mismatch with $fatal; prints "cycles: C" (clocks from the first angle to the last results)
+// and "compared: C cases, W words" (counted) and "bit-exact: K/N".
 `timescale 1ns/1ps
 module tb_sincos;
-    parameter N = 1;
-    parameter VECTORS = "vectors.hex";
-    // the formats' widths (grip_model::fixed, passed by the test): angles, Q2.16 values
+    // the formats' widths (grip_model::fixed, passed by the harness): angles, Q2.16 values
     parameter ANGLE_BITS = 16;
     parameter TRIG_BITS = 18;
+    parameter LATENCY = 2;
+    // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
+    // build serves many vector files)
+    parameter DEPTH = 1;
+    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
+    // +VECTORS=PATH
+    integer CASES, WORDS;
+    reg [8*4096-1:0] VECTORS;
 
     reg clock = 0;
     reg [ANGLE_BITS-1:0] angle = 0;
@@ -16,26 +24,38 @@ module tb_sincos;
 
     grip_sincos dut (.clock(clock), .angle(angle), .sin(sin), .cos(cos));
 
-    reg [63:0] mem [0:2 * N - 1];
-    integer k;
+    reg [95:0] mem [0:DEPTH - 1];
+    reg [95:0] e;
+    integer k, c;
 
     initial begin
-        $readmemh(VECTORS, mem);
-        for (k = 0; k < N + 2; k = k + 1) begin
-            if (k < N) angle = mem[k][ANGLE_BITS-1:0];
+        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
+            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
+            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
+                     DEPTH);
+            $fatal(1);
+        end
+        $readmemh(VECTORS, mem, 0, WORDS - 1);
+        c = 0;
+        for (k = 0; k < CASES + LATENCY - 1; k = k + 1) begin
+            if (k < CASES) angle = mem[k][0 +: ANGLE_BITS];
             #1 clock = 1;
             #1 clock = 0;
-            // angle k is sampled at edge k and its results registered at edge k + 1
-            if (k >= 1 && k - 1 < N) begin
-                if (sin !== mem[N + k - 1][32 +: TRIG_BITS] || cos !== mem[N + k - 1][TRIG_BITS-1:0]) begin
-                    $display("mismatch: angle %h: sin %h cos %h, expected %h %h", mem[k - 1][ANGLE_BITS-1:0],
-                             sin, cos, mem[N + k - 1][32 +: TRIG_BITS], mem[N + k - 1][TRIG_BITS-1:0]);
-                    $display("bit-exact: %0d/%0d", k - 1, N);
+            // angle c is sampled at edge c and its results registered at edge c + LATENCY - 1
+            if (k >= LATENCY - 1) begin
+                e = mem[c];
+                if (sin !== e[32 +: TRIG_BITS] || cos !== e[64 +: TRIG_BITS]) begin
+                    $display("mismatch: angle %0d (%h): sin %h cos %h, expected %h %h", c,
+                             e[0 +: ANGLE_BITS], sin, cos, e[32 +: TRIG_BITS], e[64 +: TRIG_BITS]);
+                    $display("bit-exact: %0d/%0d", c, CASES);
                     $fatal(1);
                 end
+                c = c + 1;
             end
         end
-        $display("bit-exact: %0d/%0d", N, N);
+        $display("cycles: %0d", CASES + LATENCY - 1);
+        $display("compared: %0d cases, %0d words", c, c);
+        $display("bit-exact: %0d/%0d", c, CASES);
         $finish;
     end
 endmodule
