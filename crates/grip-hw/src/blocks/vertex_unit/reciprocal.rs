@@ -158,6 +158,16 @@ impl Logic for Reciprocal {
     }
 }
 
+/// The reciprocal's Verilog module (a stage of the vertex unit, benched on its own).
+pub const MODULE: &str = "grip_reciprocal";
+
+/// The reciprocal's Verilog, top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = Reciprocal::default();
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,14 +181,4 @@ mod tests {
             assert_eq!(reciprocal_steps(z), (1u64 << 38) / z, "z = {z}");
         }
     }
-}
-
-/// The reciprocal's Verilog module (a stage of the vertex unit, benched on its own).
-pub const MODULE: &str = "grip_reciprocal";
-
-/// The reciprocal's Verilog, top module [`MODULE`].
-pub fn verilog() -> String {
-    let mut uut = Reciprocal::default();
-    uut.connect_all();
-    crate::emit::verilog_named(&uut, MODULE)
 }
