@@ -39,8 +39,8 @@ impl fmt::Display for Sim {
     }
 }
 
-/// The co-simulation contract of a block, implemented beside it (`blocks/<block>/cosim.rs`) on
-/// its circuit's type: how its cases are made, how the rust-hdl circuit runs them and how its
+/// The co-simulation contract of a block, implemented beside it (`blocks/<block>/cosim.rs`, by
+/// [`crate::cosim_contract!`]) on its circuit's type: how its cases are made, how the rust-hdl circuit runs them and how its
 /// Verilog bench checks them. `grip cosim`, the standard tests ([`crate::cosim_tests!`]) and
 /// the timing estimate reach every block through it.
 pub trait Cosim {
@@ -72,6 +72,49 @@ pub trait Cosim {
             _ => bench::run(&Self::bench(cases), sim, work),
         }
     }
+}
+
+/// The [`Cosim`] impl of a block, written in its `cosim.rs`: from the case type `Case` and the
+/// functions `cases`, `run_rust_hdl` and `bench` of that module, the block's `MODULE` and
+/// `verilog` (in scope there), and, where the schedule fixes them, its clocks.
+///
+/// ```text
+/// crate::cosim_contract!(Sorter, "sorter", aliases: ["sort"],
+///     clocks: |cases| cases.iter().map(|k| sort_cycles(k.weights.len())).sum());
+/// ```
+#[macro_export]
+macro_rules! cosim_contract {
+    ($block:ty, $name:literal, aliases: [$($alias:literal),* $(,)?]
+     $(, clocks: |$cases:ident| $clocks:expr)? $(,)?) => {
+        impl $crate::verify::Cosim for $block {
+            const NAME: &'static str = $name;
+            const ALIASES: &'static [&'static str] = &[$($alias),*];
+            const MODULE: &'static str = MODULE;
+            type Case = Case;
+
+            fn cases(n: usize, seed: u64) -> Vec<Case> {
+                cases(n, seed)
+            }
+
+            fn run_rust_hdl(cases: &[Case]) -> $crate::verify::Outcome {
+                run_rust_hdl(cases)
+            }
+
+            fn bench(cases: &[Case]) -> $crate::verify::bench::Bench {
+                bench(cases)
+            }
+
+            fn verilog() -> String {
+                verilog()
+            }
+
+            $(
+                fn clocks($cases: &[Case]) -> Option<u64> {
+                    Some($clocks)
+                }
+            )?
+        }
+    };
 }
 
 /// A block of [`BLOCKS`]: its contract with the case type erased, for `grip cosim`.

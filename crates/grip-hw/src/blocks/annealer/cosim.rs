@@ -4,7 +4,7 @@
 use super::{verilog, Annealer, MODULE, SETTLE_CLOCKS};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{RATIO_BITS, RATIO_ONE, SIGMA_BITS};
 use grip_model::rng::DOF;
 use grip_model::sampling::{sigmas_at, SamplerConfig};
@@ -202,29 +202,9 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for Annealer {
-    const NAME: &'static str = "annealer";
-    const ALIASES: &'static [&'static str] = &[];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(cases.iter().map(Case::clocks).sum())
-    }
-}
+crate::cosim_contract!(
+    Annealer,
+    "annealer",
+    aliases: [],
+    clocks: |cases| cases.iter().map(Case::clocks).sum(),
+);

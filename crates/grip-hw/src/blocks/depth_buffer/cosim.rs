@@ -6,7 +6,7 @@ use super::{verilog, MODULE};
 use crate::blocks::depth_buffer::{pass_clocks, DepthBuffer, EMPTY_LO, OBS_LATENCY};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::camera::Frame;
 use grip_model::edges::contour_map;
 use grip_model::likelihood::{score_reference, Counts, Observation, ScoreParams};
@@ -349,25 +349,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for DepthBuffer {
-    const NAME: &'static str = "depth_buffer";
-    const ALIASES: &'static [&'static str] = &["zbuffer"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-}
+crate::cosim_contract!(DepthBuffer, "depth_buffer", aliases: ["zbuffer"]);

@@ -5,7 +5,7 @@
 use super::{depth, verilog, DepthDivider, LATENCY, MODULE, S_BITS, TAG_BITS};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{AREA_BITS, DEPTH_BITS};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -192,29 +192,9 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for DepthDivider {
-    const NAME: &'static str = "depth_divider";
-    const ALIASES: &'static [&'static str] = &[];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(clocks(cases.len()))
-    }
-}
+crate::cosim_contract!(
+    DepthDivider,
+    "depth_divider",
+    aliases: [],
+    clocks: |cases| clocks(cases.len()),
+);

@@ -6,7 +6,7 @@ use crate::blocks::diffuser::{Diffuser, CAPACITY, LATENCY, T_BITS, T_LIMIT};
 use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::pose::PoseQ;
 use grip_model::rng::{Xorshift32, DOF};
 use grip_model::sampling::diffuse_q;
@@ -271,30 +271,12 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for Diffuser {
-    const NAME: &'static str = "diffuser";
-    const ALIASES: &'static [&'static str] = &["diffuse"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
+crate::cosim_contract!(
+    Diffuser,
+    "diffuser",
+    aliases: ["diffuse"],
+    clocks: |cases| {
         let slots: usize = cases.iter().map(|k| k.parents.len()).sum();
-        Some((slots + cases.len() * LATENCY) as u64)
-    }
-}
+        (slots + cases.len() * LATENCY) as u64
+    },
+);

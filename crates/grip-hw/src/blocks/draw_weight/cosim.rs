@@ -9,7 +9,7 @@ use super::{verilog, MODULE};
 use crate::blocks::draw_weight::{DrawWeight, LATENCY};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{RATIO_BITS, SAMPLE_INDEX_BITS};
 use grip_model::sampling::{draw_weight, MAX_SHARPNESS};
 use grip_model::stimulus::SplitMix64;
@@ -230,25 +230,4 @@ fn probe(stream: &[Step], case: usize) -> Probe {
     }
 }
 
-impl Cosim for DrawWeight {
-    const NAME: &'static str = "draw_weight";
-    const ALIASES: &'static [&'static str] = &["draw"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-}
+crate::cosim_contract!(DrawWeight, "draw_weight", aliases: ["draw"]);

@@ -4,7 +4,7 @@
 use super::{sign_extend_20, verilog, GaussianRng, GAUSS_BITS, LATENCY, MODULE};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::rng::Xorshift32;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -159,29 +159,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for GaussianRng {
-    const NAME: &'static str = "gaussian_rng";
-    const ALIASES: &'static [&'static str] = &[];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(clocks(cases))
-    }
-}
+crate::cosim_contract!(GaussianRng, "gaussian_rng", aliases: [], clocks: |cases| clocks(cases));

@@ -5,7 +5,7 @@ use crate::blocks::pose_unit::{PoseRotationSeq, CYCLES};
 use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use grip_model::pose::rotation_q16;
 use grip_model::stimulus::SplitMix64;
@@ -108,25 +108,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for PoseRotationSeq {
-    const NAME: &'static str = "pose_unit";
-    const ALIASES: &'static [&'static str] = &["pose"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-}
+crate::cosim_contract!(PoseRotationSeq, "pose_unit", aliases: ["pose"]);

@@ -5,7 +5,7 @@ use super::{verilog, MODULE};
 use crate::blocks::resampler::{Resampler, CAPACITY, DRAW_OVERHEAD, STEP};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS};
 use grip_model::rng::Xorshift32;
 use grip_model::sampling::Resampler as Model;
@@ -213,29 +213,9 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for Resampler {
-    const NAME: &'static str = "resampler";
-    const ALIASES: &'static [&'static str] = &["resample"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(cases.iter().map(|k| k.expected().cycles).sum())
-    }
-}
+crate::cosim_contract!(
+    Resampler,
+    "resampler",
+    aliases: ["resample"],
+    clocks: |cases| cases.iter().map(|k| k.expected().cycles).sum(),
+);

@@ -4,7 +4,7 @@ use super::{verilog, MODULE};
 use crate::blocks::sorter::{sort_cycles, Sorter, CAPACITY};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS};
 use grip_model::sampling::sort_order;
 use grip_model::stimulus::SplitMix64;
@@ -172,29 +172,9 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for Sorter {
-    const NAME: &'static str = "sorter";
-    const ALIASES: &'static [&'static str] = &["sort"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(cases.iter().map(|k| sort_cycles(k.weights.len())).sum())
-    }
-}
+crate::cosim_contract!(
+    Sorter,
+    "sorter",
+    aliases: ["sort"],
+    clocks: |cases| cases.iter().map(|k| sort_cycles(k.weights.len())).sum(),
+);

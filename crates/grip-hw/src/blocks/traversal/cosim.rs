@@ -7,7 +7,7 @@ use crate::blocks::traversal::{schedule_clocks, Traversal};
 use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{
     AREA_BITS, DEPTH_BITS, EDGE_DELTA_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS,
 };
@@ -284,25 +284,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for Traversal {
-    const NAME: &'static str = "traversal";
-    const ALIASES: &'static [&'static str] = &["traverse"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-}
+crate::cosim_contract!(Traversal, "traversal", aliases: ["traverse"]);

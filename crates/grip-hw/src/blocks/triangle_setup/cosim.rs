@@ -5,7 +5,7 @@ use crate::blocks::triangle_setup::{status, TriangleSetupUnit, LATENCY};
 use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{
     AREA_BITS, EDGE_DELTA_BITS, FRAME_SIDE_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS,
 };
@@ -344,25 +344,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for TriangleSetupUnit {
-    const NAME: &'static str = "triangle_setup";
-    const ALIASES: &'static [&'static str] = &["setup"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-}
+crate::cosim_contract!(TriangleSetupUnit, "triangle_setup", aliases: ["setup"]);

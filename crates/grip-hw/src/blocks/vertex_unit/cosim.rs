@@ -5,7 +5,7 @@ use crate::blocks::vertex_unit::{VertexUnit, LATENCY};
 use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::camera::{CameraQ, Frame};
 use grip_model::fixed::{SUBPIXEL_BITS, TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
 use grip_model::pose::rotation_q16;
@@ -315,25 +315,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for VertexUnit {
-    const NAME: &'static str = "vertex_unit";
-    const ALIASES: &'static [&'static str] = &["vertex"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-}
+crate::cosim_contract!(VertexUnit, "vertex_unit", aliases: ["vertex"]);

@@ -4,7 +4,7 @@ use super::{verilog, MODULE};
 use crate::blocks::weight_unit::{WeightUnit, COUNT_BITS, CYCLES};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::RATIO_BITS;
 use grip_model::likelihood::{weight_q16, Alphas, Counts};
 use grip_model::stimulus::SplitMix64;
@@ -221,29 +221,9 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for WeightUnit {
-    const NAME: &'static str = "weight_unit";
-    const ALIASES: &'static [&'static str] = &["weight"];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(cases.len() as u64 * u64::from(super::CYCLES))
-    }
-}
+crate::cosim_contract!(
+    WeightUnit,
+    "weight_unit",
+    aliases: ["weight"],
+    clocks: |cases| cases.len() as u64 * u64::from(super::CYCLES),
+);

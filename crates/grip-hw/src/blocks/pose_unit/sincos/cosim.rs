@@ -2,11 +2,11 @@
 //! angle per clock, every bit of both results [`LATENCY`] clocks later. 65,536 cases are every
 //! angle once.
 
-use super::{SinCos, LATENCY, MODULE};
+use super::{verilog, SinCos, LATENCY, MODULE};
 use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use grip_model::pose::{cos_q16, sin_q16};
 use rust_hdl::prelude::*;
@@ -77,7 +77,7 @@ pub fn bench(cases: &[Case]) -> Bench {
         .collect();
     Bench {
         top: MODULE,
-        rtl: super::verilog(),
+        rtl: verilog(),
         tb_name: "tb_sincos",
         tb_text: include_str!("../tb_sincos.v"),
         vectors,
@@ -98,29 +98,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for SinCos {
-    const NAME: &'static str = "sincos";
-    const ALIASES: &'static [&'static str] = &[];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        super::verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(clocks(cases.len()))
-    }
-}
+crate::cosim_contract!(SinCos, "sincos", aliases: [], clocks: |cases| clocks(cases.len()));

@@ -1,11 +1,11 @@
 //! Co-simulation of the camera point against `grip_model::raster::camera_point`: one vertex per
 //! clock, every bit of its camera point [`LATENCY`] clocks later.
 
-use super::{CameraPoint, LATENCY, MODULE, POINT_BITS};
+use super::{verilog, CameraPoint, LATENCY, MODULE, POINT_BITS};
 use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
 use grip_model::pose::rotation_q16;
 use grip_model::raster::camera_point;
@@ -122,7 +122,7 @@ pub fn bench(cases: &[Case]) -> Bench {
         .collect();
     Bench {
         top: MODULE,
-        rtl: super::verilog(),
+        rtl: verilog(),
         tb_name: "tb_camera_point",
         tb_text: include_str!("../tb_camera_point.v"),
         vectors,
@@ -145,29 +145,9 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for CameraPoint {
-    const NAME: &'static str = "camera_point";
-    const ALIASES: &'static [&'static str] = &[];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        super::verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(clocks(cases.len()))
-    }
-}
+crate::cosim_contract!(
+    CameraPoint,
+    "camera_point",
+    aliases: [],
+    clocks: |cases| clocks(cases.len()),
+);

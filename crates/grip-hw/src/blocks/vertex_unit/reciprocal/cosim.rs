@@ -3,10 +3,10 @@
 //! [`LATENCY`] clocks later, on inputs in the range and outside it (where the vertex is culled
 //! but the two descriptions still agree bit for bit).
 
-use super::{reciprocal_steps, Reciprocal, LATENCY, MODULE, QUOTIENT_BITS, Z_BITS};
+use super::{reciprocal_steps, verilog, Reciprocal, LATENCY, MODULE, QUOTIENT_BITS, Z_BITS};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
-use crate::verify::{Cosim, Outcome};
+use crate::verify::Outcome;
 use grip_model::fixed::{Z_FAR_L, Z_NEAR_L};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -91,7 +91,7 @@ pub fn bench(cases: &[Case]) -> Bench {
         .collect();
     Bench {
         top: MODULE,
-        rtl: super::verilog(),
+        rtl: verilog(),
         tb_name: "tb_reciprocal",
         tb_text: include_str!("../tb_reciprocal.v"),
         vectors,
@@ -112,29 +112,4 @@ pub fn bench(cases: &[Case]) -> Bench {
     }
 }
 
-impl Cosim for Reciprocal {
-    const NAME: &'static str = "reciprocal";
-    const ALIASES: &'static [&'static str] = &[];
-    const MODULE: &'static str = MODULE;
-    type Case = Case;
-
-    fn cases(n: usize, seed: u64) -> Vec<Case> {
-        cases(n, seed)
-    }
-
-    fn run_rust_hdl(cases: &[Case]) -> Outcome {
-        run_rust_hdl(cases)
-    }
-
-    fn bench(cases: &[Case]) -> Bench {
-        bench(cases)
-    }
-
-    fn verilog() -> String {
-        super::verilog()
-    }
-
-    fn clocks(cases: &[Case]) -> Option<u64> {
-        Some(clocks(cases.len()))
-    }
-}
+crate::cosim_contract!(Reciprocal, "reciprocal", aliases: [], clocks: |cases| clocks(cases.len()));
