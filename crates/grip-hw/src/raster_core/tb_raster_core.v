@@ -16,10 +16,9 @@ module tb_raster_core;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
-    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file), +RUNS=N (meshes),
-    // +VECTORS=PATH
-    integer CASES, WORDS, RUNS;
-    reg [8*4096-1:0] VECTORS;
+    // the harness's run-time arguments +CASES, +WORDS and +VECTORS, and +RUNS=N (meshes)
+    `include "grip_bench.vh"
+    integer RUNS;
 
     reg clock = 0;
     reg v_we = 0, t_we = 0;
@@ -94,10 +93,9 @@ module tb_raster_core;
 
     initial begin
         asked = 0;
-        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
-            || !$value$plusargs("RUNS=%d", RUNS) || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
-            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
-                     DEPTH);
+        read_bench_args();
+        if (!$value$plusargs("RUNS=%d", RUNS)) begin
+            $display("mismatch: the bench needs +RUNS=");
             $fatal(1);
         end
         $readmemh(VECTORS, mem, 0, WORDS - 1);

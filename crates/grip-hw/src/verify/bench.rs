@@ -113,6 +113,10 @@ pub fn cache_dir() -> PathBuf {
         .unwrap_or_else(|| std::env::temp_dir().join("grip-benches"))
 }
 
+/// The harness's bench header (its run-time arguments, `read_bench_args`), included by every
+/// bench and written beside it.
+pub const BENCH_HEADER: (&str, &str) = ("grip_bench.vh", include_str!("grip_bench.vh"));
+
 /// Flags of every Verilator bench build.
 const VERILATOR_FLAGS: [&str; 5] = ["--binary", "-O2", "-Wno-fatal", "-Wno-lint", "-Wno-style"];
 
@@ -127,6 +131,7 @@ fn verilator_binary(b: &Bench, depth: usize) -> Result<PathBuf, String> {
         &b.rtl,
         b.tb_name,
         b.tb_text,
+        BENCH_HEADER.1,
         &b.params,
         &b.defines,
         depth,
@@ -156,9 +161,11 @@ fn verilator_binary(b: &Bench, depth: usize) -> Result<PathBuf, String> {
     };
     let rtl = write(&format!("{}.v", b.top), &b.rtl)?;
     let tb = write(&format!("{}.v", b.tb_name), b.tb_text)?;
+    write(BENCH_HEADER.0, BENCH_HEADER.1)?;
     let mut cmd = Tool::Verilator.command();
     cmd.current_dir(&fresh)
         .args(VERILATOR_FLAGS)
+        .arg(format!("-I{}", fresh.display()))
         .args(["--top-module", b.tb_name]);
     for (k, v) in &b.params {
         cmd.arg(format!("-G{k}={v}"));
@@ -212,6 +219,7 @@ fn build(b: &Bench, sim: Sim, work: &Path) -> Result<Command, String> {
     // the sources are kept beside the vectors, so a work folder holds what was run
     let rtl = write(&format!("{}.v", b.top), &b.rtl)?;
     let tb = write(&format!("{}.v", b.tb_name), b.tb_text)?;
+    write(BENCH_HEADER.0, BENCH_HEADER.1)?;
     match sim {
         Sim::Verilator => {
             let mut run = Command::new(verilator_binary(b, depth)?);
@@ -221,7 +229,9 @@ fn build(b: &Bench, sim: Sim, work: &Path) -> Result<Command, String> {
         Sim::Icarus => {
             let out = work.join(format!("{}.vvp", b.tb_name));
             let mut cmd = Tool::Iverilog.command();
-            cmd.args(["-g2012", "-o"]).arg(&out);
+            cmd.args(["-g2012", "-o"])
+                .arg(&out)
+                .arg(format!("-I{}", work.display()));
             for (k, v) in &b.params {
                 cmd.arg(format!("-P{}.{k}={v}", b.tb_name));
             }

@@ -13,10 +13,8 @@ module tb_weight_unit;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
-    // set at run time: +CASES=N (cases to check), +WORDS=N (entries of the vector file),
-    // +VECTORS=PATH
-    integer CASES, WORDS;
-    reg [8*4096-1:0] VECTORS;
+    // the harness's run-time arguments +CASES, +WORDS and +VECTORS
+    `include "grip_bench.vh"
 
     reg clock = 0;
     reg start = 0;
@@ -51,12 +49,7 @@ module tb_weight_unit;
     endtask
 
     initial begin
-        if (!$value$plusargs("CASES=%d", CASES) || !$value$plusargs("WORDS=%d", WORDS)
-            || !$value$plusargs("VECTORS=%s", VECTORS) || WORDS > DEPTH) begin
-            $display("mismatch: the bench needs +CASES=, +WORDS= (at most DEPTH = %0d) and +VECTORS=",
-                     DEPTH);
-            $fatal(1);
-        end
+        read_bench_args();
         $readmemh(VECTORS, mem, 0, WORDS - 1);
         for (c = 0; c < CASES; c = c + 1) begin
             v = mem[c];
