@@ -9,17 +9,17 @@
     // them is driven. Without them the solver reaches the end of a run.
     always @(*) begin
         assume(aresetn);
-        assume(m_axis_tready);
-        assume(!s_axis_tvalid);
-        assume(!s_axil_arvalid);
-        if (s_axil_awvalid)
-            assume(s_axil_awaddr == ADDR_CONTROL || s_axil_awaddr == ADDR_SAMPLES
-                   || s_axil_awaddr == ADDR_MAX_ITERATIONS || s_axil_awaddr == ADDR_LAUNCH_ORDER);
-        if (s_axil_awvalid && s_axil_awaddr == ADDR_CONTROL) assume(!s_axil_wdata[ABORT_BIT]);
-        if (s_axil_awvalid && s_axil_awaddr == ADDR_SAMPLES)
-            assume(s_axil_wdata[10:0] <= SAMPLES_MAX);
-        if (s_axil_awvalid && s_axil_awaddr == ADDR_MAX_ITERATIONS)
-            assume(s_axil_wdata[15:0] <= ITERATIONS_MAX);
+        assume(m_axis$tready);
+        assume(!s_axis$tvalid);
+        assume(!s_axil$arvalid);
+        if (s_axil$awvalid)
+            assume(s_axil$awaddr == ADDR_CONTROL || s_axil$awaddr == ADDR_SAMPLES
+                   || s_axil$awaddr == ADDR_MAX_ITERATIONS || s_axil$awaddr == ADDR_LAUNCH_ORDER);
+        if (s_axil$awvalid && s_axil$awaddr == ADDR_CONTROL) assume(!s_axil$wdata[ABORT_BIT]);
+        if (s_axil$awvalid && s_axil$awaddr == ADDR_SAMPLES)
+            assume(s_axil$wdata[10:0] <= SAMPLES_MAX);
+        if (s_axil$awvalid && s_axil$awaddr == ADDR_MAX_ITERATIONS)
+            assume(s_axil$wdata[15:0] <= ITERATIONS_MAX);
     end
 
     // ---- the cut blocks' contracts: each answers within its bound, at a time of its choosing,
