@@ -5,7 +5,7 @@
 //!
 //! In the emitted `grip_accelerator` an interface is one port per signal, named by its path
 //! (`s_axil$awaddr`); the block-design wrapper (`flow::rtl::wrapper`) gives them the AXI names
-//! Vivado infers its interfaces from (`s_axil_awaddr`), from the tables below.
+//! Vivado infers its interfaces from (`s_axil_awaddr`), from the interfaces' own signals ([`port_rows`]).
 
 use super::regmap::ADDR_BITS;
 use rust_hdl::prelude::*;
@@ -56,75 +56,75 @@ pub struct AxisMaster {
     pub tlast: Signal<Out, Bit>,
 }
 
-/// One signal of an interface for the wrapper: its name, whether it enters the accelerator, its
-/// width and its AXI logical name.
-pub type PortRow = (&'static str, bool, usize, &'static str);
+/// One signal of an interface as the emitter sees it: its name, whether it enters the
+/// accelerator, and its width. Its AXI logical name is the name in capitals.
+pub type PortRow = (String, bool, usize);
 
-/// [`AxiLiteSlave`]'s signals, in its order.
-pub const AXI_LITE_ROWS: [PortRow; 17] = [
-    ("awaddr", true, ADDR_BITS, "AWADDR"),
-    ("awvalid", true, 1, "AWVALID"),
-    ("awready", false, 1, "AWREADY"),
-    ("wdata", true, AXIL_DATA_BITS, "WDATA"),
-    ("wstrb", true, AXIL_DATA_BITS / 8, "WSTRB"),
-    ("wvalid", true, 1, "WVALID"),
-    ("wready", false, 1, "WREADY"),
-    ("bresp", false, 2, "BRESP"),
-    ("bvalid", false, 1, "BVALID"),
-    ("bready", true, 1, "BREADY"),
-    ("araddr", true, ADDR_BITS, "ARADDR"),
-    ("arvalid", true, 1, "ARVALID"),
-    ("arready", false, 1, "ARREADY"),
-    ("rdata", false, AXIL_DATA_BITS, "RDATA"),
-    ("rresp", false, 2, "RRESP"),
-    ("rvalid", false, 1, "RVALID"),
-    ("rready", true, 1, "RREADY"),
-];
-
-/// [`AxisSlave`]'s signals.
-pub const AXIS_SLAVE_ROWS: [PortRow; 4] = [
-    ("tdata", true, STREAM_BITS, "TDATA"),
-    ("tvalid", true, 1, "TVALID"),
-    ("tready", false, 1, "TREADY"),
-    ("tlast", true, 1, "TLAST"),
-];
-
-/// [`AxisMaster`]'s signals.
-pub const AXIS_MASTER_ROWS: [PortRow; 4] = [
-    ("tdata", false, STREAM_BITS, "TDATA"),
-    ("tvalid", false, 1, "TVALID"),
-    ("tready", true, 1, "TREADY"),
-    ("tlast", false, 1, "TLAST"),
-];
+/// The signals of `bus` (one of the interfaces above) in their order, for the wrapper.
+pub fn port_rows(bus: &dyn Block) -> Vec<PortRow> {
+    struct Atoms(Vec<PortRow>);
+    impl Probe for Atoms {
+        fn visit_atom(&mut self, name: &str, signal: &dyn Atom) {
+            let input = matches!(signal.kind(), AtomKind::InputParameter);
+            self.0.push((name.to_string(), input, signal.bits()));
+        }
+    }
+    let mut atoms = Atoms(Vec::new());
+    bus.accept("bus", &mut atoms);
+    atoms.0
+}
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The interface's signals as the emitter sees them: name, input, width.
-    fn signals(bus: &dyn Block) -> Vec<(String, bool, usize)> {
-        struct Atoms(Vec<(String, bool, usize)>);
-        impl Probe for Atoms {
-            fn visit_atom(&mut self, name: &str, signal: &dyn Atom) {
-                let input = matches!(signal.kind(), AtomKind::InputParameter);
-                self.0.push((name.to_string(), input, signal.bits()));
-            }
-        }
-        let mut atoms = Atoms(Vec::new());
-        bus.accept("bus", &mut atoms);
-        atoms.0
-    }
-
-    fn rows(rows: &[PortRow]) -> Vec<(String, bool, usize)> {
+    fn rows(rows: &[(&str, bool, usize)]) -> Vec<PortRow> {
         rows.iter()
-            .map(|(name, input, w, _)| (name.to_string(), *input, *w))
+            .map(|(name, input, w)| (name.to_string(), *input, *w))
             .collect()
     }
 
     #[test]
-    fn the_wrappers_tables_are_the_interfaces() {
-        assert_eq!(signals(&AxiLiteSlave::default()), rows(&AXI_LITE_ROWS));
-        assert_eq!(signals(&AxisSlave::default()), rows(&AXIS_SLAVE_ROWS));
-        assert_eq!(signals(&AxisMaster::default()), rows(&AXIS_MASTER_ROWS));
+    fn the_interfaces_hold_the_axi_signals_in_protocol_order() {
+        assert_eq!(
+            port_rows(&AxiLiteSlave::default()),
+            rows(&[
+                ("awaddr", true, ADDR_BITS),
+                ("awvalid", true, 1),
+                ("awready", false, 1),
+                ("wdata", true, AXIL_DATA_BITS),
+                ("wstrb", true, AXIL_DATA_BITS / 8),
+                ("wvalid", true, 1),
+                ("wready", false, 1),
+                ("bresp", false, 2),
+                ("bvalid", false, 1),
+                ("bready", true, 1),
+                ("araddr", true, ADDR_BITS),
+                ("arvalid", true, 1),
+                ("arready", false, 1),
+                ("rdata", false, AXIL_DATA_BITS),
+                ("rresp", false, 2),
+                ("rvalid", false, 1),
+                ("rready", true, 1),
+            ])
+        );
+        assert_eq!(
+            port_rows(&AxisSlave::default()),
+            rows(&[
+                ("tdata", true, STREAM_BITS),
+                ("tvalid", true, 1),
+                ("tready", false, 1),
+                ("tlast", true, 1),
+            ])
+        );
+        assert_eq!(
+            port_rows(&AxisMaster::default()),
+            rows(&[
+                ("tdata", false, STREAM_BITS),
+                ("tvalid", false, 1),
+                ("tready", true, 1),
+                ("tlast", false, 1),
+            ])
+        );
     }
 }

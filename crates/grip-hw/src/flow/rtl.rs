@@ -2,7 +2,7 @@
 //! a block-design wrapper whose attributes tell Vivado the AXI interfaces and the clock.
 
 use crate::accelerator::axi::{
-    PortRow, AXIL_DATA_BITS, AXIS_MASTER_ROWS, AXIS_SLAVE_ROWS, AXI_LITE_ROWS, STREAM_BITS,
+    port_rows, AxiLiteSlave, AxisMaster, AxisSlave, PortRow, AXIL_DATA_BITS, STREAM_BITS,
 };
 use crate::accelerator::regmap::ADDR_BITS;
 use crate::accelerator::top::AcceleratorConfig;
@@ -68,7 +68,8 @@ pub fn wrapper(hw: &AcceleratorConfig) -> String {
     // the AXI convention (`s_axil_awaddr`)
     let stream_param = format!("TDATA_NUM_BYTES {}, HAS_TLAST 1", STREAM_BITS / 8);
     let mut group = |bus: &str, kind: &str, rows: &[PortRow], first_param: Option<&str>| {
-        for (k, (s, input, w, logical)) in rows.iter().enumerate() {
+        for (k, (s, input, w)) in rows.iter().enumerate() {
+            let logical = s.to_uppercase();
             let dir = if *input { "input" } else { "output" };
             let range = if *w > 1 {
                 format!("[{}:0] ", w - 1)
@@ -88,13 +89,23 @@ pub fn wrapper(hw: &AcceleratorConfig) -> String {
     group(
         "s_axil",
         "aximm",
-        &AXI_LITE_ROWS,
+        &port_rows(&AxiLiteSlave::default()),
         Some(&format!(
             "PROTOCOL AXI4LITE, DATA_WIDTH {AXIL_DATA_BITS}, ADDR_WIDTH {ADDR_BITS}"
         )),
     );
-    group("s_axis", "axis", &AXIS_SLAVE_ROWS, Some(&stream_param));
-    group("m_axis", "axis", &AXIS_MASTER_ROWS, Some(&stream_param));
+    group(
+        "s_axis",
+        "axis",
+        &port_rows(&AxisSlave::default()),
+        Some(&stream_param),
+    );
+    group(
+        "m_axis",
+        "axis",
+        &port_rows(&AxisMaster::default()),
+        Some(&stream_param),
+    );
     ports.push("    output wire busy".into());
     conns.push("        .busy(busy)".into());
     format!(
