@@ -94,6 +94,10 @@ pub const SAMPLE_INDEX_BITS: usize = 10;
 /// A sample count, 0..=[`HW_MAX_SAMPLES`]: 11 bits.
 pub const SAMPLE_COUNT_BITS: usize = SAMPLE_INDEX_BITS + 1;
 const _: () = assert!(1 << SAMPLE_INDEX_BITS == HW_MAX_SAMPLES);
+/// The stall rule's patience and its count of stale iterations (`sampling::StallRule`): 0..=255.
+pub const PATIENCE_BITS: usize = 8;
+/// Largest patience.
+pub const MAX_PATIENCE: u32 = (1 << PATIENCE_BITS) - 1;
 
 /// `round(a * b / 2^16)` for Q.16 products, ties towards +infinity (add half, arithmetic shift).
 #[inline]

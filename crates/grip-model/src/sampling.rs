@@ -2,11 +2,12 @@
 //! score every sample against the detection's view (its inlier window), weight (eq. 7), sort by
 //! weight, build the CDF of the draw weights (sharpened against the best) and its coarse threshold
 //! table, resample with the two-level search, diffuse every pose with Gaussian noise (eq. 8) into
-//! the other half of a ping-pong buffer, stop when the mean weight reaches tau or at the iteration
-//! limit. The fixed engine is the bit-exact definition; the float engine its twin.
+//! the other half of a ping-pong buffer, stop when the mean weight reaches tau, when the best
+//! weight stalls (an option, [`StallRule`]) or at the iteration limit. The fixed engine is the
+//! bit-exact definition; the float engine its twin.
 
 use crate::camera::{Camera, CameraQ, Frame};
-use crate::fixed::{Length, RATIO_ONE};
+use crate::fixed::{Length, MAX_PATIENCE, RATIO_ONE};
 use crate::frame_scale::FrameScale;
 use crate::likelihood::{score, weight_f64, weight_q16, Alphas, Observation, ScoreParams};
 use crate::mesh::{Mesh, MeshQ};
@@ -25,6 +26,8 @@ pub struct SamplerConfig {
     pub max_iterations: u32,
     /// Convergence threshold on the mean weight, Q1.16.
     pub tau_q16: u32,
+    /// Stop when the best weight stalls ([`StallRule`]; off by default, as in the paper).
+    pub stall: StallRule,
     /// Initial diffusion sigma per DoF: x, y, z in 1/256 mm; roll, pitch, yaw in binary-angle
     /// units (65536 per turn).
     pub sigma0: [u32; DOF],
@@ -77,6 +80,7 @@ impl Default for SamplerConfig {
             samples: 620,
             max_iterations: 30,
             tau_q16: 52_429, // round(0.8 * 2^16)
+            stall: StallRule::OFF,
             sigma0: [
                 mm(12.0),
                 mm(12.0),
@@ -135,10 +139,91 @@ impl SamplerConfig {
                 list.join(",")
             )));
         }
+        self.stall.validate()?;
         if self.coarse_step == 0 {
             return Err(InputError::new("coarse threshold step must be at least 1"));
         }
         Ok(())
+    }
+}
+
+/// The stall rule, an option of the estimator and the accelerator (the paper runs to tau or the
+/// iteration limit): a run also stops once its best weight has risen by at most `min_gain` in
+/// each of `patience` iterations in a row. After each iteration's weighing the best-so-far weight
+/// is compared with a reference (0 at the start): strictly more than `reference + min_gain`
+/// makes it the new reference, otherwise the iteration is stale; the `patience`-th stale
+/// iteration in a row stops the run (after the tau test, before the iteration limit). Patience 0
+/// is off.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StallRule {
+    /// Stale iterations in a row that stop a run, 0..=[`MAX_PATIENCE`]; 0: off.
+    pub patience: u32,
+    /// The rise of the best weight that counts as progress, Q1.16 (at most 1.0).
+    pub min_gain_q16: u32,
+}
+
+impl StallRule {
+    /// No stall rule (the paper).
+    pub const OFF: StallRule = StallRule {
+        patience: 0,
+        min_gain_q16: 0,
+    };
+
+    /// A patience above the counter's [`MAX_PATIENCE`], or a gain above 1.0, is an error naming
+    /// the option.
+    pub fn validate(&self) -> Result<(), InputError> {
+        if self.patience > MAX_PATIENCE {
+            return Err(InputError::new(format!(
+                "--patience {}: expected 0..={MAX_PATIENCE}",
+                self.patience
+            )));
+        }
+        if self.min_gain_q16 > RATIO_ONE {
+            return Err(InputError::new(format!(
+                "--min-gain {}: expected a weight in [0, 1]",
+                f64::from(self.min_gain_q16) / f64::from(RATIO_ONE)
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// A run's stall rule state: the reference weight and the stale iterations since it was set
+/// (counted up to [`MAX_PATIENCE`], as the circuit's counter does).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StallWatch<W> {
+    pub reference: W,
+    pub stale: u32,
+}
+
+impl<W> StallWatch<W> {
+    /// One iteration's step once its `progress` (a rise above the reference by more than the
+    /// gain) is known: `best` becomes the reference, or the iteration counts as stale. Whether
+    /// the run stops.
+    fn step(&mut self, best: W, progress: bool, rule: &StallRule) -> bool {
+        if progress {
+            self.reference = best;
+            self.stale = 0;
+        } else {
+            self.stale = (self.stale + 1).min(MAX_PATIENCE);
+        }
+        rule.patience != 0 && self.stale >= rule.patience
+    }
+}
+
+impl StallWatch<u32> {
+    /// After an iteration whose best-so-far weight (Q1.16) is `best`: whether the run stops.
+    pub fn stalls(&mut self, best: u32, rule: &StallRule) -> bool {
+        let progress = u64::from(best) > u64::from(self.reference) + u64::from(rule.min_gain_q16);
+        self.step(best, progress, rule)
+    }
+}
+
+impl StallWatch<f64> {
+    /// The float twin's: the same rule on f64 weights.
+    pub fn stalls(&mut self, best: f64, rule: &StallRule) -> bool {
+        let progress = best > self.reference + f64::from(rule.min_gain_q16) / f64::from(RATIO_ONE);
+        self.step(best, progress, rule)
     }
 }
 
@@ -496,6 +581,8 @@ pub struct Estimate<P, W> {
     pub best_weight: W,
     pub iterations: u32,
     pub converged: bool,
+    /// The stall rule stopped the run.
+    pub stalled: bool,
     /// Mean weight of each iteration.
     pub mean_weights: Vec<f64>,
     /// Every iteration's samples and weights, when asked for.
@@ -562,7 +649,8 @@ impl<'a> FixedEngine<'a> {
         let mut have_best = false;
         let mut means = Vec::new();
         let mut trace = Vec::new();
-        let mut converged = false;
+        let (mut converged, mut stalled) = (false, false);
+        let mut watch = StallWatch::<u32>::default();
         let mut it = 0;
         while it < cfg.max_iterations {
             let w = self.weigh(&cur);
@@ -592,6 +680,10 @@ impl<'a> FixedEngine<'a> {
                 converged = true;
                 break;
             }
+            if watch.stalls(best_w, &cfg.stall) {
+                stalled = true;
+                break;
+            }
             if it == cfg.max_iterations {
                 break;
             }
@@ -610,6 +702,7 @@ impl<'a> FixedEngine<'a> {
             best_weight: best_w,
             iterations: it,
             converged,
+            stalled,
             mean_weights: means,
             trace,
         }
@@ -675,7 +768,8 @@ impl<'a> FloatEngine<'a> {
         let mut cur = start.to_vec();
         let (mut best, mut best_w, mut have_best) = (cur[0], 0.0, false);
         let mut means = Vec::new();
-        let mut converged = false;
+        let (mut converged, mut stalled) = (false, false);
+        let mut watch = StallWatch::<f64>::default();
         let mut it = 0;
         let tau = f64::from(cfg.tau_q16) / 65536.0;
         while it < cfg.max_iterations {
@@ -691,6 +785,10 @@ impl<'a> FloatEngine<'a> {
             it += 1;
             if sum / m as f64 >= tau {
                 converged = true;
+                break;
+            }
+            if watch.stalls(best_w, &cfg.stall) {
+                stalled = true;
                 break;
             }
             if it == cfg.max_iterations {
@@ -726,6 +824,7 @@ impl<'a> FloatEngine<'a> {
             best_weight: best_w,
             iterations: it,
             converged,
+            stalled,
             mean_weights: means,
             trace: Vec::new(),
         }

@@ -6,7 +6,7 @@ use grip_model::metrics::{MetricPoints, Rigid};
 use grip_model::rng::Xorshift32;
 use grip_model::sampling::{
     diffuse_q, draw_weight, draw_weight_f64, sigmas_at, so3_spread, start, Detection, FixedEngine,
-    Resampler, SamplerConfig, DEFAULT_WINDOW_MARGIN,
+    FloatEngine, Resampler, SamplerConfig, StallRule, StallWatch, DEFAULT_WINDOW_MARGIN,
 };
 use grip_model::scenegen::{generate, Preset};
 use grip_model::synthetic::observe;
@@ -350,8 +350,46 @@ fn end_to_end_estimate_lands_within_2_cm_and_reproduces() {
 }
 
 #[test]
-fn all_zero_weights_still_make_progress() {
-    // an observation with no depth at all: every weight is alpha_box * c only... with c = 0, zero
+fn the_stall_rule_stops_at_the_patience_th_stale_iteration_in_a_row() {
+    // gain 50, patience 3, worked by hand: 100 sets the reference (> 0 + 50); 150 is stale
+    // (not > 150); 160 sets it; 170 is stale (not > 210); 300 sets it; then three stale 300s
+    let rule = StallRule {
+        patience: 3,
+        min_gain_q16: 50,
+    };
+    let mut w = StallWatch::<u32>::default();
+    let stops: Vec<bool> = [100, 150, 160, 170, 300, 300, 300, 300]
+        .iter()
+        .map(|&b| w.stalls(b, &rule))
+        .collect();
+    assert_eq!(
+        stops,
+        [false, false, false, false, false, false, false, true]
+    );
+    assert_eq!((w.reference, w.stale), (300, 3));
+    // the float twin on the same weights in Q1.16
+    let mut f = StallWatch::<f64>::default();
+    let fstops: Vec<bool> = [100, 150, 160, 170, 300, 300, 300, 300]
+        .iter()
+        .map(|&b| f.stalls(f64::from(b) / 65536.0, &rule))
+        .collect();
+    assert_eq!(fstops, stops);
+    // patience 0 never stops, and the count stops at 255 (the circuit's 8-bit counter)
+    let mut off = StallWatch::<u32>::default();
+    assert!((0..300).all(|_| !off.stalls(0, &StallRule::OFF)));
+    assert_eq!(off.stale, 255);
+    // a gain of 0: any rise is progress
+    let mut g0 = StallWatch::<u32>::default();
+    let rule0 = StallRule {
+        patience: 1,
+        min_gain_q16: 0,
+    };
+    assert!(!g0.stalls(1, &rule0));
+    assert!(g0.stalls(1, &rule0));
+}
+
+/// A foam brick's detection with its observation, and a blank observation (no depth at all).
+fn blank_scene() -> (Camera, Observation, Observation, Detection) {
     let cam = Camera::default();
     let mesh = find("foam_brick").unwrap().mesh();
     let obs = observe(
@@ -372,6 +410,61 @@ fn all_zero_weights_still_make_progress() {
         bbox: [280.0, 200.0, 80.0, 80.0],
         score: 0.0,
     };
+    (cam, obs, blank, det)
+}
+
+#[test]
+fn a_run_whose_best_weight_stalls_stops_with_the_iterations_it_made() {
+    // against the blank observation every weight is 0: every iteration is stale
+    let (cam, obs, blank, det) = blank_scene();
+    let mesh = find("foam_brick").unwrap().mesh();
+    let full = SamplerConfig {
+        samples: 32,
+        max_iterations: 5,
+        ..Default::default()
+    };
+    let cfg = SamplerConfig {
+        stall: StallRule {
+            patience: 2,
+            min_gain_q16: 0,
+        },
+        ..full.clone()
+    };
+    let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap();
+    let init: Vec<PoseQ> = st.poses.iter().map(Pose::quantize).collect();
+    let mq = mesh.quantize(&MeshCapacity::default()).unwrap();
+    let run = |c: &SamplerConfig| {
+        FixedEngine::new(mq.clone(), cam.quantize(), &blank, st.frame, &det, c).run(&init, 3, true)
+    };
+    let (a, b) = (run(&cfg), run(&full));
+    assert_eq!((a.iterations, a.stalled, a.converged), (2, true, false));
+    assert_eq!((b.iterations, b.stalled), (5, false));
+    // the stalled run is the full run cut short
+    assert_eq!(a.trace[..], b.trace[..2]);
+    assert_eq!(a.best, b.best);
+    // the float twin stops at the same iteration
+    let f = FloatEngine::new(&mesh, cam, &blank, st.frame, &det, &cfg).run(&st.poses, 3);
+    assert_eq!((f.iterations, f.stalled), (2, true));
+    // a patience above the counter's range is refused
+    let bad = SamplerConfig {
+        stall: StallRule {
+            patience: 256,
+            min_gain_q16: 0,
+        },
+        ..full
+    };
+    assert!(bad
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("--patience 256"));
+}
+
+#[test]
+fn all_zero_weights_still_make_progress() {
+    // an observation with no depth at all: every weight is alpha_box * c only... with c = 0, zero
+    let (cam, obs, blank, det) = blank_scene();
+    let mesh = find("foam_brick").unwrap().mesh();
     let cfg = SamplerConfig {
         samples: 64,
         max_iterations: 4,
