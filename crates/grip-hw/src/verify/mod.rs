@@ -4,6 +4,7 @@
 //! mismatch). `grip cosim` and the tests both run through here.
 
 pub mod bench;
+pub mod stream;
 pub mod testkit;
 
 use crate::blocks;

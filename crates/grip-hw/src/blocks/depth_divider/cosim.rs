@@ -3,8 +3,8 @@
 //! clock, every output [`LATENCY`] clocks later.
 
 use super::{depth, verilog, DepthDivider, LATENCY, MODULE, S_BITS, TAG_BITS};
-use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
+use crate::verify::stream::{run_stream, stream_clocks};
 use crate::verify::Outcome;
 use grip_model::fixed::{AREA_BITS, DEPTH_BITS};
 use grip_model::stimulus::SplitMix64;
@@ -101,7 +101,7 @@ pub fn expected(cases: &[Case]) -> Vec<(bool, u64, u64)> {
 
 /// Clocks from the first input to the last output.
 fn clocks(n: usize) -> u64 {
-    (n + LATENCY - 1) as u64
+    stream_clocks(n, LATENCY)
 }
 
 /// Step the rust-hdl divider through `cases`, one per clock, checking every output
@@ -110,40 +110,29 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
     let mut uut = DepthDivider::default();
     uut.connect_all();
     let want = expected(cases);
-    let n = cases.len();
-    for k in 0..n + LATENCY - 1 {
-        match cases.get(k) {
-            Some(c) => {
-                uut.d.next = c.d.to_bits();
-                uut.s.next = c.s.to_bits();
-                uut.in_valid.next = c.valid;
-                uut.tag.next = c.tag.to_bits();
-            }
-            None => uut.in_valid.next = false,
+    let apply = |u: &mut DepthDivider, c: Option<&Case>| match c {
+        Some(c) => {
+            u.d.next = c.d.to_bits();
+            u.s.next = c.s.to_bits();
+            u.in_valid.next = c.valid;
+            u.tag.next = c.tag.to_bits();
         }
-        cycle(&mut uut, |u| &mut u.clock);
-        if k + 1 < LATENCY {
-            continue;
-        }
-        let i = k + 1 - LATENCY;
+        None => u.in_valid.next = false,
+    };
+    let check = |u: &DepthDivider, i: usize| {
         let got = (
-            uut.out_valid.val(),
-            uut.out_tag.val().to_u64(),
-            uut.depth.val().to_u64(),
+            u.out_valid.val(),
+            u.out_tag.val().to_u64(),
+            u.depth.val().to_u64(),
         );
-        if got != want[i] {
-            return Outcome::failed(
-                i,
-                n,
-                clocks(n),
-                format!(
-                    "mismatch: input {i} {:?}: (valid, tag, depth) {got:?}, expected {:?}",
-                    cases[i], want[i]
-                ),
-            );
-        }
-    }
-    Outcome::all(n, clocks(n))
+        (got != want[i]).then(|| {
+            format!(
+                "mismatch: input {i} {:?}: (valid, tag, depth) {got:?}, expected {:?}",
+                cases[i], want[i]
+            )
+        })
+    };
+    run_stream(&mut uut, |u| &mut u.clock, cases, LATENCY, apply, check)
 }
 
 /// The test bench run: one 256-bit vector per input, eight 32-bit slots: D's low and high

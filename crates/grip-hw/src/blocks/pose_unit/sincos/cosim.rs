@@ -4,8 +4,8 @@
 
 use super::{verilog, SinCos, LATENCY, MODULE};
 use crate::prim::dsp_mul::{sext, wrap};
-use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
+use crate::verify::stream::{run_stream, stream_clocks};
 use crate::verify::Outcome;
 use grip_model::fixed::{ANGLE_BITS, TRIG_BITS};
 use grip_model::pose::{cos_q16, sin_q16};
@@ -26,7 +26,7 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
 
 /// Clocks from the first angle to the last results.
 fn clocks(n: usize) -> u64 {
-    (n + LATENCY - 1) as u64
+    stream_clocks(n, LATENCY)
 }
 
 /// Step the rust-hdl unit through `cases`, one angle per clock, checking both results
@@ -34,32 +34,22 @@ fn clocks(n: usize) -> u64 {
 pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
     let mut uut = SinCos::default();
     uut.connect_all();
-    let n = cases.len();
-    for k in 0..n + LATENCY - 1 {
-        if let Some(&a) = cases.get(k) {
-            uut.angle.next = u64::from(a).to_bits();
+    let apply = |u: &mut SinCos, a: Option<&Case>| {
+        if let Some(&a) = a {
+            u.angle.next = u64::from(a).to_bits();
         }
-        cycle(&mut uut, |u| &mut u.clock);
-        if k + 1 < LATENCY {
-            continue;
-        }
-        let i = k + 1 - LATENCY;
+    };
+    let check = |u: &SinCos, i: usize| {
         let a = cases[i];
         let got = (
-            sext(uut.sin.val().to_u64(), TRIG_BITS),
-            sext(uut.cos.val().to_u64(), TRIG_BITS),
+            sext(u.sin.val().to_u64(), TRIG_BITS),
+            sext(u.cos.val().to_u64(), TRIG_BITS),
         );
         let want = (sin_q16(a), cos_q16(a));
-        if got != want {
-            return Outcome::failed(
-                i,
-                n,
-                clocks(n),
-                format!("mismatch: angle {i} = {a}: (sin, cos) {got:?}, expected {want:?}"),
-            );
-        }
-    }
-    Outcome::all(n, clocks(n))
+        (got != want)
+            .then(|| format!("mismatch: angle {i} = {a}: (sin, cos) {got:?}, expected {want:?}"))
+    };
+    run_stream(&mut uut, |u| &mut u.clock, cases, LATENCY, apply, check)
 }
 
 /// The test bench run: one 96-bit vector per angle, three 32-bit slots: the angle and the

@@ -3,8 +3,8 @@
 
 use super::{verilog, CameraPoint, LATENCY, MODULE, POINT_BITS};
 use crate::prim::dsp_mul::{sext, wrap};
-use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
+use crate::verify::stream::{run_stream, stream_clocks};
 use crate::verify::Outcome;
 use grip_model::fixed::{TRANSLATION_BITS, TRIG_BITS, VERTEX_BITS};
 use grip_model::pose::rotation_q16;
@@ -71,7 +71,7 @@ fn apply(uut: &mut CameraPoint, c: &Case) {
 
 /// Clocks from the first vertex to the last camera point.
 fn clocks(n: usize) -> u64 {
-    (n + LATENCY - 1) as u64
+    stream_clocks(n, LATENCY)
 }
 
 /// Step the rust-hdl stage through `cases`, one vertex per clock, checking each camera point
@@ -79,31 +79,22 @@ fn clocks(n: usize) -> u64 {
 pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
     let mut uut = CameraPoint::default();
     uut.connect_all();
-    let n = cases.len();
-    for k in 0..n + LATENCY - 1 {
-        if let Some(c) = cases.get(k) {
-            apply(&mut uut, c);
+    let apply = |u: &mut CameraPoint, c: Option<&Case>| {
+        if let Some(c) = c {
+            apply(u, c);
         }
-        cycle(&mut uut, |u| &mut u.clock);
-        if k + 1 < LATENCY {
-            continue;
-        }
-        let i = k + 1 - LATENCY;
+    };
+    let check = |u: &CameraPoint, i: usize| {
         let want = cases[i].expected();
-        let got = [&uut.px, &uut.py, &uut.pz].map(|s| sext(s.val().to_u64(), POINT_BITS));
-        if got != want {
-            return Outcome::failed(
-                i,
-                n,
-                clocks(n),
-                format!(
-                    "mismatch: vertex {i} {:?}: {got:?}, expected {want:?}",
-                    cases[i]
-                ),
-            );
-        }
-    }
-    Outcome::all(n, clocks(n))
+        let got = [&u.px, &u.py, &u.pz].map(|s| sext(s.val().to_u64(), POINT_BITS));
+        (got != want).then(|| {
+            format!(
+                "mismatch: vertex {i} {:?}: {got:?}, expected {want:?}",
+                cases[i]
+            )
+        })
+    };
+    run_stream(&mut uut, |u| &mut u.clock, cases, LATENCY, apply, check)
 }
 
 /// The test bench run: one 576-bit vector per vertex, eighteen 32-bit slots of two's-complement

@@ -4,8 +4,8 @@
 //! but the two descriptions still agree bit for bit).
 
 use super::{reciprocal_steps, verilog, Reciprocal, LATENCY, MODULE, QUOTIENT_BITS, Z_BITS};
-use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
+use crate::verify::stream::{run_stream, stream_clocks};
 use crate::verify::Outcome;
 use grip_model::fixed::{Z_FAR_L, Z_NEAR_L};
 use grip_model::stimulus::SplitMix64;
@@ -49,7 +49,7 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
 
 /// Clocks from the first Z to the last `w`.
 fn clocks(n: usize) -> u64 {
-    (n + LATENCY - 1) as u64
+    stream_clocks(n, LATENCY)
 }
 
 /// Step the rust-hdl leaf through `cases`, one Z per clock, checking each `w` [`LATENCY`]
@@ -57,30 +57,21 @@ fn clocks(n: usize) -> u64 {
 pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
     let mut uut = Reciprocal::default();
     uut.connect_all();
-    let n = cases.len();
-    for k in 0..n + LATENCY - 1 {
-        if let Some(&z) = cases.get(k) {
-            uut.z.next = z.to_bits();
+    let apply = |u: &mut Reciprocal, z: Option<&u64>| {
+        if let Some(&z) = z {
+            u.z.next = z.to_bits();
         }
-        cycle(&mut uut, |u| &mut u.clock);
-        if k + 1 < LATENCY {
-            continue;
-        }
-        let i = k + 1 - LATENCY;
-        let (got, want) = (uut.w.val().to_u64(), reciprocal_steps(cases[i]));
-        if got != want {
-            return Outcome::failed(
-                i,
-                n,
-                clocks(n),
-                format!(
-                    "mismatch: z {i} = {:#x}: w {got:#x}, expected {want:#x}",
-                    cases[i]
-                ),
-            );
-        }
-    }
-    Outcome::all(n, clocks(n))
+    };
+    let check = |u: &Reciprocal, i: usize| {
+        let (got, want) = (u.w.val().to_u64(), reciprocal_steps(cases[i]));
+        (got != want).then(|| {
+            format!(
+                "mismatch: z {i} = {:#x}: w {got:#x}, expected {want:#x}",
+                cases[i]
+            )
+        })
+    };
+    run_stream(&mut uut, |u| &mut u.clock, cases, LATENCY, apply, check)
 }
 
 /// The test bench run: one 64-bit vector per Z, two 32-bit slots: Z and the expected `w`.

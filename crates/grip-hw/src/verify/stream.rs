@@ -1,0 +1,75 @@
+//! Stepping a pipeline in rust-hdl: one input per clock, each output compared `latency` clocks
+//! after its input. The stream cosims (a stage that takes an input every clock and gives its
+//! result a fixed number of clocks later) share it.
+
+use super::Outcome;
+use crate::sim::cycle;
+use rust_hdl::prelude::*;
+
+/// Clocks of a stream of `n` inputs through a pipeline of `latency`: from the first input to
+/// the last output.
+pub fn stream_clocks(n: usize, latency: usize) -> u64 {
+    (n + latency - 1) as u64
+}
+
+/// Runs `cases` through `uut`, one per clock: before clock k, `apply` sets case k's inputs
+/// (`None` once every case has gone in: the inputs may hold or go idle); after clock
+/// `i + latency - 1`, `check(uut, i)` compares case i's outputs and returns the mismatch it
+/// finds. The first mismatch ends the run.
+pub fn run_stream<B: Block, C>(
+    uut: &mut B,
+    clock: impl Fn(&mut B) -> &mut Signal<In, Clock>,
+    cases: &[C],
+    latency: usize,
+    mut apply: impl FnMut(&mut B, Option<&C>),
+    mut check: impl FnMut(&B, usize) -> Option<String>,
+) -> Outcome {
+    assert!(latency >= 1, "a pipeline takes at least one clock");
+    let n = cases.len();
+    let clocks = stream_clocks(n, latency);
+    for k in 0..n + latency - 1 {
+        apply(uut, cases.get(k));
+        cycle(uut, &clock);
+        if k + 1 < latency {
+            continue;
+        }
+        let i = k + 1 - latency;
+        if let Some(mismatch) = check(uut, i) {
+            return Outcome::failed(i, n, clocks, mismatch);
+        }
+    }
+    Outcome::all(n, clocks)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A register is a pipeline of one clock: its output is the input of the clock before.
+    fn run_register(values: &[u64], expect: &[u64]) -> Outcome {
+        let mut uut = DFF::<Bits<8>>::default();
+        uut.connect_all();
+        let apply = |u: &mut DFF<Bits<8>>, v: Option<&u64>| {
+            if let Some(&v) = v {
+                u.d.next = v.to_bits();
+            }
+        };
+        let check = |u: &DFF<Bits<8>>, i: usize| {
+            let got = u.q.val().to_u64();
+            (got != expect[i]).then(|| format!("case {i}: {got}, expected {}", expect[i]))
+        };
+        run_stream(&mut uut, |u| &mut u.clock, values, 1, apply, check)
+    }
+
+    #[test]
+    fn each_output_is_compared_with_its_case_and_the_first_mismatch_ends_the_run() {
+        let values = [3, 1, 4, 1, 5, 9];
+        assert_eq!(run_register(&values, &values), Outcome::all(6, 6));
+        let mut wrong = values;
+        wrong[3] = 2;
+        let out = run_register(&values, &wrong);
+        assert_eq!((out.passed, out.cases, out.cycles), (3, 6, 6));
+        assert_eq!(out.mismatch.as_deref(), Some("case 3: 1, expected 2"));
+        assert_eq!(stream_clocks(10, 9), 18);
+    }
+}
