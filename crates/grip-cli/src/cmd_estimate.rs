@@ -7,7 +7,7 @@ use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::verify::Sim;
 use grip_model::frame_scale::{FrameScale, ImageViews, ScaledDetection};
 use grip_model::image_io::write_all_or_nothing;
-use grip_model::sampling::{start, Detection, FixedEngine, FloatEngine, SamplerConfig};
+use grip_model::sampling::{start, Detection, FixedEngine, FloatEngine, SamplerConfig, StallRule};
 use grip_model::scene::{read_detections, results_csv, DetectionEntry, ResultRow, Scene};
 use grip_model::{InputError, Pose};
 use std::collections::btree_map::{BTreeMap, Entry};
@@ -43,6 +43,13 @@ pub struct EstimateArgs {
     /// Convergence threshold on the mean weight.
     #[arg(long, value_name = "TAU", default_value_t = 0.8)]
     pub tau: f64,
+    /// The stall rule: also stop at the P-th iteration in a row whose best weight rose by at
+    /// most --min-gain over the last that rose by more (0..=255; 0: off, the paper).
+    #[arg(long, value_name = "P", default_value_t = 0)]
+    pub patience: u32,
+    /// The stall rule's minimum rise of the best weight, 0..=1.
+    #[arg(long, value_name = "W", default_value_t = 0.0)]
+    pub min_gain: f64,
     /// Weights of eq. 7: alpha_box,alpha_r,alpha_e (alpha_p is 0).
     #[arg(long, value_name = "A", default_value = "0.2,0.5,0.3")]
     pub alphas: String,
@@ -104,6 +111,21 @@ fn comma_list<T: std::str::FromStr>(
         .map_err(|_| InputError::new(format!("{flag} '{text}': {expected}")))
 }
 
+/// The stall rule of `--patience` and `--min-gain` (the gain rounded to Q1.16).
+pub fn stall_rule(patience: u32, min_gain: f64) -> Result<StallRule, InputError> {
+    if !min_gain.is_finite() || !(0.0..=1.0).contains(&min_gain) {
+        return Err(InputError::new(format!(
+            "--min-gain {min_gain}: expected a weight in [0, 1]"
+        )));
+    }
+    let rule = StallRule {
+        patience,
+        min_gain_q16: (min_gain * 65536.0).round() as u32,
+    };
+    rule.validate()?;
+    Ok(rule)
+}
+
 /// The sampler configuration the options describe.
 pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
     if !a.tau.is_finite() || !(0.0..=1.0).contains(&a.tau) {
@@ -155,6 +177,7 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         },
         max_iterations: a.iterations,
         tau_q16: (a.tau * 65536.0).round() as u32,
+        stall: stall_rule(a.patience, a.min_gain)?,
         sharpness: a.sharpness,
         window_margin: (!a.whole_frame).then_some(a.window_margin),
         start_percentiles,
@@ -246,7 +269,7 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         let t0 = Instant::now();
         let seed = a.seed.wrapping_add(k as u64);
         let init: Vec<_> = st.poses.iter().map(|p| p.quantize()).collect();
-        let (pose, weight, iters, converged) = match engine {
+        let (pose, weight, iters, stop) = match engine {
             EstimateEngine::Model(Engine::Fixed) => {
                 let e = FixedEngine::new(mq.clone(), cam.quantize(), obs, st.frame, &det, &cfg);
                 let r = e.run(&init, seed, false);
@@ -254,13 +277,18 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
                     r.best.to_pose(),
                     f64::from(r.best_weight) / 65536.0,
                     r.iterations,
-                    r.converged,
+                    stop_note(r.converged, r.stalled),
                 )
             }
             EstimateEngine::Model(Engine::Float) => {
                 let e = FloatEngine::new(&mesh, *cam, obs, st.frame, &det, &cfg);
                 let r = e.run(&st.poses, seed);
-                (r.best, r.best_weight, r.iterations, r.converged)
+                (
+                    r.best,
+                    r.best_weight,
+                    r.iterations,
+                    stop_note(r.converged, r.stalled),
+                )
             }
             EstimateEngine::Rtl(hw) => {
                 let job = Job {
@@ -282,7 +310,7 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         };
         let time = t0.elapsed().as_secs_f64();
         let row = result_row(d, a.obj_id, &pose, weight, time);
-        bar.suspend(|| say(&summary_line(d, &row, iters, converged, time, factor)));
+        bar.suspend(|| say(&summary_line(d, &row, iters, stop, time, factor)));
         rows.push(row);
         bar.inc(1);
     }
@@ -327,7 +355,7 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
                     d,
                     &row,
                     r.iterations,
-                    r.converged,
+                    stop_note(r.converged, r.stalled),
                     time,
                     factor,
                 ))
@@ -377,11 +405,22 @@ fn result_row(d: &DetectionEntry, obj_id: u32, pose: &Pose, weight: f64, time: f
     }
 }
 
+/// How a run stopped, for the summary line: " (converged)", " (stalled)" or nothing (the limit).
+fn stop_note(converged: bool, stalled: bool) -> &'static str {
+    if converged {
+        " (converged)"
+    } else if stalled {
+        " (stalled)"
+    } else {
+        ""
+    }
+}
+
 fn summary_line(
     d: &DetectionEntry,
     row: &ResultRow,
     iters: u32,
-    converged: bool,
+    stop: &str,
     time: f64,
     factor: u32,
 ) -> String {
@@ -393,7 +432,7 @@ fn summary_line(
     format!(
         "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}: weight {:.4}{half} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
         d.scene_id, d.image_id, row.obj_id, d.bbox[0], d.bbox[1], d.bbox[2], d.bbox[3], d.score, row.score,
-        if converged { " (converged)" } else { "" }, time, 1000.0 * time / f64::from(iters.max(1)), row.t[0], row.t[1], row.t[2]
+        stop, time, 1000.0 * time / f64::from(iters.max(1)), row.t[0], row.t[1], row.t[2]
     )
 }
 
@@ -410,20 +449,7 @@ mod tests {
 
     #[test]
     fn default_options_give_the_default_sampler() {
-        let w = Wrap::parse_from([
-            "x",
-            "--scene",
-            "s",
-            "--mesh",
-            "m",
-            "--obj-id",
-            "1",
-            "--detections",
-            "d",
-            "--out",
-            "o",
-        ]);
-        let cfg = sampler_config(&w.a).unwrap();
+        let cfg = cfg_of(&[]).unwrap();
         let d = SamplerConfig::default();
         assert_eq!(cfg.sigma0, d.sigma0);
         assert_eq!(cfg.sigma_min, d.sigma_min);
@@ -439,5 +465,52 @@ mod tests {
         );
         // tau rounds 0.8 to 52,429 where the library default truncates to 52,428
         assert_eq!(cfg.tau_q16, 52_429);
+    }
+
+    #[test]
+    fn the_stall_options_give_the_rule_and_refuse_values_out_of_range() {
+        assert_eq!(cfg_of(&[]).unwrap().stall, StallRule::OFF);
+        assert_eq!(
+            cfg_of(&["--patience", "6", "--min-gain", "0.005"])
+                .unwrap()
+                .stall,
+            StallRule {
+                patience: 6,
+                // 0.005 x 65536 = 327.68
+                min_gain_q16: 328,
+            }
+        );
+        for (opt, error) in [
+            ("--patience=256", "--patience 256: expected 0..=255"),
+            (
+                "--min-gain=1.5",
+                "--min-gain 1.5: expected a weight in [0, 1]",
+            ),
+            (
+                "--min-gain=-0.1",
+                "--min-gain -0.1: expected a weight in [0, 1]",
+            ),
+        ] {
+            assert_eq!(cfg_of(&[opt]).unwrap_err().to_string(), error);
+        }
+    }
+
+    /// The sampler of the required options and `extra`.
+    fn cfg_of(extra: &[&str]) -> Result<SamplerConfig, InputError> {
+        let mut args = vec![
+            "x",
+            "--scene",
+            "s",
+            "--mesh",
+            "m",
+            "--obj-id",
+            "1",
+            "--detections",
+            "d",
+            "--out",
+            "o",
+        ];
+        args.extend(extra);
+        sampler_config(&Wrap::parse_from(args).a)
     }
 }

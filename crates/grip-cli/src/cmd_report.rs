@@ -73,6 +73,14 @@ pub struct ReportArgs {
     /// Write one row per simulated detection to this CSV file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
+    /// The stall rule (as `grip estimate`): a detection also stops at the P-th iteration in a
+    /// row whose best weight rose by at most --min-gain; its iterations are then the model's
+    /// run's, at most --detection-iterations. 0: off (the paper).
+    #[arg(long, value_name = "P", default_value_t = 0)]
+    pub patience: u32,
+    /// The stall rule's minimum rise of the best weight, 0..=1.
+    #[arg(long, value_name = "W", default_value_t = 0.0)]
+    pub min_gain: f64,
 }
 
 /// One simulated detection: its class, where it comes from (a scene's detection, or generated)
@@ -97,6 +105,8 @@ struct Origin {
 struct Figures {
     clocks_per_iteration: f64,
     ms_per_detection: f64,
+    /// The detection's iterations: --detection-iterations, or fewer where the model's run stalled.
+    iterations: u32,
     /// The floors' means per iteration over the detection's iterations, clocks.
     rounds: f64,
     passes: f64,
@@ -106,8 +116,9 @@ struct Figures {
 }
 
 impl Figures {
-    fn floor_ms(clocks_per_iteration: f64, d: u32) -> f64 {
-        clocks_per_iteration * f64::from(d) / 200e3
+    /// A floor per iteration over the detection's iterations, ms.
+    fn floor_ms(&self, clocks_per_iteration: f64) -> f64 {
+        clocks_per_iteration * f64::from(self.iterations) / 200e3
     }
 }
 
@@ -132,6 +143,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         ));
     }
     let frame_scale = FrameScale::parse(&a.frame_scale)?;
+    let stall = crate::cmd_estimate::stall_rule(a.patience, a.min_gain)?;
     if a.per_class == 0 {
         return Err(InputError::new("--per-class 0: expected at least 1"));
     }
@@ -152,6 +164,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     for c in &mut cases {
         // run the whole iteration count (no early stop), as the benchmark detections do
         c.job.cfg.tau_q16 = 0x1FFFF;
+        c.job.cfg.stall = stall;
         c.job.launch_ordered = !a.sample_order;
         c.job.check(&hw).map_err(|e| {
             InputError::new(format!("{}{}: {e}", c.class.name, origin_text(c.origin)))
@@ -160,7 +173,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     let jobs: Vec<Job> = cases.iter().map(|c| c.job.clone()).collect();
     // the model's runs of the same detections over the whole detection's iterations (the first
     // `iterations` are the simulated ones): every iteration's clock floors
-    let floors: Vec<(Vec<ClockFloor>, Vec<u64>, u64)> = jobs
+    let floors: Vec<(Vec<ClockFloor>, Vec<u64>, u64, u32)> = jobs
         .iter()
         .map(|j| {
             let mut full = j.clone();
@@ -170,6 +183,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
                 full.iteration_floors(&e, hw.cores),
                 full.resample_clocks(&e),
                 full.once_clocks(),
+                e.iterations.min(a.detection_iterations),
             )
         })
         .collect();
@@ -205,7 +219,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     let figures: Vec<Figures> = results
         .iter()
         .zip(&floors)
-        .map(|(r, (f, resample, once))| {
+        .map(|(r, (f, resample, once, iterations))| {
             let its = f64::from(r.iterations.max(1));
             // the floors' means over the detection's iterations
             let fd = &f[..f.len().min(d as usize)];
@@ -215,6 +229,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
                 clocks_per_iteration: r.cycles as f64 / its,
                 ms_per_detection: detection_clocks(r.cycles, r.iterations, f, resample, *once, d)
                     / 200e3,
+                iterations: *iterations,
                 rounds: mean(|x| x.rounds),
                 passes: mean(|x| x.round_passes),
                 packed: mean(|x| x.packed),
@@ -236,18 +251,20 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             "{} cores, M = {}, {} x {} frame, {} iterations per detection, 200 MHz",
             hw.cores, a.samples, a.size, a.size, a.detection_iterations
         );
-        crate::plot::latency_plot(
-            path,
-            &title,
-            &latency_bars(&cases, &figures, a.detection_iterations),
-        )?;
+        crate::plot::latency_plot(path, &title, &latency_bars(&cases, &figures))?;
     }
     say("");
-    let projected = if d > k_sim {
+    let mut projected = if d > k_sim {
         format!(": {k_sim} simulated, {} projected", d - k_sim)
     } else {
         String::new()
     };
+    if a.patience > 0 {
+        projected += &format!(
+            "; at most: the stall rule (patience {}, minimum gain {}) stops each where the model's run does",
+            a.patience, a.min_gain
+        );
+    }
     if a.scene.is_some() {
         scene_table(&cases, &figures, d, &projected);
     } else {
@@ -450,7 +467,7 @@ fn synthetic_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str)
             f.ms_per_detection,
             f.rounds,
             f.passes,
-            Figures::floor_ms(f.packed, d),
+            f.floor_ms(f.packed),
         ));
     }
 }
@@ -486,8 +503,8 @@ fn scene_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
             mine.len(),
             med(&|f| f.ms_per_detection),
             med(&|f| f.clocks_per_iteration),
-            med(&|f| Figures::floor_ms(f.rounds, d)),
-            med(&|f| Figures::floor_ms(f.packed, d)),
+            med(&|f| f.floor_ms(f.rounds)),
+            med(&|f| f.floor_ms(f.packed)),
         ));
     }
 }
@@ -497,13 +514,13 @@ fn scene_table(cases: &[Case], figures: &[Figures], d: u32, projected: &str) {
 /// renders (the rounds floor less its passes); pass, the union passes; sampling, the resampling
 /// phases from the model's draws; weighing and fixed costs, what the detection's clocks hold
 /// beyond those (the weighing of the last round, launches, pipeline fill).
-fn latency_bars(cases: &[Case], figures: &[Figures], d: u32) -> Vec<crate::plot::LatencyBar> {
-    let ms = |clocks: f64| Figures::floor_ms(clocks, 1);
+fn latency_bars(cases: &[Case], figures: &[Figures]) -> Vec<crate::plot::LatencyBar> {
+    let ms = |clocks: f64| clocks / 200e3;
     by_class(cases, figures)
         .into_iter()
         .map(|(name, mine)| {
             let med = |g: &dyn Fn(&Figures) -> f64| median(mine.iter().map(|f| g(f)).collect());
-            let per_iteration = |f: &Figures| f.ms_per_detection / f64::from(d.max(1));
+            let per_iteration = |f: &Figures| f.ms_per_detection / f64::from(f.iterations.max(1));
             crate::plot::LatencyBar {
                 class: name.to_string(),
                 phases_ms: [
@@ -538,7 +555,6 @@ fn csv(
     figures: &[Figures],
     a: &ReportArgs,
 ) -> String {
-    let d = a.detection_iterations;
     let mut s = String::from(
         "class,scene,image,detection,cores,samples,iterations_simulated,clocks_simulated,\
          ms_per_detection,detection_iterations,floor_rounds_ms,floor_passes_ms,floor_packed_ms,\
@@ -555,16 +571,17 @@ fn csv(
                     )
                 });
         s += &format!(
-            "{},{scene},{image},{det},{},{},{},{},{:.3},{d},{:.3},{:.3},{:.3},{}\n",
+            "{},{scene},{image},{det},{},{},{},{},{:.3},{},{:.3},{:.3},{:.3},{}\n",
             c.class.name,
             a.cores,
             c.job.cfg.samples,
             r.iterations,
             r.cycles,
             f.ms_per_detection,
-            Figures::floor_ms(f.rounds, d),
-            Figures::floor_ms(f.passes, d),
-            Figures::floor_ms(f.packed, d),
+            f.iterations,
+            f.floor_ms(f.rounds),
+            f.floor_ms(f.passes),
+            f.floor_ms(f.packed),
             c.factor,
         );
     }

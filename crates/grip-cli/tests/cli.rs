@@ -317,7 +317,7 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 16] = [
+const BLOCKS: [&str; 17] = [
     "pose_unit",
     "sincos",
     "vertex_unit",
@@ -334,6 +334,7 @@ const BLOCKS: [&str; 16] = [
     "diffuser",
     "gaussian_rng",
     "annealer",
+    "stall_watch",
 ];
 
 /// The names `grip cosim` took before the blocks took their folders' names: still accepted.
@@ -741,6 +742,35 @@ fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
         rows.iter().all(|r| r[col("resolution_divisor")] == "1"),
         "{text}"
     );
+    // a stall rule that no weight can satisfy (a gain of 1.0, patience 1) stops every detection
+    // after its first iteration, in the simulation and in the model's run: one iteration each,
+    // simulated, nothing projected
+    let stall_csv = work.join("stall.csv");
+    let o = report_scene(
+        &stall_csv,
+        "sim-stall",
+        &["--patience", "1", "--min-gain", "1"],
+    );
+    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    assert!(
+        stdout(&o).contains("the stall rule (patience 1"),
+        "{}",
+        stdout(&o)
+    );
+    let stall = std::fs::read_to_string(&stall_csv).unwrap();
+    let stall_rows: Vec<Vec<&str>> = stall
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(stall_rows.len(), 4, "{stall}");
+    for r in &stall_rows {
+        assert_eq!(r[col("iterations_simulated")], "1", "{r:?}");
+        assert_eq!(r[col("detection_iterations")], "1", "{r:?}");
+        let ms: f64 = r[col("ms_per_detection")].parse().unwrap();
+        let clocks: f64 = r[col("clocks_simulated")].parse().unwrap();
+        assert!((ms - clocks / 200e3).abs() < 0.001, "{r:?}");
+    }
     // --frame-scale 1 halves every detection: the same detections, divisor 2, other clocks; and
     // --plot draws figure 5 as a 1200 x 620 PNG
     let half_csv = work.join("half.csv");

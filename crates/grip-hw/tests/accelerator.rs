@@ -8,6 +8,7 @@ use grip_hw::accelerator::schedule::{detection_clocks, launch_order, ClockFloor}
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::verify::testkit::work_dir;
 use grip_hw::verify::Sim;
+use grip_model::sampling::StallRule;
 use grip_model::shapes::ellipsoid;
 use std::path::{Path, PathBuf};
 
@@ -79,6 +80,36 @@ fn equal_weights_keep_the_lowest_index_whatever_the_launch_order() {
     assert_eq!(e.best, first.poses[0]);
     assert_ne!(launch_order(&first.poses, true)[0], 0);
     let out = acc::run(&small_hw(2), &[job], Sim::RustHdl, &tmp("acc_ties")).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+}
+
+/// A job whose best weight stalls: M = 3, up to 5 iterations, and a stall rule of patience 2
+/// whose minimum gain (5,000) the second iteration's rise of the best (4,872) does not beat, so
+/// that the run stops after 3 iterations; without the gain it would stop after 4.
+fn stalling_job() -> Job {
+    let mut job = small_job(3, 5, 32);
+    job.cfg.stall = StallRule {
+        patience: 2,
+        min_gain_q16: 5_000,
+    };
+    let e = job.expected();
+    assert_eq!(
+        (e.iterations, e.stalled, e.converged),
+        (3, true, false),
+        "{e:?}"
+    );
+    let mut no_gain = job.clone();
+    no_gain.cfg.stall.min_gain_q16 = 0;
+    assert_eq!(no_gain.expected().iterations, 4);
+    job
+}
+
+/// The stall rule on chip: the run stops after the model's iterations with STATUS's stalled
+/// bit, every trace word and the best pose as the model's.
+#[test]
+fn a_stalled_run_stops_where_the_model_does() {
+    let job = stalling_job();
+    let out = acc::run(&small_hw(2), &[job], Sim::RustHdl, &tmp("acc_stalled")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 
@@ -180,7 +211,7 @@ fn verilator_runs_the_emitted_accelerator_like_the_model() {
     paper.cfg.sharpness = 0;
     let sharp = small_job(4, 2, 24);
     assert_ne!(paper.expected().trace[1], sharp.expected().trace[1]);
-    let jobs = [small_job(7, 3, 20), paper];
+    let jobs = [small_job(7, 3, 20), paper, stalling_job()];
     assert!(jobs.iter().all(launches_out_of_order));
     // through the block-design wrapper `grip build` ships, and its AXI ports
     assert_bit_exact_through_block_design(&hw, &jobs, "acc_verilator");

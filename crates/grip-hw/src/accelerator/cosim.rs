@@ -80,6 +80,8 @@ pub struct RtlResult {
     pub best_weight: u32,
     pub iterations: u32,
     pub converged: bool,
+    /// The stall rule stopped the run.
+    pub stalled: bool,
     /// Clocks of the run (CYCLES).
     pub cycles: u64,
 }
@@ -156,6 +158,8 @@ impl Job {
         if c.alphas.box_score > 0x1FFFF || c.alphas.raw > 0x1FFFF || c.alphas.edge > 0x1FFFF {
             return Err("alphas: at most 17 bits each".into());
         }
+        // the model's own limits of the stall rule are the registers'
+        c.stall.validate().map_err(|e| e.to_string())?;
         Ok(())
     }
 
@@ -246,6 +250,8 @@ impl Job {
             (regmap::SEED_RESAMPLE, rng.resample.0),
             (regmap::SHARPNESS, c.sharpness),
             (regmap::LAUNCH_ORDER, u32::from(self.launch_ordered)),
+            (regmap::PATIENCE, c.stall.patience),
+            (regmap::MIN_GAIN, c.stall.min_gain_q16),
         ]
     }
 
@@ -351,7 +357,16 @@ impl Job {
         ops.push(Op::WaitDone);
         let b = pose_lanes(&e.best);
         ops.extend([
-            Op::Expect(regmap::STATUS, 2 | (u32::from(e.converged) << 2)),
+            Op::Expect(
+                regmap::STATUS,
+                regmap::STATUS_DONE
+                    | if e.converged {
+                        regmap::STATUS_CONVERGED
+                    } else {
+                        0
+                    }
+                    | if e.stalled { regmap::STATUS_STALLED } else { 0 },
+            ),
             Op::Expect(regmap::ITERATIONS, e.iterations),
             Op::Expect(regmap::BEST_TX, b[0]),
             Op::Expect(regmap::BEST_TY, b[1]),
@@ -841,7 +856,8 @@ pub fn results_from_reads(reads: &[(u32, u32)], jobs: usize) -> Result<Vec<RtlRe
         .map(|c| {
             let v: Vec<u32> = c.iter().map(|r| r.1).collect();
             RtlResult {
-                converged: v[0] & 4 != 0,
+                converged: v[0] & regmap::STATUS_CONVERGED != 0,
+                stalled: v[0] & regmap::STATUS_STALLED != 0,
                 iterations: v[1],
                 cycles: u64::from(v[2]),
                 best: pose_from_lanes(&v[3..9]),

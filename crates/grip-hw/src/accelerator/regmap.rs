@@ -46,10 +46,10 @@ macro_rules! register_table {
         $m! {
             CONTROL = 0x00, WriteOnly, 3,
                 "bit 0: start a run (ignored while busy); bit 1: emit the trace stream during this run; bit 2: abort the run (every unit back to idle, the depth buffers cleared; load the start poses again before the next start).";
-            STATUS = 0x04, ReadOnly, 3,
-                "bit 0: busy (a run, or the clean-up after an abort or a reset; a start is ignored while busy); bit 1: done (the last run finished; cleared by a start and by an abort); bit 2: converged (the mean weight reached TAU).";
+            STATUS = 0x04, ReadOnly, 4,
+                "bit 0: busy (a run, or the clean-up after an abort or a reset; a start is ignored while busy); bit 1: done (the last run finished; cleared by a start and by an abort); bit 2: converged (the mean weight reached TAU); bit 3: stalled (the stall rule of PATIENCE and MIN_GAIN stopped the run).";
             INFO = 0x08, ReadOnly, 32,
-                "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort).";
+                "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort; 5: with PATIENCE and MIN_GAIN).";
             SAMPLES = 0x0C, ReadWrite, 11,
                 "M, samples per iteration, 1..=1024 (taken when a run starts: a write during a run counts for the next).";
             MAX_ITERATIONS = 0x10, ReadWrite, 16,
@@ -124,6 +124,10 @@ macro_rules! register_table {
                 "Resampling sharpness beta: a sample is drawn in proportion to 2^(-beta (best weight - its weight)), linear between powers of two; 0 draws in proportion to the weight.";
             LAUNCH_ORDER = 0xD0, ReadWrite, 1,
                 "1: launch each iteration's samples in the order of their launch keys (Morton code of x and y in 2 mm cells), so that a round's samples overlap and its inlier pass is short; 0: in sample order. The results do not depend on it; the trace comes in launch order.";
+            PATIENCE = 0xD4, ReadWrite, 8,
+                "Stall rule: a run also stops at the PATIENCE-th iteration in a row whose best-so-far weight is at most MIN_GAIN above the reference (the best weight when it last rose by more; 0 at the start); 0: off, the paper's rule (taken when a run starts, as SAMPLES).";
+            MIN_GAIN = 0xD8, ReadWrite, 17,
+                "Stall rule: the rise of the best weight that counts as progress, Q1.16 (taken when a run starts).";
         }
     };
 }
@@ -132,8 +136,9 @@ pub(crate) use register_table;
 register_table!(registers);
 
 /// Version number in INFO (2: the SHARPNESS register and the draw-weight unit; 3: the
-/// LAUNCH_ORDER register and launches in key order; 4: the `aresetn` port and CONTROL's abort).
-pub const VERSION: u32 = 4;
+/// LAUNCH_ORDER register and launches in key order; 4: the `aresetn` port and CONTROL's abort;
+/// 5: the stall rule's PATIENCE and MIN_GAIN, STATUS bit 3).
+pub const VERSION: u32 = 5;
 
 /// CONTROL's bits.
 pub const CONTROL_START: u32 = 0x1;
@@ -143,6 +148,7 @@ pub const CONTROL_ABORT: u32 = 0x4;
 pub const STATUS_BUSY: u32 = 0x1;
 pub const STATUS_DONE: u32 = 0x2;
 pub const STATUS_CONVERGED: u32 = 0x4;
+pub const STATUS_STALLED: u32 = 0x8;
 
 /// The register at `offset`.
 pub fn at(offset: u32) -> Option<&'static Register> {
@@ -262,6 +268,7 @@ pub fn c_header_with(system: &str) -> String {
         ("STATUS_BUSY", STATUS_BUSY),
         ("STATUS_DONE", STATUS_DONE),
         ("STATUS_CONVERGED", STATUS_CONVERGED),
+        ("STATUS_STALLED", STATUS_STALLED),
     ] {
         s += &format!("#define GRIP_{n} 0x{v:X}u\n");
     }

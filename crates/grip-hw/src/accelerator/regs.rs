@@ -19,7 +19,7 @@ fn addr(offset: u32) -> Constant<Bits<{ regmap::ADDR_BITS }>> {
 
 /// Writes the slave from the register table ([`regmap`]): sorts the rows into the read-write
 /// registers (a port and a register each), the read-only ones (a port each; STATUS is formed
-/// from `busy`, `done` and `converged`) and the rest (CONTROL), keeping every row's address.
+/// from `busy`, `done`, `converged` and `stalled`) and the rest (CONTROL), keeping every row's address.
 macro_rules! host_registers {
     // sorting the rows: [read-write] [read-only] [every register] [read-write registers' reads]
     // [read-only registers' reads] rows... A read returns a 32-bit register as it is and a
@@ -86,10 +86,11 @@ macro_rules! host_registers {
                 pub abort: Signal<Out, Bit>,
                 /// Read-write registers, each driving the output of its name.
                 $( pub [<$rw:lower>]: Signal<Out, Bits<$rw_bits>>, )*
-                /// STATUS: busy | done << 1 | converged << 2.
+                /// STATUS: busy | done << 1 | converged << 2 | stalled << 3.
                 pub busy: Signal<In, Bit>,
                 pub done: Signal<In, Bit>,
                 pub converged: Signal<In, Bit>,
+                pub stalled: Signal<In, Bit>,
                 /// Read-only registers, each reading the input of its name.
                 $( pub [<$ro:lower>]: Signal<In, Bits<$ro_bits>>, )*
                 $( [<r_ $rw:lower>]: DFF<Bits<$rw_bits>>, )*
@@ -125,6 +126,7 @@ macro_rules! host_registers {
                         busy: Default::default(),
                         done: Default::default(),
                         converged: Default::default(),
+                        stalled: Default::default(),
                         $( [<$ro:lower>]: Default::default(), )*
                         $( [<r_ $rw:lower>]: Default::default(), )*
                         start_reg: Default::default(),
@@ -195,7 +197,8 @@ macro_rules! host_registers {
                     $( self.[<$rw:lower>].next = self.[<r_ $rw:lower>].q.val(); )*
                     self.status_word.next = bit_cast::<32, 1>(self.busy.val().into())
                         | (bit_cast::<32, 1>(self.done.val().into()) << 1)
-                        | (bit_cast::<32, 1>(self.converged.val().into()) << 2);
+                        | (bit_cast::<32, 1>(self.converged.val().into()) << 2)
+                        | (bit_cast::<32, 1>(self.stalled.val().into()) << 3);
                     self.read_word.next = self.zero32.val();
                     if self.axil.araddr.val() == self.a_status.val() {
                         self.read_word.next = self.status_word.val();

@@ -26,7 +26,8 @@
 //!    it was the iteration's last round, the next round is launched first and renders meanwhile
 //!    (a core holds its counts until its next pass starts, and that pass waits until the weighing
 //!    is done), so weighing costs no render time.
-//! 3. After the last round: stop when `sum >= tau M` (converged) or at the iteration limit;
+//! 3. After the last round: stop when `sum >= tau M` (converged), when the stall watch says the
+//!    best weight stalled (`blocks/stall_watch/`, off with PATIENCE = 0) or at the iteration limit;
 //!    otherwise sort, load the resampler from the sorted order through the draw-weight unit (each
 //!    sample's draw against the best, `grip_model::blocks::draw_weight`), draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
@@ -41,6 +42,7 @@ use crate::blocks::diffuser::Diffuser;
 use crate::blocks::draw_weight::DrawWeight;
 use crate::blocks::resampler::Resampler;
 use crate::blocks::sorter::Sorter;
+use crate::blocks::stall_watch::StallWatch;
 use crate::blocks::weight_unit::WeightUnit;
 use crate::blocks::weight_unit::COUNT_BITS;
 use crate::prim::kept_copies::KeptCopies;
@@ -280,12 +282,15 @@ pub struct Accelerator {
     best_yaw: DFF<Bits<16>>,
     /// The diffusion sigmas: loaded at the start, annealed after each iteration.
     anneal: Annealer,
+    /// The stall rule: cleared at the start, a verdict at each iteration's check.
+    stall: StallWatch,
     trace_on: DFF<Bit>,
     t_valid: DFF<Bit>,
     t_last: DFF<Bit>,
     t_data: DFF<Bits<STREAM_BITS>>,
     done_flag: DFF<Bit>,
     converged: DFF<Bit>,
+    stalled: DFF<Bit>,
     cycles: DFF<Bits<32>>,
     /// M as run, registered: it derives from the SAMPLES register alone, and its clamps and
     /// the sorter's last index behind it made the 21-core build's longest path into the
@@ -458,12 +463,14 @@ impl Accelerator {
             best_pitch: Default::default(),
             best_yaw: Default::default(),
             anneal: Default::default(),
+            stall: Default::default(),
             trace_on: Default::default(),
             t_valid: Default::default(),
             t_last: Default::default(),
             t_data: Default::default(),
             done_flag: Default::default(),
             converged: Default::default(),
+            stalled: Default::default(),
             cycles: Default::default(),
             m_eff: Default::default(),
             run_iterations: Default::default(),
@@ -564,6 +571,7 @@ impl Logic for Accelerator {
             t_data,
             done_flag,
             converged,
+            stalled,
             cycles,
             m_eff,
             run_iterations,
@@ -595,6 +603,7 @@ impl Logic for Accelerator {
             key_unit,
             tau_mul,
             anneal,
+            stall,
             sampling_reset
         );
         for l in 0..3 {
@@ -667,10 +676,12 @@ impl Logic for Accelerator {
         if self.start_ok.val() {
             self.done_flag.d.next = false;
             self.converged.d.next = false;
+            self.stalled.d.next = false;
             self.trace_req.d.next = self.regs.trace.val();
         }
         self.regs.done.next = self.done_flag.q.val();
         self.regs.converged.next = self.converged.q.val();
+        self.regs.stalled.next = self.stalled.q.val();
         self.regs.info.next = self.info.val();
         self.regs.iterations.next = self.it.q.val();
         self.regs.cycles.next = self.cycles.q.val();
@@ -698,6 +709,13 @@ impl Logic for Accelerator {
         self.anneal.decay.next = self.regs.decay.val();
         self.anneal.load.next = self.start_go.q.val();
         self.anneal.step.next = self.annealing.q.val();
+        // the stall watch: cleared with the annealer's load, a check in the iteration's `Check`
+        // (thousands of clocks after the start and after the check before)
+        self.stall.start.next = self.start_go.q.val();
+        self.stall.check.next = self.state.q.val() == RunState::Check;
+        self.stall.best.next = self.best_w.q.val();
+        self.stall.patience.next = self.regs.patience.val();
+        self.stall.min_gain.next = self.regs.min_gain.val();
         // M and the iteration limit as run, taken while idle: 0 samples count as 1, more than
         // the capacity as the capacity
         self.m_eff.d.next = self.m_eff.q.val();
@@ -1225,6 +1243,10 @@ impl Logic for Accelerator {
                 self.it.d.next = self.it.q.val() + self.one16.val();
                 if bit_cast::<28, 27>(self.sum.q.val()) >= self.tau_mul.p.val() {
                     self.converged.d.next = true;
+                    self.done_flag.d.next = true;
+                    self.state.d.next = RunState::Idle;
+                } else if self.stall.stalls.val() {
+                    self.stalled.d.next = true;
                     self.done_flag.d.next = true;
                     self.state.d.next = RunState::Idle;
                 } else if (self.it.q.val() + self.one16.val()) >= self.run_iterations.q.val() {

@@ -18,4 +18,5 @@ pub mod draw_weight;
 pub mod gaussian_rng;
 pub mod resampler;
 pub mod sorter;
+pub mod stall_watch;
 pub mod weight_unit;

@@ -3,7 +3,9 @@
     //
     // The host: ARESETn high, the trace stream always ready, no abort. It writes, at any time,
     // the registers a run's length depends on: CONTROL, SAMPLES and MAX_ITERATIONS (with at
-    // most SAMPLES_MAX and ITERATIONS_MAX) and LAUNCH_ORDER; the other registers hold data the
+    // most SAMPLES_MAX and ITERATIONS_MAX) and LAUNCH_ORDER; PATIENCE stays 0 (the stall rule
+    // off: a stall can only end a run sooner, so the bound without it holds for every value);
+    // the other registers hold data the
     // controller's control does not read, the register reads answer without touching the run
     // (the AXI4-Lite properties), and the load stream fills only the cut memories, so none of
     // them is driven. Without them the solver reaches the end of a run.
