@@ -5,6 +5,7 @@
 pub mod formal;
 pub mod reports;
 pub mod rtl;
+pub mod saif;
 pub mod timing;
 pub mod vivado;
 
