@@ -3,12 +3,15 @@
 //! `grip_model::likelihood::score_reference`.
 
 use super::{verilog, MODULE};
-use crate::blocks::depth_buffer::{pass_clocks, DepthBuffer, EMPTY_LO, OBS_LATENCY};
+use crate::blocks::depth_buffer::{
+    pass_clocks, DepthBuffer, ADDR_BITS, COUNT_BITS, EMPTY_LO, OBS_LATENCY,
+};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::Outcome;
 use grip_model::camera::Frame;
 use grip_model::edges::contour_map;
+use grip_model::fixed::{DEPTH_BITS, FRAME_SIDE_BITS};
 use grip_model::likelihood::{score_reference, Counts, Observation, ScoreParams};
 use grip_model::raster::{Cull, DepthFrame, ScreenVertex, TriangleSetup};
 use grip_model::stimulus::SplitMix64;
@@ -324,14 +327,17 @@ pub fn bench(cases: &[Case]) -> Bench {
             vectors += &hex_slots(&[h]);
         }
         for &(i, j, z) in &k.fragments {
-            vectors += &hex_slots(&[u64::from(j * k.size + i) | (u64::from(z) << 16)]);
+            vectors += &hex_slots(&[u64::from(j * k.size + i) | (u64::from(z) << ADDR_BITS)]);
         }
         for (&z, &e) in k.obs_depth.iter().zip(&k.obs_edges) {
-            vectors += &hex_slots(&[u64::from(z) | (u64::from(e) << 16)]);
+            vectors += &hex_slots(&[u64::from(z) | (u64::from(e) << DEPTH_BITS)]);
         }
         let pixels = rect_pixels(k.rect, k.size);
         for &p in &pixels {
-            vectors += &hex_slots(&[u64::from(want.depth[p]) | (u64::from(want.contour[p]) << 16)]);
+            vectors +=
+                &hex_slots(
+                    &[u64::from(want.depth[p]) | (u64::from(want.contour[p]) << DEPTH_BITS)],
+                );
         }
         words += 14 + k.fragments.len() + want.depth.len() + pixels.len();
     }
@@ -341,7 +347,12 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_depth_buffer",
         tb_text: include_str!("tb_depth_buffer.v"),
         vectors,
-        params: Vec::new(),
+        params: vec![
+            ("FRAME_SIDE_BITS", FRAME_SIDE_BITS.to_string()),
+            ("DEPTH_BITS", DEPTH_BITS.to_string()),
+            ("ADDR_BITS", ADDR_BITS.to_string()),
+            ("COUNT_BITS", COUNT_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

@@ -35,7 +35,7 @@
 pub mod cosim;
 
 use crate::prim::sync_ram::SyncRam;
-use grip_model::fixed::DEPTH_BITS;
+use grip_model::fixed::{DEPTH_BITS, FRAME_SIDE_BITS, PIXEL_BITS};
 use rust_hdl::prelude::*;
 
 /// Address bits of the z-buffer: frames up to 256 x 256.
@@ -44,6 +44,10 @@ pub const ADDR_BITS: usize = 16;
 pub const MAX_SIDE: usize = grip_model::camera::MAX_FRAME_SIZE as usize;
 /// Width of the counts.
 pub const COUNT_BITS: usize = 21;
+/// A depth difference or a depth plus the contour step, one bit above a depth word.
+const DIFF_BITS: usize = DEPTH_BITS + 1;
+/// `j_lo size`: the product of two frame coordinates widened to addresses.
+const ROW_PRODUCT_BITS: usize = 2 * ADDR_BITS;
 /// Clocks from a fragment on `frag_*` to its z-buffer write (read, registered word, test).
 pub const FRAGMENT_CLOCKS: u64 = 3;
 /// Clocks from `obs_addr` to its word on `obs_depth`/`obs_edge`: the window's block-RAM read,
@@ -92,7 +96,7 @@ pub struct DepthBuffer {
     /// is cleared (`clearing`, one clock per word) once the reset is released.
     pub reset: Signal<In, Bit>,
     /// Frame side (held), 1..=256 for this buffer's 16 address bits.
-    pub size: Signal<In, Bits<11>>,
+    pub size: Signal<In, Bits<FRAME_SIDE_BITS>>,
     /// Thresholds (held): inlier distance epsilon and contour depth step, mm.
     pub epsilon: Signal<In, Bits<DEPTH_BITS>>,
     pub depth_step: Signal<In, Bits<DEPTH_BITS>>,
@@ -104,10 +108,10 @@ pub struct DepthBuffer {
     pub pass_start: Signal<In, Bit>,
     /// The pass's inclusive rectangle, taken with `pass_start`: it must hold every covered pixel;
     /// `lo > hi` is an empty pass.
-    pub pass_i_lo: Signal<In, Bits<11>>,
-    pub pass_i_hi: Signal<In, Bits<11>>,
-    pub pass_j_lo: Signal<In, Bits<11>>,
-    pub pass_j_hi: Signal<In, Bits<11>>,
+    pub pass_i_lo: Signal<In, Bits<FRAME_SIDE_BITS>>,
+    pub pass_i_hi: Signal<In, Bits<FRAME_SIDE_BITS>>,
+    pub pass_j_lo: Signal<In, Bits<FRAME_SIDE_BITS>>,
+    pub pass_j_hi: Signal<In, Bits<FRAME_SIDE_BITS>>,
     /// Observation read port: window pixel `obs_addr` (row-major) [`OBS_LATENCY`] clocks later.
     pub obs_addr: Signal<Out, Bits<ADDR_BITS>>,
     pub obs_depth: Signal<In, Bits<DEPTH_BITS>>,
@@ -125,11 +129,11 @@ pub struct DepthBuffer {
     pub inliers: Signal<Out, Bits<COUNT_BITS>>,
     pub edges: Signal<Out, Bits<COUNT_BITS>>,
     pub edge_inliers: Signal<Out, Bits<COUNT_BITS>>,
-    zbuf: SyncRam<16, ADDR_BITS>,
+    zbuf: SyncRam<DEPTH_BITS, ADDR_BITS>,
     /// The contour window's two line buffers, in LUT RAM (a frame row each: a block RAM would
     /// hold 200 words of its 2,048).
-    lb0: SyncRam<16, 10>,
-    lb1: SyncRam<16, 10>,
+    lb0: SyncRam<DEPTH_BITS, PIXEL_BITS>,
+    lb1: SyncRam<DEPTH_BITS, PIXEL_BITS>,
     // fragment read-modify-write: `f_` the fragment whose word the RAM returns this clock, `g_`
     // the one tested and written, `p1_`, `p2_` the results of the one and two clocks before
     f_valid: DFF<Bit>,
@@ -157,21 +161,21 @@ pub struct DepthBuffer {
     /// state's next value registered.
     port_pass: DFF<Bit>,
     port_clear: DFF<Bit>,
-    ic: DFF<Bits<11>>,
-    jc: DFF<Bits<11>>,
+    ic: DFF<Bits<FRAME_SIDE_BITS>>,
+    jc: DFF<Bits<FRAME_SIDE_BITS>>,
     /// `jc size + ic` of the step.
     read_addr: DFF<Bits<ADDR_BITS>>,
-    r_i_lo: DFF<Bits<11>>,
-    r_i_hi: DFF<Bits<11>>,
-    r_j_lo: DFF<Bits<11>>,
-    r_j_hi: DFF<Bits<11>>,
+    r_i_lo: DFF<Bits<FRAME_SIDE_BITS>>,
+    r_i_hi: DFF<Bits<FRAME_SIDE_BITS>>,
+    r_j_lo: DFF<Bits<FRAME_SIDE_BITS>>,
+    r_j_hi: DFF<Bits<FRAME_SIDE_BITS>>,
     /// `size - w`: from a row's last step to the next row's first.
     r_skip: DFF<Bits<ADDR_BITS>>,
     /// `j_lo size`, registered (the multiplier's output).
     start_row: DFF<Bits<ADDR_BITS>>,
-    row_product: Signal<Local, Bits<32>>,
-    j_end: Signal<Local, Bits<11>>,
-    j_lo1: Signal<Local, Bits<11>>,
+    row_product: Signal<Local, Bits<ROW_PRODUCT_BITS>>,
+    j_end: Signal<Local, Bits<FRAME_SIDE_BITS>>,
+    j_lo1: Signal<Local, Bits<FRAME_SIDE_BITS>>,
     empty: Signal<Local, Bit>,
     in_frame: Signal<Local, Bit>,
     lb_ok: Signal<Local, Bit>,
@@ -193,8 +197,8 @@ pub struct DepthBuffer {
     d_right_ok: DFF<Bit>,
     d_above_ok: DFF<Bit>,
     d_centre_ok: DFF<Bit>,
-    d_ic: DFF<Bits<11>>,
-    d_jc: DFF<Bits<11>>,
+    d_ic: DFF<Bits<FRAME_SIDE_BITS>>,
+    d_jc: DFF<Bits<FRAME_SIDE_BITS>>,
     d_last: DFF<Bit>,
     z_in: Signal<Local, Bits<DEPTH_BITS>>,
     right: Signal<Local, Bits<DEPTH_BITS>>,
@@ -207,7 +211,7 @@ pub struct DepthBuffer {
     has_right: Signal<Local, Bit>,
     has_above: Signal<Local, Bit>,
     has_below: Signal<Local, Bit>,
-    limit: Signal<Local, Bits<17>>,
+    limit: Signal<Local, Bits<DIFF_BITS>>,
     far_left: Signal<Local, Bit>,
     far_right: Signal<Local, Bit>,
     far_above: Signal<Local, Bit>,
@@ -218,8 +222,8 @@ pub struct DepthBuffer {
     k_ok: DFF<Bit>,
     k_centre: DFF<Bits<DEPTH_BITS>>,
     k_contour: DFF<Bit>,
-    diff: Signal<Local, Bits<17>>,
-    abs_diff: Signal<Local, Bits<17>>,
+    diff: Signal<Local, Bits<DIFF_BITS>>,
+    abs_diff: Signal<Local, Bits<DIFF_BITS>>,
     inlier: Signal<Local, Bit>,
     n_rendered: DFF<Bits<COUNT_BITS>>,
     n_inliers: DFF<Bits<COUNT_BITS>>,
@@ -227,8 +231,8 @@ pub struct DepthBuffer {
     n_edge_inliers: DFF<Bits<COUNT_BITS>>,
     done_reg: DFF<Bit>,
     zero16: Constant<Bits<DEPTH_BITS>>,
-    zero17: Constant<Bits<17>>,
-    one11: Constant<Bits<11>>,
+    zero17: Constant<Bits<DIFF_BITS>>,
+    one11: Constant<Bits<FRAME_SIDE_BITS>>,
     one_a: Constant<Bits<ADDR_BITS>>,
     zero_a: Constant<Bits<ADDR_BITS>>,
     /// The z-buffer's last address (`max_size^2 - 1`), where the clear ends.
@@ -473,8 +477,8 @@ impl Logic for DepthBuffer {
             & (self.ic.q.val() == self.r_i_hi.q.val());
         self.row_end.d.next = self.row_next.val();
         self.last_step.d.next = self.row_next.val() & (self.jc.q.val() == self.j_end.val());
-        self.row_product.next =
-            bit_cast::<16, 11>(self.r_j_lo.q.val()) * bit_cast::<16, 11>(self.size.val());
+        self.row_product.next = bit_cast::<ADDR_BITS, FRAME_SIDE_BITS>(self.r_j_lo.q.val())
+            * bit_cast::<ADDR_BITS, FRAME_SIDE_BITS>(self.size.val());
         self.start_row.d.next = self.row_product.val().get_bits::<ADDR_BITS>(0);
         self.empty.next = (self.r_i_lo.q.val() > self.r_i_hi.q.val())
             | (self.r_j_lo.q.val() > self.r_j_hi.q.val());
@@ -492,11 +496,12 @@ impl Logic for DepthBuffer {
             self.zbuf.write_data.next = self.g_depth.q.val();
             self.zbuf.write_enable.next = self.g_valid.q.val() & self.f_take.val();
         }
-        self.lb0.read_address.next = self.ic.q.val().get_bits::<10>(0);
-        self.lb1.read_address.next = self.ic.q.val().get_bits::<10>(0);
+        self.lb0.read_address.next = self.ic.q.val().get_bits::<PIXEL_BITS>(0);
+        self.lb1.read_address.next = self.ic.q.val().get_bits::<PIXEL_BITS>(0);
         // the centre (ic - 1, jc - 1) of the step
-        self.obs_addr.next =
-            self.read_addr.q.val() - bit_cast::<ADDR_BITS, 11>(self.size.val()) - self.one_a.val();
+        self.obs_addr.next = self.read_addr.q.val()
+            - bit_cast::<ADDR_BITS, FRAME_SIDE_BITS>(self.size.val())
+            - self.one_a.val();
         // one clock after a step: the window
         if self.d_in_frame.q.val() {
             self.z_in.next = self.zbuf.read_data.val();
@@ -514,8 +519,8 @@ impl Logic for DepthBuffer {
             self.above_next.next = self.zero16.val();
         }
         // rotate the line buffers at the step's column
-        self.lb0.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
-        self.lb1.write_address.next = self.d_ic.q.val().get_bits::<10>(0);
+        self.lb0.write_address.next = self.d_ic.q.val().get_bits::<PIXEL_BITS>(0);
+        self.lb1.write_address.next = self.d_ic.q.val().get_bits::<PIXEL_BITS>(0);
         self.lb0.write_data.next = self.right.val();
         self.lb1.write_data.next = self.z_in.val();
         self.lb0.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
@@ -525,20 +530,20 @@ impl Logic for DepthBuffer {
         self.has_right.next = self.d_ic.q.val() < self.size.val();
         self.has_above.next = self.d_jc.q.val() > self.one11.val();
         self.has_below.next = self.d_jc.q.val() < self.size.val();
-        self.limit.next =
-            bit_cast::<17, 16>(self.centre.q.val()) + bit_cast::<17, 16>(self.depth_step.val());
+        self.limit.next = bit_cast::<DIFF_BITS, DEPTH_BITS>(self.centre.q.val())
+            + bit_cast::<DIFF_BITS, DEPTH_BITS>(self.depth_step.val());
         self.far_left.next = self.has_left.val()
             & ((self.left.q.val() == self.zero16.val())
-                | (bit_cast::<17, 16>(self.left.q.val()) > self.limit.val()));
+                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.left.q.val()) > self.limit.val()));
         self.far_right.next = self.has_right.val()
             & ((self.right.val() == self.zero16.val())
-                | (bit_cast::<17, 16>(self.right.val()) > self.limit.val()));
+                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.right.val()) > self.limit.val()));
         self.far_above.next = self.has_above.val()
             & ((self.above.q.val() == self.zero16.val())
-                | (bit_cast::<17, 16>(self.above.q.val()) > self.limit.val()));
+                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.above.q.val()) > self.limit.val()));
         self.far_below.next = self.has_below.val()
             & ((self.below.q.val() == self.zero16.val())
-                | (bit_cast::<17, 16>(self.below.q.val()) > self.limit.val()));
+                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.below.q.val()) > self.limit.val()));
         self.covered.next = self.centre.q.val() != self.zero16.val();
         self.contour.next = self.covered.val()
             & (self.far_left.val()
@@ -550,15 +555,15 @@ impl Logic for DepthBuffer {
             self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle) & self.covered.val();
         self.k_centre.d.next = self.centre.q.val();
         self.k_contour.d.next = self.contour.val();
-        self.diff.next =
-            bit_cast::<17, 16>(self.k_centre.q.val()) - bit_cast::<17, 16>(self.obs_depth.val());
+        self.diff.next = bit_cast::<DIFF_BITS, DEPTH_BITS>(self.k_centre.q.val())
+            - bit_cast::<DIFF_BITS, DEPTH_BITS>(self.obs_depth.val());
         if self.diff.val().get_bit(16) {
             self.abs_diff.next = self.zero17.val() - self.diff.val();
         } else {
             self.abs_diff.next = self.diff.val();
         }
         self.inlier.next = (self.obs_depth.val() != self.zero16.val())
-            & (self.abs_diff.val() < bit_cast::<17, 16>(self.epsilon.val()));
+            & (self.abs_diff.val() < bit_cast::<DIFF_BITS, DEPTH_BITS>(self.epsilon.val()));
         self.px_valid.next = self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle);
         self.px_depth.next = self.centre.q.val();
         self.px_contour.next = self.contour.val();
@@ -619,12 +624,12 @@ impl Logic for DepthBuffer {
                 self.jc.d.next = self.r_j_lo.q.val();
                 // a non-empty rectangle's first row is in it
                 self.last_row.d.next = false;
-                self.read_addr.d.next =
-                    self.start_row.q.val() + bit_cast::<ADDR_BITS, 11>(self.r_i_lo.q.val());
+                self.read_addr.d.next = self.start_row.q.val()
+                    + bit_cast::<ADDR_BITS, FRAME_SIDE_BITS>(self.r_i_lo.q.val());
                 // size - (i_hi - i_lo + 1)
-                self.r_skip.d.next = bit_cast::<ADDR_BITS, 11>(self.size.val())
-                    + bit_cast::<ADDR_BITS, 11>(self.r_i_lo.q.val())
-                    - bit_cast::<ADDR_BITS, 11>(self.r_i_hi.q.val())
+                self.r_skip.d.next = bit_cast::<ADDR_BITS, FRAME_SIDE_BITS>(self.size.val())
+                    + bit_cast::<ADDR_BITS, FRAME_SIDE_BITS>(self.r_i_lo.q.val())
+                    - bit_cast::<ADDR_BITS, FRAME_SIDE_BITS>(self.r_i_hi.q.val())
                     - self.one_a.val();
                 self.state.d.next = PassState::Stream;
             }

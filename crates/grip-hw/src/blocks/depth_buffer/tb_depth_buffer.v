@@ -1,8 +1,9 @@
 // Test bench of the depth buffer (grip_depth_buffer, emitted by grip-hw).
 // Reads VECTORS ($readmemh, 32-bit words): per case a header {size, epsilon, depth step, F,
 // rendered, inliers, edges, edge inliers, i_lo, i_hi, j_lo, j_hi, P, pass clocks}, the F
-// fragments {addr[15:0], depth[31:16]}, the size^2 observation words {depth[15:0], edge[16]},
-// then the P expected pixels of the pass's rectangle {depth, contour[16]}. Per case: the
+// fragments {depth, addr} (the address in the low ADDR_BITS), the size^2 observation words
+// {edge, depth} (the depth in the low DEPTH_BITS), then the P expected pixels of the pass's
+// rectangle {contour, depth}. Per case: the
 // fragments one per clock, two idle clocks, one `pass_start` clock with the rectangle, then
 // clocks until `pass_done` while the bench answers the observation read port two clocks after
 // `obs_addr`. Every pixel of the pass (depth and contour bit, row-major over the rectangle), the
@@ -14,22 +15,29 @@ module tb_depth_buffer;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
+    // the widths (grip_model::fixed and the block's, passed by the harness): a frame side, a
+    // depth word, a z-buffer address, a count
+    parameter FRAME_SIDE_BITS = 11;
+    parameter DEPTH_BITS = 16;
+    parameter ADDR_BITS = 16;
+    parameter COUNT_BITS = 21;
     // the harness's run-time arguments +CASES, +WORDS and +VECTORS
     `include "grip_bench.vh"
 
     reg clock = 0;
-    reg [10:0] size = 0;
-    reg [15:0] epsilon = 0, depth_step = 0;
+    reg [FRAME_SIDE_BITS-1:0] size = 0;
+    reg [DEPTH_BITS-1:0] epsilon = 0, depth_step = 0;
     reg frag_valid = 0;
-    reg [15:0] frag_addr = 0, frag_depth = 0;
+    reg [ADDR_BITS-1:0] frag_addr = 0;
+    reg [DEPTH_BITS-1:0] frag_depth = 0;
     reg pass_start = 0;
-    reg [10:0] pass_i_lo = 0, pass_i_hi = 0, pass_j_lo = 0, pass_j_hi = 0;
-    wire [15:0] obs_addr;
-    reg [15:0] obs_depth = 0;
+    reg [FRAME_SIDE_BITS-1:0] pass_i_lo = 0, pass_i_hi = 0, pass_j_lo = 0, pass_j_hi = 0;
+    wire [ADDR_BITS-1:0] obs_addr;
+    reg [DEPTH_BITS-1:0] obs_depth = 0;
     reg obs_edge = 0;
     wire px_valid, px_contour, pass_done, busy;
-    wire [15:0] px_depth;
-    wire [20:0] rendered, inliers, edges, edge_inliers;
+    wire [DEPTH_BITS-1:0] px_depth;
+    wire [COUNT_BITS-1:0] rendered, inliers, edges, edge_inliers;
 
     grip_depth_buffer dut (
         .clock(clock), .reset(1'b0), .size(size), .epsilon(epsilon), .depth_step(depth_step),
@@ -61,13 +69,13 @@ module tb_depth_buffer;
             #1 clock = 1;
             #1 clock = 0;
             e = mem[obs_base + (a < cells ? a : 0)];
-            obs_depth = e[15:0];
-            obs_edge = e[16];
+            obs_depth = e[DEPTH_BITS-1:0];
+            obs_edge = e[DEPTH_BITS];
             if (px_valid === 1'b1) begin
                 e = mem[px_base + got];
-                if (got >= pixels || px_depth !== e[15:0] || px_contour !== e[16]) begin
+                if (got >= pixels || px_depth !== e[DEPTH_BITS-1:0] || px_contour !== e[DEPTH_BITS]) begin
                     $display("mismatch: case %0d pixel %0d: depth %0d contour %b, expected %0d %b",
-                             c, got, px_depth, px_contour, e[15:0], e[16]);
+                             c, got, px_depth, px_contour, e[DEPTH_BITS-1:0], e[DEPTH_BITS]);
                     fail();
                 end
                 got = got + 1;
@@ -81,15 +89,15 @@ module tb_depth_buffer;
         $readmemh(VECTORS, mem, 0, WORDS - 1);
         base = 0;
         for (c = 0; c < CASES; c = c + 1) begin
-            size = mem[base][10:0];
-            epsilon = mem[base + 1][15:0];
-            depth_step = mem[base + 2][15:0];
+            size = mem[base][FRAME_SIDE_BITS-1:0];
+            epsilon = mem[base + 1][DEPTH_BITS-1:0];
+            depth_step = mem[base + 2][DEPTH_BITS-1:0];
             n = mem[base + 3];
             cells = size * size;
-            pass_i_lo = mem[base + 8][10:0];
-            pass_i_hi = mem[base + 9][10:0];
-            pass_j_lo = mem[base + 10][10:0];
-            pass_j_hi = mem[base + 11][10:0];
+            pass_i_lo = mem[base + 8][FRAME_SIDE_BITS-1:0];
+            pass_i_hi = mem[base + 9][FRAME_SIDE_BITS-1:0];
+            pass_j_lo = mem[base + 10][FRAME_SIDE_BITS-1:0];
+            pass_j_hi = mem[base + 11][FRAME_SIDE_BITS-1:0];
             pixels = mem[base + 12];
             pass = mem[base + 13];
             obs_base = base + 14 + n;
@@ -97,8 +105,8 @@ module tb_depth_buffer;
             got = 0;
             for (k = 0; k < n; k = k + 1) begin
                 frag_valid = 1;
-                frag_addr = mem[base + 14 + k][15:0];
-                frag_depth = mem[base + 14 + k][31:16];
+                frag_addr = mem[base + 14 + k][ADDR_BITS-1:0];
+                frag_depth = mem[base + 14 + k][ADDR_BITS +: DEPTH_BITS];
                 tick();
             end
             frag_valid = 0;
@@ -115,8 +123,8 @@ module tb_depth_buffer;
             end
             cycles = cycles + clocks;
             if (got != pixels || clocks != pass
-                || rendered !== mem[base + 4][20:0] || inliers !== mem[base + 5][20:0]
-                || edges !== mem[base + 6][20:0] || edge_inliers !== mem[base + 7][20:0]) begin
+                || rendered !== mem[base + 4][COUNT_BITS-1:0] || inliers !== mem[base + 5][COUNT_BITS-1:0]
+                || edges !== mem[base + 6][COUNT_BITS-1:0] || edge_inliers !== mem[base + 7][COUNT_BITS-1:0]) begin
                 $display("mismatch: case %0d: %0d pixels in %0d clocks, counts %0d %0d %0d %0d, expected %0d %0d %0d %0d",
                          c, got, clocks, rendered, inliers, edges, edge_inliers,
                          mem[base + 4], mem[base + 5], mem[base + 6], mem[base + 7]);

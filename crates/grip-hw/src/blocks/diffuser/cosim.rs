@@ -7,6 +7,9 @@ use crate::prim::dsp_mul::{sext, wrap};
 use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::Outcome;
+use grip_model::fixed::{
+    ANGLE_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS, SIGMA_BITS, TRANSLATION_BITS,
+};
 use grip_model::pose::PoseQ;
 use grip_model::rng::{Xorshift32, DOF};
 use grip_model::sampling::diffuse_q;
@@ -263,7 +266,14 @@ pub fn bench(cases: &[Case]) -> Bench {
         tb_name: "tb_diffuser",
         tb_text: include_str!("tb_diffuser.v"),
         vectors,
-        params: vec![("LATENCY", LATENCY.to_string())],
+        params: vec![
+            ("LATENCY", LATENCY.to_string()),
+            ("SIGMA_BITS", SIGMA_BITS.to_string()),
+            ("TRANSLATION_BITS", TRANSLATION_BITS.to_string()),
+            ("ANGLE_BITS", ANGLE_BITS.to_string()),
+            ("SAMPLE_INDEX_BITS", SAMPLE_INDEX_BITS.to_string()),
+            ("SAMPLE_COUNT_BITS", SAMPLE_COUNT_BITS.to_string()),
+        ],
         args: Vec::new(),
         defines: Vec::new(),
         cases: cases.len(),

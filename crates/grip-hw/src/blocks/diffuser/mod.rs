@@ -17,9 +17,12 @@
 
 pub mod cosim;
 
-use crate::blocks::gaussian_rng::{GaussianRng, LATENCY as GAUSS_LATENCY};
+use crate::blocks::gaussian_rng::{GaussianRng, GAUSS_BITS, LATENCY as GAUSS_LATENCY};
 use crate::prim::dsp_mul::DspMul27x18;
 use crate::prim::sync_ram::SyncRam;
+use grip_model::fixed::{
+    ANGLE_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS, SIGMA_BITS, TRANSLATION_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// Poses per bank.
@@ -31,18 +34,22 @@ const _: () = assert!(LATENCY == 6 && GAUSS_LATENCY == 3);
 /// Translation limit, 60 m in 1/256 mm.
 pub const T_LIMIT: u64 = 15_360_000;
 /// Width of translations in the buffer (two's complement; |t| <= 60 m needs 25 bits).
-pub const T_BITS: usize = 25;
+pub const T_BITS: usize = TRANSLATION_BITS;
+/// A DoF's noise `(g sigma) >> 16`, two's complement.
+pub const NOISE_BITS: usize = 20;
+/// A pose's address in the two banks: the bank, then the sample index.
+pub const POSE_ADDR_BITS: usize = SAMPLE_INDEX_BITS + 1;
 
 /// One DoF's noise: the DSP product `g sigma` and the deviate's sign extension.
 #[derive(LogicBlock)]
 pub struct NoiseLane {
     pub clock: Signal<In, Clock>,
     /// Gaussian deviate, Q.16 20-bit two's complement.
-    pub gauss: Signal<In, Bits<20>>,
+    pub gauss: Signal<In, Bits<GAUSS_BITS>>,
     /// Sigma of the DoF, unsigned.
-    pub sigma: Signal<In, Bits<17>>,
+    pub sigma: Signal<In, Bits<SIGMA_BITS>>,
     /// `(g sigma) >> 16` of the operands of two clocks earlier, 20-bit two's complement.
-    pub noise: Signal<Out, Bits<20>>,
+    pub noise: Signal<Out, Bits<NOISE_BITS>>,
     mul: DspMul27x18,
     fill: Constant<Bits<27>>,
 }
@@ -65,13 +72,13 @@ impl Logic for NoiseLane {
     fn update(&mut self) {
         self.mul.clock.next = self.clock.val();
         if self.gauss.val().get_bit(19) {
-            self.mul.a.next = bit_cast::<27, 20>(self.gauss.val()) | self.fill.val();
+            self.mul.a.next = bit_cast::<27, GAUSS_BITS>(self.gauss.val()) | self.fill.val();
         } else {
-            self.mul.a.next = bit_cast::<27, 20>(self.gauss.val());
+            self.mul.a.next = bit_cast::<27, GAUSS_BITS>(self.gauss.val());
         }
-        self.mul.b.next = bit_cast::<18, 17>(self.sigma.val());
+        self.mul.b.next = bit_cast::<18, SIGMA_BITS>(self.sigma.val());
         // an arithmetic shift by 16 of a two's-complement word is a bit selection
-        self.noise.next = self.mul.p.val().get_bits::<20>(16);
+        self.noise.next = self.mul.p.val().get_bits::<NOISE_BITS>(16);
     }
 }
 
@@ -82,7 +89,7 @@ pub struct SaturatingAdd {
     /// Translation, 25-bit two's complement.
     pub t: Signal<In, Bits<T_BITS>>,
     /// Noise, 20-bit two's complement.
-    pub noise: Signal<In, Bits<20>>,
+    pub noise: Signal<In, Bits<NOISE_BITS>>,
     /// `clamp(t + noise, -L, L)`, 25-bit two's complement.
     pub sum: Signal<Out, Bits<T_BITS>>,
     t_ext: Signal<Local, Bits<26>>,
@@ -129,9 +136,9 @@ impl Logic for SaturatingAdd {
             self.t_ext.next = bit_cast::<26, T_BITS>(self.t.val());
         }
         if self.noise.val().get_bit(19) {
-            self.n_ext.next = bit_cast::<26, 20>(self.noise.val()) | self.fill_n.val();
+            self.n_ext.next = bit_cast::<26, NOISE_BITS>(self.noise.val()) | self.fill_n.val();
         } else {
-            self.n_ext.next = bit_cast::<26, 20>(self.noise.val());
+            self.n_ext.next = bit_cast::<26, NOISE_BITS>(self.noise.val());
         }
         self.total.next = self.t_ext.val() + self.n_ext.val();
         self.biased.next = self.total.val() ^ self.sign26.val();
@@ -153,43 +160,43 @@ pub struct Diffuser {
     pub seed_dof: Signal<In, Bits<3>>,
     pub seed: Signal<In, Bits<32>>,
     /// Sigmas per DoF (held during a pass): translations in 1/256 mm, angles in binary units.
-    pub sigma_x: Signal<In, Bits<17>>,
-    pub sigma_y: Signal<In, Bits<17>>,
-    pub sigma_z: Signal<In, Bits<17>>,
-    pub sigma_roll: Signal<In, Bits<17>>,
-    pub sigma_pitch: Signal<In, Bits<17>>,
-    pub sigma_yaw: Signal<In, Bits<17>>,
+    pub sigma_x: Signal<In, Bits<SIGMA_BITS>>,
+    pub sigma_y: Signal<In, Bits<SIGMA_BITS>>,
+    pub sigma_z: Signal<In, Bits<SIGMA_BITS>>,
+    pub sigma_roll: Signal<In, Bits<SIGMA_BITS>>,
+    pub sigma_pitch: Signal<In, Bits<SIGMA_BITS>>,
+    pub sigma_yaw: Signal<In, Bits<SIGMA_BITS>>,
     /// The bank parents are read from; children go to the other one.
     pub bank: Signal<In, Bit>,
     /// Restart the child slot count at 0.
     pub start: Signal<In, Bit>,
     /// A parent index this clock.
     pub parent_valid: Signal<In, Bit>,
-    pub parent: Signal<In, Bits<10>>,
+    pub parent: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
     /// Host write port: address `{bank, index}`, the pose's six words.
     pub pose_we: Signal<In, Bit>,
-    pub pose_waddr: Signal<In, Bits<11>>,
+    pub pose_waddr: Signal<In, Bits<POSE_ADDR_BITS>>,
     pub w_tx: Signal<In, Bits<T_BITS>>,
     pub w_ty: Signal<In, Bits<T_BITS>>,
     pub w_tz: Signal<In, Bits<T_BITS>>,
-    pub w_roll: Signal<In, Bits<16>>,
-    pub w_pitch: Signal<In, Bits<16>>,
-    pub w_yaw: Signal<In, Bits<16>>,
+    pub w_roll: Signal<In, Bits<ANGLE_BITS>>,
+    pub w_pitch: Signal<In, Bits<ANGLE_BITS>>,
+    pub w_yaw: Signal<In, Bits<ANGLE_BITS>>,
     /// Host read port: address `{bank, index}`, pose one clock later.
-    pub pose_raddr: Signal<In, Bits<11>>,
+    pub pose_raddr: Signal<In, Bits<POSE_ADDR_BITS>>,
     pub r_tx: Signal<Out, Bits<T_BITS>>,
     pub r_ty: Signal<Out, Bits<T_BITS>>,
     pub r_tz: Signal<Out, Bits<T_BITS>>,
-    pub r_roll: Signal<Out, Bits<16>>,
-    pub r_pitch: Signal<Out, Bits<16>>,
-    pub r_yaw: Signal<Out, Bits<16>>,
+    pub r_roll: Signal<Out, Bits<ANGLE_BITS>>,
+    pub r_pitch: Signal<Out, Bits<ANGLE_BITS>>,
+    pub r_yaw: Signal<Out, Bits<ANGLE_BITS>>,
     /// Children still in the pipeline.
     pub busy: Signal<Out, Bit>,
     /// Children written since `start`.
-    pub written: Signal<Out, Bits<11>>,
+    pub written: Signal<Out, Bits<SAMPLE_COUNT_BITS>>,
     /// A child is written this clock: its slot and translation x, y (for the launch key).
     pub child_we: Signal<Out, Bit>,
-    pub child_slot: Signal<Out, Bits<10>>,
+    pub child_slot: Signal<Out, Bits<SAMPLE_INDEX_BITS>>,
     pub child_tx: Signal<Out, Bits<T_BITS>>,
     pub child_ty: Signal<Out, Bits<T_BITS>>,
     rng_x: GaussianRng,
@@ -207,55 +214,55 @@ pub struct Diffuser {
     sat_x: SaturatingAdd,
     sat_y: SaturatingAdd,
     sat_z: SaturatingAdd,
-    ram_tx: SyncRam<T_BITS, 11>,
-    ram_ty: SyncRam<T_BITS, 11>,
-    ram_tz: SyncRam<T_BITS, 11>,
-    ram_roll: SyncRam<16, 11>,
-    ram_pitch: SyncRam<16, 11>,
-    ram_yaw: SyncRam<16, 11>,
-    parent_addr: Signal<Local, Bits<11>>,
+    ram_tx: SyncRam<T_BITS, POSE_ADDR_BITS>,
+    ram_ty: SyncRam<T_BITS, POSE_ADDR_BITS>,
+    ram_tz: SyncRam<T_BITS, POSE_ADDR_BITS>,
+    ram_roll: SyncRam<ANGLE_BITS, POSE_ADDR_BITS>,
+    ram_pitch: SyncRam<ANGLE_BITS, POSE_ADDR_BITS>,
+    ram_yaw: SyncRam<ANGLE_BITS, POSE_ADDR_BITS>,
+    parent_addr: Signal<Local, Bits<POSE_ADDR_BITS>>,
     /// The parent's address one and two clocks after its `parent_valid` (read then).
-    pa1: DFF<Bits<11>>,
-    pa2: DFF<Bits<11>>,
-    child_addr: Signal<Local, Bits<11>>,
+    pa1: DFF<Bits<POSE_ADDR_BITS>>,
+    pa2: DFF<Bits<POSE_ADDR_BITS>>,
+    child_addr: Signal<Local, Bits<POSE_ADDR_BITS>>,
     // the parent pose travels beside the DSPs: stage 4 and 5 copies
     p2_tx: DFF<Bits<T_BITS>>,
     p2_ty: DFF<Bits<T_BITS>>,
     p2_tz: DFF<Bits<T_BITS>>,
-    p2_roll: DFF<Bits<16>>,
-    p2_pitch: DFF<Bits<16>>,
-    p2_yaw: DFF<Bits<16>>,
+    p2_roll: DFF<Bits<ANGLE_BITS>>,
+    p2_pitch: DFF<Bits<ANGLE_BITS>>,
+    p2_yaw: DFF<Bits<ANGLE_BITS>>,
     p3_tx: DFF<Bits<T_BITS>>,
     p3_ty: DFF<Bits<T_BITS>>,
     p3_tz: DFF<Bits<T_BITS>>,
-    p3_roll: DFF<Bits<16>>,
-    p3_pitch: DFF<Bits<16>>,
-    p3_yaw: DFF<Bits<16>>,
+    p3_roll: DFF<Bits<ANGLE_BITS>>,
+    p3_pitch: DFF<Bits<ANGLE_BITS>>,
+    p3_yaw: DFF<Bits<ANGLE_BITS>>,
     // the child, written at stage 6
     c_tx: DFF<Bits<T_BITS>>,
     c_ty: DFF<Bits<T_BITS>>,
     c_tz: DFF<Bits<T_BITS>>,
-    c_roll: DFF<Bits<16>>,
-    c_pitch: DFF<Bits<16>>,
-    c_yaw: DFF<Bits<16>>,
+    c_roll: DFF<Bits<ANGLE_BITS>>,
+    c_pitch: DFF<Bits<ANGLE_BITS>>,
+    c_yaw: DFF<Bits<ANGLE_BITS>>,
     valid: DFF<Bits<LATENCY>>,
-    slot: DFF<Bits<11>>,
-    slot1: DFF<Bits<10>>,
-    slot2: DFF<Bits<10>>,
-    slot3: DFF<Bits<10>>,
-    slot4: DFF<Bits<10>>,
-    slot5: DFF<Bits<10>>,
-    slot6: DFF<Bits<10>>,
-    count: DFF<Bits<11>>,
+    slot: DFF<Bits<SAMPLE_COUNT_BITS>>,
+    slot1: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    slot2: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    slot3: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    slot4: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    slot5: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    slot6: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    count: DFF<Bits<SAMPLE_COUNT_BITS>>,
     dof_x: Constant<Bits<3>>,
     dof_y: Constant<Bits<3>>,
     dof_z: Constant<Bits<3>>,
     dof_roll: Constant<Bits<3>>,
     dof_pitch: Constant<Bits<3>>,
     dof_yaw: Constant<Bits<3>>,
-    bank_bit: Constant<Bits<11>>,
-    one11: Constant<Bits<11>>,
-    zero11: Constant<Bits<11>>,
+    bank_bit: Constant<Bits<POSE_ADDR_BITS>>,
+    one11: Constant<Bits<SAMPLE_COUNT_BITS>>,
+    zero11: Constant<Bits<SAMPLE_COUNT_BITS>>,
     zero_valid: Constant<Bits<LATENCY>>,
     first_valid: Constant<Bits<LATENCY>>,
 }
@@ -400,11 +407,17 @@ impl Logic for Diffuser {
         self.rng_yaw.step.next = self.parent_valid.val();
         // stage 0: the parent's address in the current bank (read at stage 2)
         if self.bank.val() {
-            self.parent_addr.next = bit_cast::<11, 10>(self.parent.val()) | self.bank_bit.val();
-            self.child_addr.next = bit_cast::<11, 10>(self.slot6.q.val());
+            self.parent_addr.next =
+                bit_cast::<POSE_ADDR_BITS, SAMPLE_INDEX_BITS>(self.parent.val())
+                    | self.bank_bit.val();
+            self.child_addr.next =
+                bit_cast::<POSE_ADDR_BITS, SAMPLE_INDEX_BITS>(self.slot6.q.val());
         } else {
-            self.parent_addr.next = bit_cast::<11, 10>(self.parent.val());
-            self.child_addr.next = bit_cast::<11, 10>(self.slot6.q.val()) | self.bank_bit.val();
+            self.parent_addr.next =
+                bit_cast::<POSE_ADDR_BITS, SAMPLE_INDEX_BITS>(self.parent.val());
+            self.child_addr.next =
+                bit_cast::<POSE_ADDR_BITS, SAMPLE_INDEX_BITS>(self.slot6.q.val())
+                    | self.bank_bit.val();
         }
         // stage 2: the parent's read (its deviates leave the streams' DSPs a clock later)
         self.pa1.d.next = self.parent_addr.val();
@@ -440,7 +453,7 @@ impl Logic for Diffuser {
             self.slot.d.next = self.zero11.val();
             self.count.d.next = self.zero11.val();
         }
-        self.slot1.d.next = self.slot.q.val().get_bits::<10>(0);
+        self.slot1.d.next = self.slot.q.val().get_bits::<SAMPLE_INDEX_BITS>(0);
         self.slot2.d.next = self.slot1.q.val();
         self.slot3.d.next = self.slot2.q.val();
         self.slot4.d.next = self.slot3.q.val();
@@ -482,9 +495,12 @@ impl Logic for Diffuser {
         self.c_tx.d.next = self.sat_x.sum.val();
         self.c_ty.d.next = self.sat_y.sum.val();
         self.c_tz.d.next = self.sat_z.sum.val();
-        self.c_roll.d.next = self.p3_roll.q.val() + self.lane_roll.noise.val().get_bits::<16>(0);
-        self.c_pitch.d.next = self.p3_pitch.q.val() + self.lane_pitch.noise.val().get_bits::<16>(0);
-        self.c_yaw.d.next = self.p3_yaw.q.val() + self.lane_yaw.noise.val().get_bits::<16>(0);
+        self.c_roll.d.next =
+            self.p3_roll.q.val() + self.lane_roll.noise.val().get_bits::<ANGLE_BITS>(0);
+        self.c_pitch.d.next =
+            self.p3_pitch.q.val() + self.lane_pitch.noise.val().get_bits::<ANGLE_BITS>(0);
+        self.c_yaw.d.next =
+            self.p3_yaw.q.val() + self.lane_yaw.noise.val().get_bits::<ANGLE_BITS>(0);
         // stage 6: the child into the other bank, or else the host's write
         if self.valid.q.val().get_bit(5) {
             // bit LATENCY - 1 (a literal: the emitter would print the constant's name)
