@@ -72,3 +72,81 @@ fn a_counter_simulated_in_icarus_toggles_bit_k_2_to_the_minus_k_as_often_as_bit_
         "{saif}"
     );
 }
+
+/// A small detection's activity through the block-design wrapper in Verilator: the run is still
+/// checked word for word, the VCD never reaches the disk, and the counts are the ones the design
+/// must make. The CYCLES counter counts from 0 once per busy clock, so its bit k toggles
+/// floor(C / 2^k) times for the C the register reads; the clock rises once per bench clock, and
+/// the SAIF puts those clocks at 5 ns each.
+#[test]
+fn a_detections_activity_counts_what_the_accelerator_does() {
+    use grip_hw::accelerator::cosim::{self as acc, ACTIVITY_CLOCK, ACTIVITY_ROOT};
+    use grip_hw::accelerator::top::AcceleratorConfig;
+    let hw = AcceleratorConfig {
+        cores: 2,
+        max_size: 24,
+        max_vertices: 256,
+        max_triangles: 512,
+    };
+    let mesh = grip_model::shapes::ellipsoid([0.02, 0.015, 0.01], 12, 8);
+    let job = acc::job_for_mesh(&mesh, 24, 5, 2, 7, (1.0, 1.5)).unwrap();
+    let dir = work_dir(Path::new(env!("CARGO_TARGET_TMPDIR")), "saif_accelerator");
+    let (out, a) = acc::activity(&hw, &job, &dir, &mut |_| {}).unwrap();
+    assert!(out.bit_exact(), "{out:?}");
+    assert_eq!(out.cases, acc::checks(&job.program()));
+    assert!(
+        std::fs::read_dir(&dir).unwrap().all(|e| !e
+            .unwrap()
+            .path()
+            .to_string_lossy()
+            .ends_with(".vcd")),
+        "a VCD was written to {}",
+        dir.display()
+    );
+    let busy = out.cycles;
+    assert!(busy > 100, "{out:?}");
+    let counter = format!("{ACTIVITY_ROOT}.accelerator.cycles$q");
+    for k in 0..32 {
+        let t = a.toggles(&counter, Some(k)).unwrap();
+        assert_eq!(t.tc, busy >> k, "CYCLES bit {k}: {t:?}");
+        assert_eq!(t.tx, 0, "CYCLES bit {k}: {t:?}");
+    }
+    let clocks = a.clock_cycles(ACTIVITY_CLOCK).unwrap();
+    // the bench's clocks: the configuration, the load and the AXI polling around the busy ones
+    assert!(clocks > busy, "{clocks} clocks, {busy} busy");
+    let d = a.design_activity(ACTIVITY_ROOT, ACTIVITY_CLOCK).unwrap();
+    assert_eq!(d.cycles, clocks);
+    assert!(
+        d.registers.bits > 1000 && d.other.bits > d.registers.bits,
+        "{d:?}"
+    );
+    let rate = d.registers.rate(d.cycles);
+    assert!(rate > 0.0 && rate < 1.0, "{d:?}");
+    let saif = acc::activity_saif(&a).unwrap();
+    assert!(
+        saif.contains(&format!("(TIMESCALE 1 ps)\n(DURATION {})", clocks * 5000)),
+        "{}",
+        &saif[..400]
+    );
+    // the design's nets under the path Vivado's read_saif -strip_path tb finds them at
+    let at = |s: &str| saif.find(s).unwrap_or_else(|| panic!("no {s}"));
+    assert!(at("(INSTANCE tb\n") < at("(INSTANCE grip_system_i\n"));
+    assert!(at("(INSTANCE grip_system_i\n") < at("(INSTANCE grip_accelerator_0\n"));
+    assert!(at("(INSTANCE grip_accelerator_0\n") < at("(INSTANCE inst\n"));
+    assert!(at("(INSTANCE inst\n") < at("(INSTANCE accelerator\n"));
+    assert!(!saif.contains("(INSTANCE tb_accelerator"));
+    // the wrapper's clock: two toggles per clock, high about half the time
+    let aclk = saif
+        .lines()
+        .find(|l| l.trim_start().starts_with("(aclk "))
+        .unwrap();
+    assert!(
+        aclk.ends_with(&format!("(TC {}) (IG 0))", 2 * clocks)),
+        "{aclk}"
+    );
+    let bit0 = saif
+        .lines()
+        .find(|l| l.trim_start().starts_with("(cycles\\$q\\[0\\] "))
+        .unwrap();
+    assert!(bit0.contains(&format!("(TX 0) (TC {busy})")), "{bit0}");
+}

@@ -7,6 +7,7 @@ use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
 use crate::accelerator::axi::STREAM_BITS;
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
+use crate::flow::saif::{Activity, SaifView};
 use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
 use crate::verify::bench::{Bench, Probe};
@@ -796,6 +797,40 @@ pub fn run_through_block_design(
 ) -> Result<Outcome, String> {
     let b = bench_of_jobs(hw, jobs, Design::BlockDesign)?;
     crate::verify::bench::run_streaming(&b, sim, work, on_line).map(|(o, _, _)| o)
+}
+
+/// A detection's switching activity: `job` run through the block-design wrapper of the build
+/// `hw` in Verilator with the bench's VCD dump, streamed into [`Activity`] as it is written, and
+/// checked word for word against the model as every run is. The activity's nets are under
+/// [`ACTIVITY_ROOT`], its clock [`ACTIVITY_CLOCK`].
+pub fn activity(
+    hw: &AcceleratorConfig,
+    job: &Job,
+    work: &Path,
+    on_line: &mut dyn FnMut(&str),
+) -> Result<(Outcome, Activity), String> {
+    let b = bench_of_jobs(hw, std::slice::from_ref(job), Design::BlockDesign)?;
+    crate::verify::bench::run_with_activity(&b, work, on_line)
+}
+
+/// The design's scope in the bench's VCD (Verilator's `TOP`, the bench, its `dut`).
+pub const ACTIVITY_ROOT: &str = "TOP.tb_accelerator.dut";
+/// The bench's clock in its VCD.
+pub const ACTIVITY_CLOCK: &str = "TOP.tb_accelerator.clock";
+
+/// The SAIF of an [`activity`] for the Vivado flow's `read_saif`: the design's nets at their
+/// paths in the block design, in time of the 200 MHz clock.
+pub fn activity_saif(a: &Activity) -> Result<String, String> {
+    use crate::flow::vivado::{CLOCK_HZ, SAIF_INSTANCE};
+    a.saif_view(
+        "grip report --activity (Verilator VCD)",
+        &SaifView {
+            root: ACTIVITY_ROOT,
+            instance: &SAIF_INSTANCE,
+            clock: ACTIVITY_CLOCK,
+            period_ps: 1_000_000_000_000 / CLOCK_HZ,
+        },
+    )
 }
 
 /// A host program on one build of `design`: in rust-hdl (the accelerator itself) or a bench.

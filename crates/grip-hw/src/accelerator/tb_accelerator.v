@@ -21,6 +21,8 @@
 // checks any trace word handed over on that edge (during the AXI4-Lite transactions too) against
 // the next expected one. Stops at the first mismatch with $fatal; prints "cycles: C" (the CYCLES
 // register of each run, summed), "compared: C cases, W words" (counted) and "bit-exact: K/N".
+// Built with GRIP_VCD defined (and Verilator's --trace), +VCD=FILE dumps the whole run as a VCD
+// for the switching activity (verify/bench.rs, `grip report --activity`).
 `timescale 1ns/1ps
 module tb_accelerator;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
@@ -203,6 +205,14 @@ module tb_accelerator;
             rready = 0;
         end
     endtask
+
+`ifdef GRIP_VCD
+    reg [8*4096-1:0] vcd_file;
+    initial if ($value$plusargs("VCD=%s", vcd_file)) begin
+        $dumpfile(vcd_file);
+        $dumpvars(0, dut);
+    end
+`endif
 
     initial begin
         read_bench_args();

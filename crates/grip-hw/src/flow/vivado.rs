@@ -10,6 +10,19 @@ use crate::flow::rtl::WRAPPER;
 /// Name of the block design (and of its wrapper, `<name>_wrapper`).
 pub const DESIGN: &str = "grip_system";
 
+/// The accelerator's cell in the block design.
+pub const ACCEL_CELL: &str = "grip_accelerator_0";
+/// The switching activity the flow reads before `report_power` when it is there, beside
+/// `build.tcl` (`grip report --activity` writes it, `grip build --activity` puts it there).
+pub const ACTIVITY_SAIF: &str = "grip_activity.saif";
+/// The SAIF's top instance, which `read_saif -strip_path` takes off: below it the nets sit at
+/// their paths in the synthesized design.
+pub const SAIF_TOP: &str = "tb";
+/// The instance path of the accelerator's wrapper in a SAIF: the SAIF's top, the block design's
+/// instance in its wrapper, the cell, and `inst`, the name Vivado gives a module reference's
+/// instance in the cell's generated wrapper.
+pub const SAIF_INSTANCE: [&str; 4] = [SAIF_TOP, "grip_system_i", ACCEL_CELL, "inst"];
+
 /// The accelerator's clock: the clocking wizard's output, which the AXI interfaces, the DMA and
 /// the interconnects share (the paper's 200 MHz).
 pub const CLOCK_HZ: u64 = 200_000_000;
@@ -53,6 +66,7 @@ pub fn build_tcl(rtl_files: &[String]) -> String {
 #     vivado -mode batch -source build.tcl
 # Writes out/: {DESIGN}.bit, {DESIGN}.xsa (for PetaLinux and Vitis), utilization, timing and power
 # reports, checkpoints, clock.txt (the accelerator's clock as the block design made it), wns.txt.
+# The power report reads the switching activity in {ACTIVITY_SAIF} when it is beside this script.
 # Stops before the bitstream when a path misses the clock after routing (see the end).
 set here [file dirname [file normalize [info script]]]
 set root [file dirname $here]
@@ -105,6 +119,15 @@ report_utilization -file [file join $out utilization.rpt]
 report_utilization -hierarchical -file [file join $out utilization_hierarchical.rpt]
 report_timing_summary -max_paths 20 -file [file join $out timing_summary.rpt]
 report_timing -max_paths 50 -sort_by group -file [file join $out timing_paths.rpt]
+# switching activity from simulation (`grip report --activity`, put here by `grip build
+# --activity`); without it report_power assumes Vivado's default toggle rates
+set grip_saif [file join $here {ACTIVITY_SAIF}]
+if {{[file exists $grip_saif]}} {{
+    read_saif -strip_path {SAIF_TOP} $grip_saif
+    puts "switching activity: $grip_saif"
+}} else {{
+    puts "switching activity: none ({ACTIVITY_SAIF} absent), report_power assumes the default toggle rates"
+}}
 report_power -file [file join $out power.rpt]
 # no bitstream from a design that misses its clock: every latency figure assumes it. Set
 # GRIP_ALLOW_NEGATIVE_SLACK=1 in the environment to write one anyway (for a lab test)
@@ -172,7 +195,7 @@ connect_bd_net [get_bd_pins clk_wiz_0/clk_out1] [get_bd_pins proc_sys_reset_0/sl
 connect_bd_net [get_bd_pins zynq_ultra_ps_e_0/pl_resetn0] [get_bd_pins proc_sys_reset_0/ext_reset_in]
 connect_bd_net [get_bd_pins clk_wiz_0/locked] [get_bd_pins proc_sys_reset_0/dcm_locked]
 
-set acc [create_bd_cell -type module -reference {WRAPPER} grip_accelerator_0]
+set acc [create_bd_cell -type module -reference {WRAPPER} {ACCEL_CELL}]
 # the accelerator's reset: the processor-system reset of its clock (held until the MMCM locks)
 connect_bd_net [get_bd_pins proc_sys_reset_0/peripheral_aresetn] [get_bd_pins grip_accelerator_0/aresetn]
 
@@ -241,4 +264,23 @@ generate_target all [get_files {DESIGN}.bd]
 read_verilog [make_wrapper -files [get_files {DESIGN}.bd] -top]
 "#
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_saif_instance_path_is_the_block_designs() {
+        assert_eq!(SAIF_INSTANCE[1], format!("{DESIGN}_i"));
+        let bd = block_design_tcl();
+        assert!(
+            bd.contains(&format!("-reference {WRAPPER} {ACCEL_CELL}]")),
+            "{bd}"
+        );
+        let build = build_tcl(&[]);
+        let saif = build.find("read_saif -strip_path tb").unwrap();
+        let power = build.find("report_power").unwrap();
+        assert!(build.find("route_design").unwrap() < saif && saif < power);
+    }
 }

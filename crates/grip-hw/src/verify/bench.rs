@@ -2,6 +2,7 @@
 //! its verdict. The benches are compiled into the library, so `grip cosim` works from any folder.
 
 use super::{Outcome, Sim};
+use crate::flow::saif::Activity;
 use crate::tools::Tool;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -120,10 +121,15 @@ pub const BENCH_HEADER: (&str, &str) = ("grip_bench.vh", include_str!("grip_benc
 /// Flags of every Verilator bench build.
 const VERILATOR_FLAGS: [&str; 5] = ["--binary", "-O2", "-Wno-fatal", "-Wno-lint", "-Wno-style"];
 
-/// The Verilator build of `b` with its vector memory `depth` deep, from the cache or built into
-/// it; returns the simulation binary. The build goes to a folder of its own and is renamed into
-/// place when complete, so runs in parallel never see half a build.
-fn verilator_binary(b: &Bench, depth: usize) -> Result<PathBuf, String> {
+/// The macro a bench's VCD dump sits behind (`+VCD=FILE` then dumps the run); a Verilator build
+/// with it defined also gets `--trace`.
+pub const VCD_DEFINE: &str = "GRIP_VCD";
+
+/// The Verilator build of `b` with its vector memory `depth` deep (with `trace`, the build that
+/// can dump a VCD), from the cache or built into it; returns the simulation binary. The build
+/// goes to a folder of its own and is renamed into place when complete, so runs in parallel
+/// never see half a build.
+fn verilator_binary(b: &Bench, depth: usize, trace: bool) -> Result<PathBuf, String> {
     use std::hash::{Hash, Hasher};
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (
@@ -136,6 +142,7 @@ fn verilator_binary(b: &Bench, depth: usize) -> Result<PathBuf, String> {
         &b.defines,
         depth,
         VERILATOR_FLAGS,
+        trace,
     )
         .hash(&mut h);
     let cache = cache_dir();
@@ -172,6 +179,9 @@ fn verilator_binary(b: &Bench, depth: usize) -> Result<PathBuf, String> {
     }
     cmd.arg(format!("-GDEPTH={depth}"));
     cmd.args(b.defines.iter().map(|d| format!("-D{d}")));
+    if trace {
+        cmd.args(["--trace", &format!("-D{VCD_DEFINE}")]);
+    }
     let (ok, text) = tool_output(cmd.arg(&tb).arg(&rtl), Tool::Verilator)?;
     if !ok {
         let _ = std::fs::remove_dir_all(&fresh);
@@ -197,9 +207,9 @@ fn verilator_binary(b: &Bench, depth: usize) -> Result<PathBuf, String> {
 }
 
 /// Write the sources and the vectors into `work` and get the bench built: from the shared
-/// cache in Verilator, compiled in `work` by Icarus. Returns the command that runs
-/// the simulation, with the run-time arguments.
-fn build(b: &Bench, sim: Sim, work: &Path) -> Result<Command, String> {
+/// cache in Verilator (with `trace`, the build that can dump a VCD), compiled in `work` by
+/// Icarus. Returns the command that runs the simulation, with the run-time arguments.
+fn build(b: &Bench, sim: Sim, work: &Path, trace: bool) -> Result<Command, String> {
     std::fs::create_dir_all(work).map_err(|e| format!("cannot create {}: {e}", work.display()))?;
     let write = |name: &str, text: &str| -> Result<PathBuf, String> {
         let p = work.join(name);
@@ -222,7 +232,7 @@ fn build(b: &Bench, sim: Sim, work: &Path) -> Result<Command, String> {
     write(BENCH_HEADER.0, BENCH_HEADER.1)?;
     match sim {
         Sim::Verilator => {
-            let mut run = Command::new(verilator_binary(b, depth)?);
+            let mut run = Command::new(verilator_binary(b, depth, trace)?);
             run.current_dir(work).args(&args);
             Ok(run)
         }
@@ -279,8 +289,51 @@ pub fn run_streaming(
     work: &Path,
     on_line: &mut dyn FnMut(&str),
 ) -> Result<(Outcome, String, f64), String> {
+    let cmd = build(b, sim, work, false)?;
+    run_command(b, sim, cmd, on_line)
+}
+
+/// [`run_streaming`] in Verilator with the bench's VCD dump on: the run and its switching
+/// activity ([`Activity`]). The VCD goes through a pipe into [`Activity::from_reader`] while the
+/// simulation writes it, so a detection's gigabytes never reach the disk. Only a bench that
+/// dumps under [`VCD_DEFINE`] (`tb_accelerator.v`) gives an activity; any other is an error.
+pub fn run_with_activity(
+    b: &Bench,
+    work: &Path,
+    on_line: &mut dyn FnMut(&str),
+) -> Result<(Outcome, Activity), String> {
+    if !b.tb_text.contains(VCD_DEFINE) {
+        return Err(format!("{} dumps no VCD", b.tb_name));
+    }
+    let mut cmd = build(b, Sim::Verilator, work, true)?;
+    let (vcd, vcd_in) = std::io::pipe().map_err(|e| format!("cannot make a pipe: {e}"))?;
+    // the pipe's write end is the bench's standard input, which it never reads; opening
+    // /dev/stdin (Linux: /proc/self/fd/0) for writing opens that pipe again, so $dumpfile
+    // writes into it
+    cmd.stdin(vcd_in).arg("+VCD=/dev/stdin");
+    let reader = std::thread::spawn(move || {
+        Activity::from_reader(std::io::BufReader::with_capacity(1 << 20, vcd))
+    });
+    let run = run_command(b, Sim::Verilator, cmd, on_line);
+    let activity = reader
+        .join()
+        .map_err(|_| "the VCD reader panicked".to_string())?;
+    let (outcome, _, _) = run?;
+    Ok((
+        outcome,
+        activity.map_err(|e| format!("{}: {e}", b.tb_name))?,
+    ))
+}
+
+/// Runs a built bench and reads its verdict (see [`run`]). `cmd` is dropped once the child
+/// runs, so that a pipe it hands the child closes when the child exits.
+fn run_command(
+    b: &Bench,
+    sim: Sim,
+    mut cmd: Command,
+    on_line: &mut dyn FnMut(&str),
+) -> Result<(Outcome, String, f64), String> {
     use std::io::BufRead;
-    let mut cmd = build(b, sim, work)?;
     let started = std::time::Instant::now();
     let what = if sim == Sim::Icarus {
         "iverilog"
@@ -294,6 +347,7 @@ pub fn run_streaming(
         .map_err(|e| {
             format!("cannot run {what} ({e}); install it with `apt-get install -y {what}`")
         })?;
+    drop(cmd);
     let mut text = String::new();
     if let Some(out) = child.stdout.take() {
         for line in std::io::BufReader::new(out).lines() {
