@@ -20,7 +20,10 @@
 #     --wns NS (default 0.1), and a negative one must stop the flow with an error
 #   - the accelerator's aresetn driven by a processor-system reset's peripheral_aresetn that is
 #     synchronous to the accelerator's clock (AXI: ARESETn, synchronous to ACLK)
-# Prints "read N files", "clock HZ" and "address SEGMENT OFFSET" lines.
+#   - read_saif (the switching activity, when the flow has a SAIF) on the routed design, before
+#     report_power, with -strip_path (the SAIF's bench instance above the design's top)
+# Prints "read N files", "clock HZ", "address SEGMENT OFFSET" and "power activity: SAIF|default"
+# lines.
 set ::board [expr {[lsearch $argv --no-board] < 0}]
 set ::wns 0.1
 if {[set at [lsearch $argv --wns]] >= 0} { set ::wns [lindex $argv [expr {$at + 1}]] }
@@ -33,6 +36,7 @@ set ::pinned [dict create]
 set ::connected_slaves {}
 set ::bitstream 0
 set ::xsa 0
+set ::saif ""
 
 proc fail {why} { puts "rule: $why"; exit 1 }
 proc did {what} { lappend ::done $what }
@@ -121,6 +125,15 @@ proc write_bitstream {args} {
 }
 proc get_timing_paths {args} { if {[done? route_design]} { set ::slack_read 1 }; return timing_path_1 }
 proc route_design {args} { did route_design }
+proc read_saif {args} {
+    if {![done? route_design]} { fail "read_saif before route_design: the activity annotates the routed nets" }
+    if {[done? report_power]} { fail "read_saif after report_power, which then used the default toggle rates" }
+    if {[lsearch $args -strip_path] < 0} { fail "read_saif without -strip_path: the SAIF's bench instance hides the design's nets" }
+    set f [lindex $args end]
+    lappend ::read $f
+    set ::saif $f
+}
+proc report_power {args} { did report_power }
 proc write_hw_platform {args} {
     if {!$::bitstream} { fail "write_hw_platform before write_bitstream" }
     if {[lsearch $args -fixed] < 0 || [lsearch $args -include_bit] < 0} {
@@ -205,3 +218,5 @@ if {!$::xsa} { fail "no write_hw_platform: the flow writes no XSA" }
 puts "read [llength $::read] files"
 puts "clock $hz"
 dict for {seg offset} $::pinned { puts "address $seg $offset" }
+if {![done? report_power]} { fail "no report_power" }
+puts "power activity: [expr {$::saif eq {} ? {default} : $::saif}]"

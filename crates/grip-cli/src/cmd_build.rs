@@ -37,6 +37,11 @@ pub struct BuildArgs {
     /// 200 MHz clock (reports/timing.md, docs/timing.md).
     #[arg(long)]
     pub require_timing: bool,
+    /// Switching activity for Vivado's power report: a SAIF file from `grip report --activity`,
+    /// copied to vivado/grip_activity.saif, which build.tcl reads before report_power (without
+    /// it Vivado assumes its default toggle rates).
+    #[arg(long, value_name = "SAIF")]
+    pub activity: Option<PathBuf>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -277,6 +282,7 @@ pub fn run(a: BuildArgs) -> Result<ExitCode, InputError> {
             "--require-timing needs the Yosys netlists: leave out --no-synth",
         ));
     }
+    let activity = a.activity.as_deref().map(read_activity).transpose()?;
     let out = a.out.clone();
     let name = out
         .file_name()
@@ -295,7 +301,14 @@ pub fn run(a: BuildArgs) -> Result<ExitCode, InputError> {
     }
     let stage = parent.join(format!(".{name}.tmp-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&stage);
-    let result = assemble(&hw, &stage, a.no_synth, a.require_timing).and_then(|summary| {
+    let result = assemble(
+        &hw,
+        &stage,
+        a.no_synth,
+        a.require_timing,
+        activity.as_deref(),
+    )
+    .and_then(|summary| {
         let old = parent.join(format!(".{name}.old.tmp-{}", std::process::id()));
         if out.exists() {
             std::fs::rename(&out, &old).map_err(|e| {
@@ -323,6 +336,21 @@ pub fn run(a: BuildArgs) -> Result<ExitCode, InputError> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The SAIF of `--activity`, if it is one `grip report --activity` wrote (the accelerator's cell
+/// in the block design).
+fn read_activity(path: &Path) -> Result<String, InputError> {
+    let bad = |why: String| InputError::new(format!("--activity '{}': {why}", path.display()));
+    let text = std::fs::read_to_string(path).map_err(|e| bad(format!("cannot read: {e}")))?;
+    let cell = format!("(INSTANCE {}\n", vivado::ACCEL_CELL);
+    if !text.starts_with("(SAIFILE") || !text.contains(&cell) {
+        return Err(bad(format!(
+            "not a SAIF of the block design's {} (write one with grip report --activity)",
+            vivado::ACCEL_CELL
+        )));
+    }
+    Ok(text)
+}
+
 fn write(dir: &Path, rel: &str, text: &str) -> Result<(), InputError> {
     let p = dir.join(rel);
     if let Some(d) = p.parent() {
@@ -339,6 +367,7 @@ fn assemble(
     dir: &Path,
     no_synth: bool,
     require_timing: bool,
+    activity: Option<&str>,
 ) -> Result<Vec<String>, InputError> {
     let files = rtl::files(hw);
     for (n, text) in &files {
@@ -348,6 +377,9 @@ fn assemble(
     let names: Vec<String> = files.iter().map(|(n, _)| n.clone()).collect();
     write(dir, "vivado/build.tcl", &vivado::build_tcl(&names))?;
     write(dir, "vivado/block_design.tcl", &vivado::block_design_tcl())?;
+    if let Some(saif) = activity {
+        write(dir, &format!("vivado/{}", vivado::ACTIVITY_SAIF), saif)?;
+    }
     write(dir, "constraints/zcu102.xdc", XDC)?;
     write(
         dir,

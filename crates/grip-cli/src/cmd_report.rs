@@ -81,6 +81,13 @@ pub struct ReportArgs {
     /// The stall rule's minimum rise of the best weight, 0..=1.
     #[arg(long, value_name = "W", default_value_t = 0.0)]
     pub min_gain: f64,
+    /// Also run the first detection through the block-design wrapper with its VCD dump, and write
+    /// its switching activity (every net's T0, T1 and TC, at 200 MHz) as a SAIF file for
+    /// Vivado's power report: `grip build --activity FILE` puts it where build.tcl reads it. The
+    /// VCD streams into the converter and never reaches the disk; the run takes several times
+    /// as long as the plain one.
+    #[arg(long, value_name = "SAIF")]
+    pub activity: Option<PathBuf>,
 }
 
 /// One simulated detection: its class, where it comes from (a scene's detection, or generated)
@@ -144,6 +151,19 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     }
     let frame_scale = FrameScale::parse(&a.frame_scale)?;
     let stall = crate::cmd_estimate::stall_rule(a.patience, a.min_gain)?;
+    if let Some(path) = &a.activity {
+        let parent = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        if !parent.is_dir() {
+            return Err(InputError::new(format!(
+                "--activity '{}': folder '{}' does not exist",
+                path.display(),
+                parent.display()
+            )));
+        }
+    }
     if a.per_class == 0 {
         return Err(InputError::new("--per-class 0: expected at least 1"));
     }
@@ -211,10 +231,14 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             work.display()
         ))
     })?;
+    let secs = started.elapsed().as_secs_f64();
+    let activity = match &a.activity {
+        Some(path) => Some(activity_run(&hw, &cases[0], path, &work.join("activity"))?),
+        None => None,
+    };
     if a.work.is_none() {
         let _ = std::fs::remove_dir_all(&work);
     }
-    let secs = started.elapsed().as_secs_f64();
     let (k_sim, d) = (a.iterations, a.detection_iterations);
     let figures: Vec<Figures> = results
         .iter()
@@ -301,6 +325,12 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             cases.len()
         ));
     }
+    if let Some(lines) = activity {
+        say("");
+        for l in lines {
+            say(&l);
+        }
+    }
     let res = a.build.join("reports/resources.md");
     if let Ok(text) = std::fs::read_to_string(&res) {
         say(&format!(
@@ -312,6 +342,69 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The first detection's switching activity through the block-design wrapper, written to `path`
+/// as a SAIF file; returns the lines that report it.
+fn activity_run(
+    hw: &grip_hw::accelerator::top::AcceleratorConfig,
+    case: &Case,
+    path: &Path,
+    work: &Path,
+) -> Result<Vec<String>, InputError> {
+    use grip_hw::accelerator::cosim::{activity, activity_saif, ACTIVITY_CLOCK, ACTIVITY_ROOT};
+    let what = format!("{}{}", case.class.name, origin_text(case.origin));
+    say(&format!(
+        "switching activity: simulating {what} through {} with its VCD dump",
+        grip_hw::flow::rtl::WRAPPER
+    ));
+    let bar = crate::common::spinner("simulating and reading the VCD");
+    let started = std::time::Instant::now();
+    let run = activity(hw, &case.job, work, &mut |_| {});
+    bar.finish_and_clear();
+    let fail = |e: String| {
+        InputError::new(format!(
+            "--activity: {} (work folder {})",
+            e.lines().next().unwrap_or(""),
+            work.display()
+        ))
+    };
+    let (out, act) = run.map_err(fail)?;
+    if !out.bit_exact() {
+        return Err(fail(format!(
+            "the traced run of {what} differs from the model: {}",
+            out.mismatch.unwrap_or_default()
+        )));
+    }
+    let saif = activity_saif(&act).map_err(fail)?;
+    let d = act
+        .design_activity(ACTIVITY_ROOT, ACTIVITY_CLOCK)
+        .map_err(fail)?;
+    write_all_or_nothing(&[(path.to_path_buf(), saif.into_bytes())])?;
+    let pct = |c: &grip_hw::flow::saif::ClassActivity| 100.0 * c.rate(d.cycles);
+    Ok(vec![
+        format!(
+            "Switching activity of {what} ({} clocks of the bench, {} of them busy, simulated in {:.0} s):",
+            d.cycles,
+            out.cycles,
+            started.elapsed().as_secs_f64()
+        ),
+        format!(
+            "  flip-flop outputs: {} bits, toggle rate {:.2}% per clock",
+            d.registers.bits,
+            pct(&d.registers)
+        ),
+        format!(
+            "  other nets: {} bits, toggle rate {:.2}% per clock (Vivado's default: 12.5%)",
+            d.other.bits,
+            pct(&d.other)
+        ),
+        format!(
+            "wrote {} (SAIF at 200 MHz): `grip build --activity {}` puts it where build.tcl's read_saif finds it",
+            path.display(),
+            path.display()
+        ),
+    ])
 }
 
 fn origin_text(o: Option<Origin>) -> String {

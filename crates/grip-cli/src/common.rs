@@ -97,6 +97,17 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
     bar
 }
 
+/// A spinner with the elapsed time, for a long run whose length is not known.
+pub fn spinner(what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new_spinner();
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(&format!("{{spinner}} {what} ({{elapsed}})"))
+            .expect("valid template"),
+    );
+    bar.enable_steady_tick(std::time::Duration::from_millis(500));
+    bar
+}
+
 /// The accelerator a simulating command builds: `--cores` cores for frames up to `--size`, the
 /// default mesh capacity.
 pub fn simulated_accelerator(

@@ -555,3 +555,109 @@ mod full_tier {
         );
     }
 }
+
+/// `grip build --activity` puts a SAIF beside build.tcl, which then reads it on the routed design
+/// before report_power (under the stand-ins); without one the power report says it used the
+/// default activity; a file that is not such a SAIF is refused before anything is written; and
+/// a flow that reads the SAIF after report_power, or without -strip_path, breaks a rule.
+#[test]
+fn the_power_report_reads_the_switching_activity_when_the_build_has_it() {
+    let d = tmp("activity");
+    let cfg = small_config(&d);
+    let saif = d.join("detection.saif");
+    let text = "(SAIFILE\n(SAIFVERSION \"2.0\")\n(DURATION 10)\n  (INSTANCE tb\n    (INSTANCE grip_system_i\n      (INSTANCE grip_accelerator_0\n      )\n    )\n  )\n)\n";
+    std::fs::write(&saif, text).unwrap();
+    let out = d.join("hdl-out");
+    let (c, o, s) = (
+        cfg.to_str().unwrap(),
+        out.to_str().unwrap(),
+        saif.to_str().unwrap(),
+    );
+    let run = grip(&[
+        "build",
+        "--config",
+        c,
+        "--out",
+        o,
+        "--no-synth",
+        "--activity",
+        s,
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let copied = out.join("vivado/grip_activity.saif");
+    assert_eq!(std::fs::read_to_string(&copied).unwrap(), text);
+    let tcl = stubs(&out.join("vivado"), &[]);
+    let said = String::from_utf8_lossy(&tcl.stdout);
+    assert!(tcl.status.success(), "{said}");
+    // the SAIF is one of the files the flow reads, and report_power used it
+    assert!(said.contains("read 6 files"), "{said}");
+    let line = said
+        .lines()
+        .find(|l| l.starts_with("power activity: "))
+        .unwrap();
+    assert!(line.ends_with("vivado/grip_activity.saif"), "{said}");
+    // the rules, on copies of the flow
+    let build = std::fs::read_to_string(out.join("vivado/build.tcl")).unwrap();
+    let breaches = [
+        (
+            "read_saif -strip_path tb $grip_saif",
+            "read_saif $grip_saif",
+            "without -strip_path",
+        ),
+        (
+            "report_power -file [file join $out power.rpt]",
+            "",
+            "no report_power",
+        ),
+    ];
+    for (text, with, rule) in breaches {
+        assert!(build.contains(text), "build.tcl lacks {text}");
+        std::fs::write(out.join("vivado/build.tcl"), build.replace(text, with)).unwrap();
+        let o = stubs(&out.join("vivado"), &[]);
+        let said = String::from_utf8_lossy(&o.stdout);
+        assert!(!o.status.success() && said.contains(rule), "{text}: {said}");
+    }
+    let late = build
+        .replace("report_power -file [file join $out power.rpt]\n", "")
+        .replace(
+            "read_saif -strip_path tb $grip_saif",
+            "report_power -file [file join $out power.rpt]\n    read_saif -strip_path tb $grip_saif",
+        );
+    std::fs::write(out.join("vivado/build.tcl"), late).unwrap();
+    let o = stubs(&out.join("vivado"), &[]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("read_saif after report_power"));
+    // without --activity: the default toggle rates, said as such
+    let plain = grip_build(&cfg, &out, false);
+    assert!(plain.status.success());
+    assert!(!copied.exists());
+    let tcl = stubs(&out.join("vivado"), &[]);
+    let said = String::from_utf8_lossy(&tcl.stdout);
+    assert!(
+        tcl.status.success() && said.contains("power activity: default"),
+        "{said}"
+    );
+    // a file that is not the block design's SAIF: refused, nothing written
+    std::fs::write(&saif, "(SAIFILE\n(INSTANCE other\n)\n)\n").unwrap();
+    let fresh = d.join("refused");
+    let run = grip(&[
+        "build",
+        "--config",
+        c,
+        "--out",
+        fresh.to_str().unwrap(),
+        "--no-synth",
+        "--activity",
+        s,
+    ]);
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success(), "{err}");
+    assert!(
+        err.contains("--activity") && err.contains("detection.saif"),
+        "{err}"
+    );
+    assert!(!fresh.exists());
+}

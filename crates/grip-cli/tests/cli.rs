@@ -831,6 +831,10 @@ fn report_bad_inputs_give_one_line_errors() {
         (vec!["--frame-scale", "quarter"], "--frame-scale 'quarter'"),
         (vec!["--scene", "no-such-scene"], "--scene 'no-such-scene'"),
         (vec!["--scene", "x", "--synthetic"], "cannot be used with"),
+        (
+            vec!["--activity", "no-such-folder/a.saif"],
+            "--activity 'no-such-folder/a.saif': folder 'no-such-folder' does not exist",
+        ),
     ] {
         refuses("report", &args, needle);
     }
@@ -964,4 +968,60 @@ fn formal_reports_a_broken_port_with_its_trace_and_refuses_bad_inputs() {
         refuses("formal", &args, words);
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `grip report --activity` on a small accelerator: the latency table as without it, then the
+/// first detection's activity through the block-design wrapper as a SAIF that `grip build
+/// --activity` takes (the SAIF's counts: `grip-hw`'s tests/saif.rs).
+#[cfg(feature = "full-tier")]
+#[test]
+fn report_writes_the_first_detections_switching_activity() {
+    let work = tmp("report-activity");
+    let saif = work.join("foam.saif");
+    let o = grip(&[
+        "report",
+        "--cores",
+        "2",
+        "--samples",
+        "6",
+        "--iterations",
+        "1",
+        "--models",
+        "foam_brick",
+        "--size",
+        "48",
+        "--build",
+        work.join("no-build").to_str().unwrap(),
+        "--activity",
+        saif.to_str().unwrap(),
+    ]);
+    let out = stdout(&o);
+    assert!(o.status.success(), "{out}{}", stderr(&o));
+    assert!(out.contains("| 061_foam_brick |"), "{out}");
+    assert!(
+        out.contains("Switching activity of 061_foam_brick (")
+            && out.contains("  flip-flop outputs: ")
+            && out.contains("  other nets: "),
+        "{out}"
+    );
+    let text = std::fs::read_to_string(&saif).unwrap();
+    assert!(text.starts_with("(SAIFILE") && text.contains("(INSTANCE grip_accelerator_0\n"));
+    let hdl = work.join("hdl-out");
+    std::fs::write(work.join("cfg.json"), r#"{"cores": 2, "max_size": 48}"#).unwrap();
+    let b = grip(&[
+        "build",
+        "--out",
+        hdl.to_str().unwrap(),
+        "--no-synth",
+        "--config",
+        work.join("cfg.json").to_str().unwrap(),
+        "--activity",
+        saif.to_str().unwrap(),
+    ]);
+    assert!(b.status.success(), "{}", stderr(&b));
+    assert_eq!(
+        std::fs::read_to_string(hdl.join("vivado/grip_activity.saif")).unwrap(),
+        text
+    );
+    let _ = std::fs::remove_dir_all(&work);
 }

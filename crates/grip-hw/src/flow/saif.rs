@@ -68,7 +68,7 @@ impl Slot {
     fn new(width: usize) -> Slot {
         let words = width.div_ceil(64);
         let mut unknown = vec![u64::MAX; words];
-        if width % 64 != 0 {
+        if !width.is_multiple_of(64) {
             unknown[words - 1] = (1u64 << (width % 64)) - 1;
         }
         Slot {
