@@ -384,9 +384,10 @@ fn activity_run(
     let pct = |c: &grip_hw::flow::saif::ClassActivity| 100.0 * c.rate(d.cycles);
     Ok(vec![
         format!(
-            "Switching activity of {what} ({} clocks of the bench, {} of them busy, simulated in {:.0} s):",
+            "Switching activity of {what} ({} clocks of the bench, {} of them busy; {:.1} GB of VCD read in {:.0} s):",
             d.cycles,
             out.cycles,
+            act.bytes as f64 / 1e9,
             started.elapsed().as_secs_f64()
         ),
         format!(

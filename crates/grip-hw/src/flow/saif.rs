@@ -187,6 +187,7 @@ struct Tokens<'r, R> {
     reader: &'r mut R,
     line: &'r mut Vec<u8>,
     pending: VecDeque<String>,
+    bytes: u64,
 }
 
 impl<R: BufRead> Tokens<'_, R> {
@@ -200,6 +201,7 @@ impl<R: BufRead> Tokens<'_, R> {
             if n == 0 {
                 return Ok(None);
             }
+            self.bytes += n as u64;
             self.pending.extend(
                 String::from_utf8_lossy(self.line)
                     .split_whitespace()
@@ -279,6 +281,8 @@ pub struct Activity {
     pub start: u64,
     /// From the first time stamp to the last.
     pub duration: u64,
+    /// The VCD's size in bytes.
+    pub bytes: u64,
     vars: Vec<Var>,
     slots: Vec<Slot>,
 }
@@ -354,6 +358,7 @@ impl Activity {
             reader,
             line,
             pending: VecDeque::new(),
+            bytes: 0,
         };
         let mut scope: Vec<String> = Vec::new();
         loop {
@@ -432,6 +437,7 @@ impl Activity {
         if !tokens.pending.is_empty() {
             return Err("VCD: value changes on the $enddefinitions line".into());
         }
+        self.bytes = tokens.bytes;
         Ok(())
     }
 
@@ -453,6 +459,7 @@ impl Activity {
             if n == 0 {
                 break;
             }
+            self.bytes += n as u64;
             let mut toks = line
                 .split(u8::is_ascii_whitespace)
                 .filter(|t| !t.is_empty());
@@ -754,6 +761,7 @@ mod tests {
     fn a_counters_bits_toggle_half_as_often_as_the_bit_below() {
         let a = Activity::from_vcd(COUNTER).unwrap();
         assert_eq!(a.duration, 80);
+        assert_eq!(a.bytes, COUNTER.len() as u64);
         assert_eq!(a.timescale, "1 ps");
         let bit = |k| a.toggles("tb.dut.count", Some(k)).unwrap();
         // 8 counts: bit 0 toggles 8 times, bit 1 4, bit 2 2; each is 1 half the time

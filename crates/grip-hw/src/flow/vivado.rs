@@ -280,7 +280,7 @@ mod tests {
         );
         let build = build_tcl(&[]);
         let saif = build.find("read_saif -strip_path tb").unwrap();
-        let power = build.find("report_power").unwrap();
-        assert!(build.find("route_design").unwrap() < saif && saif < power);
+        let power = build.find("report_power -file").unwrap();
+        assert!(build.find("\nroute_design").unwrap() < saif && saif < power);
     }
 }
