@@ -112,7 +112,8 @@ fn a_detections_activity_counts_what_the_accelerator_does() {
         assert_eq!(t.tx, 0, "CYCLES bit {k}: {t:?}");
     }
     let clocks = a.clock_cycles(ACTIVITY_CLOCK).unwrap();
-    // the bench's clocks: the configuration, the load and the AXI polling around the busy ones
+    // the dump's clocks: the start's register write and the polling and reads after the run,
+    // around the busy ones (the configuration and the load stream come before the dump opens)
     assert!(clocks > busy, "{clocks} clocks, {busy} busy");
     let d = a.design_activity(ACTIVITY_ROOT, ACTIVITY_CLOCK).unwrap();
     assert_eq!(d.cycles, clocks);

@@ -800,7 +800,8 @@ pub fn run_through_block_design(
 }
 
 /// A detection's switching activity: `job` run through the block-design wrapper of the build
-/// `hw` in Verilator with the bench's VCD dump, streamed into [`Activity`] as it is written, and
+/// `hw` in Verilator with the bench's VCD dump (from the start on: the run and the read-back,
+/// not the configuration and the load stream), streamed into [`Activity`] as it is written, and
 /// checked word for word against the model as every run is. The activity's nets are under
 /// [`ACTIVITY_ROOT`], its clock [`ACTIVITY_CLOCK`].
 pub fn activity(

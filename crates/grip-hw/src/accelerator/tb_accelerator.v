@@ -21,8 +21,8 @@
 // checks any trace word handed over on that edge (during the AXI4-Lite transactions too) against
 // the next expected one. Stops at the first mismatch with $fatal; prints "cycles: C" (the CYCLES
 // register of each run, summed), "compared: C cases, W words" (counted) and "bit-exact: K/N".
-// Built with GRIP_VCD defined (and Verilator's --trace), +VCD=FILE dumps the whole run as a VCD
-// for the switching activity (verify/bench.rs, `grip report --activity`).
+// Built with GRIP_VCD defined (and Verilator's --trace), +VCD=FILE dumps a VCD from the first
+// start on, for the switching activity (verify/bench.rs, `grip report --activity`).
 `timescale 1ns/1ps
 module tb_accelerator;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
@@ -207,11 +207,17 @@ module tb_accelerator;
     endtask
 
 `ifdef GRIP_VCD
+    // the dump opens at the first start: the runs and the reads after them, not the
+    // configuration and the load stream before (the host's DMA, which no run's clock counts)
     reg [8*4096-1:0] vcd_file;
-    initial if ($value$plusargs("VCD=%s", vcd_file)) begin
-        $dumpfile(vcd_file);
-        $dumpvars(0, dut);
-    end
+    reg dumping = 0;
+    task open_dump;
+        if (!dumping && $value$plusargs("VCD=%s", vcd_file)) begin
+            $dumpfile(vcd_file);
+            $dumpvars(0, dut);
+            dumping = 1;
+        end
+    endtask
 `endif
 
     initial begin
@@ -238,6 +244,9 @@ module tb_accelerator;
                     while (last_word < WORDS && mem[last_word][295:288] == 8'd4)
                         last_word = last_word + 1;
                     next_word = k + 1;
+`ifdef GRIP_VCD
+                    open_dump();
+`endif
                     axi_write(CONTROL, e[31:0]);
                     clocks = 0;
                     while (next_word < last_word) begin
