@@ -583,6 +583,9 @@ impl Activity {
     /// no nets or the clock is not in the VCD.
     pub fn saif_view(&self, program: &str, view: &SaifView) -> Result<String, String> {
         let cycles = self.clock_cycles(view.clock)?;
+        if cycles == 0 {
+            return Err(format!("VCD: {} never rises", view.clock));
+        }
         let duration = cycles * view.period_ps;
         let scale = duration as f64 / self.duration.max(1) as f64;
         let prefix: Vec<String> = view.instance.iter().map(|s| s.to_string()).collect();
@@ -844,6 +847,52 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_view_takes_one_subtree_in_the_clocks_time() {
+        let a = Activity::from_vcd(COUNTER).unwrap();
+        let view = |root, clock| SaifView {
+            root,
+            instance: &["top", "design"],
+            clock,
+            period_ps: 5000,
+        };
+        // 8 rising edges of tb.clock: 40,000 ps; count's times scale by 40,000 / 80
+        let s = a
+            .saif_view("grip test", &view("tb.dut", "tb.clock"))
+            .unwrap();
+        assert!(s.contains("(TIMESCALE 1 ps)\n(DURATION 40000)"), "{s}");
+        assert!(
+            s.contains("(count\\[2\\] (T0 20000) (T1 20000) (TX 0) (TC 2) (IG 0))"),
+            "{s}"
+        );
+        assert!(!s.contains("(clock "), "{s}");
+        let top = s.find("(INSTANCE top").unwrap();
+        assert!(top < s.find("(INSTANCE design").unwrap(), "{s}");
+        assert!(
+            !s.contains("(INSTANCE tb") && !s.contains("(INSTANCE dut"),
+            "{s}"
+        );
+        assert!(a
+            .saif_view("grip test", &view("tb.nothing", "tb.clock"))
+            .unwrap_err()
+            .contains("no nets under tb.nothing"));
+        assert!(a
+            .saif_view("grip test", &view("tb.dut", "tb.dut.sig$x"))
+            .unwrap_err()
+            .contains("never rises"));
+        let d = a.design_activity("tb.dut", "tb.clock").unwrap();
+        // count's 3 bits toggle 8 + 4 + 2 times, sig$x never; no $q net
+        assert_eq!(d.cycles, 8);
+        assert_eq!(
+            d.other,
+            ClassActivity {
+                bits: 4,
+                toggles: 14
+            }
+        );
+        assert_eq!(d.registers, ClassActivity::default());
     }
 
     #[test]
