@@ -20,9 +20,9 @@ case "${1:-}" in
 esac
 
 # tool -> Debian package (tclsh checks the generated Vivado scripts without Vivado; z3 is the
-# solver of the formal checks)
+# solver of the formal checks; dtc compiles the generated device-tree overlay)
 need=()
-for pair in iverilog:iverilog verilator:verilator yosys:yosys z3:z3 tclsh:tcl; do
+for pair in iverilog:iverilog verilator:verilator yosys:yosys z3:z3 tclsh:tcl dtc:device-tree-compiler; do
     command -v "${pair%%:*}" >/dev/null 2>&1 || need+=("${pair##*:}")
 done
 if [ ${#need[@]} -gt 0 ]; then

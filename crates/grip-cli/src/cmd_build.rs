@@ -10,7 +10,7 @@ use grip_hw::accelerator::{verilog, CORE_MODULE, TOP};
 use grip_hw::blocks;
 use grip_hw::emit::verilog_named;
 use grip_hw::flow::reports::{self, Resources};
-use grip_hw::flow::{rtl, timing, vivado, PART, XDC};
+use grip_hw::flow::{device_tree, rtl, timing, vivado, PART, XDC};
 use grip_hw::raster_core::RasterCore;
 use grip_model::InputError;
 use rayon::prelude::*;
@@ -383,6 +383,11 @@ fn assemble(
     write(dir, "constraints/zcu102.xdc", XDC)?;
     write(
         dir,
+        &format!("linux/{}.dtso", vivado::DESIGN),
+        &device_tree::uio_overlay(),
+    )?;
+    write(
+        dir,
         "include/grip_accelerator.h",
         &regmap::c_header_with(&vivado::c_defines()),
     )?;
@@ -397,8 +402,9 @@ fn assemble(
         "README.md",
         "# hdl-out\n\nWhat `grip build` writes: `rtl/*.v` (with `rtl/files.f`), `vivado/build.tcl` \
          (run `vivado -mode batch -source build.tcl` in `vivado/`), `constraints/zcu102.xdc`, \
-         `include/grip_accelerator.h` and `register-map.md`, `reports/` (Yosys estimates) and the \
-         `config.json` it was built from. Reproducible from that one command; nothing here is \
+         `include/grip_accelerator.h` and `register-map.md`, `linux/grip_system.dtso` (the device-tree \
+         overlay: the bitstream and UIO devices for the accelerator and the DMA), `reports/` (Yosys \
+         estimates) and the `config.json` it was built from. Reproducible from that one command; nothing here is \
          edited by hand.\n",
     )?;
     let mut summary = vec![format!(

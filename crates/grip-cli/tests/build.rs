@@ -57,6 +57,7 @@ fn build_writes_rtl_flow_constraints_header_and_reports() {
         "rtl/grip_raster_core.v",
         "rtl/grip_accelerator_bd.v",
         "rtl/files.f",
+        "linux/grip_system.dtso",
         "vivado/build.tcl",
         "vivado/block_design.tcl",
         "constraints/zcu102.xdc",
@@ -116,6 +117,40 @@ fn build_writes_rtl_flow_constraints_header_and_reports() {
         "{said}{}",
         String::from_utf8_lossy(&tcl.stderr)
     );
+    // the device-tree overlay compiles (dtc, with the labels it targets left to the board's
+    // tree) and maps the segments the header gives
+    let dtbo = out.join("linux/grip_system.dtbo");
+    let dtc = Command::new("dtc")
+        .args(["-@", "-I", "dts", "-O", "dtb", "-o"])
+        .arg(&dtbo)
+        .arg(out.join("linux/grip_system.dtso"))
+        .output()
+        .expect("dtc (apt-get install -y device-tree-compiler)");
+    assert!(
+        dtc.status.success() && dtbo.is_file(),
+        "{}",
+        String::from_utf8_lossy(&dtc.stderr)
+    );
+    let back = Command::new("dtc")
+        .args(["-I", "dtb", "-O", "dts"])
+        .arg(&dtbo)
+        .output()
+        .unwrap();
+    let tree = String::from_utf8_lossy(&back.stdout);
+    for node in [
+        "grip-accelerator@a0000000",
+        "grip-dma@a0010000",
+        "reg = <0x00 0xa0000000 0x00 0x10000>;",
+        "reg = <0x00 0xa0010000 0x00 0x10000>;",
+        "interrupts = <0x00 0x5a 0x04>;",
+        "firmware-name = \"grip_system.bit.bin\";",
+        // the labels of the board's base tree the overlay is applied against
+        "fpga_full = \"/fragment@0:target:0\";",
+        "amba = \"/fragment@1:target:0\";",
+        "gic = \"/fragment@1/__overlay__/grip-dma@a0010000:interrupt-parent:0\";",
+    ] {
+        assert!(tree.contains(node), "{node}:\n{tree}");
+    }
     // the clock and the pinned addresses the flow makes are the ones the header gives
     let h = std::fs::read_to_string(out.join("include/grip_accelerator.h")).unwrap();
     for (line, define) in [

@@ -1,7 +1,9 @@
 //! What `grip build` writes: the accelerator's RTL split into files with a file list, the Vivado
 //! non-project flow and block design for the ZCU102, the XDC, the register map (Markdown and C
-//! header) and the Yosys resource reports. Every text is generated here; nothing is edited by hand.
+//! header), the device-tree overlay for Linux on the board and the Yosys resource reports. Every
+//! text is generated here; nothing is edited by hand.
 
+pub mod device_tree;
 pub mod formal;
 pub mod reports;
 pub mod rtl;
