@@ -288,17 +288,7 @@ pub fn run(a: BuildArgs) -> Result<ExitCode, InputError> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "hdl-out".into());
-    let parent = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    if !parent.is_dir() {
-        return Err(InputError::new(format!(
-            "--out '{}': folder '{}' does not exist",
-            out.display(),
-            parent.display()
-        )));
-    }
+    let parent = crate::common::existing_parent("--out", &out)?;
     let stage = parent.join(format!(".{name}.tmp-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&stage);
     let result = assemble(
@@ -402,10 +392,10 @@ fn assemble(
         "README.md",
         "# hdl-out\n\nWhat `grip build` writes: `rtl/*.v` (with `rtl/files.f`), `vivado/build.tcl` \
          (run `vivado -mode batch -source build.tcl` in `vivado/`), `constraints/zcu102.xdc`, \
-         `include/grip_accelerator.h` and `register-map.md`, `linux/grip_system.dtso` (the device-tree \
-         overlay: the bitstream and UIO devices for the accelerator and the DMA), `reports/` (Yosys \
-         estimates) and the `config.json` it was built from. Reproducible from that one command; nothing here is \
-         edited by hand.\n",
+         `include/grip_accelerator.h` and `register-map.md`, `linux/grip_system.dtso` (the \
+         device-tree overlay: the bitstream and UIO devices for the accelerator and the DMA), \
+         `reports/` (Yosys estimates) and the `config.json` it was built from. Reproducible from \
+         that one command; nothing here is edited by hand.\n",
     )?;
     let mut summary = vec![format!(
         "grip_accelerator: {}, frames up to {m} x {m}, meshes up to {} vertices (one memory for all cores) / {} triangles",

@@ -152,17 +152,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     let frame_scale = FrameScale::parse(&a.frame_scale)?;
     let stall = crate::cmd_estimate::stall_rule(a.patience, a.min_gain)?;
     if let Some(path) = &a.activity {
-        let parent = path
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        if !parent.is_dir() {
-            return Err(InputError::new(format!(
-                "--activity '{}': folder '{}' does not exist",
-                path.display(),
-                parent.display()
-            )));
-        }
+        crate::common::existing_parent("--activity", path)?;
     }
     if a.per_class == 0 {
         return Err(InputError::new("--per-class 0: expected at least 1"));

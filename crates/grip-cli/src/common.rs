@@ -2,7 +2,7 @@
 
 use clap::Args;
 use grip_model::{Camera, Cull, InputError, Mesh, MeshCapacity, MeshUnits};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The mesh and how to read it.
 #[derive(Args, Clone, Debug)]
@@ -95,6 +95,23 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
         .expect("valid template"),
     );
     bar
+}
+
+/// The folder an output path of option `flag` goes into (`.` for a bare name), which must
+/// exist: checked before any long work, so that it never fails at the end.
+pub fn existing_parent<'p>(flag: &str, path: &'p Path) -> Result<&'p Path, InputError> {
+    let parent = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !parent.is_dir() {
+        return Err(InputError::new(format!(
+            "{flag} '{}': folder '{}' does not exist",
+            path.display(),
+            parent.display()
+        )));
+    }
+    Ok(parent)
 }
 
 /// A spinner with the elapsed time, for a long run whose length is not known.

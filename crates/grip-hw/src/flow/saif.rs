@@ -597,12 +597,13 @@ impl Activity {
             return Err(format!("VCD: no nets under {}", view.root));
         }
         let tree = self.net_tree(nets.into_iter(), |t| {
-            let t0 = (t.t0 as f64 * scale).round() as u64;
-            let t1 = ((t.t1 as f64 * scale).round() as u64).min(duration - t0.min(duration));
+            // rounded, the three times still sum to the duration
+            let t0 = ((t.t0 as f64 * scale).round() as u64).min(duration);
+            let t1 = ((t.t1 as f64 * scale).round() as u64).min(duration - t0);
             Toggles {
-                t0: t0.min(duration),
+                t0,
                 t1,
-                tx: duration - t0.min(duration) - t1,
+                tx: duration - t0 - t1,
                 tc: t.tc,
             }
         });

@@ -315,14 +315,14 @@ pub fn run_with_activity(
         Activity::from_reader(std::io::BufReader::with_capacity(1 << 20, vcd))
     });
     let run = run_command(b, Sim::Verilator, cmd, on_line);
+    // a VCD the reader could not read ends the bench too (its writes find the pipe closed):
+    // then the reader's error is the cause, and goes first
     let activity = reader
         .join()
-        .map_err(|_| "the VCD reader panicked".to_string())?;
+        .map_err(|_| "the VCD reader panicked".to_string())?
+        .map_err(|e| format!("{}: {e}", b.tb_name))?;
     let (outcome, _, _) = run?;
-    Ok((
-        outcome,
-        activity.map_err(|e| format!("{}: {e}", b.tb_name))?,
-    ))
+    Ok((outcome, activity))
 }
 
 /// Runs a built bench and reads its verdict (see [`run`]). `cmd` is dropped once the child
