@@ -7,6 +7,7 @@
 //! - [`blocks`]: one folder per block of the paper's figure 2, each with its circuit, Verilog
 //!   module, co-simulation cases, bench and lint waivers;
 //! - [`raster_core`] and [`accelerator`]: the blocks wired together, with their own benches;
+//! - [`axi`]: the AXI4-Lite and AXI4-Stream ports as declared interfaces;
 //! - [`prim`]: the leaves with hand-written Verilog (DSP products, RAMs);
 //! - [`flow`]: what `grip build` writes (RTL, Vivado TCL and XDC, reports, timing, formal);
 //!   it depends on the circuits, never on the harness;
@@ -14,6 +15,7 @@
 //! - [`tools`]: the external tools, launched from one place.
 
 pub mod accelerator;
+pub mod axi;
 pub mod blocks;
 pub mod emit;
 pub mod flow;

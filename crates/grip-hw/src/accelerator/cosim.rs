@@ -4,9 +4,9 @@
 //! convergence flag and the best pose and weight must equal `FixedEngine::run` with its trace.
 
 use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
-use crate::accelerator::axi::STREAM_BITS;
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
+use crate::axi::STREAM_BITS;
 use crate::flow::saif::{Activity, SaifView};
 use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;

@@ -9,8 +9,8 @@
 //! of the same name. CONTROL bit 0 pulses `start` for one clock; bit 1 is `trace` of that write; bit 2 pulses
 //! `abort`. `reset` (the AXI ARESETn, inverted) drops the responses in flight.
 
-use super::axi::{AxiLiteSlave, AXIL_DATA_BITS};
 use super::regmap::{self, register_table};
+use crate::axi::{AxiLiteSlave, AXIL_DATA_BITS};
 use rust_hdl::prelude::*;
 
 fn addr(offset: u32) -> Constant<Bits<{ regmap::ADDR_BITS }>> {

@@ -32,11 +32,11 @@
 //!    sample's draw against the best, `grip_model::blocks::draw_weight`), draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
 
-use super::axi::{AxiLiteSlave, AxisMaster, AxisSlave, STREAM_BITS};
 use super::box_union::{union_levels, BoxUnionNode, BOUND_BITS};
 use super::regmap;
 use super::regs::HostRegisters;
 use crate::accelerator::launch_key::LaunchKey;
+use crate::axi::{AxiLiteSlave, AxisMaster, AxisSlave, STREAM_BITS};
 use crate::blocks::annealer::Annealer;
 use crate::blocks::diffuser::Diffuser;
 use crate::blocks::draw_weight::DrawWeight;

@@ -1,12 +1,12 @@
 //! The accelerator's Verilog as files: the shared raster core, the rest of the accelerator, and
 //! a block-design wrapper whose attributes tell Vivado the AXI interfaces and the clock.
 
-use crate::accelerator::axi::{
-    port_rows, AxiLiteSlave, AxisMaster, AxisSlave, PortRow, AXIL_DATA_BITS, STREAM_BITS,
-};
 use crate::accelerator::regmap::ADDR_BITS;
 use crate::accelerator::top::AcceleratorConfig;
 use crate::accelerator::{verilog, CORE_MODULE, TOP};
+use crate::axi::{
+    port_rows, AxiLiteSlave, AxisMaster, AxisSlave, PortRow, AXIL_DATA_BITS, STREAM_BITS,
+};
 use crate::flow::vivado::CLOCK_HZ;
 
 /// Module of the block-design wrapper.

@@ -7,7 +7,7 @@
 //! (`s_axil$awaddr`); the block-design wrapper (`flow::rtl::wrapper`) gives them the AXI names
 //! Vivado infers its interfaces from (`s_axil_awaddr`), from the interfaces' own signals ([`port_rows`]).
 
-use super::regmap::ADDR_BITS;
+use grip_host::regmap::ADDR_BITS;
 use rust_hdl::prelude::*;
 
 /// Register data width.
