@@ -317,7 +317,7 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 17] = [
+const BLOCKS: [&str; 18] = [
     "pose_unit",
     "sincos",
     "vertex_unit",
@@ -335,6 +335,7 @@ const BLOCKS: [&str; 17] = [
     "gaussian_rng",
     "annealer",
     "stall_watch",
+    "load_decoder",
 ];
 
 /// The names `grip cosim` took before the blocks took their folders' names: still accepted.

@@ -87,6 +87,15 @@ pub const SIGMA_BITS: usize = 17;
 
 // Limits of the hardware, each defined once.
 
+/// A mesh entry's index (a vertex, or a triangle of the mesh): meshes of up to
+/// [`HW_MAX_MESH`] vertices and as many triangles.
+pub const MESH_INDEX_BITS: usize = 12;
+/// The accelerator's largest mesh capacity, vertices and triangles each.
+pub const HW_MAX_MESH: usize = 1 << MESH_INDEX_BITS;
+/// A load-stream header's count and a payload word's entry: up to the 65,536 words of the
+/// largest observation window, 17 bits.
+pub const LOAD_COUNT_BITS: usize = 17;
+
 /// The accelerator's largest M: every sampling block holds this many samples.
 pub const HW_MAX_SAMPLES: usize = 1024;
 /// A sample index, 0..[`HW_MAX_SAMPLES`]: 10 bits.

@@ -16,6 +16,7 @@ pub mod annealer;
 pub mod diffuser;
 pub mod draw_weight;
 pub mod gaussian_rng;
+pub mod load_decoder;
 pub mod resampler;
 pub mod sorter;
 pub mod stall_watch;

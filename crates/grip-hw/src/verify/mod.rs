@@ -189,7 +189,7 @@ impl Block {
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
 /// pipeline order, then the sampling circuits and the controller's sub-blocks.
-pub const BLOCKS: [Block; 17] = [
+pub const BLOCKS: [Block; 18] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
     Block::of::<blocks::pose_unit::sincos::SinCos>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
@@ -207,6 +207,7 @@ pub const BLOCKS: [Block; 17] = [
     Block::of::<blocks::gaussian_rng::GaussianRng>(),
     Block::of::<blocks::annealer::Annealer>(),
     Block::of::<blocks::stall_watch::StallWatch>(),
+    Block::of::<blocks::load_decoder::LoadDecoder>(),
 ];
 
 /// The blocks of [`BLOCKS`] that are stages of another block (and the pose unit, which the
