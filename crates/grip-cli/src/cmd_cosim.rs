@@ -15,8 +15,9 @@ pub struct CosimArgs {
     /// --mesh), its stages pose_unit (and its sincos), vertex_unit (and its camera_point and
     /// reciprocal), triangle_setup, traversal, depth_divider and depth_buffer, the sampling
     /// circuits weight_unit, sorter, draw_weight, resampler, diffuser (and its random stream
-    /// gaussian_rng), and the controller's annealer and stall_watch. The older names (raster, pose, vertex,
-    /// setup, traverse, zbuffer, weight, sort, draw, resample, diffuse) are still accepted.
+    /// gaussian_rng), and the controller's annealer, stall_watch, best_pose, load_decoder and
+    /// reset_hold. The older names (raster, pose, vertex, setup, traverse, zbuffer, weight, sort,
+    /// draw, resample, diffuse) are still accepted.
     #[arg(value_name = "BLOCK", required_unless_present = "list")]
     pub block: Option<String>,
     /// Print the block names, one per line, and exit.

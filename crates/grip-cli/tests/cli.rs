@@ -317,7 +317,7 @@ fn stdout(o: &Output) -> String {
 }
 
 /// The blocks' `grip cosim` names, in figure 2's order.
-const BLOCKS: [&str; 18] = [
+const BLOCKS: [&str; 21] = [
     "pose_unit",
     "sincos",
     "vertex_unit",
@@ -335,7 +335,10 @@ const BLOCKS: [&str; 18] = [
     "gaussian_rng",
     "annealer",
     "stall_watch",
+    "best_pose",
     "load_decoder",
+    "reset_hold",
+    "axi_registers",
 ];
 
 /// The names `grip cosim` took before the blocks took their folders' names: still accepted.

@@ -1,5 +1,5 @@
 //! The accelerator's AXI4-Lite register map: defined here once, used by the circuit's address
-//! decoder (grip-hw's `accelerator::regs`), the test benches and the host driver, and emitted as
+//! decoder (grip-hw's `blocks::axi_registers`), the test benches and the host driver, and emitted as
 //! Markdown (`docs/register-map.md`) and as a C header (`hdl-out/include/grip_accelerator.h`) for
 //! the software on the processor.
 //!
@@ -43,7 +43,7 @@ macro_rules! registers {
 }
 
 /// The register table, handed to the macro `$m`: this module's constants and [`REGISTERS`] come
-/// from it, and so does the AXI4-Lite slave (grip-hw's `regs.rs`, `host_registers!`), so an
+/// from it, and so does the AXI4-Lite slave (grip-hw's `blocks/axi_registers/`, `host_registers!`), so an
 /// offset or a width is written here only.
 #[macro_export]
 macro_rules! register_table {

@@ -79,6 +79,135 @@ impl Logic for BoxUnionNode {
     }
 }
 
+/// The round's union tree over the cores: each core's state into a leaf (idle leaves past the
+/// last core, up to a power of two), two children into each node, the root the state of all of
+/// them [`union_levels`] clocks later. A core is `ready` when it is idle or waits at its pass.
+#[derive(LogicBlock)]
+pub struct RoundUnion {
+    pub clock: Signal<In, Clock>,
+    /// Per core: busy, waiting at its pass, and its fragment box.
+    pub busy: Vec<Signal<In, Bit>>,
+    pub waits: Vec<Signal<In, Bit>>,
+    pub i_lo: Vec<Signal<In, Bits<BOUND_BITS>>>,
+    pub i_hi: Vec<Signal<In, Bits<BOUND_BITS>>>,
+    pub j_lo: Vec<Signal<In, Bits<BOUND_BITS>>>,
+    pub j_hi: Vec<Signal<In, Bits<BOUND_BITS>>>,
+    /// The root: every core together, as they were [`union_levels`] clocks earlier.
+    pub root_busy: Signal<Out, Bit>,
+    pub root_ready: Signal<Out, Bit>,
+    pub root_i_lo: Signal<Out, Bits<BOUND_BITS>>,
+    pub root_i_hi: Signal<Out, Bits<BOUND_BITS>>,
+    pub root_j_lo: Signal<Out, Bits<BOUND_BITS>>,
+    pub root_j_hi: Signal<Out, Bits<BOUND_BITS>>,
+    /// The leaves, a power of two of them (`docs/accelerator.md`, "The round's union").
+    leaf_busy: Vec<Signal<Local, Bit>>,
+    leaf_ready: Vec<Signal<Local, Bit>>,
+    leaf_i_lo: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    leaf_i_hi: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    leaf_j_lo: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    leaf_j_hi: Vec<Signal<Local, Bits<BOUND_BITS>>>,
+    /// The tree in heap order: entry `h - 1` is node `h`, whose children are nodes `2h` and
+    /// `2h + 1` (the leaves, for the last half); entry 0 is the root.
+    node: Vec<BoxUnionNode>,
+    zero: Constant<Bits<BOUND_BITS>>,
+}
+
+fn many<T: Default>(n: usize) -> Vec<T> {
+    (0..n).map(|_| T::default()).collect()
+}
+
+impl RoundUnion {
+    pub fn new(cores: usize) -> Self {
+        let leaves = 1 << union_levels(cores);
+        RoundUnion {
+            clock: Default::default(),
+            busy: many(cores),
+            waits: many(cores),
+            i_lo: many(cores),
+            i_hi: many(cores),
+            j_lo: many(cores),
+            j_hi: many(cores),
+            root_busy: Default::default(),
+            root_ready: Default::default(),
+            root_i_lo: Default::default(),
+            root_i_hi: Default::default(),
+            root_j_lo: Default::default(),
+            root_j_hi: Default::default(),
+            leaf_busy: many(leaves),
+            leaf_ready: many(leaves),
+            leaf_i_lo: many(leaves),
+            leaf_i_hi: many(leaves),
+            leaf_j_lo: many(leaves),
+            leaf_j_hi: many(leaves),
+            node: (1..leaves).map(|_| Default::default()).collect(),
+            zero: Constant::new(0u64.to_bits()),
+        }
+    }
+}
+
+impl Logic for RoundUnion {
+    #[hdl_gen]
+    fn update(&mut self) {
+        for h in 0..self.node.len() {
+            self.node[h].clock.next = self.clock.val();
+        }
+        for i in 0..self.busy.len() {
+            self.leaf_busy[i].next = self.busy[i].val();
+            self.leaf_ready[i].next = !self.busy[i].val() | self.waits[i].val();
+            self.leaf_i_lo[i].next = self.i_lo[i].val();
+            self.leaf_i_hi[i].next = self.i_hi[i].val();
+            self.leaf_j_lo[i].next = self.j_lo[i].val();
+            self.leaf_j_hi[i].next = self.j_hi[i].val();
+        }
+        for i in self.busy.len()..self.leaf_busy.len() {
+            self.leaf_busy[i].next = false;
+            self.leaf_ready[i].next = true;
+            self.leaf_i_lo[i].next = self.zero.val();
+            self.leaf_i_hi[i].next = self.zero.val();
+            self.leaf_j_lo[i].next = self.zero.val();
+            self.leaf_j_hi[i].next = self.zero.val();
+        }
+        // the last half of the nodes take the leaves: node h the leaves 2h - p and 2h - p + 1
+        // (p the leaf count; the one-pass loop names it for the Verilog generator's indices)
+        for p in self.leaf_busy.len()..(self.leaf_busy.len() + 1) {
+            for h in (self.leaf_busy.len() / 2)..self.leaf_busy.len() {
+                self.node[h - 1].a_busy.next = self.leaf_busy[2 * h - p].val();
+                self.node[h - 1].a_ready.next = self.leaf_ready[2 * h - p].val();
+                self.node[h - 1].a_i_lo.next = self.leaf_i_lo[2 * h - p].val();
+                self.node[h - 1].a_i_hi.next = self.leaf_i_hi[2 * h - p].val();
+                self.node[h - 1].a_j_lo.next = self.leaf_j_lo[2 * h - p].val();
+                self.node[h - 1].a_j_hi.next = self.leaf_j_hi[2 * h - p].val();
+                self.node[h - 1].b_busy.next = self.leaf_busy[2 * h - p + 1].val();
+                self.node[h - 1].b_ready.next = self.leaf_ready[2 * h - p + 1].val();
+                self.node[h - 1].b_i_lo.next = self.leaf_i_lo[2 * h - p + 1].val();
+                self.node[h - 1].b_i_hi.next = self.leaf_i_hi[2 * h - p + 1].val();
+                self.node[h - 1].b_j_lo.next = self.leaf_j_lo[2 * h - p + 1].val();
+                self.node[h - 1].b_j_hi.next = self.leaf_j_hi[2 * h - p + 1].val();
+            }
+        }
+        for h in 1..(self.leaf_busy.len() / 2) {
+            self.node[h - 1].a_busy.next = self.node[2 * h - 1].busy.val();
+            self.node[h - 1].a_ready.next = self.node[2 * h - 1].ready.val();
+            self.node[h - 1].a_i_lo.next = self.node[2 * h - 1].i_lo.val();
+            self.node[h - 1].a_i_hi.next = self.node[2 * h - 1].i_hi.val();
+            self.node[h - 1].a_j_lo.next = self.node[2 * h - 1].j_lo.val();
+            self.node[h - 1].a_j_hi.next = self.node[2 * h - 1].j_hi.val();
+            self.node[h - 1].b_busy.next = self.node[2 * h].busy.val();
+            self.node[h - 1].b_ready.next = self.node[2 * h].ready.val();
+            self.node[h - 1].b_i_lo.next = self.node[2 * h].i_lo.val();
+            self.node[h - 1].b_i_hi.next = self.node[2 * h].i_hi.val();
+            self.node[h - 1].b_j_lo.next = self.node[2 * h].j_lo.val();
+            self.node[h - 1].b_j_hi.next = self.node[2 * h].j_hi.val();
+        }
+        self.root_busy.next = self.node[0].busy.val();
+        self.root_ready.next = self.node[0].ready.val();
+        self.root_i_lo.next = self.node[0].i_lo.val();
+        self.root_i_hi.next = self.node[0].i_hi.val();
+        self.root_j_lo.next = self.node[0].j_lo.val();
+        self.root_j_hi.next = self.node[0].j_hi.val();
+    }
+}
+
 /// Levels of the union tree over `cores` cores: its leaves pair the cores (a power of two of
 /// them, the missing ones idle), so every core's state reaches the root through this many
 /// registers.
@@ -111,6 +240,63 @@ mod tests {
     use super::*;
     use crate::sim::cycle;
     use grip_model::stimulus::SplitMix64;
+
+    /// Every output bit of the rust-hdl tree against the model's fold over the cores (in
+    /// pairs, idle leaves past the last core), `union_levels` clocks after the cores' states,
+    /// for 1, 3 and 5 cores.
+    #[test]
+    fn the_tree_registers_the_union_of_every_core() {
+        let idle: GroupState = (false, true, [0; 4]);
+        let mut rng = SplitMix64::new(12);
+        for cores in [1, 3, 5] {
+            let mut uut = RoundUnion::new(cores);
+            uut.connect_all();
+            let levels = union_levels(cores);
+            let mut history: Vec<GroupState> = Vec::new();
+            for _ in 0..300 {
+                let states: Vec<(bool, bool, [u64; 4])> = (0..cores)
+                    .map(|_| {
+                        let bits = rng.next_u64();
+                        let bound = |k: u32| (bits >> (11 * k + 2)) & 0x7FF;
+                        (bits & 1 == 1, bits & 2 == 2, [0, 1, 2, 3].map(bound))
+                    })
+                    .collect();
+                let mut level: Vec<GroupState> = states
+                    .iter()
+                    .map(|&(busy, waits, b)| (busy, !busy || waits, b))
+                    .chain(std::iter::repeat(idle))
+                    .take(1 << levels)
+                    .collect();
+                while level.len() > 1 {
+                    level = level.chunks(2).map(|p| join(p[0], p[1])).collect();
+                }
+                history.push(level[0]);
+                for (i, &(busy, waits, b)) in states.iter().enumerate() {
+                    uut.busy[i].next = busy;
+                    uut.waits[i].next = waits;
+                    uut.i_lo[i].next = b[0].to_bits();
+                    uut.i_hi[i].next = b[1].to_bits();
+                    uut.j_lo[i].next = b[2].to_bits();
+                    uut.j_hi[i].next = b[3].to_bits();
+                }
+                cycle(&mut uut, |u| &mut u.clock);
+                if history.len() >= levels {
+                    let want = history[history.len() - levels];
+                    let got = (
+                        uut.root_busy.val(),
+                        uut.root_ready.val(),
+                        [
+                            uut.root_i_lo.val().to_u64(),
+                            uut.root_i_hi.val().to_u64(),
+                            uut.root_j_lo.val().to_u64(),
+                            uut.root_j_hi.val().to_u64(),
+                        ],
+                    );
+                    assert_eq!(got, want, "{cores} cores");
+                }
+            }
+        }
+    }
 
     #[test]
     fn levels_cover_the_cores() {

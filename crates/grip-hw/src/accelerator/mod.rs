@@ -3,11 +3,11 @@
 
 pub mod box_union;
 pub mod cosim;
+pub mod count_select;
 pub mod host;
 pub mod host_bench;
 pub mod launch_key;
 pub mod regmap;
-pub mod regs;
 pub mod schedule;
 pub mod top;
 

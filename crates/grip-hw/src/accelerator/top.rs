@@ -32,19 +32,22 @@
 //!    sample's draw against the best, `grip_model::blocks::draw_weight`), draw M parents straight into the
 //!    diffuser (one child per clock into the other bank), anneal the sigmas, swap banks.
 
-use super::box_union::{union_levels, BoxUnionNode, BOUND_BITS};
+use super::box_union::{union_levels, RoundUnion};
+use super::count_select::CountSelect;
 use super::regmap;
-use super::regs::HostRegisters;
 use crate::accelerator::launch_key::LaunchKey;
 use crate::axi::{AxiLiteSlave, AxisMaster, AxisSlave, STREAM_BITS};
 use crate::blocks::annealer::Annealer;
+use crate::blocks::axi_registers::HostRegisters;
+use crate::blocks::best_pose::BestPose;
 use crate::blocks::diffuser::Diffuser;
 use crate::blocks::draw_weight::DrawWeight;
+use crate::blocks::load_decoder::LoadDecoder;
 use crate::blocks::resampler::Resampler;
+use crate::blocks::reset_hold::ResetHold;
 use crate::blocks::sorter::Sorter;
 use crate::blocks::stall_watch::StallWatch;
 use crate::blocks::weight_unit::WeightUnit;
-use crate::blocks::weight_unit::COUNT_BITS;
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::kept_word::KeptWord;
 use crate::prim::mul_wide::MulWide;
@@ -58,9 +61,6 @@ pub const MAX_CORES: usize = 32;
 pub const MAX_SAMPLES: usize = grip_model::fixed::HW_MAX_SAMPLES;
 // the register map (grip-host, which cannot see the model) states the same limit
 const _: () = assert!(MAX_SAMPLES == regmap::MAX_SAMPLES);
-/// Clocks a reset or an abort holds every unit idle: longer than the deepest pipeline, so that
-/// nothing started before it is still under way after it (see the test beside it).
-pub const RESET_HOLD_CLOCKS: u64 = 64;
 /// Cores served by one register copy of the observation window's read word.
 pub const OBS_GROUP: usize = 4;
 // the broadcast's index `i / 4` below is written as a literal for the Verilog generator
@@ -179,30 +179,14 @@ pub struct Accelerator {
     /// High from a start until the run's result is in the registers.
     pub busy: Signal<Out, Bit>,
     regs: HostRegisters,
-    /// `aresetn` low, registered (the reset's fanout starts at a flip-flop).
-    in_reset: DFF<Bit>,
-    /// Clocks left of a reset's or an abort's hold.
-    hold: DFF<Bits<7>>,
-    /// Every unit's reset: high while the hold lasts (the controller's copy).
-    unit_reset: DFF<Bit>,
-    /// The same, one kept copy per core and one for each of the weight unit, the sorter and the
-    /// resampler (bits 0, 1, 2), so that no net carries the whole design's reset.
-    core_reset: Vec<KeptCopies<1>>,
-    sampling_reset: KeptCopies<3>,
-    /// The hold lasts (the D of every reset copy).
-    holding: Signal<Local, Bit>,
+    /// The reset's and the abort's hold, and every unit's reset copy (`blocks/reset_hold/`).
+    reset_hold: ResetHold,
     /// A reset's or an abort's clean-up is under way (the hold, the depth buffers' clear, a trace
     /// word still offered): a start waits.
     settling: Signal<Local, Bit>,
     /// The `busy` output: a run, a start under way or the clean-up.
     busy_now: Signal<Local, Bit>,
     any_clearing: Signal<Local, Bit>,
-    /// Neither `aresetn` nor its registered copy is low: the AXI channels may be valid or ready
-    /// (the registered reset still drops a response taken in its last clock).
-    axi_live: Signal<Local, Bit>,
-    hold_clocks: Constant<Bits<7>>,
-    zero7: Constant<Bits<7>>,
-    one7: Constant<Bits<7>>,
     cores: Vec<RasterCore>,
     /// One-hot core select of the launch and weigh loops.
     sel: Vec<DFF<Bit>>,
@@ -213,8 +197,6 @@ pub struct Accelerator {
     start_go: DFF<Bit>,
     trace_req: DFF<Bit>,
     start_ok: Signal<Local, Bit>,
-    /// The sample just weighed beats the best: its pose is copied in `Record`.
-    better: DFF<Bit>,
     /// The last clock was `Anneal`: the sigmas take their annealed values.
     annealing: DFF<Bit>,
     obs: SyncRam<17, 16>,
@@ -233,22 +215,8 @@ pub struct Accelerator {
     diffuser: Diffuser,
     /// The launch key of the pose being written (loaded or diffused), into the sorter's memory.
     key_unit: LaunchKey,
-    // load stream decoder
-    ld_active: DFF<Bit>,
-    ld_kind: DFF<Bits<4>>,
-    ld_left: DFF<Bits<17>>,
-    ld_addr: DFF<Bits<17>>,
-    ld_take: Signal<Local, Bit>,
-    /// The word taken (registered, so that nothing runs from the port's handshake into the
-    /// memories' write enables): `ld_took` and the used bits of its 32-bit lanes.
-    ld_took: DFF<Bit>,
-    ld_lane: Vec<DFF<Bits<25>>>,
-    ld_lane16: Vec<DFF<Bits<16>>>,
-    ld_payload: Signal<Local, Bit>,
-    /// A load payload word for the vertex memory (in its 4,096-word range).
-    ld_vertex: Signal<Local, Bit>,
-    /// A load payload word for the start poses (entries 0..1023).
-    ld_pose: Signal<Local, Bit>,
+    /// The load port's words as memory writes.
+    loader: LoadDecoder,
     /// The launch key as a sorter word: `0x1FFFF - key`, so that the sorter's descending
     /// order is the keys' ascending one.
     key_word: Signal<Local, Bits<17>>,
@@ -275,18 +243,8 @@ pub struct Accelerator {
     rank: DFF<Bits<11>>,
     push_valid: DFF<Bit>,
     sum: DFF<Bits<27>>,
-    have_best: DFF<Bit>,
-    /// The best is of this iteration (`best_slot` is its sample index): an equal weight of a lower
-    /// index replaces it, as the model takes the lowest index among the iteration's highest.
-    best_now: DFF<Bit>,
-    best_slot: DFF<Bits<10>>,
-    best_w: DFF<Bits<17>>,
-    best_tx: DFF<Bits<25>>,
-    best_ty: DFF<Bits<25>>,
-    best_tz: DFF<Bits<25>>,
-    best_roll: DFF<Bits<16>>,
-    best_pitch: DFF<Bits<16>>,
-    best_yaw: DFF<Bits<16>>,
+    /// The run's best-so-far sample: its weight at `Record`'s weighing, its pose a clock later.
+    best: BestPose,
     /// The diffusion sigmas: loaded at the start, annealed after each iteration.
     anneal: Annealer,
     /// The stall rule: cleared at the start, a verdict at each iteration's check.
@@ -308,18 +266,9 @@ pub struct Accelerator {
     run_iterations: DFF<Bits<16>>,
     idx_next: Signal<Local, Bits<11>>,
     last_core: Signal<Local, Bit>,
-    /// The union tree's leaves, a power of two of them (`docs/accelerator.md`, "The round's
-    /// union"): core `i`'s state, then idle ones.
-    leaf_busy: Vec<Signal<Local, Bit>>,
-    leaf_ready: Vec<Signal<Local, Bit>>,
-    leaf_i_lo: Vec<Signal<Local, Bits<BOUND_BITS>>>,
-    leaf_i_hi: Vec<Signal<Local, Bits<BOUND_BITS>>>,
-    leaf_j_lo: Vec<Signal<Local, Bits<BOUND_BITS>>>,
-    leaf_j_hi: Vec<Signal<Local, Bits<BOUND_BITS>>>,
-    /// The tree in heap order: entry `h - 1` is node `h`, whose children are nodes `2h` and
-    /// `2h + 1` (the leaves, for the last half); entry 0 is the root, the whole round's state
-    /// as it was `union_levels` clocks ago.
-    union: Vec<BoxUnionNode>,
+    /// The round's union tree (`docs/accelerator.md`, "The round's union"): the root is the
+    /// whole round's state as it was `union_levels` clocks ago.
+    round_union: RoundUnion,
     /// `state == Render`, delayed as the tree delays the cores' state: the root's state was
     /// taken while rendering, after the round's last launch.
     render_seen: Vec<DFF<Bit>>,
@@ -329,19 +278,8 @@ pub struct Accelerator {
     /// The passes' start, one kept register per core.
     pass_go: Vec<KeptCopies<1>>,
     /// The weighed core's counts, registered, and the weight unit's start a clock after
-    /// `WeighStart`, when they are in. The select is an AND-OR over the one-hot `sel`, loaded
-    /// every clock: as a priority chain of enables it hung a decode of `sel` on the enable of
-    /// all 84 registers (the weight unit reads them only at its start).
-    c_rendered: DFF<Bits<COUNT_BITS>>,
-    c_inliers: DFF<Bits<COUNT_BITS>>,
-    c_edges: DFF<Bits<COUNT_BITS>>,
-    c_edge_inliers: DFF<Bits<COUNT_BITS>>,
-    /// The AND-OR's running terms: entry `i` ors the counts of the selected core among 0..=i.
-    or_rendered: Vec<Signal<Local, Bits<COUNT_BITS>>>,
-    or_inliers: Vec<Signal<Local, Bits<COUNT_BITS>>>,
-    or_edges: Vec<Signal<Local, Bits<COUNT_BITS>>>,
-    or_edge_inliers: Vec<Signal<Local, Bits<COUNT_BITS>>>,
-    zero_count: Constant<Bits<COUNT_BITS>>,
+    /// `WeighStart`, when they are in.
+    counts: CountSelect,
     weigh_go: DFF<Bit>,
     /// `slot` a clock later, for the best-so-far comparison (the weight comes 20 clocks after
     /// the slot is read).
@@ -360,17 +298,11 @@ pub struct Accelerator {
     max_m: Constant<Bits<11>>,
     one16: Constant<Bits<16>>,
     zero16: Constant<Bits<16>>,
-    one17: Constant<Bits<17>>,
-    zero17: Constant<Bits<17>>,
     all17: Constant<Bits<17>>,
     zero27: Constant<Bits<27>>,
     one32: Constant<Bits<32>>,
     zero32: Constant<Bits<32>>,
     all32: Constant<Bits<32>>,
-    kind_vertices: Constant<Bits<4>>,
-    kind_triangles: Constant<Bits<4>>,
-    kind_observation: Constant<Bits<4>>,
-    kind_poses: Constant<Bits<4>>,
 }
 
 fn k<const N: usize>(v: u64) -> Constant<Bits<N>> {
@@ -381,23 +313,13 @@ impl Accelerator {
     pub fn new(cfg: &AcceleratorConfig) -> Self {
         cfg.validate().expect("accelerator configuration");
         let levels = union_levels(cfg.cores);
-        let leaves = 1 << levels;
         Accelerator {
             clock: Default::default(),
             aresetn: Default::default(),
-            in_reset: Default::default(),
-            hold: Default::default(),
-            unit_reset: Default::default(),
-            core_reset: (0..cfg.cores).map(|_| Default::default()).collect(),
-            sampling_reset: Default::default(),
-            holding: Default::default(),
+            reset_hold: ResetHold::new(cfg.cores),
             settling: Default::default(),
             busy_now: Default::default(),
             any_clearing: Default::default(),
-            axi_live: Default::default(),
-            hold_clocks: k(RESET_HOLD_CLOCKS),
-            zero7: k(0),
-            one7: k(1),
             s_axil: Default::default(),
             s_axis: Default::default(),
             m_axis: Default::default(),
@@ -417,7 +339,6 @@ impl Accelerator {
             start_go: Default::default(),
             trace_req: Default::default(),
             start_ok: Default::default(),
-            better: Default::default(),
             annealing: Default::default(),
             obs: SyncRam::new(cfg.max_size * cfg.max_size),
             obs_copy: (0..cfg.cores.div_ceil(OBS_GROUP))
@@ -432,17 +353,7 @@ impl Accelerator {
             resampler: Default::default(),
             diffuser: Default::default(),
             key_unit: LaunchKey::new(),
-            ld_active: Default::default(),
-            ld_kind: Default::default(),
-            ld_left: Default::default(),
-            ld_addr: Default::default(),
-            ld_take: Default::default(),
-            ld_took: Default::default(),
-            ld_lane: (0..3).map(|_| Default::default()).collect(),
-            ld_lane16: (0..3).map(|_| Default::default()).collect(),
-            ld_payload: Default::default(),
-            ld_vertex: Default::default(),
-            ld_pose: Default::default(),
+            loader: Default::default(),
             key_word: Default::default(),
             slot: Default::default(),
             lookup: Default::default(),
@@ -460,16 +371,7 @@ impl Accelerator {
             rank: Default::default(),
             push_valid: Default::default(),
             sum: Default::default(),
-            have_best: Default::default(),
-            best_now: Default::default(),
-            best_slot: Default::default(),
-            best_w: Default::default(),
-            best_tx: Default::default(),
-            best_ty: Default::default(),
-            best_tz: Default::default(),
-            best_roll: Default::default(),
-            best_pitch: Default::default(),
-            best_yaw: Default::default(),
+            best: Default::default(),
             anneal: Default::default(),
             stall: Default::default(),
             trace_on: Default::default(),
@@ -484,26 +386,12 @@ impl Accelerator {
             run_iterations: Default::default(),
             idx_next: Default::default(),
             last_core: Default::default(),
-            leaf_busy: (0..leaves).map(|_| Default::default()).collect(),
-            leaf_ready: (0..leaves).map(|_| Default::default()).collect(),
-            leaf_i_lo: (0..leaves).map(|_| Default::default()).collect(),
-            leaf_i_hi: (0..leaves).map(|_| Default::default()).collect(),
-            leaf_j_lo: (0..leaves).map(|_| Default::default()).collect(),
-            leaf_j_hi: (0..leaves).map(|_| Default::default()).collect(),
-            union: (1..leaves).map(|_| Default::default()).collect(),
+            round_union: RoundUnion::new(cfg.cores),
             render_seen: (0..levels).map(|_| Default::default()).collect(),
             render_then: Default::default(),
             pass_ready: Default::default(),
             pass_go: (0..cfg.cores).map(|_| Default::default()).collect(),
-            c_rendered: Default::default(),
-            c_inliers: Default::default(),
-            c_edges: Default::default(),
-            c_edge_inliers: Default::default(),
-            or_rendered: (0..cfg.cores).map(|_| Default::default()).collect(),
-            or_inliers: (0..cfg.cores).map(|_| Default::default()).collect(),
-            or_edges: (0..cfg.cores).map(|_| Default::default()).collect(),
-            or_edge_inliers: (0..cfg.cores).map(|_| Default::default()).collect(),
-            zero_count: k(0),
+            counts: CountSelect::new(cfg.cores),
             weigh_go: Default::default(),
             slot_q: Default::default(),
             sum_next: Default::default(),
@@ -519,17 +407,11 @@ impl Accelerator {
             max_m: k(MAX_SAMPLES as u64),
             one16: k(1),
             zero16: k(0),
-            one17: k(1),
-            zero17: k(0),
             all17: k(0x1FFFF),
             zero27: k(0),
             one32: k(1),
             zero32: k(0),
             all32: k(0xFFFF_FFFF),
-            kind_vertices: k(u64::from(regmap::load_kind::VERTICES)),
-            kind_triangles: k(u64::from(regmap::load_kind::TRIANGLES)),
-            kind_observation: k(u64::from(regmap::load_kind::OBSERVATION)),
-            kind_poses: k(u64::from(regmap::load_kind::POSES)),
         }
     }
 
@@ -544,13 +426,6 @@ impl Logic for Accelerator {
         dff_setup!(
             self,
             clock,
-            in_reset,
-            hold,
-            unit_reset,
-            ld_active,
-            ld_kind,
-            ld_left,
-            ld_addr,
             state,
             seed_step,
             it,
@@ -563,17 +438,7 @@ impl Logic for Accelerator {
             rank,
             push_valid,
             sum,
-            have_best,
-            best_now,
-            best_slot,
             plain_slot,
-            best_w,
-            best_tx,
-            best_ty,
-            best_tz,
-            best_roll,
-            best_pitch,
-            best_yaw,
             trace_on,
             t_valid,
             t_last,
@@ -586,13 +451,7 @@ impl Logic for Accelerator {
             run_iterations,
             start_go,
             trace_req,
-            better,
             annealing,
-            ld_took,
-            c_rendered,
-            c_inliers,
-            c_edges,
-            c_edge_inliers,
             weigh_go,
             slot_q
         );
@@ -610,15 +469,15 @@ impl Logic for Accelerator {
             resampler,
             diffuser,
             key_unit,
+            loader,
+            best,
+            counts,
+            round_union,
             tau_mul,
             anneal,
             stall,
-            sampling_reset
+            reset_hold
         );
-        for l in 0..3 {
-            self.ld_lane[l].clock.next = self.clock.val();
-            self.ld_lane16[l].clock.next = self.clock.val();
-        }
         for i in 0..self.cores.len() {
             self.cores[i].clock.next = self.clock.val();
             self.core_go[i].clock.next = self.clock.val();
@@ -626,46 +485,33 @@ impl Logic for Accelerator {
             self.sel[i].d.next = self.sel[i].q.val();
             self.core_go[i].d.next = (self.state.q.val() == RunState::Fetch)
                 & self.sel[i].q.val()
-                & !self.unit_reset.q.val();
+                & !self.reset_hold.unit_reset.val();
             self.pass_go[i].clock.next = self.clock.val();
-            self.core_reset[i].clock.next = self.clock.val();
         }
         for g in 0..self.obs_copy.len() {
             self.obs_copy[g].clock.next = self.clock.val();
-        }
-        for h in 0..self.union.len() {
-            self.union[h].clock.next = self.clock.val();
         }
         for l in 0..self.render_seen.len() {
             self.render_seen[l].clock.next = self.clock.val();
         }
         // reset and abort: the hold starts the clock after the request, every unit's reset the
         // clock after that
-        self.in_reset.d.next = !self.aresetn.val();
-        self.regs.reset.next = self.in_reset.q.val();
+        self.reset_hold.aresetn.next = self.aresetn.val();
+        self.reset_hold.abort_req.next = self.regs.abort.val();
+        self.regs.reset.next = self.reset_hold.in_reset.val();
         self.regs.aresetn.next = self.aresetn.val();
-        self.axi_live.next = self.aresetn.val() & !self.in_reset.q.val();
-        self.holding.next = self.hold.q.val() != self.zero7.val();
-        if self.in_reset.q.val() | self.regs.abort.val() {
-            self.hold.d.next = self.hold_clocks.val();
-        } else if self.holding.val() {
-            self.hold.d.next = self.hold.q.val() - self.one7.val();
-        }
-        self.unit_reset.d.next = self.holding.val();
-        self.sampling_reset.d.next = self.holding.val();
-        self.weigh.reset.next = self.sampling_reset.q.val().get_bit(0);
-        self.sorter.reset.next = self.sampling_reset.q.val().get_bit(1);
-        self.resampler.reset.next = self.sampling_reset.q.val().get_bit(2);
+        self.weigh.reset.next = self.reset_hold.sampling_reset.val().get_bit(0);
+        self.sorter.reset.next = self.reset_hold.sampling_reset.val().get_bit(1);
+        self.resampler.reset.next = self.reset_hold.sampling_reset.val().get_bit(2);
         self.any_clearing.next = false;
         for i in 0..self.cores.len() {
-            self.core_reset[i].d.next = self.holding.val();
-            self.cores[i].reset.next = self.core_reset[i].q.val().any();
+            self.cores[i].reset.next = self.reset_hold.core_reset[i].val();
             if self.cores[i].clearing.val() {
                 self.any_clearing.next = true;
             }
         }
-        self.settling.next = self.holding.val()
-            | self.unit_reset.q.val()
+        self.settling.next = self.reset_hold.holding.val()
+            | self.reset_hold.unit_reset.val()
             | self.any_clearing.val()
             | self.t_valid.q.val();
         // host registers (they keep their channels idle in reset)
@@ -695,13 +541,13 @@ impl Logic for Accelerator {
         self.regs.capacity.next = self.capacity.val();
         self.regs.iterations.next = self.it.q.val();
         self.regs.cycles.next = self.cycles.q.val();
-        self.regs.best_tx.next = self.best_tx.q.val();
-        self.regs.best_ty.next = self.best_ty.q.val();
-        self.regs.best_tz.next = self.best_tz.q.val();
-        self.regs.best_roll.next = self.best_roll.q.val();
-        self.regs.best_pitch.next = self.best_pitch.q.val();
-        self.regs.best_yaw.next = self.best_yaw.q.val();
-        self.regs.best_weight.next = self.best_w.q.val();
+        self.regs.best_tx.next = self.best.best_tx.val();
+        self.regs.best_ty.next = self.best.best_ty.val();
+        self.regs.best_tz.next = self.best.best_tz.val();
+        self.regs.best_roll.next = self.best.best_roll.val();
+        self.regs.best_pitch.next = self.best.best_pitch.val();
+        self.regs.best_yaw.next = self.best.best_yaw.val();
+        self.regs.best_weight.next = self.best.best_weight.val();
         // the annealer: the sigmas load from registered flags, not from a decode of the state: at
         // the start, and the clock after `Anneal` (the diffuser reads them only when drawing)
         self.anneal.sigma0[0].next = bit_cast::<18, 17>(self.regs.sigma0_x.val());
@@ -723,7 +569,7 @@ impl Logic for Accelerator {
         // (thousands of clocks after the start and after the check before)
         self.stall.start.next = self.start_go.q.val();
         self.stall.check.next = self.state.q.val() == RunState::Check;
-        self.stall.best.next = self.best_w.q.val();
+        self.stall.best.next = self.best.best_weight.val();
         self.stall.patience.next = self.regs.patience.val();
         self.stall.min_gain.next = self.regs.min_gain.val();
         // M and the iteration limit as run, taken while idle: 0 samples count as 1, more than
@@ -746,55 +592,15 @@ impl Logic for Accelerator {
         for i in 0..self.cores.len() {
             self.last_core.next = self.sel[i].q.val();
         }
-        // the round's union tree: the cores' states into the leaves (idle leaves past the last
-        // core), two children into each node, the root a whole round's state `levels` clocks on
+        // the round's union tree: the cores' states in, the root a whole round's state `levels`
+        // clocks on
         for i in 0..self.cores.len() {
-            self.leaf_busy[i].next = self.cores[i].busy.val();
-            self.leaf_ready[i].next = !self.cores[i].busy.val() | self.cores[i].pass_wait.val();
-            self.leaf_i_lo[i].next = self.cores[i].bb_i_lo.val();
-            self.leaf_i_hi[i].next = self.cores[i].bb_i_hi.val();
-            self.leaf_j_lo[i].next = self.cores[i].bb_j_lo.val();
-            self.leaf_j_hi[i].next = self.cores[i].bb_j_hi.val();
-        }
-        for i in self.cores.len()..self.leaf_busy.len() {
-            self.leaf_busy[i].next = false;
-            self.leaf_ready[i].next = true;
-            self.leaf_i_lo[i].next = self.zero11.val();
-            self.leaf_i_hi[i].next = self.zero11.val();
-            self.leaf_j_lo[i].next = self.zero11.val();
-            self.leaf_j_hi[i].next = self.zero11.val();
-        }
-        // the last half of the nodes take the leaves: node h the leaves 2h - p and 2h - p + 1
-        // (p the leaf count; the one-pass loop names it for the Verilog generator's indices)
-        for p in self.leaf_busy.len()..(self.leaf_busy.len() + 1) {
-            for h in (self.leaf_busy.len() / 2)..self.leaf_busy.len() {
-                self.union[h - 1].a_busy.next = self.leaf_busy[2 * h - p].val();
-                self.union[h - 1].a_ready.next = self.leaf_ready[2 * h - p].val();
-                self.union[h - 1].a_i_lo.next = self.leaf_i_lo[2 * h - p].val();
-                self.union[h - 1].a_i_hi.next = self.leaf_i_hi[2 * h - p].val();
-                self.union[h - 1].a_j_lo.next = self.leaf_j_lo[2 * h - p].val();
-                self.union[h - 1].a_j_hi.next = self.leaf_j_hi[2 * h - p].val();
-                self.union[h - 1].b_busy.next = self.leaf_busy[2 * h - p + 1].val();
-                self.union[h - 1].b_ready.next = self.leaf_ready[2 * h - p + 1].val();
-                self.union[h - 1].b_i_lo.next = self.leaf_i_lo[2 * h - p + 1].val();
-                self.union[h - 1].b_i_hi.next = self.leaf_i_hi[2 * h - p + 1].val();
-                self.union[h - 1].b_j_lo.next = self.leaf_j_lo[2 * h - p + 1].val();
-                self.union[h - 1].b_j_hi.next = self.leaf_j_hi[2 * h - p + 1].val();
-            }
-        }
-        for h in 1..(self.leaf_busy.len() / 2) {
-            self.union[h - 1].a_busy.next = self.union[2 * h - 1].busy.val();
-            self.union[h - 1].a_ready.next = self.union[2 * h - 1].ready.val();
-            self.union[h - 1].a_i_lo.next = self.union[2 * h - 1].i_lo.val();
-            self.union[h - 1].a_i_hi.next = self.union[2 * h - 1].i_hi.val();
-            self.union[h - 1].a_j_lo.next = self.union[2 * h - 1].j_lo.val();
-            self.union[h - 1].a_j_hi.next = self.union[2 * h - 1].j_hi.val();
-            self.union[h - 1].b_busy.next = self.union[2 * h].busy.val();
-            self.union[h - 1].b_ready.next = self.union[2 * h].ready.val();
-            self.union[h - 1].b_i_lo.next = self.union[2 * h].i_lo.val();
-            self.union[h - 1].b_i_hi.next = self.union[2 * h].i_hi.val();
-            self.union[h - 1].b_j_lo.next = self.union[2 * h].j_lo.val();
-            self.union[h - 1].b_j_hi.next = self.union[2 * h].j_hi.val();
+            self.round_union.busy[i].next = self.cores[i].busy.val();
+            self.round_union.waits[i].next = self.cores[i].pass_wait.val();
+            self.round_union.i_lo[i].next = self.cores[i].bb_i_lo.val();
+            self.round_union.i_hi[i].next = self.cores[i].bb_i_hi.val();
+            self.round_union.j_lo[i].next = self.cores[i].bb_j_lo.val();
+            self.round_union.j_hi[i].next = self.cores[i].bb_j_hi.val();
         }
         // the root's state was taken while rendering (no launch since, so every core of the
         // round was busy in it) and every busy core waited: they wait still, their boxes final
@@ -807,83 +613,36 @@ impl Logic for Accelerator {
         }
         self.pass_ready.next = (self.state.q.val() == RunState::Render)
             & self.render_then.val()
-            & self.union[0].ready.val();
+            & self.round_union.root_ready.val();
         // the weighed core's counts (registered; the weight unit starts a clock later)
         self.weigh_go.d.next = self.state.q.val() == RunState::WeighStart;
-        self.or_rendered[0].next = self.zero_count.val();
-        self.or_inliers[0].next = self.zero_count.val();
-        self.or_edges[0].next = self.zero_count.val();
-        self.or_edge_inliers[0].next = self.zero_count.val();
-        if self.sel[0].q.val() {
-            self.or_rendered[0].next = self.cores[0].rendered.val();
-            self.or_inliers[0].next = self.cores[0].inliers.val();
-            self.or_edges[0].next = self.cores[0].edges.val();
-            self.or_edge_inliers[0].next = self.cores[0].edge_inliers.val();
-        }
-        for i in 1..self.cores.len() {
-            self.or_rendered[i].next = self.or_rendered[i - 1].val();
-            self.or_inliers[i].next = self.or_inliers[i - 1].val();
-            self.or_edges[i].next = self.or_edges[i - 1].val();
-            self.or_edge_inliers[i].next = self.or_edge_inliers[i - 1].val();
-            if self.sel[i].q.val() {
-                self.or_rendered[i].next =
-                    self.or_rendered[i - 1].val() | self.cores[i].rendered.val();
-                self.or_inliers[i].next =
-                    self.or_inliers[i - 1].val() | self.cores[i].inliers.val();
-                self.or_edges[i].next = self.or_edges[i - 1].val() | self.cores[i].edges.val();
-                self.or_edge_inliers[i].next =
-                    self.or_edge_inliers[i - 1].val() | self.cores[i].edge_inliers.val();
-            }
-        }
         for i in 0..self.cores.len() {
-            // the last entry's terms (a loop: the kernel knows no `len() - 1` index)
-            self.c_rendered.d.next = self.or_rendered[i].val();
-            self.c_inliers.d.next = self.or_inliers[i].val();
-            self.c_edges.d.next = self.or_edges[i].val();
-            self.c_edge_inliers.d.next = self.or_edge_inliers[i].val();
+            self.counts.sel[i].next = self.sel[i].q.val();
+            self.counts.rendered[i].next = self.cores[i].rendered.val();
+            self.counts.inliers[i].next = self.cores[i].inliers.val();
+            self.counts.edges[i].next = self.cores[i].edges.val();
+            self.counts.edge_inliers[i].next = self.cores[i].edge_inliers.val();
         }
-        // load stream: a header (lane 0 kind, lane 1 count), then count payload words
-        // ready only while not busy: not in a reset's or an abort's hold (the first clock of
-        // which the unit reset does not show yet), nor while the depth buffers clear
-        self.s_axis.tready.next = !self.busy_now.val() & self.axi_live.val();
-        self.ld_take.next = self.s_axis.tvalid.val() & self.s_axis.tready.val();
-        self.ld_took.d.next = self.ld_take.val();
-        self.ld_lane[0].d.next = self.s_axis.tdata.val().get_bits::<25>(0);
-        self.ld_lane[1].d.next = self.s_axis.tdata.val().get_bits::<25>(32);
-        self.ld_lane[2].d.next = self.s_axis.tdata.val().get_bits::<25>(64);
-        self.ld_lane16[0].d.next = self.s_axis.tdata.val().get_bits::<16>(96);
-        self.ld_lane16[1].d.next = self.s_axis.tdata.val().get_bits::<16>(128);
-        self.ld_lane16[2].d.next = self.s_axis.tdata.val().get_bits::<16>(160);
-        self.ld_payload.next = self.ld_took.q.val() & self.ld_active.q.val();
-        if self.ld_took.q.val() {
-            if self.ld_active.q.val() {
-                self.ld_addr.d.next = self.ld_addr.q.val() + self.one17.val();
-                self.ld_left.d.next = self.ld_left.q.val() - self.one17.val();
-                self.ld_active.d.next = self.ld_left.q.val() != self.one17.val();
-            } else {
-                self.ld_kind.d.next = self.ld_lane[0].q.val().get_bits::<4>(0);
-                self.ld_left.d.next = self.ld_lane[1].q.val().get_bits::<17>(0);
-                self.ld_addr.d.next = self.zero17.val();
-                self.ld_active.d.next =
-                    self.ld_lane[1].q.val().get_bits::<17>(0) != self.zero17.val();
-            }
-        }
+        // load stream (blocks/load_decoder/): ready only while not busy: not in a reset's or an
+        // abort's hold (the first clock of which the unit reset does not show yet), nor while the
+        // depth buffers clear
+        self.s_axis.tready.next = !self.busy_now.val() & self.reset_hold.axi_live.val();
+        self.loader.take.next = self.s_axis.tvalid.val() & self.s_axis.tready.val();
+        self.loader.word.next = self.s_axis.tdata.val();
+        self.loader.reset.next = self.reset_hold.unit_reset.val();
         // the shared vertex memory: written by the load stream, read at the first core's vertex
         // pass address, its words passed on from core to core
-        self.ld_vertex.next = self.ld_payload.val()
-            & (self.ld_kind.q.val() == self.kind_vertices.val())
-            & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
-        self.vram_x.write_enable.next = self.ld_vertex.val();
-        self.vram_x.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
-        self.vram_x.write_data.next = self.ld_lane[0].q.val().get_bits::<20>(0);
+        self.vram_x.write_enable.next = self.loader.vertex_we.val();
+        self.vram_x.write_address.next = self.loader.entry.val().get_bits::<12>(0);
+        self.vram_x.write_data.next = self.loader.lane[0].val().get_bits::<20>(0);
         self.vram_x.read_address.next = self.cores[0].v_read.val();
-        self.vram_y.write_enable.next = self.ld_vertex.val();
-        self.vram_y.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
-        self.vram_y.write_data.next = self.ld_lane[1].q.val().get_bits::<20>(0);
+        self.vram_y.write_enable.next = self.loader.vertex_we.val();
+        self.vram_y.write_address.next = self.loader.entry.val().get_bits::<12>(0);
+        self.vram_y.write_data.next = self.loader.lane[1].val().get_bits::<20>(0);
         self.vram_y.read_address.next = self.cores[0].v_read.val();
-        self.vram_z.write_enable.next = self.ld_vertex.val();
-        self.vram_z.write_address.next = self.ld_addr.q.val().get_bits::<12>(0);
-        self.vram_z.write_data.next = self.ld_lane[2].q.val().get_bits::<20>(0);
+        self.vram_z.write_enable.next = self.loader.vertex_we.val();
+        self.vram_z.write_address.next = self.loader.entry.val().get_bits::<12>(0);
+        self.vram_z.write_data.next = self.loader.lane[2].val().get_bits::<20>(0);
         self.vram_z.read_address.next = self.cores[0].v_read.val();
         self.cores[0].vin_x.next = self.vram_x.read_data.val();
         self.cores[0].vin_y.next = self.vram_y.read_data.val();
@@ -896,17 +655,15 @@ impl Logic for Accelerator {
         for i in 0..self.cores.len() {
             // the cores' own vertex memories are one unused word each
             self.cores[i].v_we.next = false;
-            self.cores[i].v_addr.next = self.ld_addr.q.val().get_bits::<12>(0);
-            self.cores[i].v_x.next = self.ld_lane[0].q.val().get_bits::<20>(0);
-            self.cores[i].v_y.next = self.ld_lane[1].q.val().get_bits::<20>(0);
-            self.cores[i].v_z.next = self.ld_lane[2].q.val().get_bits::<20>(0);
-            self.cores[i].t_we.next = self.ld_payload.val()
-                & (self.ld_kind.q.val() == self.kind_triangles.val())
-                & (self.ld_addr.q.val().get_bits::<5>(12) == self.zero17.val().get_bits::<5>(0));
-            self.cores[i].t_addr.next = self.ld_addr.q.val().get_bits::<12>(0);
-            self.cores[i].t_a.next = self.ld_lane[0].q.val().get_bits::<12>(0);
-            self.cores[i].t_b.next = self.ld_lane[1].q.val().get_bits::<12>(0);
-            self.cores[i].t_c.next = self.ld_lane[2].q.val().get_bits::<12>(0);
+            self.cores[i].v_addr.next = self.loader.entry.val().get_bits::<12>(0);
+            self.cores[i].v_x.next = self.loader.lane[0].val().get_bits::<20>(0);
+            self.cores[i].v_y.next = self.loader.lane[1].val().get_bits::<20>(0);
+            self.cores[i].v_z.next = self.loader.lane[2].val().get_bits::<20>(0);
+            self.cores[i].t_we.next = self.loader.triangle_we.val();
+            self.cores[i].t_addr.next = self.loader.entry.val().get_bits::<12>(0);
+            self.cores[i].t_a.next = self.loader.lane[0].val().get_bits::<12>(0);
+            self.cores[i].t_b.next = self.loader.lane[1].val().get_bits::<12>(0);
+            self.cores[i].t_c.next = self.loader.lane[2].val().get_bits::<12>(0);
             self.cores[i].vertices.next = self.regs.vertices.val();
             self.cores[i].triangles.next = self.regs.triangles.val();
             self.cores[i].fx.next = self.regs.fx.val();
@@ -934,33 +691,28 @@ impl Logic for Accelerator {
             // the passes start together over the round's union (still the root's a clock on)
             self.pass_go[i].d.next = self.pass_ready.val();
             self.cores[i].pass_go.next = self.pass_go[i].q.val().any();
-            self.cores[i].pass_i_lo.next = self.union[0].i_lo.val();
-            self.cores[i].pass_i_hi.next = self.union[0].i_hi.val();
-            self.cores[i].pass_j_lo.next = self.union[0].j_lo.val();
-            self.cores[i].pass_j_hi.next = self.union[0].j_hi.val();
+            self.cores[i].pass_i_lo.next = self.round_union.root_i_lo.val();
+            self.cores[i].pass_i_hi.next = self.round_union.root_i_hi.val();
+            self.cores[i].pass_j_lo.next = self.round_union.root_j_lo.val();
+            self.cores[i].pass_j_hi.next = self.round_union.root_j_hi.val();
         }
         for g in 0..self.obs_copy.len() {
             self.obs_copy[g].d.next = self.obs.read_data.val();
         }
-        self.obs.write_enable.next = self.ld_payload.val()
-            & (self.ld_kind.q.val() == self.kind_observation.val())
-            & !self.ld_addr.q.val().get_bit(16);
-        self.obs.write_address.next = self.ld_addr.q.val().get_bits::<16>(0);
-        self.obs.write_data.next = self.ld_lane[0].q.val().get_bits::<17>(0);
+        self.obs.write_enable.next = self.loader.window_we.val();
+        self.obs.write_address.next = self.loader.entry.val().get_bits::<16>(0);
+        self.obs.write_data.next = self.loader.lane[0].val().get_bits::<17>(0);
         self.obs.read_address.next = self.cores[0].obs_addr.val();
         // sample buffer: start poses into bank 0; reads at {bank, idx}
-        self.ld_pose.next = self.ld_payload.val()
-            & (self.ld_kind.q.val() == self.kind_poses.val())
-            & (self.ld_addr.q.val().get_bits::<7>(10) == self.zero17.val().get_bits::<7>(0));
-        self.diffuser.pose_we.next = self.ld_pose.val();
+        self.diffuser.pose_we.next = self.loader.pose_we.val();
         // bit 10 (the bank) is 0: the gate above passes entries 0..1023 only
-        self.diffuser.pose_waddr.next = self.ld_addr.q.val().get_bits::<11>(0);
-        self.diffuser.w_tx.next = self.ld_lane[0].q.val();
-        self.diffuser.w_ty.next = self.ld_lane[1].q.val();
-        self.diffuser.w_tz.next = self.ld_lane[2].q.val();
-        self.diffuser.w_roll.next = self.ld_lane16[0].q.val();
-        self.diffuser.w_pitch.next = self.ld_lane16[1].q.val();
-        self.diffuser.w_yaw.next = self.ld_lane16[2].q.val();
+        self.diffuser.pose_waddr.next = self.loader.entry.val().get_bits::<11>(0);
+        self.diffuser.w_tx.next = self.loader.lane[0].val();
+        self.diffuser.w_ty.next = self.loader.lane[1].val();
+        self.diffuser.w_tz.next = self.loader.lane[2].val();
+        self.diffuser.w_roll.next = self.loader.lane16[0].val();
+        self.diffuser.w_pitch.next = self.loader.lane16[1].val();
+        self.diffuser.w_yaw.next = self.loader.lane16[2].val();
         // the launch order (the sorted keys) maps the launch position idx to the sample
         self.ordered.next = self.regs.launch_order.val().any();
         self.slot.next = self.plain_slot.q.val();
@@ -971,10 +723,10 @@ impl Logic for Accelerator {
             bit_cast::<11, 10>(self.slot.val()).replace_bit(10, self.bank.q.val());
         // weight unit and sorter memory
         self.weigh.start.next = self.weigh_go.q.val();
-        self.weigh.rendered.next = self.c_rendered.q.val();
-        self.weigh.inliers.next = self.c_inliers.q.val();
-        self.weigh.edges.next = self.c_edges.q.val();
-        self.weigh.edge_inliers.next = self.c_edge_inliers.q.val();
+        self.weigh.rendered.next = self.counts.picked_rendered.val();
+        self.weigh.inliers.next = self.counts.picked_inliers.val();
+        self.weigh.edges.next = self.counts.picked_edges.val();
+        self.weigh.edge_inliers.next = self.counts.picked_edge_inliers.val();
         self.slot_q.d.next = self.slot.val();
         self.weigh.score.next = self.regs.score.val();
         self.weigh.alpha_box.next = self.regs.alpha_box.val();
@@ -989,11 +741,11 @@ impl Logic for Accelerator {
         self.key_unit.addr.next = self.diffuser.child_slot.val();
         self.key_unit.tx.next = self.diffuser.child_tx.val();
         self.key_unit.ty.next = self.diffuser.child_ty.val();
-        if self.ld_pose.val() {
+        if self.loader.pose_we.val() {
             self.key_unit.we.next = true;
-            self.key_unit.addr.next = self.ld_addr.q.val().get_bits::<10>(0);
-            self.key_unit.tx.next = self.ld_lane[0].q.val();
-            self.key_unit.ty.next = self.ld_lane[1].q.val();
+            self.key_unit.addr.next = self.loader.entry.val().get_bits::<10>(0);
+            self.key_unit.tx.next = self.loader.lane[0].val();
+            self.key_unit.ty.next = self.loader.lane[1].val();
         }
         self.key_word.next = bit_cast::<17, 16>(self.key_unit.key.val()) ^ self.all17.val();
         self.sorter.w_we.next = (self.state.q.val() == RunState::WeighWait) & self.weigh.done.val();
@@ -1069,6 +821,22 @@ impl Logic for Accelerator {
         self.diffuser.start.next = self.state.q.val() == RunState::Draw;
         self.diffuser.parent_valid.next = self.resampler.parent_valid.val();
         self.diffuser.parent.next = self.resampler.parent.val();
+        // the best pose: cleared at the start, a weight at each weighing, the pose copied in
+        // `Record` (the sample's pose is on the buffer's read port), ties ended by `Anneal`
+        self.best.reset.next = self.reset_hold.unit_reset.val();
+        self.best.clear.next = (self.state.q.val() == RunState::Idle) & self.start_go.q.val();
+        self.best.next_iteration.next = self.state.q.val() == RunState::Anneal;
+        self.best.weighed.next =
+            (self.state.q.val() == RunState::WeighWait) & self.weigh.done.val();
+        self.best.weight.next = self.weigh.weight.val();
+        self.best.slot.next = self.slot_q.q.val();
+        self.best.record.next = self.state.q.val() == RunState::Record;
+        self.best.tx.next = self.diffuser.r_tx.val();
+        self.best.ty.next = self.diffuser.r_ty.val();
+        self.best.tz.next = self.diffuser.r_tz.val();
+        self.best.roll.next = self.diffuser.r_roll.val();
+        self.best.pitch.next = self.diffuser.r_pitch.val();
+        self.best.yaw.next = self.diffuser.r_yaw.val();
         // trace word of the sample being weighed (its pose is on the buffer's read port)
         self.trace_word.next = bit_cast::<256, 25>(self.diffuser.r_tx.val())
             | (bit_cast::<256, 25>(self.diffuser.r_ty.val()) << 32)
@@ -1080,7 +848,7 @@ impl Logic for Accelerator {
             | (bit_cast::<256, 10>(self.slot.val()) << 224)
             | (bit_cast::<256, 16>(self.it.q.val()) << 240);
         self.m_axis.tdata.next = self.t_data.q.val();
-        self.m_axis.tvalid.next = self.t_valid.q.val() & self.axi_live.val();
+        self.m_axis.tvalid.next = self.t_valid.q.val() & self.reset_hold.axi_live.val();
         self.m_axis.tlast.next = self.t_last.q.val();
         // run clock count (saturating)
         if (self.state.q.val() != RunState::Idle) & (self.cycles.q.val() != self.all32.val()) {
@@ -1099,8 +867,6 @@ impl Logic for Accelerator {
                     self.seed_step.d.next = self.zero3.val();
                     self.it.d.next = self.zero16.val();
                     self.bank.d.next = false;
-                    self.have_best.d.next = false;
-                    self.best_now.d.next = false;
                     self.overlapped.d.next = false;
                     self.state.d.next = RunState::Seed;
                 }
@@ -1167,7 +933,7 @@ impl Logic for Accelerator {
             RunState::Pass => {
                 // (the root is `levels` clocks late; every core of the round was busy since its
                 // launch, so an idle root means every pass is done)
-                if !self.union[0].busy.val() {
+                if !self.round_union.root_busy.val() {
                     for i in 0..self.cores.len() {
                         self.sel[i].d.next = false;
                     }
@@ -1191,33 +957,12 @@ impl Logic for Accelerator {
             RunState::WeighWait => {
                 if self.weigh.done.val() {
                     self.sum.d.next = self.sum_next.val();
-                    if !self.have_best.q.val()
-                        | (self.weigh.weight.val() > self.best_w.q.val())
-                        | ((self.weigh.weight.val() == self.best_w.q.val())
-                            & self.best_now.q.val()
-                            & (self.slot_q.q.val() < self.best_slot.q.val()))
-                    {
-                        self.have_best.d.next = true;
-                        self.best_now.d.next = true;
-                        self.best_slot.d.next = self.slot_q.q.val();
-                        self.best_w.d.next = self.weigh.weight.val();
-                        self.better.d.next = true;
-                    }
                     self.state.d.next = RunState::Record;
                 }
             }
             RunState::Record => {
-                // the wide copies a clock after the weight: the sample's pose, slot and weight
+                // the trace word a clock after the weight: the sample's pose, slot and weight
                 // are still there
-                self.better.d.next = false;
-                if self.better.q.val() {
-                    self.best_tx.d.next = self.diffuser.r_tx.val();
-                    self.best_ty.d.next = self.diffuser.r_ty.val();
-                    self.best_tz.d.next = self.diffuser.r_tz.val();
-                    self.best_roll.d.next = self.diffuser.r_roll.val();
-                    self.best_pitch.d.next = self.diffuser.r_pitch.val();
-                    self.best_yaw.d.next = self.diffuser.r_yaw.val();
-                }
                 self.t_data.d.next = self.trace_word.val();
                 self.t_last.d.next = self.idx_next.val() == self.m_eff.q.val();
                 self.t_valid.d.next = self.trace_on.q.val();
@@ -1296,7 +1041,6 @@ impl Logic for Accelerator {
             }
             RunState::Anneal => {
                 self.bank.d.next = !self.bank.q.val();
-                self.best_now.d.next = false;
                 self.idx.d.next = self.zero11.val();
                 self.round_start.d.next = self.zero11.val();
                 self.sum.d.next = self.zero27.val();
@@ -1305,10 +1049,8 @@ impl Logic for Accelerator {
         }
         // a reset or an abort: every unit idle. An abort leaves a trace word already offered on
         // the port until it is taken (AXI4-Stream); `aresetn` withdraws it.
-        if self.unit_reset.q.val() {
+        if self.reset_hold.unit_reset.val() {
             self.state.d.next = RunState::Idle;
-            self.better.d.next = false;
-            self.ld_active.d.next = false;
             self.push_valid.d.next = false;
             self.done_flag.d.next = false;
             self.converged.d.next = false;
@@ -1316,7 +1058,7 @@ impl Logic for Accelerator {
                 self.sel[i].d.next = false;
             }
         }
-        if self.in_reset.q.val() {
+        if self.reset_hold.in_reset.val() {
             self.t_valid.d.next = false;
         }
     }
@@ -1324,7 +1066,7 @@ impl Logic for Accelerator {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use crate::blocks::reset_hold::RESET_HOLD_CLOCKS;
     use crate::blocks::{diffuser, draw_weight, gaussian_rng, triangle_setup, vertex_unit};
     use crate::raster_core;
 

@@ -12,12 +12,16 @@ pub mod traversal;
 pub mod triangle_setup;
 pub mod vertex_unit;
 // the sampling blocks (paper section 4.2)
-pub mod annealer;
 pub mod diffuser;
 pub mod draw_weight;
 pub mod gaussian_rng;
-pub mod load_decoder;
 pub mod resampler;
 pub mod sorter;
-pub mod stall_watch;
 pub mod weight_unit;
+// the controller's sub-blocks and the host interface
+pub mod annealer;
+pub mod axi_registers;
+pub mod best_pose;
+pub mod load_decoder;
+pub mod reset_hold;
+pub mod stall_watch;

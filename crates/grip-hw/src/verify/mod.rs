@@ -189,7 +189,7 @@ impl Block {
 
 /// Every co-simulated block, in the order of the paper's figure 2: the raster core's stages in
 /// pipeline order, then the sampling circuits and the controller's sub-blocks.
-pub const BLOCKS: [Block; 18] = [
+pub const BLOCKS: [Block; 21] = [
     Block::of::<blocks::pose_unit::PoseRotationSeq>(),
     Block::of::<blocks::pose_unit::sincos::SinCos>(),
     Block::of::<blocks::vertex_unit::VertexUnit>(),
@@ -207,7 +207,10 @@ pub const BLOCKS: [Block; 18] = [
     Block::of::<blocks::gaussian_rng::GaussianRng>(),
     Block::of::<blocks::annealer::Annealer>(),
     Block::of::<blocks::stall_watch::StallWatch>(),
+    Block::of::<blocks::best_pose::BestPose>(),
     Block::of::<blocks::load_decoder::LoadDecoder>(),
+    Block::of::<blocks::reset_hold::ResetHold>(),
+    Block::of::<blocks::axi_registers::HostRegisters>(),
 ];
 
 /// The blocks of [`BLOCKS`] that are stages of another block (and the pose unit, which the

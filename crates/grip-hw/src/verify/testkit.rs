@@ -201,6 +201,10 @@ pub fn accelerator_waivers(core_file: &str) -> String {
         ("grip_resampler", "grip_accelerator.v"),
         ("grip_diffuser", "grip_accelerator.v"),
         ("grip_annealer", "grip_accelerator.v"),
+        ("grip_load_decoder", "grip_accelerator.v"),
+        ("grip_best_pose", "grip_accelerator.v"),
+        ("grip_reset_hold", "grip_accelerator.v"),
+        ("grip_axi_registers", "grip_accelerator.v"),
         ("grip_accelerator", "grip_accelerator.v"),
     ] {
         let path = bench_file(&format!("{block}.vlt"));

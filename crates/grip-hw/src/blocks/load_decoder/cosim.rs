@@ -132,7 +132,7 @@ pub fn expected(cases: &[Case]) -> Vec<Vec<Output>> {
 fn segment(rng: &mut SplitMix64, kind: u32, count: u32, clocks: &mut Vec<Input>, gaps: bool) {
     let push = |rng: &mut SplitMix64, word: [u32; LANES], clocks: &mut Vec<Input>| {
         // idle clocks before some words (the input word is not taken, but still registered)
-        while gaps && rng.next_u64() % 4 == 0 {
+        while gaps && rng.next_u64().is_multiple_of(4) {
             clocks.push(Input {
                 take: false,
                 reset: false,
@@ -212,9 +212,9 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
                     let count = (rng.next_u64() % 41) as u32;
                     segment(&mut rng, kind, count, &mut clocks, true);
                 }
-                for k in 2..clocks.len() {
-                    if rng.next_u64() % 50 == 0 {
-                        clocks[k].reset = true;
+                for clock in clocks.iter_mut().skip(2) {
+                    if rng.next_u64().is_multiple_of(50) {
+                        clock.reset = true;
                     }
                 }
             }

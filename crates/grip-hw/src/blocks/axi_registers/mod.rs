@@ -1,16 +1,21 @@
-//! The AXI4-Lite slave with the accelerator's registers ([`super::regmap`]): one write and one
+//! The AXI registers: the AXI4-Lite slave with the accelerator's registers
+//! ([`grip_host::regmap`]): one write and one
 //! read in flight at a time. A write is taken in the clock both its address and data are valid
 //! (`awready` and `wready` rise together, with the valids) and answered OKAY on `b` the next
 //! clock; a read is answered on `r` the clock after its address. Registers are written whole:
 //! WSTRB is ignored (the map holds no byte fields). Offsets come from the register map; the
-//! decoder compares the 8 low address bits (`araddr[1:0]` and `awaddr[1:0]` are ignored).
+//! decoder compares all 8 address bits, so a register answers at its word-aligned offset only
+//! (an address with bit 1 or 0 set is unmapped: writes are ignored, reads return 0).
 //!
 //! Read-write registers drive the outputs of the same name; read-only registers read the inputs
 //! of the same name. CONTROL bit 0 pulses `start` for one clock; bit 1 is `trace` of that write; bit 2 pulses
 //! `abort`. `reset` (the AXI ARESETn, inverted) drops the responses in flight.
 
-use super::regmap::{self, register_table};
+pub mod cosim;
+
 use crate::axi::{AxiLiteSlave, AXIL_DATA_BITS};
+use grip_host::register_table;
+use grip_host::regmap;
 use rust_hdl::prelude::*;
 
 fn addr(offset: u32) -> Constant<Bits<{ regmap::ADDR_BITS }>> {
@@ -147,6 +152,23 @@ macro_rules! host_registers {
                 }
             }
 
+            impl HostRegisters {
+                /// The read-only registers' inputs (STATUS's are `busy`, `done`, `converged`
+                /// and `stalled`), set in the table's order.
+                pub fn set_read_only(&mut self, values: &[u64]) {
+                    let mut v = values.iter();
+                    $(
+                        self.[<$ro:lower>].next =
+                            (*v.next().expect("a value per read-only register")).to_bits();
+                    )*
+                }
+
+                /// The read-write registers' outputs, in the table's order.
+                pub fn read_write(&self) -> Vec<u64> {
+                    vec![$( self.[<$rw:lower>].val().to_u64(), )*]
+                }
+            }
+
             impl Logic for HostRegisters {
                 #[hdl_gen]
                 fn update(&mut self) {
@@ -245,3 +267,13 @@ macro_rules! host_registers {
 }
 
 register_table!(host_registers);
+
+/// The AXI registers' Verilog module.
+pub const MODULE: &str = "grip_axi_registers";
+
+/// The AXI registers' Verilog, top module [`MODULE`].
+pub fn verilog() -> String {
+    let mut uut = HostRegisters::default();
+    uut.connect_all();
+    crate::emit::verilog_named(&uut, MODULE)
+}
