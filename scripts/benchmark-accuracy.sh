@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The accuracy benchmark of docs/results.md: for each setting (occluded, dark) a generated scene of
+# The accuracy benchmark of docs/accuracy.md: for each setting (occluded, dark) a generated scene of
 # 21 images x 5 objects over the 15 models (105 instances, every model 7 times, plus false
 # positives), stage 2 with the fixed and the float engine for each seed, `grip eval` of both per
 # seed (the table, split by visibility, the plot, and every instance's errors), and the fixed-minus-

@@ -16,7 +16,7 @@ pub struct CosimArgs {
     /// reciprocal), triangle_setup, traversal, depth_divider and depth_buffer, the sampling
     /// circuits weight_unit, sorter, draw_weight, resampler, diffuser (and its random stream
     /// gaussian_rng), and the controller's annealer, stall_watch, best_pose, load_decoder and
-    /// reset_hold. The older names (raster, pose, vertex, setup, traverse, zbuffer, weight, sort,
+    /// reset_hold, and the AXI registers axi_registers. The older names (raster, pose, vertex, setup, traverse, zbuffer, weight, sort,
     /// draw, resample, diffuse) are still accepted.
     #[arg(value_name = "BLOCK", required_unless_present = "list")]
     pub block: Option<String>,
