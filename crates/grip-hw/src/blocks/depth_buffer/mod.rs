@@ -1,6 +1,9 @@
 //! The depth buffer: the z-buffer's read-modify-write for the fragment stream, and the inlier
 //! pass that streams the finished frame past the observation, builds the rendered contour in a
-//! 3-row window and counts what the weight needs, clearing the buffer as it reads it.
+//! 3-row window (the paper's edge map, [`contour::Contour`]) and counts what the weight needs
+//! ([`inlier_count::InlierCount`]), clearing the buffer as it reads it. This file holds the
+//! z-buffer and the pass's stepping; the window's decision and the counts are sub-circuits of
+//! their own, each tested against its model.
 //!
 //! Fragments (one per clock): a pixel is written when it is empty or the fragment is strictly
 //! nearer (`old == 0 || z < old`, the model's `old.wrapping_sub(1) >= z`), ties keep the earlier
@@ -32,10 +35,14 @@
 //! address `j_lo size` is a registered product, then `+ i_lo`), so that nothing runs from
 //! `pass_start` or the rectangle's inputs through a multiplier; [`pass_clocks`] counts them.
 
+pub mod contour;
 pub mod cosim;
+pub mod inlier_count;
 
 use crate::prim::sync_ram::SyncRam;
+use contour::Contour;
 use grip_model::fixed::{DEPTH_BITS, FRAME_SIDE_BITS, PIXEL_BITS};
+use inlier_count::InlierCount;
 use rust_hdl::prelude::*;
 
 /// Address bits of the z-buffer: frames up to 256 x 256.
@@ -44,8 +51,6 @@ pub const ADDR_BITS: usize = 16;
 pub const MAX_SIDE: usize = grip_model::camera::MAX_FRAME_SIZE as usize;
 /// Width of the counts.
 pub const COUNT_BITS: usize = 21;
-/// A depth difference or a depth plus the contour step, one bit above a depth word.
-const DIFF_BITS: usize = DEPTH_BITS + 1;
 /// `j_lo size`: the product of two frame coordinates widened to addresses.
 const ROW_PRODUCT_BITS: usize = 2 * ADDR_BITS;
 /// Clocks from a fragment on `frag_*` to its z-buffer write (read, registered word, test).
@@ -203,42 +208,17 @@ pub struct DepthBuffer {
     z_in: Signal<Local, Bits<DEPTH_BITS>>,
     right: Signal<Local, Bits<DEPTH_BITS>>,
     above_next: Signal<Local, Bits<DEPTH_BITS>>,
-    centre: DFF<Bits<DEPTH_BITS>>,
-    left: DFF<Bits<DEPTH_BITS>>,
-    above: DFF<Bits<DEPTH_BITS>>,
-    below: DFF<Bits<DEPTH_BITS>>,
-    has_left: Signal<Local, Bit>,
-    has_right: Signal<Local, Bit>,
-    has_above: Signal<Local, Bit>,
-    has_below: Signal<Local, Bit>,
-    limit: Signal<Local, Bits<DIFF_BITS>>,
-    far_left: Signal<Local, Bit>,
-    far_right: Signal<Local, Bit>,
-    far_above: Signal<Local, Bit>,
-    far_below: Signal<Local, Bit>,
-    covered: Signal<Local, Bit>,
-    contour: Signal<Local, Bit>,
-    // the count stage, a clock after the window: the centre waits for its observation word
-    k_ok: DFF<Bit>,
-    k_centre: DFF<Bits<DEPTH_BITS>>,
-    k_contour: DFF<Bit>,
-    diff: Signal<Local, Bits<DIFF_BITS>>,
-    abs_diff: Signal<Local, Bits<DIFF_BITS>>,
-    inlier: Signal<Local, Bit>,
-    n_rendered: DFF<Bits<COUNT_BITS>>,
-    n_inliers: DFF<Bits<COUNT_BITS>>,
-    n_edges: DFF<Bits<COUNT_BITS>>,
-    n_edge_inliers: DFF<Bits<COUNT_BITS>>,
+    /// The rendered contour's window (the edge map, `contour.rs`) and the counts
+    /// (`inlier_count.rs`).
+    edge_map: Contour,
+    counts: InlierCount,
     done_reg: DFF<Bit>,
     zero16: Constant<Bits<DEPTH_BITS>>,
-    zero17: Constant<Bits<DIFF_BITS>>,
     one11: Constant<Bits<FRAME_SIDE_BITS>>,
     one_a: Constant<Bits<ADDR_BITS>>,
     zero_a: Constant<Bits<ADDR_BITS>>,
     /// The z-buffer's last address (`max_size^2 - 1`), where the clear ends.
     last_a: Constant<Bits<ADDR_BITS>>,
-    one_c: Constant<Bits<COUNT_BITS>>,
-    zero_c: Constant<Bits<COUNT_BITS>>,
 }
 
 impl Default for DepthBuffer {
@@ -334,40 +314,14 @@ impl DepthBuffer {
             z_in: Default::default(),
             right: Default::default(),
             above_next: Default::default(),
-            centre: Default::default(),
-            left: Default::default(),
-            above: Default::default(),
-            below: Default::default(),
-            has_left: Default::default(),
-            has_right: Default::default(),
-            has_above: Default::default(),
-            has_below: Default::default(),
-            limit: Default::default(),
-            far_left: Default::default(),
-            far_right: Default::default(),
-            far_above: Default::default(),
-            far_below: Default::default(),
-            covered: Default::default(),
-            contour: Default::default(),
-            k_ok: Default::default(),
-            k_centre: Default::default(),
-            k_contour: Default::default(),
-            diff: Default::default(),
-            abs_diff: Default::default(),
-            inlier: Default::default(),
-            n_rendered: Default::default(),
-            n_inliers: Default::default(),
-            n_edges: Default::default(),
-            n_edge_inliers: Default::default(),
+            edge_map: Contour::new(),
+            counts: InlierCount::new(),
             done_reg: Default::default(),
             zero16: Constant::new(0u64.to_bits()),
-            zero17: Constant::new(0u64.to_bits()),
             one11: Constant::new(1u64.to_bits()),
             one_a: Constant::new(1u64.to_bits()),
             zero_a: Constant::new(0u64.to_bits()),
             last_a: Constant::new(((max_size * max_size - 1) as u64).to_bits()),
-            one_c: Constant::new(1u64.to_bits()),
-            zero_c: Constant::new(0u64.to_bits()),
         }
     }
 }
@@ -407,9 +361,6 @@ impl Logic for DepthBuffer {
             row_end,
             last_step,
             last_row,
-            k_ok,
-            k_centre,
-            k_contour,
             d_in_frame,
             d_lb_ok,
             d_right_ok,
@@ -418,17 +369,9 @@ impl Logic for DepthBuffer {
             d_ic,
             d_jc,
             d_last,
-            centre,
-            left,
-            above,
-            below,
-            n_rendered,
-            n_inliers,
-            n_edges,
-            n_edge_inliers,
             done_reg
         );
-        clock!(self, clock, zbuf, lb0, lb1);
+        clock!(self, clock, zbuf, lb0, lb1, edge_map, counts);
         self.busy.next = self.state.q.val() != PassState::Idle;
         self.clearing.next = self.state.q.val() == PassState::Clear;
         // fragments: read now, register the word next clock, decide and write the clock after
@@ -525,65 +468,28 @@ impl Logic for DepthBuffer {
         self.lb1.write_data.next = self.z_in.val();
         self.lb0.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
         self.lb1.write_enable.next = (self.state.q.val() != PassState::Idle) & self.d_lb_ok.q.val();
-        // the centre (ic - 1, jc - 1) of the step and its neighbours
-        self.has_left.next = self.d_ic.q.val() > self.one11.val();
-        self.has_right.next = self.d_ic.q.val() < self.size.val();
-        self.has_above.next = self.d_jc.q.val() > self.one11.val();
-        self.has_below.next = self.d_jc.q.val() < self.size.val();
-        self.limit.next = bit_cast::<DIFF_BITS, DEPTH_BITS>(self.centre.q.val())
-            + bit_cast::<DIFF_BITS, DEPTH_BITS>(self.depth_step.val());
-        self.far_left.next = self.has_left.val()
-            & ((self.left.q.val() == self.zero16.val())
-                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.left.q.val()) > self.limit.val()));
-        self.far_right.next = self.has_right.val()
-            & ((self.right.val() == self.zero16.val())
-                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.right.val()) > self.limit.val()));
-        self.far_above.next = self.has_above.val()
-            & ((self.above.q.val() == self.zero16.val())
-                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.above.q.val()) > self.limit.val()));
-        self.far_below.next = self.has_below.val()
-            & ((self.below.q.val() == self.zero16.val())
-                | (bit_cast::<DIFF_BITS, DEPTH_BITS>(self.below.q.val()) > self.limit.val()));
-        self.covered.next = self.centre.q.val() != self.zero16.val();
-        self.contour.next = self.covered.val()
-            & (self.far_left.val()
-                | self.far_right.val()
-                | self.far_above.val()
-                | self.far_below.val());
-        // the count stage: the centre of a clock ago and its observation word
-        self.k_ok.d.next =
-            self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle) & self.covered.val();
-        self.k_centre.d.next = self.centre.q.val();
-        self.k_contour.d.next = self.contour.val();
-        self.diff.next = bit_cast::<DIFF_BITS, DEPTH_BITS>(self.k_centre.q.val())
-            - bit_cast::<DIFF_BITS, DEPTH_BITS>(self.obs_depth.val());
-        if self.diff.val().get_bit(16) {
-            self.abs_diff.next = self.zero17.val() - self.diff.val();
-        } else {
-            self.abs_diff.next = self.diff.val();
-        }
-        self.inlier.next = (self.obs_depth.val() != self.zero16.val())
-            & (self.abs_diff.val() < bit_cast::<DIFF_BITS, DEPTH_BITS>(self.epsilon.val()));
+        // the window on the centre (ic - 1, jc - 1) of the step a clock ago
+        self.edge_map.size.next = self.size.val();
+        self.edge_map.depth_step.next = self.depth_step.val();
+        self.edge_map.col.next = self.d_ic.q.val();
+        self.edge_map.row.next = self.d_jc.q.val();
+        self.edge_map.right.next = self.right.val();
+        self.edge_map.next_above.next = self.above_next.val();
+        self.edge_map.next_below.next = self.z_in.val();
+        // the count stage: the covered centres of the pass, their observation words a clock on
+        self.counts.reset.next = self.reset.val();
+        self.counts.clear.next = (self.state.q.val() == PassState::Idle) & self.pass_start.val();
+        self.counts.epsilon.next = self.epsilon.val();
+        self.counts.take.next = self.d_centre_ok.q.val()
+            & (self.state.q.val() != PassState::Idle)
+            & self.edge_map.covered.val();
+        self.counts.centre.next = self.edge_map.centre_depth.val();
+        self.counts.contour.next = self.edge_map.contour.val();
+        self.counts.obs_depth.next = self.obs_depth.val();
+        self.counts.obs_edge.next = self.obs_edge.val();
         self.px_valid.next = self.d_centre_ok.q.val() & (self.state.q.val() != PassState::Idle);
-        self.px_depth.next = self.centre.q.val();
-        self.px_contour.next = self.contour.val();
-        if self.k_ok.q.val() {
-            self.n_rendered.d.next = self.n_rendered.q.val() + self.one_c.val();
-            if self.inlier.val() {
-                self.n_inliers.d.next = self.n_inliers.q.val() + self.one_c.val();
-            }
-            if self.k_contour.q.val() {
-                self.n_edges.d.next = self.n_edges.q.val() + self.one_c.val();
-                if self.inlier.val() & self.obs_edge.val() {
-                    self.n_edge_inliers.d.next = self.n_edge_inliers.q.val() + self.one_c.val();
-                }
-            }
-        }
-        // the window advances every clock of the pass: left <- centre <- right, above, below
-        self.left.d.next = self.centre.q.val();
-        self.centre.d.next = self.right.val();
-        self.above.d.next = self.above_next.val();
-        self.below.d.next = self.z_in.val();
+        self.px_depth.next = self.edge_map.centre_depth.val();
+        self.px_contour.next = self.edge_map.contour.val();
         self.d_in_frame.d.next = self.in_frame.val() & (self.state.q.val() == PassState::Stream);
         self.d_lb_ok.d.next = self.lb_ok.val() & (self.state.q.val() == PassState::Stream);
         self.d_right_ok.d.next = self.right_ok.val() & (self.state.q.val() == PassState::Stream);
@@ -594,10 +500,10 @@ impl Logic for DepthBuffer {
         self.d_last.d.next = self.last_step.q.val() & (self.state.q.val() == PassState::Stream);
         self.done_reg.d.next = false;
         self.pass_done.next = self.done_reg.q.val();
-        self.rendered.next = self.n_rendered.q.val();
-        self.inliers.next = self.n_inliers.q.val();
-        self.edges.next = self.n_edges.q.val();
-        self.edge_inliers.next = self.n_edge_inliers.q.val();
+        self.rendered.next = self.counts.rendered.val();
+        self.inliers.next = self.counts.inliers.val();
+        self.edges.next = self.counts.edges.val();
+        self.edge_inliers.next = self.counts.edge_inliers.val();
         match self.state.q.val() {
             PassState::Idle => {
                 if self.pass_start.val() {
@@ -605,10 +511,6 @@ impl Logic for DepthBuffer {
                     self.r_i_hi.d.next = self.pass_i_hi.val();
                     self.r_j_lo.d.next = self.pass_j_lo.val();
                     self.r_j_hi.d.next = self.pass_j_hi.val();
-                    self.n_rendered.d.next = self.zero_c.val();
-                    self.n_inliers.d.next = self.zero_c.val();
-                    self.n_edges.d.next = self.zero_c.val();
-                    self.n_edge_inliers.d.next = self.zero_c.val();
                     self.state.d.next = PassState::Setup;
                 }
             }
@@ -673,7 +575,6 @@ impl Logic for DepthBuffer {
             self.d_above_ok.d.next = false;
             self.d_centre_ok.d.next = false;
             self.d_last.d.next = false;
-            self.k_ok.d.next = false;
             self.done_reg.d.next = false;
             self.read_addr.d.next = self.zero_a.val();
             self.state.d.next = PassState::Clear;
