@@ -92,6 +92,14 @@ pub const SIGMA_BITS: usize = 17;
 pub const MESH_INDEX_BITS: usize = 12;
 /// The accelerator's largest mesh capacity, vertices and triangles each.
 pub const HW_MAX_MESH: usize = 1 << MESH_INDEX_BITS;
+/// A mesh's vertex or triangle count, 0..=[`HW_MAX_MESH`].
+pub const MESH_COUNT_BITS: usize = MESH_INDEX_BITS + 1;
+/// The camera on chip: a focal length (fx, fy: [`Intrinsic`] pixels, unsigned, below 8,192
+/// px), a principal-point coordinate (cx, cy: two's complement) and the frame's first column or
+/// row in the full image (u0, v0, below 8,192).
+pub const FOCAL_BITS: usize = 21;
+pub const PRINCIPAL_BITS: usize = 22;
+pub const ORIGIN_BITS: usize = 13;
 /// A load-stream header's count and a payload word's entry: up to the 65,536 words of the
 /// largest observation window, 17 bits.
 pub const LOAD_COUNT_BITS: usize = 17;

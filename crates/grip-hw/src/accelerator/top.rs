@@ -40,6 +40,7 @@ use crate::axi::{AxiLiteSlave, AxisMaster, AxisSlave, STREAM_BITS};
 use crate::blocks::annealer::Annealer;
 use crate::blocks::axi_registers::HostRegisters;
 use crate::blocks::best_pose::BestPose;
+use crate::blocks::depth_buffer::ADDR_BITS as WINDOW_ADDR_BITS;
 use crate::blocks::diffuser::Diffuser;
 use crate::blocks::draw_weight::DrawWeight;
 use crate::blocks::load_decoder::LoadDecoder;
@@ -53,10 +54,13 @@ use crate::prim::kept_word::KeptWord;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sync_ram::SyncRam;
 use crate::raster_core::RasterCore;
+use grip_model::fixed::HW_MAX_MESH;
 use rust_hdl::prelude::*;
 
 /// Largest number of raster cores.
 pub const MAX_CORES: usize = 32;
+/// Largest frame side: the z-buffer's and the observation window's 16 address bits.
+pub const MAX_FRAME_SIDE: usize = 1 << (WINDOW_ADDR_BITS / 2);
 /// Largest M (the sampling blocks' capacity).
 pub const MAX_SAMPLES: usize = grip_model::fixed::HW_MAX_SAMPLES;
 // the register map (grip-host, which cannot see the model) states the same limit
@@ -93,15 +97,18 @@ impl AcceleratorConfig {
         if self.cores == 0 || self.cores > MAX_CORES {
             return Err(format!("cores = {}: expected 1..={MAX_CORES}", self.cores));
         }
-        if self.max_size == 0 || self.max_size > 256 {
-            return Err(format!("max_size = {}: expected 1..=256", self.max_size));
+        if self.max_size == 0 || self.max_size > MAX_FRAME_SIDE {
+            return Err(format!(
+                "max_size = {}: expected 1..={MAX_FRAME_SIDE}",
+                self.max_size
+            ));
         }
         for (name, v) in [
             ("max_vertices", self.max_vertices),
             ("max_triangles", self.max_triangles),
         ] {
-            if v == 0 || v > 4096 {
-                return Err(format!("{name} = {v}: expected 1..=4096"));
+            if v == 0 || v > HW_MAX_MESH {
+                return Err(format!("{name} = {v}: expected 1..={HW_MAX_MESH}"));
             }
         }
         Ok(())

@@ -4,7 +4,7 @@
 
 use crate::accelerator::schedule::pass_steps;
 use crate::blocks::depth_buffer::cosim::{rect_pixels, rect_words};
-use crate::blocks::depth_buffer::OBS_LATENCY;
+use crate::blocks::depth_buffer::{ADDR_BITS as WINDOW_ADDR_BITS, COUNT_BITS, OBS_LATENCY};
 use crate::prim::dsp_mul::wrap;
 use crate::raster_core::RasterCore;
 use crate::sim::cycle;
@@ -13,6 +13,10 @@ use crate::verify::{Outcome, Sim};
 use grip_model::camera::{Camera, Frame};
 use grip_model::compare::frame_for_pose;
 use grip_model::edges::contour_map;
+use grip_model::fixed::{
+    ANGLE_BITS, DEPTH_BITS, FOCAL_BITS, FRAME_SIDE_BITS, MESH_COUNT_BITS, MESH_INDEX_BITS,
+    ORIGIN_BITS, PRINCIPAL_BITS, TRANSLATION_BITS, VERTEX_BITS,
+};
 use grip_model::likelihood::{score, Counts, Observation, ScoreParams};
 use grip_model::raster::{Cull, DepthFrame, FixedRenderer, RasterConfig, RenderStats};
 use grip_model::stimulus::{random_view_pose, SplitMix64};
@@ -450,7 +454,20 @@ pub fn bench(runs: &[Run]) -> Bench {
         tb_name: "tb_raster_core",
         tb_text: include_str!("tb_raster_core.v"),
         vectors: v,
-        params: Vec::new(),
+        params: vec![
+            ("MESH_INDEX_BITS", MESH_INDEX_BITS.to_string()),
+            ("MESH_COUNT_BITS", MESH_COUNT_BITS.to_string()),
+            ("VERTEX_BITS", VERTEX_BITS.to_string()),
+            ("FOCAL_BITS", FOCAL_BITS.to_string()),
+            ("PRINCIPAL_BITS", PRINCIPAL_BITS.to_string()),
+            ("ORIGIN_BITS", ORIGIN_BITS.to_string()),
+            ("FRAME_SIDE_BITS", FRAME_SIDE_BITS.to_string()),
+            ("DEPTH_BITS", DEPTH_BITS.to_string()),
+            ("TRANSLATION_BITS", TRANSLATION_BITS.to_string()),
+            ("ANGLE_BITS", ANGLE_BITS.to_string()),
+            ("WINDOW_ADDR_BITS", WINDOW_ADDR_BITS.to_string()),
+            ("COUNT_BITS", COUNT_BITS.to_string()),
+        ],
         args: vec![("RUNS", runs.len().to_string())],
         defines: Vec::new(),
         cases,

@@ -26,7 +26,9 @@
 
 pub mod cosim;
 
-use crate::blocks::depth_buffer::{DepthBuffer, FRAGMENT_CLOCKS};
+use crate::blocks::depth_buffer::{
+    DepthBuffer, ADDR_BITS as WINDOW_ADDR_BITS, COUNT_BITS, FRAGMENT_CLOCKS,
+};
 use crate::blocks::depth_divider;
 use crate::blocks::pose_unit::bus::RotationOut;
 use crate::blocks::pose_unit::PoseRotationSeq;
@@ -37,6 +39,10 @@ use crate::blocks::vertex_unit::VertexUnit;
 use crate::prim::kept_word::KeptWord;
 use crate::prim::shared_port_ram::SharedPortRam;
 use crate::prim::sync_ram::SyncRam;
+use grip_model::fixed::{
+    ANGLE_BITS, DEPTH_BITS, FOCAL_BITS, FRAME_SIDE_BITS, MESH_COUNT_BITS, MESH_INDEX_BITS,
+    ORIGIN_BITS, PRINCIPAL_BITS, TRANSLATION_BITS, VERTEX_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// Entries of the setup-to-traversal queue.
@@ -69,54 +75,54 @@ pub struct RasterCore {
     pub reset: Signal<In, Bit>,
     /// Mesh vertex write port: vertex `v_addr`, model coordinates in 1/256 mm (20-bit).
     pub v_we: Signal<In, Bit>,
-    pub v_addr: Signal<In, Bits<12>>,
-    pub v_x: Signal<In, Bits<20>>,
-    pub v_y: Signal<In, Bits<20>>,
-    pub v_z: Signal<In, Bits<20>>,
+    pub v_addr: Signal<In, Bits<MESH_INDEX_BITS>>,
+    pub v_x: Signal<In, Bits<VERTEX_BITS>>,
+    pub v_y: Signal<In, Bits<VERTEX_BITS>>,
+    pub v_z: Signal<In, Bits<VERTEX_BITS>>,
     /// Mesh triangle write port: triangle `t_addr`, its three vertex indices.
     pub t_we: Signal<In, Bit>,
-    pub t_addr: Signal<In, Bits<12>>,
-    pub t_a: Signal<In, Bits<12>>,
-    pub t_b: Signal<In, Bits<12>>,
-    pub t_c: Signal<In, Bits<12>>,
+    pub t_addr: Signal<In, Bits<MESH_INDEX_BITS>>,
+    pub t_a: Signal<In, Bits<MESH_INDEX_BITS>>,
+    pub t_b: Signal<In, Bits<MESH_INDEX_BITS>>,
+    pub t_c: Signal<In, Bits<MESH_INDEX_BITS>>,
     /// The shared vertex stream of a core built [`RasterCore::with_shared_vertices`] (the
     /// accelerator's cores read one vertex memory): `v_read` is the vertex pass's read address,
     /// `vin_*` the word read at it one clock later (the memory's data for the first core of a
     /// round, the `vout_*` of the core launched two clocks earlier for the others), `vout_*` the
     /// same words two clocks later for the core launched next. A core with its own vertex memory
     /// ignores `vin_*` and holds `vout_*` at 0.
-    pub v_read: Signal<Out, Bits<12>>,
-    pub vin_x: Signal<In, Bits<20>>,
-    pub vin_y: Signal<In, Bits<20>>,
-    pub vin_z: Signal<In, Bits<20>>,
-    pub vout_x: Signal<Out, Bits<20>>,
-    pub vout_y: Signal<Out, Bits<20>>,
-    pub vout_z: Signal<Out, Bits<20>>,
+    pub v_read: Signal<Out, Bits<MESH_INDEX_BITS>>,
+    pub vin_x: Signal<In, Bits<VERTEX_BITS>>,
+    pub vin_y: Signal<In, Bits<VERTEX_BITS>>,
+    pub vin_z: Signal<In, Bits<VERTEX_BITS>>,
+    pub vout_x: Signal<Out, Bits<VERTEX_BITS>>,
+    pub vout_y: Signal<Out, Bits<VERTEX_BITS>>,
+    pub vout_z: Signal<Out, Bits<VERTEX_BITS>>,
     /// Vertex and triangle counts of the loaded mesh (held).
-    pub vertices: Signal<In, Bits<13>>,
-    pub triangles: Signal<In, Bits<13>>,
+    pub vertices: Signal<In, Bits<MESH_COUNT_BITS>>,
+    pub triangles: Signal<In, Bits<MESH_COUNT_BITS>>,
     /// Camera (Q.8 pixels), frame placement and side, culling, thresholds (held).
-    pub fx: Signal<In, Bits<21>>,
-    pub fy: Signal<In, Bits<21>>,
-    pub cx: Signal<In, Bits<22>>,
-    pub cy: Signal<In, Bits<22>>,
-    pub u0: Signal<In, Bits<13>>,
-    pub v0: Signal<In, Bits<13>>,
-    pub size: Signal<In, Bits<11>>,
+    pub fx: Signal<In, Bits<FOCAL_BITS>>,
+    pub fy: Signal<In, Bits<FOCAL_BITS>>,
+    pub cx: Signal<In, Bits<PRINCIPAL_BITS>>,
+    pub cy: Signal<In, Bits<PRINCIPAL_BITS>>,
+    pub u0: Signal<In, Bits<ORIGIN_BITS>>,
+    pub v0: Signal<In, Bits<ORIGIN_BITS>>,
+    pub size: Signal<In, Bits<FRAME_SIDE_BITS>>,
     pub cull: Signal<In, Bit>,
-    pub epsilon: Signal<In, Bits<16>>,
-    pub depth_step: Signal<In, Bits<16>>,
+    pub epsilon: Signal<In, Bits<DEPTH_BITS>>,
+    pub depth_step: Signal<In, Bits<DEPTH_BITS>>,
     /// Render and score one sample with this pose (taken when not busy).
     pub start: Signal<In, Bit>,
-    pub tx: Signal<In, Bits<25>>,
-    pub ty: Signal<In, Bits<25>>,
-    pub tz: Signal<In, Bits<25>>,
-    pub roll: Signal<In, Bits<16>>,
-    pub pitch: Signal<In, Bits<16>>,
-    pub yaw: Signal<In, Bits<16>>,
+    pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub tz: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub roll: Signal<In, Bits<ANGLE_BITS>>,
+    pub pitch: Signal<In, Bits<ANGLE_BITS>>,
+    pub yaw: Signal<In, Bits<ANGLE_BITS>>,
     /// Observation read port (the depth distributor): window pixel `obs_addr` (row-major), its depth in mm and edge bit one clock later.
-    pub obs_addr: Signal<Out, Bits<16>>,
-    pub obs_depth: Signal<In, Bits<16>>,
+    pub obs_addr: Signal<Out, Bits<WINDOW_ADDR_BITS>>,
+    pub obs_depth: Signal<In, Bits<DEPTH_BITS>>,
     pub obs_edge: Signal<In, Bit>,
     /// The inlier pass waits for this (tie high for a core on its own): cores sharing one
     /// observation stream start their passes together, so they read the same pixel each clock.
@@ -125,28 +131,28 @@ pub struct RasterCore {
     pub pass_wait: Signal<Out, Bit>,
     /// The box of this sample's fragments (inclusive; lo > hi when nothing was drawn), final
     /// from `pass_wait` on.
-    pub bb_i_lo: Signal<Out, Bits<11>>,
-    pub bb_i_hi: Signal<Out, Bits<11>>,
-    pub bb_j_lo: Signal<Out, Bits<11>>,
-    pub bb_j_hi: Signal<Out, Bits<11>>,
+    pub bb_i_lo: Signal<Out, Bits<FRAME_SIDE_BITS>>,
+    pub bb_i_hi: Signal<Out, Bits<FRAME_SIDE_BITS>>,
+    pub bb_j_lo: Signal<Out, Bits<FRAME_SIDE_BITS>>,
+    pub bb_j_hi: Signal<Out, Bits<FRAME_SIDE_BITS>>,
     /// The inlier pass's rectangle, taken with `pass_go`: it must hold `bb_*` (tie it to `bb_*`
     /// for a core on its own).
-    pub pass_i_lo: Signal<In, Bits<11>>,
-    pub pass_i_hi: Signal<In, Bits<11>>,
-    pub pass_j_lo: Signal<In, Bits<11>>,
-    pub pass_j_hi: Signal<In, Bits<11>>,
+    pub pass_i_lo: Signal<In, Bits<FRAME_SIDE_BITS>>,
+    pub pass_i_hi: Signal<In, Bits<FRAME_SIDE_BITS>>,
+    pub pass_j_lo: Signal<In, Bits<FRAME_SIDE_BITS>>,
+    pub pass_j_hi: Signal<In, Bits<FRAME_SIDE_BITS>>,
     pub busy: Signal<Out, Bit>,
     /// The z-buffer is being cleared after a reset (a start waits until it is done).
     pub clearing: Signal<Out, Bit>,
     /// High for one clock when the counts of the sample are ready (held until the next).
     pub done: Signal<Out, Bit>,
-    pub rendered: Signal<Out, Bits<21>>,
-    pub inliers: Signal<Out, Bits<21>>,
-    pub edges: Signal<Out, Bits<21>>,
-    pub edge_inliers: Signal<Out, Bits<21>>,
+    pub rendered: Signal<Out, Bits<COUNT_BITS>>,
+    pub inliers: Signal<Out, Bits<COUNT_BITS>>,
+    pub edges: Signal<Out, Bits<COUNT_BITS>>,
+    pub edge_inliers: Signal<Out, Bits<COUNT_BITS>>,
     /// Every frame pixel during the inlier pass, row-major: rendered depth (mm, 0 = empty) and contour bit.
     pub px_valid: Signal<Out, Bit>,
-    pub px_depth: Signal<Out, Bits<16>>,
+    pub px_depth: Signal<Out, Bits<DEPTH_BITS>>,
     pub px_contour: Signal<Out, Bit>,
     /// The configuration inputs (`vertices` .. `depth_step` but `cull`), registered: bits
     /// vertices 0..13, triangles 13..26, fx 26..47, fy 47..68, cx 68..90, cy 90..112, u0 112..125, v0 125..138, size 138..149, epsilon 149..165, depth_step 165..181.

@@ -16,36 +16,50 @@ module tb_raster_core;
     // entries the vector memory holds (the harness rounds WORDS up to a power of two, so that one
     // build serves many vector files)
     parameter DEPTH = 1;
+    // the formats' widths (grip_model::fixed and the depth buffer's, passed by the harness)
+    parameter MESH_INDEX_BITS = 12;
+    parameter MESH_COUNT_BITS = 13;
+    parameter VERTEX_BITS = 20;
+    parameter FOCAL_BITS = 21;
+    parameter PRINCIPAL_BITS = 22;
+    parameter ORIGIN_BITS = 13;
+    parameter FRAME_SIDE_BITS = 11;
+    parameter DEPTH_BITS = 16;
+    parameter TRANSLATION_BITS = 25;
+    parameter ANGLE_BITS = 16;
+    parameter WINDOW_ADDR_BITS = 16;
+    parameter COUNT_BITS = 21;
     // the harness's run-time arguments +CASES, +WORDS and +VECTORS, and +RUNS=N (meshes)
     `include "grip_bench.vh"
     integer RUNS;
 
     reg clock = 0;
     reg v_we = 0, t_we = 0;
-    reg [11:0] v_addr = 0, t_addr = 0, t_a = 0, t_b = 0, t_c = 0;
-    reg [19:0] v_x = 0, v_y = 0, v_z = 0;
-    reg [12:0] vertices = 0, triangles = 0;
-    reg [20:0] fx = 0, fy = 0;
-    reg [21:0] cx = 0, cy = 0;
-    reg [12:0] u0 = 0, v0 = 0;
-    reg [10:0] size = 0;
+    reg [MESH_INDEX_BITS-1:0] v_addr = 0, t_addr = 0, t_a = 0, t_b = 0, t_c = 0;
+    reg [VERTEX_BITS-1:0] v_x = 0, v_y = 0, v_z = 0;
+    reg [MESH_COUNT_BITS-1:0] vertices = 0, triangles = 0;
+    reg [FOCAL_BITS-1:0] fx = 0, fy = 0;
+    reg [PRINCIPAL_BITS-1:0] cx = 0, cy = 0;
+    reg [ORIGIN_BITS-1:0] u0 = 0, v0 = 0;
+    reg [FRAME_SIDE_BITS-1:0] size = 0;
     reg cull = 0;
-    reg [15:0] epsilon = 0, depth_step = 0;
+    reg [DEPTH_BITS-1:0] epsilon = 0, depth_step = 0;
     reg start = 0;
-    reg [24:0] tx = 0, ty = 0, tz = 0;
-    reg [15:0] roll = 0, pitch = 0, yaw = 0;
-    wire [15:0] obs_addr;
-    reg [15:0] obs_depth = 0;
+    reg [TRANSLATION_BITS-1:0] tx = 0, ty = 0, tz = 0;
+    reg [ANGLE_BITS-1:0] roll = 0, pitch = 0, yaw = 0;
+    wire [WINDOW_ADDR_BITS-1:0] obs_addr;
+    reg [DEPTH_BITS-1:0] obs_depth = 0;
     reg obs_edge = 0;
     wire busy, done, px_valid, px_contour;
-    wire [10:0] bb_i_lo, bb_i_hi, bb_j_lo, bb_j_hi;
-    wire [20:0] rendered, inliers, edges, edge_inliers;
-    wire [15:0] px_depth;
+    wire [FRAME_SIDE_BITS-1:0] bb_i_lo, bb_i_hi, bb_j_lo, bb_j_hi;
+    wire [COUNT_BITS-1:0] rendered, inliers, edges, edge_inliers;
+    wire [DEPTH_BITS-1:0] px_depth;
 
     grip_raster_core dut (
         .clock(clock), .reset(1'b0), .v_we(v_we), .v_addr(v_addr), .v_x(v_x), .v_y(v_y), .v_z(v_z),
         .t_we(t_we), .t_addr(t_addr), .t_a(t_a), .t_b(t_b), .t_c(t_c),
-        .v_read(), .vin_x(20'd0), .vin_y(20'd0), .vin_z(20'd0), .vout_x(), .vout_y(), .vout_z(),
+        .v_read(), .vin_x({VERTEX_BITS{1'b0}}), .vin_y({VERTEX_BITS{1'b0}}),
+        .vin_z({VERTEX_BITS{1'b0}}), .vout_x(), .vout_y(), .vout_z(),
         .vertices(vertices), .triangles(triangles), .fx(fx), .fy(fy), .cx(cx), .cy(cy),
         .u0(u0), .v0(v0), .size(size), .cull(cull), .epsilon(epsilon), .depth_step(depth_step),
         .start(start), .tx(tx), .ty(ty), .tz(tz), .roll(roll), .pitch(pitch), .yaw(yaw),
@@ -77,13 +91,13 @@ module tb_raster_core;
             #1 clock = 1;
             #1 clock = 0;
             e = mem[obs_base + (a < cells ? a : 0)];
-            obs_depth = e[15:0];
-            obs_edge = e[16];
+            obs_depth = e[DEPTH_BITS-1:0];
+            obs_edge = e[DEPTH_BITS];
             if (px_valid === 1'b1) begin
                 e = mem[px_base + got];
-                if (got >= pixels || px_depth !== e[15:0] || px_contour !== e[16]) begin
+                if (got >= pixels || px_depth !== e[DEPTH_BITS-1:0] || px_contour !== e[DEPTH_BITS]) begin
                     $display("mismatch: sample %0d pixel %0d of the box: depth %0d contour %b, expected %0d %b",
-                             c, got, px_depth, px_contour, e[15:0], e[16]);
+                             c, got, px_depth, px_contour, e[DEPTH_BITS-1:0], e[DEPTH_BITS]);
                     fail();
                 end
                 got = got + 1;
@@ -107,32 +121,32 @@ module tb_raster_core;
         px_base = 0;
         for (run = 0; run < RUNS; run = run + 1) begin
             nv = mem[base]; nt = mem[base + 1]; ns = mem[base + 2];
-            fx = mem[base + 3][20:0]; fy = mem[base + 4][20:0];
-            cx = mem[base + 5][21:0]; cy = mem[base + 6][21:0];
-            size = mem[base + 7][10:0]; cull = mem[base + 8][0];
-            epsilon = mem[base + 9][15:0]; depth_step = mem[base + 10][15:0];
+            fx = mem[base + 3][FOCAL_BITS-1:0]; fy = mem[base + 4][FOCAL_BITS-1:0];
+            cx = mem[base + 5][PRINCIPAL_BITS-1:0]; cy = mem[base + 6][PRINCIPAL_BITS-1:0];
+            size = mem[base + 7][FRAME_SIDE_BITS-1:0]; cull = mem[base + 8][0];
+            epsilon = mem[base + 9][DEPTH_BITS-1:0]; depth_step = mem[base + 10][DEPTH_BITS-1:0];
             cells = size * size;
             base = base + 11;
             for (k = 0; k < nv; k = k + 1) begin
-                v_we = 1; v_addr = k[11:0];
-                v_x = mem[base][19:0]; v_y = mem[base + 1][19:0]; v_z = mem[base + 2][19:0];
+                v_we = 1; v_addr = k[MESH_INDEX_BITS-1:0];
+                v_x = mem[base][VERTEX_BITS-1:0]; v_y = mem[base + 1][VERTEX_BITS-1:0]; v_z = mem[base + 2][VERTEX_BITS-1:0];
                 base = base + 3;
                 tick();
             end
             v_we = 0;
             for (k = 0; k < nt; k = k + 1) begin
-                t_we = 1; t_addr = k[11:0];
-                t_a = mem[base][11:0]; t_b = mem[base][27:16]; t_c = mem[base + 1][11:0];
+                t_we = 1; t_addr = k[MESH_INDEX_BITS-1:0];
+                t_a = mem[base][MESH_INDEX_BITS-1:0]; t_b = mem[base][16 +: MESH_INDEX_BITS]; t_c = mem[base + 1][MESH_INDEX_BITS-1:0];
                 base = base + 2;
                 tick();
             end
             t_we = 0;
-            vertices = nv[12:0];
-            triangles = nt[12:0];
+            vertices = nv[MESH_COUNT_BITS-1:0];
+            triangles = nt[MESH_COUNT_BITS-1:0];
             for (s = 0; s < ns; s = s + 1) begin
-                u0 = mem[base][12:0]; v0 = mem[base + 1][12:0];
-                tx = mem[base + 2][24:0]; ty = mem[base + 3][24:0]; tz = mem[base + 4][24:0];
-                roll = mem[base + 5][15:0]; pitch = mem[base + 6][15:0]; yaw = mem[base + 7][15:0];
+                u0 = mem[base][ORIGIN_BITS-1:0]; v0 = mem[base + 1][ORIGIN_BITS-1:0];
+                tx = mem[base + 2][TRANSLATION_BITS-1:0]; ty = mem[base + 3][TRANSLATION_BITS-1:0]; tz = mem[base + 4][TRANSLATION_BITS-1:0];
+                roll = mem[base + 5][ANGLE_BITS-1:0]; pitch = mem[base + 6][ANGLE_BITS-1:0]; yaw = mem[base + 7][ANGLE_BITS-1:0];
                 bound = mem[base + 12];
                 pixels = mem[base + 17];
                 obs_base = base + 18;
@@ -148,15 +162,15 @@ module tb_raster_core;
                 end
                 cycles = cycles + clocks;
                 $display("sample %0d: %0d clocks, bound %0d", c, clocks, bound);
-                if (bb_i_lo !== mem[base + 13][10:0] || bb_i_hi !== mem[base + 14][10:0]
-                    || bb_j_lo !== mem[base + 15][10:0] || bb_j_hi !== mem[base + 16][10:0]) begin
+                if (bb_i_lo !== mem[base + 13][FRAME_SIDE_BITS-1:0] || bb_i_hi !== mem[base + 14][FRAME_SIDE_BITS-1:0]
+                    || bb_j_lo !== mem[base + 15][FRAME_SIDE_BITS-1:0] || bb_j_hi !== mem[base + 16][FRAME_SIDE_BITS-1:0]) begin
                     $display("mismatch: sample %0d: fragment box %0d..%0d x %0d..%0d, expected %0d..%0d x %0d..%0d",
                              c, bb_i_lo, bb_i_hi, bb_j_lo, bb_j_hi, mem[base + 13], mem[base + 14],
                              mem[base + 15], mem[base + 16]);
                     fail();
                 end
-                if (got != pixels || rendered !== mem[base + 8][20:0] || inliers !== mem[base + 9][20:0]
-                    || edges !== mem[base + 10][20:0] || edge_inliers !== mem[base + 11][20:0]) begin
+                if (got != pixels || rendered !== mem[base + 8][COUNT_BITS-1:0] || inliers !== mem[base + 9][COUNT_BITS-1:0]
+                    || edges !== mem[base + 10][COUNT_BITS-1:0] || edge_inliers !== mem[base + 11][COUNT_BITS-1:0]) begin
                     $display("mismatch: sample %0d: %0d pixels, counts %0d %0d %0d %0d, expected %0d %0d %0d %0d",
                              c, got, rendered, inliers, edges, edge_inliers,
                              mem[base + 8], mem[base + 9], mem[base + 10], mem[base + 11]);
