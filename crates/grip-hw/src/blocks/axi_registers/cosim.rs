@@ -7,8 +7,8 @@
 
 use super::{verilog, HostRegisters, MODULE};
 use crate::axi::AXIL_DATA_BITS;
-use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
+use crate::verify::stream::run_clocked;
 use crate::verify::Outcome;
 use grip_host::regmap::{self, Access, Register, ADDR_BITS, REGISTERS};
 use grip_model::stimulus::SplitMix64;
@@ -480,27 +480,16 @@ fn outputs(uut: &HostRegisters) -> Output {
 
 /// The cases stepped through the rust-hdl circuit.
 pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
+    let inputs: Vec<&[Input]> = cases.iter().map(|c| c.clocks.as_slice()).collect();
     let mut uut = circuit();
-    let want = expected(cases);
-    let mut clocks = 0;
-    for (c, (case, want)) in cases.iter().zip(&want).enumerate() {
-        for (k, (input, want)) in case.clocks.iter().zip(want).enumerate() {
-            apply(&mut uut, input);
-            assert!(simulate(&mut uut, 200), "logic did not settle");
-            let got = outputs(&uut);
-            cycle(&mut uut, |u| &mut u.clock);
-            clocks += 1;
-            if got != *want {
-                return Outcome::failed(
-                    c,
-                    cases.len(),
-                    clocks,
-                    format!("mismatch: case {c} clock {k}: {got:?}, expected {want:?}"),
-                );
-            }
-        }
-    }
-    Outcome::all(cases.len(), clocks)
+    run_clocked(
+        &mut uut,
+        |u| &mut u.clock,
+        &inputs,
+        &expected(cases),
+        apply,
+        outputs,
+    )
 }
 
 /// The test bench run: 32-bit words, per case its clock count, then per clock the input bus

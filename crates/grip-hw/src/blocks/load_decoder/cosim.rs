@@ -6,8 +6,8 @@
 
 use super::{verilog, LoadDecoder, MODULE, NARROW_LANES, WIDE_LANES};
 use crate::axi::STREAM_BITS;
-use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
+use crate::verify::stream::run_clocked;
 use crate::verify::Outcome;
 use grip_host::regmap::load_kind;
 use grip_model::fixed::{
@@ -268,29 +268,21 @@ fn outputs(uut: &LoadDecoder) -> Output {
 
 /// The cases stepped through the rust-hdl circuit.
 pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
+    let inputs: Vec<&[Input]> = cases.iter().map(|c| c.clocks.as_slice()).collect();
+    let apply = |u: &mut LoadDecoder, i: &Input| {
+        u.take.next = i.take;
+        u.reset.next = i.reset;
+        u.word.next = word_bits(&i.word);
+    };
     let mut uut = circuit();
-    let want = expected(cases);
-    let mut clocks = 0;
-    for (c, (case, want)) in cases.iter().zip(&want).enumerate() {
-        for (k, (input, want)) in case.clocks.iter().zip(want).enumerate() {
-            uut.take.next = input.take;
-            uut.reset.next = input.reset;
-            uut.word.next = word_bits(&input.word);
-            assert!(simulate(&mut uut, 200), "logic did not settle");
-            let got = outputs(&uut);
-            cycle(&mut uut, |u| &mut u.clock);
-            clocks += 1;
-            if got != *want {
-                return Outcome::failed(
-                    c,
-                    cases.len(),
-                    clocks,
-                    format!("mismatch: case {c} clock {k}: {got:?}, expected {want:?}"),
-                );
-            }
-        }
-    }
-    Outcome::all(cases.len(), clocks)
+    run_clocked(
+        &mut uut,
+        |u| &mut u.clock,
+        &inputs,
+        &expected(cases),
+        apply,
+        outputs,
+    )
 }
 
 /// The enables word: bit 0 vertices, 1 triangles, 2 window, 3 poses.

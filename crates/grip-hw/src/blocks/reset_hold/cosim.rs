@@ -5,8 +5,8 @@
 //! before. The cases run one after the other on one circuit, the model over them in one pass.
 
 use super::{verilog, ResetHold, BENCH_CORES, MODULE, RESET_HOLD_CLOCKS, SAMPLING_COPIES};
-use crate::sim::cycle;
 use crate::verify::bench::{hex_slots, Bench, Probe};
+use crate::verify::stream::run_clocked;
 use crate::verify::Outcome;
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -139,31 +139,17 @@ fn outputs(uut: &ResetHold) -> u64 {
 
 /// The cases stepped through the rust-hdl circuit.
 pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
+    let inputs: Vec<&[Input]> = cases.iter().map(|c| c.clocks.as_slice()).collect();
+    let want: Vec<Vec<u64>> = expected(cases)
+        .iter()
+        .map(|c| c.iter().map(Output::word).collect())
+        .collect();
+    let apply = |u: &mut ResetHold, &(aresetn, abort): &Input| {
+        u.aresetn.next = aresetn;
+        u.abort_req.next = abort;
+    };
     let mut uut = circuit();
-    let want = expected(cases);
-    let mut clocks = 0;
-    for (c, (case, want)) in cases.iter().zip(&want).enumerate() {
-        for (k, (&(aresetn, abort), out)) in case.clocks.iter().zip(want).enumerate() {
-            uut.aresetn.next = aresetn;
-            uut.abort_req.next = abort;
-            assert!(simulate(&mut uut, 200), "logic did not settle");
-            let got = outputs(&uut);
-            cycle(&mut uut, |u| &mut u.clock);
-            clocks += 1;
-            if got != out.word() {
-                return Outcome::failed(
-                    c,
-                    cases.len(),
-                    clocks,
-                    format!(
-                        "mismatch: case {c} clock {k}: outputs {got:#x}, expected {:#x}",
-                        out.word()
-                    ),
-                );
-            }
-        }
-    }
-    Outcome::all(cases.len(), clocks)
+    run_clocked(&mut uut, |u| &mut u.clock, &inputs, &want, apply, outputs)
 }
 
 /// The test bench run: 32-bit words, per case its clock count, then per clock the inputs (bit 0
