@@ -74,6 +74,10 @@ pub const EDGE_DELTA_BITS: usize = SUBPIXEL_BITS + 1;
 /// Twice a triangle's area in 1/256 px^2 (`D`, > 0 after setup): the difference of two
 /// [`EDGE_DELTA_BITS`] x [`EDGE_DELTA_BITS`] products, unsigned, 34 bits.
 pub const AREA_BITS: usize = 2 * EDGE_DELTA_BITS;
+/// An edge function's value at a sample point, 1/256 px^2, two's complement: what the
+/// traversal steps from pixel to pixel (`E(p) = (px - xa) dy - (py - ya) dx` of window
+/// coordinates in 1/16 px).
+pub const EDGE_VALUE_BITS: usize = 36;
 /// A vertex reciprocal `w = floor(2^RECIP_SHIFT / Z)` in (2^14, 2^24]: unsigned, 25 bits.
 pub const RECIP_BITS: usize = 25;
 /// A pixel row or column, 0..`camera::MAX_FRAME_SIZE`: 10 bits.

@@ -35,6 +35,7 @@ use crate::blocks::triangle_setup::bus::SetupIn;
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sext::Sext;
+use grip_model::fixed::{EDGE_DELTA_BITS, EDGE_VALUE_BITS, PIXEL_BITS};
 use rust_hdl::prelude::*;
 
 /// Copies of `take`, one per group of the slots' results the walker's next triangle selects:
@@ -45,6 +46,9 @@ const TAKE_COPIES: usize = 8;
 /// Precompute slots: with loads [`START_GAP`] apart and [`PRE_CLOCKS`] each, three keep the
 /// walker fed while its walks are short.
 pub const SLOTS: usize = 3;
+/// The perspective-correct depth's running sums and their steps (`s00`, `ds`, `dsy`, the
+/// accumulator): two's complement, wide enough never to wrap over a frame.
+pub const DEPTH_SUM_BITS: usize = 64;
 // the loads' `fill` counter and the walker's select by the two copies of `take` are written out
 // for three slots
 const _: () = assert!(SLOTS == 3);
@@ -89,8 +93,8 @@ pub struct Traversal {
     pub idle: Signal<Out, Bit>,
     /// A covered pixel and its depth in mm, `depth_divider::LATENCY` clocks after its visit.
     pub frag_valid: Signal<Out, Bit>,
-    pub frag_i: Signal<Out, Bits<10>>,
-    pub frag_j: Signal<Out, Bits<10>>,
+    pub frag_i: Signal<Out, Bits<PIXEL_BITS>>,
+    pub frag_j: Signal<Out, Bits<PIXEL_BITS>>,
     pub frag_depth: Signal<Out, Bits<16>>,
     // the precompute slots, the next to load and the next for the walker, the last loads
     slots: Vec<PrecomputeSlot>,
@@ -102,8 +106,8 @@ pub struct Traversal {
     // the shared multipliers and their operands (from the slot whose turn it is)
     f_ox0: Signal<Local, Bits<18>>,
     f_oy0: Signal<Local, Bits<18>>,
-    f_dx0: Signal<Local, Bits<17>>,
-    f_dy0: Signal<Local, Bits<17>>,
+    f_dx0: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    f_dy0: Signal<Local, Bits<EDGE_DELTA_BITS>>,
     f_w0: Signal<Local, Bits<25>>,
     mx0: MulWide<18, 17, 35>,
     my0: MulWide<18, 17, 35>,
@@ -115,8 +119,8 @@ pub struct Traversal {
     wdx64_0: Sext<43, 64>,
     f_ox1: Signal<Local, Bits<18>>,
     f_oy1: Signal<Local, Bits<18>>,
-    f_dx1: Signal<Local, Bits<17>>,
-    f_dy1: Signal<Local, Bits<17>>,
+    f_dx1: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    f_dy1: Signal<Local, Bits<EDGE_DELTA_BITS>>,
     f_w1: Signal<Local, Bits<25>>,
     mx1: MulWide<18, 17, 35>,
     my1: MulWide<18, 17, 35>,
@@ -128,8 +132,8 @@ pub struct Traversal {
     wdx64_1: Sext<43, 64>,
     f_ox2: Signal<Local, Bits<18>>,
     f_oy2: Signal<Local, Bits<18>>,
-    f_dx2: Signal<Local, Bits<17>>,
-    f_dy2: Signal<Local, Bits<17>>,
+    f_dx2: Signal<Local, Bits<EDGE_DELTA_BITS>>,
+    f_dy2: Signal<Local, Bits<EDGE_DELTA_BITS>>,
     f_w2: Signal<Local, Bits<25>>,
     mx2: MulWide<18, 17, 35>,
     my2: MulWide<18, 17, 35>,
@@ -143,18 +147,18 @@ pub struct Traversal {
     sw64: Sext<62, 64>,
     /// Formed once from the shared products for whichever slot reads them this clock: the edge
     /// values, S's steps, the running sum of the wide products.
-    e_val0: Signal<Local, Bits<36>>,
-    e_val1: Signal<Local, Bits<36>>,
-    e_val2: Signal<Local, Bits<36>>,
-    ds_sum: Signal<Local, Bits<64>>,
-    dsy_sum: Signal<Local, Bits<64>>,
-    s_sum: Signal<Local, Bits<64>>,
-    acc: DFF<Bits<64>>,
-    sw_a: Signal<Local, Bits<36>>,
+    e_val0: Signal<Local, Bits<EDGE_VALUE_BITS>>,
+    e_val1: Signal<Local, Bits<EDGE_VALUE_BITS>>,
+    e_val2: Signal<Local, Bits<EDGE_VALUE_BITS>>,
+    ds_sum: Signal<Local, Bits<DEPTH_SUM_BITS>>,
+    dsy_sum: Signal<Local, Bits<DEPTH_SUM_BITS>>,
+    s_sum: Signal<Local, Bits<DEPTH_SUM_BITS>>,
+    acc: DFF<Bits<DEPTH_SUM_BITS>>,
+    sw_a: Signal<Local, Bits<EDGE_VALUE_BITS>>,
     sw_b: Signal<Local, Bits<25>>,
     /// The wide multiplier's operands, registered: its split product takes them straight
     /// into its DSP48E2s.
-    sw_a_q: DFF<Bits<36>>,
+    sw_a_q: DFF<Bits<EDGE_VALUE_BITS>>,
     sw_b_q: DFF<Bits<25>>,
     // the walker, and copies of `take` for the select of its next triangle (each copy selects
     // one group of the slots' results)
@@ -163,11 +167,11 @@ pub struct Traversal {
     take_lo: KeptCopies<TAKE_COPIES>,
     take_hi: KeptCopies<TAKE_COPIES>,
     div: DepthDivider,
-    zero17: Constant<Bits<17>>,
+    zero17: Constant<Bits<EDGE_DELTA_BITS>>,
     zero18: Constant<Bits<18>>,
     zero25: Constant<Bits<25>>,
-    zero36: Constant<Bits<36>>,
-    zero64: Constant<Bits<64>>,
+    zero36: Constant<Bits<EDGE_VALUE_BITS>>,
+    zero64: Constant<Bits<DEPTH_SUM_BITS>>,
     zero2: Constant<Bits<2>>,
     one2: Constant<Bits<2>>,
     two2: Constant<Bits<2>>,

@@ -16,10 +16,13 @@
 //! The sums and differences of the shared products are formed once in the traversal, not per
 //! slot: a slot only captures them at its clocks.
 
+use super::DEPTH_SUM_BITS;
 use crate::blocks::triangle_setup::bus::SetupIn;
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::sext::Sext;
-use grip_model::fixed::{AREA_BITS, EDGE_DELTA_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS};
+use grip_model::fixed::{
+    AREA_BITS, EDGE_DELTA_BITS, EDGE_VALUE_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// Clocks from a slot's `load` to its first `done` clock.
@@ -49,12 +52,12 @@ pub struct PrecomputeSlot {
     /// What the traversal forms once from the shared products, read at this slot's own clocks:
     /// the edge values `(16 i - xa) dy - (16 j - ya) dx` of the products issued two clocks
     /// earlier, S's steps, and the running sum of the wide products.
-    pub e0: Signal<In, Bits<36>>,
-    pub e1: Signal<In, Bits<36>>,
-    pub e2: Signal<In, Bits<36>>,
-    pub ds_in: Signal<In, Bits<64>>,
-    pub dsy_in: Signal<In, Bits<64>>,
-    pub s_sum: Signal<In, Bits<64>>,
+    pub e0: Signal<In, Bits<EDGE_VALUE_BITS>>,
+    pub e1: Signal<In, Bits<EDGE_VALUE_BITS>>,
+    pub e2: Signal<In, Bits<EDGE_VALUE_BITS>>,
+    pub ds_in: Signal<In, Bits<DEPTH_SUM_BITS>>,
+    pub dsy_in: Signal<In, Bits<DEPTH_SUM_BITS>>,
+    pub s_sum: Signal<In, Bits<DEPTH_SUM_BITS>>,
     /// The walker takes the precomputed triangle (when `done`).
     pub take: Signal<In, Bit>,
     pub idle: Signal<Out, Bit>,
@@ -71,7 +74,7 @@ pub struct PrecomputeSlot {
     pub oy1: Signal<Out, Bits<18>>,
     pub ox2: Signal<Out, Bits<18>>,
     pub oy2: Signal<Out, Bits<18>>,
-    pub sw_a: Signal<Out, Bits<36>>,
+    pub sw_a: Signal<Out, Bits<EDGE_VALUE_BITS>>,
     pub sw_b: Signal<Out, Bits<25>>,
     /// The held setup and the precomputed start values (edge values at the box's first pixel and
     /// its last column, S at the first pixel and per pixel and row).
@@ -79,25 +82,25 @@ pub struct PrecomputeSlot {
     pub r_dx0: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     pub r_dy0: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     pub r_w0: Signal<Out, Bits<RECIP_BITS>>,
-    pub r_a0: Signal<Out, Bits<36>>,
-    pub r_end0: Signal<Out, Bits<36>>,
+    pub r_a0: Signal<Out, Bits<EDGE_VALUE_BITS>>,
+    pub r_end0: Signal<Out, Bits<EDGE_VALUE_BITS>>,
     pub r_dx1: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     pub r_dy1: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     pub r_w1: Signal<Out, Bits<RECIP_BITS>>,
-    pub r_a1: Signal<Out, Bits<36>>,
-    pub r_end1: Signal<Out, Bits<36>>,
+    pub r_a1: Signal<Out, Bits<EDGE_VALUE_BITS>>,
+    pub r_end1: Signal<Out, Bits<EDGE_VALUE_BITS>>,
     pub r_dx2: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     pub r_dy2: Signal<Out, Bits<EDGE_DELTA_BITS>>,
     pub r_w2: Signal<Out, Bits<RECIP_BITS>>,
-    pub r_a2: Signal<Out, Bits<36>>,
-    pub r_end2: Signal<Out, Bits<36>>,
+    pub r_a2: Signal<Out, Bits<EDGE_VALUE_BITS>>,
+    pub r_end2: Signal<Out, Bits<EDGE_VALUE_BITS>>,
     pub r_ilo: Signal<Out, Bits<PIXEL_BITS>>,
     pub r_ihi: Signal<Out, Bits<PIXEL_BITS>>,
     pub r_jlo: Signal<Out, Bits<PIXEL_BITS>>,
     pub r_jhi: Signal<Out, Bits<PIXEL_BITS>>,
-    pub r_ds: Signal<Out, Bits<64>>,
-    pub r_dsy: Signal<Out, Bits<64>>,
-    pub r_s00: Signal<Out, Bits<64>>,
+    pub r_ds: Signal<Out, Bits<DEPTH_SUM_BITS>>,
+    pub r_dsy: Signal<Out, Bits<DEPTH_SUM_BITS>>,
+    pub r_s00: Signal<Out, Bits<DEPTH_SUM_BITS>>,
     pub r_bias0: Signal<Out, Bit>,
     pub r_bias1: Signal<Out, Bit>,
     pub r_bias2: Signal<Out, Bit>,
@@ -136,22 +139,22 @@ pub struct PrecomputeSlot {
     l_e0_bias: DFF<Bit>,
     l_e1_bias: DFF<Bit>,
     l_e2_bias: DFF<Bit>,
-    a0: DFF<Bits<36>>,
-    a1: DFF<Bits<36>>,
-    a2: DFF<Bits<36>>,
-    end0: DFF<Bits<36>>,
-    end1: DFF<Bits<36>>,
-    end2: DFF<Bits<36>>,
-    ds: DFF<Bits<64>>,
-    dsy: DFF<Bits<64>>,
-    s00: DFF<Bits<64>>,
+    a0: DFF<Bits<EDGE_VALUE_BITS>>,
+    a1: DFF<Bits<EDGE_VALUE_BITS>>,
+    a2: DFF<Bits<EDGE_VALUE_BITS>>,
+    end0: DFF<Bits<EDGE_VALUE_BITS>>,
+    end1: DFF<Bits<EDGE_VALUE_BITS>>,
+    end2: DFF<Bits<EDGE_VALUE_BITS>>,
+    ds: DFF<Bits<DEPTH_SUM_BITS>>,
+    dsy: DFF<Bits<DEPTH_SUM_BITS>>,
+    s00: DFF<Bits<DEPTH_SUM_BITS>>,
     xa18_0: Sext<16, 18>,
     ya18_0: Sext<16, 18>,
     xa18_1: Sext<16, 18>,
     ya18_1: Sext<16, 18>,
     xa18_2: Sext<16, 18>,
     ya18_2: Sext<16, 18>,
-    col: Signal<Local, Bits<10>>,
+    col: Signal<Local, Bits<PIXEL_BITS>>,
     zero4: Constant<Bits<4>>,
     one4: Constant<Bits<4>>,
     pre_products: Constant<Bits<4>>,
