@@ -41,7 +41,7 @@ use crate::prim::shared_port_ram::SharedPortRam;
 use crate::prim::sync_ram::SyncRam;
 use grip_model::fixed::{
     ANGLE_BITS, DEPTH_BITS, FOCAL_BITS, FRAME_SIDE_BITS, MESH_COUNT_BITS, MESH_INDEX_BITS,
-    ORIGIN_BITS, PRINCIPAL_BITS, TRANSLATION_BITS, VERTEX_BITS,
+    ORIGIN_BITS, PRINCIPAL_BITS, RECIP_BITS, SUBPIXEL_BITS, TRANSLATION_BITS, VERTEX_BITS,
 };
 use rust_hdl::prelude::*;
 
@@ -67,6 +67,14 @@ pub enum CoreState {
     Drain,
     Pass,
 }
+
+/// A triangle's memory word: its three corner indices.
+const TRIANGLE_WORD_BITS: usize = 3 * MESH_INDEX_BITS;
+/// A screen vertex's memory word: x and y (window coordinates, 1/16 px) in bits 0-15 and 16-31,
+/// the reciprocal w in bits 32-56, the in-front flag in bit 57.
+const SCREEN_VERTEX_BITS: usize = 2 * SUBPIXEL_BITS + RECIP_BITS + 1;
+// the word's field offsets are literals in `update` for the Verilog generator
+const _: () = assert!(SUBPIXEL_BITS == 16 && SCREEN_VERTEX_BITS == 58);
 
 #[derive(LogicBlock)]
 pub struct RasterCore {
@@ -158,57 +166,57 @@ pub struct RasterCore {
     /// vertices 0..13, triangles 13..26, fx 26..47, fy 47..68, cx 68..90, cy 90..112, u0 112..125, v0 125..138, size 138..149, epsilon 149..165, depth_step 165..181.
     cfg: KeptWord<181>,
     /// Its `size`.
-    size_q: Signal<Local, Bits<11>>,
+    size_q: Signal<Local, Bits<FRAME_SIDE_BITS>>,
     rot: PoseRotationSeq,
     vunit: VertexUnit,
     setup: TriangleSetupUnit,
     walk: Traversal,
     zbuf: DepthBuffer,
-    vram_x: SyncRam<20, 12>,
-    vram_y: SyncRam<20, 12>,
-    vram_z: SyncRam<20, 12>,
+    vram_x: SyncRam<VERTEX_BITS, MESH_INDEX_BITS>,
+    vram_y: SyncRam<VERTEX_BITS, MESH_INDEX_BITS>,
+    vram_z: SyncRam<VERTEX_BITS, MESH_INDEX_BITS>,
     /// Triangles: corner indices a, b, c in bits 0-11, 12-23, 24-35 (one 36-bit word fills
     /// the block RAM's width; three 12-bit memories would take half a tile more each).
-    tram: SyncRam<36, 12>,
-    t_word: Signal<Local, Bits<36>>,
+    tram: SyncRam<TRIANGLE_WORD_BITS, MESH_INDEX_BITS>,
+    t_word: Signal<Local, Bits<TRIANGLE_WORD_BITS>>,
     /// The setup unit's corner b: held (a pair's first triangle) or port B's (its second).
-    corner1: Signal<Local, Bits<58>>,
+    corner1: Signal<Local, Bits<SCREEN_VERTEX_BITS>>,
     /// Screen vertices, one copy: port A writes during the vertex pass; in the triangle pass
     /// its two ports read two triangles' six corners in three clocks (`f_*`).
-    sv0: SharedPortRam<58, 12>,
+    sv0: SharedPortRam<SCREEN_VERTEX_BITS, MESH_INDEX_BITS>,
     /// Port B's and port A's words of the clock before, for the setup unit (which gets a
     /// triangle's three corners together).
-    corner_a: DFF<Bits<58>>,
-    corner_b: DFF<Bits<58>>,
+    corner_a: DFF<Bits<SCREEN_VERTEX_BITS>>,
+    corner_b: DFF<Bits<SCREEN_VERTEX_BITS>>,
     /// A triangle's three corners and its valid bit, registered before the setup unit: no path
     /// then runs from the block RAM's output through the setup's first stage.
-    s_corner0: DFF<Bits<58>>,
-    s_corner1: DFF<Bits<58>>,
-    s_corner2: DFF<Bits<58>>,
+    s_corner0: DFF<Bits<SCREEN_VERTEX_BITS>>,
+    s_corner1: DFF<Bits<SCREEN_VERTEX_BITS>>,
+    s_corner2: DFF<Bits<SCREEN_VERTEX_BITS>>,
     s_valid: DFF<Bit>,
     /// The c index of the word read the clock before (a triangle reads its c a clock after its
     /// first clock, when the memory may already give the next triangle's word).
-    c_index: DFF<Bits<12>>,
+    c_index: DFF<Bits<MESH_INDEX_BITS>>,
     /// The triangle last issued (its memory word is read again while no other is issued).
-    t_cur: DFF<Bits<12>>,
+    t_cur: DFF<Bits<MESH_INDEX_BITS>>,
     fifo: SyncRam<PACKED_BITS, 5>,
     /// Reads the shared vertex stream instead of `vram_*` (then one word each).
     shared_vertices: Constant<Bit>,
-    vx_hop1: DFF<Bits<20>>,
-    vx_hop2: DFF<Bits<20>>,
-    vy_hop1: DFF<Bits<20>>,
-    vy_hop2: DFF<Bits<20>>,
-    vz_hop1: DFF<Bits<20>>,
-    vz_hop2: DFF<Bits<20>>,
-    zero20: Constant<Bits<20>>,
+    vx_hop1: DFF<Bits<VERTEX_BITS>>,
+    vx_hop2: DFF<Bits<VERTEX_BITS>>,
+    vy_hop1: DFF<Bits<VERTEX_BITS>>,
+    vy_hop2: DFF<Bits<VERTEX_BITS>>,
+    vz_hop1: DFF<Bits<VERTEX_BITS>>,
+    vz_hop2: DFF<Bits<VERTEX_BITS>>,
+    zero20: Constant<Bits<VERTEX_BITS>>,
     state: DFF<CoreState>,
     count: DFF<Bits<DRAIN_BITS>>,
-    l_tx: DFF<Bits<25>>,
-    l_ty: DFF<Bits<25>>,
-    l_tz: DFF<Bits<25>>,
-    v_issue: DFF<Bits<13>>,
-    v_done: DFF<Bits<13>>,
-    t_issue: DFF<Bits<13>>,
+    l_tx: DFF<Bits<TRANSLATION_BITS>>,
+    l_ty: DFF<Bits<TRANSLATION_BITS>>,
+    l_tz: DFF<Bits<TRANSLATION_BITS>>,
+    v_issue: DFF<Bits<MESH_COUNT_BITS>>,
+    v_done: DFF<Bits<MESH_COUNT_BITS>>,
+    t_issue: DFF<Bits<MESH_COUNT_BITS>>,
     in_flight: DFF<Bits<6>>,
     head: DFF<Bits<5>>,
     tail: DFF<Bits<5>>,
@@ -231,18 +239,18 @@ pub struct RasterCore {
     pushed_last: DFF<Bit>,
     done_reg: DFF<Bit>,
     fr_valid: DFF<Bit>,
-    fr_addr: DFF<Bits<16>>,
-    fr_depth: DFF<Bits<16>>,
-    box_i_lo: DFF<Bits<11>>,
-    box_i_hi: DFF<Bits<11>>,
-    box_j_lo: DFF<Bits<11>>,
-    box_j_hi: DFF<Bits<11>>,
-    frag_i11: Signal<Local, Bits<11>>,
-    frag_j11: Signal<Local, Bits<11>>,
-    empty_lo: Constant<Bits<11>>,
-    zero11: Constant<Bits<11>>,
-    sv_word: Signal<Local, Bits<58>>,
-    ok_bit: Signal<Local, Bits<58>>,
+    fr_addr: DFF<Bits<WINDOW_ADDR_BITS>>,
+    fr_depth: DFF<Bits<DEPTH_BITS>>,
+    box_i_lo: DFF<Bits<FRAME_SIDE_BITS>>,
+    box_i_hi: DFF<Bits<FRAME_SIDE_BITS>>,
+    box_j_lo: DFF<Bits<FRAME_SIDE_BITS>>,
+    box_j_hi: DFF<Bits<FRAME_SIDE_BITS>>,
+    frag_i11: Signal<Local, Bits<FRAME_SIDE_BITS>>,
+    frag_j11: Signal<Local, Bits<FRAME_SIDE_BITS>>,
+    empty_lo: Constant<Bits<FRAME_SIDE_BITS>>,
+    zero11: Constant<Bits<FRAME_SIDE_BITS>>,
+    sv_word: Signal<Local, Bits<SCREEN_VERTEX_BITS>>,
+    ok_bit: Signal<Local, Bits<SCREEN_VERTEX_BITS>>,
     entry: Signal<Local, Bits<PACKED_BITS>>,
     b0: Signal<Local, Bits<PACKED_BITS>>,
     b1: Signal<Local, Bits<PACKED_BITS>>,
@@ -259,12 +267,12 @@ pub struct RasterCore {
     zero_ptr: Constant<Bits<5>>,
     zero_n: Constant<Bits<6>>,
     one_n: Constant<Bits<6>>,
-    zero13: Constant<Bits<13>>,
+    zero13: Constant<Bits<MESH_COUNT_BITS>>,
     one13: Constant<Bits<13>>,
     drain_end: Constant<Bits<DRAIN_BITS>>,
     fifo_depth: Constant<Bits<7>>,
-    zero58: Constant<Bits<58>>,
-    ok58: Constant<Bits<58>>,
+    zero58: Constant<Bits<SCREEN_VERTEX_BITS>>,
+    ok58: Constant<Bits<SCREEN_VERTEX_BITS>>,
     zero_packed: Constant<Bits<PACKED_BITS>>,
     draw: Constant<Bits<3>>,
     bias_bit: Constant<Bits<PACKED_BITS>>,
