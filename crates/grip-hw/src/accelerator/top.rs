@@ -36,7 +36,7 @@ use super::box_union::{union_levels, RoundUnion};
 use super::count_select::CountSelect;
 use super::regmap;
 use crate::accelerator::launch_key::LaunchKey;
-use crate::axi::{AxiLiteSlave, AxisMaster, AxisSlave, STREAM_BITS};
+use crate::axi::{AxiLiteSlave, AxisMaster, AxisSlave, AXIL_DATA_BITS, STREAM_BITS};
 use crate::blocks::annealer::Annealer;
 use crate::blocks::axi_registers::HostRegisters;
 use crate::blocks::best_pose::BestPose;
@@ -54,7 +54,11 @@ use crate::prim::kept_word::KeptWord;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sync_ram::SyncRam;
 use crate::raster_core::RasterCore;
-use grip_model::fixed::HW_MAX_MESH;
+use grip_model::fixed::{
+    DEPTH_BITS, HW_MAX_MESH, MESH_INDEX_BITS, RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS,
+    VERTEX_BITS,
+};
+use grip_model::rng::DOF;
 use rust_hdl::prelude::*;
 
 /// Largest number of raster cores.
@@ -171,6 +175,17 @@ pub enum RunState {
     Anneal,
 }
 
+/// A word of the observation window: depth in bits 0-15, the observed edge in bit 16.
+const WINDOW_WORD_BITS: usize = DEPTH_BITS + 1;
+/// The diffusion streams' index while seeding: 0..DOF.
+const DOF_BITS: usize = 3;
+const _: () = assert!(DOF <= 1 << DOF_BITS);
+/// An iteration count, 0..=65,535 (the ITERATIONS and MAX_ITERATIONS registers).
+const ITERATION_BITS: usize = 16;
+/// The sum of an iteration's weights: at most 1,024 of them, each below 2^17 (2.0 in Q1.16).
+const SUM_BITS: usize = RATIO_BITS + SAMPLE_INDEX_BITS;
+const _: () = assert!(SUM_BITS == 27);
+
 #[derive(LogicBlock)]
 pub struct Accelerator {
     pub clock: Signal<In, Clock>,
@@ -206,15 +221,15 @@ pub struct Accelerator {
     start_ok: Signal<Local, Bit>,
     /// The last clock was `Anneal`: the sigmas take their annealed values.
     annealing: DFF<Bit>,
-    obs: SyncRam<17, 16>,
+    obs: SyncRam<WINDOW_WORD_BITS, WINDOW_ADDR_BITS>,
     /// The window's read word, one kept register per group of [`OBS_GROUP`] cores (the depth
     /// distributor's fanout; the cores take it `OBS_LATENCY` clocks after the address).
-    obs_copy: Vec<KeptWord<17>>,
+    obs_copy: Vec<KeptWord<WINDOW_WORD_BITS>>,
     /// The mesh's vertices, one memory for all cores (their vertex passes run two clocks apart,
     /// so the words pass from core to core: `RasterCore::with_shared_vertices`).
-    vram_x: SyncRam<20, 12>,
-    vram_y: SyncRam<20, 12>,
-    vram_z: SyncRam<20, 12>,
+    vram_x: SyncRam<VERTEX_BITS, MESH_INDEX_BITS>,
+    vram_y: SyncRam<VERTEX_BITS, MESH_INDEX_BITS>,
+    vram_z: SyncRam<VERTEX_BITS, MESH_INDEX_BITS>,
     weigh: WeightUnit,
     sorter: Sorter,
     draw: DrawWeight,
@@ -226,30 +241,30 @@ pub struct Accelerator {
     loader: LoadDecoder,
     /// The launch key as a sorter word: `0x1FFFF - key`, so that the sorter's descending
     /// order is the keys' ascending one.
-    key_word: Signal<Local, Bits<17>>,
+    key_word: Signal<Local, Bits<RATIO_BITS>>,
     /// The sample launched (or weighed) `idx`-th: the launch order's entry `idx`, read a clock
     /// after `idx` is set.
-    slot: Signal<Local, Bits<10>>,
+    slot: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
     /// The launch position whose sample is looked up (the sorter's rank outside `Load`).
-    lookup: Signal<Local, Bits<10>>,
+    lookup: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
     /// Last clock's `lookup`: the slot in sample order (LAUNCH_ORDER 0, no key sort).
-    plain_slot: DFF<Bits<10>>,
+    plain_slot: DFF<Bits<SAMPLE_INDEX_BITS>>,
     ordered: Signal<Local, Bit>,
     // controller
     state: DFF<RunState>,
-    seed_step: DFF<Bits<3>>,
-    it: DFF<Bits<16>>,
+    seed_step: DFF<Bits<DOF_BITS>>,
+    it: DFF<Bits<ITERATION_BITS>>,
     bank: DFF<Bit>,
-    idx: DFF<Bits<11>>,
-    round_start: DFF<Bits<11>>,
-    round_end: DFF<Bits<11>>,
+    idx: DFF<Bits<SAMPLE_COUNT_BITS>>,
+    round_start: DFF<Bits<SAMPLE_COUNT_BITS>>,
+    round_end: DFF<Bits<SAMPLE_COUNT_BITS>>,
     /// End of the round launched while the one before is weighed (`overlapped`).
-    next_end: DFF<Bits<11>>,
+    next_end: DFF<Bits<SAMPLE_COUNT_BITS>>,
     /// The launch under way is the next round's: the round before waits to be weighed.
     overlapped: DFF<Bit>,
-    rank: DFF<Bits<11>>,
+    rank: DFF<Bits<SAMPLE_COUNT_BITS>>,
     push_valid: DFF<Bit>,
-    sum: DFF<Bits<27>>,
+    sum: DFF<Bits<SUM_BITS>>,
     /// The run's best-so-far sample: its weight at `Record`'s weighing, its pose a clock later.
     best: BestPose,
     /// The diffusion sigmas: loaded at the start, annealed after each iteration.
@@ -263,15 +278,15 @@ pub struct Accelerator {
     done_flag: DFF<Bit>,
     converged: DFF<Bit>,
     stalled: DFF<Bit>,
-    cycles: DFF<Bits<32>>,
+    cycles: DFF<Bits<AXIL_DATA_BITS>>,
     /// M as run, registered: it derives from the SAMPLES register alone, and its clamps and
     /// the sorter's last index behind it made the 21-core build's longest path into the
     /// resampler's address (a start comes clocks after any register write). Held through a
     /// run, with the iteration limit, so that a write during a run cannot move the ends the
     /// controller waits for (the diffuser's children count would never equal a smaller M).
-    m_eff: DFF<Bits<11>>,
-    run_iterations: DFF<Bits<16>>,
-    idx_next: Signal<Local, Bits<11>>,
+    m_eff: DFF<Bits<SAMPLE_COUNT_BITS>>,
+    run_iterations: DFF<Bits<ITERATION_BITS>>,
+    idx_next: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
     last_core: Signal<Local, Bit>,
     /// The round's union tree (`docs/accelerator.md`, "The round's union"): the root is the
     /// whole round's state as it was `union_levels` clocks ago.
@@ -290,26 +305,26 @@ pub struct Accelerator {
     weigh_go: DFF<Bit>,
     /// `slot` a clock later, for the best-so-far comparison (the weight comes 20 clocks after
     /// the slot is read).
-    slot_q: DFF<Bits<10>>,
-    sum_next: Signal<Local, Bits<27>>,
+    slot_q: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    sum_next: Signal<Local, Bits<SUM_BITS>>,
     /// `tau M` (static operands; latency 2 is long past when read).
     tau_mul: MulWide<18, 12, 28>,
     trace_word: Signal<Local, Bits<STREAM_BITS>>,
-    info: Constant<Bits<32>>,
-    capacity: Constant<Bits<32>>,
-    one3: Constant<Bits<3>>,
-    five3: Constant<Bits<3>>,
-    zero3: Constant<Bits<3>>,
-    one11: Constant<Bits<11>>,
-    zero11: Constant<Bits<11>>,
-    max_m: Constant<Bits<11>>,
-    one16: Constant<Bits<16>>,
-    zero16: Constant<Bits<16>>,
-    all17: Constant<Bits<17>>,
-    zero27: Constant<Bits<27>>,
-    one32: Constant<Bits<32>>,
-    zero32: Constant<Bits<32>>,
-    all32: Constant<Bits<32>>,
+    info: Constant<Bits<AXIL_DATA_BITS>>,
+    capacity: Constant<Bits<AXIL_DATA_BITS>>,
+    one3: Constant<Bits<DOF_BITS>>,
+    five3: Constant<Bits<DOF_BITS>>,
+    zero3: Constant<Bits<DOF_BITS>>,
+    one11: Constant<Bits<SAMPLE_COUNT_BITS>>,
+    zero11: Constant<Bits<SAMPLE_COUNT_BITS>>,
+    max_m: Constant<Bits<SAMPLE_COUNT_BITS>>,
+    one16: Constant<Bits<ITERATION_BITS>>,
+    zero16: Constant<Bits<ITERATION_BITS>>,
+    all17: Constant<Bits<RATIO_BITS>>,
+    zero27: Constant<Bits<SUM_BITS>>,
+    one32: Constant<Bits<AXIL_DATA_BITS>>,
+    zero32: Constant<Bits<AXIL_DATA_BITS>>,
+    all32: Constant<Bits<AXIL_DATA_BITS>>,
 }
 
 fn k<const N: usize>(v: u64) -> Constant<Bits<N>> {
