@@ -26,7 +26,10 @@ use self::reciprocal::{Reciprocal, LATENCY as RECIP_LATENCY};
 use crate::blocks::pose_unit::bus::RotationIn;
 use crate::prim::delay_line::{DelayBit, DelayLine};
 use crate::prim::mul_wide::MulWide;
-use grip_model::fixed::{SUBPIXEL_BITS, TRANSLATION_BITS, VERTEX_BITS};
+use grip_model::fixed::{
+    FOCAL_BITS, ORIGIN_BITS, PRINCIPAL_BITS, RECIP_BITS, SUBPIXEL_BITS, TRANSLATION_BITS,
+    VERTEX_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// Clocks from a vertex on the inputs to its screen vertex on the outputs.
@@ -50,21 +53,21 @@ pub struct VertexUnit {
     pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
     pub tz: Signal<In, Bits<TRANSLATION_BITS>>,
     /// Focal lengths, Q.8 pixels (16 <= f < 4096).
-    pub fx: Signal<In, Bits<21>>,
-    pub fy: Signal<In, Bits<21>>,
+    pub fx: Signal<In, Bits<FOCAL_BITS>>,
+    pub fy: Signal<In, Bits<FOCAL_BITS>>,
     /// Principal point, Q.8 pixels (0 <= c <= 8192).
-    pub cx: Signal<In, Bits<22>>,
-    pub cy: Signal<In, Bits<22>>,
+    pub cx: Signal<In, Bits<PRINCIPAL_BITS>>,
+    pub cy: Signal<In, Bits<PRINCIPAL_BITS>>,
     /// The frame's top-left pixel in the full image.
-    pub u0: Signal<In, Bits<13>>,
-    pub v0: Signal<In, Bits<13>>,
+    pub u0: Signal<In, Bits<ORIGIN_BITS>>,
+    pub v0: Signal<In, Bits<ORIGIN_BITS>>,
     /// The screen vertex of the vertex of `LATENCY` clocks earlier.
     pub out_valid: Signal<Out, Bit>,
     /// Window coordinates in 1/16 pixel, 16-bit two's complement.
     pub x: Signal<Out, Bits<SUBPIXEL_BITS>>,
     pub y: Signal<Out, Bits<SUBPIXEL_BITS>>,
     /// floor(2^38 / Z) (0 when the near/far test failed).
-    pub w: Signal<Out, Bits<25>>,
+    pub w: Signal<Out, Bits<RECIP_BITS>>,
     /// Camera Z, 1/256 mm, 26-bit two's complement.
     pub z: Signal<Out, Bits<26>>,
     /// Passed the near/far and guard-band tests.
@@ -97,7 +100,7 @@ pub struct VertexUnit {
     y_clamped: Signal<Local, Bits<SUBPIXEL_BITS>>,
     x_reg: DFF<Bits<SUBPIXEL_BITS>>,
     y_reg: DFF<Bits<SUBPIXEL_BITS>>,
-    w_reg: DFF<Bits<25>>,
+    w_reg: DFF<Bits<RECIP_BITS>>,
     z_reg: DFF<Bits<26>>,
     visible_reg: DFF<Bit>,
     // what travels beside the long units (clock 3 -> 18, 3 -> 6, 7 -> 18, 6 -> 16, 16 -> 18)
@@ -107,7 +110,7 @@ pub struct VertexUnit {
     guard_line: DelayBit<11>,
     u_line: DelayLine<47, 10>,
     v_line: DelayLine<47, 10>,
-    w_line: DelayLine<25, 2>,
+    w_line: DelayLine<RECIP_BITS, 2>,
     valid_line: DelayBit<LATENCY>,
     z_near: Constant<Bits<26>>,
     z_far: Constant<Bits<26>>,
@@ -121,7 +124,7 @@ pub struct VertexUnit {
     x_max: Constant<Bits<SUBPIXEL_BITS>>,
     x_min: Constant<Bits<SUBPIXEL_BITS>>,
     zero16: Constant<Bits<16>>,
-    zero25: Constant<Bits<25>>,
+    zero25: Constant<Bits<RECIP_BITS>>,
 }
 
 impl Default for VertexUnit {
