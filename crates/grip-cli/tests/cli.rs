@@ -921,12 +921,16 @@ fn formal_reports_a_broken_port_with_its_trace_and_refuses_bad_inputs() {
     let rtl = out.join("rtl");
     let top = rtl.join("grip_accelerator.v");
     let text = std::fs::read_to_string(&top).unwrap();
-    let sound = "s_axis$tready = ~busy_now & axi_live;";
+    let sound = "s_axis$tready = ~busy_now & reset_hold$axi_live;";
     assert!(
         text.contains(sound),
         "the emitted load port's ready changed"
     );
-    std::fs::write(&top, text.replace(sound, "s_axis$tready = axi_live;")).unwrap();
+    std::fs::write(
+        &top,
+        text.replace(sound, "s_axis$tready = reset_hold$axi_live;"),
+    )
+    .unwrap();
     let traces = dir.join("traces");
     let o = grip(&[
         "formal",

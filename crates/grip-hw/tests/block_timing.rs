@@ -59,6 +59,11 @@ fn diffuser_meets_200_mhz_with_margin() {
 }
 
 #[test]
+fn axi_registers_meet_200_mhz_with_margin() {
+    worst_slack("axi_registers");
+}
+
+#[test]
 fn triangle_setup_meets_200_mhz_with_margin() {
     worst_slack("triangle_setup");
 }

@@ -6,7 +6,7 @@
 use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
-use crate::axi::STREAM_BITS;
+use crate::axi::{AXIL_DATA_BITS, STREAM_BITS};
 use crate::flow::saif::{Activity, SaifView};
 use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
@@ -708,6 +708,19 @@ pub fn vectors(ops: &[Op]) -> String {
         .collect()
 }
 
+/// The bench's widths and the offsets of the registers it uses itself, from the AXI ports'
+/// interfaces and the register map.
+fn bench_params() -> Vec<(&'static str, String)> {
+    vec![
+        ("AXIL_ADDR_BITS", regmap::ADDR_BITS.to_string()),
+        ("AXIL_DATA_BITS", AXIL_DATA_BITS.to_string()),
+        ("STREAM_BITS", STREAM_BITS.to_string()),
+        ("CONTROL", regmap::CONTROL.to_string()),
+        ("STATUS", regmap::STATUS.to_string()),
+        ("CYCLES", regmap::CYCLES.to_string()),
+    ]
+}
+
 /// The bench run of `ops` on the accelerator built as `hw`.
 pub fn bench(hw: &AcceleratorConfig, ops: &[Op]) -> Bench {
     bench_of_rtl(TOP, verilog(hw), Vec::new(), ops)
@@ -721,7 +734,7 @@ fn bench_of_rtl(top: &'static str, rtl: String, defines: Vec<&'static str>, ops:
         tb_name: "tb_accelerator",
         tb_text: include_str!("tb_accelerator.v"),
         vectors: vectors(ops),
-        params: Vec::new(),
+        params: bench_params(),
         args: Vec::new(),
         defines,
         cases: checks(ops),

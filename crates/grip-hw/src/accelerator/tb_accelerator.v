@@ -1,7 +1,7 @@
 // Test bench of the accelerator (grip_accelerator, emitted by grip-hw; with BLOCK_DESIGN defined,
 // through its block-design wrapper grip_accelerator_bd).
-// Runs a host program read from VECTORS ($readmemh, 320-bit entries: op [319:288], argument
-// [287:256], data [255:0] as eight 32-bit lanes):
+// Runs a host program read from VECTORS ($readmemh, entries of 64 + STREAM_BITS bits: op in
+// the top 32, argument in the 32 below, data in the STREAM_BITS below as 32-bit lanes):
 //   1 AXI4-Lite write (argument = offset, lane 0 = value)
 //   2 load-stream word (data)
 //   3 start: AXI4-Lite write of lane 0 to CONTROL; the op-4 entries that follow are the trace
@@ -32,28 +32,38 @@ module tb_accelerator;
     `include "grip_bench.vh"
     // clocks a run may take before the bench gives up
     parameter LIMIT = 64'd4000000000;
-
-    localparam [7:0] CONTROL = 8'h00, STATUS = 8'h04, CYCLES = 8'h18;
+    // the AXI ports' widths and the registers the bench uses (the register map, passed by the
+    // harness)
+    parameter AXIL_ADDR_BITS = 8;
+    parameter AXIL_DATA_BITS = 32;
+    parameter STREAM_BITS = 256;
+    parameter CONTROL = 0;
+    parameter STATUS = 4;
+    parameter CYCLES = 24;
+    // an entry's fields: data, argument, op
+    localparam ENTRY_BITS = STREAM_BITS + 64;
+    localparam ARG = STREAM_BITS;
+    localparam OP = STREAM_BITS + 32;
 
     reg clock = 0;
     reg aresetn = 1;
     // trace words handed over now are not compared (ops 8-10)
     reg discard = 0;
-    reg [7:0] awaddr = 0;
+    reg [AXIL_ADDR_BITS-1:0] awaddr = 0;
     reg awvalid = 0;
-    reg [31:0] wdata = 0;
+    reg [AXIL_DATA_BITS-1:0] wdata = 0;
     reg wvalid = 0;
     reg bready = 0;
-    reg [7:0] araddr = 0;
+    reg [AXIL_ADDR_BITS-1:0] araddr = 0;
     reg arvalid = 0;
     reg rready = 0;
-    reg [255:0] s_tdata = 0;
+    reg [STREAM_BITS-1:0] s_tdata = 0;
     reg s_tvalid = 0;
     reg m_tready = 0;
     wire awready, wready, bvalid, arready, rvalid, s_tready, m_tvalid, m_tlast, busy;
     wire [1:0] bresp, rresp;
-    wire [31:0] rdata;
-    wire [255:0] m_tdata;
+    wire [AXIL_DATA_BITS-1:0] rdata;
+    wire [STREAM_BITS-1:0] m_tdata;
 
 `ifdef BLOCK_DESIGN
     // through the block-design wrapper (`grip build`'s grip_accelerator_bd: the AXI ports by
@@ -86,11 +96,11 @@ module tb_accelerator;
     );
 `endif
 
-    reg [319:0] mem [0:DEPTH - 1];
-    reg [319:0] e;
+    reg [ENTRY_BITS-1:0] mem [0:DEPTH - 1];
+    reg [ENTRY_BITS-1:0] e;
     reg [15:0] lfsr = 16'hACE1;
     reg seen;
-    reg [31:0] got;
+    reg [AXIL_DATA_BITS-1:0] got;
     reg [63:0] clocks;
     reg [63:0] op_clocks = 0;
     reg [63:0] cycles = 0;
@@ -117,10 +127,10 @@ module tb_accelerator;
                     $display("mismatch: a trace word beyond the expected ones: %h", m_tdata);
                     fail();
                 end
-                if (m_tdata !== mem[next_word][255:0] || m_tlast !== mem[next_word][256]) begin
+                if (m_tdata !== mem[next_word][STREAM_BITS-1:0] || m_tlast !== mem[next_word][ARG]) begin
                     $display("mismatch: trace word %0d: %h last %b, expected %h last %b",
-                             passed, m_tdata, m_tlast, mem[next_word][255:0],
-                             mem[next_word][256]);
+                             passed, m_tdata, m_tlast, mem[next_word][STREAM_BITS-1:0],
+                             mem[next_word][ARG]);
                     fail();
                 end
                 passed = passed + 1;
@@ -158,7 +168,7 @@ module tb_accelerator;
         end
     endtask
 
-    task axi_write(input [7:0] a, input [31:0] d);
+    task axi_write(input [AXIL_ADDR_BITS-1:0] a, input [AXIL_DATA_BITS-1:0] d);
         begin
             awaddr = a;
             wdata = d;
@@ -182,7 +192,7 @@ module tb_accelerator;
         end
     endtask
 
-    task axi_read(input [7:0] a);
+    task axi_read(input [AXIL_ADDR_BITS-1:0] a);
         begin
             araddr = a;
             arvalid = 1;
@@ -230,10 +240,10 @@ module tb_accelerator;
         while (k < WORDS) begin
             e = mem[k];
             op_clocks = 0;
-            case (e[295:288])
-                8'd1: axi_write(e[263:256], e[31:0]);
+            case (e[OP +: 8])
+                8'd1: axi_write(e[ARG +: AXIL_ADDR_BITS], e[AXIL_DATA_BITS-1:0]);
                 8'd2: begin
-                    s_tdata = e[255:0];
+                    s_tdata = e[STREAM_BITS-1:0];
                     s_tvalid = 1;
                     seen = 0;
                     while (!seen) edge_sampling(s_tready);
@@ -241,13 +251,13 @@ module tb_accelerator;
                 end
                 8'd3: begin
                     last_word = k + 1;
-                    while (last_word < WORDS && mem[last_word][295:288] == 8'd4)
+                    while (last_word < WORDS && mem[last_word][OP +: 8] == 8'd4)
                         last_word = last_word + 1;
                     next_word = k + 1;
 `ifdef GRIP_VCD
                     open_dump();
 `endif
-                    axi_write(CONTROL, e[31:0]);
+                    axi_write(CONTROL, e[AXIL_DATA_BITS-1:0]);
                     clocks = 0;
                     while (next_word < last_word) begin
                         lfsr = {1'b0, lfsr[15:1]} ^ (lfsr[0] ? 16'hB400 : 16'h0000);
@@ -270,21 +280,21 @@ module tb_accelerator;
                     cycles = cycles + got;
                 end
                 8'd6: begin
-                    axi_read(e[263:256]);
-                    if (got !== e[31:0]) begin
-                        $display("mismatch: register at 0x%h = %h, expected %h", e[263:256], got,
-                                 e[31:0]);
+                    axi_read(e[ARG +: AXIL_ADDR_BITS]);
+                    if (got !== e[AXIL_DATA_BITS-1:0]) begin
+                        $display("mismatch: register at 0x%h = %h, expected %h", e[ARG +: AXIL_ADDR_BITS], got,
+                                 e[AXIL_DATA_BITS-1:0]);
                         fail();
                     end
                     passed = passed + 1;
                 end
                 8'd7: begin
-                    axi_read(e[263:256]);
-                    $display("read %h %h", e[263:256], got);
+                    axi_read(e[ARG +: AXIL_ADDR_BITS]);
+                    $display("read %h %h", e[ARG +: AXIL_ADDR_BITS], got);
                 end
                 8'd8: begin
                     discard = 1;
-                    repeat (e[287:256]) begin
+                    repeat (e[ARG +: 32]) begin
                         lfsr = {1'b0, lfsr[15:1]} ^ (lfsr[0] ? 16'hB400 : 16'h0000);
                         m_tready = lfsr[0] | lfsr[1];
                         #1 rise();
@@ -305,7 +315,7 @@ module tb_accelerator;
                     discard = 1;
                     m_tready = 1;
                     aresetn = 0;
-                    repeat (e[287:256]) begin
+                    repeat (e[ARG +: 32]) begin
                         #1 if ({awready, wready, bvalid, arready, rvalid, s_tready, m_tvalid}
                                !== 7'b0) begin
                             $display("mismatch: an AXI channel valid or ready in reset: %b",
@@ -330,7 +340,7 @@ module tb_accelerator;
                     discard = 0;
                 end
                 default: begin
-                    $display("mismatch: unknown op %0d in entry %0d", e[295:288], k);
+                    $display("mismatch: unknown op %0d in entry %0d", e[OP +: 8], k);
                     fail();
                 end
             endcase

@@ -17,24 +17,28 @@ module tb_host;
     // the harness passes DEPTH to every bench; this one has no vector memory
     parameter DEPTH = 1;
     parameter AXIL_LIMIT = 100000;
+    // the AXI ports' widths (passed by the harness)
+    parameter AXIL_ADDR_BITS = 8;
+    parameter AXIL_DATA_BITS = 32;
+    parameter STREAM_BITS = 256;
 
     reg clock = 0;
     reg aresetn = 1;
-    reg [7:0] awaddr = 0;
+    reg [AXIL_ADDR_BITS-1:0] awaddr = 0;
     reg awvalid = 0;
-    reg [31:0] wdata = 0;
+    reg [AXIL_DATA_BITS-1:0] wdata = 0;
     reg wvalid = 0;
     reg bready = 0;
-    reg [7:0] araddr = 0;
+    reg [AXIL_ADDR_BITS-1:0] araddr = 0;
     reg arvalid = 0;
     reg rready = 0;
-    reg [255:0] s_tdata = 0;
+    reg [STREAM_BITS-1:0] s_tdata = 0;
     reg s_tvalid = 0;
     reg m_tready = 1;
     wire awready, wready, bvalid, arready, rvalid, s_tready, m_tvalid, m_tlast, busy;
     wire [1:0] bresp, rresp;
-    wire [31:0] rdata;
-    wire [255:0] m_tdata;
+    wire [AXIL_DATA_BITS-1:0] rdata;
+    wire [STREAM_BITS-1:0] m_tdata;
 
     grip_accelerator_bd dut (
         .aclk(clock), .aresetn(aresetn),
@@ -51,8 +55,8 @@ module tb_host;
 
     reg [63:0] clocks = 0;
     reg [31:0] op, arg;
-    reg [255:0] data;
-    reg [31:0] value;
+    reg [STREAM_BITS-1:0] data;
+    reg [AXIL_DATA_BITS-1:0] value;
     reg [1:0] resp;
     reg seen, hung;
     reg running = 1;
@@ -68,7 +72,7 @@ module tb_host;
 
     // wait (one clock at a time) for a handshake whose ready or valid follows this clock's
     // inputs: sampled after a delay, as tb_accelerator.v does
-    task axi_write(input [7:0] a, input [31:0] d);
+    task axi_write(input [AXIL_ADDR_BITS-1:0] a, input [AXIL_DATA_BITS-1:0] d);
         begin
             awaddr = a;
             wdata = d;
@@ -97,7 +101,7 @@ module tb_host;
         end
     endtask
 
-    task axi_read(input [7:0] a);
+    task axi_read(input [AXIL_ADDR_BITS-1:0] a);
         begin
             araddr = a;
             arvalid = 1;
@@ -138,8 +142,8 @@ module tb_host;
             resp = 0;
             hung = 0;
             case (op)
-                1: axi_write(arg[7:0], data[31:0]);
-                2: axi_read(arg[7:0]);
+                1: axi_write(arg[AXIL_ADDR_BITS-1:0], data[AXIL_DATA_BITS-1:0]);
+                2: axi_read(arg[AXIL_ADDR_BITS-1:0]);
                 3: begin
                     s_tdata = data;
                     s_tvalid = 1;
