@@ -843,8 +843,9 @@ impl Logic for Accelerator {
         self.diffuser.start.next = self.state.q.val() == RunState::Draw;
         self.diffuser.parent_valid.next = self.resampler.parent_valid.val();
         self.diffuser.parent.next = self.resampler.parent.val();
-        // the best pose: cleared at the start, a weight at each weighing, the pose copied in
-        // `Record` (the sample's pose is on the buffer's read port), ties ended by `Anneal`
+        // the best pose: cleared at the start, a weight at each weighing, the pose copied the
+        // clock after, in `Record` (the sample's pose is on the buffer's read port), ties ended
+        // by `Anneal`
         self.best.reset.next = self.reset_hold.unit_reset.val();
         self.best.clear.next = (self.state.q.val() == RunState::Idle) & self.start_go.q.val();
         self.best.next_iteration.next = self.state.q.val() == RunState::Anneal;
@@ -852,7 +853,6 @@ impl Logic for Accelerator {
             (self.state.q.val() == RunState::WeighWait) & self.weigh.done.val();
         self.best.weight.next = self.weigh.weight.val();
         self.best.slot.next = self.slot_q.q.val();
-        self.best.record.next = self.state.q.val() == RunState::Record;
         self.best.tx.next = self.diffuser.r_tx.val();
         self.best.ty.next = self.diffuser.r_ty.val();
         self.best.tz.next = self.diffuser.r_tz.val();

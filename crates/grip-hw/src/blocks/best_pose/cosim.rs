@@ -2,7 +2,7 @@
 //! iteration the iteration's highest weight, at its lowest sample index, replaces the best when
 //! it is strictly higher), applied after every weighed sample to the iterations so far, the last
 //! one partly weighed. Per case a run: a `clear`, then per iteration its samples in a launch
-//! order, each `weighed` then `record`ed, and a `next_iteration`. The best weight and all six
+//! order, each `weighed`, its pose on the inputs the clock after, and a `next_iteration`. The best weight and all six
 //! pose fields are compared after every sample.
 
 use super::{verilog, BestPose, MODULE};
@@ -197,7 +197,6 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
                 uut.slot.next = u64::from(s.slot).to_bits();
                 tick(&mut uut);
                 uut.weighed.next = false;
-                uut.record.next = true;
                 uut.tx.next = u64::from(s.pose[0]).to_bits();
                 uut.ty.next = u64::from(s.pose[1]).to_bits();
                 uut.tz.next = u64::from(s.pose[2]).to_bits();
@@ -205,7 +204,6 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
                 uut.pitch.next = u64::from(s.pose[4]).to_bits();
                 uut.yaw.next = u64::from(s.pose[5]).to_bits();
                 tick(&mut uut);
-                uut.record.next = false;
                 clocks += 2;
                 let (got, expect) = (outputs(&uut), want.next().expect("one per sample"));
                 if got != expect {

@@ -5,8 +5,10 @@
 //!
 //! The controller weighs the samples one at a time: `weighed` brings a weight and its sample
 //! index, and the compare decides at once; the sample's pose (six fields, 25 and 16 bits) is
-//! copied a clock later, with `record`, when it is on the sample buffer's read port. `clear`
-//! starts a run (no best yet), `next_iteration` ends the current iteration's ties.
+//! copied the clock after, when it is on the sample buffer's read port (the controller's
+//! `Record`). The copy's enable is that decision registered, so no state decode reaches the
+//! 123 pose registers' enables. `clear` starts a run (no best yet), `next_iteration` ends the
+//! current iteration's ties.
 
 pub mod cosim;
 
@@ -26,15 +28,14 @@ pub struct BestPose {
     pub weighed: Signal<In, Bit>,
     pub weight: Signal<In, Bits<RATIO_BITS>>,
     pub slot: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
-    /// The clock after `weighed`: the sample's pose, copied when it is the new best.
-    pub record: Signal<In, Bit>,
+    /// The sample's pose, the clock after its `weighed`: copied when it is the new best.
     pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
     pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
     pub tz: Signal<In, Bits<TRANSLATION_BITS>>,
     pub roll: Signal<In, Bits<ANGLE_BITS>>,
     pub pitch: Signal<In, Bits<ANGLE_BITS>>,
     pub yaw: Signal<In, Bits<ANGLE_BITS>>,
-    /// The best weight and pose (the pose from the clock after its `record`).
+    /// The best weight and pose (the pose from two clocks after its `weighed`).
     pub best_weight: Signal<Out, Bits<RATIO_BITS>>,
     pub best_tx: Signal<Out, Bits<TRANSLATION_BITS>>,
     pub best_ty: Signal<Out, Bits<TRANSLATION_BITS>>,
@@ -48,7 +49,7 @@ pub struct BestPose {
     now: DFF<Bit>,
     slot_q: DFF<Bits<SAMPLE_INDEX_BITS>>,
     weight_q: DFF<Bits<RATIO_BITS>>,
-    /// The sample just weighed is the new best: its pose is copied with `record`.
+    /// The sample weighed a clock ago is the new best: its pose is copied now.
     better: DFF<Bit>,
     tx_q: DFF<Bits<TRANSLATION_BITS>>,
     ty_q: DFF<Bits<TRANSLATION_BITS>>,
@@ -71,24 +72,21 @@ impl Logic for BestPose {
             | ((self.weight.val() == self.weight_q.q.val())
                 & self.now.q.val()
                 & (self.slot.val() < self.slot_q.q.val()));
+        self.better.d.next = self.weighed.val() & self.beats.val();
         if self.weighed.val() & self.beats.val() {
             self.have.d.next = true;
             self.now.d.next = true;
             self.slot_q.d.next = self.slot.val();
             self.weight_q.d.next = self.weight.val();
-            self.better.d.next = true;
         }
-        if self.record.val() {
-            // the wide copies a clock after the weight
-            self.better.d.next = false;
-            if self.better.q.val() {
-                self.tx_q.d.next = self.tx.val();
-                self.ty_q.d.next = self.ty.val();
-                self.tz_q.d.next = self.tz.val();
-                self.roll_q.d.next = self.roll.val();
-                self.pitch_q.d.next = self.pitch.val();
-                self.yaw_q.d.next = self.yaw.val();
-            }
+        // the wide copies a clock after the weight
+        if self.better.q.val() {
+            self.tx_q.d.next = self.tx.val();
+            self.ty_q.d.next = self.ty.val();
+            self.tz_q.d.next = self.tz.val();
+            self.roll_q.d.next = self.roll.val();
+            self.pitch_q.d.next = self.pitch.val();
+            self.yaw_q.d.next = self.yaw.val();
         }
         if self.next_iteration.val() {
             self.now.d.next = false;

@@ -2,7 +2,7 @@
 // Reads VECTORS ($readmemh, 32-bit words): per case its iteration count, per iteration its
 // sample count, per sample the index, the weight, the six pose fields (tx, ty, tz, roll, pitch,
 // yaw), then the expected best weight and pose. Per case: one `clear` clock; per sample a
-// `weighed` clock and a `record` clock, after which the best weight and all six pose fields are
+// `weighed` clock and a clock with its pose on the inputs, after which the best weight and all six pose fields are
 // compared; per iteration a `next_iteration` clock. Stops at the first mismatch with $fatal;
 // prints "cycles: C" (the clocks of every case, summed), "compared: C cases, W words" (counted)
 // and "bit-exact: K/N".
@@ -20,7 +20,7 @@ module tb_best_pose;
     `include "grip_bench.vh"
 
     reg clock = 0;
-    reg reset = 0, clear = 0, next_iteration = 0, weighed = 0, record = 0;
+    reg reset = 0, clear = 0, next_iteration = 0, weighed = 0;
     reg [RATIO_BITS-1:0] weight = 0;
     reg [SAMPLE_INDEX_BITS-1:0] slot = 0;
     reg [TRANSLATION_BITS-1:0] tx = 0, ty = 0, tz = 0;
@@ -31,7 +31,7 @@ module tb_best_pose;
 
     grip_best_pose dut (
         .clock(clock), .reset(reset), .clear(clear), .next_iteration(next_iteration),
-        .weighed(weighed), .weight(weight), .slot(slot), .record(record),
+        .weighed(weighed), .weight(weight), .slot(slot),
         .tx(tx), .ty(ty), .tz(tz), .roll(roll), .pitch(pitch), .yaw(yaw),
         .best_weight(best_weight), .best_tx(best_tx), .best_ty(best_ty), .best_tz(best_tz),
         .best_roll(best_roll), .best_pitch(best_pitch), .best_yaw(best_yaw)
@@ -72,7 +72,6 @@ module tb_best_pose;
                     weight = mem[pos + 1][RATIO_BITS-1:0];
                     tick();
                     weighed = 0;
-                    record = 1;
                     tx = mem[pos + 2][TRANSLATION_BITS-1:0];
                     ty = mem[pos + 3][TRANSLATION_BITS-1:0];
                     tz = mem[pos + 4][TRANSLATION_BITS-1:0];
@@ -80,7 +79,6 @@ module tb_best_pose;
                     pitch = mem[pos + 6][ANGLE_BITS-1:0];
                     yaw = mem[pos + 7][ANGLE_BITS-1:0];
                     tick();
-                    record = 0;
                     #0.5;
                     same = best_weight === mem[pos + 8][RATIO_BITS-1:0]
                         && best_tx === mem[pos + 9][TRANSLATION_BITS-1:0]
