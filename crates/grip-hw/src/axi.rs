@@ -56,6 +56,23 @@ pub struct AxisMaster {
     pub tlast: Signal<Out, Bit>,
 }
 
+/// 32-bit lanes of a stream word.
+pub const STREAM_LANES: usize = STREAM_BITS / 32;
+
+/// A stream word from its 32-bit lanes, lane 0 in bits 31:0 (for the simulations).
+pub fn stream_word(lanes: &[u32; STREAM_LANES]) -> Bits<STREAM_BITS> {
+    let mut b = Bits::<STREAM_BITS>::default();
+    for (k, &l) in lanes.iter().enumerate() {
+        b.set_bits::<32>(32 * k, u64::from(l).to_bits());
+    }
+    b
+}
+
+/// A stream word's 32-bit lanes.
+pub fn stream_lanes(b: Bits<STREAM_BITS>) -> [u32; STREAM_LANES] {
+    std::array::from_fn(|k| b.get_bits::<32>(32 * k).to_u64() as u32)
+}
+
 /// One signal of an interface as the emitter sees it: its name, whether it enters the
 /// accelerator, and its width. Its AXI logical name is the name in capitals.
 pub type PortRow = (String, bool, usize);

@@ -6,7 +6,7 @@
 use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
-use crate::axi::{AXIL_DATA_BITS, STREAM_BITS};
+use crate::axi::{stream_lanes, stream_word, AXIL_DATA_BITS, STREAM_BITS};
 use crate::flow::saif::{Activity, SaifView};
 use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
@@ -464,18 +464,6 @@ fn tick(u: &mut Accelerator) {
     cycle(u, |u| &mut u.clock);
 }
 
-fn word_bits(w: &Word) -> Bits<STREAM_BITS> {
-    let mut b = Bits::<256>::default();
-    for (k, &l) in w.iter().enumerate() {
-        b.set_bits::<32>(32 * k, u64::from(l).to_bits());
-    }
-    b
-}
-
-fn bits_word(b: Bits<STREAM_BITS>) -> Word {
-    std::array::from_fn(|k| b.get_bits::<32>(32 * k).to_u64() as u32)
-}
-
 /// Clock until a clock in which `sample` (read with the inputs settled, before the edge) gives a
 /// value: the handshake of a valid/ready pair. Returns that value.
 fn clock_until<T>(u: &mut Accelerator, sample: impl Fn(&Accelerator) -> Option<T>) -> T {
@@ -520,7 +508,7 @@ fn axi_read(u: &mut Accelerator, addr: u32) -> u32 {
 }
 
 fn stream(u: &mut Accelerator, w: &Word) {
-    u.s_axis.tdata.next = word_bits(w);
+    u.s_axis.tdata.next = stream_word(w);
     u.s_axis.tvalid.next = true;
     clock_until(u, |u| u.s_axis.tready.val().then_some(()));
     u.s_axis.tvalid.next = false;
@@ -566,7 +554,7 @@ fn rust_hdl_program(hw: &AcceleratorConfig, ops: &[Op], printed: &mut Vec<(u32, 
                     u.m_axis.tready.next = lfsr & 3 != 0;
                     settle(&mut u);
                     if u.m_axis.tvalid.val() && u.m_axis.tready.val() {
-                        let got = bits_word(u.m_axis.tdata.val());
+                        let got = stream_lanes(u.m_axis.tdata.val());
                         let got_last = u.m_axis.tlast.val();
                         if got != *want || got_last != *last {
                             return Outcome::failed(

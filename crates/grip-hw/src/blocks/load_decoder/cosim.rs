@@ -5,7 +5,7 @@
 //! over them in one pass from the power-up state.
 
 use super::{verilog, LoadDecoder, MODULE, NARROW_LANES, WIDE_LANES};
-use crate::axi::STREAM_BITS;
+use crate::axi::{stream_word, STREAM_BITS, STREAM_LANES};
 use crate::verify::bench::{hex_slots, Bench, Probe};
 use crate::verify::stream::run_clocked;
 use crate::verify::Outcome;
@@ -17,7 +17,7 @@ use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 
 /// 32-bit lanes of a stream word.
-const LANES: usize = STREAM_BITS / 32;
+const LANES: usize = STREAM_LANES;
 /// Entries of the largest observation window.
 const WINDOW_ENTRIES: u32 = 1 << 16;
 /// Words per clock in the vectors: the inputs (take and reset, the word's lanes), then the
@@ -237,14 +237,6 @@ pub fn circuit() -> LoadDecoder {
     uut
 }
 
-fn word_bits(w: &[u32; LANES]) -> Bits<STREAM_BITS> {
-    let mut b = Bits::<STREAM_BITS>::default();
-    for (l, &x) in w.iter().enumerate() {
-        b.set_bits::<32>(32 * l, u64::from(x).to_bits());
-    }
-    b
-}
-
 fn outputs(uut: &LoadDecoder) -> Output {
     let enables = [
         (uut.vertex_we.val(), load_kind::VERTICES),
@@ -272,7 +264,7 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
     let apply = |u: &mut LoadDecoder, i: &Input| {
         u.take.next = i.take;
         u.reset.next = i.reset;
-        u.word.next = word_bits(&i.word);
+        u.word.next = stream_word(&i.word);
     };
     let mut uut = circuit();
     run_clocked(
