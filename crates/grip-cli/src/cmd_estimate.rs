@@ -63,6 +63,12 @@ pub struct EstimateArgs {
     /// Inlier distance epsilon, mm.
     #[arg(long, value_name = "MM", default_value_t = grip_model::likelihood::DEFAULT_EPSILON_MM)]
     pub epsilon: u16,
+    /// What the inlier ratios divide by: `paper` every rendered pixel (eq. 5), `occlusion` the
+    /// rendered pixels less those with an observed surface three epsilons or more in front of
+    /// them, but never less than a quarter of them (docs/fixed-point.md, section 7). The
+    /// accelerator counts by the paper's rule.
+    #[arg(long, value_name = "RULE", default_value = "paper")]
+    pub likelihood: String,
     /// Initial diffusion sigma of x, y, z, mm.
     #[arg(long, value_name = "MM", default_value_t = 12.0)]
     pub sigma_t: f64,
@@ -188,6 +194,7 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         alphas,
         score: grip_model::ScoreParams {
             epsilon_mm: a.epsilon,
+            likelihood: grip_model::Likelihood::parse(&a.likelihood)?,
             ..Default::default()
         },
         max_iterations: a.iterations,
@@ -203,6 +210,17 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
 }
 
 pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
+    let cfg = sampler_config(&a)?;
+    cfg.validate()?;
+    let likelihood = cfg.score.likelihood;
+    if likelihood != grip_model::Likelihood::Paper && matches!(a.engine.as_str(), "rtl" | "board") {
+        return Err(InputError::new(format!(
+            "--likelihood {} --engine {}: the accelerator counts by the paper's rule only \
+             (use --engine fixed or float)",
+            likelihood.name(),
+            a.engine
+        )));
+    }
     let engine = match a.engine.as_str() {
         "rtl" => {
             // the estimator's frame side
@@ -222,8 +240,6 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         EstimateEngine::Board(d) => Some(config_of(&d.build())),
         EstimateEngine::Model(_) => None,
     };
-    let cfg = sampler_config(&a)?;
-    cfg.validate()?;
     let scene = Scene::open(&a.scene)?;
     let mesh = a.mesh.load()?;
     let mq = mesh.quantize(&a.mesh.capacity()).map_err(InputError::new)?;

@@ -29,7 +29,7 @@ pub mod ycb;
 
 pub use camera::{Camera, CameraQ, Frame};
 pub use error::InputError;
-pub use likelihood::{Alphas, Counts, Observation, ScoreParams};
+pub use likelihood::{Alphas, Counts, Likelihood, Observation, ScoreParams};
 pub use mesh::{Mesh, MeshCapacity, MeshQ, MeshUnits};
 pub use pose::{Pose, PoseQ};
 pub use raster::{Cull, DepthFrame, FixedRenderer, RasterConfig};

@@ -7,6 +7,13 @@
 //! - `edges`: rendered contour pixels ([`crate::edges::is_contour`]),
 //! - `edge_inliers`: contour pixels where the observed edge bit is set and the depth is an inlier.
 //!
+//! With [`Likelihood::Occlusion`] a covered pixel whose observed depth is non-zero and nearer
+//! than the rendered one by [`OCCLUSION_MARGIN`] epsilons or more (`z_o + 3 epsilon <= z_r`:
+//! something in front of the object) is *occluded*. `rendered` becomes the covered pixels less
+//! the occluded ones, but never less than a quarter of the covered pixels
+//! ([`OCCLUSION_FLOOR_SHIFT`]); `edges` likewise over the contour pixels. An occluded pixel is
+//! never an inlier, so `inliers` and `edge_inliers` are the same under both rules.
+//!
 //! Ratios are `floor(2^16 num / den)` (Q1.16), 0 when the denominator is 0 (saturated at 1.0, which
 //! only inconsistent counts with `num > den` could exceed). The weight is
 //! `w = (a_box c + a_r I_r + a_e I_e + 2^15) >> 16` with Q1.16 alphas summing to exactly 1.0, so
@@ -95,11 +102,42 @@ impl Counts {
     }
 }
 
-/// Scoring thresholds.
+/// Which rendered pixels the inlier ratios divide by.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Likelihood {
+    /// Eq. 5 as the paper writes it: every rendered pixel (and every contour pixel).
+    #[default]
+    Paper,
+    /// The rendered pixels less the occluded ones: an observed surface in front of the rendered
+    /// one is not evidence against the pose.
+    Occlusion,
+}
+
+impl Likelihood {
+    pub fn parse(s: &str) -> Result<Likelihood, InputError> {
+        match s {
+            "paper" => Ok(Likelihood::Paper),
+            "occlusion" => Ok(Likelihood::Occlusion),
+            _ => Err(InputError::new(format!(
+                "--likelihood '{s}': expected paper or occlusion"
+            ))),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Likelihood::Paper => "paper",
+            Likelihood::Occlusion => "occlusion",
+        }
+    }
+}
+
+/// Scoring thresholds and rule.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ScoreParams {
     pub epsilon_mm: u16,
     pub depth_step_mm: u16,
+    pub likelihood: Likelihood,
 }
 
 impl Default for ScoreParams {
@@ -107,8 +145,34 @@ impl Default for ScoreParams {
         ScoreParams {
             epsilon_mm: DEFAULT_EPSILON_MM,
             depth_step_mm: crate::edges::DEFAULT_DEPTH_STEP_MM,
+            likelihood: Likelihood::Paper,
         }
     }
+}
+
+/// The occlusion rule's margin, in epsilons: a pixel is occluded when the observation lies this
+/// many epsilons or more in front of the rendered surface. Nearer than that, an observation in
+/// front counts against the pose as under the paper's rule, so a pose sunk a little behind the
+/// observed surface is not free (with one epsilon it would be: every pixel an inlier or left out).
+pub const OCCLUSION_MARGIN: u32 = 3;
+
+/// The occlusion rule's floor: a denominator is never below this share of its pixels,
+/// `all >> OCCLUSION_FLOOR_SHIFT` (a quarter). Without it a pose hidden all but for a few pixels
+/// that happen to match would score 1.0.
+pub const OCCLUSION_FLOOR_SHIFT: u32 = 2;
+
+/// A covered pixel of rendered depth `z` is occluded: the rule is the occlusion rule
+/// (`occlusion`) and the observation `zo` lies `margin` ([`OCCLUSION_MARGIN`] epsilons) or more
+/// in front of it. Branch-free, for the scorer's inner loop.
+#[inline]
+fn occluded(occlusion: bool, margin: u32, z: u16, zo: u16) -> bool {
+    occlusion & (zo != 0) & (u32::from(zo) + margin <= u32::from(z))
+}
+
+/// A denominator of the occlusion rule: `all` pixels (rendered or contour), `hidden` of them
+/// occluded.
+pub fn occlusion_denominator(all: u32, hidden: u32) -> u32 {
+    (all - hidden).max(all >> OCCLUSION_FLOOR_SHIFT)
 }
 
 /// Count inliers of a rendered frame against the observation. The frame must lie inside the
@@ -125,17 +189,24 @@ pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreP
     let depth = &rendered.depth;
     let step = u32::from(p.depth_step_mm);
     let eps = p.epsilon_mm;
-    let plain = |i: u32, j: u32, o: usize, c: &mut Counts| {
+    let occlusion = p.likelihood == Likelihood::Occlusion;
+    let margin = OCCLUSION_MARGIN * u32::from(eps);
+    // the occluded pixels and contour pixels (none under the paper's rule)
+    let mut hidden = (0u32, 0u32);
+    let plain = |i: u32, j: u32, o: usize, c: &mut Counts, hidden: &mut (u32, u32)| {
         let z = depth[(j * size + i) as usize];
         if z == 0 {
             return;
         }
         let inlier = obs.depth[o] != 0 && z.abs_diff(obs.depth[o]) < eps;
         let contour = is_contour(depth, size, i, j, p.depth_step_mm);
+        let hid = occluded(occlusion, margin, z, obs.depth[o]);
         c.rendered += 1;
         c.inliers += u32::from(inlier);
         c.edges += u32::from(contour);
         c.edge_inliers += u32::from(contour && inlier && obs.edges[o]);
+        hidden.0 += u32::from(hid);
+        hidden.1 += u32::from(contour && hid);
     };
     for j in j_lo..=j_hi {
         let orow = (frame.v0 + j) as usize * ow + frame.u0 as usize;
@@ -148,12 +219,12 @@ pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreP
         let (flo, fhi) = (lo.max(1), hi.min(size.saturating_sub(2)));
         if j == 0 || j + 1 >= size || flo > fhi {
             for i in lo..=hi {
-                plain(i, j, orow + i as usize, &mut c);
+                plain(i, j, orow + i as usize, &mut c, &mut hidden);
             }
             continue;
         }
         for i in (lo..flo).chain(fhi + 1..=hi) {
-            plain(i, j, orow + i as usize, &mut c);
+            plain(i, j, orow + i as usize, &mut c, &mut hidden);
         }
         let (a, b) = (flo as usize, fhi as usize);
         let row = j as usize * s;
@@ -163,6 +234,7 @@ pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreP
         let od = &obs.depth[orow + a..=orow + b];
         let oe = &obs.edges[orow + a..=orow + b];
         let (mut n_r, mut n_i, mut n_e, mut n_ei) = (0u32, 0u32, 0u32, 0u32);
+        let (mut n_h, mut n_he) = (0u32, 0u32);
         for (k, (((&u, &d), &zo), &e)) in up.iter().zip(down).zip(od).zip(oe).enumerate() {
             let z = mid[k + 1];
             let covered = z != 0;
@@ -171,15 +243,24 @@ pub fn score(rendered: &DepthFrame, frame: &Frame, obs: &Observation, p: &ScoreP
             let far = |q: u16| u32::from(q).wrapping_sub(1) >= lim;
             let contour = covered & (far(mid[k]) | far(mid[k + 2]) | far(u) | far(d));
             let inlier = covered & (zo != 0) & (z.abs_diff(zo) < eps);
+            let hid = covered & occluded(occlusion, margin, z, zo);
             n_r += u32::from(covered);
             n_i += u32::from(inlier);
             n_e += u32::from(contour);
             n_ei += u32::from(contour & inlier & e);
+            n_h += u32::from(hid);
+            n_he += u32::from(contour & hid);
         }
         c.rendered += n_r;
         c.inliers += n_i;
         c.edges += n_e;
         c.edge_inliers += n_ei;
+        hidden.0 += n_h;
+        hidden.1 += n_he;
+    }
+    if occlusion {
+        c.rendered = occlusion_denominator(c.rendered, hidden.0);
+        c.edges = occlusion_denominator(c.edges, hidden.1);
     }
     c
 }
@@ -192,6 +273,7 @@ pub fn score_reference(
     p: &ScoreParams,
 ) -> Counts {
     let mut c = Counts::default();
+    let (mut hidden_pixels, mut hidden_contour) = (0u32, 0u32);
     let size = rendered.size;
     for j in 0..size {
         for i in 0..size {
@@ -202,13 +284,25 @@ pub fn score_reference(
             let o = ((frame.v0 + j) * obs.width + frame.u0 + i) as usize;
             let zo = obs.depth[o];
             let inlier = zo != 0 && z.abs_diff(zo) < p.epsilon_mm;
-            c.rendered += 1;
+            // in front of the object by three epsilons or more, under the occlusion rule
+            let occluded = p.likelihood == Likelihood::Occlusion
+                && zo != 0
+                && i64::from(z) - i64::from(zo) >= 3 * i64::from(p.epsilon_mm);
             c.inliers += u32::from(inlier);
+            c.rendered += 1;
+            hidden_pixels += u32::from(occluded);
             if is_contour(&rendered.depth, size, i, j, p.depth_step_mm) {
                 c.edges += 1;
+                hidden_contour += u32::from(occluded);
                 c.edge_inliers += u32::from(inlier && obs.edges[o]);
             }
         }
+    }
+    if p.likelihood == Likelihood::Occlusion {
+        // never below a quarter: `x - h` and `x / 4`, the larger
+        let floor = |x: u32, h: u32| if (x - h) * 4 >= x { x - h } else { x / 4 };
+        c.rendered = floor(c.rendered, hidden_pixels);
+        c.edges = floor(c.edges, hidden_contour);
     }
     c
 }

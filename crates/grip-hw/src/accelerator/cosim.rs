@@ -14,7 +14,7 @@ use crate::verify::bench::{Bench, Probe};
 use crate::verify::{Outcome, Sim};
 use grip_model::camera::{Camera, CameraQ, Frame};
 use grip_model::compare::frame_for_pose;
-use grip_model::likelihood::Observation;
+use grip_model::likelihood::{Likelihood, Observation};
 use grip_model::raster::Cull;
 use grip_model::rng::HwRng;
 use grip_model::sampling::{start, Detection, Estimate, FixedEngine, SamplerConfig, MAX_SHARPNESS};
@@ -158,6 +158,12 @@ impl Job {
         }
         if c.alphas.box_score > 0x1FFFF || c.alphas.raw > 0x1FFFF || c.alphas.edge > 0x1FFFF {
             return Err("alphas: at most 17 bits each".into());
+        }
+        if c.score.likelihood != Likelihood::Paper {
+            return Err(format!(
+                "likelihood {}: the accelerator counts by the paper's rule only",
+                c.score.likelihood.name()
+            ));
         }
         // the model's own limits of the stall rule are the registers'
         c.stall.validate().map_err(|e| e.to_string())?;

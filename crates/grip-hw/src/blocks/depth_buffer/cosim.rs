@@ -12,7 +12,7 @@ use crate::verify::Outcome;
 use grip_model::camera::Frame;
 use grip_model::edges::contour_map;
 use grip_model::fixed::{DEPTH_BITS, FRAME_SIDE_BITS};
-use grip_model::likelihood::{score_reference, Counts, Observation, ScoreParams};
+use grip_model::likelihood::{score_reference, Counts, Likelihood, Observation, ScoreParams};
 use grip_model::raster::{Cull, DepthFrame, ScreenVertex, TriangleSetup};
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
@@ -117,6 +117,8 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
         let params = ScoreParams {
             epsilon_mm: pick(1, 40) as u16,
             depth_step_mm: pick(0, 60) as u16,
+            // the circuit counts by the paper's rule
+            likelihood: Likelihood::Paper,
         };
         let mut fragments = Vec::new();
         if k != 0 {
