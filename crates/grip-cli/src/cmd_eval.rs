@@ -91,6 +91,30 @@ impl Figures {
     }
 }
 
+/// The visible-fraction bins of the table and the plot: name, lower bound (inclusive), upper
+/// bound (exclusive; the last bin holds 1.0).
+pub const VISIBILITY_BINS: [(&str, f64, f64); 4] = [
+    ("visible < 25%", 0.0, 0.25),
+    ("visible 25-50%", 0.25, 0.5),
+    ("visible 50-75%", 0.5, 0.75),
+    ("visible >= 75%", 0.75, f64::INFINITY),
+];
+
+/// The bin of [`VISIBILITY_BINS`] an instance falls in (`None` without a visibility record).
+pub fn visibility_bin(e: &InstanceError) -> Option<usize> {
+    let v = e.visib_fract?;
+    VISIBILITY_BINS
+        .iter()
+        .position(|&(_, lo, hi)| v >= lo && v < hi)
+}
+
+/// The instances of `errs` in bin `bin` of [`VISIBILITY_BINS`].
+fn in_bin(errs: &[InstanceError], bin: usize) -> Vec<&InstanceError> {
+    errs.iter()
+        .filter(|x| visibility_bin(x) == Some(bin))
+        .collect()
+}
+
 /// Errors of one results file, one per ground-truth instance, in image order.
 pub fn evaluate(
     scene: &Scene,
@@ -256,13 +280,12 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
     }
     say(&line("all", &|_| true));
     // with BOP's visibility records: the same split by how much of each instance is visible
-    if all[0].iter().all(|x| x.visib_fract.is_some()) {
-        let v = |x: &InstanceError| x.visib_fract.unwrap_or(0.0);
-        let more: &dyn Fn(&InstanceError) -> bool = &|x| v(x) >= 0.5;
-        let less: &dyn Fn(&InstanceError) -> bool = &|x| v(x) < 0.5;
-        for (name, pick) in [("all, visible >= 50%", more), ("all, visible < 50%", less)] {
+    let by_visibility = all[0].iter().all(|x| x.visib_fract.is_some());
+    if by_visibility {
+        for (b, &(name, _, _)) in VISIBILITY_BINS.iter().enumerate() {
+            let pick: &dyn Fn(&InstanceError) -> bool = &|x| visibility_bin(x) == Some(b);
             if all[0].iter().any(pick) {
-                say(&line(name, pick));
+                say(&line(&format!("all, {name}"), pick));
             }
         }
     }
@@ -286,7 +309,26 @@ pub fn run(a: EvalArgs) -> Result<ExitCode, InputError> {
             "ADD(-S), {}",
             comps[comps.len().saturating_sub(2)..].join("/")
         );
-        crate::plot::accuracy_plot(p, &title, &th, &curves)?;
+        let groups: Vec<crate::plot::VisibilityGroup> = if by_visibility {
+            VISIBILITY_BINS
+                .iter()
+                .enumerate()
+                .filter_map(|(b, &(name, _, _))| {
+                    let n = in_bin(&all[0], b).len();
+                    (n > 0).then(|| crate::plot::VisibilityGroup {
+                        bin: name.to_string(),
+                        instances: n,
+                        shares: all
+                            .iter()
+                            .map(|errs| Figures::of(&in_bin(errs, b)).under_2cm_add_s / 100.0)
+                            .collect(),
+                    })
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        crate::plot::accuracy_plot(p, &title, &th, &curves, &groups)?;
         say(&format!("wrote {}", p.display()));
     }
     if let Some(p) = &a.instances {
@@ -315,6 +357,27 @@ mod tests {
 
     /// A box turned half a turn (ADD 80 mm, ADD-S 5 mm), one found (10 / 10 mm) and one missed
     /// (infinite without a result): each column takes its own error.
+    #[test]
+    fn instances_fall_in_the_visibility_bin_of_their_fraction() {
+        let at = |v: Option<f64>| InstanceError {
+            visib_fract: v,
+            ..instance(0.01, 0.01)
+        };
+        for (v, bin) in [
+            (0.0, 0),
+            (0.249, 0),
+            (0.25, 1),
+            (0.499, 1),
+            (0.5, 2),
+            (0.74, 2),
+            (0.75, 3),
+            (1.0, 3),
+        ] {
+            assert_eq!(visibility_bin(&at(Some(v))), Some(bin), "visible {v}");
+        }
+        assert_eq!(visibility_bin(&at(None)), None);
+    }
+
     #[test]
     fn each_column_scores_its_own_error() {
         let errs = [

@@ -83,14 +83,27 @@ impl Canvas {
     }
 }
 
-/// Accuracy (0..1) against threshold (metres) for each named curve.
+/// One group of the accuracy plot's visibility panel: a visible-fraction bin, its instance
+/// count and each curve's share (0..1) of its instances under 2 cm ADD-S.
+pub struct VisibilityGroup {
+    pub bin: String,
+    pub instances: usize,
+    pub shares: Vec<f64>,
+}
+
+/// Width of the visibility panel beside the accuracy curves.
+const PANEL: i32 = 420;
+
+/// Accuracy (0..1) against threshold (metres) for each named curve; with `groups`, a panel on
+/// the right with each curve's share under 2 cm ADD-S per visible-fraction bin.
 pub fn accuracy_plot(
     path: &Path,
     title: &str,
     th: &[f64],
     curves: &[(String, Vec<f64>)],
+    groups: &[VisibilityGroup],
 ) -> Result<(), InputError> {
-    let mut c = Canvas::new(W, H);
+    let mut c = Canvas::new(if groups.is_empty() { W } else { W + PANEL }, H);
     let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let xmax = th.last().copied().unwrap_or(0.1);
     let map = |x: f64, y: f64| {
@@ -131,7 +144,61 @@ pub fn accuracy_plot(
         c.line(LEFT + pw - 300, ly + 6, LEFT + pw - 270, ly + 6, col, 4);
         c.text(LEFT + pw - 262, ly, name, [0, 0, 0], 2);
     }
+    if !groups.is_empty() {
+        visibility_panel(&mut c, groups);
+    }
     write_all_or_nothing(&[(path.to_path_buf(), c.png())])
+}
+
+/// The bars of [`VisibilityGroup`]s, right of the accuracy curves: 0-100 % up, one group per
+/// bin, one bar per curve in the curves' colours.
+fn visibility_panel(c: &mut Canvas, groups: &[VisibilityGroup]) {
+    let (x0, ph) = (W + 50, H - TOP - BOTTOM);
+    let pw = PANEL - 70;
+    let y = |share: f64| TOP + ph - (share.clamp(0.0, 1.0) * f64::from(ph)) as i32;
+    let grey = [225, 225, 225];
+    for k in 0..=10 {
+        let yk = y(f64::from(k) / 10.0);
+        c.line(x0, yk, x0 + pw, yk, grey, 1);
+        if k % 2 == 0 {
+            c.text(x0 - 44, yk - 6, &format!("{:>3}", k * 10), [0, 0, 0], 2);
+        }
+    }
+    c.line(x0, TOP, x0, TOP + ph, [0, 0, 0], 2);
+    c.line(x0, TOP + ph, x0 + pw, TOP + ph, [0, 0, 0], 2);
+    c.text(
+        x0 - 40,
+        TOP - 30,
+        "< 2 cm ADD-S (%) by visible",
+        [0, 0, 0],
+        2,
+    );
+    let slot = pw / groups.len() as i32;
+    for (g, grp) in groups.iter().enumerate() {
+        let gx = x0 + g as i32 * slot;
+        let bars = grp.shares.len().max(1) as i32;
+        let bw = (slot - 16) / bars;
+        for (k, &share) in grp.shares.iter().enumerate() {
+            let bx = gx + 8 + k as i32 * bw;
+            c.rect(
+                bx,
+                y(share),
+                bx + bw - 2,
+                TOP + ph,
+                COLOURS[k % COLOURS.len()],
+            );
+        }
+        // the bin's bounds and its instance count under the group
+        let label = grp.bin.trim_start_matches("visible ").to_string();
+        c.text(gx + 4, TOP + ph + 8, &label, [0, 0, 0], 1);
+        c.text(
+            gx + 4,
+            TOP + ph + 20,
+            &format!("n={}", grp.instances),
+            [0, 0, 0],
+            1,
+        );
+    }
 }
 
 /// One class of the latency plot.
@@ -323,6 +390,8 @@ fn glyph(ch: char) -> [u8; 7] {
         ')' => [0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08],
         '=' => [0x00, 0x00, 0x1F, 0x00, 0x1F, 0x00, 0x00],
         '+' => [0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00],
+        '<' => [0x02, 0x04, 0x08, 0x10, 0x08, 0x04, 0x02],
+        '>' => [0x08, 0x04, 0x02, 0x01, 0x02, 0x04, 0x08],
         _ => [0x1F, 0x11, 0x11, 0x11, 0x11, 0x11, 0x1F],
     }
 }

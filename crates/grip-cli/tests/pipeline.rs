@@ -189,15 +189,12 @@ fn scene_estimate_eval_round_trip() {
     assert!(line.contains("100.0%"), "{report}");
 }
 
-/// `--frame-scale 1` halves every detection: the estimate says so on each line, and the soup can
-/// is still found (every instance under 2 cm ADD-S) from the halved camera, box and depth.
-#[test]
-fn estimate_at_half_resolution_still_finds_the_soup_can() {
-    let d = tmp("half");
-    let scene = soup_scene(&d);
+/// `grip estimate` of the soup can in [`soup_scene`] with `extra` options into `out`, and
+/// `grip eval` of its results: the estimate's and the eval's output.
+fn estimate_soup(scene: &Path, out: &Path, extra: &[&str]) -> (String, String) {
     let s = scene.to_str().unwrap();
-    let out = d.join("half.csv");
-    let text = ok(&grip(&[
+    let dets = scene.join("detections.json");
+    let mut args = vec![
         "estimate",
         "--scene",
         s,
@@ -206,18 +203,12 @@ fn estimate_at_half_resolution_still_finds_the_soup_can() {
         "--obj-id",
         "3",
         "--detections",
-        scene.join("detections.json").to_str().unwrap(),
-        "--frame-scale",
-        "1",
+        dets.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
-    ]));
-    let lines: Vec<&str> = text.lines().filter(|l| l.starts_with("scene 7")).collect();
-    assert_eq!(lines.len(), 2, "{text}");
-    assert!(
-        lines.iter().all(|l| l.contains("at half resolution")),
-        "{text}"
-    );
+    ];
+    args.extend_from_slice(extra);
+    let text = ok(&grip(&args));
     let report = ok(&grip(&[
         "eval",
         "--scene",
@@ -225,11 +216,69 @@ fn estimate_at_half_resolution_still_finds_the_soup_can() {
         "--results",
         out.to_str().unwrap(),
     ]));
+    (text, report)
+}
+
+/// `--frame-scale 1` halves every detection: the estimate says so on each line, and the soup can
+/// is still found (every instance under 2 cm ADD-S) from the halved camera, box and depth.
+#[test]
+fn estimate_at_half_resolution_still_finds_the_soup_can() {
+    let d = tmp("half");
+    let scene = soup_scene(&d);
+    let (text, report) = estimate_soup(&scene, &d.join("half.csv"), &["--frame-scale", "1"]);
+    let lines: Vec<&str> = text.lines().filter(|l| l.starts_with("scene 7")).collect();
+    assert_eq!(lines.len(), 2, "{text}");
+    assert!(
+        lines.iter().all(|l| l.contains("at half resolution")),
+        "{text}"
+    );
     let line = report
         .lines()
         .find(|l| l.starts_with("005_tomato_soup_can"))
         .unwrap_or_else(|| panic!("{report}"));
     assert!(line.ends_with("100.0%    100.0%"), "{report}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// The occlusion rule (`--likelihood occlusion`) finds the soup can too, and `grip eval` splits the
+/// instances by visible fraction, every instance in one bin.
+#[test]
+fn estimate_with_the_occlusion_rule_still_finds_the_soup_can() {
+    let d = tmp("occlusion");
+    let scene = soup_scene(&d);
+    let (_, report) = estimate_soup(
+        &scene,
+        &d.join("occlusion.csv"),
+        &["--likelihood", "occlusion"],
+    );
+    let line = report
+        .lines()
+        .find(|l| l.starts_with("005_tomato_soup_can"))
+        .unwrap_or_else(|| panic!("{report}"));
+    assert!(line.ends_with("100.0%    100.0%"), "{report}");
+    // the instances by visible fraction: the bins of the instances there are, each with its count
+    let binned: Vec<&str> = report
+        .lines()
+        .filter(|l| l.starts_with("all, visible"))
+        .collect();
+    assert!(!binned.is_empty(), "{report}");
+    let total: usize = binned
+        .iter()
+        .map(|l| {
+            l[24..]
+                .split_whitespace()
+                .next()
+                .unwrap()
+                .parse::<usize>()
+                .unwrap()
+        })
+        .sum();
+    let all: usize = report
+        .lines()
+        .find(|l| l.starts_with("all "))
+        .map(|l| l[24..].split_whitespace().next().unwrap().parse().unwrap())
+        .unwrap_or_else(|| panic!("{report}"));
+    assert_eq!(total, all, "{report}");
     let _ = std::fs::remove_dir_all(&d);
 }
 
@@ -317,6 +366,14 @@ fn estimate_and_eval_bad_inputs() {
     );
     one_line_error(&est(&s, &dets, &["--alphas", "0.5,0.5,0.5"]), "--alphas");
     one_line_error(&est(&s, &dets, &["--sharpness", "256"]), "--sharpness 256");
+    one_line_error(
+        &est(&s, &dets, &["--likelihood", "visible"]),
+        "--likelihood 'visible': expected paper or occlusion",
+    );
+    one_line_error(
+        &est(&s, &dets, &["--likelihood", "occlusion", "--engine", "rtl"]),
+        "--likelihood occlusion --engine rtl: the accelerator counts by the paper's rule only",
+    );
     one_line_error(
         &est(&s, &dets, &["--start-depths", "25,x"]),
         "--start-depths '25,x'",
