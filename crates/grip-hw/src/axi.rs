@@ -14,6 +14,8 @@ use rust_hdl::prelude::*;
 pub const AXIL_DATA_BITS: usize = 32;
 /// Stream word width (both streams): 256 bits, 32 bytes.
 pub const STREAM_BITS: usize = 256;
+/// A write or read response (BRESP, RRESP: 0 OKAY).
+pub const RESP_BITS: usize = 2;
 
 /// AXI4-Lite slave: write address, write data, write response, read address and read data
 /// channels, as the slave sees them. WSTRB is taken but the registers are written whole.
@@ -26,14 +28,14 @@ pub struct AxiLiteSlave {
     pub wstrb: Signal<In, Bits<{ AXIL_DATA_BITS / 8 }>>,
     pub wvalid: Signal<In, Bit>,
     pub wready: Signal<Out, Bit>,
-    pub bresp: Signal<Out, Bits<2>>,
+    pub bresp: Signal<Out, Bits<RESP_BITS>>,
     pub bvalid: Signal<Out, Bit>,
     pub bready: Signal<In, Bit>,
     pub araddr: Signal<In, Bits<ADDR_BITS>>,
     pub arvalid: Signal<In, Bit>,
     pub arready: Signal<Out, Bit>,
     pub rdata: Signal<Out, Bits<AXIL_DATA_BITS>>,
-    pub rresp: Signal<Out, Bits<2>>,
+    pub rresp: Signal<Out, Bits<RESP_BITS>>,
     pub rvalid: Signal<Out, Bit>,
     pub rready: Signal<In, Bit>,
 }
@@ -54,6 +56,16 @@ pub struct AxisMaster {
     pub tvalid: Signal<Out, Bit>,
     pub tready: Signal<In, Bit>,
     pub tlast: Signal<Out, Bit>,
+}
+
+/// The AXI ports' widths as Verilog bench parameters of the same names (the benches that drive
+/// the accelerator's ports).
+pub fn bench_params() -> Vec<(&'static str, String)> {
+    vec![
+        ("AXIL_ADDR_BITS", ADDR_BITS.to_string()),
+        ("AXIL_DATA_BITS", AXIL_DATA_BITS.to_string()),
+        ("STREAM_BITS", STREAM_BITS.to_string()),
+    ]
 }
 
 /// 32-bit lanes of a stream word.

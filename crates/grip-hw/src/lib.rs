@@ -17,6 +17,7 @@
 pub mod accelerator;
 pub mod axi;
 pub mod blocks;
+pub mod construct;
 pub mod emit;
 pub mod flow;
 pub mod prim;

@@ -115,6 +115,14 @@ pub const SAMPLE_INDEX_BITS: usize = 10;
 /// A sample count, 0..=[`HW_MAX_SAMPLES`]: 11 bits.
 pub const SAMPLE_COUNT_BITS: usize = SAMPLE_INDEX_BITS + 1;
 const _: () = assert!(1 << SAMPLE_INDEX_BITS == HW_MAX_SAMPLES);
+/// A cumulative weight of the resampler: a sum of up to [`HW_MAX_SAMPLES`] weights (each below
+/// 2^[`RATIO_BITS`], so below 2^27), 28 bits.
+pub const CDF_BITS: usize = 28;
+const _: () = assert!(HW_MAX_SAMPLES * (1 << RATIO_BITS) <= 1 << CDF_BITS);
+/// An xorshift32 stream's state (the diffusion's and the resampling's random streams).
+pub const RNG_STATE_BITS: usize = 32;
+/// The resampling sharpness beta (`sampling::MAX_SHARPNESS` = 255).
+pub const SHARPNESS_BITS: usize = 8;
 /// The stall rule's patience and its count of stale iterations (`sampling::StallRule`): 0..=255.
 pub const PATIENCE_BITS: usize = 8;
 /// Largest patience.

@@ -7,7 +7,7 @@
 //! bit-exact definition; the float engine its twin.
 
 use crate::camera::{Camera, CameraQ, Frame};
-use crate::fixed::{Length, MAX_PATIENCE, RATIO_ONE};
+use crate::fixed::{Length, MAX_PATIENCE, RATIO_ONE, SHARPNESS_BITS};
 use crate::frame_scale::FrameScale;
 use crate::likelihood::{score, weight_f64, weight_q16, Alphas, Observation, ScoreParams};
 use crate::mesh::{Mesh, MeshQ};
@@ -59,8 +59,8 @@ pub struct SamplerConfig {
 
 /// Default resampling sharpness (`docs/sampler.md`, step 6).
 pub const DEFAULT_SHARPNESS: u32 = 16;
-/// Largest resampling sharpness (the register is 8 bits).
-pub const MAX_SHARPNESS: u32 = 255;
+/// Largest resampling sharpness (the register is [`SHARPNESS_BITS`] wide).
+pub const MAX_SHARPNESS: u32 = (1 << SHARPNESS_BITS) - 1;
 /// Default margin of the inlier window, pixels (`docs/sampler.md`, step 3).
 pub const DEFAULT_WINDOW_MARGIN: u32 = 10;
 /// Default start depths: the first quartile and the median of the box's observed depth

@@ -9,6 +9,7 @@
 //! `j_lo..=j_hi`; only meaningful when `busy`; `lo > hi` when nothing was drawn). An idle
 //! core's box is left out, as if it were empty.
 
+use crate::construct::defaults;
 use rust_hdl::prelude::*;
 
 /// Width of a box bound (a pixel coordinate of a frame up to 1,024 wide, and the empty
@@ -112,34 +113,30 @@ pub struct RoundUnion {
     zero: Constant<Bits<BOUND_BITS>>,
 }
 
-fn many<T: Default>(n: usize) -> Vec<T> {
-    (0..n).map(|_| T::default()).collect()
-}
-
 impl RoundUnion {
     pub fn new(cores: usize) -> Self {
         let leaves = 1 << union_levels(cores);
         RoundUnion {
             clock: Default::default(),
-            busy: many(cores),
-            waits: many(cores),
-            i_lo: many(cores),
-            i_hi: many(cores),
-            j_lo: many(cores),
-            j_hi: many(cores),
+            busy: defaults(cores),
+            waits: defaults(cores),
+            i_lo: defaults(cores),
+            i_hi: defaults(cores),
+            j_lo: defaults(cores),
+            j_hi: defaults(cores),
             root_busy: Default::default(),
             root_ready: Default::default(),
             root_i_lo: Default::default(),
             root_i_hi: Default::default(),
             root_j_lo: Default::default(),
             root_j_hi: Default::default(),
-            leaf_busy: many(leaves),
-            leaf_ready: many(leaves),
-            leaf_i_lo: many(leaves),
-            leaf_i_hi: many(leaves),
-            leaf_j_lo: many(leaves),
-            leaf_j_hi: many(leaves),
-            node: (1..leaves).map(|_| Default::default()).collect(),
+            leaf_busy: defaults(leaves),
+            leaf_ready: defaults(leaves),
+            leaf_i_lo: defaults(leaves),
+            leaf_i_hi: defaults(leaves),
+            leaf_j_lo: defaults(leaves),
+            leaf_j_hi: defaults(leaves),
+            node: defaults(leaves - 1),
             zero: Constant::new(0u64.to_bits()),
         }
     }

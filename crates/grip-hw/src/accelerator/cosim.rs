@@ -6,7 +6,7 @@
 use super::schedule::{in_launch_order, launch_order, sample_work, ClockFloor};
 use crate::accelerator::regmap::{self, load_kind};
 use crate::accelerator::top::{Accelerator, AcceleratorConfig, MAX_SAMPLES};
-use crate::axi::{stream_lanes, stream_word, AXIL_DATA_BITS, STREAM_BITS};
+use crate::axi::{stream_lanes, stream_word};
 use crate::flow::saif::{Activity, SaifView};
 use crate::prim::dsp_mul::wrap;
 use crate::sim::cycle;
@@ -705,14 +705,13 @@ pub fn vectors(ops: &[Op]) -> String {
 /// The bench's widths and the offsets of the registers it uses itself, from the AXI ports'
 /// interfaces and the register map.
 fn bench_params() -> Vec<(&'static str, String)> {
-    vec![
-        ("AXIL_ADDR_BITS", regmap::ADDR_BITS.to_string()),
-        ("AXIL_DATA_BITS", AXIL_DATA_BITS.to_string()),
-        ("STREAM_BITS", STREAM_BITS.to_string()),
+    let mut params = crate::axi::bench_params();
+    params.extend([
         ("CONTROL", regmap::CONTROL.to_string()),
         ("STATUS", regmap::STATUS.to_string()),
         ("CYCLES", regmap::CYCLES.to_string()),
-    ]
+    ]);
+    params
 }
 
 /// The bench run of `ops` on the accelerator built as `hw`.

@@ -4,6 +4,7 @@
 //! unit reads them only at its start, a clock after the select is set).
 
 use crate::blocks::weight_unit::COUNT_BITS;
+use crate::construct::defaults;
 use rust_hdl::prelude::*;
 
 #[derive(LogicBlock)]
@@ -33,19 +34,15 @@ pub struct CountSelect {
     zero: Constant<Bits<COUNT_BITS>>,
 }
 
-fn many<T: Default>(n: usize) -> Vec<T> {
-    (0..n).map(|_| T::default()).collect()
-}
-
 impl CountSelect {
     pub fn new(cores: usize) -> Self {
         CountSelect {
             clock: Default::default(),
-            sel: many(cores),
-            rendered: many(cores),
-            inliers: many(cores),
-            edges: many(cores),
-            edge_inliers: many(cores),
+            sel: defaults(cores),
+            rendered: defaults(cores),
+            inliers: defaults(cores),
+            edges: defaults(cores),
+            edge_inliers: defaults(cores),
             picked_rendered: Default::default(),
             picked_inliers: Default::default(),
             picked_edges: Default::default(),
@@ -54,10 +51,10 @@ impl CountSelect {
             c_inliers: Default::default(),
             c_edges: Default::default(),
             c_edge_inliers: Default::default(),
-            or_rendered: many(cores),
-            or_inliers: many(cores),
-            or_edges: many(cores),
-            or_edge_inliers: many(cores),
+            or_rendered: defaults(cores),
+            or_inliers: defaults(cores),
+            or_edges: defaults(cores),
+            or_edge_inliers: defaults(cores),
             zero: Constant::new(0u64.to_bits()),
         }
     }

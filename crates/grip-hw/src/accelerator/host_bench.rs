@@ -6,9 +6,7 @@
 //! its `s_axis` (the DMA modelled as a stream source; the trace port's sink always takes).
 //! Time is the clocks simulated, at the accelerator's clock.
 
-use super::regmap;
 use super::top::AcceleratorConfig;
-use crate::axi::{AXIL_DATA_BITS, STREAM_BITS};
 use crate::flow::vivado::CLOCK_HZ;
 use crate::verify::bench::Bench;
 use crate::verify::Sim;
@@ -32,11 +30,7 @@ pub fn bench(hw: &AcceleratorConfig) -> Bench {
         tb_name: "tb_host",
         tb_text: include_str!("tb_host.v"),
         vectors: String::new(),
-        params: vec![
-            ("AXIL_ADDR_BITS", regmap::ADDR_BITS.to_string()),
-            ("AXIL_DATA_BITS", AXIL_DATA_BITS.to_string()),
-            ("STREAM_BITS", STREAM_BITS.to_string()),
-        ],
+        params: crate::axi::bench_params(),
         args: Vec::new(),
         defines: Vec::new(),
         cases: 0,

@@ -10,12 +10,17 @@
 //! in, with the write's enable and address beside it (so the sorter-memory write is one clock
 //! late, and the controller's combinational logic never loops through the key).
 
+use grip_model::fixed::{SAMPLE_INDEX_BITS, TRANSLATION_BITS};
 use rust_hdl::prelude::*;
 
 /// Cell size exponent: cells of `2^SHIFT` / 256 mm = 2 mm, wrapping every 512 mm (measured with
 /// the `clock_floors` example: shifts 9 and 10 order the rounds as well as the projected
 /// centres do, smaller shifts worse; `docs/results.md`).
 pub const SHIFT: u32 = 9;
+/// A cell coordinate: 8 bits of x or y.
+const CELL_BITS: usize = 8;
+/// A key: two cell coordinates interleaved.
+pub const KEY_BITS: usize = 2 * CELL_BITS;
 
 #[derive(LogicBlock)]
 pub struct LaunchKey {
@@ -23,27 +28,27 @@ pub struct LaunchKey {
     /// A pose is written to slot `addr` this clock; its translation x and y, 1/256 mm, 25-bit
     /// two's complement.
     pub we: Signal<In, Bit>,
-    pub addr: Signal<In, Bits<10>>,
-    pub tx: Signal<In, Bits<25>>,
-    pub ty: Signal<In, Bits<25>>,
+    pub addr: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
+    pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
+    pub ty: Signal<In, Bits<TRANSLATION_BITS>>,
     /// The write of the clock before: its slot and the pose's key.
     pub key_we: Signal<Out, Bit>,
-    pub key_addr: Signal<Out, Bits<10>>,
-    pub key: Signal<Out, Bits<16>>,
+    pub key_addr: Signal<Out, Bits<SAMPLE_INDEX_BITS>>,
+    pub key: Signal<Out, Bits<KEY_BITS>>,
     we_reg: DFF<Bit>,
-    addr_reg: DFF<Bits<10>>,
-    key_reg: DFF<Bits<16>>,
-    x0: Signal<Local, Bits<16>>,
-    x1: Signal<Local, Bits<16>>,
-    x2: Signal<Local, Bits<16>>,
-    x3: Signal<Local, Bits<16>>,
-    y0: Signal<Local, Bits<16>>,
-    y1: Signal<Local, Bits<16>>,
-    y2: Signal<Local, Bits<16>>,
-    y3: Signal<Local, Bits<16>>,
-    m4: Constant<Bits<16>>,
-    m2: Constant<Bits<16>>,
-    m1: Constant<Bits<16>>,
+    addr_reg: DFF<Bits<SAMPLE_INDEX_BITS>>,
+    key_reg: DFF<Bits<KEY_BITS>>,
+    x0: Signal<Local, Bits<KEY_BITS>>,
+    x1: Signal<Local, Bits<KEY_BITS>>,
+    x2: Signal<Local, Bits<KEY_BITS>>,
+    x3: Signal<Local, Bits<KEY_BITS>>,
+    y0: Signal<Local, Bits<KEY_BITS>>,
+    y1: Signal<Local, Bits<KEY_BITS>>,
+    y2: Signal<Local, Bits<KEY_BITS>>,
+    y3: Signal<Local, Bits<KEY_BITS>>,
+    m4: Constant<Bits<KEY_BITS>>,
+    m2: Constant<Bits<KEY_BITS>>,
+    m1: Constant<Bits<KEY_BITS>>,
 }
 
 impl LaunchKey {
@@ -91,8 +96,8 @@ impl Logic for LaunchKey {
         self.key_addr.next = self.addr_reg.q.val();
         self.key.next = self.key_reg.q.val();
         // bits 9..16 (SHIFT, a literal: the emitter would print the constant's name)
-        self.x0.next = bit_cast::<16, 8>(self.tx.val().get_bits::<8>(9));
-        self.y0.next = bit_cast::<16, 8>(self.ty.val().get_bits::<8>(9));
+        self.x0.next = bit_cast::<KEY_BITS, CELL_BITS>(self.tx.val().get_bits::<CELL_BITS>(9));
+        self.y0.next = bit_cast::<KEY_BITS, CELL_BITS>(self.ty.val().get_bits::<CELL_BITS>(9));
         self.x1.next = (self.x0.val() | (self.x0.val() << 4)) & self.m4.val();
         self.y1.next = (self.y0.val() | (self.y0.val() << 4)) & self.m4.val();
         self.x2.next = (self.x1.val() | (self.x1.val() << 2)) & self.m2.val();

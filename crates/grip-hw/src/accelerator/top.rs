@@ -41,7 +41,7 @@ use crate::blocks::annealer::Annealer;
 use crate::blocks::axi_registers::HostRegisters;
 use crate::blocks::best_pose::BestPose;
 use crate::blocks::depth_buffer::ADDR_BITS as WINDOW_ADDR_BITS;
-use crate::blocks::diffuser::Diffuser;
+use crate::blocks::diffuser::{Diffuser, DOF_INDEX_BITS};
 use crate::blocks::draw_weight::DrawWeight;
 use crate::blocks::load_decoder::LoadDecoder;
 use crate::blocks::resampler::Resampler;
@@ -49,6 +49,7 @@ use crate::blocks::reset_hold::ResetHold;
 use crate::blocks::sorter::Sorter;
 use crate::blocks::stall_watch::StallWatch;
 use crate::blocks::weight_unit::WeightUnit;
+use crate::construct::{constant, defaults};
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::kept_word::KeptWord;
 use crate::prim::mul_wide::MulWide;
@@ -58,7 +59,6 @@ use grip_model::fixed::{
     DEPTH_BITS, HW_MAX_MESH, MESH_INDEX_BITS, RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS,
     VERTEX_BITS,
 };
-use grip_model::rng::DOF;
 use rust_hdl::prelude::*;
 
 /// Largest number of raster cores.
@@ -177,9 +177,6 @@ pub enum RunState {
 
 /// A word of the observation window: depth in bits 0-15, the observed edge in bit 16.
 const WINDOW_WORD_BITS: usize = DEPTH_BITS + 1;
-/// The diffusion streams' index while seeding: 0..DOF.
-const DOF_BITS: usize = 3;
-const _: () = assert!(DOF <= 1 << DOF_BITS);
 /// An iteration count, 0..=65,535 (the ITERATIONS and MAX_ITERATIONS registers).
 const ITERATION_BITS: usize = 16;
 /// The sum of an iteration's weights: at most 1,024 of them, each below 2^17 (2.0 in Q1.16).
@@ -252,7 +249,7 @@ pub struct Accelerator {
     ordered: Signal<Local, Bit>,
     // controller
     state: DFF<RunState>,
-    seed_step: DFF<Bits<DOF_BITS>>,
+    seed_step: DFF<Bits<DOF_INDEX_BITS>>,
     it: DFF<Bits<ITERATION_BITS>>,
     bank: DFF<Bit>,
     idx: DFF<Bits<SAMPLE_COUNT_BITS>>,
@@ -312,9 +309,9 @@ pub struct Accelerator {
     trace_word: Signal<Local, Bits<STREAM_BITS>>,
     info: Constant<Bits<AXIL_DATA_BITS>>,
     capacity: Constant<Bits<AXIL_DATA_BITS>>,
-    one3: Constant<Bits<DOF_BITS>>,
-    five3: Constant<Bits<DOF_BITS>>,
-    zero3: Constant<Bits<DOF_BITS>>,
+    one3: Constant<Bits<DOF_INDEX_BITS>>,
+    five3: Constant<Bits<DOF_INDEX_BITS>>,
+    zero3: Constant<Bits<DOF_INDEX_BITS>>,
     one11: Constant<Bits<SAMPLE_COUNT_BITS>>,
     zero11: Constant<Bits<SAMPLE_COUNT_BITS>>,
     max_m: Constant<Bits<SAMPLE_COUNT_BITS>>,
@@ -325,10 +322,6 @@ pub struct Accelerator {
     one32: Constant<Bits<AXIL_DATA_BITS>>,
     zero32: Constant<Bits<AXIL_DATA_BITS>>,
     all32: Constant<Bits<AXIL_DATA_BITS>>,
-}
-
-fn k<const N: usize>(v: u64) -> Constant<Bits<N>> {
-    Constant::new(v.to_bits())
 }
 
 impl Accelerator {
@@ -356,8 +349,8 @@ impl Accelerator {
                     )
                 })
                 .collect(),
-            sel: (0..cfg.cores).map(|_| Default::default()).collect(),
-            core_go: (0..cfg.cores).map(|_| Default::default()).collect(),
+            sel: defaults(cfg.cores),
+            core_go: defaults(cfg.cores),
             start_go: Default::default(),
             trace_req: Default::default(),
             start_ok: Default::default(),
@@ -409,31 +402,31 @@ impl Accelerator {
             idx_next: Default::default(),
             last_core: Default::default(),
             round_union: RoundUnion::new(cfg.cores),
-            render_seen: (0..levels).map(|_| Default::default()).collect(),
+            render_seen: defaults(levels),
             render_then: Default::default(),
             pass_ready: Default::default(),
-            pass_go: (0..cfg.cores).map(|_| Default::default()).collect(),
+            pass_go: defaults(cfg.cores),
             counts: CountSelect::new(cfg.cores),
             weigh_go: Default::default(),
             slot_q: Default::default(),
             sum_next: Default::default(),
             tau_mul: Default::default(),
             trace_word: Default::default(),
-            info: k(u64::from(cfg.info())),
-            capacity: k(u64::from(cfg.capacity())),
-            one3: k(1),
-            five3: k(5),
-            zero3: k(0),
-            one11: k(1),
-            zero11: k(0),
-            max_m: k(MAX_SAMPLES as u64),
-            one16: k(1),
-            zero16: k(0),
-            all17: k(0x1FFFF),
-            zero27: k(0),
-            one32: k(1),
-            zero32: k(0),
-            all32: k(0xFFFF_FFFF),
+            info: constant(u64::from(cfg.info())),
+            capacity: constant(u64::from(cfg.capacity())),
+            one3: constant(1),
+            five3: constant(5),
+            zero3: constant(0),
+            one11: constant(1),
+            zero11: constant(0),
+            max_m: constant(MAX_SAMPLES as u64),
+            one16: constant(1),
+            zero16: constant(0),
+            all17: constant(0x1FFFF),
+            zero27: constant(0),
+            one32: constant(1),
+            zero32: constant(0),
+            all32: constant(0xFFFF_FFFF),
         }
     }
 

@@ -9,14 +9,18 @@
 
 use rust_hdl::prelude::*;
 
+/// Operand widths (the hand-written Verilog below is for these).
+pub const A_BITS: usize = 32;
+pub const B_BITS: usize = 28;
+
 #[derive(LogicBlock, Default)]
 pub struct MulHi32x28 {
     pub clock: Signal<In, Clock>,
     /// Operands: drive them from registers (they go straight into the DSPs).
-    pub a: Signal<In, Bits<32>>,
-    pub b: Signal<In, Bits<28>>,
+    pub a: Signal<In, Bits<A_BITS>>,
+    pub b: Signal<In, Bits<B_BITS>>,
     /// `(a b) >> 32` of the operands presented two clocks earlier.
-    pub hi: Signal<Out, Bits<28>>,
+    pub hi: Signal<Out, Bits<B_BITS>>,
     /// The registered product of the simulation (underscored: the derive skips it).
     _product: u64,
 }

@@ -40,13 +40,20 @@ use crate::prim::kept_word::KeptWord;
 use crate::prim::shared_port_ram::SharedPortRam;
 use crate::prim::sync_ram::SyncRam;
 use grip_model::fixed::{
-    ANGLE_BITS, DEPTH_BITS, FOCAL_BITS, FRAME_SIDE_BITS, MESH_COUNT_BITS, MESH_INDEX_BITS,
-    ORIGIN_BITS, PRINCIPAL_BITS, RECIP_BITS, SUBPIXEL_BITS, TRANSLATION_BITS, VERTEX_BITS,
+    ANGLE_BITS, AREA_BITS, DEPTH_BITS, EDGE_DELTA_BITS, FOCAL_BITS, FRAME_SIDE_BITS,
+    MESH_COUNT_BITS, MESH_INDEX_BITS, ORIGIN_BITS, PIXEL_BITS, PRINCIPAL_BITS, RECIP_BITS,
+    SUBPIXEL_BITS, TRANSLATION_BITS, VERTEX_BITS,
 };
 use rust_hdl::prelude::*;
 
 /// Entries of the setup-to-traversal queue.
 pub const FIFO_DEPTH: usize = 32;
+/// A queue entry's address, and the count of entries queued or in flight (0..=FIFO_DEPTH).
+const FIFO_ADDR_BITS: usize = 5;
+const FIFO_COUNT_BITS: usize = FIFO_ADDR_BITS + 1;
+/// The fetch's credits: queued plus in flight, summed without overflow.
+const CREDIT_BITS: usize = FIFO_COUNT_BITS + 1;
+const _: () = assert!(FIFO_DEPTH == 1 << FIFO_ADDR_BITS);
 /// Clocks between the last triangle leaving the traversal and the inlier pass: the depth
 /// divider, the fragment address register, the z-test's read-modify-write and one more.
 pub const DRAIN_CLOCKS: u64 = depth_divider::LATENCY as u64 + FRAGMENT_CLOCKS + 2;
@@ -75,6 +82,15 @@ const TRIANGLE_WORD_BITS: usize = 3 * MESH_INDEX_BITS;
 const SCREEN_VERTEX_BITS: usize = 2 * SUBPIXEL_BITS + RECIP_BITS + 1;
 // the word's field offsets are literals in `update` for the Verilog generator
 const _: () = assert!(SUBPIXEL_BITS == 16 && SCREEN_VERTEX_BITS == 58);
+/// The held configuration word (fields and offsets on `cfg`).
+const CONFIG_BITS: usize = 2 * MESH_COUNT_BITS
+    + 2 * FOCAL_BITS
+    + 2 * PRINCIPAL_BITS
+    + 2 * ORIGIN_BITS
+    + FRAME_SIDE_BITS
+    + 2 * DEPTH_BITS;
+// the offsets on `cfg` are literals in `update`
+const _: () = assert!(CONFIG_BITS == 181);
 
 #[derive(LogicBlock)]
 pub struct RasterCore {
@@ -164,7 +180,7 @@ pub struct RasterCore {
     pub px_contour: Signal<Out, Bit>,
     /// The configuration inputs (`vertices` .. `depth_step` but `cull`), registered: bits
     /// vertices 0..13, triangles 13..26, fx 26..47, fy 47..68, cx 68..90, cy 90..112, u0 112..125, v0 125..138, size 138..149, epsilon 149..165, depth_step 165..181.
-    cfg: KeptWord<181>,
+    cfg: KeptWord<CONFIG_BITS>,
     /// Its `size`.
     size_q: Signal<Local, Bits<FRAME_SIDE_BITS>>,
     rot: PoseRotationSeq,
@@ -199,7 +215,7 @@ pub struct RasterCore {
     c_index: DFF<Bits<MESH_INDEX_BITS>>,
     /// The triangle last issued (its memory word is read again while no other is issued).
     t_cur: DFF<Bits<MESH_INDEX_BITS>>,
-    fifo: SyncRam<PACKED_BITS, 5>,
+    fifo: SyncRam<PACKED_BITS, FIFO_ADDR_BITS>,
     /// Reads the shared vertex stream instead of `vram_*` (then one word each).
     shared_vertices: Constant<Bit>,
     vx_hop1: DFF<Bits<VERTEX_BITS>>,
@@ -217,10 +233,10 @@ pub struct RasterCore {
     v_issue: DFF<Bits<MESH_COUNT_BITS>>,
     v_done: DFF<Bits<MESH_COUNT_BITS>>,
     t_issue: DFF<Bits<MESH_COUNT_BITS>>,
-    in_flight: DFF<Bits<6>>,
-    head: DFF<Bits<5>>,
-    tail: DFF<Bits<5>>,
-    queued: DFF<Bits<6>>,
+    in_flight: DFF<Bits<FIFO_COUNT_BITS>>,
+    head: DFF<Bits<FIFO_ADDR_BITS>>,
+    tail: DFF<Bits<FIFO_ADDR_BITS>>,
+    queued: DFF<Bits<FIFO_COUNT_BITS>>,
     vu_valid: DFF<Bit>,
     /// The triangle fetch's schedule of the screen-vertex ports (two triangles in three clocks,
     /// B/A: a0 b0, a1 c0, b1 c1). This clock: the triangle word read gives a triangle's first
@@ -255,26 +271,26 @@ pub struct RasterCore {
     b0: Signal<Local, Bits<PACKED_BITS>>,
     b1: Signal<Local, Bits<PACKED_BITS>>,
     b2: Signal<Local, Bits<PACKED_BITS>>,
-    row_base: Signal<Local, Bits<32>>,
+    row_base: Signal<Local, Bits<{ 2 * WINDOW_ADDR_BITS }>>,
     issue: Signal<Local, Bit>,
     push: Signal<Local, Bit>,
     pop: Signal<Local, Bit>,
-    credits: Signal<Local, Bits<7>>,
+    credits: Signal<Local, Bits<CREDIT_BITS>>,
     zero_drain: Constant<Bits<DRAIN_BITS>>,
     one_drain: Constant<Bits<DRAIN_BITS>>,
     /// Queue pointers and counts.
-    one_ptr: Constant<Bits<5>>,
-    zero_ptr: Constant<Bits<5>>,
-    zero_n: Constant<Bits<6>>,
-    one_n: Constant<Bits<6>>,
+    one_ptr: Constant<Bits<FIFO_ADDR_BITS>>,
+    zero_ptr: Constant<Bits<FIFO_ADDR_BITS>>,
+    zero_n: Constant<Bits<FIFO_COUNT_BITS>>,
+    one_n: Constant<Bits<FIFO_COUNT_BITS>>,
     zero13: Constant<Bits<MESH_COUNT_BITS>>,
-    one13: Constant<Bits<13>>,
+    one13: Constant<Bits<MESH_COUNT_BITS>>,
     drain_end: Constant<Bits<DRAIN_BITS>>,
-    fifo_depth: Constant<Bits<7>>,
+    fifo_depth: Constant<Bits<CREDIT_BITS>>,
     zero58: Constant<Bits<SCREEN_VERTEX_BITS>>,
     ok58: Constant<Bits<SCREEN_VERTEX_BITS>>,
     zero_packed: Constant<Bits<PACKED_BITS>>,
-    draw: Constant<Bits<3>>,
+    draw: Constant<Bits<{ status::BITS }>>,
     bias_bit: Constant<Bits<PACKED_BITS>>,
 }
 
@@ -533,18 +549,18 @@ impl Logic for RasterCore {
         self.vram_x.write_address.next = self.v_addr.val();
         self.vram_x.write_data.next = self.v_x.val();
         self.vram_x.write_enable.next = self.v_we.val();
-        self.vram_x.read_address.next = self.v_issue.q.val().get_bits::<12>(0);
+        self.vram_x.read_address.next = self.v_issue.q.val().get_bits::<MESH_INDEX_BITS>(0);
         self.vram_y.write_address.next = self.v_addr.val();
         self.vram_y.write_data.next = self.v_y.val();
         self.vram_y.write_enable.next = self.v_we.val();
-        self.vram_y.read_address.next = self.v_issue.q.val().get_bits::<12>(0);
+        self.vram_y.read_address.next = self.v_issue.q.val().get_bits::<MESH_INDEX_BITS>(0);
         self.vram_z.write_address.next = self.v_addr.val();
         self.vram_z.write_data.next = self.v_z.val();
         self.vram_z.write_enable.next = self.v_we.val();
-        self.vram_z.read_address.next = self.v_issue.q.val().get_bits::<12>(0);
-        self.t_word.next = bit_cast::<36, 12>(self.t_a.val())
-            | (bit_cast::<36, 12>(self.t_b.val()) << 12)
-            | (bit_cast::<36, 12>(self.t_c.val()) << 24);
+        self.vram_z.read_address.next = self.v_issue.q.val().get_bits::<MESH_INDEX_BITS>(0);
+        self.t_word.next = bit_cast::<TRIANGLE_WORD_BITS, MESH_INDEX_BITS>(self.t_a.val())
+            | (bit_cast::<TRIANGLE_WORD_BITS, MESH_INDEX_BITS>(self.t_b.val()) << 12)
+            | (bit_cast::<TRIANGLE_WORD_BITS, MESH_INDEX_BITS>(self.t_c.val()) << 24);
         self.tram.write_address.next = self.t_addr.val();
         self.tram.write_data.next = self.t_word.val();
         self.tram.write_enable.next = self.t_we.val();
@@ -555,7 +571,7 @@ impl Logic for RasterCore {
         self.rot.yaw.next = self.yaw.val();
         // 2. the vertex unit, fed from the vertex memory (or the shared stream) the clock after
         // its read
-        self.v_read.next = self.v_issue.q.val().get_bits::<12>(0);
+        self.v_read.next = self.v_issue.q.val().get_bits::<MESH_INDEX_BITS>(0);
         self.vx_hop1.d.next = self.vin_x.val();
         self.vx_hop2.d.next = self.vx_hop1.q.val();
         self.vy_hop1.d.next = self.vin_y.val();
@@ -586,40 +602,40 @@ impl Logic for RasterCore {
         // core, not one net from the host registers to every core): it takes effect a clock
         // after it is written, long before a start
         self.cfg.clock.next = self.clock.val();
-        self.cfg.d.next = bit_cast::<181, 13>(self.vertices.val())
-            | (bit_cast::<181, 13>(self.triangles.val()) << 13)
-            | (bit_cast::<181, 21>(self.fx.val()) << 26)
-            | (bit_cast::<181, 21>(self.fy.val()) << 47)
-            | (bit_cast::<181, 22>(self.cx.val()) << 68)
-            | (bit_cast::<181, 22>(self.cy.val()) << 90)
-            | (bit_cast::<181, 13>(self.u0.val()) << 112)
-            | (bit_cast::<181, 13>(self.v0.val()) << 125)
-            | (bit_cast::<181, 11>(self.size.val()) << 138)
-            | (bit_cast::<181, 16>(self.epsilon.val()) << 149)
-            | (bit_cast::<181, 16>(self.depth_step.val()) << 165);
-        self.size_q.next = self.cfg.q.val().get_bits::<11>(138);
-        self.vunit.fx.next = self.cfg.q.val().get_bits::<21>(26);
-        self.vunit.fy.next = self.cfg.q.val().get_bits::<21>(47);
-        self.vunit.cx.next = self.cfg.q.val().get_bits::<22>(68);
-        self.vunit.cy.next = self.cfg.q.val().get_bits::<22>(90);
-        self.vunit.u0.next = self.cfg.q.val().get_bits::<13>(112);
-        self.vunit.v0.next = self.cfg.q.val().get_bits::<13>(125);
+        self.cfg.d.next = bit_cast::<CONFIG_BITS, MESH_COUNT_BITS>(self.vertices.val())
+            | (bit_cast::<CONFIG_BITS, MESH_COUNT_BITS>(self.triangles.val()) << 13)
+            | (bit_cast::<CONFIG_BITS, FOCAL_BITS>(self.fx.val()) << 26)
+            | (bit_cast::<CONFIG_BITS, FOCAL_BITS>(self.fy.val()) << 47)
+            | (bit_cast::<CONFIG_BITS, PRINCIPAL_BITS>(self.cx.val()) << 68)
+            | (bit_cast::<CONFIG_BITS, PRINCIPAL_BITS>(self.cy.val()) << 90)
+            | (bit_cast::<CONFIG_BITS, ORIGIN_BITS>(self.u0.val()) << 112)
+            | (bit_cast::<CONFIG_BITS, ORIGIN_BITS>(self.v0.val()) << 125)
+            | (bit_cast::<CONFIG_BITS, FRAME_SIDE_BITS>(self.size.val()) << 138)
+            | (bit_cast::<CONFIG_BITS, DEPTH_BITS>(self.epsilon.val()) << 149)
+            | (bit_cast::<CONFIG_BITS, DEPTH_BITS>(self.depth_step.val()) << 165);
+        self.size_q.next = self.cfg.q.val().get_bits::<FRAME_SIDE_BITS>(138);
+        self.vunit.fx.next = self.cfg.q.val().get_bits::<FOCAL_BITS>(26);
+        self.vunit.fy.next = self.cfg.q.val().get_bits::<FOCAL_BITS>(47);
+        self.vunit.cx.next = self.cfg.q.val().get_bits::<PRINCIPAL_BITS>(68);
+        self.vunit.cy.next = self.cfg.q.val().get_bits::<PRINCIPAL_BITS>(90);
+        self.vunit.u0.next = self.cfg.q.val().get_bits::<ORIGIN_BITS>(112);
+        self.vunit.v0.next = self.cfg.q.val().get_bits::<ORIGIN_BITS>(125);
         if self.vunit.visible.val() {
             self.ok_bit.next = self.ok58.val();
         } else {
             self.ok_bit.next = self.zero58.val();
         }
-        self.sv_word.next = bit_cast::<58, 16>(self.vunit.x.val())
-            | (bit_cast::<58, 16>(self.vunit.y.val()) << 16)
-            | (bit_cast::<58, 25>(self.vunit.w.val()) << 32)
+        self.sv_word.next = bit_cast::<SCREEN_VERTEX_BITS, SUBPIXEL_BITS>(self.vunit.x.val())
+            | (bit_cast::<SCREEN_VERTEX_BITS, SUBPIXEL_BITS>(self.vunit.y.val()) << 16)
+            | (bit_cast::<SCREEN_VERTEX_BITS, RECIP_BITS>(self.vunit.w.val()) << 32)
             | self.ok_bit.val();
         // port A writes in the vertex pass; in the triangle pass it reads corner b in a
         // triangle's first clock, else the c held in `c_index` (`f_c`: the first triangle's,
         // `f_rest`: the second's, whose word was read the clock before too)
         if self.state.q.val() == CoreState::Vertices {
-            self.sv0.address_a.next = self.v_done.q.val().get_bits::<12>(0);
+            self.sv0.address_a.next = self.v_done.q.val().get_bits::<MESH_INDEX_BITS>(0);
         } else if self.f_first.q.val() {
-            self.sv0.address_a.next = self.tram.read_data.val().get_bits::<12>(12);
+            self.sv0.address_a.next = self.tram.read_data.val().get_bits::<MESH_INDEX_BITS>(12);
         } else {
             self.sv0.address_a.next = self.c_index.q.val();
         }
@@ -628,18 +644,18 @@ impl Logic for RasterCore {
         // 3. triangle fetch, two triangles in three clocks (`f_first`): the indices, then the
         // corners (port B: a0 a1 b1, port A: b0 c0 c1), then the setup unit with each
         // triangle's three corners together (a0 b0 held and c0; a1 held, b1 and c1)
-        self.c_index.d.next = self.tram.read_data.val().get_bits::<12>(24);
+        self.c_index.d.next = self.tram.read_data.val().get_bits::<MESH_INDEX_BITS>(24);
         if self.f_rest.q.val() {
-            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(12);
+            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<MESH_INDEX_BITS>(12);
         } else {
-            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<12>(0);
+            self.sv0.address_b.next = self.tram.read_data.val().get_bits::<MESH_INDEX_BITS>(0);
         }
         self.corner_a.d.next = self.sv0.read_data_b.val();
         self.corner_b.d.next = self.sv0.read_data_a.val();
         self.s_valid.d.next = self.g_c.q.val() | self.g_rest.q.val();
         self.setup.in_valid.next = self.s_valid.q.val();
         self.setup.cull.next = self.cull.val();
-        self.setup.size.next = self.cfg.q.val().get_bits::<11>(138);
+        self.setup.size.next = self.cfg.q.val().get_bits::<FRAME_SIDE_BITS>(138);
         if self.g_rest.q.val() {
             self.corner1.next = self.sv0.read_data_b.val();
         } else {
@@ -648,17 +664,17 @@ impl Logic for RasterCore {
         self.s_corner0.d.next = self.corner_a.q.val();
         self.s_corner1.d.next = self.corner1.val();
         self.s_corner2.d.next = self.sv0.read_data_a.val();
-        self.setup.x0.next = self.s_corner0.q.val().get_bits::<16>(0);
-        self.setup.y0.next = self.s_corner0.q.val().get_bits::<16>(16);
-        self.setup.w0.next = self.s_corner0.q.val().get_bits::<25>(32);
+        self.setup.x0.next = self.s_corner0.q.val().get_bits::<SUBPIXEL_BITS>(0);
+        self.setup.y0.next = self.s_corner0.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.setup.w0.next = self.s_corner0.q.val().get_bits::<RECIP_BITS>(32);
         self.setup.ok0.next = self.s_corner0.q.val().get_bit(57);
-        self.setup.x1.next = self.s_corner1.q.val().get_bits::<16>(0);
-        self.setup.y1.next = self.s_corner1.q.val().get_bits::<16>(16);
-        self.setup.w1.next = self.s_corner1.q.val().get_bits::<25>(32);
+        self.setup.x1.next = self.s_corner1.q.val().get_bits::<SUBPIXEL_BITS>(0);
+        self.setup.y1.next = self.s_corner1.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.setup.w1.next = self.s_corner1.q.val().get_bits::<RECIP_BITS>(32);
         self.setup.ok1.next = self.s_corner1.q.val().get_bit(57);
-        self.setup.x2.next = self.s_corner2.q.val().get_bits::<16>(0);
-        self.setup.y2.next = self.s_corner2.q.val().get_bits::<16>(16);
-        self.setup.w2.next = self.s_corner2.q.val().get_bits::<25>(32);
+        self.setup.x2.next = self.s_corner2.q.val().get_bits::<SUBPIXEL_BITS>(0);
+        self.setup.y2.next = self.s_corner2.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.setup.w2.next = self.s_corner2.q.val().get_bits::<RECIP_BITS>(32);
         self.setup.ok2.next = self.s_corner2.q.val().get_bit(57);
         if self.setup.setup.e0.bias.val() {
             self.b0.next = self.bias_bit.val() << 100;
@@ -705,40 +721,40 @@ impl Logic for RasterCore {
         self.fifo.read_address.next = self.head.q.val();
         // the traversal takes the queue's head (its word is valid once it was written before
         // the last clock)
-        self.walk.setup.d.next = self.fifo.read_data.val().get_bits::<34>(0);
-        self.walk.setup.e0.xa.next = self.fifo.read_data.val().get_bits::<16>(34);
-        self.walk.setup.e0.ya.next = self.fifo.read_data.val().get_bits::<16>(50);
-        self.walk.setup.e0.dx.next = self.fifo.read_data.val().get_bits::<17>(66);
-        self.walk.setup.e0.dy.next = self.fifo.read_data.val().get_bits::<17>(83);
+        self.walk.setup.d.next = self.fifo.read_data.val().get_bits::<AREA_BITS>(0);
+        self.walk.setup.e0.xa.next = self.fifo.read_data.val().get_bits::<SUBPIXEL_BITS>(34);
+        self.walk.setup.e0.ya.next = self.fifo.read_data.val().get_bits::<SUBPIXEL_BITS>(50);
+        self.walk.setup.e0.dx.next = self.fifo.read_data.val().get_bits::<EDGE_DELTA_BITS>(66);
+        self.walk.setup.e0.dy.next = self.fifo.read_data.val().get_bits::<EDGE_DELTA_BITS>(83);
         self.walk.setup.e0.bias.next = self.fifo.read_data.val().get_bit(100);
-        self.walk.setup.e1.xa.next = self.fifo.read_data.val().get_bits::<16>(101);
-        self.walk.setup.e1.ya.next = self.fifo.read_data.val().get_bits::<16>(117);
-        self.walk.setup.e1.dx.next = self.fifo.read_data.val().get_bits::<17>(133);
-        self.walk.setup.e1.dy.next = self.fifo.read_data.val().get_bits::<17>(150);
+        self.walk.setup.e1.xa.next = self.fifo.read_data.val().get_bits::<SUBPIXEL_BITS>(101);
+        self.walk.setup.e1.ya.next = self.fifo.read_data.val().get_bits::<SUBPIXEL_BITS>(117);
+        self.walk.setup.e1.dx.next = self.fifo.read_data.val().get_bits::<EDGE_DELTA_BITS>(133);
+        self.walk.setup.e1.dy.next = self.fifo.read_data.val().get_bits::<EDGE_DELTA_BITS>(150);
         self.walk.setup.e1.bias.next = self.fifo.read_data.val().get_bit(167);
-        self.walk.setup.e2.xa.next = self.fifo.read_data.val().get_bits::<16>(168);
-        self.walk.setup.e2.ya.next = self.fifo.read_data.val().get_bits::<16>(184);
-        self.walk.setup.e2.dx.next = self.fifo.read_data.val().get_bits::<17>(200);
-        self.walk.setup.e2.dy.next = self.fifo.read_data.val().get_bits::<17>(217);
+        self.walk.setup.e2.xa.next = self.fifo.read_data.val().get_bits::<SUBPIXEL_BITS>(168);
+        self.walk.setup.e2.ya.next = self.fifo.read_data.val().get_bits::<SUBPIXEL_BITS>(184);
+        self.walk.setup.e2.dx.next = self.fifo.read_data.val().get_bits::<EDGE_DELTA_BITS>(200);
+        self.walk.setup.e2.dy.next = self.fifo.read_data.val().get_bits::<EDGE_DELTA_BITS>(217);
         self.walk.setup.e2.bias.next = self.fifo.read_data.val().get_bit(234);
-        self.walk.setup.wa.next = self.fifo.read_data.val().get_bits::<25>(235);
-        self.walk.setup.wb.next = self.fifo.read_data.val().get_bits::<25>(260);
-        self.walk.setup.wc.next = self.fifo.read_data.val().get_bits::<25>(285);
-        self.walk.setup.i_lo.next = self.fifo.read_data.val().get_bits::<10>(310);
-        self.walk.setup.i_hi.next = self.fifo.read_data.val().get_bits::<10>(320);
-        self.walk.setup.j_lo.next = self.fifo.read_data.val().get_bits::<10>(330);
-        self.walk.setup.j_hi.next = self.fifo.read_data.val().get_bits::<10>(340);
+        self.walk.setup.wa.next = self.fifo.read_data.val().get_bits::<RECIP_BITS>(235);
+        self.walk.setup.wb.next = self.fifo.read_data.val().get_bits::<RECIP_BITS>(260);
+        self.walk.setup.wc.next = self.fifo.read_data.val().get_bits::<RECIP_BITS>(285);
+        self.walk.setup.i_lo.next = self.fifo.read_data.val().get_bits::<PIXEL_BITS>(310);
+        self.walk.setup.i_hi.next = self.fifo.read_data.val().get_bits::<PIXEL_BITS>(320);
+        self.walk.setup.j_lo.next = self.fifo.read_data.val().get_bits::<PIXEL_BITS>(330);
+        self.walk.setup.j_hi.next = self.fifo.read_data.val().get_bits::<PIXEL_BITS>(340);
         self.pop.next = (self.state.q.val() == CoreState::Triangles)
             & self.walk.ready.val()
             & ((self.queued.q.val() > self.one_n.val())
                 | ((self.queued.q.val() == self.one_n.val()) & !self.pushed_last.q.val()));
         self.walk.start.next = self.pop.val();
-        self.credits.next =
-            bit_cast::<7, 6>(self.queued.q.val()) + bit_cast::<7, 6>(self.in_flight.q.val());
+        self.credits.next = bit_cast::<CREDIT_BITS, FIFO_COUNT_BITS>(self.queued.q.val())
+            + bit_cast::<CREDIT_BITS, FIFO_COUNT_BITS>(self.in_flight.q.val());
         // not the clock before both ports read a pair's second triangle (`f_rest`); a
         // triangle issued in a first clock pairs with it
         self.issue.next = (self.state.q.val() == CoreState::Triangles)
-            & (self.t_issue.q.val() < self.cfg.q.val().get_bits::<13>(13))
+            & (self.t_issue.q.val() < self.cfg.q.val().get_bits::<MESH_COUNT_BITS>(13))
             & (self.credits.val() < self.fifo_depth.val())
             & !self.f_pair.q.val();
         self.f_first.d.next = self.issue.val() & !self.f_first.q.val();
@@ -749,14 +765,14 @@ impl Logic for RasterCore {
         self.g_rest.d.next = self.f_rest.q.val();
         // a triangle's word is read at its issue and again while no other is issued
         if self.issue.val() {
-            self.tram.read_address.next = self.t_issue.q.val().get_bits::<12>(0);
+            self.tram.read_address.next = self.t_issue.q.val().get_bits::<MESH_INDEX_BITS>(0);
         } else {
             self.tram.read_address.next = self.t_cur.q.val();
         }
         self.pushed_last.d.next = self.push.val();
         if self.issue.val() {
             self.t_issue.d.next = self.t_issue.q.val() + self.one13.val();
-            self.t_cur.d.next = self.t_issue.q.val().get_bits::<12>(0);
+            self.t_cur.d.next = self.t_issue.q.val().get_bits::<MESH_INDEX_BITS>(0);
         }
         if self.issue.val() & !self.setup.out_valid.val() {
             self.in_flight.d.next = self.in_flight.q.val() + self.one_n.val();
@@ -777,15 +793,15 @@ impl Logic for RasterCore {
             self.queued.d.next = self.queued.q.val() - self.one_n.val();
         }
         // fragments: pixel address j size + i, one register, then the z-test
-        self.row_base.next =
-            bit_cast::<16, 10>(self.walk.frag_j.val()) * bit_cast::<16, 11>(self.size_q.val());
+        self.row_base.next = bit_cast::<WINDOW_ADDR_BITS, PIXEL_BITS>(self.walk.frag_j.val())
+            * bit_cast::<WINDOW_ADDR_BITS, FRAME_SIDE_BITS>(self.size_q.val());
         self.fr_valid.d.next = self.walk.frag_valid.val();
-        self.fr_addr.d.next =
-            self.row_base.val().get_bits::<16>(0) + bit_cast::<16, 10>(self.walk.frag_i.val());
+        self.fr_addr.d.next = self.row_base.val().get_bits::<WINDOW_ADDR_BITS>(0)
+            + bit_cast::<WINDOW_ADDR_BITS, PIXEL_BITS>(self.walk.frag_i.val());
         self.fr_depth.d.next = self.walk.frag_depth.val();
         // the fragments' box (every covered pixel had a fragment, every fragment's pixel ends covered)
-        self.frag_i11.next = bit_cast::<11, 10>(self.walk.frag_i.val());
-        self.frag_j11.next = bit_cast::<11, 10>(self.walk.frag_j.val());
+        self.frag_i11.next = bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.walk.frag_i.val());
+        self.frag_j11.next = bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.walk.frag_j.val());
         if self.walk.frag_valid.val() {
             if self.frag_i11.val() < self.box_i_lo.q.val() {
                 self.box_i_lo.d.next = self.frag_i11.val();
@@ -812,9 +828,9 @@ impl Logic for RasterCore {
         self.zbuf.frag_addr.next = self.fr_addr.q.val();
         self.zbuf.frag_depth.next = self.fr_depth.q.val();
         // 4. the inlier pass
-        self.zbuf.size.next = self.cfg.q.val().get_bits::<11>(138);
-        self.zbuf.epsilon.next = self.cfg.q.val().get_bits::<16>(149);
-        self.zbuf.depth_step.next = self.cfg.q.val().get_bits::<16>(165);
+        self.zbuf.size.next = self.cfg.q.val().get_bits::<FRAME_SIDE_BITS>(138);
+        self.zbuf.epsilon.next = self.cfg.q.val().get_bits::<DEPTH_BITS>(149);
+        self.zbuf.depth_step.next = self.cfg.q.val().get_bits::<DEPTH_BITS>(165);
         self.zbuf.pass_start.next = false;
         self.obs_addr.next = self.zbuf.obs_addr.val();
         self.zbuf.obs_depth.next = self.obs_depth.val();
@@ -851,19 +867,19 @@ impl Logic for RasterCore {
                 }
             }
             CoreState::Vertices => {
-                if self.v_issue.q.val() < self.cfg.q.val().get_bits::<13>(0) {
+                if self.v_issue.q.val() < self.cfg.q.val().get_bits::<MESH_COUNT_BITS>(0) {
                     self.vu_valid.d.next = true;
                     self.v_issue.d.next = self.v_issue.q.val() + self.one13.val();
                 }
                 if self.vunit.out_valid.val() {
                     self.v_done.d.next = self.v_done.q.val() + self.one13.val();
                 }
-                if self.v_done.q.val() == self.cfg.q.val().get_bits::<13>(0) {
+                if self.v_done.q.val() == self.cfg.q.val().get_bits::<MESH_COUNT_BITS>(0) {
                     self.state.d.next = CoreState::Triangles;
                 }
             }
             CoreState::Triangles => {
-                if (self.t_issue.q.val() == self.cfg.q.val().get_bits::<13>(13))
+                if (self.t_issue.q.val() == self.cfg.q.val().get_bits::<MESH_COUNT_BITS>(13))
                     & (self.in_flight.q.val() == self.zero_n.val())
                     & (self.queued.q.val() == self.zero_n.val())
                     & self.walk.idle.val()

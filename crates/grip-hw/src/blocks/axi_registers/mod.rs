@@ -13,7 +13,7 @@
 
 pub mod cosim;
 
-use crate::axi::{AxiLiteSlave, AXIL_DATA_BITS};
+use crate::axi::{AxiLiteSlave, AXIL_DATA_BITS, RESP_BITS};
 use grip_host::register_table;
 use grip_host::regmap;
 use rust_hdl::prelude::*;
@@ -111,7 +111,7 @@ macro_rules! host_registers {
                 take_read: Signal<Local, Bit>,
                 read_word: Signal<Local, Bits<AXIL_DATA_BITS>>,
                 status_word: Signal<Local, Bits<AXIL_DATA_BITS>>,
-                zero2: Constant<Bits<2>>,
+                zero2: Constant<Bits<RESP_BITS>>,
                 zero32: Constant<Bits<AXIL_DATA_BITS>>,
                 /// Every register's address.
                 $( [<a_ $all:lower>]: Constant<Bits<{ regmap::ADDR_BITS }>>, )*

@@ -2,8 +2,8 @@
 //! iteration the iteration's highest weight, at its lowest sample index, replaces the best when
 //! it is strictly higher), applied after every weighed sample to the iterations so far, the last
 //! one partly weighed. Per case a run: a `clear`, then per iteration its samples in a launch
-//! order, each `weighed`, its pose on the inputs the clock after, and a `next_iteration`. The best weight and all six
-//! pose fields are compared after every sample.
+//! order, each `weighed`, its pose on the inputs the clock after, and a `next_iteration`. The
+//! best weight and all six pose fields are compared after every sample.
 
 use super::{verilog, BestPose, MODULE};
 use crate::sim::cycle;

@@ -2,8 +2,8 @@
 // Reads VECTORS ($readmemh, 32-bit words): per case its iteration count, per iteration its
 // sample count, per sample the index, the weight, the six pose fields (tx, ty, tz, roll, pitch,
 // yaw), then the expected best weight and pose. Per case: one `clear` clock; per sample a
-// `weighed` clock and a clock with its pose on the inputs, after which the best weight and all six pose fields are
-// compared; per iteration a `next_iteration` clock. Stops at the first mismatch with $fatal;
+// `weighed` clock and a clock with its pose on the inputs, after which the best weight and all
+// six pose fields are compared; per iteration a `next_iteration` clock. Stops at the first mismatch with $fatal;
 // prints "cycles: C" (the clocks of every case, summed), "compared: C cases, W words" (counted)
 // and "bit-exact: K/N".
 `timescale 1ns/1ps

@@ -130,7 +130,7 @@ fn t_word(x: i32) -> Bits<T_BITS> {
 
 fn read_pose(uut: &Diffuser) -> PoseQ {
     let t = |b: &Signal<Out, Bits<T_BITS>>| sext(b.val().to_u64(), T_BITS) as i32;
-    let a = |b: &Signal<Out, Bits<16>>| b.val().to_u64() as u16;
+    let a = |b: &Signal<Out, Bits<ANGLE_BITS>>| b.val().to_u64() as u16;
     PoseQ {
         t: [t(&uut.r_tx), t(&uut.r_ty), t(&uut.r_tz)],
         rpy: [a(&uut.r_roll), a(&uut.r_pitch), a(&uut.r_yaw)],

@@ -18,11 +18,12 @@
 pub mod cosim;
 
 use crate::blocks::gaussian_rng::{GaussianRng, GAUSS_BITS, LATENCY as GAUSS_LATENCY};
-use crate::prim::dsp_mul::DspMul27x18;
+use crate::prim::dsp_mul::{DspMul27x18, A_BITS as DSP_A_BITS, B_BITS as DSP_B_BITS};
 use crate::prim::sync_ram::SyncRam;
 use grip_model::fixed::{
-    ANGLE_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS, SIGMA_BITS, TRANSLATION_BITS,
+    ANGLE_BITS, RNG_STATE_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS, SIGMA_BITS, TRANSLATION_BITS,
 };
+use grip_model::rng::DOF;
 use rust_hdl::prelude::*;
 
 /// Poses per bank.
@@ -39,6 +40,11 @@ pub const T_BITS: usize = TRANSLATION_BITS;
 pub const NOISE_BITS: usize = 20;
 /// A pose's address in the two banks: the bank, then the sample index.
 pub const POSE_ADDR_BITS: usize = SAMPLE_INDEX_BITS + 1;
+/// A DoF's number, 0..6 (x, y, z, roll, pitch, yaw).
+pub const DOF_INDEX_BITS: usize = 3;
+const _: () = assert!(DOF <= 1 << DOF_INDEX_BITS);
+/// A translation plus its noise before the clamp, two's complement (|t| < 2^24, |n| <= 2^19).
+const NOISY_T_BITS: usize = T_BITS + 1;
 
 /// One DoF's noise: the DSP product `g sigma` and the deviate's sign extension.
 #[derive(LogicBlock)]
@@ -51,7 +57,7 @@ pub struct NoiseLane {
     /// `(g sigma) >> 16` of the operands of two clocks earlier, 20-bit two's complement.
     pub noise: Signal<Out, Bits<NOISE_BITS>>,
     mul: DspMul27x18,
-    fill: Constant<Bits<27>>,
+    fill: Constant<Bits<DSP_A_BITS>>,
 }
 
 impl Default for NoiseLane {
@@ -62,7 +68,9 @@ impl Default for NoiseLane {
             sigma: Default::default(),
             noise: Default::default(),
             mul: Default::default(),
-            fill: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 20) - 1)).to_bits()),
+            fill: Constant::new(
+                (((1u64 << DSP_A_BITS) - 1) ^ ((1u64 << GAUSS_BITS) - 1)).to_bits(),
+            ),
         }
     }
 }
@@ -72,11 +80,12 @@ impl Logic for NoiseLane {
     fn update(&mut self) {
         self.mul.clock.next = self.clock.val();
         if self.gauss.val().get_bit(19) {
-            self.mul.a.next = bit_cast::<27, GAUSS_BITS>(self.gauss.val()) | self.fill.val();
+            self.mul.a.next =
+                bit_cast::<DSP_A_BITS, GAUSS_BITS>(self.gauss.val()) | self.fill.val();
         } else {
-            self.mul.a.next = bit_cast::<27, GAUSS_BITS>(self.gauss.val());
+            self.mul.a.next = bit_cast::<DSP_A_BITS, GAUSS_BITS>(self.gauss.val());
         }
-        self.mul.b.next = bit_cast::<18, SIGMA_BITS>(self.sigma.val());
+        self.mul.b.next = bit_cast::<DSP_B_BITS, SIGMA_BITS>(self.sigma.val());
         // an arithmetic shift by 16 of a two's-complement word is a bit selection
         self.noise.next = self.mul.p.val().get_bits::<NOISE_BITS>(16);
     }
@@ -92,15 +101,15 @@ pub struct SaturatingAdd {
     pub noise: Signal<In, Bits<NOISE_BITS>>,
     /// `clamp(t + noise, -L, L)`, 25-bit two's complement.
     pub sum: Signal<Out, Bits<T_BITS>>,
-    t_ext: Signal<Local, Bits<26>>,
-    n_ext: Signal<Local, Bits<26>>,
-    total: Signal<Local, Bits<26>>,
-    biased: Signal<Local, Bits<26>>,
-    fill_t: Constant<Bits<26>>,
-    fill_n: Constant<Bits<26>>,
-    sign26: Constant<Bits<26>>,
-    low_bound: Constant<Bits<26>>,
-    high_bound: Constant<Bits<26>>,
+    t_ext: Signal<Local, Bits<NOISY_T_BITS>>,
+    n_ext: Signal<Local, Bits<NOISY_T_BITS>>,
+    total: Signal<Local, Bits<NOISY_T_BITS>>,
+    biased: Signal<Local, Bits<NOISY_T_BITS>>,
+    fill_t: Constant<Bits<NOISY_T_BITS>>,
+    fill_n: Constant<Bits<NOISY_T_BITS>>,
+    sign26: Constant<Bits<NOISY_T_BITS>>,
+    low_bound: Constant<Bits<NOISY_T_BITS>>,
+    high_bound: Constant<Bits<NOISY_T_BITS>>,
     minus_limit: Constant<Bits<T_BITS>>,
     plus_limit: Constant<Bits<T_BITS>>,
 }
@@ -116,11 +125,13 @@ impl Default for SaturatingAdd {
             n_ext: Default::default(),
             total: Default::default(),
             biased: Default::default(),
-            fill_t: Constant::new((1u64 << 25).to_bits()),
-            fill_n: Constant::new((((1u64 << 26) - 1) ^ ((1u64 << 20) - 1)).to_bits()),
-            sign26: Constant::new((1u64 << 25).to_bits()),
-            low_bound: Constant::new(((1u64 << 25) - T_LIMIT).to_bits()),
-            high_bound: Constant::new(((1u64 << 25) + T_LIMIT).to_bits()),
+            fill_t: Constant::new((1u64 << T_BITS).to_bits()),
+            fill_n: Constant::new(
+                (((1u64 << NOISY_T_BITS) - 1) ^ ((1u64 << NOISE_BITS) - 1)).to_bits(),
+            ),
+            sign26: Constant::new((1u64 << T_BITS).to_bits()),
+            low_bound: Constant::new(((1u64 << T_BITS) - T_LIMIT).to_bits()),
+            high_bound: Constant::new(((1u64 << T_BITS) + T_LIMIT).to_bits()),
             minus_limit: Constant::new((((1u64 << T_BITS) - T_LIMIT) & mask25).to_bits()),
             plus_limit: Constant::new(T_LIMIT.to_bits()),
         }
@@ -131,14 +142,15 @@ impl Logic for SaturatingAdd {
     #[hdl_gen]
     fn update(&mut self) {
         if self.t.val().get_bit(24) {
-            self.t_ext.next = bit_cast::<26, T_BITS>(self.t.val()) | self.fill_t.val();
+            self.t_ext.next = bit_cast::<NOISY_T_BITS, T_BITS>(self.t.val()) | self.fill_t.val();
         } else {
-            self.t_ext.next = bit_cast::<26, T_BITS>(self.t.val());
+            self.t_ext.next = bit_cast::<NOISY_T_BITS, T_BITS>(self.t.val());
         }
         if self.noise.val().get_bit(19) {
-            self.n_ext.next = bit_cast::<26, NOISE_BITS>(self.noise.val()) | self.fill_n.val();
+            self.n_ext.next =
+                bit_cast::<NOISY_T_BITS, NOISE_BITS>(self.noise.val()) | self.fill_n.val();
         } else {
-            self.n_ext.next = bit_cast::<26, NOISE_BITS>(self.noise.val());
+            self.n_ext.next = bit_cast::<NOISY_T_BITS, NOISE_BITS>(self.noise.val());
         }
         self.total.next = self.t_ext.val() + self.n_ext.val();
         self.biased.next = self.total.val() ^ self.sign26.val();
@@ -157,8 +169,8 @@ pub struct Diffuser {
     pub clock: Signal<In, Clock>,
     /// Load `seed` into the Gaussian stream of DoF `seed_dof` (0..5: x, y, z, roll, pitch, yaw).
     pub seed_load: Signal<In, Bit>,
-    pub seed_dof: Signal<In, Bits<3>>,
-    pub seed: Signal<In, Bits<32>>,
+    pub seed_dof: Signal<In, Bits<DOF_INDEX_BITS>>,
+    pub seed: Signal<In, Bits<RNG_STATE_BITS>>,
     /// Sigmas per DoF (held during a pass): translations in 1/256 mm, angles in binary units.
     pub sigma_x: Signal<In, Bits<SIGMA_BITS>>,
     pub sigma_y: Signal<In, Bits<SIGMA_BITS>>,
@@ -254,12 +266,12 @@ pub struct Diffuser {
     slot5: DFF<Bits<SAMPLE_INDEX_BITS>>,
     slot6: DFF<Bits<SAMPLE_INDEX_BITS>>,
     count: DFF<Bits<SAMPLE_COUNT_BITS>>,
-    dof_x: Constant<Bits<3>>,
-    dof_y: Constant<Bits<3>>,
-    dof_z: Constant<Bits<3>>,
-    dof_roll: Constant<Bits<3>>,
-    dof_pitch: Constant<Bits<3>>,
-    dof_yaw: Constant<Bits<3>>,
+    dof_x: Constant<Bits<DOF_INDEX_BITS>>,
+    dof_y: Constant<Bits<DOF_INDEX_BITS>>,
+    dof_z: Constant<Bits<DOF_INDEX_BITS>>,
+    dof_roll: Constant<Bits<DOF_INDEX_BITS>>,
+    dof_pitch: Constant<Bits<DOF_INDEX_BITS>>,
+    dof_yaw: Constant<Bits<DOF_INDEX_BITS>>,
     bank_bit: Constant<Bits<POSE_ADDR_BITS>>,
     one11: Constant<Bits<SAMPLE_COUNT_BITS>>,
     zero11: Constant<Bits<SAMPLE_COUNT_BITS>>,

@@ -16,17 +16,27 @@
 pub mod cosim;
 
 use crate::prim::mul_wide::MulWide;
-use grip_model::fixed::{RATIO_BITS, SAMPLE_INDEX_BITS};
+use grip_model::fixed::{RATIO_BITS, SAMPLE_INDEX_BITS, SHARPNESS_BITS};
 use rust_hdl::prelude::*;
 
 /// Clocks from a push to its draw weight on the outputs.
 pub const LATENCY: u32 = 3;
+/// The multiplier's operands, signed (both non-negative): the gap `best - w` and beta.
+const GAP_SIGNED_BITS: usize = RATIO_BITS + 1;
+const SHARPNESS_SIGNED_BITS: usize = SHARPNESS_BITS + 1;
+/// `(best - w) beta` (below 2^25): halvings in Q.8.
+const PRODUCT_BITS: usize = RATIO_BITS + SHARPNESS_BITS;
+/// The fraction of a halving (`e & 255`, Q.8) and `512 - (e & 255)`.
+const PART_BITS: usize = 8;
+const FRACTION_BITS: usize = PART_BITS + 2;
+/// Whole halvings, `e >> 8`.
+const HALVING_BITS: usize = PRODUCT_BITS - 16;
 
 #[derive(LogicBlock)]
 pub struct DrawWeight {
     pub clock: Signal<In, Clock>,
     /// Resampling sharpness beta, 0..=255, taken with each push; 0 passes the weight through.
-    pub sharpness: Signal<In, Bits<8>>,
+    pub sharpness: Signal<In, Bits<SHARPNESS_BITS>>,
     /// Begin a load: the next push is the best sample (rank 0). Has priority over `push`.
     pub clear: Signal<In, Bit>,
     /// One sorted entry: the sample index and its weight (Q1.16, any 17-bit value).
@@ -40,7 +50,7 @@ pub struct DrawWeight {
     /// A push is still in the pipeline (the outputs of a load are not all out).
     pub busy: Signal<Out, Bit>,
     // (best - w) x beta, 18 x 9 bits signed (both operands non-negative), product < 2^25
-    mul: MulWide<18, 9, 25>,
+    mul: MulWide<GAP_SIGNED_BITS, SHARPNESS_SIGNED_BITS, PRODUCT_BITS>,
     best: DFF<Bits<RATIO_BITS>>,
     have_best: DFF<Bit>,
     v1: DFF<Bit>,
@@ -56,15 +66,15 @@ pub struct DrawWeight {
     pass2: DFF<Bit>,
     draw: DFF<Bits<RATIO_BITS>>,
     gap: Signal<Local, Bits<RATIO_BITS>>,
-    halvings: Signal<Local, Bits<9>>,
+    halvings: Signal<Local, Bits<HALVING_BITS>>,
     /// e & 255, the fraction of a halving.
-    part: Signal<Local, Bits<8>>,
-    fraction: Signal<Local, Bits<10>>,
+    part: Signal<Local, Bits<PART_BITS>>,
+    fraction: Signal<Local, Bits<FRACTION_BITS>>,
     mantissa: Signal<Local, Bits<RATIO_BITS>>,
     zero17: Constant<Bits<RATIO_BITS>>,
-    zero8: Constant<Bits<8>>,
-    c512: Constant<Bits<10>>,
-    c17: Constant<Bits<9>>,
+    zero8: Constant<Bits<SHARPNESS_BITS>>,
+    c512: Constant<Bits<FRACTION_BITS>>,
+    c17: Constant<Bits<HALVING_BITS>>,
 }
 
 impl Default for DrawWeight {
@@ -119,8 +129,8 @@ impl Logic for DrawWeight {
         if self.have_best.q.val() & (self.push_weight.val() <= self.best.q.val()) {
             self.gap.next = self.best.q.val() - self.push_weight.val();
         }
-        self.mul.a.next = bit_cast::<18, 17>(self.gap.val());
-        self.mul.b.next = bit_cast::<9, 8>(self.sharpness.val());
+        self.mul.a.next = bit_cast::<GAP_SIGNED_BITS, RATIO_BITS>(self.gap.val());
+        self.mul.b.next = bit_cast::<SHARPNESS_SIGNED_BITS, SHARPNESS_BITS>(self.sharpness.val());
         if self.clear.val() {
             self.have_best.d.next = false;
         } else if self.push.val() & !self.have_best.q.val() {
@@ -137,10 +147,11 @@ impl Logic for DrawWeight {
         self.w2.d.next = self.w1.q.val();
         self.pass2.d.next = self.pass1.q.val();
         // stage 2: e = p >> 8 on the product register; 2^(-e / 256) into the output register
-        self.halvings.next = self.mul.p.val().get_bits::<9>(16);
-        self.part.next = self.mul.p.val().get_bits::<8>(8);
-        self.fraction.next = self.c512.val() - bit_cast::<10, 8>(self.part.val());
-        self.mantissa.next = bit_cast::<17, 10>(self.fraction.val()) << 7;
+        self.halvings.next = self.mul.p.val().get_bits::<HALVING_BITS>(16);
+        self.part.next = self.mul.p.val().get_bits::<PART_BITS>(8);
+        self.fraction.next =
+            self.c512.val() - bit_cast::<FRACTION_BITS, PART_BITS>(self.part.val());
+        self.mantissa.next = bit_cast::<RATIO_BITS, FRACTION_BITS>(self.fraction.val()) << 7;
         if self.pass2.q.val() {
             self.draw.d.next = self.w2.q.val();
         } else if self.halvings.val() >= self.c17.val() {

@@ -12,7 +12,8 @@
 
 pub mod cosim;
 
-use crate::prim::dsp_mul::DspMul27x18;
+use crate::prim::dsp_mul::{DspMul27x18, A_BITS as DSP_A_BITS, B_BITS as DSP_B_BITS};
+use grip_model::fixed::RNG_STATE_BITS;
 use grip_model::rng::SQRT3_Q16;
 use rust_hdl::prelude::*;
 
@@ -22,8 +23,12 @@ pub const GAUSS_BITS: usize = 20;
 /// Clocks from a `step` to its deviate on `gauss` (the centred sum register, then the DSP's
 /// operand and product registers).
 pub const LATENCY: usize = 3;
-/// `-131070` in 19-bit two's complement: centres the sum of four 16-bit uniforms.
-pub const CENTRE_19: u64 = (1u64 << 19) - 131_070;
+/// A 16-bit uniform: half a stream word.
+const UNIFORM_BITS: usize = 16;
+/// The centred sum of four uniforms, two's complement (|s| <= 131070).
+const SUM_BITS: usize = UNIFORM_BITS + 3;
+/// `-131070` in [`SUM_BITS`]-bit two's complement: centres the sum of four 16-bit uniforms.
+pub const CENTRE_19: u64 = (1u64 << SUM_BITS) - 131_070;
 
 #[derive(LogicBlock)]
 pub struct GaussianRng {
@@ -32,28 +37,28 @@ pub struct GaussianRng {
     /// Load `seed` into the state (has priority over `step`).
     pub load: Signal<In, Bit>,
     /// Seed word (must not be 0: xorshift32 stays at 0).
-    pub seed: Signal<In, Bits<32>>,
+    pub seed: Signal<In, Bits<RNG_STATE_BITS>>,
     /// Advance two xorshift steps and start one Gaussian deviate.
     pub step: Signal<In, Bit>,
     /// Current xorshift32 state.
-    pub state: Signal<Out, Bits<32>>,
+    pub state: Signal<Out, Bits<RNG_STATE_BITS>>,
     /// The deviate of the step [`LATENCY`] clocks earlier (or of the last step before), Q.16
     /// two's complement (range +-3.46 sigma fits 20 bits).
     pub gauss: Signal<Out, Bits<GAUSS_BITS>>,
-    state_reg: DFF<Bits<32>>,
+    state_reg: DFF<Bits<RNG_STATE_BITS>>,
     /// The centred sum `s` of the last step.
-    centred: DFF<Bits<19>>,
+    centred: DFF<Bits<SUM_BITS>>,
     mul: DspMul27x18,
-    a1: Signal<Local, Bits<32>>,
-    a2: Signal<Local, Bits<32>>,
-    a: Signal<Local, Bits<32>>,
-    b1: Signal<Local, Bits<32>>,
-    b2: Signal<Local, Bits<32>>,
-    b: Signal<Local, Bits<32>>,
-    sum: Signal<Local, Bits<19>>,
-    centre: Constant<Bits<19>>,
-    fill: Constant<Bits<27>>,
-    scale: Constant<Bits<18>>,
+    a1: Signal<Local, Bits<RNG_STATE_BITS>>,
+    a2: Signal<Local, Bits<RNG_STATE_BITS>>,
+    a: Signal<Local, Bits<RNG_STATE_BITS>>,
+    b1: Signal<Local, Bits<RNG_STATE_BITS>>,
+    b2: Signal<Local, Bits<RNG_STATE_BITS>>,
+    b: Signal<Local, Bits<RNG_STATE_BITS>>,
+    sum: Signal<Local, Bits<SUM_BITS>>,
+    centre: Constant<Bits<SUM_BITS>>,
+    fill: Constant<Bits<DSP_A_BITS>>,
+    scale: Constant<Bits<DSP_B_BITS>>,
 }
 
 impl Default for GaussianRng {
@@ -76,7 +81,7 @@ impl Default for GaussianRng {
             b: Default::default(),
             sum: Default::default(),
             centre: Constant::new(CENTRE_19.to_bits()),
-            fill: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 19) - 1)).to_bits()),
+            fill: Constant::new((((1u64 << DSP_A_BITS) - 1) ^ ((1u64 << SUM_BITS) - 1)).to_bits()),
             scale: Constant::new((SQRT3_Q16 as u64).to_bits()),
         }
     }
@@ -96,11 +101,12 @@ impl Logic for GaussianRng {
         self.b.next = self.b2.val() ^ (self.b2.val() << 5);
         // four 16-bit uniforms, widened before they are added, less 131070 (modulo 2^19: the
         // centred sum lies in -131070..=131070)
-        self.sum.next = bit_cast::<19, 16>(self.a.val().get_bits::<16>(0))
-            + bit_cast::<19, 16>(self.a.val().get_bits::<16>(16))
-            + bit_cast::<19, 16>(self.b.val().get_bits::<16>(0))
-            + bit_cast::<19, 16>(self.b.val().get_bits::<16>(16))
-            + self.centre.val();
+        self.sum.next =
+            bit_cast::<SUM_BITS, UNIFORM_BITS>(self.a.val().get_bits::<UNIFORM_BITS>(0))
+                + bit_cast::<SUM_BITS, UNIFORM_BITS>(self.a.val().get_bits::<UNIFORM_BITS>(16))
+                + bit_cast::<SUM_BITS, UNIFORM_BITS>(self.b.val().get_bits::<UNIFORM_BITS>(0))
+                + bit_cast::<SUM_BITS, UNIFORM_BITS>(self.b.val().get_bits::<UNIFORM_BITS>(16))
+                + self.centre.val();
         if self.load.val() {
             self.state_reg.d.next = self.seed.val();
         } else if self.step.val() {
@@ -109,9 +115,10 @@ impl Logic for GaussianRng {
         }
         // s * 113512 on the DSP: s sign-extended to the 27-bit port, the constant on the 18-bit
         if self.centred.q.val().get_bit(18) {
-            self.mul.a.next = bit_cast::<27, 19>(self.centred.q.val()) | self.fill.val();
+            self.mul.a.next =
+                bit_cast::<DSP_A_BITS, SUM_BITS>(self.centred.q.val()) | self.fill.val();
         } else {
-            self.mul.a.next = bit_cast::<27, 19>(self.centred.q.val());
+            self.mul.a.next = bit_cast::<DSP_A_BITS, SUM_BITS>(self.centred.q.val());
         }
         self.mul.b.next = self.scale.val();
         self.state.next = self.state_reg.q.val();

@@ -16,20 +16,18 @@ use grip_model::fixed::{
 use grip_model::stimulus::SplitMix64;
 use rust_hdl::prelude::*;
 
-/// 32-bit lanes of a stream word.
-const LANES: usize = STREAM_LANES;
 /// Entries of the largest observation window.
 const WINDOW_ENTRIES: u32 = 1 << 16;
 /// Words per clock in the vectors: the inputs (take and reset, the word's lanes), then the
 /// expected outputs (the enables, the entry, the six lanes).
-const CLOCK_WORDS: usize = 1 + LANES + 2 + WIDE_LANES + NARROW_LANES;
+const CLOCK_WORDS: usize = 1 + STREAM_LANES + 2 + WIDE_LANES + NARROW_LANES;
 
 /// One clock's inputs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Input {
     pub take: bool,
     pub reset: bool,
-    pub word: [u32; LANES],
+    pub word: [u32; STREAM_LANES],
 }
 
 /// One case: the clocks of a stretch of the load stream.
@@ -71,7 +69,7 @@ impl Parser {
     }
 
     /// The word `w` taken: a header, or a payload word (`true`).
-    fn take(&mut self, w: &[u32; LANES]) -> bool {
+    fn take(&mut self, w: &[u32; STREAM_LANES]) -> bool {
         if self.left > 0 {
             self.left -= 1;
             self.entry += 1;
@@ -97,7 +95,7 @@ pub fn expected(cases: &[Case]) -> Vec<Vec<Output>> {
     let mut last = Input {
         take: false,
         reset: false,
-        word: [0; LANES],
+        word: [0; STREAM_LANES],
     };
     cases
         .iter()
@@ -130,7 +128,7 @@ pub fn expected(cases: &[Case]) -> Vec<Vec<Output>> {
 
 /// A segment of the stream: a header of `kind` for `count` words, then the payload.
 fn segment(rng: &mut SplitMix64, kind: u32, count: u32, clocks: &mut Vec<Input>, gaps: bool) {
-    let push = |rng: &mut SplitMix64, word: [u32; LANES], clocks: &mut Vec<Input>| {
+    let push = |rng: &mut SplitMix64, word: [u32; STREAM_LANES], clocks: &mut Vec<Input>| {
         // idle clocks before some words (the input word is not taken, but still registered)
         while gaps && rng.next_u64().is_multiple_of(4) {
             clocks.push(Input {
@@ -145,7 +143,7 @@ fn segment(rng: &mut SplitMix64, kind: u32, count: u32, clocks: &mut Vec<Input>,
             word,
         });
     };
-    let mut header: [u32; LANES] = std::array::from_fn(|_| rng.next_u64() as u32);
+    let mut header: [u32; STREAM_LANES] = std::array::from_fn(|_| rng.next_u64() as u32);
     header[0] = kind;
     header[1] = count;
     push(rng, header, clocks);
@@ -167,7 +165,7 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
         let mut clocks = vec![Input {
             take: false,
             reset: true,
-            word: [0; LANES],
+            word: [0; STREAM_LANES],
         }];
         segment(rng, 0, 0, &mut clocks, false);
         clocks
@@ -202,7 +200,7 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
                 clocks.push(Input {
                     take: false,
                     reset: true,
-                    word: [0; LANES],
+                    word: [0; STREAM_LANES],
                 });
                 segment(&mut rng, load_kind::OBSERVATION, 2, &mut clocks, true);
             }
@@ -223,7 +221,7 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
         clocks.push(Input {
             take: false,
             reset: false,
-            word: [0; LANES],
+            word: [0; STREAM_LANES],
         });
         v.push(Case { clocks });
     }
@@ -300,7 +298,7 @@ pub fn bench(cases: &[Case]) -> Bench {
             if probe.is_none() && c >= cases.len() / 2 {
                 // the middle case's first expected lane 0
                 probe = Some(Probe {
-                    entry: words + 1 + LANES + 2,
+                    entry: words + 1 + STREAM_LANES + 2,
                     bit: 0,
                     case: c,
                 });

@@ -15,6 +15,7 @@ pub mod cosim;
 
 use crate::axi::STREAM_BITS;
 use crate::blocks::depth_buffer::ADDR_BITS as WINDOW_ADDR_BITS;
+use crate::construct::{constant, defaults};
 use grip_host::regmap::load_kind;
 use grip_model::fixed::{
     ANGLE_BITS, LOAD_COUNT_BITS, MESH_INDEX_BITS, SAMPLE_INDEX_BITS, TRANSLATION_BITS,
@@ -77,10 +78,6 @@ pub struct LoadDecoder {
     kind_poses: Constant<Bits<KIND_BITS>>,
 }
 
-fn k<const N: usize>(v: u64) -> Constant<Bits<N>> {
-    Constant::new(v.to_bits())
-}
-
 impl Default for LoadDecoder {
     fn default() -> Self {
         LoadDecoder {
@@ -93,25 +90,25 @@ impl Default for LoadDecoder {
             window_we: Default::default(),
             pose_we: Default::default(),
             entry: Default::default(),
-            lane: (0..WIDE_LANES).map(|_| Default::default()).collect(),
-            lane16: (0..NARROW_LANES).map(|_| Default::default()).collect(),
+            lane: defaults(WIDE_LANES),
+            lane16: defaults(NARROW_LANES),
             active: Default::default(),
             kind: Default::default(),
             left: Default::default(),
             addr: Default::default(),
             took: Default::default(),
-            lane_q: (0..WIDE_LANES).map(|_| Default::default()).collect(),
-            lane16_q: (0..NARROW_LANES).map(|_| Default::default()).collect(),
+            lane_q: defaults(WIDE_LANES),
+            lane16_q: defaults(NARROW_LANES),
             payload: Default::default(),
             in_mesh: Default::default(),
             in_window: Default::default(),
             in_poses: Default::default(),
-            one: k(1),
-            zero: k(0),
-            kind_vertices: k(u64::from(load_kind::VERTICES)),
-            kind_triangles: k(u64::from(load_kind::TRIANGLES)),
-            kind_window: k(u64::from(load_kind::OBSERVATION)),
-            kind_poses: k(u64::from(load_kind::POSES)),
+            one: constant(1),
+            zero: constant(0),
+            kind_vertices: constant(u64::from(load_kind::VERTICES)),
+            kind_triangles: constant(u64::from(load_kind::TRIANGLES)),
+            kind_window: constant(u64::from(load_kind::OBSERVATION)),
+            kind_poses: constant(u64::from(load_kind::POSES)),
         }
     }
 }

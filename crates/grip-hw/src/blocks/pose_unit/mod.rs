@@ -23,6 +23,9 @@ use rust_hdl::prelude::*;
 pub const LAST_STEP: u64 = 21;
 /// Clocks from the start clock to the clock R is on the outputs (and `busy` is low).
 pub const CYCLES: u64 = LAST_STEP + 2;
+/// Width of the schedule's step counter.
+const STEP_BITS: usize = 5;
+const _: () = assert!(LAST_STEP < 1 << STEP_BITS);
 
 #[derive(LogicBlock)]
 pub struct PoseRotationSeq {
@@ -42,7 +45,7 @@ pub struct PoseRotationSeq {
     sincos: SinCos,
     mul: MulQ16,
     active: DFF<Bit>,
-    step: DFF<Bits<5>>,
+    step: DFF<Bits<STEP_BITS>>,
     l_roll: DFF<Bits<ANGLE_BITS>>,
     l_pitch: DFF<Bits<ANGLE_BITS>>,
     l_yaw: DFF<Bits<ANGLE_BITS>>,
@@ -75,30 +78,30 @@ pub struct PoseRotationSeq {
     o_r20: DFF<Bits<TRIG_BITS>>,
     o_r21: DFF<Bits<TRIG_BITS>>,
     o_r22: DFF<Bits<TRIG_BITS>>,
-    one5: Constant<Bits<5>>,
-    zero5: Constant<Bits<5>>,
-    last: Constant<Bits<5>>,
-    s0: Constant<Bits<5>>,
-    s1: Constant<Bits<5>>,
-    s2: Constant<Bits<5>>,
-    s3: Constant<Bits<5>>,
-    s4: Constant<Bits<5>>,
-    s5: Constant<Bits<5>>,
-    s6: Constant<Bits<5>>,
-    s7: Constant<Bits<5>>,
-    s8: Constant<Bits<5>>,
-    s9: Constant<Bits<5>>,
-    s10: Constant<Bits<5>>,
-    s11: Constant<Bits<5>>,
-    s12: Constant<Bits<5>>,
-    s13: Constant<Bits<5>>,
-    s14: Constant<Bits<5>>,
-    s15: Constant<Bits<5>>,
-    s16: Constant<Bits<5>>,
-    s17: Constant<Bits<5>>,
-    s18: Constant<Bits<5>>,
-    s19: Constant<Bits<5>>,
-    s20: Constant<Bits<5>>,
+    one5: Constant<Bits<STEP_BITS>>,
+    zero5: Constant<Bits<STEP_BITS>>,
+    last: Constant<Bits<STEP_BITS>>,
+    s0: Constant<Bits<STEP_BITS>>,
+    s1: Constant<Bits<STEP_BITS>>,
+    s2: Constant<Bits<STEP_BITS>>,
+    s3: Constant<Bits<STEP_BITS>>,
+    s4: Constant<Bits<STEP_BITS>>,
+    s5: Constant<Bits<STEP_BITS>>,
+    s6: Constant<Bits<STEP_BITS>>,
+    s7: Constant<Bits<STEP_BITS>>,
+    s8: Constant<Bits<STEP_BITS>>,
+    s9: Constant<Bits<STEP_BITS>>,
+    s10: Constant<Bits<STEP_BITS>>,
+    s11: Constant<Bits<STEP_BITS>>,
+    s12: Constant<Bits<STEP_BITS>>,
+    s13: Constant<Bits<STEP_BITS>>,
+    s14: Constant<Bits<STEP_BITS>>,
+    s15: Constant<Bits<STEP_BITS>>,
+    s16: Constant<Bits<STEP_BITS>>,
+    s17: Constant<Bits<STEP_BITS>>,
+    s18: Constant<Bits<STEP_BITS>>,
+    s19: Constant<Bits<STEP_BITS>>,
+    s20: Constant<Bits<STEP_BITS>>,
     zero18: Constant<Bits<TRIG_BITS>>,
 }
 

@@ -2,7 +2,7 @@
 //! Latency 2 clocks (the DSP's operand and product registers); the rounding add is combinational
 //! on the product register.
 
-use crate::prim::dsp_mul::DspMul27x18;
+use crate::prim::dsp_mul::{DspMul27x18, A_BITS as DSP_A_BITS, P_BITS as DSP_P_BITS};
 use grip_model::fixed::TRIG_BITS;
 use rust_hdl::prelude::*;
 
@@ -16,10 +16,10 @@ pub struct MulQ16 {
     /// rotation's operands are sines and cosines).
     pub p: Signal<Out, Bits<TRIG_BITS>>,
     dsp: DspMul27x18,
-    a_ext: Signal<Local, Bits<27>>,
-    rounded: Signal<Local, Bits<45>>,
-    sign_fill: Constant<Bits<27>>,
-    half: Constant<Bits<45>>,
+    a_ext: Signal<Local, Bits<DSP_A_BITS>>,
+    rounded: Signal<Local, Bits<DSP_P_BITS>>,
+    sign_fill: Constant<Bits<DSP_A_BITS>>,
+    half: Constant<Bits<DSP_P_BITS>>,
 }
 
 impl Default for MulQ16 {
@@ -32,7 +32,9 @@ impl Default for MulQ16 {
             dsp: Default::default(),
             a_ext: Default::default(),
             rounded: Default::default(),
-            sign_fill: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 18) - 1)).to_bits()),
+            sign_fill: Constant::new(
+                (((1u64 << DSP_A_BITS) - 1) ^ ((1u64 << TRIG_BITS) - 1)).to_bits(),
+            ),
             half: Constant::new((1u64 << 15).to_bits()),
         }
     }
@@ -44,13 +46,14 @@ impl Logic for MulQ16 {
         self.dsp.clock.next = self.clock.val();
         // sign-extend a to the DSP's 27-bit port: copy the sign into bits 26..18
         if self.a.val().get_bit(17) {
-            self.a_ext.next = bit_cast::<27, 18>(self.a.val()) | self.sign_fill.val();
+            self.a_ext.next =
+                bit_cast::<DSP_A_BITS, TRIG_BITS>(self.a.val()) | self.sign_fill.val();
         } else {
-            self.a_ext.next = bit_cast::<27, 18>(self.a.val());
+            self.a_ext.next = bit_cast::<DSP_A_BITS, TRIG_BITS>(self.a.val());
         }
         self.dsp.a.next = self.a_ext.val();
         self.dsp.b.next = self.b.val();
         self.rounded.next = self.dsp.p.val() + self.half.val();
-        self.p.next = self.rounded.val().get_bits::<18>(16);
+        self.p.next = self.rounded.val().get_bits::<TRIG_BITS>(16);
     }
 }

@@ -18,6 +18,11 @@ use rust_hdl::prelude::*;
 
 /// Clocks from an angle to its sine and cosine (the table read, the sign).
 pub const LATENCY: usize = 2;
+/// An index into the quarter wave, 0..=4096 (the stored words are 0..4096).
+const QUARTER_INDEX_BITS: usize = 13;
+/// An address of the stored quarter wave (4,096 words).
+const TABLE_ADDRESS_BITS: usize = QUARTER_INDEX_BITS - 1;
+const _: () = assert!(SINE_TABLE_LEN == (1 << TABLE_ADDRESS_BITS) + 1);
 
 #[derive(LogicBlock)]
 pub struct SinCos {
@@ -29,7 +34,7 @@ pub struct SinCos {
     /// cos(angle) of two clocks earlier, Q2.16.
     pub cos: Signal<Out, Bits<TRIG_BITS>>,
     /// T[0..4096]; port A reads for sin, port B for cos.
-    rom: SharedPortRam<18, 12>,
+    rom: SharedPortRam<TRIG_BITS, TABLE_ADDRESS_BITS>,
     neg_sin: DFF<Bit>,
     neg_cos: DFF<Bit>,
     /// The read was of index 4096 (T[4096] = 2^16, not stored).
@@ -38,15 +43,15 @@ pub struct SinCos {
     out_sin: DFF<Bits<TRIG_BITS>>,
     out_cos: DFF<Bits<TRIG_BITS>>,
     k: Signal<Local, Bits<ANGLE_BITS>>,
-    idx: Signal<Local, Bits<13>>,
-    mirrored: Signal<Local, Bits<13>>,
-    sin_index: Signal<Local, Bits<13>>,
-    cos_index: Signal<Local, Bits<13>>,
+    idx: Signal<Local, Bits<QUARTER_INDEX_BITS>>,
+    mirrored: Signal<Local, Bits<QUARTER_INDEX_BITS>>,
+    sin_index: Signal<Local, Bits<QUARTER_INDEX_BITS>>,
+    cos_index: Signal<Local, Bits<QUARTER_INDEX_BITS>>,
     sin_word: Signal<Local, Bits<TRIG_BITS>>,
     cos_word: Signal<Local, Bits<TRIG_BITS>>,
     two: Constant<Bits<ANGLE_BITS>>,
-    low12: Constant<Bits<13>>,
-    quarter: Constant<Bits<13>>,
+    low12: Constant<Bits<QUARTER_INDEX_BITS>>,
+    quarter: Constant<Bits<QUARTER_INDEX_BITS>>,
     unit: Constant<Bits<TRIG_BITS>>,
     zero: Constant<Bits<TRIG_BITS>>,
 }
@@ -94,7 +99,7 @@ impl Logic for SinCos {
         self.rom.write_data_a.next = self.zero.val();
         // the rounded 14-bit angle: bits [15:2] of a + 2 (mod 2^16)
         self.k.next = self.angle.val() + self.two.val();
-        self.idx.next = self.k.val().get_bits::<13>(2) & self.low12.val();
+        self.idx.next = self.k.val().get_bits::<QUARTER_INDEX_BITS>(2) & self.low12.val();
         self.mirrored.next = self.quarter.val() - self.idx.val();
         if self.k.val().get_bit(14) {
             self.sin_index.next = self.mirrored.val();
@@ -103,8 +108,8 @@ impl Logic for SinCos {
             self.sin_index.next = self.idx.val();
             self.cos_index.next = self.mirrored.val();
         }
-        self.rom.address_a.next = self.sin_index.val().get_bits::<12>(0);
-        self.rom.address_b.next = self.cos_index.val().get_bits::<12>(0);
+        self.rom.address_a.next = self.sin_index.val().get_bits::<TABLE_ADDRESS_BITS>(0);
+        self.rom.address_b.next = self.cos_index.val().get_bits::<TABLE_ADDRESS_BITS>(0);
         self.one_sin.d.next = self.sin_index.val().get_bit(12);
         self.one_cos.d.next = self.cos_index.val().get_bit(12);
         self.neg_sin.d.next = self.k.val().get_bit(15);

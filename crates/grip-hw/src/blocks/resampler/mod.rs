@@ -22,9 +22,11 @@
 
 pub mod cosim;
 
-use crate::prim::mul_hi::MulHi32x28;
+use crate::prim::mul_hi::{self, MulHi32x28};
 use crate::prim::sync_ram::SyncRam;
-use grip_model::fixed::{RATIO_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS};
+use grip_model::fixed::{
+    CDF_BITS, RATIO_BITS, RNG_STATE_BITS, SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS,
+};
 use rust_hdl::prelude::*;
 
 /// Largest M.
@@ -33,6 +35,13 @@ pub const CAPACITY: usize = grip_model::fixed::HW_MAX_SAMPLES;
 pub const STEP: usize = 32;
 /// Clocks a draw spends beyond the model's read count.
 pub const DRAW_OVERHEAD: u64 = 5;
+/// An entry of the coarse threshold table, 0..CAPACITY / STEP.
+const TABLE_INDEX_BITS: usize = SAMPLE_INDEX_BITS - STEP.trailing_zeros() as usize;
+/// A table entry plus one, 1..=CAPACITY / STEP.
+const TABLE_COUNT_BITS: usize = TABLE_INDEX_BITS + 1;
+const _: () = assert!(STEP.is_power_of_two() && CAPACITY / STEP == 1 << TABLE_INDEX_BITS);
+// the draw multiplies a stream word by the CDF total
+const _: () = assert!(mul_hi::A_BITS == RNG_STATE_BITS && mul_hi::B_BITS == CDF_BITS);
 
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
 pub enum ResampleState {
@@ -68,7 +77,7 @@ pub struct Resampler {
     pub push_weight: Signal<In, Bits<RATIO_BITS>>,
     /// Load the resampling stream's state.
     pub seed_load: Signal<In, Bit>,
-    pub seed: Signal<In, Bits<32>>,
+    pub seed: Signal<In, Bits<RNG_STATE_BITS>>,
     /// Draw M parents (ignored while busy).
     pub start: Signal<In, Bit>,
     pub busy: Signal<Out, Bit>,
@@ -76,36 +85,36 @@ pub struct Resampler {
     pub parent_valid: Signal<Out, Bit>,
     pub parent: Signal<Out, Bits<SAMPLE_INDEX_BITS>>,
     /// The CDF total of the load (M when every weight was zero).
-    pub total: Signal<Out, Bits<28>>,
+    pub total: Signal<Out, Bits<CDF_BITS>>,
     /// The stream's state.
-    pub state_word: Signal<Out, Bits<32>>,
-    cdf: SyncRam<28, 10>,
-    order: SyncRam<10, 10>,
-    thresholds: SyncRam<28, 5>,
+    pub state_word: Signal<Out, Bits<RNG_STATE_BITS>>,
+    cdf: SyncRam<CDF_BITS, SAMPLE_INDEX_BITS>,
+    order: SyncRam<SAMPLE_INDEX_BITS, SAMPLE_INDEX_BITS>,
+    thresholds: SyncRam<CDF_BITS, TABLE_INDEX_BITS>,
     mul: MulHi32x28,
     state: DFF<ResampleState>,
-    rng: DFF<Bits<32>>,
-    acc: DFF<Bits<28>>,
+    rng: DFF<Bits<RNG_STATE_BITS>>,
+    acc: DFF<Bits<CDF_BITS>>,
     nonzero: DFF<Bit>,
     k_load: DFF<Bits<SAMPLE_INDEX_BITS>>,
-    t: DFF<Bits<5>>,
+    t: DFF<Bits<TABLE_INDEX_BITS>>,
     k: DFF<Bits<SAMPLE_INDEX_BITS>>,
     slot: DFF<Bits<SAMPLE_INDEX_BITS>>,
-    x1: Signal<Local, Bits<32>>,
-    x2: Signal<Local, Bits<32>>,
-    x3: Signal<Local, Bits<32>>,
-    sum: Signal<Local, Bits<28>>,
+    x1: Signal<Local, Bits<RNG_STATE_BITS>>,
+    x2: Signal<Local, Bits<RNG_STATE_BITS>>,
+    x3: Signal<Local, Bits<RNG_STATE_BITS>>,
+    sum: Signal<Local, Bits<CDF_BITS>>,
     last: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
-    total_local: Signal<Local, Bits<28>>,
+    total_local: Signal<Local, Bits<CDF_BITS>>,
     /// The total, registered for the multiplier (steady from the last push on).
-    total_q: DFF<Bits<28>>,
-    t_next: Signal<Local, Bits<5>>,
+    total_q: DFF<Bits<CDF_BITS>>,
+    t_next: Signal<Local, Bits<TABLE_INDEX_BITS>>,
     k_next: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
-    t_plus_one: Signal<Local, Bits<6>>,
+    t_plus_one: Signal<Local, Bits<TABLE_COUNT_BITS>>,
     k_plus_one: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
     uniform_threshold: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
-    threshold: Signal<Local, Bits<28>>,
-    cumulative: Signal<Local, Bits<28>>,
+    threshold: Signal<Local, Bits<CDF_BITS>>,
+    cumulative: Signal<Local, Bits<CDF_BITS>>,
     /// This step's threshold, this sample's cumulative weight, is at most the draw.
     below_threshold: Signal<Local, Bit>,
     below_cumulative: Signal<Local, Bit>,
@@ -113,7 +122,7 @@ pub struct Resampler {
     below_next: Signal<Local, Bit>,
     k_next2: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
     k_plus_two: Signal<Local, Bits<SAMPLE_COUNT_BITS>>,
-    cumulative_next: Signal<Local, Bits<28>>,
+    cumulative_next: Signal<Local, Bits<CDF_BITS>>,
     /// `cdf[k] <= r` (or its uniform value), registered a clock before the scan decides on it.
     le: DFF<Bit>,
     step_start: Signal<Local, Bits<SAMPLE_INDEX_BITS>>,
@@ -122,13 +131,13 @@ pub struct Resampler {
     slot_is_last: Signal<Local, Bit>,
     step_mask: Constant<Bits<SAMPLE_INDEX_BITS>>,
     zero_w: Constant<Bits<RATIO_BITS>>,
-    zero28: Constant<Bits<28>>,
+    zero28: Constant<Bits<CDF_BITS>>,
     zero10: Constant<Bits<SAMPLE_INDEX_BITS>>,
-    zero5: Constant<Bits<5>>,
+    zero5: Constant<Bits<TABLE_INDEX_BITS>>,
     one10: Constant<Bits<SAMPLE_INDEX_BITS>>,
     one11: Constant<Bits<SAMPLE_COUNT_BITS>>,
-    one5: Constant<Bits<5>>,
-    one6: Constant<Bits<6>>,
+    one5: Constant<Bits<TABLE_INDEX_BITS>>,
+    one6: Constant<Bits<TABLE_COUNT_BITS>>,
     last_word: Constant<Bits<SAMPLE_INDEX_BITS>>,
 }
 
@@ -215,19 +224,19 @@ impl Logic for Resampler {
         if self.nonzero.q.val() {
             self.total_local.next = self.acc.q.val();
         } else {
-            self.total_local.next = bit_cast::<28, 11>(self.samples.val());
+            self.total_local.next = bit_cast::<CDF_BITS, SAMPLE_COUNT_BITS>(self.samples.val());
         }
         self.total.next = self.total_local.val();
         self.state_word.next = self.rng.q.val();
         // loading: cumulative weights, order, every STEP-th sum and the last into the table
-        self.sum.next = self.acc.q.val() + bit_cast::<28, 17>(self.push_weight.val());
+        self.sum.next = self.acc.q.val() + bit_cast::<CDF_BITS, RATIO_BITS>(self.push_weight.val());
         self.cdf.write_address.next = self.k_load.q.val();
         self.cdf.write_data.next = self.sum.val();
         self.cdf.write_enable.next = false;
         self.order.write_address.next = self.k_load.q.val();
         self.order.write_data.next = self.push_index.val();
         self.order.write_enable.next = false;
-        self.thresholds.write_address.next = self.k_load.q.val().get_bits::<5>(5);
+        self.thresholds.write_address.next = self.k_load.q.val().get_bits::<TABLE_INDEX_BITS>(5);
         self.thresholds.write_data.next = self.sum.val();
         self.thresholds.write_enable.next = false;
         if self.clear.val() {
@@ -238,7 +247,8 @@ impl Logic for Resampler {
             self.cdf.write_enable.next = true;
             self.order.write_enable.next = true;
             if ((self.k_load.q.val() & self.step_mask.val()) == self.step_mask.val())
-                | (bit_cast::<11, 10>(self.k_load.q.val()) == self.last.val())
+                | (bit_cast::<SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS>(self.k_load.q.val())
+                    == self.last.val())
             {
                 self.thresholds.write_enable.next = true;
             }
@@ -257,22 +267,26 @@ impl Logic for Resampler {
         self.mul.b.next = self.total_q.q.val();
         self.t_next.next = self.t.q.val() + self.one5.val();
         self.k_next.next = self.k.q.val() + self.one10.val();
-        self.step_start.next = bit_cast::<10, 5>(self.t.q.val()) << 5;
+        self.step_start.next = bit_cast::<SAMPLE_INDEX_BITS, TABLE_INDEX_BITS>(self.t.q.val()) << 5;
         // the implicit all-zero thresholds: min(32 (t + 1), M) and k + 1
         // k + 1 needs 11 bits at k = 1023
-        self.k_plus_one.next = bit_cast::<11, 10>(self.k.q.val()) + self.one11.val();
-        self.t_plus_one.next = bit_cast::<6, 5>(self.t.q.val()) + self.one6.val();
-        self.uniform_threshold.next = bit_cast::<11, 6>(self.t_plus_one.val()) << 5;
+        self.k_plus_one.next =
+            bit_cast::<SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS>(self.k.q.val()) + self.one11.val();
+        self.t_plus_one.next =
+            bit_cast::<TABLE_COUNT_BITS, TABLE_INDEX_BITS>(self.t.q.val()) + self.one6.val();
+        self.uniform_threshold.next =
+            bit_cast::<SAMPLE_COUNT_BITS, TABLE_COUNT_BITS>(self.t_plus_one.val()) << 5;
         // the uniform threshold and cumulative weight, compared apart from the RAMs' words so
         // that the RAM reads go through one compare and one select
         if self.uniform_threshold.val() > self.samples.val() {
-            self.threshold.next = bit_cast::<28, 11>(self.samples.val());
+            self.threshold.next = bit_cast::<CDF_BITS, SAMPLE_COUNT_BITS>(self.samples.val());
         } else {
-            self.threshold.next = bit_cast::<28, 11>(self.uniform_threshold.val());
+            self.threshold.next =
+                bit_cast::<CDF_BITS, SAMPLE_COUNT_BITS>(self.uniform_threshold.val());
         }
-        self.cumulative.next = bit_cast::<28, 11>(self.k_plus_one.val());
+        self.cumulative.next = bit_cast::<CDF_BITS, SAMPLE_COUNT_BITS>(self.k_plus_one.val());
         self.k_plus_two.next = self.k_plus_one.val() + self.one11.val();
-        self.cumulative_next.next = bit_cast::<28, 11>(self.k_plus_two.val());
+        self.cumulative_next.next = bit_cast::<CDF_BITS, SAMPLE_COUNT_BITS>(self.k_plus_two.val());
         self.k_next2.next = self.k_next.val() + self.one10.val();
         if self.nonzero.q.val() {
             self.below_threshold.next = self.thresholds.read_data.val() <= self.mul.hi.val();
@@ -284,11 +298,14 @@ impl Logic for Resampler {
             self.below_cumulative.next = self.cumulative.val() <= self.mul.hi.val();
             self.below_next.next = self.cumulative_next.val() <= self.mul.hi.val();
         }
-        self.k_is_last.next = (bit_cast::<11, 10>(self.k.q.val()) == self.last.val())
+        self.k_is_last.next = (bit_cast::<SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS>(self.k.q.val())
+            == self.last.val())
             | (self.k.q.val() == self.last_word.val());
-        self.t_is_last.next = self.t.q.val() == self.last.val().get_bits::<5>(5);
-        self.slot_is_last.next = (bit_cast::<11, 10>(self.slot.q.val()) == self.last.val())
-            | (self.slot.q.val() == self.last_word.val());
+        self.t_is_last.next = self.t.q.val() == self.last.val().get_bits::<TABLE_INDEX_BITS>(5);
+        self.slot_is_last.next =
+            (bit_cast::<SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS>(self.slot.q.val())
+                == self.last.val())
+                | (self.slot.q.val() == self.last_word.val());
         self.thresholds.read_address.next = self.t_next.val();
         self.cdf.read_address.next = self.k_next.val();
         self.order.read_address.next = self.k.q.val();

@@ -11,6 +11,7 @@
 
 pub mod cosim;
 
+use crate::construct::defaults;
 use crate::prim::kept_copies::KeptCopies;
 use rust_hdl::prelude::*;
 
@@ -62,12 +63,12 @@ impl ResetHold {
             axi_live: Default::default(),
             holding: Default::default(),
             unit_reset: Default::default(),
-            core_reset: (0..cores).map(|_| Default::default()).collect(),
+            core_reset: defaults(cores),
             sampling_reset: Default::default(),
             in_reset_q: Default::default(),
             hold: Default::default(),
             unit_q: Default::default(),
-            core_q: (0..cores).map(|_| Default::default()).collect(),
+            core_q: defaults(cores),
             sampling_q: Default::default(),
             hold_clocks: Constant::new(RESET_HOLD_CLOCKS.to_bits()),
             zero: Constant::new(0u64.to_bits()),

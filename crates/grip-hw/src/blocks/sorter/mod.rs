@@ -26,6 +26,11 @@ use rust_hdl::prelude::*;
 
 /// Largest M.
 pub const CAPACITY: usize = grip_model::fixed::HW_MAX_SAMPLES;
+/// The key's low and high digits (the key is a weight's width).
+const LOW_DIGIT_BITS: usize = 9;
+const HIGH_DIGIT_BITS: usize = RATIO_BITS - LOW_DIGIT_BITS;
+/// An entry of the scatter buffers: the sample index above the key.
+const ENTRY_BITS: usize = SAMPLE_INDEX_BITS + RATIO_BITS;
 
 /// Clocks from the `start` clock to the clock in which `done` is high, for M samples.
 pub fn sort_cycles(m: usize) -> u64 {
@@ -76,20 +81,20 @@ pub struct Sorter {
     pub rank: Signal<In, Bits<SAMPLE_INDEX_BITS>>,
     pub index: Signal<Out, Bits<SAMPLE_INDEX_BITS>>,
     pub weight: Signal<Out, Bits<RATIO_BITS>>,
-    wram: SyncRam<17, 10>,
-    buf_a: SyncRam<27, 10>,
-    buf_b: SyncRam<27, 10>,
-    hist_lo: SyncRam<11, 9>,
-    hist_hi: SyncRam<11, 8>,
+    wram: SyncRam<RATIO_BITS, SAMPLE_INDEX_BITS>,
+    buf_a: SyncRam<ENTRY_BITS, SAMPLE_INDEX_BITS>,
+    buf_b: SyncRam<ENTRY_BITS, SAMPLE_INDEX_BITS>,
+    hist_lo: SyncRam<SAMPLE_COUNT_BITS, LOW_DIGIT_BITS>,
+    hist_hi: SyncRam<SAMPLE_COUNT_BITS, HIGH_DIGIT_BITS>,
     state: DFF<SortState>,
     /// Second clock of an entry (the histogram read-modify-write).
     phase: DFF<Bit>,
     i: DFF<Bits<SAMPLE_INDEX_BITS>>,
     j: DFF<Bits<SAMPLE_INDEX_BITS>>,
     key_reg: DFF<Bits<RATIO_BITS>>,
-    entry_reg: DFF<Bits<27>>,
+    entry_reg: DFF<Bits<ENTRY_BITS>>,
     /// The high-digit pass's next entry of buffer A, read a clock ahead.
-    ahead: DFF<Bits<27>>,
+    ahead: DFF<Bits<ENTRY_BITS>>,
     /// The count's and the low-digit pass's next key, read a clock ahead.
     key_ahead: DFF<Bits<RATIO_BITS>>,
     acc_lo: DFF<Bits<SAMPLE_COUNT_BITS>>,
@@ -172,7 +177,8 @@ impl Logic for Sorter {
         clock!(self, clock, wram, buf_a, buf_b, hist_lo, hist_hi);
         self.last.d.next = self.samples.val() - self.one11.val();
         // the last entry is M - 1, or the last word when M exceeds the capacity
-        self.is_last.next = (bit_cast::<11, 10>(self.i.q.val()) == self.last.q.val())
+        self.is_last.next = (bit_cast::<SAMPLE_COUNT_BITS, SAMPLE_INDEX_BITS>(self.i.q.val())
+            == self.last.q.val())
             | (self.i.q.val() == self.last_word.val());
         self.next_i.next = self.i.q.val() + self.one10.val();
         self.key.next = self.wram.read_data.val() ^ self.key_mask.val();
@@ -182,8 +188,9 @@ impl Logic for Sorter {
         self.wram.write_data.next = self.w_data.val();
         self.wram.write_enable.next = self.w_we.val();
         self.buf_b.read_address.next = self.rank.val();
-        self.index.next = self.buf_b.read_data.val().get_bits::<10>(17);
-        self.weight.next = self.buf_b.read_data.val().get_bits::<17>(0) ^ self.key_mask.val();
+        self.index.next = self.buf_b.read_data.val().get_bits::<SAMPLE_INDEX_BITS>(17);
+        self.weight.next =
+            self.buf_b.read_data.val().get_bits::<RATIO_BITS>(0) ^ self.key_mask.val();
         // defaults: no internal writes, reads at the current entry
         self.wram.read_address.next = self.i.q.val();
         self.buf_a.read_address.next = self.i.q.val();
@@ -193,10 +200,10 @@ impl Logic for Sorter {
         self.buf_b.write_address.next = self.zero10.val();
         self.buf_b.write_data.next = self.entry_reg.q.val();
         self.buf_b.write_enable.next = false;
-        self.hist_lo.read_address.next = self.key_ahead.q.val().get_bits::<9>(0);
-        self.hist_hi.read_address.next = self.key_ahead.q.val().get_bits::<8>(9);
-        self.hist_lo.write_address.next = self.key_reg.q.val().get_bits::<9>(0);
-        self.hist_hi.write_address.next = self.key_reg.q.val().get_bits::<8>(9);
+        self.hist_lo.read_address.next = self.key_ahead.q.val().get_bits::<LOW_DIGIT_BITS>(0);
+        self.hist_hi.read_address.next = self.key_ahead.q.val().get_bits::<HIGH_DIGIT_BITS>(9);
+        self.hist_lo.write_address.next = self.key_reg.q.val().get_bits::<LOW_DIGIT_BITS>(0);
+        self.hist_hi.write_address.next = self.key_reg.q.val().get_bits::<HIGH_DIGIT_BITS>(9);
         self.hist_lo.write_data.next = self.hist_lo.read_data.val() + self.one11.val();
         self.hist_hi.write_data.next = self.hist_hi.read_data.val() + self.one11.val();
         self.hist_lo.write_enable.next = false;
@@ -217,8 +224,8 @@ impl Logic for Sorter {
                 }
             }
             SortState::Clear => {
-                self.hist_lo.write_address.next = self.j.q.val().get_bits::<9>(0);
-                self.hist_hi.write_address.next = self.j.q.val().get_bits::<8>(0);
+                self.hist_lo.write_address.next = self.j.q.val().get_bits::<LOW_DIGIT_BITS>(0);
+                self.hist_hi.write_address.next = self.j.q.val().get_bits::<HIGH_DIGIT_BITS>(0);
                 self.hist_lo.write_data.next = self.zero11.val();
                 self.hist_hi.write_data.next = self.zero11.val();
                 self.hist_lo.write_enable.next = true;
@@ -261,10 +268,10 @@ impl Logic for Sorter {
             }
             SortState::Prefix => {
                 // read bucket j while bucket j - 1 (read the clock before) takes its offset
-                self.hist_lo.read_address.next = self.j.q.val().get_bits::<9>(0);
-                self.hist_hi.read_address.next = self.j.q.val().get_bits::<8>(0);
-                self.hist_lo.write_address.next = self.j_prev.val().get_bits::<9>(0);
-                self.hist_hi.write_address.next = self.j_prev.val().get_bits::<8>(0);
+                self.hist_lo.read_address.next = self.j.q.val().get_bits::<LOW_DIGIT_BITS>(0);
+                self.hist_hi.read_address.next = self.j.q.val().get_bits::<HIGH_DIGIT_BITS>(0);
+                self.hist_lo.write_address.next = self.j_prev.val().get_bits::<LOW_DIGIT_BITS>(0);
+                self.hist_hi.write_address.next = self.j_prev.val().get_bits::<HIGH_DIGIT_BITS>(0);
                 self.hist_lo.write_data.next = self.acc_lo.q.val();
                 self.hist_hi.write_data.next = self.acc_hi.q.val();
                 if self.j.q.val() != self.zero10.val() {
@@ -296,9 +303,14 @@ impl Logic for Sorter {
                 } else {
                     self.key_ahead.d.next = self.key.val();
                     // the offset of the key's low digit: place the entry, bump the offset
-                    self.buf_a.write_address.next = self.hist_lo.read_data.val().get_bits::<10>(0);
-                    self.buf_a.write_data.next = (bit_cast::<27, 10>(self.i.q.val()) << 17)
-                        | bit_cast::<27, 17>(self.key_reg.q.val());
+                    self.buf_a.write_address.next = self
+                        .hist_lo
+                        .read_data
+                        .val()
+                        .get_bits::<SAMPLE_INDEX_BITS>(0);
+                    self.buf_a.write_data.next =
+                        (bit_cast::<ENTRY_BITS, SAMPLE_INDEX_BITS>(self.i.q.val()) << 17)
+                            | bit_cast::<ENTRY_BITS, RATIO_BITS>(self.key_reg.q.val());
                     self.buf_a.write_enable.next = true;
                     self.hist_lo.write_enable.next = true;
                     self.phase.d.next = false;
@@ -323,14 +335,19 @@ impl Logic for Sorter {
             SortState::ScatterHi => {
                 // entry i is in `ahead`; entry i + 1 is read meanwhile, into `ahead` at phase 1
                 self.buf_a.read_address.next = self.next_i.val();
-                self.hist_hi.read_address.next = self.ahead.q.val().get_bits::<8>(9);
-                self.hist_hi.write_address.next = self.entry_reg.q.val().get_bits::<8>(9);
+                self.hist_hi.read_address.next = self.ahead.q.val().get_bits::<HIGH_DIGIT_BITS>(9);
+                self.hist_hi.write_address.next =
+                    self.entry_reg.q.val().get_bits::<HIGH_DIGIT_BITS>(9);
                 if !self.phase.q.val() {
                     self.entry_reg.d.next = self.ahead.q.val();
                     self.phase.d.next = true;
                 } else {
                     self.ahead.d.next = self.buf_a.read_data.val();
-                    self.buf_b.write_address.next = self.hist_hi.read_data.val().get_bits::<10>(0);
+                    self.buf_b.write_address.next = self
+                        .hist_hi
+                        .read_data
+                        .val()
+                        .get_bits::<SAMPLE_INDEX_BITS>(0);
                     self.buf_b.write_enable.next = true;
                     self.hist_hi.write_enable.next = true;
                     self.phase.d.next = false;

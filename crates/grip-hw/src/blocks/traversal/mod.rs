@@ -27,15 +27,16 @@ pub mod cosim;
 pub mod precompute_slot;
 pub mod walker;
 
-use self::precompute_slot::PrecomputeSlot;
+use self::precompute_slot::{PrecomputeSlot, OFFSET_BITS};
 pub use self::precompute_slot::{PRE_CLOCKS, START_GAP};
 use self::walker::Walker;
-use crate::blocks::depth_divider::DepthDivider;
+use crate::blocks::depth_divider::{DepthDivider, TAG_BITS};
 use crate::blocks::triangle_setup::bus::SetupIn;
+use crate::construct::defaults;
 use crate::prim::kept_copies::KeptCopies;
 use crate::prim::mul_wide::MulWide;
 use crate::prim::sext::Sext;
-use grip_model::fixed::{EDGE_DELTA_BITS, EDGE_VALUE_BITS, PIXEL_BITS};
+use grip_model::fixed::{DEPTH_BITS, EDGE_DELTA_BITS, EDGE_VALUE_BITS, PIXEL_BITS, RECIP_BITS};
 use rust_hdl::prelude::*;
 
 /// Copies of `take`, one per group of the slots' results the walker's next triangle selects:
@@ -49,6 +50,17 @@ pub const SLOTS: usize = 3;
 /// The perspective-correct depth's running sums and their steps (`s00`, `ds`, `dsy`, the
 /// accumulator): two's complement, wide enough never to wrap over a frame.
 pub const DEPTH_SUM_BITS: usize = 64;
+/// A slot's number (the loads' `fill` and the walker's `take`).
+const SLOT_INDEX_BITS: usize = 2;
+/// An edge-value product `(16 i - xa) dy`, two's complement.
+const EDGE_PRODUCT_BITS: usize = OFFSET_BITS + EDGE_DELTA_BITS;
+/// A reciprocal as a signed multiplier operand.
+const RECIP_SIGNED_BITS: usize = RECIP_BITS + 1;
+/// A step product of S, `dy w`, two's complement.
+const STEP_PRODUCT_BITS: usize = EDGE_DELTA_BITS + RECIP_SIGNED_BITS;
+/// A start-value product of S, `E w`, two's complement.
+const START_PRODUCT_BITS: usize = EDGE_VALUE_BITS + RECIP_SIGNED_BITS;
+const _: () = assert!(SLOTS <= 1 << SLOT_INDEX_BITS);
 // the loads' `fill` counter and the walker's select by the two copies of `take` are written out
 // for three slots
 const _: () = assert!(SLOTS == 3);
@@ -95,56 +107,56 @@ pub struct Traversal {
     pub frag_valid: Signal<Out, Bit>,
     pub frag_i: Signal<Out, Bits<PIXEL_BITS>>,
     pub frag_j: Signal<Out, Bits<PIXEL_BITS>>,
-    pub frag_depth: Signal<Out, Bits<16>>,
+    pub frag_depth: Signal<Out, Bits<DEPTH_BITS>>,
     // the precompute slots, the next to load and the next for the walker, the last loads
     slots: Vec<PrecomputeSlot>,
-    fill: DFF<Bits<2>>,
-    take: DFF<Bits<2>>,
+    fill: DFF<Bits<SLOT_INDEX_BITS>>,
+    take: DFF<Bits<SLOT_INDEX_BITS>>,
     loaded1: DFF<Bit>,
     loaded2: DFF<Bit>,
     fill_idle: Signal<Local, Bit>,
     // the shared multipliers and their operands (from the slot whose turn it is)
-    f_ox0: Signal<Local, Bits<18>>,
-    f_oy0: Signal<Local, Bits<18>>,
+    f_ox0: Signal<Local, Bits<OFFSET_BITS>>,
+    f_oy0: Signal<Local, Bits<OFFSET_BITS>>,
     f_dx0: Signal<Local, Bits<EDGE_DELTA_BITS>>,
     f_dy0: Signal<Local, Bits<EDGE_DELTA_BITS>>,
-    f_w0: Signal<Local, Bits<25>>,
-    mx0: MulWide<18, 17, 35>,
-    my0: MulWide<18, 17, 35>,
-    mwdy0: MulWide<17, 26, 43>,
-    mwdx0: MulWide<17, 26, 43>,
-    mx36_0: Sext<35, 36>,
-    my36_0: Sext<35, 36>,
-    wdy64_0: Sext<43, 64>,
-    wdx64_0: Sext<43, 64>,
-    f_ox1: Signal<Local, Bits<18>>,
-    f_oy1: Signal<Local, Bits<18>>,
+    f_w0: Signal<Local, Bits<RECIP_BITS>>,
+    mx0: MulWide<OFFSET_BITS, EDGE_DELTA_BITS, EDGE_PRODUCT_BITS>,
+    my0: MulWide<OFFSET_BITS, EDGE_DELTA_BITS, EDGE_PRODUCT_BITS>,
+    mwdy0: MulWide<EDGE_DELTA_BITS, RECIP_SIGNED_BITS, STEP_PRODUCT_BITS>,
+    mwdx0: MulWide<EDGE_DELTA_BITS, RECIP_SIGNED_BITS, STEP_PRODUCT_BITS>,
+    mx36_0: Sext<EDGE_PRODUCT_BITS, EDGE_VALUE_BITS>,
+    my36_0: Sext<EDGE_PRODUCT_BITS, EDGE_VALUE_BITS>,
+    wdy64_0: Sext<STEP_PRODUCT_BITS, DEPTH_SUM_BITS>,
+    wdx64_0: Sext<STEP_PRODUCT_BITS, DEPTH_SUM_BITS>,
+    f_ox1: Signal<Local, Bits<OFFSET_BITS>>,
+    f_oy1: Signal<Local, Bits<OFFSET_BITS>>,
     f_dx1: Signal<Local, Bits<EDGE_DELTA_BITS>>,
     f_dy1: Signal<Local, Bits<EDGE_DELTA_BITS>>,
-    f_w1: Signal<Local, Bits<25>>,
-    mx1: MulWide<18, 17, 35>,
-    my1: MulWide<18, 17, 35>,
-    mwdy1: MulWide<17, 26, 43>,
-    mwdx1: MulWide<17, 26, 43>,
-    mx36_1: Sext<35, 36>,
-    my36_1: Sext<35, 36>,
-    wdy64_1: Sext<43, 64>,
-    wdx64_1: Sext<43, 64>,
-    f_ox2: Signal<Local, Bits<18>>,
-    f_oy2: Signal<Local, Bits<18>>,
+    f_w1: Signal<Local, Bits<RECIP_BITS>>,
+    mx1: MulWide<OFFSET_BITS, EDGE_DELTA_BITS, EDGE_PRODUCT_BITS>,
+    my1: MulWide<OFFSET_BITS, EDGE_DELTA_BITS, EDGE_PRODUCT_BITS>,
+    mwdy1: MulWide<EDGE_DELTA_BITS, RECIP_SIGNED_BITS, STEP_PRODUCT_BITS>,
+    mwdx1: MulWide<EDGE_DELTA_BITS, RECIP_SIGNED_BITS, STEP_PRODUCT_BITS>,
+    mx36_1: Sext<EDGE_PRODUCT_BITS, EDGE_VALUE_BITS>,
+    my36_1: Sext<EDGE_PRODUCT_BITS, EDGE_VALUE_BITS>,
+    wdy64_1: Sext<STEP_PRODUCT_BITS, DEPTH_SUM_BITS>,
+    wdx64_1: Sext<STEP_PRODUCT_BITS, DEPTH_SUM_BITS>,
+    f_ox2: Signal<Local, Bits<OFFSET_BITS>>,
+    f_oy2: Signal<Local, Bits<OFFSET_BITS>>,
     f_dx2: Signal<Local, Bits<EDGE_DELTA_BITS>>,
     f_dy2: Signal<Local, Bits<EDGE_DELTA_BITS>>,
-    f_w2: Signal<Local, Bits<25>>,
-    mx2: MulWide<18, 17, 35>,
-    my2: MulWide<18, 17, 35>,
-    mwdy2: MulWide<17, 26, 43>,
-    mwdx2: MulWide<17, 26, 43>,
-    mx36_2: Sext<35, 36>,
-    my36_2: Sext<35, 36>,
-    wdy64_2: Sext<43, 64>,
-    wdx64_2: Sext<43, 64>,
-    sw: MulWide<36, 26, 62>,
-    sw64: Sext<62, 64>,
+    f_w2: Signal<Local, Bits<RECIP_BITS>>,
+    mx2: MulWide<OFFSET_BITS, EDGE_DELTA_BITS, EDGE_PRODUCT_BITS>,
+    my2: MulWide<OFFSET_BITS, EDGE_DELTA_BITS, EDGE_PRODUCT_BITS>,
+    mwdy2: MulWide<EDGE_DELTA_BITS, RECIP_SIGNED_BITS, STEP_PRODUCT_BITS>,
+    mwdx2: MulWide<EDGE_DELTA_BITS, RECIP_SIGNED_BITS, STEP_PRODUCT_BITS>,
+    mx36_2: Sext<EDGE_PRODUCT_BITS, EDGE_VALUE_BITS>,
+    my36_2: Sext<EDGE_PRODUCT_BITS, EDGE_VALUE_BITS>,
+    wdy64_2: Sext<STEP_PRODUCT_BITS, DEPTH_SUM_BITS>,
+    wdx64_2: Sext<STEP_PRODUCT_BITS, DEPTH_SUM_BITS>,
+    sw: MulWide<EDGE_VALUE_BITS, RECIP_SIGNED_BITS, START_PRODUCT_BITS>,
+    sw64: Sext<START_PRODUCT_BITS, DEPTH_SUM_BITS>,
     /// Formed once from the shared products for whichever slot reads them this clock: the edge
     /// values, S's steps, the running sum of the wide products.
     e_val0: Signal<Local, Bits<EDGE_VALUE_BITS>>,
@@ -155,26 +167,26 @@ pub struct Traversal {
     s_sum: Signal<Local, Bits<DEPTH_SUM_BITS>>,
     acc: DFF<Bits<DEPTH_SUM_BITS>>,
     sw_a: Signal<Local, Bits<EDGE_VALUE_BITS>>,
-    sw_b: Signal<Local, Bits<25>>,
+    sw_b: Signal<Local, Bits<RECIP_BITS>>,
     /// The wide multiplier's operands, registered: its split product takes them straight
     /// into its DSP48E2s.
     sw_a_q: DFF<Bits<EDGE_VALUE_BITS>>,
-    sw_b_q: DFF<Bits<25>>,
+    sw_b_q: DFF<Bits<RECIP_BITS>>,
     // the walker, and copies of `take` for the select of its next triangle (each copy selects
     // one group of the slots' results)
     walk: Walker,
-    take_next: Signal<Local, Bits<2>>,
+    take_next: Signal<Local, Bits<SLOT_INDEX_BITS>>,
     take_lo: KeptCopies<TAKE_COPIES>,
     take_hi: KeptCopies<TAKE_COPIES>,
     div: DepthDivider,
     zero17: Constant<Bits<EDGE_DELTA_BITS>>,
-    zero18: Constant<Bits<18>>,
-    zero25: Constant<Bits<25>>,
+    zero18: Constant<Bits<OFFSET_BITS>>,
+    zero25: Constant<Bits<RECIP_BITS>>,
     zero36: Constant<Bits<EDGE_VALUE_BITS>>,
     zero64: Constant<Bits<DEPTH_SUM_BITS>>,
-    zero2: Constant<Bits<2>>,
-    one2: Constant<Bits<2>>,
-    two2: Constant<Bits<2>>,
+    zero2: Constant<Bits<SLOT_INDEX_BITS>>,
+    one2: Constant<Bits<SLOT_INDEX_BITS>>,
+    two2: Constant<Bits<SLOT_INDEX_BITS>>,
 }
 
 impl Default for Traversal {
@@ -190,7 +202,7 @@ impl Default for Traversal {
             frag_i: Default::default(),
             frag_j: Default::default(),
             frag_depth: Default::default(),
-            slots: (0..SLOTS).map(|_| Default::default()).collect(),
+            slots: defaults(SLOTS),
             fill: Default::default(),
             take: Default::default(),
             loaded1: Default::default(),
@@ -551,9 +563,9 @@ impl Logic for Traversal {
         self.my0.a.next = self.f_oy0.val();
         self.my0.b.next = self.f_dx0.val();
         self.mwdy0.a.next = self.f_dy0.val();
-        self.mwdy0.b.next = bit_cast::<26, 25>(self.f_w0.val());
+        self.mwdy0.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.f_w0.val());
         self.mwdx0.a.next = self.f_dx0.val();
-        self.mwdx0.b.next = bit_cast::<26, 25>(self.f_w0.val());
+        self.mwdx0.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.f_w0.val());
         self.mx36_0.a.next = self.mx0.p.val();
         self.my36_0.a.next = self.my0.p.val();
         self.wdy64_0.a.next = self.mwdy0.p.val();
@@ -563,9 +575,9 @@ impl Logic for Traversal {
         self.my1.a.next = self.f_oy1.val();
         self.my1.b.next = self.f_dx1.val();
         self.mwdy1.a.next = self.f_dy1.val();
-        self.mwdy1.b.next = bit_cast::<26, 25>(self.f_w1.val());
+        self.mwdy1.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.f_w1.val());
         self.mwdx1.a.next = self.f_dx1.val();
-        self.mwdx1.b.next = bit_cast::<26, 25>(self.f_w1.val());
+        self.mwdx1.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.f_w1.val());
         self.mx36_1.a.next = self.mx1.p.val();
         self.my36_1.a.next = self.my1.p.val();
         self.wdy64_1.a.next = self.mwdy1.p.val();
@@ -575,9 +587,9 @@ impl Logic for Traversal {
         self.my2.a.next = self.f_oy2.val();
         self.my2.b.next = self.f_dx2.val();
         self.mwdy2.a.next = self.f_dy2.val();
-        self.mwdy2.b.next = bit_cast::<26, 25>(self.f_w2.val());
+        self.mwdy2.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.f_w2.val());
         self.mwdx2.a.next = self.f_dx2.val();
-        self.mwdx2.b.next = bit_cast::<26, 25>(self.f_w2.val());
+        self.mwdx2.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.f_w2.val());
         self.mx36_2.a.next = self.mx2.p.val();
         self.my36_2.a.next = self.my2.p.val();
         self.wdy64_2.a.next = self.mwdy2.p.val();
@@ -585,7 +597,7 @@ impl Logic for Traversal {
         self.sw_a_q.d.next = self.sw_a.val();
         self.sw_b_q.d.next = self.sw_b.val();
         self.sw.a.next = self.sw_a_q.q.val();
-        self.sw.b.next = bit_cast::<26, 25>(self.sw_b_q.q.val());
+        self.sw.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.sw_b_q.q.val());
         self.sw64.a.next = self.sw.p.val();
         // the walker takes the `take` slot's triangle into its stage; the slot is free after
         self.walk.reset.next = self.reset.val();
@@ -613,12 +625,12 @@ impl Logic for Traversal {
         self.div.in_valid.next = self.walk.visit.val();
         self.div.d.next = self.walk.visit_d.val();
         self.div.s.next = self.walk.visit_s.val();
-        self.div.tag.next = (bit_cast::<20, 10>(self.walk.visit_j.val()) << 10)
-            | bit_cast::<20, 10>(self.walk.visit_i.val());
+        self.div.tag.next = (bit_cast::<TAG_BITS, PIXEL_BITS>(self.walk.visit_j.val()) << 10)
+            | bit_cast::<TAG_BITS, PIXEL_BITS>(self.walk.visit_i.val());
         self.frag_valid.next = self.div.out_valid.val();
         self.frag_depth.next = self.div.depth.val();
-        self.frag_i.next = self.div.out_tag.val().get_bits::<10>(0);
-        self.frag_j.next = self.div.out_tag.val().get_bits::<10>(10);
+        self.frag_i.next = self.div.out_tag.val().get_bits::<PIXEL_BITS>(0);
+        self.frag_j.next = self.div.out_tag.val().get_bits::<PIXEL_BITS>(10);
     }
 }
 

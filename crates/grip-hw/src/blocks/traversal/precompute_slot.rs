@@ -31,6 +31,12 @@ pub const PRE_CLOCKS: u64 = 10;
 /// Fewest clocks between two loads: the shared wide multiplier serves a slot three clocks.
 pub const START_GAP: u64 = 3;
 
+/// A pixel centre's offset from an edge's start vertex, `16 i - xa`, two's complement
+/// (`16 i < 2^14`, `|xa| < 2^15`).
+pub const OFFSET_BITS: usize = SUBPIXEL_BITS + 2;
+/// The schedule's clock counter `pre` (0..=8).
+const PRE_BITS: usize = 4;
+
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
 pub enum SlotState {
     Idle,
@@ -68,14 +74,14 @@ pub struct PrecomputeSlot {
     pub sw_turn: Signal<Out, Bit>,
     /// This clock the first wide product arrives: the running sum restarts.
     pub sum_first: Signal<Out, Bit>,
-    pub ox0: Signal<Out, Bits<18>>,
-    pub oy0: Signal<Out, Bits<18>>,
-    pub ox1: Signal<Out, Bits<18>>,
-    pub oy1: Signal<Out, Bits<18>>,
-    pub ox2: Signal<Out, Bits<18>>,
-    pub oy2: Signal<Out, Bits<18>>,
+    pub ox0: Signal<Out, Bits<OFFSET_BITS>>,
+    pub oy0: Signal<Out, Bits<OFFSET_BITS>>,
+    pub ox1: Signal<Out, Bits<OFFSET_BITS>>,
+    pub oy1: Signal<Out, Bits<OFFSET_BITS>>,
+    pub ox2: Signal<Out, Bits<OFFSET_BITS>>,
+    pub oy2: Signal<Out, Bits<OFFSET_BITS>>,
     pub sw_a: Signal<Out, Bits<EDGE_VALUE_BITS>>,
-    pub sw_b: Signal<Out, Bits<25>>,
+    pub sw_b: Signal<Out, Bits<RECIP_BITS>>,
     /// The held setup and the precomputed start values (edge values at the box's first pixel and
     /// its last column, S at the first pixel and per pixel and row).
     pub r_d: Signal<Out, Bits<AREA_BITS>>,
@@ -115,7 +121,7 @@ pub struct PrecomputeSlot {
     front_q: DFF<Bit>,
     /// `sw_turn` next clock (pre 3 to 5 follow pre 2 to 4), for the same reason.
     sw_turn_q: DFF<Bit>,
-    pre: DFF<Bits<4>>,
+    pre: DFF<Bits<PRE_BITS>>,
     l_d: DFF<Bits<AREA_BITS>>,
     l_e0_xa: DFF<Bits<SUBPIXEL_BITS>>,
     l_e0_ya: DFF<Bits<SUBPIXEL_BITS>>,
@@ -148,21 +154,21 @@ pub struct PrecomputeSlot {
     ds: DFF<Bits<DEPTH_SUM_BITS>>,
     dsy: DFF<Bits<DEPTH_SUM_BITS>>,
     s00: DFF<Bits<DEPTH_SUM_BITS>>,
-    xa18_0: Sext<16, 18>,
-    ya18_0: Sext<16, 18>,
-    xa18_1: Sext<16, 18>,
-    ya18_1: Sext<16, 18>,
-    xa18_2: Sext<16, 18>,
-    ya18_2: Sext<16, 18>,
+    xa18_0: Sext<SUBPIXEL_BITS, OFFSET_BITS>,
+    ya18_0: Sext<SUBPIXEL_BITS, OFFSET_BITS>,
+    xa18_1: Sext<SUBPIXEL_BITS, OFFSET_BITS>,
+    ya18_1: Sext<SUBPIXEL_BITS, OFFSET_BITS>,
+    xa18_2: Sext<SUBPIXEL_BITS, OFFSET_BITS>,
+    ya18_2: Sext<SUBPIXEL_BITS, OFFSET_BITS>,
     col: Signal<Local, Bits<PIXEL_BITS>>,
-    zero4: Constant<Bits<4>>,
-    one4: Constant<Bits<4>>,
-    pre_products: Constant<Bits<4>>,
-    pre_sw0: Constant<Bits<4>>,
-    pre_sw1: Constant<Bits<4>>,
-    pre_sw2: Constant<Bits<4>>,
-    pre_sum0: Constant<Bits<4>>,
-    pre_last: Constant<Bits<4>>,
+    zero4: Constant<Bits<PRE_BITS>>,
+    one4: Constant<Bits<PRE_BITS>>,
+    pre_products: Constant<Bits<PRE_BITS>>,
+    pre_sw0: Constant<Bits<PRE_BITS>>,
+    pre_sw1: Constant<Bits<PRE_BITS>>,
+    pre_sw2: Constant<Bits<PRE_BITS>>,
+    pre_sum0: Constant<Bits<PRE_BITS>>,
+    pre_last: Constant<Bits<PRE_BITS>>,
 }
 
 impl Default for PrecomputeSlot {
@@ -341,16 +347,22 @@ impl Logic for PrecomputeSlot {
         }
         self.xa18_0.a.next = self.l_e0_xa.q.val();
         self.ya18_0.a.next = self.l_e0_ya.q.val();
-        self.ox0.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_0.y.val();
-        self.oy0.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_0.y.val();
+        self.ox0.next =
+            (bit_cast::<OFFSET_BITS, PIXEL_BITS>(self.col.val()) << 4) - self.xa18_0.y.val();
+        self.oy0.next =
+            (bit_cast::<OFFSET_BITS, PIXEL_BITS>(self.l_j_lo.q.val()) << 4) - self.ya18_0.y.val();
         self.xa18_1.a.next = self.l_e1_xa.q.val();
         self.ya18_1.a.next = self.l_e1_ya.q.val();
-        self.ox1.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_1.y.val();
-        self.oy1.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_1.y.val();
+        self.ox1.next =
+            (bit_cast::<OFFSET_BITS, PIXEL_BITS>(self.col.val()) << 4) - self.xa18_1.y.val();
+        self.oy1.next =
+            (bit_cast::<OFFSET_BITS, PIXEL_BITS>(self.l_j_lo.q.val()) << 4) - self.ya18_1.y.val();
         self.xa18_2.a.next = self.l_e2_xa.q.val();
         self.ya18_2.a.next = self.l_e2_ya.q.val();
-        self.ox2.next = (bit_cast::<18, 10>(self.col.val()) << 4) - self.xa18_2.y.val();
-        self.oy2.next = (bit_cast::<18, 10>(self.l_j_lo.q.val()) << 4) - self.ya18_2.y.val();
+        self.ox2.next =
+            (bit_cast::<OFFSET_BITS, PIXEL_BITS>(self.col.val()) << 4) - self.xa18_2.y.val();
+        self.oy2.next =
+            (bit_cast::<OFFSET_BITS, PIXEL_BITS>(self.l_j_lo.q.val()) << 4) - self.ya18_2.y.val();
         // the wide multiplier: a_0 w_0, a_1 w_1, a_2 w_2 at pre 3, 4, 5
         if self.pre.q.val() == self.pre_sw0.val() {
             self.sw_a.next = self.a0.q.val();

@@ -55,8 +55,8 @@ pub struct EdgeStart {
     r_w: DFF<Bits<EDGE_VALUE_BITS>>,
     r_sx: DFF<Bits<EDGE_VALUE_BITS>>,
     r_sy: DFF<Bits<EDGE_VALUE_BITS>>,
-    dx36: Sext<17, 36>,
-    dy36: Sext<17, 36>,
+    dx36: Sext<EDGE_DELTA_BITS, EDGE_VALUE_BITS>,
+    dy36: Sext<EDGE_DELTA_BITS, EDGE_VALUE_BITS>,
     bias36: Signal<Local, Bits<EDGE_VALUE_BITS>>,
     step: Signal<Local, Bits<EDGE_VALUE_BITS>>,
     step3: Signal<Local, Bits<EDGE_VALUE_BITS>>,
@@ -578,8 +578,9 @@ impl Logic for Walker {
             self.n_jlo.d.next = self.next_jlo.val();
             self.n_jhi.d.next = self.next_jhi.val();
             self.n_ilast.d.next = self.next_ilo.val() == self.next_ihi.val();
-            self.n_ifits.d.next = (bit_cast::<11, 10>(self.next_ilo.val()) + self.three11.val())
-                <= bit_cast::<11, 10>(self.next_ihi.val());
+            self.n_ifits.d.next = (bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.next_ilo.val())
+                + self.three11.val())
+                <= bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.next_ihi.val());
             self.n_jlast.d.next = self.next_jlo.val() == self.next_jhi.val();
         }
         // the edges, each group of registers on its own copy of the decisions
@@ -624,10 +625,11 @@ impl Logic for Walker {
         self.edge2.n_sy.next = self.start2.sy.val();
         // the flags after a step, a skip, at the next row's first pixel and at the staged
         // triangle's first pixel
-        self.i11.next = bit_cast::<11, 10>(self.i.q.val());
-        self.ihi11.next = bit_cast::<11, 10>(self.ihi.q.val());
-        self.j_next_last.next = (bit_cast::<11, 10>(self.j.q.val()) + self.one11.val())
-            == bit_cast::<11, 10>(self.jhi.q.val());
+        self.i11.next = bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.i.q.val());
+        self.ihi11.next = bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.ihi.q.val());
+        self.j_next_last.next = (bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.j.q.val())
+            + self.one11.val())
+            == bit_cast::<FRAME_SIDE_BITS, PIXEL_BITS>(self.jhi.q.val());
         self.after_step.e0_t.next = self.edge0.step_neg_t.val();
         self.after_step.e0_t1.next = self.edge0.step_neg_t1.val();
         self.after_step.e0_t3.next = self.edge0.step_neg_t3.val();

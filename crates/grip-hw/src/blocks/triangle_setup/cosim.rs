@@ -177,8 +177,8 @@ pub fn circuit() -> TriangleSetupUnit {
 }
 
 fn apply(uut: &mut TriangleSetupUnit, t: &[ScreenVertex; 3]) {
-    let c = |x: i32| wrap(i64::from(x), 16).to_bits::<16>();
-    let w = |x: i64| (x as u64).to_bits::<25>();
+    let c = |x: i32| wrap(i64::from(x), SUBPIXEL_BITS).to_bits::<SUBPIXEL_BITS>();
+    let w = |x: i64| (x as u64).to_bits::<RECIP_BITS>();
     uut.x0.next = c(t[0].x);
     uut.y0.next = c(t[0].y);
     uut.w0.next = w(t[0].w);

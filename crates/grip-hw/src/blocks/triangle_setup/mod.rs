@@ -14,7 +14,7 @@ pub mod bus;
 pub mod cosim;
 
 use crate::prim::delay_line::{DelayBit, DelayLine};
-use crate::prim::dsp_mul::DspMul27x18;
+use crate::prim::dsp_mul::{DspMul27x18, A_BITS as DSP_A_BITS, B_BITS as DSP_B_BITS};
 use bus::SetupOut;
 use grip_model::fixed::{
     AREA_BITS, EDGE_DELTA_BITS, FRAME_SIDE_BITS, PIXEL_BITS, RECIP_BITS, SUBPIXEL_BITS,
@@ -26,12 +26,21 @@ pub const LATENCY: usize = 4;
 
 /// Setup outcome, in the order the model tests them.
 pub mod status {
+    /// Width of a status word.
+    pub const BITS: usize = 3;
     pub const DRAW: u64 = 0;
     pub const CLIPPED: u64 = 1;
     pub const DEGENERATE: u64 = 2;
     pub const BACK_FACING: u64 = 3;
     pub const OUTSIDE: u64 = 4;
 }
+
+/// `D` before its magnitude is taken, two's complement.
+const SIGNED_AREA_BITS: usize = AREA_BITS + 1;
+/// A sub-pixel coordinate widened for `min + 15` (the ceiling's bias) without overflow.
+const BOX_WIDE_BITS: usize = SUBPIXEL_BITS + 2;
+/// A pixel-centre bound: the widened coordinate over 16, two's complement.
+const BOX_BOUND_BITS: usize = BOX_WIDE_BITS - 4;
 
 /// Offset-binary minimum and maximum of three 16-bit two's-complement words, and the deltas
 /// `x1 - x0`, `x2 - x0` (17-bit two's complement): one axis of the setup's first stage.
@@ -75,8 +84,8 @@ impl Default for AxisStage {
             b2: Default::default(),
             lo01: Default::default(),
             hi01: Default::default(),
-            fill: Constant::new((1u64 << 16).to_bits()),
-            sign: Constant::new((1u64 << 15).to_bits()),
+            fill: Constant::new((1u64 << SUBPIXEL_BITS).to_bits()),
+            sign: Constant::new((1u64 << (SUBPIXEL_BITS - 1)).to_bits()),
         }
     }
 }
@@ -86,19 +95,22 @@ impl Logic for AxisStage {
     fn update(&mut self) {
         // sign-extend to 17 bits, subtract there (no carry can be lost)
         if self.p0.val().get_bit(15) {
-            self.e0.next = bit_cast::<17, 16>(self.p0.val()) | self.fill.val();
+            self.e0.next =
+                bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.p0.val()) | self.fill.val();
         } else {
-            self.e0.next = bit_cast::<17, 16>(self.p0.val());
+            self.e0.next = bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.p0.val());
         }
         if self.p1.val().get_bit(15) {
-            self.e1.next = bit_cast::<17, 16>(self.p1.val()) | self.fill.val();
+            self.e1.next =
+                bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.p1.val()) | self.fill.val();
         } else {
-            self.e1.next = bit_cast::<17, 16>(self.p1.val());
+            self.e1.next = bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.p1.val());
         }
         if self.p2.val().get_bit(15) {
-            self.e2.next = bit_cast::<17, 16>(self.p2.val()) | self.fill.val();
+            self.e2.next =
+                bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.p2.val()) | self.fill.val();
         } else {
-            self.e2.next = bit_cast::<17, 16>(self.p2.val());
+            self.e2.next = bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.p2.val());
         }
         self.d1.next = self.e1.val() - self.e0.val();
         self.d2.next = self.e2.val() - self.e0.val();
@@ -135,22 +147,22 @@ pub struct BoxAxis {
     pub max: Signal<In, Bits<SUBPIXEL_BITS>>,
     /// The frame side.
     pub size: Signal<In, Bits<FRAME_SIDE_BITS>>,
-    pub lo: Signal<Out, Bits<14>>,
-    pub hi: Signal<Out, Bits<14>>,
+    pub lo: Signal<Out, Bits<BOX_BOUND_BITS>>,
+    pub hi: Signal<Out, Bits<BOX_BOUND_BITS>>,
     pub empty: Signal<Out, Bit>,
-    min_ext: Signal<Local, Bits<18>>,
-    max_ext: Signal<Local, Bits<18>>,
-    up: Signal<Local, Bits<18>>,
-    lo_raw: Signal<Local, Bits<14>>,
-    hi_raw: Signal<Local, Bits<14>>,
-    last: Signal<Local, Bits<14>>,
-    lo_b: Signal<Local, Bits<14>>,
-    hi_b: Signal<Local, Bits<14>>,
-    fill: Constant<Bits<18>>,
-    fifteen: Constant<Bits<18>>,
-    sign14: Constant<Bits<14>>,
-    zero14: Constant<Bits<14>>,
-    one14: Constant<Bits<14>>,
+    min_ext: Signal<Local, Bits<BOX_WIDE_BITS>>,
+    max_ext: Signal<Local, Bits<BOX_WIDE_BITS>>,
+    up: Signal<Local, Bits<BOX_WIDE_BITS>>,
+    lo_raw: Signal<Local, Bits<BOX_BOUND_BITS>>,
+    hi_raw: Signal<Local, Bits<BOX_BOUND_BITS>>,
+    last: Signal<Local, Bits<BOX_BOUND_BITS>>,
+    lo_b: Signal<Local, Bits<BOX_BOUND_BITS>>,
+    hi_b: Signal<Local, Bits<BOX_BOUND_BITS>>,
+    fill: Constant<Bits<BOX_WIDE_BITS>>,
+    fifteen: Constant<Bits<BOX_WIDE_BITS>>,
+    sign14: Constant<Bits<BOX_BOUND_BITS>>,
+    zero14: Constant<Bits<BOX_BOUND_BITS>>,
+    one14: Constant<Bits<BOX_BOUND_BITS>>,
 }
 
 impl Default for BoxAxis {
@@ -170,9 +182,11 @@ impl Default for BoxAxis {
             last: Default::default(),
             lo_b: Default::default(),
             hi_b: Default::default(),
-            fill: Constant::new((((1u64 << 18) - 1) ^ ((1u64 << 16) - 1)).to_bits()),
+            fill: Constant::new(
+                (((1u64 << BOX_WIDE_BITS) - 1) ^ ((1u64 << SUBPIXEL_BITS) - 1)).to_bits(),
+            ),
             fifteen: Constant::new(15u64.to_bits()),
-            sign14: Constant::new((1u64 << 13).to_bits()),
+            sign14: Constant::new((1u64 << (BOX_BOUND_BITS - 1)).to_bits()),
             zero14: Constant::new(0u64.to_bits()),
             one14: Constant::new(1u64.to_bits()),
         }
@@ -183,20 +197,23 @@ impl Logic for BoxAxis {
     #[hdl_gen]
     fn update(&mut self) {
         if self.min.val().get_bit(15) {
-            self.min_ext.next = bit_cast::<18, 16>(self.min.val()) | self.fill.val();
+            self.min_ext.next =
+                bit_cast::<BOX_WIDE_BITS, SUBPIXEL_BITS>(self.min.val()) | self.fill.val();
         } else {
-            self.min_ext.next = bit_cast::<18, 16>(self.min.val());
+            self.min_ext.next = bit_cast::<BOX_WIDE_BITS, SUBPIXEL_BITS>(self.min.val());
         }
         if self.max.val().get_bit(15) {
-            self.max_ext.next = bit_cast::<18, 16>(self.max.val()) | self.fill.val();
+            self.max_ext.next =
+                bit_cast::<BOX_WIDE_BITS, SUBPIXEL_BITS>(self.max.val()) | self.fill.val();
         } else {
-            self.max_ext.next = bit_cast::<18, 16>(self.max.val());
+            self.max_ext.next = bit_cast::<BOX_WIDE_BITS, SUBPIXEL_BITS>(self.max.val());
         }
         // arithmetic shifts by 4 of two's-complement words are bit selections
         self.up.next = self.min_ext.val() + self.fifteen.val();
-        self.lo_raw.next = self.up.val().get_bits::<14>(4);
-        self.hi_raw.next = self.max_ext.val().get_bits::<14>(4);
-        self.last.next = bit_cast::<14, 11>(self.size.val()) - self.one14.val();
+        self.lo_raw.next = self.up.val().get_bits::<BOX_BOUND_BITS>(4);
+        self.hi_raw.next = self.max_ext.val().get_bits::<BOX_BOUND_BITS>(4);
+        self.last.next =
+            bit_cast::<BOX_BOUND_BITS, FRAME_SIDE_BITS>(self.size.val()) - self.one14.val();
         // offset binary for the signed clamps and the emptiness test
         if (self.lo_raw.val() ^ self.sign14.val()) < self.sign14.val() {
             self.lo.next = self.zero14.val();
@@ -253,7 +270,7 @@ impl Default for EdgeSetup {
             by_e: Default::default(),
             dxl: Default::default(),
             dyl: Default::default(),
-            fill: Constant::new((1u64 << 16).to_bits()),
+            fill: Constant::new((1u64 << SUBPIXEL_BITS).to_bits()),
             zero17: Constant::new(0u64.to_bits()),
         }
     }
@@ -263,24 +280,28 @@ impl Logic for EdgeSetup {
     #[hdl_gen]
     fn update(&mut self) {
         if self.ax.val().get_bit(15) {
-            self.ax_e.next = bit_cast::<17, 16>(self.ax.val()) | self.fill.val();
+            self.ax_e.next =
+                bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.ax.val()) | self.fill.val();
         } else {
-            self.ax_e.next = bit_cast::<17, 16>(self.ax.val());
+            self.ax_e.next = bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.ax.val());
         }
         if self.ay.val().get_bit(15) {
-            self.ay_e.next = bit_cast::<17, 16>(self.ay.val()) | self.fill.val();
+            self.ay_e.next =
+                bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.ay.val()) | self.fill.val();
         } else {
-            self.ay_e.next = bit_cast::<17, 16>(self.ay.val());
+            self.ay_e.next = bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.ay.val());
         }
         if self.bx.val().get_bit(15) {
-            self.bx_e.next = bit_cast::<17, 16>(self.bx.val()) | self.fill.val();
+            self.bx_e.next =
+                bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.bx.val()) | self.fill.val();
         } else {
-            self.bx_e.next = bit_cast::<17, 16>(self.bx.val());
+            self.bx_e.next = bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.bx.val());
         }
         if self.by.val().get_bit(15) {
-            self.by_e.next = bit_cast::<17, 16>(self.by.val()) | self.fill.val();
+            self.by_e.next =
+                bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.by.val()) | self.fill.val();
         } else {
-            self.by_e.next = bit_cast::<17, 16>(self.by.val());
+            self.by_e.next = bit_cast::<EDGE_DELTA_BITS, SUBPIXEL_BITS>(self.by.val());
         }
         self.dxl.next = self.bx_e.val() - self.ax_e.val();
         self.dyl.next = self.by_e.val() - self.ay_e.val();
@@ -316,7 +337,7 @@ pub struct TriangleSetupUnit {
     /// The setup of the triangle of `LATENCY` clocks earlier.
     pub out_valid: Signal<Out, Bit>,
     /// [`status`]: draw, or why not.
-    pub status: Signal<Out, Bits<3>>,
+    pub status: Signal<Out, Bits<{ status::BITS }>>,
     /// The setup itself (valid with `out_valid` and `status` = draw).
     pub setup: SetupOut,
     axis_x: AxisStage,
@@ -333,17 +354,17 @@ pub struct TriangleSetupUnit {
     mul_a: DspMul27x18,
     mul_b: DspMul27x18,
     // the vertices and the box travel beside the DSPs to clock 3
-    vx_line: DelayLine<48, 3>,
-    vy_line: DelayLine<48, 3>,
-    w01_line: DelayLine<50, 3>,
-    w2_line: DelayLine<25, 3>,
+    vx_line: DelayLine<{ 3 * SUBPIXEL_BITS }, 3>,
+    vy_line: DelayLine<{ 3 * SUBPIXEL_BITS }, 3>,
+    w01_line: DelayLine<{ 2 * RECIP_BITS }, 3>,
+    w2_line: DelayLine<RECIP_BITS, 3>,
     ok0_line: DelayBit<3>,
     ok1_line: DelayBit<3>,
     ok2_line: DelayBit<3>,
-    box_line: DelayLine<64, 2>,
+    box_line: DelayLine<{ 4 * SUBPIXEL_BITS }, 2>,
     valid_line: DelayBit<3>,
-    d_signed: Signal<Local, Bits<35>>,
-    d_abs: Signal<Local, Bits<35>>,
+    d_signed: Signal<Local, Bits<SIGNED_AREA_BITS>>,
+    d_abs: Signal<Local, Bits<SIGNED_AREA_BITS>>,
     // the reordered vertices a, b, c
     ax: Signal<Local, Bits<SUBPIXEL_BITS>>,
     ay: Signal<Local, Bits<SUBPIXEL_BITS>>,
@@ -361,11 +382,11 @@ pub struct TriangleSetupUnit {
     edge2f: EdgeSetup,
     box_i: BoxAxis,
     box_j: BoxAxis,
-    status_next: Signal<Local, Bits<3>>,
-    status_front: Signal<Local, Bits<3>>,
+    status_next: Signal<Local, Bits<{ status::BITS }>>,
+    status_front: Signal<Local, Bits<{ status::BITS }>>,
     may_cull: Signal<Local, Bit>,
     r_valid: DFF<Bit>,
-    r_status: DFF<Bits<3>>,
+    r_status: DFF<Bits<{ status::BITS }>>,
     r_d: DFF<Bits<AREA_BITS>>,
     r_e0_xa: DFF<Bits<SUBPIXEL_BITS>>,
     r_e0_ya: DFF<Bits<SUBPIXEL_BITS>>,
@@ -389,14 +410,14 @@ pub struct TriangleSetupUnit {
     r_i_hi: DFF<Bits<PIXEL_BITS>>,
     r_j_lo: DFF<Bits<PIXEL_BITS>>,
     r_j_hi: DFF<Bits<PIXEL_BITS>>,
-    st_draw: Constant<Bits<3>>,
-    st_clipped: Constant<Bits<3>>,
-    st_degenerate: Constant<Bits<3>>,
-    st_back: Constant<Bits<3>>,
-    st_outside: Constant<Bits<3>>,
-    fill_a: Constant<Bits<27>>,
-    fill_b: Constant<Bits<18>>,
-    zero35: Constant<Bits<35>>,
+    st_draw: Constant<Bits<{ status::BITS }>>,
+    st_clipped: Constant<Bits<{ status::BITS }>>,
+    st_degenerate: Constant<Bits<{ status::BITS }>>,
+    st_back: Constant<Bits<{ status::BITS }>>,
+    st_outside: Constant<Bits<{ status::BITS }>>,
+    fill_a: Constant<Bits<DSP_A_BITS>>,
+    fill_b: Constant<Bits<DSP_B_BITS>>,
+    zero35: Constant<Bits<SIGNED_AREA_BITS>>,
 }
 
 impl Default for TriangleSetupUnit {
@@ -491,8 +512,10 @@ impl Default for TriangleSetupUnit {
             st_degenerate: Constant::new(status::DEGENERATE.to_bits()),
             st_back: Constant::new(status::BACK_FACING.to_bits()),
             st_outside: Constant::new(status::OUTSIDE.to_bits()),
-            fill_a: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 17) - 1)).to_bits()),
-            fill_b: Constant::new((1u64 << 17).to_bits()),
+            fill_a: Constant::new(
+                (((1u64 << DSP_A_BITS) - 1) ^ ((1u64 << EDGE_DELTA_BITS) - 1)).to_bits(),
+            ),
+            fill_b: Constant::new((1u64 << EDGE_DELTA_BITS).to_bits()),
             zero35: Constant::new(0u64.to_bits()),
         }
     }
@@ -526,14 +549,14 @@ impl Logic for TriangleSetupUnit {
         self.s1_xmax.d.next = self.axis_x.hi.val();
         self.s1_ymin.d.next = self.axis_y.lo.val();
         self.s1_ymax.d.next = self.axis_y.hi.val();
-        self.vx_line.d.next = bit_cast::<48, 16>(self.x0.val())
-            | (bit_cast::<48, 16>(self.x1.val()) << 16)
-            | (bit_cast::<48, 16>(self.x2.val()) << 32);
-        self.vy_line.d.next = bit_cast::<48, 16>(self.y0.val())
-            | (bit_cast::<48, 16>(self.y1.val()) << 16)
-            | (bit_cast::<48, 16>(self.y2.val()) << 32);
-        self.w01_line.d.next =
-            bit_cast::<50, 25>(self.w0.val()) | (bit_cast::<50, 25>(self.w1.val()) << 25);
+        self.vx_line.d.next = bit_cast::<{ 3 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.x0.val())
+            | (bit_cast::<{ 3 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.x1.val()) << 16)
+            | (bit_cast::<{ 3 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.x2.val()) << 32);
+        self.vy_line.d.next = bit_cast::<{ 3 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.y0.val())
+            | (bit_cast::<{ 3 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.y1.val()) << 16)
+            | (bit_cast::<{ 3 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.y2.val()) << 32);
+        self.w01_line.d.next = bit_cast::<{ 2 * RECIP_BITS }, RECIP_BITS>(self.w0.val())
+            | (bit_cast::<{ 2 * RECIP_BITS }, RECIP_BITS>(self.w1.val()) << 25);
         self.w2_line.d.next = self.w2.val();
         self.ok0_line.d.next = self.ok0.val();
         self.ok1_line.d.next = self.ok1.val();
@@ -541,79 +564,84 @@ impl Logic for TriangleSetupUnit {
         self.valid_line.d.next = self.in_valid.val();
         // clock 1: D's two products start; the box travels on
         if self.s1_dx2.q.val().get_bit(16) {
-            self.mul_a.a.next = bit_cast::<27, 17>(self.s1_dx2.q.val()) | self.fill_a.val();
+            self.mul_a.a.next =
+                bit_cast::<DSP_A_BITS, EDGE_DELTA_BITS>(self.s1_dx2.q.val()) | self.fill_a.val();
         } else {
-            self.mul_a.a.next = bit_cast::<27, 17>(self.s1_dx2.q.val());
+            self.mul_a.a.next = bit_cast::<DSP_A_BITS, EDGE_DELTA_BITS>(self.s1_dx2.q.val());
         }
         if self.s1_dy1.q.val().get_bit(16) {
-            self.mul_a.b.next = bit_cast::<18, 17>(self.s1_dy1.q.val()) | self.fill_b.val();
+            self.mul_a.b.next =
+                bit_cast::<DSP_B_BITS, EDGE_DELTA_BITS>(self.s1_dy1.q.val()) | self.fill_b.val();
         } else {
-            self.mul_a.b.next = bit_cast::<18, 17>(self.s1_dy1.q.val());
+            self.mul_a.b.next = bit_cast::<DSP_B_BITS, EDGE_DELTA_BITS>(self.s1_dy1.q.val());
         }
         if self.s1_dy2.q.val().get_bit(16) {
-            self.mul_b.a.next = bit_cast::<27, 17>(self.s1_dy2.q.val()) | self.fill_a.val();
+            self.mul_b.a.next =
+                bit_cast::<DSP_A_BITS, EDGE_DELTA_BITS>(self.s1_dy2.q.val()) | self.fill_a.val();
         } else {
-            self.mul_b.a.next = bit_cast::<27, 17>(self.s1_dy2.q.val());
+            self.mul_b.a.next = bit_cast::<DSP_A_BITS, EDGE_DELTA_BITS>(self.s1_dy2.q.val());
         }
         if self.s1_dx1.q.val().get_bit(16) {
-            self.mul_b.b.next = bit_cast::<18, 17>(self.s1_dx1.q.val()) | self.fill_b.val();
+            self.mul_b.b.next =
+                bit_cast::<DSP_B_BITS, EDGE_DELTA_BITS>(self.s1_dx1.q.val()) | self.fill_b.val();
         } else {
-            self.mul_b.b.next = bit_cast::<18, 17>(self.s1_dx1.q.val());
+            self.mul_b.b.next = bit_cast::<DSP_B_BITS, EDGE_DELTA_BITS>(self.s1_dx1.q.val());
         }
-        self.box_line.d.next = bit_cast::<64, 16>(self.s1_xmin.q.val())
-            | (bit_cast::<64, 16>(self.s1_xmax.q.val()) << 16)
-            | (bit_cast::<64, 16>(self.s1_ymin.q.val()) << 32)
-            | (bit_cast::<64, 16>(self.s1_ymax.q.val()) << 48);
+        self.box_line.d.next =
+            bit_cast::<{ 4 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.s1_xmin.q.val())
+                | (bit_cast::<{ 4 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.s1_xmax.q.val()) << 16)
+                | (bit_cast::<{ 4 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.s1_ymin.q.val()) << 32)
+                | (bit_cast::<{ 4 * SUBPIXEL_BITS }, SUBPIXEL_BITS>(self.s1_ymax.q.val()) << 48);
         // clock 3: D, orientation, edges, box, status
-        self.d_signed.next =
-            self.mul_a.p.val().get_bits::<35>(0) - self.mul_b.p.val().get_bits::<35>(0);
+        self.d_signed.next = self.mul_a.p.val().get_bits::<SIGNED_AREA_BITS>(0)
+            - self.mul_b.p.val().get_bits::<SIGNED_AREA_BITS>(0);
         if self.d_signed.val().get_bit(34) {
             self.d_abs.next = self.zero35.val() - self.d_signed.val();
             // flipped: (v0, v2, v1)
-            self.bx.next = self.vx_line.q.val().get_bits::<16>(32);
-            self.by.next = self.vy_line.q.val().get_bits::<16>(32);
-            self.cx.next = self.vx_line.q.val().get_bits::<16>(16);
-            self.cy.next = self.vy_line.q.val().get_bits::<16>(16);
+            self.bx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+            self.by.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+            self.cx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+            self.cy.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
             self.r_wb.d.next = self.w2_line.q.val();
-            self.r_wc.d.next = self.w01_line.q.val().get_bits::<25>(25);
+            self.r_wc.d.next = self.w01_line.q.val().get_bits::<RECIP_BITS>(25);
         } else {
             self.d_abs.next = self.d_signed.val();
-            self.bx.next = self.vx_line.q.val().get_bits::<16>(16);
-            self.by.next = self.vy_line.q.val().get_bits::<16>(16);
-            self.cx.next = self.vx_line.q.val().get_bits::<16>(32);
-            self.cy.next = self.vy_line.q.val().get_bits::<16>(32);
-            self.r_wb.d.next = self.w01_line.q.val().get_bits::<25>(25);
+            self.bx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+            self.by.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+            self.cx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+            self.cy.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+            self.r_wb.d.next = self.w01_line.q.val().get_bits::<RECIP_BITS>(25);
             self.r_wc.d.next = self.w2_line.q.val();
         }
-        self.ax.next = self.vx_line.q.val().get_bits::<16>(0);
-        self.ay.next = self.vy_line.q.val().get_bits::<16>(0);
-        self.r_wa.d.next = self.w01_line.q.val().get_bits::<25>(0);
+        self.ax.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(0);
+        self.ay.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(0);
+        self.r_wa.d.next = self.w01_line.q.val().get_bits::<RECIP_BITS>(0);
         // E12, E20, E01 of the reordered vertices: (b, c), (c, a), (a, b), in both orders
         // (kept: b = v1, c = v2; flipped: b = v2, c = v1)
-        self.edge0.ax.next = self.vx_line.q.val().get_bits::<16>(16);
-        self.edge0.ay.next = self.vy_line.q.val().get_bits::<16>(16);
-        self.edge0.bx.next = self.vx_line.q.val().get_bits::<16>(32);
-        self.edge0.by.next = self.vy_line.q.val().get_bits::<16>(32);
-        self.edge1.ax.next = self.vx_line.q.val().get_bits::<16>(32);
-        self.edge1.ay.next = self.vy_line.q.val().get_bits::<16>(32);
+        self.edge0.ax.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.edge0.ay.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.edge0.bx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+        self.edge0.by.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+        self.edge1.ax.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+        self.edge1.ay.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
         self.edge1.bx.next = self.ax.val();
         self.edge1.by.next = self.ay.val();
         self.edge2.ax.next = self.ax.val();
         self.edge2.ay.next = self.ay.val();
-        self.edge2.bx.next = self.vx_line.q.val().get_bits::<16>(16);
-        self.edge2.by.next = self.vy_line.q.val().get_bits::<16>(16);
-        self.edge0f.ax.next = self.vx_line.q.val().get_bits::<16>(32);
-        self.edge0f.ay.next = self.vy_line.q.val().get_bits::<16>(32);
-        self.edge0f.bx.next = self.vx_line.q.val().get_bits::<16>(16);
-        self.edge0f.by.next = self.vy_line.q.val().get_bits::<16>(16);
-        self.edge1f.ax.next = self.vx_line.q.val().get_bits::<16>(16);
-        self.edge1f.ay.next = self.vy_line.q.val().get_bits::<16>(16);
+        self.edge2.bx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.edge2.by.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.edge0f.ax.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+        self.edge0f.ay.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+        self.edge0f.bx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.edge0f.by.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.edge1f.ax.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
+        self.edge1f.ay.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
         self.edge1f.bx.next = self.ax.val();
         self.edge1f.by.next = self.ay.val();
         self.edge2f.ax.next = self.ax.val();
         self.edge2f.ay.next = self.ay.val();
-        self.edge2f.bx.next = self.vx_line.q.val().get_bits::<16>(32);
-        self.edge2f.by.next = self.vy_line.q.val().get_bits::<16>(32);
+        self.edge2f.bx.next = self.vx_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+        self.edge2f.by.next = self.vy_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
         if self.d_signed.val().get_bit(34) {
             self.r_e0_dx.d.next = self.edge0f.dx.val();
             self.r_e0_dy.d.next = self.edge0f.dy.val();
@@ -641,17 +669,17 @@ impl Logic for TriangleSetupUnit {
         self.r_e1_ya.d.next = self.cy.val();
         self.r_e2_xa.d.next = self.ax.val();
         self.r_e2_ya.d.next = self.ay.val();
-        self.r_d.d.next = self.d_abs.val().get_bits::<34>(0);
-        self.box_i.min.next = self.box_line.q.val().get_bits::<16>(0);
-        self.box_i.max.next = self.box_line.q.val().get_bits::<16>(16);
+        self.r_d.d.next = self.d_abs.val().get_bits::<AREA_BITS>(0);
+        self.box_i.min.next = self.box_line.q.val().get_bits::<SUBPIXEL_BITS>(0);
+        self.box_i.max.next = self.box_line.q.val().get_bits::<SUBPIXEL_BITS>(16);
         self.box_i.size.next = self.size.val();
-        self.box_j.min.next = self.box_line.q.val().get_bits::<16>(32);
-        self.box_j.max.next = self.box_line.q.val().get_bits::<16>(48);
+        self.box_j.min.next = self.box_line.q.val().get_bits::<SUBPIXEL_BITS>(32);
+        self.box_j.max.next = self.box_line.q.val().get_bits::<SUBPIXEL_BITS>(48);
         self.box_j.size.next = self.size.val();
-        self.r_i_lo.d.next = self.box_i.lo.val().get_bits::<10>(0);
-        self.r_i_hi.d.next = self.box_i.hi.val().get_bits::<10>(0);
-        self.r_j_lo.d.next = self.box_j.lo.val().get_bits::<10>(0);
-        self.r_j_hi.d.next = self.box_j.hi.val().get_bits::<10>(0);
+        self.r_i_lo.d.next = self.box_i.lo.val().get_bits::<PIXEL_BITS>(0);
+        self.r_i_hi.d.next = self.box_i.hi.val().get_bits::<PIXEL_BITS>(0);
+        self.r_j_lo.d.next = self.box_j.lo.val().get_bits::<PIXEL_BITS>(0);
+        self.r_j_hi.d.next = self.box_j.hi.val().get_bits::<PIXEL_BITS>(0);
         // the status without the back-facing test, then that test: D's sign (a large net)
         // decides last
         if !(self.ok0_line.q.val() & self.ok1_line.q.val() & self.ok2_line.q.val()) {

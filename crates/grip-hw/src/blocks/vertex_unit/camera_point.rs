@@ -7,7 +7,7 @@
 pub mod cosim;
 
 use crate::blocks::pose_unit::bus::RotationIn;
-use crate::prim::dsp_mul::DspMul27x18;
+use crate::prim::dsp_mul::{DspMul27x18, A_BITS as DSP_A_BITS, P_BITS as DSP_P_BITS};
 use grip_model::fixed::{TRANSLATION_BITS, VERTEX_BITS};
 use rust_hdl::prelude::*;
 
@@ -42,27 +42,27 @@ pub struct CameraPoint {
     m20: DspMul27x18,
     m21: DspMul27x18,
     m22: DspMul27x18,
-    vx_ext: Signal<Local, Bits<27>>,
-    vy_ext: Signal<Local, Bits<27>>,
-    vz_ext: Signal<Local, Bits<27>>,
+    vx_ext: Signal<Local, Bits<DSP_A_BITS>>,
+    vy_ext: Signal<Local, Bits<DSP_A_BITS>>,
+    vz_ext: Signal<Local, Bits<DSP_A_BITS>>,
     tx_d1: DFF<Bits<TRANSLATION_BITS>>,
     tx_d2: DFF<Bits<TRANSLATION_BITS>>,
     ty_d1: DFF<Bits<TRANSLATION_BITS>>,
     ty_d2: DFF<Bits<TRANSLATION_BITS>>,
     tz_d1: DFF<Bits<TRANSLATION_BITS>>,
     tz_d2: DFF<Bits<TRANSLATION_BITS>>,
-    accx: Signal<Local, Bits<45>>,
-    tx_ext: Signal<Local, Bits<26>>,
-    outx: DFF<Bits<26>>,
-    accy: Signal<Local, Bits<45>>,
-    ty_ext: Signal<Local, Bits<26>>,
-    outy: DFF<Bits<26>>,
-    accz: Signal<Local, Bits<45>>,
-    tz_ext: Signal<Local, Bits<26>>,
-    outz: DFF<Bits<26>>,
-    fill20: Constant<Bits<27>>,
-    fill25: Constant<Bits<26>>,
-    half: Constant<Bits<45>>,
+    accx: Signal<Local, Bits<DSP_P_BITS>>,
+    tx_ext: Signal<Local, Bits<POINT_BITS>>,
+    outx: DFF<Bits<POINT_BITS>>,
+    accy: Signal<Local, Bits<DSP_P_BITS>>,
+    ty_ext: Signal<Local, Bits<POINT_BITS>>,
+    outy: DFF<Bits<POINT_BITS>>,
+    accz: Signal<Local, Bits<DSP_P_BITS>>,
+    tz_ext: Signal<Local, Bits<POINT_BITS>>,
+    outz: DFF<Bits<POINT_BITS>>,
+    fill20: Constant<Bits<DSP_A_BITS>>,
+    fill25: Constant<Bits<POINT_BITS>>,
+    half: Constant<Bits<DSP_P_BITS>>,
 }
 
 impl Default for CameraPoint {
@@ -106,8 +106,10 @@ impl Default for CameraPoint {
             accz: Default::default(),
             tz_ext: Default::default(),
             outz: Default::default(),
-            fill20: Constant::new((((1u64 << 27) - 1) ^ ((1u64 << 20) - 1)).to_bits()),
-            fill25: Constant::new((1u64 << 25).to_bits()),
+            fill20: Constant::new(
+                (((1u64 << DSP_A_BITS) - 1) ^ ((1u64 << VERTEX_BITS) - 1)).to_bits(),
+            ),
+            fill25: Constant::new((1u64 << TRANSLATION_BITS).to_bits()),
             half: Constant::new((1u64 << 15).to_bits()),
         }
     }
@@ -119,19 +121,22 @@ impl Logic for CameraPoint {
         dff_setup!(self, clock, tx_d1, tx_d2, ty_d1, ty_d2, tz_d1, tz_d2, outx, outy, outz);
         // sign-extend the 20-bit vertex words to the DSP's 27-bit port
         if self.vx.val().get_bit(19) {
-            self.vx_ext.next = bit_cast::<27, 20>(self.vx.val()) | self.fill20.val();
+            self.vx_ext.next =
+                bit_cast::<DSP_A_BITS, VERTEX_BITS>(self.vx.val()) | self.fill20.val();
         } else {
-            self.vx_ext.next = bit_cast::<27, 20>(self.vx.val());
+            self.vx_ext.next = bit_cast::<DSP_A_BITS, VERTEX_BITS>(self.vx.val());
         }
         if self.vy.val().get_bit(19) {
-            self.vy_ext.next = bit_cast::<27, 20>(self.vy.val()) | self.fill20.val();
+            self.vy_ext.next =
+                bit_cast::<DSP_A_BITS, VERTEX_BITS>(self.vy.val()) | self.fill20.val();
         } else {
-            self.vy_ext.next = bit_cast::<27, 20>(self.vy.val());
+            self.vy_ext.next = bit_cast::<DSP_A_BITS, VERTEX_BITS>(self.vy.val());
         }
         if self.vz.val().get_bit(19) {
-            self.vz_ext.next = bit_cast::<27, 20>(self.vz.val()) | self.fill20.val();
+            self.vz_ext.next =
+                bit_cast::<DSP_A_BITS, VERTEX_BITS>(self.vz.val()) | self.fill20.val();
         } else {
-            self.vz_ext.next = bit_cast::<27, 20>(self.vz.val());
+            self.vz_ext.next = bit_cast::<DSP_A_BITS, VERTEX_BITS>(self.vz.val());
         }
         self.m00.clock.next = self.clock.val();
         self.m00.a.next = self.vx_ext.val();
@@ -164,33 +169,36 @@ impl Logic for CameraPoint {
         self.tx_d1.d.next = self.tx.val();
         self.tx_d2.d.next = self.tx_d1.q.val();
         if self.tx_d2.q.val().get_bit(24) {
-            self.tx_ext.next = bit_cast::<26, 25>(self.tx_d2.q.val()) | self.fill25.val();
+            self.tx_ext.next =
+                bit_cast::<POINT_BITS, TRANSLATION_BITS>(self.tx_d2.q.val()) | self.fill25.val();
         } else {
-            self.tx_ext.next = bit_cast::<26, 25>(self.tx_d2.q.val());
+            self.tx_ext.next = bit_cast::<POINT_BITS, TRANSLATION_BITS>(self.tx_d2.q.val());
         }
         self.ty_d1.d.next = self.ty.val();
         self.ty_d2.d.next = self.ty_d1.q.val();
         if self.ty_d2.q.val().get_bit(24) {
-            self.ty_ext.next = bit_cast::<26, 25>(self.ty_d2.q.val()) | self.fill25.val();
+            self.ty_ext.next =
+                bit_cast::<POINT_BITS, TRANSLATION_BITS>(self.ty_d2.q.val()) | self.fill25.val();
         } else {
-            self.ty_ext.next = bit_cast::<26, 25>(self.ty_d2.q.val());
+            self.ty_ext.next = bit_cast::<POINT_BITS, TRANSLATION_BITS>(self.ty_d2.q.val());
         }
         self.tz_d1.d.next = self.tz.val();
         self.tz_d2.d.next = self.tz_d1.q.val();
         if self.tz_d2.q.val().get_bit(24) {
-            self.tz_ext.next = bit_cast::<26, 25>(self.tz_d2.q.val()) | self.fill25.val();
+            self.tz_ext.next =
+                bit_cast::<POINT_BITS, TRANSLATION_BITS>(self.tz_d2.q.val()) | self.fill25.val();
         } else {
-            self.tz_ext.next = bit_cast::<26, 25>(self.tz_d2.q.val());
+            self.tz_ext.next = bit_cast::<POINT_BITS, TRANSLATION_BITS>(self.tz_d2.q.val());
         }
         // row sums (45-bit two's complement, exact), rounding, shift, translation
         self.accx.next = self.m00.p.val() + self.m01.p.val() + self.m02.p.val() + self.half.val();
-        self.outx.d.next = self.accx.val().get_bits::<26>(16) + self.tx_ext.val();
+        self.outx.d.next = self.accx.val().get_bits::<POINT_BITS>(16) + self.tx_ext.val();
         self.px.next = self.outx.q.val();
         self.accy.next = self.m10.p.val() + self.m11.p.val() + self.m12.p.val() + self.half.val();
-        self.outy.d.next = self.accy.val().get_bits::<26>(16) + self.ty_ext.val();
+        self.outy.d.next = self.accy.val().get_bits::<POINT_BITS>(16) + self.ty_ext.val();
         self.py.next = self.outy.q.val();
         self.accz.next = self.m20.p.val() + self.m21.p.val() + self.m22.p.val() + self.half.val();
-        self.outz.d.next = self.accz.val().get_bits::<26>(16) + self.tz_ext.val();
+        self.outz.d.next = self.accz.val().get_bits::<POINT_BITS>(16) + self.tz_ext.val();
         self.pz.next = self.outz.q.val();
     }
 }

@@ -21,8 +21,8 @@ pub mod camera_point;
 pub mod cosim;
 pub mod reciprocal;
 
-use self::camera_point::{CameraPoint, LATENCY as CAMERA_LATENCY};
-use self::reciprocal::{Reciprocal, LATENCY as RECIP_LATENCY};
+use self::camera_point::{CameraPoint, LATENCY as CAMERA_LATENCY, POINT_BITS};
+use self::reciprocal::{Reciprocal, LATENCY as RECIP_LATENCY, Z_BITS as RECIP_Z_BITS};
 use crate::blocks::pose_unit::bus::RotationIn;
 use crate::prim::delay_line::{DelayBit, DelayLine};
 use crate::prim::mul_wide::MulWide;
@@ -36,6 +36,21 @@ use rust_hdl::prelude::*;
 pub const LATENCY: usize = 19;
 // the delay lines below are sized for these stage latencies
 const _: () = assert!(CAMERA_LATENCY == 3 && RECIP_LATENCY == 13);
+
+/// A focal length as a signed multiplier operand.
+const FOCAL_SIGNED_BITS: usize = FOCAL_BITS + 1;
+/// `cx - 256 u0`, the principal point in the frame, two's complement.
+const CENTRE_BITS: usize = PRINCIPAL_BITS + 1;
+/// The reciprocal as a signed multiplier operand.
+const RECIP_SIGNED_BITS: usize = RECIP_BITS + 1;
+/// `U = fx X + (cx - 256 u0) Z` and `V`, two's complement (|U| < 2^46).
+const PROJECTION_BITS: usize = 47;
+/// The low bits of `U w` kept: exact when the guard band passes (|U w| < 2^57).
+const SCALED_BITS: usize = 59;
+/// `Z` below the far plane (`Z < 2^24`), the guard band's scale.
+const GUARD_Z_BITS: usize = 24;
+/// A window coordinate before the clamp, offset binary.
+const UNCLAMPED_BITS: usize = SUBPIXEL_BITS + 1;
 
 #[derive(LogicBlock)]
 pub struct VertexUnit {
@@ -69,61 +84,61 @@ pub struct VertexUnit {
     /// floor(2^38 / Z) (0 when the near/far test failed).
     pub w: Signal<Out, Bits<RECIP_BITS>>,
     /// Camera Z, 1/256 mm, 26-bit two's complement.
-    pub z: Signal<Out, Bits<26>>,
+    pub z: Signal<Out, Bits<POINT_BITS>>,
     /// Passed the near/far and guard-band tests.
     pub visible: Signal<Out, Bit>,
     camera: CameraPoint,
     recip: Reciprocal,
-    mul_fx: MulWide<22, 26, 47>,
-    mul_cxz: MulWide<23, 26, 47>,
-    mul_fy: MulWide<22, 26, 47>,
-    mul_cyz: MulWide<23, 26, 47>,
-    mul_uw: MulWide<47, 26, 59>,
-    mul_vw: MulWide<47, 26, 59>,
-    ccx: Signal<Local, Bits<23>>,
-    ccy: Signal<Local, Bits<23>>,
-    z_biased: Signal<Local, Bits<26>>,
+    mul_fx: MulWide<FOCAL_SIGNED_BITS, POINT_BITS, PROJECTION_BITS>,
+    mul_cxz: MulWide<CENTRE_BITS, POINT_BITS, PROJECTION_BITS>,
+    mul_fy: MulWide<FOCAL_SIGNED_BITS, POINT_BITS, PROJECTION_BITS>,
+    mul_cyz: MulWide<CENTRE_BITS, POINT_BITS, PROJECTION_BITS>,
+    mul_uw: MulWide<PROJECTION_BITS, RECIP_SIGNED_BITS, SCALED_BITS>,
+    mul_vw: MulWide<PROJECTION_BITS, RECIP_SIGNED_BITS, SCALED_BITS>,
+    ccx: Signal<Local, Bits<CENTRE_BITS>>,
+    ccy: Signal<Local, Bits<CENTRE_BITS>>,
+    z_biased: Signal<Local, Bits<POINT_BITS>>,
     z_ok: Signal<Local, Bit>,
-    u_reg: DFF<Bits<47>>,
-    v_reg: DFF<Bits<47>>,
-    limit: Signal<Local, Bits<47>>,
-    low_bound: Signal<Local, Bits<47>>,
-    high_bound: Signal<Local, Bits<47>>,
-    u_biased: Signal<Local, Bits<47>>,
-    v_biased: Signal<Local, Bits<47>>,
+    u_reg: DFF<Bits<PROJECTION_BITS>>,
+    v_reg: DFF<Bits<PROJECTION_BITS>>,
+    limit: Signal<Local, Bits<PROJECTION_BITS>>,
+    low_bound: Signal<Local, Bits<PROJECTION_BITS>>,
+    high_bound: Signal<Local, Bits<PROJECTION_BITS>>,
+    u_biased: Signal<Local, Bits<PROJECTION_BITS>>,
+    v_biased: Signal<Local, Bits<PROJECTION_BITS>>,
     guard_reg: DFF<Bit>,
-    x_round: Signal<Local, Bits<59>>,
-    y_round: Signal<Local, Bits<59>>,
-    x_wide: Signal<Local, Bits<17>>,
-    y_wide: Signal<Local, Bits<17>>,
+    x_round: Signal<Local, Bits<SCALED_BITS>>,
+    y_round: Signal<Local, Bits<SCALED_BITS>>,
+    x_wide: Signal<Local, Bits<UNCLAMPED_BITS>>,
+    y_wide: Signal<Local, Bits<UNCLAMPED_BITS>>,
     x_clamped: Signal<Local, Bits<SUBPIXEL_BITS>>,
     y_clamped: Signal<Local, Bits<SUBPIXEL_BITS>>,
     x_reg: DFF<Bits<SUBPIXEL_BITS>>,
     y_reg: DFF<Bits<SUBPIXEL_BITS>>,
     w_reg: DFF<Bits<RECIP_BITS>>,
-    z_reg: DFF<Bits<26>>,
+    z_reg: DFF<Bits<POINT_BITS>>,
     visible_reg: DFF<Bit>,
     // what travels beside the long units (clock 3 -> 18, 3 -> 6, 7 -> 18, 6 -> 16, 16 -> 18)
     z_ok_line: DelayBit<15>,
-    z_line: DelayLine<26, 15>,
-    z_guard_line: DelayLine<26, 3>,
+    z_line: DelayLine<POINT_BITS, 15>,
+    z_guard_line: DelayLine<POINT_BITS, 3>,
     guard_line: DelayBit<11>,
-    u_line: DelayLine<47, 10>,
-    v_line: DelayLine<47, 10>,
+    u_line: DelayLine<PROJECTION_BITS, 10>,
+    v_line: DelayLine<PROJECTION_BITS, 10>,
     w_line: DelayLine<RECIP_BITS, 2>,
     valid_line: DelayBit<LATENCY>,
-    z_near: Constant<Bits<26>>,
-    z_far: Constant<Bits<26>>,
-    z_safe: Constant<Bits<25>>,
-    sign26: Constant<Bits<26>>,
-    sign47: Constant<Bits<47>>,
-    half42: Constant<Bits<59>>,
-    sign17: Constant<Bits<17>>,
-    x_max_biased: Constant<Bits<17>>,
-    x_min_biased: Constant<Bits<17>>,
+    z_near: Constant<Bits<POINT_BITS>>,
+    z_far: Constant<Bits<POINT_BITS>>,
+    z_safe: Constant<Bits<RECIP_Z_BITS>>,
+    sign26: Constant<Bits<POINT_BITS>>,
+    sign47: Constant<Bits<PROJECTION_BITS>>,
+    half42: Constant<Bits<SCALED_BITS>>,
+    sign17: Constant<Bits<UNCLAMPED_BITS>>,
+    x_max_biased: Constant<Bits<UNCLAMPED_BITS>>,
+    x_min_biased: Constant<Bits<UNCLAMPED_BITS>>,
     x_max: Constant<Bits<SUBPIXEL_BITS>>,
     x_min: Constant<Bits<SUBPIXEL_BITS>>,
-    zero16: Constant<Bits<16>>,
+    zero16: Constant<Bits<SUBPIXEL_BITS>>,
     zero25: Constant<Bits<RECIP_BITS>>,
 }
 
@@ -258,19 +273,19 @@ impl Logic for VertexUnit {
             (self.z_biased.val() >= self.z_near.val()) & (self.z_biased.val() < self.z_far.val());
         // a culled vertex divides by 2^14 instead (its quotient is never used)
         if self.z_ok.val() {
-            self.recip.z.next = self.camera.pz.val().get_bits::<25>(0);
+            self.recip.z.next = self.camera.pz.val().get_bits::<RECIP_Z_BITS>(0);
         } else {
             self.recip.z.next = self.z_safe.val();
         }
-        self.ccx.next =
-            bit_cast::<23, 22>(self.cx.val()) - (bit_cast::<23, 13>(self.u0.val()) << 8);
-        self.ccy.next =
-            bit_cast::<23, 22>(self.cy.val()) - (bit_cast::<23, 13>(self.v0.val()) << 8);
-        self.mul_fx.a.next = bit_cast::<22, 21>(self.fx.val());
+        self.ccx.next = bit_cast::<CENTRE_BITS, PRINCIPAL_BITS>(self.cx.val())
+            - (bit_cast::<CENTRE_BITS, ORIGIN_BITS>(self.u0.val()) << 8);
+        self.ccy.next = bit_cast::<CENTRE_BITS, PRINCIPAL_BITS>(self.cy.val())
+            - (bit_cast::<CENTRE_BITS, ORIGIN_BITS>(self.v0.val()) << 8);
+        self.mul_fx.a.next = bit_cast::<FOCAL_SIGNED_BITS, FOCAL_BITS>(self.fx.val());
         self.mul_fx.b.next = self.camera.px.val();
         self.mul_cxz.a.next = self.ccx.val();
         self.mul_cxz.b.next = self.camera.pz.val();
-        self.mul_fy.a.next = bit_cast::<22, 21>(self.fy.val());
+        self.mul_fy.a.next = bit_cast::<FOCAL_SIGNED_BITS, FOCAL_BITS>(self.fy.val());
         self.mul_fy.b.next = self.camera.py.val();
         self.mul_cyz.a.next = self.ccy.val();
         self.mul_cyz.b.next = self.camera.pz.val();
@@ -281,7 +296,9 @@ impl Logic for VertexUnit {
         self.u_reg.d.next = self.mul_fx.p.val() + self.mul_cxz.p.val();
         self.v_reg.d.next = self.mul_fy.p.val() + self.mul_cyz.p.val();
         // clock 6: guard band, in offset binary
-        self.limit.next = bit_cast::<47, 24>(self.z_guard_line.q.val().get_bits::<24>(0)) << 19;
+        self.limit.next = bit_cast::<PROJECTION_BITS, GUARD_Z_BITS>(
+            self.z_guard_line.q.val().get_bits::<GUARD_Z_BITS>(0),
+        ) << 19;
         self.low_bound.next = self.sign47.val() - self.limit.val();
         self.high_bound.next = self.sign47.val() + self.limit.val();
         self.u_biased.next = self.u_reg.q.val() ^ self.sign47.val();
@@ -295,28 +312,28 @@ impl Logic for VertexUnit {
         self.v_line.d.next = self.v_reg.q.val();
         // clock 16: U w, V w
         self.mul_uw.a.next = self.u_line.q.val();
-        self.mul_uw.b.next = bit_cast::<26, 25>(self.recip.w.val());
+        self.mul_uw.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.recip.w.val());
         self.mul_vw.a.next = self.v_line.q.val();
-        self.mul_vw.b.next = bit_cast::<26, 25>(self.recip.w.val());
+        self.mul_vw.b.next = bit_cast::<RECIP_SIGNED_BITS, RECIP_BITS>(self.recip.w.val());
         self.w_line.d.next = self.recip.w.val();
         // clock 18: round, shift, clamp, mask
         self.x_round.next = self.mul_uw.p.val() + self.half42.val();
         self.y_round.next = self.mul_vw.p.val() + self.half42.val();
-        self.x_wide.next = self.x_round.val().get_bits::<17>(42) ^ self.sign17.val();
-        self.y_wide.next = self.y_round.val().get_bits::<17>(42) ^ self.sign17.val();
+        self.x_wide.next = self.x_round.val().get_bits::<UNCLAMPED_BITS>(42) ^ self.sign17.val();
+        self.y_wide.next = self.y_round.val().get_bits::<UNCLAMPED_BITS>(42) ^ self.sign17.val();
         if self.x_wide.val() > self.x_max_biased.val() {
             self.x_clamped.next = self.x_max.val();
         } else if self.x_wide.val() < self.x_min_biased.val() {
             self.x_clamped.next = self.x_min.val();
         } else {
-            self.x_clamped.next = self.x_wide.val().get_bits::<16>(0);
+            self.x_clamped.next = self.x_wide.val().get_bits::<SUBPIXEL_BITS>(0);
         }
         if self.y_wide.val() > self.x_max_biased.val() {
             self.y_clamped.next = self.x_max.val();
         } else if self.y_wide.val() < self.x_min_biased.val() {
             self.y_clamped.next = self.x_min.val();
         } else {
-            self.y_clamped.next = self.y_wide.val().get_bits::<16>(0);
+            self.y_clamped.next = self.y_wide.val().get_bits::<SUBPIXEL_BITS>(0);
         }
         self.z_reg.d.next = self.z_line.q.val();
         if self.z_ok_line.q.val() {

@@ -15,14 +15,25 @@
 
 pub mod cosim;
 
-use crate::prim::dsp_mul::DspMul27x18;
-use grip_model::fixed::RATIO_BITS;
+use crate::prim::dsp_mul::{DspMul27x18, A_BITS as DSP_A_BITS, B_BITS as DSP_B_BITS};
+use grip_model::fixed::{RATIO_BITS, RATIO_FRAC};
 use rust_hdl::prelude::*;
 
 /// Width of the four counts: the raster core's counters, whose outputs they are.
 pub use crate::blocks::depth_buffer::COUNT_BITS;
 /// `done` is high (with the weight) this many clocks after the clock in which `start` was taken.
 pub const CYCLES: u32 = 20;
+/// A ratio's quotient bits below 1.0, one per division step.
+const QUOTIENT_BITS: usize = RATIO_FRAC as usize;
+/// The division's and the fill's step counter (0..=15).
+const STEP_BITS: usize = 5;
+/// A partial remainder doubled, before the trial subtraction.
+const TWICE_BITS: usize = COUNT_BITS + 1;
+/// The sum of the three Q1.16 x Q1.16 products and the rounding half, Q4.32 (at most
+/// 3 * 2^32 + 2^15: two bits to spare).
+const SUM_BITS: usize = 36;
+/// The sum's integer part and first fraction bits above the shift by 16, compared with 1.0.
+const SUM_HIGH_BITS: usize = SUM_BITS - RATIO_FRAC as usize;
 
 /// Controller states.
 #[derive(Copy, Clone, Debug, PartialEq, LogicState)]
@@ -64,43 +75,43 @@ pub struct WeightUnit {
     /// The sample's weight, Q1.16 (held until the next result).
     pub weight: Signal<Out, Bits<RATIO_BITS>>,
     state: DFF<WeightState>,
-    count: DFF<Bits<5>>,
+    count: DFF<Bits<STEP_BITS>>,
     // divider lane r: inliers / rendered
     den_r: DFF<Bits<COUNT_BITS>>,
     rem_r: DFF<Bits<COUNT_BITS>>,
-    quo_r: DFF<Bits<16>>,
+    quo_r: DFF<Bits<QUOTIENT_BITS>>,
     zero_r: DFF<Bit>,
     full_r: DFF<Bit>,
-    twice_r: Signal<Local, Bits<22>>,
-    diff_r: Signal<Local, Bits<22>>,
+    twice_r: Signal<Local, Bits<TWICE_BITS>>,
+    diff_r: Signal<Local, Bits<TWICE_BITS>>,
     // divider lane e: edge_inliers / edges
     den_e: DFF<Bits<COUNT_BITS>>,
     rem_e: DFF<Bits<COUNT_BITS>>,
-    quo_e: DFF<Bits<16>>,
+    quo_e: DFF<Bits<QUOTIENT_BITS>>,
     zero_e: DFF<Bit>,
     full_e: DFF<Bit>,
-    twice_e: Signal<Local, Bits<22>>,
-    diff_e: Signal<Local, Bits<22>>,
+    twice_e: Signal<Local, Bits<TWICE_BITS>>,
+    diff_e: Signal<Local, Bits<TWICE_BITS>>,
     score_reg: DFF<Bits<RATIO_BITS>>,
-    ratio_r: Signal<Local, Bits<27>>,
-    ratio_e: Signal<Local, Bits<27>>,
+    ratio_r: Signal<Local, Bits<DSP_A_BITS>>,
+    ratio_e: Signal<Local, Bits<DSP_A_BITS>>,
     mul_box: DspMul27x18,
     mul_raw: DspMul27x18,
     mul_edge: DspMul27x18,
-    acc: Signal<Local, Bits<36>>,
+    acc: Signal<Local, Bits<SUM_BITS>>,
     weight_reg: DFF<Bits<RATIO_BITS>>,
     done_reg: DFF<Bit>,
     one: Constant<Bits<RATIO_BITS>>,
-    half: Constant<Bits<36>>,
-    last_bit: Constant<Bits<5>>,
-    last_fill: Constant<Bits<5>>,
+    half: Constant<Bits<SUM_BITS>>,
+    last_bit: Constant<Bits<STEP_BITS>>,
+    last_fill: Constant<Bits<STEP_BITS>>,
     // exact-width literals (a bare `0` or `1` is emitted as a 32-bit constant)
     zero_count: Constant<Bits<COUNT_BITS>>,
-    zero27: Constant<Bits<27>>,
-    zero16: Constant<Bits<16>>,
-    lsb16: Constant<Bits<16>>,
-    zero5: Constant<Bits<5>>,
-    one5: Constant<Bits<5>>,
+    zero27: Constant<Bits<DSP_A_BITS>>,
+    zero16: Constant<Bits<QUOTIENT_BITS>>,
+    lsb16: Constant<Bits<QUOTIENT_BITS>>,
+    zero5: Constant<Bits<STEP_BITS>>,
+    one5: Constant<Bits<STEP_BITS>>,
 }
 
 impl Default for WeightUnit {
@@ -170,35 +181,37 @@ impl Logic for WeightUnit {
         self.mul_raw.clock.next = self.clock.val();
         self.mul_edge.clock.next = self.clock.val();
         // the partial remainders doubled, one bit wider so no carry is lost
-        self.twice_r.next = bit_cast::<22, COUNT_BITS>(self.rem_r.q.val()) << 1;
-        self.twice_e.next = bit_cast::<22, COUNT_BITS>(self.rem_e.q.val()) << 1;
-        self.diff_r.next = self.twice_r.val() - bit_cast::<22, COUNT_BITS>(self.den_r.q.val());
-        self.diff_e.next = self.twice_e.val() - bit_cast::<22, COUNT_BITS>(self.den_e.q.val());
+        self.twice_r.next = bit_cast::<TWICE_BITS, COUNT_BITS>(self.rem_r.q.val()) << 1;
+        self.twice_e.next = bit_cast::<TWICE_BITS, COUNT_BITS>(self.rem_e.q.val()) << 1;
+        self.diff_r.next =
+            self.twice_r.val() - bit_cast::<TWICE_BITS, COUNT_BITS>(self.den_r.q.val());
+        self.diff_e.next =
+            self.twice_e.val() - bit_cast::<TWICE_BITS, COUNT_BITS>(self.den_e.q.val());
         // the ratios: 0 for an empty denominator, 1.0 when num >= den, else the quotient
         if self.zero_r.q.val() {
             self.ratio_r.next = self.zero27.val();
         } else if self.full_r.q.val() {
-            self.ratio_r.next = bit_cast::<27, 17>(self.one.val());
+            self.ratio_r.next = bit_cast::<DSP_A_BITS, RATIO_BITS>(self.one.val());
         } else {
-            self.ratio_r.next = bit_cast::<27, 16>(self.quo_r.q.val());
+            self.ratio_r.next = bit_cast::<DSP_A_BITS, QUOTIENT_BITS>(self.quo_r.q.val());
         }
         if self.zero_e.q.val() {
             self.ratio_e.next = self.zero27.val();
         } else if self.full_e.q.val() {
-            self.ratio_e.next = bit_cast::<27, 17>(self.one.val());
+            self.ratio_e.next = bit_cast::<DSP_A_BITS, RATIO_BITS>(self.one.val());
         } else {
-            self.ratio_e.next = bit_cast::<27, 16>(self.quo_e.q.val());
+            self.ratio_e.next = bit_cast::<DSP_A_BITS, QUOTIENT_BITS>(self.quo_e.q.val());
         }
-        self.mul_box.a.next = bit_cast::<27, 17>(self.score_reg.q.val());
-        self.mul_box.b.next = bit_cast::<18, 17>(self.alpha_box.val());
+        self.mul_box.a.next = bit_cast::<DSP_A_BITS, RATIO_BITS>(self.score_reg.q.val());
+        self.mul_box.b.next = bit_cast::<DSP_B_BITS, RATIO_BITS>(self.alpha_box.val());
         self.mul_raw.a.next = self.ratio_r.val();
-        self.mul_raw.b.next = bit_cast::<18, 17>(self.alpha_raw.val());
+        self.mul_raw.b.next = bit_cast::<DSP_B_BITS, RATIO_BITS>(self.alpha_raw.val());
         self.mul_edge.a.next = self.ratio_e.val();
-        self.mul_edge.b.next = bit_cast::<18, 17>(self.alpha_edge.val());
+        self.mul_edge.b.next = bit_cast::<DSP_B_BITS, RATIO_BITS>(self.alpha_edge.val());
         // each product < 2^33 (17 x 17 bits), their sum < 2^35: 36 bits hold it exactly
-        self.acc.next = self.mul_box.p.val().get_bits::<36>(0)
-            + self.mul_raw.p.val().get_bits::<36>(0)
-            + self.mul_edge.p.val().get_bits::<36>(0)
+        self.acc.next = self.mul_box.p.val().get_bits::<SUM_BITS>(0)
+            + self.mul_raw.p.val().get_bits::<SUM_BITS>(0)
+            + self.mul_edge.p.val().get_bits::<SUM_BITS>(0)
             + self.half.val();
         self.done_reg.d.next = false;
         self.busy.next = self.state.q.val() != WeightState::Idle;
@@ -228,14 +241,14 @@ impl Logic for WeightUnit {
             }
             WeightState::Divide => {
                 // restoring division step; with num < den the remainder stays below den
-                if self.twice_r.val() >= bit_cast::<22, COUNT_BITS>(self.den_r.q.val()) {
+                if self.twice_r.val() >= bit_cast::<TWICE_BITS, COUNT_BITS>(self.den_r.q.val()) {
                     self.rem_r.d.next = self.diff_r.val().get_bits::<COUNT_BITS>(0);
                     self.quo_r.d.next = (self.quo_r.q.val() << 1) | self.lsb16.val();
                 } else {
                     self.rem_r.d.next = self.twice_r.val().get_bits::<COUNT_BITS>(0);
                     self.quo_r.d.next = self.quo_r.q.val() << 1;
                 }
-                if self.twice_e.val() >= bit_cast::<22, COUNT_BITS>(self.den_e.q.val()) {
+                if self.twice_e.val() >= bit_cast::<TWICE_BITS, COUNT_BITS>(self.den_e.q.val()) {
                     self.rem_e.d.next = self.diff_e.val().get_bits::<COUNT_BITS>(0);
                     self.quo_e.d.next = (self.quo_e.q.val() << 1) | self.lsb16.val();
                 } else {
@@ -256,10 +269,12 @@ impl Logic for WeightUnit {
                 }
             }
             WeightState::Sum => {
-                if self.acc.val().get_bits::<20>(16) > bit_cast::<20, 17>(self.one.val()) {
+                if self.acc.val().get_bits::<SUM_HIGH_BITS>(16)
+                    > bit_cast::<SUM_HIGH_BITS, RATIO_BITS>(self.one.val())
+                {
                     self.weight_reg.d.next = self.one.val();
                 } else {
-                    self.weight_reg.d.next = self.acc.val().get_bits::<17>(16);
+                    self.weight_reg.d.next = self.acc.val().get_bits::<RATIO_BITS>(16);
                 }
                 self.done_reg.d.next = true;
                 self.state.d.next = WeightState::Idle;
