@@ -88,6 +88,13 @@ pub struct ReportArgs {
     /// as long as the plain one.
     #[arg(long, value_name = "SAIF")]
     pub activity: Option<PathBuf>,
+    /// Simulate nothing: from the model's runs of the same detections alone, print each class's
+    /// clock floors per detection for today's schedule and for the schedule levers the circuits
+    /// do not have yet (two z-buffers per core; row passes instead of the union rectangle's;
+    /// both), with the sampling phase. Takes seconds to minutes instead of hours, to weigh a
+    /// lever or a core count before building it; the CSV's simulated columns stay empty.
+    #[arg(long, conflicts_with_all = ["plot", "activity"])]
+    pub floors: bool,
 }
 
 /// One simulated detection: its class, where it comes from (a scene's detection, or generated)
@@ -118,6 +125,11 @@ struct Figures {
     rounds: f64,
     passes: f64,
     packed: f64,
+    /// The levers' floors ([`ClockFloor`]'s fields of the same names), likewise.
+    overlapped: f64,
+    row_passes: f64,
+    overlapped_row_passes: f64,
+    packed_overlapped: f64,
     /// The resampling phases' clocks (and the start's key sort) per iteration of the detection.
     sampling: f64,
 }
@@ -205,6 +217,40 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     } else {
         format!("{} classes", jobs.len())
     };
+    if a.floors {
+        let figures: Vec<Figures> = floors
+            .iter()
+            .map(|(f, resample, once, iterations)| {
+                figures_of(
+                    None,
+                    f,
+                    resample,
+                    *once,
+                    *iterations,
+                    a.detection_iterations,
+                )
+            })
+            .collect();
+        if let Some(path) = &a.csv {
+            let text = csv(&cases, None, &figures, &a);
+            write_all_or_nothing(&[(path.clone(), text.into_bytes())])?;
+        }
+        say(&format!(
+            "floors of {what} ({} cores, M = {}, {} x {} frame, {} iterations per detection, \
+             the model's runs; nothing simulated):\n",
+            hw.cores, a.samples, a.size, a.size, a.detection_iterations
+        ));
+        levers_table(&cases, &figures, false);
+        levers_note(hw.cores, false);
+        if let Some(path) = &a.csv {
+            say(&format!(
+                "wrote {} ({} detections)",
+                path.display(),
+                cases.len()
+            ));
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
     say(&format!(
         "simulating the accelerator ({} cores, M = {}, {} iterations, {} x {} frame) in Verilator on {what}",
         hw.cores, a.samples, a.iterations, a.size, a.size
@@ -234,30 +280,11 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
         .iter()
         .zip(&floors)
         .map(|(r, (f, resample, once, iterations))| {
-            let its = f64::from(r.iterations.max(1));
-            // the floors' means over the detection's iterations
-            let fd = &f[..f.len().min(d as usize)];
-            let n = fd.len().max(1) as f64;
-            let mean = |g: fn(&ClockFloor) -> u64| fd.iter().map(g).sum::<u64>() as f64 / n;
-            Figures {
-                clocks_per_iteration: r.cycles as f64 / its,
-                ms_per_detection: detection_clocks(r.cycles, r.iterations, f, resample, *once, d)
-                    / 200e3,
-                iterations: *iterations,
-                rounds: mean(|x| x.rounds),
-                passes: mean(|x| x.round_passes),
-                packed: mean(|x| x.packed),
-                sampling: (resample
-                    .iter()
-                    .take(fd.len().saturating_sub(1))
-                    .sum::<u64>()
-                    + once) as f64
-                    / n,
-            }
+            figures_of(Some(r), f, resample, *once, *iterations, d)
         })
         .collect();
     if let Some(path) = &a.csv {
-        let text = csv(&cases, &results, &figures, &a);
+        let text = csv(&cases, Some(&results), &figures, &a);
         write_all_or_nothing(&[(path.clone(), text.into_bytes())])?;
     }
     if let Some(path) = &a.plot {
@@ -284,6 +311,8 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     } else {
         synthetic_table(&cases, &figures, d, &projected);
     }
+    say("\nThe schedule's levers, from the same floors:\n");
+    levers_table(&cases, &figures, true);
     let total_clocks: u64 = results.iter().map(|r| r.cycles).sum();
     say(&format!(
         "\n{total_clocks} clocks simulated in {secs:.0} s (the Verilator build included)."
@@ -301,6 +330,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
             "in launch-key order"
         }
     ));
+    levers_note(hw.cores, true);
     if d > k_sim {
         say(&format!(
             "Projected: the {k_sim} simulated iterations' clocks, then for each further iteration \
@@ -396,6 +426,107 @@ fn activity_run(
             path.display()
         ),
     ])
+}
+
+/// A detection's figures from its simulation `r` (none with --floors) and the model's floors `f`
+/// of every iteration, the resampling phases and the clocks spent once, over `d` iterations
+/// (`iterations`: the model's run's count, at most `d`).
+fn figures_of(
+    r: Option<&grip_hw::accelerator::cosim::RtlResult>,
+    f: &[ClockFloor],
+    resample: &[u64],
+    once: u64,
+    iterations: u32,
+    d: u32,
+) -> Figures {
+    // the floors' means over the detection's iterations
+    let fd = &f[..f.len().min(d as usize)];
+    let n = fd.len().max(1) as f64;
+    let mean = |g: fn(&ClockFloor) -> u64| fd.iter().map(g).sum::<u64>() as f64 / n;
+    Figures {
+        clocks_per_iteration: r.map_or(f64::NAN, |r| {
+            r.cycles as f64 / f64::from(r.iterations.max(1))
+        }),
+        ms_per_detection: r.map_or(f64::NAN, |r| {
+            detection_clocks(r.cycles, r.iterations, f, resample, once, d) / 200e3
+        }),
+        iterations,
+        rounds: mean(|x| x.rounds),
+        passes: mean(|x| x.round_passes),
+        packed: mean(|x| x.packed),
+        overlapped: mean(|x| x.overlapped),
+        row_passes: mean(|x| x.row_passes),
+        overlapped_row_passes: mean(|x| x.overlapped_row_passes),
+        packed_overlapped: mean(|x| x.packed_overlapped),
+        sampling: (resample
+            .iter()
+            .take(fd.len().saturating_sub(1))
+            .sum::<u64>()
+            + once) as f64
+            / n,
+    }
+}
+
+/// Per class, the medians over its detections of each schedule's floor per detection with the
+/// sampling phase (what the schedule costs at one pixel per clock, before its fixed costs), and
+/// with `simulated` the fixed costs the simulation measured above today's floor.
+fn levers_table(cases: &[Case], figures: &[Figures], simulated: bool) {
+    say(&format!(
+        "| class | detections | sampling phase, ms per detection | today: rounds | two z-buffers | row passes | both | packed | packed, both levers |{} half the paper FPGA |",
+        if simulated { " fixed costs (simulated) |" } else { "" }
+    ));
+    say(&format!(
+        "|---|---|---|---|---|---|---|---|---|{}---|",
+        if simulated { "---|" } else { "" }
+    ));
+    for (name, mine) in by_class(cases, figures) {
+        let med = |g: &dyn Fn(&Figures) -> f64| median(mine.iter().map(|f| g(f)).collect());
+        let with_sampling = |g: fn(&Figures) -> f64| med(&|f| f.floor_ms(g(f) + f.sampling));
+        let fixed = if simulated {
+            format!(
+                " {:.1} |",
+                med(&|f| f.ms_per_detection - f.floor_ms(f.rounds + f.sampling))
+            )
+        } else {
+            String::new()
+        };
+        let half = paper(name).map_or(String::new(), |(p, _, _)| {
+            format!("{} ms", f64::from(p) / 2.0)
+        });
+        say(&format!(
+            "| {name} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} |{fixed} {half} |",
+            mine.len(),
+            med(&|f| f.floor_ms(f.sampling)),
+            with_sampling(|f| f.rounds),
+            with_sampling(|f| f.overlapped),
+            with_sampling(|f| f.row_passes),
+            with_sampling(|f| f.overlapped_row_passes),
+            with_sampling(|f| f.packed),
+            with_sampling(|f| f.packed_overlapped),
+        ));
+    }
+}
+
+/// What the levers table's columns are.
+fn levers_note(cores: usize, simulated: bool) {
+    say(&format!(
+        "\nLevers (ms per detection at 200 MHz, medians over each class's detections; every column \
+         but the sampling phase includes it): today, the controller's rounds of {cores} samples, \
+         each its slowest render and one pass over the union rectangle of its boxes; two \
+         z-buffers per core, a round rendering into one while the previous round's pass reads \
+         the other; row passes, a round's pass stepping on each row over the columns its \
+         samples cover there (and in the row above) instead of the whole union rectangle; both; \
+         packed, every sample's render and own pass spread evenly over the cores; packed with \
+         both levers, a core rendering and passing at once over its own row passes.{}",
+        if simulated {
+            " The fixed costs (launches, pipeline fill, the last round's weighing) are the \
+             simulated detection less today's floor and sampling phase; a lever leaves them as \
+             they are."
+        } else {
+            " The fixed costs (launches, pipeline fill, the last round's weighing) come on top; \
+             the simulation (without --floors) measures them."
+        }
+    ));
 }
 
 fn origin_text(o: Option<Origin>) -> String {
@@ -635,16 +766,26 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// per-detection figures.
 fn csv(
     cases: &[Case],
-    results: &[grip_hw::accelerator::cosim::RtlResult],
+    results: Option<&[grip_hw::accelerator::cosim::RtlResult]>,
     figures: &[Figures],
     a: &ReportArgs,
 ) -> String {
     let mut s = String::from(
         "class,scene,image,detection,cores,samples,iterations_simulated,clocks_simulated,\
          ms_per_detection,detection_iterations,floor_rounds_ms,floor_passes_ms,floor_packed_ms,\
-         resolution_divisor\n",
+         resolution_divisor,sampling_phase_ms,floor_two_zbuffers_ms,floor_row_passes_ms,\
+         floor_both_levers_ms,floor_packed_both_levers_ms\n",
     );
-    for ((c, r), f) in cases.iter().zip(results).zip(figures) {
+    for (k, (c, f)) in cases.iter().zip(figures).enumerate() {
+        // the simulated columns: empty with --floors
+        let (sim_its, sim_clocks, ms) = match results {
+            Some(r) => (
+                r[k].iterations.to_string(),
+                r[k].cycles.to_string(),
+                format!("{:.3}", f.ms_per_detection),
+            ),
+            None => (String::new(), String::new(), String::new()),
+        };
         let (scene, image, det) =
             c.origin
                 .map_or((String::new(), String::new(), String::new()), |o| {
@@ -655,18 +796,21 @@ fn csv(
                     )
                 });
         s += &format!(
-            "{},{scene},{image},{det},{},{},{},{},{:.3},{},{:.3},{:.3},{:.3},{}\n",
+            "{},{scene},{image},{det},{},{},{sim_its},{sim_clocks},{ms},{},{:.3},{:.3},{:.3},{},\
+             {:.3},{:.3},{:.3},{:.3},{:.3}\n",
             c.class.name,
             a.cores,
             c.job.cfg.samples,
-            r.iterations,
-            r.cycles,
-            f.ms_per_detection,
             f.iterations,
             f.floor_ms(f.rounds),
             f.floor_ms(f.passes),
             f.floor_ms(f.packed),
             c.factor,
+            f.floor_ms(f.sampling),
+            f.floor_ms(f.overlapped),
+            f.floor_ms(f.row_passes),
+            f.floor_ms(f.overlapped_row_passes),
+            f.floor_ms(f.packed_overlapped),
         );
     }
     s

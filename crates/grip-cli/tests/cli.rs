@@ -746,6 +746,78 @@ fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
         rows.iter().all(|r| r[col("resolution_divisor")] == "1"),
         "{text}"
     );
+    // --floors simulates nothing and gives the same floors: the model's runs are the same
+    let floors_csv = work.join("floors.csv");
+    let o = report_scene(&floors_csv, "sim-floors", &["--floors"]);
+    let floors_out = stdout(&o);
+    assert!(o.status.success(), "{floors_out}{}", stderr(&o));
+    assert!(!floors_out.contains("simulating"), "{floors_out}");
+    assert!(!work.join("sim-floors").exists());
+    let floors_text = std::fs::read_to_string(&floors_csv).unwrap();
+    let floor_rows: Vec<Vec<&str>> = floors_text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(floor_rows.len(), rows.len(), "{floors_text}");
+    let floor_cols = [
+        "floor_rounds_ms",
+        "floor_passes_ms",
+        "floor_packed_ms",
+        "sampling_phase_ms",
+        "floor_two_zbuffers_ms",
+        "floor_row_passes_ms",
+        "floor_both_levers_ms",
+        "floor_packed_both_levers_ms",
+    ];
+    for (fl, r) in floor_rows.iter().zip(&rows) {
+        assert_eq!(fl[..4], r[..4], "{floors_text}");
+        for c in [
+            "iterations_simulated",
+            "clocks_simulated",
+            "ms_per_detection",
+        ] {
+            assert_eq!(fl[col(c)], "", "{c}: {fl:?}");
+        }
+        for c in floor_cols {
+            assert_eq!(fl[col(c)], r[col(c)], "{c}: {fl:?} against {r:?}");
+        }
+        // each lever never costs more than what it changes, and the packed floors bound them
+        let f = |c: &str| fl[col(c)].parse::<f64>().unwrap();
+        let at_most = |a: &str, b: &str| assert!(f(a) <= f(b) + 0.0005, "{a} > {b}: {fl:?}");
+        at_most("floor_two_zbuffers_ms", "floor_rounds_ms");
+        at_most("floor_row_passes_ms", "floor_rounds_ms");
+        at_most("floor_both_levers_ms", "floor_two_zbuffers_ms");
+        at_most("floor_both_levers_ms", "floor_row_passes_ms");
+        at_most("floor_packed_both_levers_ms", "floor_both_levers_ms");
+        at_most("floor_packed_both_levers_ms", "floor_packed_ms");
+        assert!(f("sampling_phase_ms") > 0.0, "{fl:?}");
+    }
+    // the levers table: per class the median of today's floor with the sampling phase
+    for name in ["011_banana", "061_foam_brick"] {
+        let mut today: Vec<f64> = floor_rows
+            .iter()
+            .filter(|r| r[col("class")] == name)
+            .map(|r| {
+                r[col("floor_rounds_ms")].parse::<f64>().unwrap()
+                    + r[col("sampling_phase_ms")].parse::<f64>().unwrap()
+            })
+            .collect();
+        today.sort_by(f64::total_cmp);
+        let row: Vec<String> = floors_out
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("no row for {name}:\n{floors_out}"))
+            .trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect();
+        let cell: f64 = row[3].parse().unwrap();
+        assert!(
+            (cell - (today[0] + today[1]) / 2.0).abs() <= 0.05 + 1e-9,
+            "{row:?} {today:?}"
+        );
+    }
     // a stall rule that no weight can satisfy (a gain of 1.0, patience 1) stops every detection
     // after its first iteration, in the simulation and in the model's run: one iteration each,
     // simulated, nothing projected
@@ -835,6 +907,7 @@ fn report_bad_inputs_give_one_line_errors() {
         (vec!["--frame-scale", "quarter"], "--frame-scale 'quarter'"),
         (vec!["--scene", "no-such-scene"], "--scene 'no-such-scene'"),
         (vec!["--scene", "x", "--synthetic"], "cannot be used with"),
+        (vec!["--floors", "--plot", "f.png"], "cannot be used with"),
         (
             vec!["--activity", "no-such-folder/a.saif"],
             "--activity 'no-such-folder/a.saif': folder 'no-such-folder' does not exist",

@@ -144,7 +144,7 @@ fn main() {
 fn floor_by_key<K: Ord>(work: &[SampleWork], cores: usize, key: impl Fn(usize) -> K) -> ClockFloor {
     let mut order: Vec<usize> = (0..work.len()).collect();
     order.sort_by_key(|&s| key(s));
-    let w: Vec<SampleWork> = order.iter().map(|&s| work[s]).collect();
+    let w: Vec<SampleWork> = order.iter().map(|&s| work[s].clone()).collect();
     ClockFloor::of(&w, cores)
 }
 

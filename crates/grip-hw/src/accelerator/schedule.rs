@@ -8,6 +8,13 @@
 //! triangles' boxes (or every triangle once, if more), and the inlier pass's `(w + 1)(h + 1)`
 //! steps over a `w x h` rectangle. The floors leave out every fixed cost (pose unit, launch,
 //! pipeline fill, the weighing of the last round, sort, resampling, diffusion).
+//!
+//! Beside today's schedule, the floors of two changes to it that the circuits do not have yet
+//! (`docs/accelerator.md`, "Schedule levers"), so that each is weighed before it is built:
+//! **two z-buffers per core** ([`overlapped_clocks`]: a round renders into one while the
+//! previous round's pass reads the other) and **row passes** ([`row_pass_steps`]: a round's
+//! pass steps, on each row, over the columns its samples cover there instead of the union
+//! rectangle's).
 
 use crate::accelerator::launch_key::SHIFT;
 use crate::blocks::depth_buffer::{pass_clocks, PASS_FIXED_CLOCKS};
@@ -24,12 +31,27 @@ use rayon::prelude::*;
 pub type Rect = Option<(u32, u32, u32, u32)>;
 
 /// One sample's work at one pixel per clock.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SampleWork {
     /// Vertices plus the walk's clocks (or the triangles, if more).
     pub render: u64,
     /// The rectangle of its covered pixels (its own inlier pass).
     pub rect: Rect,
+    /// The covered columns `(lo, hi)` of each row of `rect`, from `j_lo` to `j_hi`; `lo > hi`
+    /// for a row without a covered pixel. Empty when `rect` is.
+    pub rows: Vec<(u16, u16)>,
+}
+
+impl SampleWork {
+    /// The covered columns of row `j`, if any.
+    fn row(&self, j: u32) -> Option<(u16, u16)> {
+        let (_, _, j_lo, j_hi) = self.rect?;
+        if j < j_lo || j > j_hi {
+            return None;
+        }
+        let (lo, hi) = self.rows[(j - j_lo) as usize];
+        (lo <= hi).then_some((lo, hi))
+    }
 }
 
 /// Steps of an inlier pass over `rect` (the pass's clocks less its fixed ones).
@@ -48,6 +70,56 @@ pub fn union(a: Rect, b: Rect) -> Rect {
     }
 }
 
+/// Steps of a row pass over `round`'s samples: the rows of their union rectangle and one row
+/// more, as the rectangle pass steps (the contour of a row needs the row below it), each row
+/// stepping over the columns from the leftmost to the rightmost that it or the row above covers
+/// in any of the samples, plus one (the row's end; a row where neither covers anything takes
+/// that one step alone). Over a fully covered `w x h` rectangle it is the rectangle pass's
+/// `(w + 1)(h + 1)`; it is never more.
+pub fn row_pass_steps(round: &[SampleWork]) -> u64 {
+    let Some((_, _, j_lo, j_hi)) = round.iter().fold(None, |r, w| union(r, w.rect)) else {
+        return 0;
+    };
+    // the hull of the samples' covered columns in row j
+    let span = |j: u32| {
+        round
+            .iter()
+            .filter_map(|w| w.row(j))
+            .reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)))
+    };
+    let mut above = None;
+    let mut steps = 0;
+    for j in j_lo..=j_hi + 1 {
+        let here = if j <= j_hi { span(j) } else { None };
+        let cols = match (above, here) {
+            (None, None) => 0,
+            (Some((lo, hi)), None) | (None, Some((lo, hi))) => u64::from(hi - lo) + 1,
+            (Some(a), Some(b)) => u64::from(a.1.max(b.1) - a.0.min(b.0)) + 1,
+        };
+        steps += cols + 1;
+        above = here;
+    }
+    steps
+}
+
+/// Clocks of an iteration's rounds, each `(render, pass)` (its slowest render, its pass), with
+/// two z-buffers per core: a round renders into one buffer as soon as the previous round's
+/// renders are done and the buffer's last pass (two rounds back) has ended; its pass starts
+/// when its renders are done and the previous round's pass has ended (one observation port for
+/// all passes). The iteration ends with its last pass. Without the second buffer the same
+/// rounds take the sum of every render and pass.
+pub fn overlapped_clocks(rounds: &[(u64, u64)]) -> u64 {
+    let mut render_end = 0;
+    let mut pass_end: Vec<u64> = Vec::with_capacity(rounds.len());
+    for (r, &(render, pass)) in rounds.iter().enumerate() {
+        let buffer_free = if r >= 2 { pass_end[r - 2] } else { 0 };
+        render_end = render_end.max(buffer_free) + render;
+        let previous_pass = if r >= 1 { pass_end[r - 1] } else { 0 };
+        pass_end.push(render_end.max(previous_pass) + pass);
+    }
+    pass_end.last().copied().unwrap_or(0)
+}
+
 /// Floors of one iteration's rendering on `cores` cores.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ClockFloor {
@@ -59,6 +131,15 @@ pub struct ClockFloor {
     /// Every sample's render and own pass, spread evenly over the cores (no rounds, no union):
     /// what any schedule at one pixel per clock per core needs at least.
     pub packed: u64,
+    /// The same rounds with two z-buffers per core ([`overlapped_clocks`]).
+    pub overlapped: u64,
+    /// The same rounds with row passes ([`row_pass_steps`]) instead of the union rectangle's.
+    pub row_passes: u64,
+    /// The same rounds with both.
+    pub overlapped_row_passes: u64,
+    /// With both, every sample's render and own row pass spread evenly over the cores, a core
+    /// rendering and passing at once: the larger of the two sums over the cores.
+    pub packed_overlapped: u64,
 }
 
 impl ClockFloor {
@@ -67,14 +148,29 @@ impl ClockFloor {
     pub fn of(work: &[SampleWork], cores: usize) -> ClockFloor {
         assert!(cores > 0, "no cores");
         let mut f = ClockFloor::default();
+        let mut rect_rounds = Vec::new();
+        let mut row_rounds = Vec::new();
         for round in work.chunks(cores) {
             let slowest = round.iter().map(|w| w.render).max().unwrap_or(0);
             let rect = round.iter().fold(None, |r, w| union(r, w.rect));
-            f.rounds += slowest + pass_steps(rect);
-            f.round_passes += pass_steps(rect);
+            let (pass, row_pass) = (pass_steps(rect), row_pass_steps(round));
+            f.rounds += slowest + pass;
+            f.round_passes += pass;
+            f.row_passes += slowest + row_pass;
+            rect_rounds.push((slowest, pass));
+            row_rounds.push((slowest, row_pass));
         }
-        let total: u64 = work.iter().map(|w| w.render + pass_steps(w.rect)).sum();
-        f.packed = total.div_ceil(cores as u64);
+        f.overlapped = overlapped_clocks(&rect_rounds);
+        f.overlapped_row_passes = overlapped_clocks(&row_rounds);
+        let cores = cores as u64;
+        let renders: u64 = work.iter().map(|w| w.render).sum();
+        let passes: u64 = work.iter().map(|w| pass_steps(w.rect)).sum();
+        let row_passes: u64 = work
+            .iter()
+            .map(|w| row_pass_steps(std::slice::from_ref(w)))
+            .sum();
+        f.packed = (renders + passes).div_ceil(cores);
+        f.packed_overlapped = renders.max(row_passes).div_ceil(cores);
         f
     }
 }
@@ -183,11 +279,17 @@ pub fn sample_work(
         .map_init(
             || renderer.clone(),
             |r, p| {
-                let rect = r.render(p, frame).bounds;
+                let f = r.render(p, frame);
+                let rect = f.bounds;
+                let rows = match rect {
+                    Some((_, _, j_lo, j_hi)) => f.spans[j_lo as usize..=j_hi as usize].to_vec(),
+                    None => Vec::new(),
+                };
                 let walk: u64 = r.walk_clocks().iter().sum();
                 SampleWork {
                     render: r.stats.vertices + r.stats.triangles.max(walk),
                     rect,
+                    rows,
                 }
             },
         )
@@ -223,7 +325,7 @@ pub fn launch_order(poses: &[PoseQ], ordered: bool) -> Vec<usize> {
 pub fn in_launch_order(work: &[SampleWork], poses: &[PoseQ], ordered: bool) -> Vec<SampleWork> {
     launch_order(poses, ordered)
         .iter()
-        .map(|&s| work[s])
+        .map(|&s| work[s].clone())
         .collect()
 }
 
@@ -231,8 +333,74 @@ pub fn in_launch_order(work: &[SampleWork], poses: &[PoseQ], ordered: bool) -> V
 mod tests {
     use super::*;
 
+    /// A sample covering every pixel of `rect`.
     fn w(render: u64, rect: Rect) -> SampleWork {
-        SampleWork { render, rect }
+        let rows = match rect {
+            Some((i_lo, i_hi, j_lo, j_hi)) => {
+                vec![(i_lo as u16, i_hi as u16); (j_hi - j_lo + 1) as usize]
+            }
+            None => Vec::new(),
+        };
+        SampleWork { render, rect, rows }
+    }
+
+    /// A sample covering, on each row from `j_lo` on, the columns given (`None`: no pixel).
+    fn rows(j_lo: u32, cols: &[Option<(u16, u16)>]) -> SampleWork {
+        let spans: Vec<(u16, u16)> = cols.iter().map(|c| c.unwrap_or((u16::MAX, 0))).collect();
+        let covered = cols.iter().flatten();
+        let i_lo = covered.clone().map(|c| c.0).min().unwrap();
+        let i_hi = covered.map(|c| c.1).max().unwrap();
+        let j_hi = j_lo + cols.len() as u32 - 1;
+        SampleWork {
+            render: 0,
+            rect: Some((u32::from(i_lo), u32::from(i_hi), j_lo, j_hi)),
+            rows: spans,
+        }
+    }
+
+    #[test]
+    fn a_row_pass_steps_over_what_each_row_and_the_row_above_cover() {
+        // a full rectangle: the rectangle pass's (w + 1)(h + 1)
+        let full = w(0, Some((3, 12, 4, 8)));
+        assert_eq!(row_pass_steps(std::slice::from_ref(&full)), 11 * 6);
+        assert_eq!(pass_steps(full.rect), 11 * 6);
+        // an L: a 2-wide column on rows 0..=9 and a 20-wide foot on rows 8 and 9. Rows 0..=7
+        // step over 2 columns (3 steps each), rows 8 and 9 and the row after over 20 (21 each);
+        // the union rectangle's pass takes 21 * 11 = 231
+        let column = w(0, Some((0, 1, 0, 9)));
+        let foot = w(0, Some((0, 19, 8, 9)));
+        let l = [column, foot];
+        assert_eq!(row_pass_steps(&l), 8 * 3 + 3 * 21);
+        assert_eq!(pass_steps(union(l[0].rect, l[1].rect)), 231);
+        // rows 1 and 2 uncovered: row 1 still steps over row 0's columns (the contour of row 0
+        // reads it), row 2 takes its one step, rows 3 and 4 as row 0 and 1
+        let gap = rows(0, &[Some((0, 4)), None, None, Some((0, 4))]);
+        assert_eq!(row_pass_steps(&[gap]), 6 + 6 + 1 + 6 + 6);
+        // shifted rows: each row's steps cover its own and the row above's columns
+        let slant = rows(2, &[Some((0, 2)), Some((2, 5))]);
+        assert_eq!(row_pass_steps(&[slant]), 4 + 7 + 5);
+        assert_eq!(row_pass_steps(&[]), 0);
+        assert_eq!(row_pass_steps(&[w(9, None)]), 0);
+    }
+
+    #[test]
+    fn two_z_buffers_overlap_a_round_s_renders_with_the_previous_pass() {
+        // render 100, 80, 30 and passes 50, 60, 10: round 2 renders 100..180 while round 1's
+        // pass runs 100..150, its pass 180..240; round 3 renders 180..210 into round 1's
+        // buffer, free since 150, and passes 240..250
+        assert_eq!(overlapped_clocks(&[(100, 50), (80, 60), (30, 10)]), 250);
+        // passes longer than renders: the passes follow each other, a render ahead of them
+        assert_eq!(overlapped_clocks(&[(10, 100); 3]), 10 + 3 * 100);
+        // renders longer: the renders follow each other, the last pass after them
+        assert_eq!(overlapped_clocks(&[(100, 10); 3]), 3 * 100 + 10);
+        // a third round waits for its buffer: round 1's pass ends at 1,010, so round 3 renders
+        // from then, not from 20
+        assert_eq!(
+            overlapped_clocks(&[(10, 1000), (10, 0), (10, 0)]),
+            1010 + 10
+        );
+        assert_eq!(overlapped_clocks(&[(100, 50)]), 150);
+        assert_eq!(overlapped_clocks(&[]), 0);
     }
 
     #[test]
@@ -241,15 +409,25 @@ mod tests {
         let a = w(100, Some((0, 9, 0, 4))); // 10 x 5 pixels: pass 11 * 6 = 66 steps
         let b = w(300, Some((5, 14, 2, 6))); // 10 x 5: 66 steps
         let c = w(50, None); // empty: no steps
-        let f = ClockFloor::of(&[a, b, c], 2);
+        let work = [a, b, c];
+        let f = ClockFloor::of(&work, 2);
         // round 1: slowest 300, union (0..=14) x (0..=6), 15 x 7 pixels: 16 * 8 = 128 steps
         // round 2: 50, nothing to pass
         assert_eq!(f.round_passes, 128);
         assert_eq!(f.rounds, 300 + 128 + 50);
         // packed: (100 + 66 + 300 + 66 + 50) / 2 = 291
         assert_eq!(f.packed, 291);
+        // round 1's row pass: rows 0 and 1 step over a's columns 0..=9 (11 steps), rows 2..=5
+        // over 0..=14 (rows 2..=4 hold both, row 5 has b's 5..=14 below a's 0..=14: 16 each),
+        // row 6 and the row after over b's 5..=14 (11): 108
+        assert_eq!(f.row_passes, 300 + 108 + 50);
+        // two z-buffers: round 2 renders (50) during round 1's pass (128)
+        assert_eq!(f.overlapped, 300 + 128);
+        assert_eq!(f.overlapped_row_passes, 300 + 108);
+        // renders 450 and own passes 132, at once on each core: 450 / 2
+        assert_eq!(f.packed_overlapped, 225);
         // one core: one sample a round, each its own pass
-        let one = ClockFloor::of(&[a, b, c], 1);
+        let one = ClockFloor::of(&work, 1);
         assert_eq!(one.rounds, 582);
         assert_eq!(one.packed, 582);
         assert_eq!(one.round_passes, 132);
@@ -277,6 +455,7 @@ mod tests {
             rounds,
             round_passes: rounds / 2,
             packed: rounds / 2,
+            ..ClockFloor::default()
         }
     }
 
