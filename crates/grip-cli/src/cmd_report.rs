@@ -195,6 +195,7 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
     let jobs: Vec<Job> = cases.iter().map(|c| c.job.clone()).collect();
     // the model's runs of the same detections over the whole detection's iterations (the first
     // `iterations` are the simulated ones): every iteration's clock floors
+    let model_bar = crate::common::progress(jobs.len() as u64, "detections run by the model");
     let floors: Vec<(Vec<ClockFloor>, Vec<u64>, u64, u32)> = jobs
         .iter()
         .map(|j| {
@@ -208,7 +209,9 @@ pub fn run(a: ReportArgs) -> Result<ExitCode, InputError> {
                 e.iterations.min(a.detection_iterations),
             )
         })
+        .inspect(|_| model_bar.inc(1))
         .collect();
+    model_bar.finish_and_clear();
     let work = a.work.clone().unwrap_or_else(|| {
         std::env::temp_dir().join(format!("grip-report-{}", std::process::id()))
     });
