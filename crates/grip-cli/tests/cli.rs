@@ -569,19 +569,9 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
         out.contains("ms per detection (10 iterations: 2 simulated, 8 projected)"),
         "{out}"
     );
-    let row = |name: &str| -> Vec<String> {
-        let l = out
-            .lines()
-            .find(|l| l.starts_with(&format!("| {name} |")))
-            .unwrap_or_else(|| panic!("no row for {name}:\n{out}"));
-        l.trim_matches('|')
-            .split('|')
-            .map(|c| c.trim().to_string())
-            .collect()
-    };
     let mut total = 0.0;
     for (name, paper) in [("011_banana", "66 ms"), ("061_foam_brick", "")] {
-        let r = row(name);
+        let r = table_row(&out, name);
         let clocks: f64 = r[2].parse().unwrap();
         let ms_it: f64 = r[3].parse().unwrap();
         let ms_det: f64 = r[4].parse().unwrap();
@@ -618,6 +608,17 @@ fn report_turns_simulated_clocks_into_milliseconds_per_class() {
         "{simulated} vs {total}\n{out}"
     );
     let _ = std::fs::remove_dir_all(&work);
+}
+
+/// The cells of the first row of a Markdown table in `out` whose first cell is `name`.
+fn table_row(out: &str, name: &str) -> Vec<String> {
+    out.lines()
+        .find(|l| l.starts_with(&format!("| {name} |")))
+        .unwrap_or_else(|| panic!("no row for {name}:\n{out}"))
+        .trim_matches('|')
+        .split('|')
+        .map(|c| c.trim().to_string())
+        .collect()
 }
 
 /// `grip report --scene` on a small generated scene: the first `--per-class` detections of each
@@ -724,14 +725,7 @@ fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
             .map(|r| r[col("ms_per_detection")].parse().unwrap())
             .collect();
         ms.sort_by(f64::total_cmp);
-        let row: Vec<String> = out
-            .lines()
-            .find(|l| l.starts_with(&format!("| {name} |")))
-            .unwrap_or_else(|| panic!("no row for {name}:\n{out}"))
-            .trim_matches('|')
-            .split('|')
-            .map(|c| c.trim().to_string())
-            .collect();
+        let row = table_row(&out, name);
         assert_eq!(row[1], "2", "{row:?}");
         let cell = |k: usize| row[k].parse::<f64>().unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 0.05 + 1e-9;
@@ -804,14 +798,7 @@ fn report_on_a_scene_gives_each_class_its_detections_and_a_csv() {
             })
             .collect();
         today.sort_by(f64::total_cmp);
-        let row: Vec<String> = floors_out
-            .lines()
-            .find(|l| l.starts_with(&format!("| {name} |")))
-            .unwrap_or_else(|| panic!("no row for {name}:\n{floors_out}"))
-            .trim_matches('|')
-            .split('|')
-            .map(|c| c.trim().to_string())
-            .collect();
+        let row = table_row(&floors_out, name);
         let cell: f64 = row[3].parse().unwrap();
         assert!(
             (cell - (today[0] + today[1]) / 2.0).abs() <= 0.05 + 1e-9,
