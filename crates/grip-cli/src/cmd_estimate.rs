@@ -65,8 +65,8 @@ pub struct EstimateArgs {
     pub epsilon: u16,
     /// What the inlier ratios divide by: `paper` every rendered pixel (eq. 5), `occlusion` the
     /// rendered pixels less those with an observed surface three epsilons or more in front of
-    /// them, but never less than a quarter of them (docs/fixed-point.md, section 7). The
-    /// accelerator counts by the paper's rule.
+    /// them, but never less than a quarter of them (docs/fixed-point.md, section 7). Both
+    /// engines of the accelerator (`rtl`, `board`) count by either rule (register LIKELIHOOD).
     #[arg(long, value_name = "RULE", default_value = "paper")]
     pub likelihood: String,
     /// Initial diffusion sigma of x, y, z, mm.
@@ -212,15 +212,6 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
 pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
     let cfg = sampler_config(&a)?;
     cfg.validate()?;
-    let likelihood = cfg.score.likelihood;
-    if likelihood != grip_model::Likelihood::Paper && matches!(a.engine.as_str(), "rtl" | "board") {
-        return Err(InputError::new(format!(
-            "--likelihood {} --engine {}: the accelerator counts by the paper's rule only \
-             (use --engine fixed or float)",
-            likelihood.name(),
-            a.engine
-        )));
-    }
     let engine = match a.engine.as_str() {
         "rtl" => {
             // the estimator's frame side

@@ -371,10 +371,6 @@ fn estimate_and_eval_bad_inputs() {
         "--likelihood 'visible': expected paper or occlusion",
     );
     one_line_error(
-        &est(&s, &dets, &["--likelihood", "occlusion", "--engine", "rtl"]),
-        "--likelihood occlusion --engine rtl: the accelerator counts by the paper's rule only",
-    );
-    one_line_error(
         &est(&s, &dets, &["--start-depths", "25,x"]),
         "--start-depths '25,x'",
     );
@@ -481,11 +477,18 @@ fn estimate_rtl_writes_the_fixed_engines_results() {
         "1",
         "--seed",
         "9",
+        "--preset",
+        "occluded",
     ]));
     let dets = scene.join("detections.json");
     let mut csv = Vec::new();
-    for engine in ["fixed", "rtl"] {
-        let out = d.join(format!("{engine}.csv"));
+    for (likelihood, engine) in [
+        ("paper", "fixed"),
+        ("paper", "rtl"),
+        ("occlusion", "fixed"),
+        ("occlusion", "rtl"),
+    ] {
+        let out = d.join(format!("{likelihood}-{engine}.csv"));
         let text = ok(&grip(&[
             "estimate",
             "--scene",
@@ -502,15 +505,19 @@ fn estimate_rtl_writes_the_fixed_engines_results() {
             iterations,
             "--engine",
             engine,
+            "--likelihood",
+            likelihood,
             "--cores",
             cores,
             "--out",
             out.to_str().unwrap(),
         ]));
         assert!(text.contains("weight"), "{text}");
-        csv.push(std::fs::read_to_string(&out).unwrap());
+        csv.push(without_time(&std::fs::read_to_string(&out).unwrap()));
     }
-    let (fixed, rtl) = (without_time(&csv[0]), without_time(&csv[1]));
-    assert!(fixed.len() >= 2, "no detection: {}", csv[0]);
-    assert_eq!(fixed, rtl);
+    assert!(csv[0].len() >= 2, "no detection: {:?}", csv[0]);
+    assert_eq!(csv[0], csv[1], "the paper's rule");
+    assert_eq!(csv[2], csv[3], "the occlusion rule");
+    // the occluder changes the estimate under the occlusion rule
+    assert_ne!(csv[0], csv[2]);
 }

@@ -11,6 +11,7 @@ use grip_hw::accelerator::schedule::{detection_clocks, launch_order, ClockFloor}
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::verify::testkit::work_dir;
 use grip_hw::verify::Sim;
+use grip_model::likelihood::Likelihood;
 use grip_model::sampling::StallRule;
 use std::path::{Path, PathBuf};
 
@@ -89,6 +90,38 @@ fn stalling_job() -> Job {
     let mut no_gain = job.clone();
     no_gain.cfg.stall.min_gain_q16 = 0;
     assert_eq!(no_gain.expected().iterations, 4);
+    job
+}
+
+/// `job` scored by the occlusion rule (LIKELIHOOD 1) against its observation with a bar in
+/// front of the object (the middle third of the frame's rows at 0.5 m); its weights are not
+/// the paper's rule's.
+fn occluded_job(mut job: Job) -> Job {
+    let w = job.obs.width as usize;
+    let (u0, v0, size) = (
+        job.frame.u0 as usize,
+        job.frame.v0 as usize,
+        job.frame.size as usize,
+    );
+    for j in v0 + size / 3..v0 + 2 * size / 3 {
+        job.obs.depth[j * w + u0..j * w + u0 + size].fill(500);
+        job.obs.edges[j * w + u0..j * w + u0 + size].fill(false);
+    }
+    let mut paper = job.clone();
+    job.cfg.score.likelihood = Likelihood::Occlusion;
+    let weights = |j: &Job| -> Vec<u32> {
+        j.expected()
+            .trace
+            .iter()
+            .flat_map(|it| it.weights.clone())
+            .collect()
+    };
+    paper.cfg.score.likelihood = Likelihood::Paper;
+    assert_ne!(
+        weights(&job),
+        weights(&paper),
+        "the bar changes the weights"
+    );
     job
 }
 
@@ -199,7 +232,12 @@ fn verilator_runs_the_emitted_accelerator_like_the_model() {
     paper.cfg.sharpness = 0;
     let sharp = small_job(4, 2, 24);
     assert_ne!(paper.expected().trace[1], sharp.expected().trace[1]);
-    let jobs = [small_job(7, 3, 20), paper, stalling_job()];
+    let jobs = [
+        small_job(7, 3, 20),
+        paper,
+        stalling_job(),
+        occluded_job(small_job(4, 2, 21)),
+    ];
     assert!(jobs.iter().all(launches_out_of_order));
     // through the block-design wrapper `grip build` ships, and its AXI ports
     assert_bit_exact_through_block_design(&hw, &jobs, "acc_verilator");
@@ -215,6 +253,19 @@ fn assert_bit_exact_through_block_design(hw: &AcceleratorConfig, jobs: &[Job], d
     assert_eq!(out.cases, checks);
     eprintln!("{out:?}");
     checks
+}
+
+/// The occlusion rule, in rust-hdl and in Icarus (Verilator: above).
+#[test]
+fn the_occlusion_rule_runs_like_the_model_in_rust_hdl_and_icarus() {
+    let job = occluded_job(small_job(3, 2, 33));
+    for (sim, dir) in [
+        (Sim::RustHdl, "acc_occl_rust_hdl"),
+        (Sim::Icarus, "acc_occl_icarus"),
+    ] {
+        let out = acc::run(&small_hw(2), std::slice::from_ref(&job), sim, &tmp(dir)).unwrap();
+        assert!(out.bit_exact(), "{sim:?}: {out:?}");
+    }
 }
 
 #[test]

@@ -5,6 +5,7 @@
 
 use grip_hw::blocks::depth_buffer::cosim;
 use grip_hw::blocks::depth_buffer::DepthBuffer;
+use grip_model::likelihood::Likelihood;
 
 #[test]
 fn cases_exercise_the_z_test_the_contour_and_the_counts() {
@@ -57,6 +58,18 @@ fn cases_exercise_the_z_test_the_contour_and_the_counts() {
         })
     });
     assert!(step_contour);
+    // under the occlusion rule some case leaves occluded pixels and contour pixels out
+    let by_paper = |k: &cosim::Case| {
+        let mut k = k.clone();
+        k.params.likelihood = Likelihood::Paper;
+        k.expected().counts
+    };
+    assert!(cases.iter().zip(&all).any(|(k, e)| {
+        let paper = by_paper(k);
+        k.params.likelihood == Likelihood::Occlusion
+            && e.counts.rendered < paper.rendered
+            && e.counts.edges < paper.edges
+    }));
 }
 
 grip_hw::cosim_tests!(

@@ -173,7 +173,8 @@ fn samples_cover_full_empty_and_near_plane_renders() {
 }
 
 /// The 15 YCB models, 200 x 200: the empty and near-plane views and random ones (two each in
-/// the default tier, ten in the full tier).
+/// the default tier, ten in the full tier); every other model by the occlusion rule, behind a
+/// bar.
 fn ycb_runs() -> Vec<cosim::Run> {
     let views = tier(4, 12);
     grip_model::ycb::MODELS
@@ -188,9 +189,40 @@ fn ycb_runs() -> Vec<cosim::Run> {
                 Cull::Back,
                 (0.4, 1.2),
             )
+            .map(|r| {
+                if k % 2 == 1 {
+                    cosim::with_occluder(r)
+                } else {
+                    r
+                }
+            })
             .unwrap()
         })
         .collect()
+}
+
+/// Behind the bar the occlusion rule's denominators are smaller than the paper's, and the
+/// inliers are the same: the runs of the occlusion rule exercise it.
+#[test]
+fn the_occluder_leaves_pixels_out_of_the_denominators() {
+    let mesh = grip_model::ycb::MODELS[0].mesh();
+    let plain = cosim::run_for_mesh(&mesh, 200, 4, 3, Cull::Back, (0.4, 1.2)).unwrap();
+    let mut paper = cosim::with_occluder(plain);
+    let occlusion = paper.expected();
+    paper.params.likelihood = grip_model::Likelihood::Paper;
+    let by_paper = paper.expected();
+    let (mut fewer, mut fewer_edges) = (0, 0);
+    for (o, p) in occlusion.iter().zip(&by_paper) {
+        assert_eq!(o.counts.inliers, p.counts.inliers);
+        assert_eq!(o.counts.edge_inliers, p.counts.edge_inliers);
+        assert!(o.counts.rendered <= p.counts.rendered && o.counts.edges <= p.counts.edges);
+        fewer += usize::from(o.counts.rendered < p.counts.rendered);
+        fewer_edges += usize::from(o.counts.edges < p.counts.edges);
+    }
+    assert!(
+        fewer >= 2 && fewer_edges >= 1,
+        "{fewer} ({fewer_edges}) samples with occluded (contour) pixels"
+    );
 }
 
 #[test]
@@ -204,7 +236,8 @@ fn emitted_verilog_matches_the_model_in_verilator_on_the_15_models() {
 fn emitted_verilog_matches_the_model_in_icarus_on_a_small_case() {
     let mesh = ellipsoid([0.05, 0.03, 0.02], 10, 6);
     let run = cosim::run_for_mesh(&mesh, 16, 2, 9, Cull::Back, (1.8, 3.0)).unwrap();
-    let out = cosim::run(&[run], Sim::Icarus, &tmp("raster_icarus")).unwrap();
+    let behind = cosim::with_occluder(run.clone());
+    let out = cosim::run(&[run, behind], Sim::Icarus, &tmp("raster_icarus")).unwrap();
     assert!(out.bit_exact(), "{out:?}");
 }
 

@@ -159,12 +159,6 @@ impl Job {
         if c.alphas.box_score > 0x1FFFF || c.alphas.raw > 0x1FFFF || c.alphas.edge > 0x1FFFF {
             return Err("alphas: at most 17 bits each".into());
         }
-        if c.score.likelihood != Likelihood::Paper {
-            return Err(format!(
-                "likelihood {}: the accelerator counts by the paper's rule only",
-                c.score.likelihood.name()
-            ));
-        }
         // the model's own limits of the stall rule are the registers'
         c.stall.validate().map_err(|e| e.to_string())?;
         Ok(())
@@ -230,6 +224,10 @@ impl Job {
             (regmap::CULL, u32::from(c.cull == Cull::Back)),
             (regmap::EPSILON, u32::from(c.score.epsilon_mm)),
             (regmap::DEPTH_STEP, u32::from(c.score.depth_step_mm)),
+            (
+                regmap::LIKELIHOOD,
+                u32::from(c.score.likelihood == Likelihood::Occlusion),
+            ),
             (regmap::SCORE, self.det.score_q16()),
             (regmap::ALPHA_BOX, c.alphas.box_score),
             (regmap::ALPHA_RAW, c.alphas.raw),

@@ -691,6 +691,7 @@ impl Logic for Accelerator {
             self.cores[i].cull.next = self.regs.cull.val().any();
             self.cores[i].epsilon.next = self.regs.epsilon.val();
             self.cores[i].depth_step.next = self.regs.depth_step.val();
+            self.cores[i].occlusion.next = self.regs.likelihood.val().any();
             // the pose is broadcast; only the selected core starts (cores latch it at start)
             self.cores[i].tx.next = self.diffuser.r_tx.val();
             self.cores[i].ty.next = self.diffuser.r_ty.val();

@@ -17,7 +17,7 @@ use grip_model::fixed::{
     ANGLE_BITS, DEPTH_BITS, FOCAL_BITS, FRAME_SIDE_BITS, MESH_COUNT_BITS, MESH_INDEX_BITS,
     ORIGIN_BITS, PRINCIPAL_BITS, TRANSLATION_BITS, VERTEX_BITS,
 };
-use grip_model::likelihood::{score, Counts, Observation, ScoreParams};
+use grip_model::likelihood::{score, Counts, Likelihood, Observation, ScoreParams};
 use grip_model::raster::{Cull, DepthFrame, FixedRenderer, RasterConfig, RenderStats};
 use grip_model::stimulus::{random_view_pose, SplitMix64};
 use grip_model::synthetic::observe;
@@ -191,6 +191,23 @@ pub fn run_for_mesh(
     })
 }
 
+/// The depth of [`with_occluder`]'s bar, mm: in front of every view of [`run_for_mesh`] at
+/// 0.4 m or more.
+pub const OCCLUDER_MM: u16 = 300;
+
+/// `run` scored by the occlusion rule against observations with a bar in front of the object:
+/// the middle fifth of every window's rows observed at [`OCCLUDER_MM`], with no edges.
+pub fn with_occluder(mut run: Run) -> Run {
+    run.params.likelihood = Likelihood::Occlusion;
+    let size = run.size as usize;
+    for s in &mut run.samples {
+        for j in size * 2 / 5..size * 3 / 5 {
+            s.window[j * size..(j + 1) * size].fill((OCCLUDER_MM, false));
+        }
+    }
+    run
+}
+
 /// A core sized for `run` (frame side; mesh memories of exactly the mesh's size, so a mesh
 /// filling the capacity is the normal case here).
 pub fn circuit_for(size: u32, vertices: usize, triangles: usize) -> RasterCore {
@@ -256,6 +273,7 @@ pub fn load(uut: &mut RasterCore, run: &Run) {
     uut.cull.next = run.cull == Cull::Back;
     uut.epsilon.next = u64::from(run.params.epsilon_mm).to_bits();
     uut.depth_step.next = u64::from(run.params.depth_step_mm).to_bits();
+    uut.occlusion.next = run.params.likelihood == Likelihood::Occlusion;
 }
 
 /// One sample through the rust-hdl core: every pixel of the pass, the counts, the clocks.
@@ -360,8 +378,8 @@ pub fn run_rust_hdl_on(runs: &[Run], core: impl Fn(&Run) -> RasterCore) -> Outco
     Outcome::all(total, cycles)
 }
 
-/// The test bench run (32-bit words). Per run a header {V, T, S, fx, fy, cx, cy, size, cull,
-/// epsilon, depth step}, V vertex triples (20-bit words), T triangles {a | b << 16, c}, then per
+/// The test bench run (32-bit words). Per run a header {V, T, S, fx, fy, cx, cy, size,
+/// cull | occlusion << 1, epsilon, depth step}, V vertex triples (20-bit words), T triangles {a | b << 16, c}, then per
 /// sample {u0, v0, tx, ty, tz, roll, pitch, yaw, rendered, inliers, edges, edge inliers, lower
 /// bound, i_lo, i_hi, j_lo, j_hi, P}, the size^2 observation words {depth | edge << 16} and the
 /// P expected pixels {depth | contour << 16} of the covered pixels' box, row-major. All runs share one frame side (the core's).
@@ -391,7 +409,8 @@ pub fn bench(runs: &[Run]) -> Bench {
             c.cx as u64,
             c.cy as u64,
             u64::from(run.size),
-            u64::from(run.cull == Cull::Back),
+            u64::from(run.cull == Cull::Back)
+                | (u64::from(run.params.likelihood == Likelihood::Occlusion) << 1),
             u64::from(run.params.epsilon_mm),
             u64::from(run.params.depth_step_mm),
         ] {

@@ -88,9 +88,10 @@ const CONFIG_BITS: usize = 2 * MESH_COUNT_BITS
     + 2 * PRINCIPAL_BITS
     + 2 * ORIGIN_BITS
     + FRAME_SIDE_BITS
-    + 2 * DEPTH_BITS;
+    + 2 * DEPTH_BITS
+    + 1;
 // the offsets on `cfg` are literals in `update`
-const _: () = assert!(CONFIG_BITS == 181);
+const _: () = assert!(CONFIG_BITS == 182);
 
 #[derive(LogicBlock)]
 pub struct RasterCore {
@@ -136,6 +137,9 @@ pub struct RasterCore {
     pub cull: Signal<In, Bit>,
     pub epsilon: Signal<In, Bits<DEPTH_BITS>>,
     pub depth_step: Signal<In, Bits<DEPTH_BITS>>,
+    /// The likelihood: 0 the paper's eq. 5, 1 the occlusion rule (the denominators leave out
+    /// the pixels an observed surface lies in front of).
+    pub occlusion: Signal<In, Bit>,
     /// Render and score one sample with this pose (taken when not busy).
     pub start: Signal<In, Bit>,
     pub tx: Signal<In, Bits<TRANSLATION_BITS>>,
@@ -178,8 +182,8 @@ pub struct RasterCore {
     pub px_valid: Signal<Out, Bit>,
     pub px_depth: Signal<Out, Bits<DEPTH_BITS>>,
     pub px_contour: Signal<Out, Bit>,
-    /// The configuration inputs (`vertices` .. `depth_step` but `cull`), registered: bits
-    /// vertices 0..13, triangles 13..26, fx 26..47, fy 47..68, cx 68..90, cy 90..112, u0 112..125, v0 125..138, size 138..149, epsilon 149..165, depth_step 165..181.
+    /// The configuration inputs (`vertices` .. `occlusion` but `cull`), registered: bits
+    /// vertices 0..13, triangles 13..26, fx 26..47, fy 47..68, cx 68..90, cy 90..112, u0 112..125, v0 125..138, size 138..149, epsilon 149..165, depth_step 165..181, occlusion 181.
     cfg: KeptWord<CONFIG_BITS>,
     /// Its `size`.
     size_q: Signal<Local, Bits<FRAME_SIDE_BITS>>,
@@ -358,6 +362,7 @@ impl RasterCore {
             cull: Default::default(),
             epsilon: Default::default(),
             depth_step: Default::default(),
+            occlusion: Default::default(),
             start: Default::default(),
             tx: Default::default(),
             ty: Default::default(),
@@ -612,7 +617,8 @@ impl Logic for RasterCore {
             | (bit_cast::<CONFIG_BITS, ORIGIN_BITS>(self.v0.val()) << 125)
             | (bit_cast::<CONFIG_BITS, FRAME_SIDE_BITS>(self.size.val()) << 138)
             | (bit_cast::<CONFIG_BITS, DEPTH_BITS>(self.epsilon.val()) << 149)
-            | (bit_cast::<CONFIG_BITS, DEPTH_BITS>(self.depth_step.val()) << 165);
+            | (bit_cast::<CONFIG_BITS, DEPTH_BITS>(self.depth_step.val()) << 165)
+            | (bit_cast::<CONFIG_BITS, 1>(self.occlusion.val().into()) << 181);
         self.size_q.next = self.cfg.q.val().get_bits::<FRAME_SIDE_BITS>(138);
         self.vunit.fx.next = self.cfg.q.val().get_bits::<FOCAL_BITS>(26);
         self.vunit.fy.next = self.cfg.q.val().get_bits::<FOCAL_BITS>(47);
@@ -831,6 +837,7 @@ impl Logic for RasterCore {
         self.zbuf.size.next = self.cfg.q.val().get_bits::<FRAME_SIDE_BITS>(138);
         self.zbuf.epsilon.next = self.cfg.q.val().get_bits::<DEPTH_BITS>(149);
         self.zbuf.depth_step.next = self.cfg.q.val().get_bits::<DEPTH_BITS>(165);
+        self.zbuf.occlusion.next = self.cfg.q.val().get_bit(181);
         self.zbuf.pass_start.next = false;
         self.obs_addr.next = self.zbuf.obs_addr.val();
         self.zbuf.obs_depth.next = self.obs_depth.val();

@@ -1,6 +1,6 @@
 // Test bench of the raster core (grip_raster_core, emitted by grip-hw).
-// Reads VECTORS ($readmemh, 32-bit words): per run a header {V, T, S, fx, fy, cx, cy, size, cull,
-// epsilon, depth step}, V vertex triples {vx, vy, vz} (20-bit), T triangles {a | b << 16, c},
+// Reads VECTORS ($readmemh, 32-bit words): per run a header {V, T, S, fx, fy, cx, cy, size,
+// cull | occlusion << 1, epsilon, depth step}, V vertex triples {vx, vy, vz} (20-bit), T triangles {a | b << 16, c},
 // then per sample {u0, v0, tx, ty, tz, roll, pitch, yaw, rendered, inliers, edges, edge inliers,
 // lower bound, i_lo, i_hi, j_lo, j_hi, P}, the size^2 observation words {depth | edge << 16} and
 // the P expected pixels {depth | contour << 16} of the covered pixels' box (i_lo..=i_hi x
@@ -44,6 +44,7 @@ module tb_raster_core;
     reg [FRAME_SIDE_BITS-1:0] size = 0;
     reg cull = 0;
     reg [DEPTH_BITS-1:0] epsilon = 0, depth_step = 0;
+    reg occlusion = 0;
     reg start = 0;
     reg [TRANSLATION_BITS-1:0] tx = 0, ty = 0, tz = 0;
     reg [ANGLE_BITS-1:0] roll = 0, pitch = 0, yaw = 0;
@@ -62,6 +63,7 @@ module tb_raster_core;
         .vin_z({VERTEX_BITS{1'b0}}), .vout_x(), .vout_y(), .vout_z(),
         .vertices(vertices), .triangles(triangles), .fx(fx), .fy(fy), .cx(cx), .cy(cy),
         .u0(u0), .v0(v0), .size(size), .cull(cull), .epsilon(epsilon), .depth_step(depth_step),
+        .occlusion(occlusion),
         .start(start), .tx(tx), .ty(ty), .tz(tz), .roll(roll), .pitch(pitch), .yaw(yaw),
         .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
         .pass_go(1'b1), .pass_wait(), .bb_i_lo(bb_i_lo), .bb_i_hi(bb_i_hi),
@@ -123,7 +125,8 @@ module tb_raster_core;
             nv = mem[base]; nt = mem[base + 1]; ns = mem[base + 2];
             fx = mem[base + 3][FOCAL_BITS-1:0]; fy = mem[base + 4][FOCAL_BITS-1:0];
             cx = mem[base + 5][PRINCIPAL_BITS-1:0]; cy = mem[base + 6][PRINCIPAL_BITS-1:0];
-            size = mem[base + 7][FRAME_SIDE_BITS-1:0]; cull = mem[base + 8][0];
+            size = mem[base + 7][FRAME_SIDE_BITS-1:0];
+            cull = mem[base + 8][0]; occlusion = mem[base + 8][1];
             epsilon = mem[base + 9][DEPTH_BITS-1:0]; depth_step = mem[base + 10][DEPTH_BITS-1:0];
             cells = size * size;
             base = base + 11;

@@ -117,8 +117,12 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
         let params = ScoreParams {
             epsilon_mm: pick(1, 40) as u16,
             depth_step_mm: pick(0, 60) as u16,
-            // the circuit counts by the paper's rule
-            likelihood: Likelihood::Paper,
+            // both rules, the first case of each size by the paper's
+            likelihood: if k % 2 == 1 {
+                Likelihood::Occlusion
+            } else {
+                Likelihood::Paper
+            },
         };
         let mut fragments = Vec::new();
         if k != 0 {
@@ -157,11 +161,14 @@ pub fn cases(n: usize, seed: u64) -> Vec<Case> {
         let cells = (size * size) as usize;
         let mut obs_depth = Vec::with_capacity(cells);
         let mut obs_edges = Vec::with_capacity(cells);
+        let margin = 3 * i64::from(params.epsilon_mm);
         for z in z_test(size, &fragments) {
-            let o = match pick(0, 9) {
+            let o = match pick(0, 11) {
                 0 => 0,
                 1 => pick(1, 65_535) as u16,
                 _ if z == 0 => pick(0, 3000) as u16,
+                // around the occlusion margin in front of the surface
+                2 | 3 => (i64::from(z) - margin + pick(-3, 3)).clamp(0, 65_535) as u16,
                 _ => (i64::from(z) + pick(-45, 45)).clamp(0, 65_535) as u16,
             };
             obs_depth.push(o);
@@ -205,6 +212,7 @@ pub fn simulate(uut: &mut DepthBuffer, k: &Case) -> (Vec<(u16, bool)>, Counts, u
     uut.size.next = u64::from(k.size).to_bits();
     uut.epsilon.next = u64::from(k.params.epsilon_mm).to_bits();
     uut.depth_step.next = u64::from(k.params.depth_step_mm).to_bits();
+    uut.occlusion.next = k.params.likelihood == Likelihood::Occlusion;
     let mut px = Vec::new();
     // a clock, with the observation port's read (the word of the address of a clock before
     // this one) and the pixel stream sampled
@@ -291,7 +299,8 @@ pub fn run_rust_hdl(cases: &[Case]) -> Outcome {
     Outcome::all(cases.len(), cycles)
 }
 
-/// The test bench run: 32-bit words. Per case a header {size, epsilon, depth step, F, rendered,
+/// The test bench run: 32-bit words. Per case a header {size, epsilon | occlusion << 16, depth
+/// step, F, rendered,
 /// inliers, edges, edge inliers, i_lo, i_hi, j_lo, j_hi, P, pass clocks}, the F fragments
 /// {addr | depth << 16}, the size^2 observation words {depth | edge << 16}, then the P expected
 /// pixels of the rectangle, row-major {depth | contour << 16}.
@@ -312,7 +321,8 @@ pub fn bench(cases: &[Case]) -> Bench {
         let c = want.counts;
         for h in [
             u64::from(k.size),
-            u64::from(k.params.epsilon_mm),
+            u64::from(k.params.epsilon_mm)
+                | (u64::from(k.params.likelihood == Likelihood::Occlusion) << DEPTH_BITS),
             u64::from(k.params.depth_step_mm),
             k.fragments.len() as u64,
             u64::from(c.rendered),

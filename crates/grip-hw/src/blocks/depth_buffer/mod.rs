@@ -27,7 +27,8 @@
 //! `depth_step` mm deeper (`grip_model::edges::is_contour`); the observation word of the centre
 //! (depth in mm, edge bit) comes [`OBS_LATENCY`] clocks after `obs_addr` (a block-RAM read and
 //! the register that copies it out to a group of cores), so the centre and its contour bit wait
-//! a clock for it in the count stage. Counts as `grip_model::likelihood::score_reference`. Every
+//! a clock for it in the count stage. Counts as `grip_model::likelihood::score_reference`, by the
+//! paper's rule or the occlusion rule (`occlusion`). Every
 //! centre's depth and contour bit also leave on `px_*` (the edge map, for verification and
 //! pictures): the rectangle's pixels, row-major.
 //!
@@ -37,6 +38,7 @@
 
 pub mod contour;
 pub mod cosim;
+pub mod denominator;
 pub mod inlier_count;
 
 use crate::prim::sync_ram::SyncRam;
@@ -105,6 +107,8 @@ pub struct DepthBuffer {
     /// Thresholds (held): inlier distance epsilon and contour depth step, mm.
     pub epsilon: Signal<In, Bits<DEPTH_BITS>>,
     pub depth_step: Signal<In, Bits<DEPTH_BITS>>,
+    /// The occlusion rule (held): the counts' denominators leave out the occluded centres.
+    pub occlusion: Signal<In, Bit>,
     /// A fragment: z-buffer address `j size + i` and depth in mm (1..=65535).
     pub frag_valid: Signal<In, Bit>,
     pub frag_addr: Signal<In, Bits<ADDR_BITS>>,
@@ -238,6 +242,7 @@ impl DepthBuffer {
             size: Default::default(),
             epsilon: Default::default(),
             depth_step: Default::default(),
+            occlusion: Default::default(),
             frag_valid: Default::default(),
             frag_addr: Default::default(),
             frag_depth: Default::default(),
@@ -480,6 +485,7 @@ impl Logic for DepthBuffer {
         self.counts.reset.next = self.reset.val();
         self.counts.clear.next = (self.state.q.val() == PassState::Idle) & self.pass_start.val();
         self.counts.epsilon.next = self.epsilon.val();
+        self.counts.occlusion.next = self.occlusion.val();
         self.counts.take.next = self.d_centre_ok.q.val()
             & (self.state.q.val() != PassState::Idle)
             & self.edge_map.covered.val();

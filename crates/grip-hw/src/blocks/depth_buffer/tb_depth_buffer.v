@@ -1,5 +1,6 @@
 // Test bench of the depth buffer (grip_depth_buffer, emitted by grip-hw).
-// Reads VECTORS ($readmemh, 32-bit words): per case a header {size, epsilon, depth step, F,
+// Reads VECTORS ($readmemh, 32-bit words): per case a header {size, {occlusion, epsilon} (epsilon
+// in the low DEPTH_BITS, the occlusion rule's bit above it), depth step, F,
 // rendered, inliers, edges, edge inliers, i_lo, i_hi, j_lo, j_hi, P, pass clocks}, the F
 // fragments {depth, addr} (the address in the low ADDR_BITS), the size^2 observation words
 // {edge, depth} (the depth in the low DEPTH_BITS), then the P expected pixels of the pass's
@@ -27,6 +28,7 @@ module tb_depth_buffer;
     reg clock = 0;
     reg [FRAME_SIDE_BITS-1:0] size = 0;
     reg [DEPTH_BITS-1:0] epsilon = 0, depth_step = 0;
+    reg occlusion = 0;
     reg frag_valid = 0;
     reg [ADDR_BITS-1:0] frag_addr = 0;
     reg [DEPTH_BITS-1:0] frag_depth = 0;
@@ -41,7 +43,7 @@ module tb_depth_buffer;
 
     grip_depth_buffer dut (
         .clock(clock), .reset(1'b0), .size(size), .epsilon(epsilon), .depth_step(depth_step),
-        .frag_valid(frag_valid), .frag_addr(frag_addr), .frag_depth(frag_depth),
+        .occlusion(occlusion), .frag_valid(frag_valid), .frag_addr(frag_addr), .frag_depth(frag_depth),
         .pass_start(pass_start), .pass_i_lo(pass_i_lo), .pass_i_hi(pass_i_hi),
         .pass_j_lo(pass_j_lo), .pass_j_hi(pass_j_hi), .obs_addr(obs_addr), .obs_depth(obs_depth), .obs_edge(obs_edge),
         .px_valid(px_valid), .px_depth(px_depth), .px_contour(px_contour),
@@ -91,6 +93,7 @@ module tb_depth_buffer;
         for (c = 0; c < CASES; c = c + 1) begin
             size = mem[base][FRAME_SIDE_BITS-1:0];
             epsilon = mem[base + 1][DEPTH_BITS-1:0];
+            occlusion = mem[base + 1][DEPTH_BITS];
             depth_step = mem[base + 2][DEPTH_BITS-1:0];
             n = mem[base + 3];
             cells = size * size;
