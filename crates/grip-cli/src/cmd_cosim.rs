@@ -5,7 +5,7 @@ use clap::Args;
 use grip_hw::accelerator::top::AcceleratorConfig;
 use grip_hw::verify::{self, Block, Sim};
 use grip_hw::{accelerator, raster_core};
-use grip_model::InputError;
+use grip_model::{InputError, Likelihood};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -58,6 +58,12 @@ pub struct CosimArgs {
     /// Frame side (raster and accelerator only; default 200, at most 256).
     #[arg(long, value_name = "N")]
     pub size: Option<u32>,
+    /// raster_core and accelerator only: the likelihood rule the cases are scored by, `paper`
+    /// (eq. 5) or `occlusion` (register LIKELIHOOD 1). With `occlusion` every case's observation
+    /// has a bar 0.3 m from the camera across the middle of the frame, in front of the object,
+    /// so that the rule has pixels to leave out.
+    #[arg(long, value_name = "RULE", default_value = "paper")]
+    pub likelihood: String,
     /// Simulator: verilator, icarus or rust-hdl.
     #[arg(long, value_name = "SIM", default_value = "verilator")]
     pub sim: String,
@@ -112,6 +118,14 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     if cases == 0 || cases > MAX_CASES {
         return Err(InputError::new(format!(
             "--cases {cases}: expected 1..={MAX_CASES}"
+        )));
+    }
+    let likelihood = Likelihood::parse(&a.likelihood)?;
+    if likelihood != Likelihood::Paper && matches!(target, Target::Stage(_)) {
+        return Err(InputError::new(format!(
+            "--likelihood {}: only raster_core and accelerator take a rule (depth_buffer's cases \
+             alternate the two)",
+            likelihood.name()
         )));
     }
     let name = match &target {
@@ -261,7 +275,7 @@ fn mesh_and_size<'a>(
 
 fn raster_run(a: &CosimArgs, cases: usize) -> Result<raster_core::cosim::Run, InputError> {
     let (path, mesh, size) = mesh_and_size(a, a.block.as_deref().unwrap_or(verify::RASTER_CORE))?;
-    raster_core::cosim::run_for_mesh(
+    let run = raster_core::cosim::run_for_mesh(
         &mesh,
         size,
         cases,
@@ -269,7 +283,11 @@ fn raster_run(a: &CosimArgs, cases: usize) -> Result<raster_core::cosim::Run, In
         grip_model::Cull::Back,
         (0.4, 1.2),
     )
-    .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))
+    .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))?;
+    Ok(match Likelihood::parse(&a.likelihood)? {
+        Likelihood::Paper => run,
+        Likelihood::Occlusion => raster_core::cosim::with_occluder(run),
+    })
 }
 
 /// The accelerator built for `--cores` and `--size` (mesh capacity 4096 / 4096) and `cases`
@@ -297,6 +315,7 @@ fn accelerator_jobs(
             a.iterations
         )));
     }
+    let likelihood = Likelihood::parse(&a.likelihood)?;
     let jobs = (0..cases)
         .map(|k| {
             let job = accelerator::cosim::job_for_mesh(
@@ -308,6 +327,10 @@ fn accelerator_jobs(
                 (0.5, 0.8),
             )
             .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))?;
+            let job = match likelihood {
+                Likelihood::Paper => job,
+                Likelihood::Occlusion => accelerator::cosim::with_occluder(job),
+            };
             job.check(&hw)
                 .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))?;
             Ok(job)

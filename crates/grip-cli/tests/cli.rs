@@ -446,6 +446,21 @@ fn cosim_bad_inputs_give_one_line_errors() {
             vec!["cosim", "raster", "--mesh", "missing.obj"],
             "missing.obj",
         ),
+        (
+            vec![
+                "cosim",
+                "raster",
+                "--mesh",
+                "models/025_mug.obj",
+                "--likelihood",
+                "visible",
+            ],
+            "--likelihood 'visible'",
+        ),
+        (
+            vec!["cosim", "weight", "--likelihood", "occlusion"],
+            "--likelihood occlusion: only raster_core and accelerator",
+        ),
     ] {
         let o = grip(&args);
         assert!(!o.status.success(), "{args:?}");
@@ -457,20 +472,25 @@ fn cosim_bad_inputs_give_one_line_errors() {
 
 #[test]
 fn cosim_raster_renders_a_users_mesh_bit_exact() {
-    let o = grip(&[
-        "cosim",
-        "raster",
-        "--mesh",
-        "models/025_mug.obj",
-        "--size",
-        "24",
-        "--cases",
-        "3",
-        "--sim",
-        "rust-hdl",
-    ]);
-    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
-    assert_eq!(stdout(&o).lines().last(), Some("bit-exact: 3/3"));
+    // by the paper's rule, and by the occlusion rule behind a bar
+    for likelihood in ["paper", "occlusion"] {
+        let o = grip(&[
+            "cosim",
+            "raster",
+            "--mesh",
+            "models/025_mug.obj",
+            "--size",
+            "24",
+            "--cases",
+            "3",
+            "--sim",
+            "rust-hdl",
+            "--likelihood",
+            likelihood,
+        ]);
+        assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+        assert_eq!(stdout(&o).lines().last(), Some("bit-exact: 3/3"));
+    }
 }
 
 /// The whole accelerator of a user's build configuration on a user's mesh in Verilator, through

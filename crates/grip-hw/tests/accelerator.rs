@@ -93,22 +93,11 @@ fn stalling_job() -> Job {
     job
 }
 
-/// `job` scored by the occlusion rule (LIKELIHOOD 1) against its observation with a bar in
-/// front of the object (the middle third of the frame's rows at 0.5 m); its weights are not
-/// the paper's rule's.
-fn occluded_job(mut job: Job) -> Job {
-    let w = job.obs.width as usize;
-    let (u0, v0, size) = (
-        job.frame.u0 as usize,
-        job.frame.v0 as usize,
-        job.frame.size as usize,
-    );
-    for j in v0 + size / 3..v0 + 2 * size / 3 {
-        job.obs.depth[j * w + u0..j * w + u0 + size].fill(500);
-        job.obs.edges[j * w + u0..j * w + u0 + size].fill(false);
-    }
+/// `job` by the occlusion rule behind a bar (`acc::with_occluder`), whose weights are not the
+/// paper's rule's against the same observation.
+fn occluded_job(job: Job) -> Job {
+    let job = acc::with_occluder(job);
     let mut paper = job.clone();
-    job.cfg.score.likelihood = Likelihood::Occlusion;
     let weights = |j: &Job| -> Vec<u32> {
         j.expected()
             .trace

@@ -460,6 +460,25 @@ pub fn job_for_mesh(
     })
 }
 
+/// `job` scored by the occlusion rule (LIKELIHOOD 1) against its observation with a bar in
+/// front of the object: the middle third of the frame's rows observed at
+/// [`crate::raster_core::cosim::OCCLUDER_MM`], with no edges.
+pub fn with_occluder(mut job: Job) -> Job {
+    job.cfg.score.likelihood = Likelihood::Occlusion;
+    let w = job.obs.width as usize;
+    let (u0, v0, size) = (
+        job.frame.u0 as usize,
+        job.frame.v0 as usize,
+        job.frame.size as usize,
+    );
+    for j in v0 + size / 3..v0 + 2 * size / 3 {
+        let row = j * w + u0..j * w + u0 + size;
+        job.obs.depth[row.clone()].fill(crate::raster_core::cosim::OCCLUDER_MM);
+        job.obs.edges[row].fill(false);
+    }
+    job
+}
+
 fn settle(u: &mut Accelerator) {
     assert!(simulate(u, 200), "logic did not settle");
 }
