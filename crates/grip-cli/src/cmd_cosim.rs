@@ -59,7 +59,7 @@ pub struct CosimArgs {
     #[arg(long, value_name = "N")]
     pub size: Option<u32>,
     /// raster_core and accelerator only: the likelihood rule the cases are scored by, `paper`
-    /// (eq. 5) or `occlusion` (register LIKELIHOOD 1). With `occlusion` every case's observation
+    /// (eq. 5) or `occlusion` (EPSILON bit 16 set). With `occlusion` every case's observation
     /// has a bar 0.3 m from the camera across the middle of the frame, in front of the object,
     /// so that the rule has pixels to leave out.
     #[arg(long, value_name = "RULE", default_value = "paper")]

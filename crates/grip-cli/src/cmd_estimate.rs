@@ -66,7 +66,7 @@ pub struct EstimateArgs {
     /// What the inlier ratios divide by: `paper` every rendered pixel (eq. 5), `occlusion` the
     /// rendered pixels less those with an observed surface three epsilons or more in front of
     /// them, but never less than a quarter of them (docs/fixed-point.md, section 7). Both
-    /// engines of the accelerator (`rtl`, `board`) count by either rule (register LIKELIHOOD).
+    /// engines of the accelerator (`rtl`, `board`) count by either rule (register EPSILON, bit 16).
     #[arg(long, value_name = "RULE", default_value = "paper")]
     pub likelihood: String,
     /// Initial diffusion sigma of x, y, z, mm.

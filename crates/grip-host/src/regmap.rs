@@ -54,7 +54,7 @@ macro_rules! register_table {
             STATUS = 0x04, ReadOnly, 4,
                 "bit 0: busy (a run, or the clean-up after an abort or a reset; a start is ignored while busy); bit 1: done (the last run finished; cleared by a start and by an abort); bit 2: converged (the mean weight reached TAU); bit 3: stalled (the stall rule of PATIENCE and MIN_GAIN stopped the run).";
             INFO = 0x08, ReadOnly, 32,
-                "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort; 5: with PATIENCE and MIN_GAIN; 6: with CAPACITY; 7: with LIKELIHOOD).";
+                "bits 7:0 raster cores N; bits 17:8 largest frame side; bits 31:18 version (3: with LAUNCH_ORDER; 4: with the reset and the abort; 5: with PATIENCE and MIN_GAIN; 6: with CAPACITY; 7: with the likelihood rule in EPSILON bit 16).";
             SAMPLES = 0x0C, ReadWrite, 11,
                 "M, samples per iteration, 1..=1024 (taken when a run starts: a write during a run counts for the next).";
             MAX_ITERATIONS = 0x10, ReadWrite, 16,
@@ -83,8 +83,8 @@ macro_rules! register_table {
                 "Frame side, pixels (at most the largest frame side in INFO).";
             CULL = 0x40, ReadWrite, 1,
                 "1: cull back faces; 0: draw both sides.";
-            EPSILON = 0x44, ReadWrite, 16,
-                "Inlier distance epsilon, mm (eq. 4, strict).";
+            EPSILON = 0x44, ReadWrite, 17,
+                "bits 15:0: inlier distance epsilon, mm (eq. 4, strict). Bit 16: the likelihood rule, which rendered pixels the inlier ratios divide by: 0 every one (eq. 5, the paper's rule); 1 the occlusion rule (a pixel whose observed depth is valid and at least 3 epsilon nearer than the rendered one leaves |r|, and a contour pixel the edge denominator, each never below a quarter of its pixels).";
             DEPTH_STEP = 0x48, ReadWrite, 16,
                 "Rendered-contour depth step, mm.";
             SCORE = 0x4C, ReadWrite, 17,
@@ -135,8 +135,6 @@ macro_rules! register_table {
                 "Stall rule: the rise of the best weight that counts as progress, Q1.16 (taken when a run starts).";
             CAPACITY = 0xDC, ReadOnly, 32,
                 "bits 15:0 the mesh memories' vertex capacity; bits 31:16 their triangle capacity (the host refuses a larger mesh before it writes anything).";
-            LIKELIHOOD = 0xE0, ReadWrite, 1,
-                "Which rendered pixels the inlier ratios divide by: 0 every one (eq. 5, the paper's rule); 1 the occlusion rule (a pixel whose observed depth is valid and at least 3 EPSILON nearer than the rendered one leaves |r|, and a contour pixel the edge denominator, each never below a quarter of its pixels). Taken as the cores' configuration: write it before a start.";
         }
     };
 }
@@ -144,7 +142,9 @@ register_table!(registers);
 
 /// Version number in INFO (2: the SHARPNESS register and the draw-weight unit; 3: the
 /// LAUNCH_ORDER register and launches in key order; 4: the `aresetn` port and CONTROL's abort;
-/// 5: the stall rule's PATIENCE and MIN_GAIN, STATUS bit 3; 6: CAPACITY; 7: LIKELIHOOD).
+/// 5: the stall rule's PATIENCE and MIN_GAIN, STATUS bit 3; 6: CAPACITY; 7: the likelihood
+/// rule in EPSILON bit 16, beside epsilon rather than in a register of its own: a 57th register
+/// in the read decode took the AXI registers' timing estimate from +0.674 ns to +0.010 ns).
 pub const VERSION: u32 = 7;
 
 /// The most samples a run takes (SAMPLES).

@@ -222,12 +222,12 @@ impl Job {
             (regmap::V0, self.frame.v0),
             (regmap::SIZE, self.frame.size),
             (regmap::CULL, u32::from(c.cull == Cull::Back)),
-            (regmap::EPSILON, u32::from(c.score.epsilon_mm)),
-            (regmap::DEPTH_STEP, u32::from(c.score.depth_step_mm)),
             (
-                regmap::LIKELIHOOD,
-                u32::from(c.score.likelihood == Likelihood::Occlusion),
+                regmap::EPSILON,
+                u32::from(c.score.epsilon_mm)
+                    | (u32::from(c.score.likelihood == Likelihood::Occlusion) << 16),
             ),
+            (regmap::DEPTH_STEP, u32::from(c.score.depth_step_mm)),
             (regmap::SCORE, self.det.score_q16()),
             (regmap::ALPHA_BOX, c.alphas.box_score),
             (regmap::ALPHA_RAW, c.alphas.raw),
@@ -460,7 +460,7 @@ pub fn job_for_mesh(
     })
 }
 
-/// `job` scored by the occlusion rule (LIKELIHOOD 1) against its observation with a bar in
+/// `job` scored by the occlusion rule (EPSILON bit 16) against its observation with a bar in
 /// front of the object: the middle third of the frame's rows observed at
 /// [`crate::raster_core::cosim::OCCLUDER_MM`], with no edges.
 pub fn with_occluder(mut job: Job) -> Job {

@@ -689,9 +689,10 @@ impl Logic for Accelerator {
             self.cores[i].v0.next = self.regs.v0.val();
             self.cores[i].size.next = self.regs.size.val();
             self.cores[i].cull.next = self.regs.cull.val().any();
-            self.cores[i].epsilon.next = self.regs.epsilon.val();
+            self.cores[i].epsilon.next = self.regs.epsilon.val().get_bits::<DEPTH_BITS>(0);
             self.cores[i].depth_step.next = self.regs.depth_step.val();
-            self.cores[i].occlusion.next = self.regs.likelihood.val().any();
+            // EPSILON bit 16: the likelihood rule
+            self.cores[i].occlusion.next = self.regs.epsilon.val().get_bit(16);
             // the pose is broadcast; only the selected core starts (cores latch it at start)
             self.cores[i].tx.next = self.diffuser.r_tx.val();
             self.cores[i].ty.next = self.diffuser.r_ty.val();
