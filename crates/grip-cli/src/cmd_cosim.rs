@@ -136,9 +136,9 @@ pub fn run(a: CosimArgs) -> Result<ExitCode, InputError> {
     // the raster core's run or the accelerator's jobs, built before anything is simulated
     let mut accelerator = None;
     let raster_run = match &target {
-        Target::Raster => Some(raster_run(&a, cases)?),
+        Target::Raster => Some(raster_run(&a, cases, likelihood)?),
         Target::Accelerator => {
-            accelerator = Some(accelerator_jobs(&a, cases)?);
+            accelerator = Some(accelerator_jobs(&a, cases, likelihood)?);
             None
         }
         Target::Stage(b) => {
@@ -273,7 +273,11 @@ fn mesh_and_size<'a>(
     Ok((path, mesh, size))
 }
 
-fn raster_run(a: &CosimArgs, cases: usize) -> Result<raster_core::cosim::Run, InputError> {
+fn raster_run(
+    a: &CosimArgs,
+    cases: usize,
+    likelihood: Likelihood,
+) -> Result<raster_core::cosim::Run, InputError> {
     let (path, mesh, size) = mesh_and_size(a, a.block.as_deref().unwrap_or(verify::RASTER_CORE))?;
     let run = raster_core::cosim::run_for_mesh(
         &mesh,
@@ -284,7 +288,7 @@ fn raster_run(a: &CosimArgs, cases: usize) -> Result<raster_core::cosim::Run, In
         (0.4, 1.2),
     )
     .map_err(|e| InputError::new(format!("mesh '{}': {e}", path.display())))?;
-    Ok(match Likelihood::parse(&a.likelihood)? {
+    Ok(match likelihood {
         Likelihood::Paper => run,
         Likelihood::Occlusion => raster_core::cosim::with_occluder(run),
     })
@@ -295,6 +299,7 @@ fn raster_run(a: &CosimArgs, cases: usize) -> Result<raster_core::cosim::Run, In
 fn accelerator_jobs(
     a: &CosimArgs,
     cases: usize,
+    likelihood: Likelihood,
 ) -> Result<(AcceleratorConfig, Vec<accelerator::cosim::Job>), InputError> {
     let (path, mesh, size, hw) = match &a.config {
         Some(cfg) => {
@@ -315,7 +320,6 @@ fn accelerator_jobs(
             a.iterations
         )));
     }
-    let likelihood = Likelihood::parse(&a.likelihood)?;
     let jobs = (0..cases)
         .map(|k| {
             let job = accelerator::cosim::job_for_mesh(

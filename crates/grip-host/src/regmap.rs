@@ -147,6 +147,9 @@ register_table!(registers);
 /// in the read decode took the AXI registers' timing estimate from +0.674 ns to +0.010 ns).
 pub const VERSION: u32 = 7;
 
+/// EPSILON's bit above epsilon's 16: the likelihood rule (1: the occlusion rule).
+pub const EPSILON_OCCLUSION_BIT: u32 = 16;
+
 /// The most samples a run takes (SAMPLES).
 pub const MAX_SAMPLES: usize = 1024;
 

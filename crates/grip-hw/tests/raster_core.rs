@@ -207,10 +207,10 @@ fn ycb_runs() -> Vec<cosim::Run> {
 fn the_occluder_leaves_pixels_out_of_the_denominators() {
     let mesh = grip_model::ycb::MODELS[0].mesh();
     let plain = cosim::run_for_mesh(&mesh, 200, 4, 3, Cull::Back, (0.4, 1.2)).unwrap();
-    let mut paper = cosim::with_occluder(plain);
-    let occlusion = paper.expected();
-    paper.params.likelihood = grip_model::Likelihood::Paper;
-    let by_paper = paper.expected();
+    let mut run = cosim::with_occluder(plain);
+    let occlusion = run.expected();
+    run.params.likelihood = grip_model::Likelihood::Paper;
+    let by_paper = run.expected();
     let (mut fewer, mut fewer_edges) = (0, 0);
     for (o, p) in occlusion.iter().zip(&by_paper) {
         assert_eq!(o.counts.inliers, p.counts.inliers);

@@ -225,7 +225,8 @@ impl Job {
             (
                 regmap::EPSILON,
                 u32::from(c.score.epsilon_mm)
-                    | (u32::from(c.score.likelihood == Likelihood::Occlusion) << 16),
+                    | (u32::from(c.score.likelihood == Likelihood::Occlusion)
+                        << regmap::EPSILON_OCCLUSION_BIT),
             ),
             (regmap::DEPTH_STEP, u32::from(c.score.depth_step_mm)),
             (regmap::SCORE, self.det.score_q16()),

@@ -177,6 +177,8 @@ pub enum RunState {
 
 /// A word of the observation window: depth in bits 0-15, the observed edge in bit 16.
 const WINDOW_WORD_BITS: usize = DEPTH_BITS + 1;
+// EPSILON's rule bit is a literal in `update` (the emitter names constants it cannot see)
+const _: () = assert!(regmap::EPSILON_OCCLUSION_BIT == 16 && DEPTH_BITS == 16);
 /// An iteration count, 0..=65,535 (the ITERATIONS and MAX_ITERATIONS registers).
 const ITERATION_BITS: usize = 16;
 /// The sum of an iteration's weights: at most 1,024 of them, each below 2^17 (2.0 in Q1.16).
@@ -691,7 +693,7 @@ impl Logic for Accelerator {
             self.cores[i].cull.next = self.regs.cull.val().any();
             self.cores[i].epsilon.next = self.regs.epsilon.val().get_bits::<DEPTH_BITS>(0);
             self.cores[i].depth_step.next = self.regs.depth_step.val();
-            // EPSILON bit 16: the likelihood rule
+            // EPSILON bit 16 (`regmap::EPSILON_OCCLUSION_BIT`): the likelihood rule
             self.cores[i].occlusion.next = self.regs.epsilon.val().get_bit(16);
             // the pose is broadcast; only the selected core starts (cores latch it at start)
             self.cores[i].tx.next = self.diffuser.r_tx.val();
