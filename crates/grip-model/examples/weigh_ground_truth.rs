@@ -10,7 +10,8 @@
 //! this detection), otherwise like any other miss.
 //!
 //! `cargo run --release -p grip-model --example weigh_ground_truth -- SCENE RESULTS.csv
-//! [MODELS_DIR]` prints one line per instance (visible share, both weights, the estimate's ADD-S,
+//! [MODELS_DIR] [--likelihood paper|occlusion]` (the rule the weights are taken by; the paper's by
+//! default) prints one line per instance (visible share, both weights, the estimate's ADD-S,
 //! how far the nearest start translation lies from the ground truth across and along the view,
 //! the results file's score) and a summary of the misses (ADD-S >= 2 cm).
 
@@ -18,7 +19,7 @@ use grip_model::metrics::{MetricPoints, Rigid};
 use grip_model::sampling::{start, Detection, FixedEngine, SamplerConfig};
 use grip_model::scene::{chosen, read_detections, read_results, Scene};
 use grip_model::ycb::MODELS;
-use grip_model::{Mesh, MeshCapacity, MeshQ, MeshUnits, Pose};
+use grip_model::{Likelihood, Mesh, MeshCapacity, MeshQ, MeshUnits, Pose};
 use nalgebra::Matrix3;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -30,20 +31,29 @@ fn pose_of(r: &[f64; 9], t_mm: &[f64; 3]) -> Pose {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    if args.len() < 3 {
-        eprintln!("usage: weigh_ground_truth SCENE RESULTS.csv [MODELS_DIR]");
-        std::process::exit(2);
-    }
+    let mut args: Vec<String> = std::env::args().collect();
     let fail = |e: grip_model::InputError| -> ! {
         eprintln!("error: {e}");
         std::process::exit(1)
     };
+    let mut cfg = SamplerConfig::default();
+    if let Some(k) = args.iter().position(|a| a == "--likelihood") {
+        let Some(rule) = args.get(k + 1) else {
+            fail(grip_model::InputError::new(
+                "--likelihood needs a value: paper or occlusion",
+            ))
+        };
+        cfg.score.likelihood = Likelihood::parse(rule).unwrap_or_else(|e| fail(e));
+        args.drain(k..k + 2);
+    }
+    if args.len() < 3 {
+        eprintln!("usage: weigh_ground_truth SCENE RESULTS.csv [MODELS_DIR] [--likelihood RULE]");
+        std::process::exit(2);
+    }
     let scene = Scene::open(&PathBuf::from(&args[1])).unwrap_or_else(|e| fail(e));
     let rows = read_results(&PathBuf::from(&args[2])).unwrap_or_else(|e| fail(e));
     let models = PathBuf::from(args.get(3).map_or("models", String::as_str));
     let dets = read_detections(&scene.dir.join("detections.json")).unwrap_or_else(|e| fail(e));
-    let cfg = SamplerConfig::default();
     // each class's mesh, its hardware form and its metric points, loaded once
     let mut meshes: BTreeMap<u32, (Mesh, MeshQ, MetricPoints)> = BTreeMap::new();
     for m in &MODELS {
