@@ -4,7 +4,8 @@
 # positives), stage 2 with the fixed and the float engine for each seed, `grip eval` of both per
 # seed (the table, split by visibility, the plot, and every instance's errors), and the fixed-minus-
 # float gaps over the seeds (scripts/seed-gaps.py).
-# Usage: [SEEDS="1 2 3"] scripts/benchmark-accuracy.sh [OUT_DIR]
+# Usage: [SEEDS="1 2 3"] [ESTIMATE_ARGS="--likelihood paper"] scripts/benchmark-accuracy.sh [OUT_DIR]
+#   (ESTIMATE_ARGS: further grip estimate options for every run, e.g. another likelihood rule)
 #   (default seed 1, out target/bench-accuracy; about 20 minutes per seed on two cores)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -25,8 +26,9 @@ for seed in $seeds; do
         scene=$(scene_of "$preset")
         for engine in fixed float; do
             start=$(date +%s)
+            # shellcheck disable=SC2086 # ESTIMATE_ARGS is a list of options
             bash scripts/estimate-scene.sh "$scene" "$engine" "$out/$preset/$engine-s$seed.csv" --seed "$seed" \
-                > "$out/$preset/$engine-s$seed.log"
+                ${ESTIMATE_ARGS:-} > "$out/$preset/$engine-s$seed.log"
             echo "$preset $engine seed $seed: $(( $(date +%s) - start )) s"
         done
         "$grip" eval --scene "$scene" --results "$out/$preset/fixed-s$seed.csv" --results "$out/$preset/float-s$seed.csv" \

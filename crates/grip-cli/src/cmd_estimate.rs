@@ -65,9 +65,13 @@ pub struct EstimateArgs {
     pub epsilon: u16,
     /// What the inlier ratios divide by: `paper` every rendered pixel (eq. 5), `occlusion` the
     /// rendered pixels less those with an observed surface three epsilons or more in front of
-    /// them, but never less than a quarter of them (docs/fixed-point.md, section 7). Both
-    /// engines of the accelerator (`rtl`, `board`) count by either rule (register EPSILON, bit 16).
-    #[arg(long, value_name = "RULE", default_value = "paper")]
+    /// them, but never less than a quarter of them (docs/fixed-point.md, section 7); `auto` per
+    /// detection: the occlusion rule when at least 15% of the box's observed pixels lie in front
+    /// of its median depth by more than half the mesh's largest extent, else the paper's
+    /// (docs/sampler.md, step 2; the default: it measures best on the accuracy benchmark,
+    /// docs/accuracy.md). Both engines of the accelerator (`rtl`, `board`) count by either rule
+    /// (register EPSILON, bit 16, written per detection).
+    #[arg(long, value_name = "RULE", default_value = "auto")]
     pub likelihood: String,
     /// Initial diffusion sigma of x, y, z, mm.
     #[arg(long, value_name = "MM", default_value_t = 12.0)]
@@ -194,9 +198,17 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         alphas,
         score: grip_model::ScoreParams {
             epsilon_mm: a.epsilon,
-            likelihood: grip_model::Likelihood::parse(&a.likelihood)?,
+            likelihood: match a.likelihood.as_str() {
+                "auto" => grip_model::Likelihood::Paper,
+                rule => grip_model::Likelihood::parse(rule).map_err(|_| {
+                    InputError::new(format!(
+                        "--likelihood '{rule}': expected paper, occlusion or auto"
+                    ))
+                })?,
+            },
             ..Default::default()
         },
+        auto_likelihood: a.likelihood == "auto",
         max_iterations: a.iterations,
         tau_q16: (a.tau * 65536.0).round() as u32,
         stall: stall_rule(a.patience, a.min_gain)?,
@@ -294,6 +306,8 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
             .for_detection(&full, &cfg)
             .map_err(|e| bad_det(InputError::new(e)))?;
         let st = start(&det, obs, cam, &mesh, &cfg).map_err(bad_det)?;
+        // the rule this detection is scored by (`--likelihood auto` chooses it here)
+        let cfg = st.config(&cfg);
         // what the engines and the accelerator score against: the detection's inlier window
         let view = st.view(obs);
         let obs = &view;
@@ -342,7 +356,7 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
         };
         let time = t0.elapsed().as_secs_f64();
         let row = result_row(d, a.obj_id, &pose, weight, time);
-        bar.suspend(|| say(&summary_line(d, &row, iters, stop, time, factor)));
+        bar.suspend(|| say(&summary_line(d, &row, iters, stop, time, factor, &cfg)));
         rows.push(row);
         bar.inc(1);
     }
@@ -369,7 +383,13 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
             r.map_err(|e| InputError::new(format!("--engine board: {e}")))
         })?,
     };
-    for (k, ((d, r), &factor)) in mine.iter().zip(&results).zip(&rtl_factors).enumerate() {
+    for (k, (((d, r), &factor), job)) in mine
+        .iter()
+        .zip(&results)
+        .zip(&rtl_factors)
+        .zip(&rtl_jobs)
+        .enumerate()
+    {
         let time = board_seconds
             .get(k)
             .copied()
@@ -384,6 +404,7 @@ pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
                 stop_note(r.converged, r.stalled),
                 time,
                 factor,
+                &job.cfg,
             ))
         });
         rows.push(row);
@@ -504,14 +525,21 @@ fn summary_line(
     stop: &str,
     time: f64,
     factor: u32,
+    cfg: &SamplerConfig,
 ) -> String {
     let half = if factor == 2 {
         " at half resolution"
     } else {
         ""
     };
+    // the rule `--likelihood auto` chose for this detection
+    let rule = if cfg.auto_likelihood {
+        format!(" ({} rule)", cfg.score.likelihood.name())
+    } else {
+        String::new()
+    };
     format!(
-        "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}: weight {:.4}{half} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
+        "scene {} image {} obj {} box [{:.0} {:.0} {:.0} {:.0}] score {:.2}{rule}: weight {:.4}{half} after {iters} iterations{} in {:.2} s ({:.1} ms/iteration), t = ({:.1}, {:.1}, {:.1}) mm",
         d.scene_id, d.image_id, row.obj_id, d.bbox[0], d.bbox[1], d.bbox[2], d.bbox[3], d.score, row.score,
         stop, time, 1000.0 * time / f64::from(iters.max(1)), row.t[0], row.t[1], row.t[2]
     )

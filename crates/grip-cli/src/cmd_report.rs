@@ -630,6 +630,7 @@ fn scene_cases(
                 factor,
             } = views.for_detection(&full, &cfg).map_err(bad)?;
             let st = start(&det, obs, cam, mesh, &cfg).map_err(|e| bad(e.to_string()))?;
+            let cfg = st.config(&cfg);
             cases.push(Case {
                 class: m,
                 origin: Some(Origin {

@@ -368,7 +368,7 @@ fn estimate_and_eval_bad_inputs() {
     one_line_error(&est(&s, &dets, &["--sharpness", "256"]), "--sharpness 256");
     one_line_error(
         &est(&s, &dets, &["--likelihood", "visible"]),
-        "--likelihood 'visible': expected paper or occlusion",
+        "--likelihood 'visible': expected paper, occlusion or auto",
     );
     one_line_error(
         &est(&s, &dets, &["--start-depths", "25,x"]),
@@ -481,12 +481,14 @@ fn estimate_rtl_writes_the_fixed_engines_results() {
         "occluded",
     ]));
     let dets = scene.join("detections.json");
-    let mut csv = Vec::new();
+    let (mut csv, mut said) = (Vec::new(), Vec::new());
     for (likelihood, engine) in [
         ("paper", "fixed"),
         ("paper", "rtl"),
         ("occlusion", "fixed"),
         ("occlusion", "rtl"),
+        ("auto", "fixed"),
+        ("auto", "rtl"),
     ] {
         let out = d.join(format!("{likelihood}-{engine}.csv"));
         let text = ok(&grip(&[
@@ -514,10 +516,42 @@ fn estimate_rtl_writes_the_fixed_engines_results() {
         ]));
         assert!(text.contains("weight"), "{text}");
         csv.push(without_time(&std::fs::read_to_string(&out).unwrap()));
+        said.push(text);
     }
     assert!(csv[0].len() >= 2, "no detection: {:?}", csv[0]);
     assert_eq!(csv[0], csv[1], "the paper's rule");
     assert_eq!(csv[2], csv[3], "the occlusion rule");
     // the occluder changes the estimate under the occlusion rule
     assert_ne!(csv[0], csv[2]);
+    // auto: each detection's result is that of the rule its line names, on chip as in the model
+    assert_eq!(csv[4], csv[5], "auto");
+    let rules_said = |text: &str| -> Vec<&'static str> {
+        text.lines()
+            .filter(|l| l.contains(": weight "))
+            .map(|l| {
+                if l.contains("(occlusion rule)") {
+                    "occlusion"
+                } else {
+                    assert!(l.contains("(paper rule)"), "{l}");
+                    "paper"
+                }
+            })
+            .collect()
+    };
+    let rules = rules_said(&said[4]);
+    assert_eq!(rules, rules_said(&said[5]), "the two engines choose alike");
+    assert_eq!(rules.len() + 1, csv[4].len(), "{}", said[4]);
+    assert!(
+        rules.contains(&"paper") && rules.contains(&"occlusion"),
+        "this scene's detections take both rules: {}",
+        said[4]
+    );
+    for (k, rule) in rules.iter().enumerate() {
+        let of_rule = if *rule == "paper" { &csv[0] } else { &csv[2] };
+        assert_eq!(
+            csv[4][k + 1],
+            of_rule[k + 1],
+            "detection {k}, the {rule} rule"
+        );
+    }
 }

@@ -9,7 +9,9 @@
 use crate::camera::{Camera, CameraQ, Frame};
 use crate::fixed::{Length, MAX_PATIENCE, RATIO_ONE, SHARPNESS_BITS};
 use crate::frame_scale::FrameScale;
-use crate::likelihood::{score, weight_f64, weight_q16, Alphas, Observation, ScoreParams};
+use crate::likelihood::{
+    score, weight_f64, weight_q16, Alphas, Likelihood, Observation, ScoreParams,
+};
 use crate::mesh::{Mesh, MeshQ};
 use crate::pose::{Pose, PoseQ, MAX_TRANSLATION_M};
 use crate::raster::{Cull, DepthFrame, FixedRenderer, RasterConfig};
@@ -55,6 +57,9 @@ pub struct SamplerConfig {
     /// Which detections are rendered and scored at half resolution
     /// ([`crate::frame_scale`]); the engines take the scaled inputs, this only says which.
     pub frame_scale: FrameScale,
+    /// `true`: `score.likelihood` is chosen per detection ([`Start::likelihood`]): the occlusion
+    /// rule where something lies well in front of the object in the box, else the paper's.
+    pub auto_likelihood: bool,
 }
 
 /// Default resampling sharpness (`docs/sampler.md`, step 6).
@@ -68,6 +73,10 @@ pub const DEFAULT_WINDOW_MARGIN: u32 = 10;
 pub const DEFAULT_START_PERCENTILES: [u32; 2] = [25, 50];
 /// Most start depths per detection.
 pub const MAX_START_DEPTHS: usize = 8;
+/// `--likelihood auto`: a detection is scored by the occlusion rule when at least this share,
+/// in percent, of the box's observed pixels lies in front of the box's median depth by more
+/// than half the mesh's largest extent ([`Start::near_pixels`]).
+pub const AUTO_NEAR_PERCENT: u32 = 15;
 
 /// Largest M (the CDF of M Q1.16 weights must fit 32 bits).
 pub const MAX_SAMPLES: usize = 16_384;
@@ -107,6 +116,7 @@ impl Default for SamplerConfig {
             window_margin: Some(DEFAULT_WINDOW_MARGIN),
             start_percentiles: DEFAULT_START_PERCENTILES.to_vec(),
             frame_scale: FrameScale::Full,
+            auto_likelihood: false,
         }
     }
 }
@@ -282,6 +292,17 @@ pub struct Start {
     /// mesh's smallest half-extent. Sample i starts at `centres[i % centres.len()]`.
     pub centres: Vec<[f64; 3]>,
     pub poses: Vec<Pose>,
+    /// The box's observed pixels (non-zero depth inside the clipped box; the whole image's when
+    /// the box has none), the population of the start depths' percentiles.
+    pub box_pixels: u32,
+    /// Those of them in front of the median by more than half the mesh's largest extent
+    /// (`2 z + e < 2 z_median`, `e` the largest side of the mesh's bounding box in whole mm):
+    /// nearer than any surface of an object centred at the median could be.
+    pub near_pixels: u32,
+    /// The rule this detection is scored by: `score.likelihood`, or under
+    /// `auto_likelihood` the occlusion rule when `100 near_pixels >= AUTO_NEAR_PERCENT
+    /// box_pixels`, else the paper's.
+    pub likelihood: Likelihood,
 }
 
 /// M orientations spread over SO(3) by a super-Fibonacci spiral (Alexa, CVPR 2022), as roll,
@@ -354,6 +375,24 @@ pub fn start(
     let half = (0..3)
         .map(|k| (hi[k] - lo[k]) / 2.0)
         .fold(f64::INFINITY, f64::min);
+    // the median's index, as the percentiles below take it (p = 50)
+    let median = u32::from(zs[zs.len() / 2]);
+    let extent_mm = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max) * 1000.0;
+    let extent_mm = extent_mm.round() as u32;
+    let near_pixels = zs
+        .iter()
+        .filter(|&&z| 2 * u32::from(z) + extent_mm < 2 * median)
+        .count() as u32;
+    let box_pixels = zs.len() as u32;
+    let likelihood = if cfg.auto_likelihood {
+        if u64::from(near_pixels) * 100 >= u64::from(AUTO_NEAR_PERCENT) * u64::from(box_pixels) {
+            Likelihood::Occlusion
+        } else {
+            Likelihood::Paper
+        }
+    } else {
+        cfg.score.likelihood
+    };
     let (uc, vc) = det.centre();
     let centres: Vec<[f64; 3]> = cfg
         .start_percentiles
@@ -393,6 +432,9 @@ pub fn start(
         window,
         centres,
         poses,
+        box_pixels,
+        near_pixels,
+        likelihood,
     })
 }
 
@@ -402,6 +444,14 @@ impl Start {
     /// and the accelerator's observation load take this, never the raw image.
     pub fn view(&self, obs: &Observation) -> Observation {
         obs.keep_window(self.window)
+    }
+
+    /// The configuration the engines and the accelerator run this detection with: `cfg` scored
+    /// by [`Start::likelihood`].
+    pub fn config(&self, cfg: &SamplerConfig) -> SamplerConfig {
+        let mut c = cfg.clone();
+        c.score.likelihood = self.likelihood;
+        c
     }
 }
 

@@ -311,6 +311,45 @@ fn samples_start_at_each_depth_percentile_in_turn() {
 }
 
 #[test]
+fn auto_likelihood_takes_the_occlusion_rule_when_enough_lies_in_front() {
+    use grip_model::shapes::cuboid;
+    use grip_model::Likelihood;
+    // box depths 400..=599 mm, median 500: with a mesh of largest side e mm the pixels with
+    // 2 z + e < 1000 are near, (1000 - e) / 2 - 400 of the 200 rounded up
+    let (cam, obs, det) = box_of_known_depths();
+    let auto = SamplerConfig {
+        auto_likelihood: true,
+        ..SamplerConfig::default()
+    };
+    for (side_mm, near, rule) in [
+        (100.0, 50, Likelihood::Occlusion),
+        // 30 of 200 is the threshold's 15% exactly: still the occlusion rule
+        (140.0, 30, Likelihood::Occlusion),
+        (142.0, 29, Likelihood::Paper),
+        (200.0, 0, Likelihood::Paper),
+    ] {
+        // a flat cuboid: its largest side is what counts
+        let mesh = cuboid([side_mm / 1000.0, 0.02, 0.01], 0.01);
+        let st = start(&det, &obs, &cam, &mesh, &auto).unwrap();
+        assert_eq!(
+            (st.box_pixels, st.near_pixels),
+            (200, near),
+            "side {side_mm} mm"
+        );
+        assert_eq!(st.likelihood, rule, "side {side_mm} mm");
+        assert_eq!(st.config(&auto).score.likelihood, rule);
+        // without auto, the configured rule whatever lies in front
+        for fixed in [Likelihood::Paper, Likelihood::Occlusion] {
+            let mut cfg = SamplerConfig::default();
+            cfg.score.likelihood = fixed;
+            let st = start(&det, &obs, &cam, &mesh, &cfg).unwrap();
+            assert_eq!((st.near_pixels, st.likelihood), (near, fixed));
+            assert_eq!(st.config(&cfg), cfg);
+        }
+    }
+}
+
+#[test]
 fn end_to_end_estimate_lands_within_2_cm_and_reproduces() {
     let (cam, obs, gt, det) = soup_scene();
     let mesh = find("tomato_soup_can").unwrap().mesh();
