@@ -188,6 +188,7 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
     let sigma_t = (a.sigma_t * 256.0).round() as u32;
     let sigma_a = (a.sigma_a * 65536.0 / std::f64::consts::TAU).round() as u32;
     let defaults = SamplerConfig::default();
+    let (likelihood, auto_likelihood) = likelihood_option(&a.likelihood)?;
     let cfg = SamplerConfig {
         sigma0: [sigma_t, sigma_t, sigma_t, sigma_a, sigma_a, sigma_a],
         sigma_min: [0, 1, 2, 3, 4, 5]
@@ -198,17 +199,10 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         alphas,
         score: grip_model::ScoreParams {
             epsilon_mm: a.epsilon,
-            likelihood: match a.likelihood.as_str() {
-                "auto" => grip_model::Likelihood::Paper,
-                rule => grip_model::Likelihood::parse(rule).map_err(|_| {
-                    InputError::new(format!(
-                        "--likelihood '{rule}': expected paper, occlusion or auto"
-                    ))
-                })?,
-            },
+            likelihood,
             ..Default::default()
         },
-        auto_likelihood: a.likelihood == "auto",
+        auto_likelihood,
         max_iterations: a.iterations,
         tau_q16: (a.tau * 65536.0).round() as u32,
         stall: stall_rule(a.patience, a.min_gain)?,
@@ -219,6 +213,21 @@ pub fn sampler_config(a: &EstimateArgs) -> Result<SamplerConfig, InputError> {
         ..SamplerConfig::default()
     };
     Ok(cfg)
+}
+
+/// `--likelihood`: the rule, and whether it is chosen per detection instead (`auto`, which
+/// starts from the paper's until [`grip_model::sampling::Start::config`] picks).
+fn likelihood_option(s: &str) -> Result<(grip_model::Likelihood, bool), InputError> {
+    match s {
+        "auto" => Ok((grip_model::Likelihood::Paper, true)),
+        rule => grip_model::Likelihood::parse(rule)
+            .map(|l| (l, false))
+            .map_err(|_| {
+                InputError::new(format!(
+                    "--likelihood '{rule}': expected paper, occlusion or auto"
+                ))
+            }),
+    }
 }
 
 pub fn run(a: EstimateArgs) -> Result<ExitCode, InputError> {
